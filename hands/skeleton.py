@@ -1,0 +1,105 @@
+"""The bimanual 42-joint skeleton: 21 joints per hand in MediaPipe order.
+
+Joint index j in [0, 42): hand = j // 21 (0 left, 1 right), local = j % 21.
+Local order: 0 wrist; 1-4 thumb CMC, MCP, IP, TIP; 5-8 index MCP, PIP, DIP,
+TIP; 9-12 middle; 13-16 ring; 17-20 pinky (same MCP, PIP, DIP, TIP order).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+JOINTS_PER_HAND = 21
+NUM_HANDS = 2
+NUM_JOINTS = JOINTS_PER_HAND * NUM_HANDS
+HAND_NAMES = ("left", "right")
+
+# Local (per-hand) indices of the joints the classifier normalises by.
+WRIST = 0
+MIDDLE_MCP = 9
+
+_FINGER_JOINT_NAMES = {
+    "thumb": ("cmc", "mcp", "ip", "tip"),
+    "index": ("mcp", "pip", "dip", "tip"),
+    "middle": ("mcp", "pip", "dip", "tip"),
+    "ring": ("mcp", "pip", "dip", "tip"),
+    "pinky": ("mcp", "pip", "dip", "tip"),
+}
+
+#: Finger name -> local joint indices (base to tip), wrist excluded.
+FINGERS: dict[str, tuple[int, ...]] = {
+    finger: tuple(range(1 + 4 * i, 5 + 4 * i))
+    for i, finger in enumerate(_FINGER_JOINT_NAMES)
+}
+
+LOCAL_JOINT_NAMES: tuple[str, ...] = ("wrist",) + tuple(
+    f"{finger}_{part}"
+    for finger, parts in _FINGER_JOINT_NAMES.items()
+    for part in parts
+)
+
+#: 42 names such as "left_wrist", "right_index_tip".
+JOINT_NAMES: tuple[str, ...] = tuple(
+    f"{hand}_{name}" for hand in HAND_NAMES for name in LOCAL_JOINT_NAMES
+)
+
+#: 20 (parent, child) pairs within one hand, local indices; each finger
+#: chains from the wrist to its tip.
+HAND_BONES: tuple[tuple[int, int], ...] = tuple(
+    (WRIST if k == 0 else joints[k - 1], joints[k])
+    for joints in FINGERS.values()
+    for k in range(len(joints))
+)
+
+#: 40 (parent, child) pairs over all 42 joints; right hand = left + 21.
+BONES: tuple[tuple[int, int], ...] = tuple(
+    (p + h * JOINTS_PER_HAND, c + h * JOINTS_PER_HAND)
+    for h in range(NUM_HANDS)
+    for p, c in HAND_BONES
+)
+
+#: (42,) int parent joint of each joint; -1 for the two wrists.
+PARENTS = np.full(NUM_JOINTS, -1, dtype=np.int64)
+for _p, _c in BONES:
+    PARENTS[_c] = _p
+PARENTS.setflags(write=False)
+del _p, _c
+
+
+def _hand_index(hand: str | int) -> int:
+    if isinstance(hand, str):
+        key = hand.lower()
+        if key not in HAND_NAMES:
+            raise ValueError(f"hand must be 'left', 'right', 0 or 1, got {hand!r}")
+        return HAND_NAMES.index(key)
+    # bool is an int subclass but True/False as a hand is almost surely a bug
+    if isinstance(hand, (int, np.integer)) and not isinstance(hand, bool) and hand in (0, 1):
+        return int(hand)
+    raise ValueError(f"hand must be 'left', 'right', 0 or 1, got {hand!r}")
+
+
+def hand_slice(hand: str | int) -> slice:
+    """Slice of the 42-joint axis holding one hand: 'left'/0 or 'right'/1."""
+    start = _hand_index(hand) * JOINTS_PER_HAND
+    return slice(start, start + JOINTS_PER_HAND)
+
+
+def hand_joints(hand: str | int) -> np.ndarray:
+    """(21,) int global joint indices of one hand: 'left'/0 or 'right'/1."""
+    s = hand_slice(hand)
+    return np.arange(s.start, s.stop)
+
+
+def bone_lengths(joints: np.ndarray) -> np.ndarray:
+    """Bone lengths of a bimanual pose.
+
+    joints: (..., 42, D) coordinates (D usually 3, mm).
+    Returns (..., 40) lengths in the same unit, ordered as BONES.
+    """
+    joints = np.asarray(joints, dtype=np.float64)
+    if joints.ndim < 2 or joints.shape[-2] != NUM_JOINTS:
+        raise ValueError(
+            f"joints must have shape (..., {NUM_JOINTS}, D), got {joints.shape}"
+        )
+    parents, children = np.asarray(BONES).T
+    return np.linalg.norm(joints[..., children, :] - joints[..., parents, :], axis=-1)

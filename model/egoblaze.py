@@ -1,0 +1,112 @@
+"""EgoBlaze: the weight-shared per-view backbone (LNES -> heatmaps, hand mask, features).
+
+Shapes for a config with input H x W (both multiples of 4):
+- in:  lnes (B, 2, H, W); gate state: buffer (B, 2, H, W), mask (B, 1, H/4, W/4)
+- out: heatmaps (B, 42, H/4, W/4), mask_logits (B, 1, H/4, W/4),
+       features (B, F, H/4, W/4), and the new gate state.
+Both views run as one batch, so "shared by both views" is literal.
+"""
+from __future__ import annotations
+
+import torch
+import torch.nn.functional as F
+from torch import nn
+
+from .blocks import BlazeBlock, ConvBNReLU, SSMBlock
+from .config import BackboneConfig
+
+
+class ConfidenceGate(nn.Module):
+    """Recurrent gate on the input: keeps last frame's evidence where last frame saw a hand.
+
+    conf = sigmoid(key * CNN(key)) with key the previous frame's hand-mask probability;
+    out = buffer * conf + lnes. `out` is both the backbone input and the next buffer.
+    The state is explicit (inputs and outputs) so that an exported graph stays
+    stateless and the runtime owns the recurrence.
+    """
+
+    def __init__(self, hidden: int):
+        super().__init__()
+        self.cnn = nn.Sequential(nn.Conv2d(1, hidden, 3, padding=1), nn.ReLU(), nn.Conv2d(hidden, 1, 3, padding=1))
+
+    def forward(self, lnes: torch.Tensor, buffer: torch.Tensor, prev_mask: torch.Tensor) -> torch.Tensor:
+        conf = torch.sigmoid(prev_mask * self.cnn(prev_mask))
+        conf = F.interpolate(conf, size=lnes.shape[-2:], mode="nearest")
+        return buffer * conf + lnes
+
+
+class UpBlock(nn.Module):
+    """U-Net step: upsample to the skip's size, add projected skip, one BlazeBlock."""
+
+    def __init__(self, in_channels: int, skip_channels: int, out_channels: int, kernel_size: int):
+        super().__init__()
+        self.reduce = nn.Conv2d(in_channels, out_channels, 1, bias=False)
+        self.skip = nn.Conv2d(skip_channels, out_channels, 1, bias=False)
+        self.block = BlazeBlock(out_channels, out_channels, kernel_size)
+
+    def forward(self, x: torch.Tensor, skip: torch.Tensor) -> torch.Tensor:
+        x = F.interpolate(self.reduce(x), size=skip.shape[-2:], mode="nearest")
+        return self.block(x + self.skip(skip))
+
+
+class Decoder(nn.Module):
+    def __init__(self, bottom_channels: int, skip_channels: list[int], channels: tuple[int, ...], kernel_size: int):
+        super().__init__()
+        ins = [bottom_channels, *channels[:-1]]
+        self.ups = nn.ModuleList(UpBlock(i, s, o, kernel_size) for i, s, o in zip(ins, skip_channels, channels))
+
+    def forward(self, x: torch.Tensor, skips: list[torch.Tensor]) -> torch.Tensor:
+        for up, skip in zip(self.ups, skips):
+            x = up(x, skip)
+        return x
+
+
+class EgoBlaze(nn.Module):
+    def __init__(self, cfg: BackboneConfig, in_channels: int = 2):
+        super().__init__()
+        self.cfg = cfg
+        k = cfg.kernel_size
+        self.gate = ConfidenceGate(cfg.gate_channels)
+        self.stem = ConvBNReLU(in_channels, cfg.stem_channels, 3, stride=2)  # H/2
+        stages, prev = [], cfg.stem_channels
+        for ch, n in zip(cfg.stage_channels, cfg.stage_blocks):
+            blocks = [BlazeBlock(prev, ch, k, stride=2)] + [BlazeBlock(ch, ch, k) for _ in range(n - 1)]
+            stages.append(nn.Sequential(*blocks))
+            prev = ch
+        self.stages = nn.ModuleList(stages)  # H/4, H/8, ..., H/2^(n+1)
+        self.context = nn.Sequential(*[SSMBlock(prev, cfg.ssm_expand, cfg.ssm_state) for _ in range(cfg.ssm_layers)])
+        skips = list(reversed(cfg.stage_channels[:-1]))
+        self.hm_decoder = Decoder(prev, skips, cfg.decoder_channels, k)
+        self.seg_decoder = Decoder(prev, skips, cfg.seg_channels, k)
+        self.features = nn.Conv2d(cfg.decoder_channels[-1], cfg.feature_channels, 1)
+        self.hm_head = nn.Conv2d(cfg.feature_channels, cfg.num_joints, 1)
+        self.seg_head = nn.Conv2d(cfg.seg_channels[-1], 1, 1)
+
+    def initial_state(self, batch: int, height: int, width: int, device=None) -> tuple[torch.Tensor, torch.Tensor]:
+        """Zero gate state: (buffer (B, 2, H, W), mask (B, 1, H/4, W/4))."""
+        return (torch.zeros(batch, self.stem[0].in_channels, height, width, device=device),
+                torch.zeros(batch, 1, height // 4, width // 4, device=device))
+
+    def forward(self, lnes: torch.Tensor, buffer: torch.Tensor | None = None,
+                prev_mask: torch.Tensor | None = None) -> dict[str, torch.Tensor]:
+        b, _, h, w = lnes.shape
+        if buffer is None or prev_mask is None:
+            buffer, prev_mask = self.initial_state(b, h, w, lnes.device)
+        x = self.gate(lnes, buffer, prev_mask)
+        gated = x
+        x = self.stem(x)
+        skips = []
+        for stage in self.stages:
+            x = stage(x)
+            skips.append(x)
+        x = self.context(skips.pop())
+        skips.reverse()
+        features = self.features(self.hm_decoder(x, skips))
+        mask_logits = self.seg_head(self.seg_decoder(x, skips))
+        return {
+            "heatmaps": self.hm_head(features),
+            "mask_logits": mask_logits,
+            "features": features,
+            "gate_buffer": gated,
+            "gate_mask": torch.sigmoid(mask_logits),
+        }
