@@ -207,6 +207,19 @@ class EventArray:
         span = f", t=[{self.t[0]}, {self.t[-1]}] us" if len(self) else ""
         return f"EventArray(n={len(self)}, {self.width}x{self.height}{span})"
 
+    def rescaled(self, width: int, height: int) -> "EventArray":
+        """The same events on a coarser (or finer) pixel grid of width x height.
+
+        Sensor pixel x lands in pixel floor(x * width / self.width), so output pixel j
+        gathers the sensor pixels whose centres lie in it; a camera matrix follows with
+        u' = (u + 0.5) * width / self.width - 0.5. Times and polarities are unchanged.
+        """
+        if width <= 0 or height <= 0:
+            raise ValueError(f"rescaled: width and height must be positive, got {width}x{height}")
+        x = (self.x.astype(np.int64) * width // self.width).astype(np.uint16)
+        y = (self.y.astype(np.int64) * height // self.height).astype(np.uint16)
+        return EventArray._trusted(self.t, _readonly(x), _readonly(y), self.p, width, height)
+
     # -- polarity and time ----------------------------------------------------
 
     def signed_polarity(self) -> np.ndarray:

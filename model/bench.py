@@ -12,7 +12,7 @@ import numpy as np
 import torch
 
 from . import create_model
-from .complexity import _example_rig
+from .geometry import example_rig
 
 
 def cpu_model() -> str:
@@ -28,7 +28,7 @@ def cpu_model() -> str:
 
 def stereo_batch(cfg, batch: int = 2):
     lnes = torch.rand(batch, 2, cfg.input.channels, cfg.input.height, cfg.input.width)
-    return (lnes, *_example_rig(batch, cfg))
+    return (lnes, *example_rig(batch, cfg.input.height, cfg.input.width))
 
 
 def forward_backward(model, inputs) -> None:

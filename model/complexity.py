@@ -10,8 +10,8 @@ from __future__ import annotations
 import torch
 from torch.utils.flop_counter import FlopCounterMode
 
-from .config import ModelConfig
 from .egoev import HEATMAP_STRIDE, EgoEVHandPose
+from .geometry import example_rig
 
 # Table VI of the paper: parameters (M) and "GFLOPs" (convention unstated).
 PAPER = {
@@ -34,20 +34,13 @@ def count_macs(fn, *args) -> int:
     return counter.get_total_flops() // 2
 
 
-def _example_rig(batch: int, cfg: ModelConfig):
-    h, w = cfg.input.height, cfg.input.width
-    f = 0.6 * w
-    K = torch.tensor([[f, 0, (w - 1) / 2], [0, f, (h - 1) / 2], [0, 0, 1]]).expand(batch, 2, 3, 3)
-    return K, torch.zeros(batch, 2, 5), torch.eye(3).expand(batch, 3, 3), torch.tensor([[-70.0, 0, 0]]).expand(batch, 3)
-
-
 def complexity_report(model: EgoEVHandPose, frames: int = 32) -> dict:
     """Counts for one stereo frame at the config's input size and a `frames`-long classifier window."""
     cfg = model.cfg
     model.eval()
     h, w = cfg.input.height, cfg.input.width
     fh, fw = h // HEATMAP_STRIDE, w // HEATMAP_STRIDE
-    rig = _example_rig(1, cfg)
+    rig = example_rig(1, h, w)
     lnes = torch.zeros(1, cfg.input.channels, h, w)
     features = torch.randn(1, 2, cfg.backbone.feature_channels, fh, fw)
     points = torch.randn(1, cfg.backbone.num_joints, 3) * 50 + torch.tensor(cfg.refiner.pose_center_mm)

@@ -1,4 +1,9 @@
-"""EgoEV-HandPose: backbone on both views -> soft-argmax -> triangulation -> KeypointBEV -> classifier."""
+"""EgoEV-HandPose: backbone on both views -> soft-argmax -> triangulation -> KeypointBEV -> classifier.
+
+The two halves of a frame are module-level functions of the submodule they run
+(`detect_2d` of the backbone, `lift_3d` of the refiner), so that the exported
+graphs call exactly the code the PyTorch model calls.
+"""
 from __future__ import annotations
 
 import torch
@@ -13,6 +18,24 @@ from .keypoint_bev import KeypointBEV
 HEATMAP_STRIDE = 4
 
 
+def detect_2d(backbone: EgoBlaze, lnes: torch.Tensor, gate_buffer: torch.Tensor | None,
+              gate_mask: torch.Tensor | None, temperature: float) -> dict[str, torch.Tensor]:
+    """Views as a batch: lnes (N, 2, H, W) -> backbone outputs plus keypoints_2d (N, 42, 2)
+    image px and confidence (N, 42) in [0, 1] from the soft-argmax of the heatmaps."""
+    out = backbone(lnes, gate_buffer, gate_mask)
+    uv, conf = soft_argmax_2d(out["heatmaps"], temperature)
+    return {**out, "keypoints_2d": heatmap_to_image_coords(uv, HEATMAP_STRIDE), "confidence": conf}
+
+
+def lift_3d(refiner: KeypointBEV, features: torch.Tensor, keypoints: torch.Tensor, confidence: torch.Tensor,
+            K: torch.Tensor, dist: torch.Tensor, R: torch.Tensor, T: torch.Tensor,
+            image_size: tuple[int, int], undistort_iterations: int) -> dict[str, torch.Tensor]:
+    """features (B, 2, F, h, w), keypoints (B, 2, 42, 2) px, confidence (B, 2, 42) ->
+    joints_3d_init (B, 42, 3) mm by weighted triangulation, plus the refiner's outputs."""
+    init = triangulate_pixels(keypoints, confidence, K, dist, R, T, iterations=undistort_iterations)
+    return {"joints_3d_init": init, **refiner(features, init, K, dist, R, T, image_size)}
+
+
 class EgoEVHandPose(nn.Module):
     def __init__(self, cfg: ModelConfig):
         super().__init__()
@@ -24,11 +47,6 @@ class EgoEVHandPose(nn.Module):
     @property
     def image_size(self) -> tuple[int, int]:
         return self.cfg.input.height, self.cfg.input.width
-
-    def keypoints_2d(self, heatmaps: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
-        """(N, 42, h, w) heatmaps -> keypoints (N, 42, 2) image px, confidence (N, 42) in [0, 1]."""
-        uv, conf = soft_argmax_2d(heatmaps, self.cfg.softargmax_temperature)
-        return heatmap_to_image_coords(uv, HEATMAP_STRIDE), conf
 
     def forward(self, lnes: torch.Tensor, K: torch.Tensor, dist: torch.Tensor, R: torch.Tensor, T: torch.Tensor,
                 gate_buffer: torch.Tensor | None = None, gate_mask: torch.Tensor | None = None) -> dict[str, torch.Tensor]:
@@ -42,15 +60,13 @@ class EgoEVHandPose(nn.Module):
         b, v, c, h, w = lnes.shape
         if v != 2 or (h, w) != self.image_size:
             raise ValueError(f"lnes: expected (B, 2, {c}, {self.image_size[0]}, {self.image_size[1]}), got {tuple(lnes.shape)}")
-        bb = self.backbone(lnes.reshape(b * v, c, h, w), gate_buffer, gate_mask)
-        uv, conf = self.keypoints_2d(bb["heatmaps"])
-        uv, conf = uv.reshape(b, v, *uv.shape[1:]), conf.reshape(b, v, -1)
-        init = triangulate_pixels(uv, conf, K, dist, R, T)
-        features = bb["features"].reshape(b, v, *bb["features"].shape[1:])
-        out = self.refiner(features, init, K, dist, R, T, self.image_size)
-        per_view = {k: bb[k].reshape(b, v, *bb[k].shape[1:]) for k in ("heatmaps", "mask_logits")}
-        return {**per_view, "features": features, "keypoints_2d": uv, "confidence": conf,
-                "joints_3d_init": init, **out, "gate_buffer": bb["gate_buffer"], "gate_mask": bb["gate_mask"]}
+        views = detect_2d(self.backbone, lnes.reshape(b * v, c, h, w), gate_buffer, gate_mask,
+                          self.cfg.softargmax_temperature)
+        per_view = {k: views[k].reshape(b, v, *views[k].shape[1:])
+                    for k in ("heatmaps", "mask_logits", "features", "keypoints_2d", "confidence")}
+        lifted = lift_3d(self.refiner, per_view["features"], per_view["keypoints_2d"], per_view["confidence"],
+                         K, dist, R, T, self.image_size, self.cfg.undistort_iterations)
+        return {**per_view, **lifted, "gate_buffer": views["gate_buffer"], "gate_mask": views["gate_mask"]}
 
     def classify(self, keypoints_seq: torch.Tensor) -> torch.Tensor:
         """(B, T, 2, 42, 2) refined 2D keypoints px -> (B, 38) gesture logits."""

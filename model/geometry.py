@@ -234,3 +234,22 @@ def reprojection_error(points: Tensor, uv: Tensor, K: Tensor, dist: Tensor | Non
     dist: (B, 2, 5) or None; R: (B, 3, 3); T: (B, 3) mm. Returns (B, 2, J) px.
     """
     return torch.linalg.vector_norm(project_stereo(points, K, dist, R, T) - uv, dim=-1)
+
+
+def example_rig(batch: int, height: int, width: int, baseline_mm: float = 70.0,
+                dtype: torch.dtype = torch.float32) -> tuple[Tensor, Tensor, Tensor, Tensor]:
+    """A plausible head-mounted pair for tests and counts, not a calibration.
+
+    ~80 degree horizontal field of view, mild radtan distortion, camera 1 `baseline_mm`
+    to the right of camera 0 and toed in by 2 degrees. Returns K (B, 2, 3, 3),
+    dist (B, 2, 5), R (B, 3, 3), T (B, 3) mm.
+    """
+    f = 0.6 * width
+    K = torch.tensor([[f, 0.0, (width - 1) / 2], [0.0, f, (height - 1) / 2], [0.0, 0.0, 1.0]], dtype=dtype)
+    dist = torch.tensor([-0.05, 0.01, 1e-4, -1e-4, 0.0], dtype=dtype)
+    angle = torch.tensor(2.0 * torch.pi / 180.0, dtype=dtype)
+    c, s = torch.cos(angle), torch.sin(angle)
+    R = torch.tensor([[c, 0.0, s], [0.0, 1.0, 0.0], [-s, 0.0, c]], dtype=dtype)  # optical axes converge
+    T = torch.tensor([-baseline_mm, 0.0, 0.0], dtype=dtype)
+    return (K.expand(batch, 2, 3, 3).clone(), dist.expand(batch, 2, 5).clone(),
+            R.expand(batch, 3, 3).clone(), T.expand(batch, 3).clone())
