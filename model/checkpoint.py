@@ -99,7 +99,8 @@ def load_checkpoint(path: str | Path) -> tuple[EgoEVHandPose, dict]:
             parts.append(f"unexpected weights {unexpected[:3]}")
         if wrong:
             k = wrong[0]
-            parts.append(f"weight '{k}' is {tuple(weights[k].shape)} but config '{cfg.name}' makes {tuple(expected[k].shape)}")
+            parts.append(f"weight '{k}' is {tuple(weights[k].shape)} but config '{cfg.name}' makes "
+                         f"{tuple(expected[k].shape)} (check the config's '{k.split('.')[0]}' keys)")
         raise CheckpointError(f"{path}: weights do not match the stored config: " + "; ".join(parts))
     model.load_state_dict(weights)
     return model.eval(), state
