@@ -1,8 +1,9 @@
 PYTHON ?= python3
 VENV := .venv
 PY := $(VENV)/bin/python
+DATA ?= data/synth
 
-.PHONY: setup test bench complexity clean
+.PHONY: setup test bench complexity data clean
 
 setup: $(VENV)/.installed
 
@@ -21,6 +22,11 @@ bench: setup
 
 complexity: setup
 	$(PY) -m model complexity --config paper
+
+# The default synthetic dataset (sim/): 10 participants x 38 gestures x 4 repetitions
+# of 1 s at 320x180, 30 Hz labels; about 10 minutes on 2 cores.
+data: setup
+	$(PY) -m sim generate --out $(DATA) --preset default --seed 0 --workers 2
 
 clean:
 	rm -rf $(VENV) .pytest_cache

@@ -1,9 +1,15 @@
-"""Event-camera data: event arrays, time slicing and LNES (numpy only, never torch)."""
+"""Event-camera data: event arrays, time slicing, LNES and event files
+(numpy only, never torch)."""
 
 from .array import EventArray, EventStats, concatenate
+from .formats import FORMATS
+from .formats.common import TRIGGER_DTYPE, DecodeStats, EventFormatError
+from .io import EventReader, Recording, decode_bytes, read_events, read_recording, write_events
 from .lnes import DEFAULT_DT_US, LNES_MODES, LnesConfig, lnes, lnes_sequence, signed_surface
 
 __all__ = [
     "EventArray", "EventStats", "concatenate",
     "DEFAULT_DT_US", "LNES_MODES", "LnesConfig", "lnes", "lnes_sequence", "signed_surface",
+    "read_events", "read_recording", "write_events", "decode_bytes", "EventReader", "Recording",
+    "EventFormatError", "DecodeStats", "TRIGGER_DTYPE", "FORMATS",
 ]

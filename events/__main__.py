@@ -2,8 +2,14 @@
 
 Each verb is one entry in :data:`COMMANDS`: a function that adds its
 sub-parser and sets ``func`` (called with the parsed args, returns an exit
-code). Add a verb (``info``, ``convert``, ...) by writing such a function and
-adding it to the dict; imports heavy for a verb belong inside its ``func``.
+code). Add a verb by writing such a function and adding it to the dict;
+imports heavy for a verb belong inside its ``func``.
+
+Verbs: ``bench`` (LNES and EVT 3.0 decode throughput), ``info FILE``
+(format, resolution, events, duration, mean / peak rate, anomalies),
+``convert IN OUT`` (any readable format to any writable one; the output
+format from the extension or ``--to``). Errors in a file print
+``error: <file>: byte <offset>: ...`` and exit 1.
 """
 
 from __future__ import annotations
@@ -12,26 +18,192 @@ import argparse
 import json
 import sys
 
+import numpy as np
+
 
 def _bench(args) -> int:
     from . import bench
 
     result = bench.run(n_events=args.events, repeat=args.repeat, warmup=args.warmup)
-    print(json.dumps(result, indent=2) if args.json else bench.format_report(result))
+    if args.decode_events > 0:
+        repeat = min(args.repeat, 7) if args.decode_repeat is None else args.decode_repeat
+        result["decode"] = bench.run_decode(n_events=args.decode_events, repeat=max(1, repeat),
+                                            warmup=min(args.warmup, 1))
+    if args.json:
+        print(json.dumps(result, indent=2))
+    else:
+        print(bench.format_report(result))
+        if "decode" in result:
+            print(bench.format_decode_report(result["decode"]))
     return 0
 
 
 def _register_bench(sub) -> None:
-    p = sub.add_parser("bench", help="LNES throughput on one core (Mev/s)")
+    p = sub.add_parser("bench", help="LNES and EVT 3.0 decode throughput on one core (Mev/s)")
     p.add_argument("--events", type=int, default=1_500_000,
                    help="events in the 33 ms synthetic window (default 1.5 M)")
     p.add_argument("--repeat", type=int, default=20, help="timed runs per mode (p50 reported)")
     p.add_argument("--warmup", type=int, default=3, help="untimed runs per mode first")
+    p.add_argument("--decode-events", type=int, default=2_000_000,
+                   help="events in the EVT 3.0 decode benchmark (0 skips it; default 2 M)")
+    p.add_argument("--decode-repeat", type=int, default=None,
+                   help="timed decode runs, ours and evt3's (default: min(--repeat, 7))")
     p.add_argument("--json", action="store_true", help="print the result as JSON")
     p.set_defaults(func=_bench)
 
 
-COMMANDS = {"bench": _register_bench}
+def _fail(err) -> int:
+    print(f"error: {err}", file=sys.stderr)
+    return 1
+
+
+def _resolution(text):
+    if text is None:
+        return None
+    w, sep, h = text.lower().partition("x")
+    if not sep or not w.isdigit() or not h.isdigit():
+        raise argparse.ArgumentTypeError(f"resolution must be WxH, e.g. 1280x720, got {text!r}")
+    return int(w), int(h)
+
+
+def _info(args) -> int:
+    from .formats import DESCRIPTIONS
+    from .formats.common import EventFormatError
+    from .io import EventReader
+
+    try:
+        with EventReader(args.file, format=args.format, resolution=args.resolution) as r:
+            summary = _summarise(r, args.peak_bin_us)
+            summary.update(file=args.file, format=r.format, description=DESCRIPTIONS[r.format],
+                           width=r.width, height=r.height, triggers=len(r.triggers),
+                           header=r.header, stats=r.stats.as_dict(),
+                           anomalies=r.stats.anomalies)
+    except (EventFormatError, OSError) as err:
+        return _fail(err)
+    if args.json:
+        print(json.dumps(summary, indent=2, default=str))
+    else:
+        print(_format_info(summary))
+    return 0
+
+
+def _summarise(reader, peak_bin_us: int) -> dict:
+    """Count, time span, mean and peak rate of a stream, chunk by chunk.
+
+    The peak rate is the largest count in a ``peak_bin_us`` bin (bins start
+    at the first event) scaled to events per second, as EventArray.stats.
+    A bin split across chunks is joined before it is compared.
+    """
+    n = n_on = 0
+    t0 = t1 = None
+    peak = cur_bin = cur_count = 0
+    for ev in reader:
+        if t0 is None:
+            t0 = int(ev.t[0])
+        t1 = int(ev.t[-1])
+        n += len(ev)
+        n_on += int(np.count_nonzero(ev.p))
+        bins = (ev.t - t0) // peak_bin_us
+        first, last = int(bins[0]), int(bins[-1])
+        counts = np.bincount(bins - first)
+        if first == cur_bin:
+            counts[0] += cur_count
+        else:
+            peak = max(peak, cur_count)
+        peak = max(peak, int(counts[:-1].max(initial=0)))
+        cur_bin, cur_count = last, int(counts[-1])
+    peak = max(peak, cur_count)
+    duration = (t1 - t0) * 1e-6 if n > 1 else 0.0
+    return {"events": n, "on_fraction": n_on / n if n else 0.0, "t_first_us": t0,
+            "t_last_us": t1, "duration_s": duration,
+            "mean_rate_ev_s": n / duration if duration > 0 else 0.0,
+            "peak_rate_ev_s": peak * 1e6 / peak_bin_us if n else 0.0, "peak_bin_us": peak_bin_us}
+
+
+def _format_info(s: dict) -> str:
+    lines = [f"file:        {s['file']}",
+             f"format:      {s['format']} ({s['description']})",
+             f"resolution:  {s['width']}x{s['height']}",
+             f"events:      {s['events']:,}" + (f" ({100 * s['on_fraction']:.1f} % ON)"
+                                                 if s['events'] else "")]
+    if s["events"]:
+        lines += [f"duration:    {s['duration_s']:.6f} s (t {s['t_first_us']} .. {s['t_last_us']} us)",
+                  f"mean rate:   {s['mean_rate_ev_s'] / 1e6:.3f} Mev/s",
+                  f"peak rate:   {s['peak_rate_ev_s'] / 1e6:.3f} Mev/s "
+                  f"({s['peak_bin_us']} us bins)"]
+    lines.append(f"triggers:    {s['triggers']}")
+    st = s["stats"]
+    bad = {k: st[k] for k in ("truncated_bytes", "unknown_words", "orphan_events",
+                              "out_of_bounds", "time_backwards", "non_monotonic") if st[k]}
+    if bad:
+        lines.append("anomalies:   " + ", ".join(
+            f"{k}={v} (first at byte {st['first_offset'].get(k)})" for k, v in bad.items()))
+    else:
+        lines.append("anomalies:   none")
+    if st["time_loops"]:
+        lines.append(f"time loops:  {st['time_loops']}")
+    for k, v in s["header"].items():
+        lines.append(f"header:      {k} {v}")
+    return "\n".join(lines)
+
+
+def _register_info(sub) -> None:
+    p = sub.add_parser("info", help="format, resolution, event count, duration and rates of "
+                                    "an event file")
+    p.add_argument("file")
+    p.add_argument("--format", default=None, help="override the format (default: from the "
+                                                  "extension and header)")
+    p.add_argument("--resolution", type=_resolution, default=None,
+                   help="WxH, for files that do not say (npz / CSV without metadata)")
+    p.add_argument("--peak-bin-us", type=int, default=1000,
+                   help="bin of the peak rate, microseconds (default 1000)")
+    p.add_argument("--json", action="store_true", help="print the summary as JSON")
+    p.set_defaults(func=_info)
+
+
+def _convert(args) -> int:
+    from .formats import RAW_FORMATS, TRIGGER_FORMATS, normalize_format
+    from .formats.common import EventFormatError
+    from .io import _write_format, read_recording, write_events
+
+    try:
+        out_fmt = _write_format(args.output, args.to)
+        rec = read_recording(args.input, args.from_format, resolution=args.resolution)
+        if rec.stats.anomalies:
+            print(f"warning: {args.input}: {rec.stats.anomalies} anomalies while reading "
+                  f"({ {k: v for k, v in rec.stats.first_offset.items()} }); see "
+                  "'python -m events info'", file=sys.stderr)
+        triggers = rec.triggers if out_fmt in TRIGGER_FORMATS else None
+        if len(rec.triggers) and triggers is None:
+            print(f"note: {len(rec.triggers)} external triggers not written: "
+                  f"{out_fmt} cannot store them", file=sys.stderr)
+        # Carry the header between RAW files only: DAT / npz keys mean nothing in RAW.
+        header = rec.header if rec.format in RAW_FORMATS and out_fmt in RAW_FORMATS else None
+        write_events(args.output, rec.events, out_fmt, triggers, header=header)
+    except (EventFormatError, OSError) as err:
+        return _fail(err)
+    except ValueError as err:  # data the target format cannot hold
+        return _fail(err)
+    print(f"{args.input} ({rec.format}) -> {args.output} ({normalize_format(out_fmt)}): "
+          f"{len(rec.events):,} events, {0 if triggers is None else len(triggers)} triggers")
+    return 0
+
+
+def _register_convert(sub) -> None:
+    p = sub.add_parser("convert", help="convert an event file (format from the extension "
+                                       "or --to)")
+    p.add_argument("input")
+    p.add_argument("output")
+    p.add_argument("--to", default=None, help="output format: evt3, evt2, evt21, "
+                   "evt21_legacy, dat, npz, csv (default: from the extension; .raw = evt3)")
+    p.add_argument("--from", dest="from_format", default=None,
+                   help="input format (default: from the extension and header)")
+    p.add_argument("--resolution", type=_resolution, default=None,
+                   help="WxH of the input, for files that do not say")
+    p.set_defaults(func=_convert)
+
+
+COMMANDS = {"bench": _register_bench, "info": _register_info, "convert": _register_convert}
 
 
 def build_parser() -> argparse.ArgumentParser:

@@ -1,12 +1,21 @@
-"""LNES throughput benchmark on one CPU core.
+"""Throughput benchmarks on one CPU core: LNES and EVT 3.0 decoding.
 
-The stream imitates an egocentric hand recording on a 1280x720 EVK4: most
-events come from a hand-sized Gaussian blob drifting across the image, the
-rest are uniform background noise, timestamps uniform over the window. The
-figure of merit is million events per second turned into LNES, measured on
-the events of one window (``events_in_window``) after warm-up, p50 of the
+LNES: the stream imitates an egocentric hand recording on a 1280x720 EVK4:
+most events come from a hand-sized Gaussian blob drifting across the image,
+the rest are uniform background noise, timestamps uniform over the window.
+The figure of merit is million events per second turned into LNES, measured
+on the events of one window (``events_in_window``) after warm-up, p50 of the
 repeats. NumPy runs these operations single-threaded; the process is also
 pinned to one core where the OS allows, so the figure is per core.
+
+Decode (:func:`run_decode`): an EVT 3.0 stream shaped like sensor output
+(:func:`sensor_stream`: rows read out in order within each microsecond, runs
+of neighbouring pixels along a moving contour plus isolated noise, about
+2.8 bytes per event as real EVK4 recordings average) is encoded in memory,
+then decoded by this package (bytes -> one EventArray, the whole
+:func:`events.read_recording` path) and by the ``evt3`` package (Rust) in the
+same run, on the same core, p50 of the repeats each. Both outputs are
+checked against the source events.
 """
 
 from __future__ import annotations
@@ -22,6 +31,7 @@ from .array import EventArray
 from .lnes import DEFAULT_DT_US, LNES_MODES, lnes
 
 TARGET_MEV_S = 50.0
+DECODE_TARGET_MEV_S = 30.0
 
 
 def cpu_model() -> str:
@@ -109,4 +119,121 @@ def format_report(r: dict) -> str:
         verdict = "PASS" if m["mev_s"] >= r["target_mev_s"] else "FAIL"
         lines.append(f"  {mode:<11} {m['p50_ms']:7.2f} ms p50 ({m['p90_ms']:.2f} ms p90)"
                      f"  {m['mev_s']:7.1f} Mev/s  {verdict}")
+    return "\n".join(lines)
+
+
+# -- EVT 3.0 decode ---------------------------------------------------------------------
+
+
+def sensor_stream(n_events: int, rate_mev_s: float = 10.0, width: int = 1280, height: int = 720,
+                  mean_run: float = 2.0, noise_fraction: float = 0.2, seed: int = 0) -> EventArray:
+    """About ``n_events`` events as an event sensor reads them out.
+
+    Groups of ``mean_run`` (geometric) neighbouring pixels on one row fire
+    together, placed on a ring of radius ~150 px drifting across the image
+    (a hand's contour; polarity by side), plus isolated noise events; group
+    times uniform at ``rate_mev_s``. Within a microsecond events are ordered
+    by row then column, as the readout sends them.
+    """
+    rng = np.random.default_rng(seed)
+    n_groups = int(n_events / (mean_run * (1 - noise_fraction) + noise_fraction)) + 1
+    duration = max(1, int(n_events / rate_mev_s))
+    t = np.sort(rng.integers(0, duration, n_groups))
+    phase = t / duration
+    theta = rng.uniform(0, 2 * np.pi, n_groups)
+    radius = 150 + 20 * rng.standard_normal(n_groups)
+    x0 = width * (0.35 + 0.3 * phase) + radius * np.cos(theta)
+    y0 = height * 0.5 + radius * np.sin(theta)
+    length = rng.geometric(1 / mean_run, n_groups)
+    p = (np.cos(theta) > 0).astype(np.int8)
+    noise = rng.random(n_groups) < noise_fraction
+    x0[noise] = rng.uniform(0, width, noise.sum())
+    y0[noise] = rng.uniform(0, height, noise.sum())
+    length[noise] = 1
+    p[noise] = rng.integers(0, 2, noise.sum())
+    x0 = np.clip(x0, 0, width - 1).astype(np.int64)
+    y0 = np.clip(y0, 0, height - 1).astype(np.int64)
+    group = np.repeat(np.arange(n_groups), length)
+    x = x0[group] + np.arange(len(group)) - np.repeat(np.cumsum(length) - length, length)
+    keep = x < width
+    group, x = group[keep], x[keep]
+    order = np.lexsort((x, y0[group], t[group]))
+    group, x = group[order], x[order]
+    return EventArray.from_arrays(t[group], x, y0[group], p[group], width, height)
+
+
+def _p50_seconds(f, repeat: int, warmup: int) -> float:
+    for _ in range(warmup):
+        f()
+    times = []
+    for _ in range(max(1, repeat)):
+        start = time.perf_counter()
+        f()
+        times.append(time.perf_counter() - start)
+    return statistics.median(times)
+
+
+def run_decode(n_events: int = 2_000_000, repeat: int = 5, warmup: int = 1,
+               width: int = 1280, height: int = 720) -> dict:
+    """Time EVT 3.0 decoding, ours and the ``evt3`` package's, in this run."""
+    import io as _io
+
+    from .formats.evt3 import encode_evt3
+    from .formats.header import raw_header_bytes
+    from .io import read_recording
+
+    ev = sensor_stream(n_events, width=width, height=height)
+    payload = encode_evt3(ev.t, ev.x, ev.y, ev.p).astype("<u2").tobytes()
+    raw = raw_header_bytes("evt3", width, height) + payload
+
+    def ours():
+        return read_recording(_io.BytesIO(raw)).events
+
+    try:
+        import evt3 as evt3_pkg
+    except ImportError:  # its wheels are x86_64 / macOS only
+        evt3_pkg = None
+
+    def theirs():
+        return evt3_pkg.decode_bytes(payload, sensor_width=width, sensor_height=height)
+
+    def same(t, x, y, p):
+        return (np.array_equal(np.asarray(t, np.int64), ev.t) and np.array_equal(x, ev.x)
+                and np.array_equal(y, ev.y) and np.array_equal(p, ev.p))
+
+    before = _pin_one_core()
+    try:
+        got = ours()
+        result = {"events": len(ev), "bytes": len(payload),
+                  "bytes_per_event": len(payload) / max(1, len(ev)),
+                  "duration_s": ev.duration_us * 1e-6, "repeat": repeat, "warmup": warmup,
+                  "target_mev_s": DECODE_TARGET_MEV_S,
+                  "ours_identical": bool(same(got.t, got.x, got.y, got.p))}
+        result["ours_mev_s"] = len(ev) / _p50_seconds(ours, repeat, warmup) / 1e6
+        if evt3_pkg is not None:
+            e = theirs()
+            result["evt3_version"] = getattr(evt3_pkg, "__version__", "?")
+            result["evt3_identical"] = bool(same(e.timestamp, e.x, e.y, e.polarity))
+            result["evt3_mev_s"] = len(ev) / _p50_seconds(theirs, repeat, warmup) / 1e6
+            result["ratio_ours_to_evt3"] = result["ours_mev_s"] / result["evt3_mev_s"]
+        else:
+            result["evt3_version"] = None
+    finally:
+        if before is not None:
+            os.sched_setaffinity(0, before)
+    return result
+
+
+def format_decode_report(d: dict) -> str:
+    verdict = "PASS" if d["ours_mev_s"] >= d["target_mev_s"] else "FAIL"
+    lines = [f"EVT 3.0 decode: {d['events']} events, {d['bytes_per_event']:.2f} bytes/event, "
+             f"p50 of {d['repeat']} runs, target {d['target_mev_s']:.0f} Mev/s:",
+             f"  events (numpy)  {d['ours_mev_s']:7.1f} Mev/s  {verdict}"
+             + ("" if d["ours_identical"] else "  OUTPUT DIFFERS")]
+    if d.get("evt3_version"):
+        lines.append(f"  evt3 {d['evt3_version']:<10} {d['evt3_mev_s']:7.1f} Mev/s"
+                     + ("" if d["evt3_identical"] else "  OUTPUT DIFFERS"))
+        lines.append(f"  ratio ours / evt3: {d['ratio_ours_to_evt3']:.2f}")
+    else:
+        lines.append("  evt3 package not installed: no reference figure")
     return "\n".join(lines)

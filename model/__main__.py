@@ -4,6 +4,7 @@ from __future__ import annotations
 import argparse
 import json
 import sys
+from pathlib import Path
 
 
 def _complexity(args) -> int:
@@ -21,6 +22,42 @@ def _bench(args) -> int:
     return run_bench(args.configs, repeat=args.repeat)
 
 
+def _train(args) -> int:
+    from .train import STAGES, Trainer, export_demo, load_train_config
+
+    tcfg = load_train_config(args.config)
+    trainer = Trainer(tcfg, args.data, args.out)
+    final = trainer.run(args.stages or STAGES)
+    if args.export and trainer.is_main:
+        export_demo(final, args.export)
+        print(f"wrote {args.export} (weights only) from {final}")
+    return 0
+
+
+def _evaluate(args) -> int:
+    import numpy as np
+
+    from .evaluate import format_report, metrics, predict, save_json, write_plots
+
+    if args.predictions and Path(args.predictions).exists() and not args.checkpoint:
+        with np.load(args.predictions) as z:
+            preds = {k: z[k] for k in z.files}
+    else:
+        if not args.checkpoint:
+            raise SystemExit("evaluate: give --checkpoint (or --predictions of an earlier run)")
+        preds = predict(args.checkpoint, args.data, args.split, args.part)
+        if args.predictions:
+            np.savez_compressed(args.predictions, **preds)
+    report = metrics(preds)
+    print(format_report(report))
+    if args.json:
+        save_json(report, args.json)
+    if args.plots:
+        for path in write_plots(report, args.plots):
+            print(f"wrote {path}")
+    return 0
+
+
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(prog="python -m model", description=__doc__)
     sub = parser.add_subparsers(dest="verb", required=True)
@@ -33,7 +70,29 @@ def main(argv=None) -> int:
     p.add_argument("--configs", nargs="+", default=["tiny", "small"], help="configs to time (default: tiny small)")
     p.add_argument("--repeat", type=int, default=5)
     p.set_defaults(run=_bench)
+    p = sub.add_parser("train", help="staged training (2D -> BEV -> classifier -> joint), resumable")
+    p.add_argument("--config", default="demo", help="training config name (model/configs/train_<name>.yaml) or path")
+    p.add_argument("--data", default="data/synth", help="dataset root in the sim/ layout (default data/synth)")
+    p.add_argument("--out", default="out/train", help="folder for the stage checkpoints (default out/train)")
+    p.add_argument("--stages", nargs="+", choices=["pose_2d", "bev", "classifier", "joint"],
+                   help="run only these stages (default: all, skipping completed ones)")
+    p.add_argument("--export", help="also write a weights-only copy of the final checkpoint here")
+    p.set_defaults(run=_train)
+    p = sub.add_parser("evaluate", help="metrics of a checkpoint on a split, per scenario and refinement stage")
+    p.add_argument("--checkpoint", help="checkpoint to evaluate")
+    p.add_argument("--data", default="data/synth", help="dataset root (default data/synth)")
+    p.add_argument("--split", default="heter", choices=["heter", "homo"])
+    p.add_argument("--part", default="test", choices=["train", "test"])
+    p.add_argument("--json", help="write the report as JSON here")
+    p.add_argument("--plots", help="write PNG plots (PCK curve, MPJPE per stage, confusion) into this folder")
+    p.add_argument("--predictions", help="save the predictions here (.npz); alone, re-score a saved file")
+    p.set_defaults(run=_evaluate)
     args = parser.parse_args(argv)
+    # Decaying recurrent state and saturated sigmoids reach denormal floats, which slow
+    # CPU convolutions by an order of magnitude; flushing them changes nothing visible.
+    import torch
+
+    torch.set_flush_denormal(True)
     return args.run(args)
 
 

@@ -80,7 +80,12 @@ class ModelConfig:
     # Heatmaps are trained towards Gaussians in [0, 1]; a low temperature keeps the
     # soft-argmax from being pulled to the map centre by the background.
     softargmax_temperature: float = 0.05
-    undistort_iterations: int = 8
+    # Triangulated points are clipped into this box (mm, camera-0 frame): a head-mounted
+    # camera sees hands between ~10 cm and arm's length, and an untrained or confused 2D
+    # stage must not hand the refiner points behind the camera.
+    workspace_min_mm: tuple[float, float, float] = (-800.0, -800.0, 100.0)
+    workspace_max_mm: tuple[float, float, float] = (800.0, 800.0, 1500.0)
+    undistort_iterations: int = 20  # fixed-point steps; strong lenses at the corners need more than 10
 
     def to_dict(self) -> dict:
         return _to_plain(dataclasses.asdict(self))
@@ -97,7 +102,7 @@ def _to_plain(value):
 def _convert(value, annotation, where: str):
     """Check `value` against a dataclass field type; return it in that type."""
     if dataclasses.is_dataclass(annotation):
-        return _build(annotation, value, where)
+        return build_dataclass(annotation, value, where)
     origin = typing.get_origin(annotation)
     if origin is tuple:
         args = typing.get_args(annotation)
@@ -123,7 +128,8 @@ def _convert(value, annotation, where: str):
     raise TypeError(f"{where}: unsupported field type {annotation}")
 
 
-def _build(cls, data, where: str):
+def build_dataclass(cls, data, where: str = ""):
+    """Build dataclass `cls` from a plain dict, naming any unknown, mistyped or malformed key."""
     if not isinstance(data, dict):
         raise ConfigError(f"{where or 'config'}: expected a mapping, got {type(data).__name__}")
     hints = typing.get_type_hints(cls)
@@ -159,7 +165,7 @@ def _validate(cfg: ModelConfig) -> ModelConfig:
 
 def config_from_dict(data: dict) -> ModelConfig:
     """Build and validate a ModelConfig from a plain dict (as read from YAML)."""
-    return _validate(_build(ModelConfig, data, ""))
+    return _validate(build_dataclass(ModelConfig, data, ""))
 
 
 def load_config(name_or_path: str | Path) -> ModelConfig:

@@ -22,8 +22,12 @@ class ConfidenceGate(nn.Module):
     conf = sigmoid(key * CNN(key)) with key the previous frame's hand-mask probability;
     out = buffer * conf + lnes. `out` is both the backbone input and the next buffer.
     The state is explicit (inputs and outputs) so that an exported graph stays
-    stateless and the runtime owns the recurrence.
+    stateless and the runtime owns the recurrence. Values below `floor` are zeroed:
+    repeated decay would otherwise drive old evidence into denormal floats, which
+    make every later convolution an order of magnitude slower on CPUs.
     """
+
+    floor = 1e-3
 
     def __init__(self, hidden: int):
         super().__init__()
@@ -32,7 +36,8 @@ class ConfidenceGate(nn.Module):
     def forward(self, lnes: torch.Tensor, buffer: torch.Tensor, prev_mask: torch.Tensor) -> torch.Tensor:
         conf = torch.sigmoid(prev_mask * self.cnn(prev_mask))
         conf = F.interpolate(conf, size=lnes.shape[-2:], mode="nearest")
-        return buffer * conf + lnes
+        out = buffer * conf + lnes
+        return torch.where(out > self.floor, out, torch.zeros_like(out))
 
 
 class UpBlock(nn.Module):

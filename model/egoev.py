@@ -29,10 +29,14 @@ def detect_2d(backbone: EgoBlaze, lnes: torch.Tensor, gate_buffer: torch.Tensor 
 
 def lift_3d(refiner: KeypointBEV, features: torch.Tensor, keypoints: torch.Tensor, confidence: torch.Tensor,
             K: torch.Tensor, dist: torch.Tensor, R: torch.Tensor, T: torch.Tensor,
-            image_size: tuple[int, int], undistort_iterations: int) -> dict[str, torch.Tensor]:
+            image_size: tuple[int, int], undistort_iterations: int,
+            workspace_mm: tuple[tuple[float, ...], tuple[float, ...]]) -> dict[str, torch.Tensor]:
     """features (B, 2, F, h, w), keypoints (B, 2, 42, 2) px, confidence (B, 2, 42) ->
-    joints_3d_init (B, 42, 3) mm by weighted triangulation, plus the refiner's outputs."""
+    joints_3d_init (B, 42, 3) mm by weighted triangulation clipped into the workspace box
+    (min, max), plus the refiner's outputs."""
     init = triangulate_pixels(keypoints, confidence, K, dist, R, T, iterations=undistort_iterations)
+    low, high = (init.new_tensor(b) for b in workspace_mm)
+    init = torch.maximum(torch.minimum(init, high), low)
     return {"joints_3d_init": init, **refiner(features, init, K, dist, R, T, image_size)}
 
 
@@ -47,6 +51,10 @@ class EgoEVHandPose(nn.Module):
     @property
     def image_size(self) -> tuple[int, int]:
         return self.cfg.input.height, self.cfg.input.width
+
+    @property
+    def workspace_mm(self) -> tuple[tuple[float, ...], tuple[float, ...]]:
+        return self.cfg.workspace_min_mm, self.cfg.workspace_max_mm
 
     def forward(self, lnes: torch.Tensor, K: torch.Tensor, dist: torch.Tensor, R: torch.Tensor, T: torch.Tensor,
                 gate_buffer: torch.Tensor | None = None, gate_mask: torch.Tensor | None = None) -> dict[str, torch.Tensor]:
@@ -65,7 +73,7 @@ class EgoEVHandPose(nn.Module):
         per_view = {k: views[k].reshape(b, v, *views[k].shape[1:])
                     for k in ("heatmaps", "mask_logits", "features", "keypoints_2d", "confidence")}
         lifted = lift_3d(self.refiner, per_view["features"], per_view["keypoints_2d"], per_view["confidence"],
-                         K, dist, R, T, self.image_size, self.cfg.undistort_iterations)
+                         K, dist, R, T, self.image_size, self.cfg.undistort_iterations, self.workspace_mm)
         return {**per_view, **lifted, "gate_buffer": views["gate_buffer"], "gate_mask": views["gate_mask"]}
 
     def classify(self, keypoints_seq: torch.Tensor) -> torch.Tensor:

@@ -65,9 +65,14 @@ def pose_3d_loss(pred: torch.Tensor, target: torch.Tensor, valid: torch.Tensor) 
 
 
 def reprojection_loss(pred: torch.Tensor, target: torch.Tensor, valid: torch.Tensor,
-                      stride: int = HEATMAP_STRIDE) -> torch.Tensor:
-    """L_Iter2D: Smooth-L1 over (..., V, J, 2) px in heatmap pixels, averaged over valid (..., V, J)."""
-    per_joint = F.smooth_l1_loss(pred / stride, target / stride, beta=1.0, reduction="none").sum(-1)
+                      stride: int = HEATMAP_STRIDE, cap: float = 64.0) -> torch.Tensor:
+    """L_Iter2D: Smooth-L1 over (..., V, J, 2) px in heatmap pixels, averaged over valid (..., V, J).
+
+    Residuals are capped at `cap` heatmap px: a point far off (early in training) then
+    adds a bounded term and no gradient, instead of dwarfing every other term.
+    """
+    residual = ((pred - target) / stride).clamp(-cap, cap)
+    per_joint = F.smooth_l1_loss(residual, torch.zeros_like(residual), beta=1.0, reduction="none").sum(-1)
     return _masked_mean(per_joint, valid)
 
 

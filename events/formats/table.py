@@ -1,0 +1,63 @@
+"""Whole-file formats that store one row per event with absolute timestamps
+(npz, CSV): the resolution rule and the clean-up they share.
+
+Resolution, in order: the caller's ``resolution=(w, h)``; the file's own
+metadata; otherwise the smallest sensor holding every event,
+``(max x + 1, max y + 1)`` (:data:`DEFAULT_RESOLUTION`, the EVK4's 1280 x 720,
+for a file without events).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+
+import numpy as np
+
+from .common import DecodeStats
+
+__all__ = ["DEFAULT_RESOLUTION", "resolve_resolution", "clean_table"]
+
+DEFAULT_RESOLUTION = (1280, 720)
+
+
+def resolve_resolution(x: np.ndarray, y: np.ndarray, resolution, meta) -> tuple[int, int]:
+    """See the module docstring; ``meta`` is the file's (w, h) or None."""
+    if resolution is not None:
+        return int(resolution[0]), int(resolution[1])
+    if meta is not None:
+        return int(meta[0]), int(meta[1])
+    if not len(x):
+        return DEFAULT_RESOLUTION
+    # Clip so that a negative or absurd coordinate (counted as out of bounds
+    # later) cannot make an invalid sensor size.
+    return (int(np.clip(x.max(), 0, (1 << 16) - 1)) + 1,
+            int(np.clip(y.max(), 0, (1 << 16) - 1)) + 1)
+
+
+def clean_table(t, x, y, p, width: int, height: int, stats: DecodeStats,
+                offset_of: Callable[[int], int | None]):
+    """Drop events outside the sensor and stable-sort by t, counting both
+    (``out_of_bounds``, ``non_monotonic``); ``offset_of(i)`` gives the byte
+    offset of input row i for the stats. Returns t int64, x, y uint16, p int8."""
+    n = len(t)
+    bad = (x < 0) | (x >= width) | (y < 0) | (y >= height)
+    if bad.any():
+        first = int(np.argmax(bad))
+        stats.note("out_of_bounds", int(bad.sum()), offset_of(first))
+        keep = np.flatnonzero(~bad)
+    else:
+        keep = None
+    t = t.astype(np.int64, copy=False)
+    if keep is not None:
+        t, x, y, p = t[keep], x[keep], y[keep], p[keep]
+    if len(t) > 1:
+        late = t < np.maximum.accumulate(t)
+        if late.any():
+            first = int(np.argmax(late))
+            stats.note("non_monotonic", int(late.sum()),
+                       offset_of(int(keep[first]) if keep is not None else first))
+            order = np.argsort(t, kind="stable")
+            t, x, y, p = t[order], x[order], y[order], p[order]
+    stats.events += len(t)
+    stats.words += n
+    return t, x.astype(np.uint16), y.astype(np.uint16), (p > 0).astype(np.int8)

@@ -1,0 +1,595 @@
+"""Reading and writing event files: the public entry points.
+
+=============== ========================= ======= ======== =========
+format          files                     read    write    triggers
+=============== ========================= ======= ======== =========
+``evt3``        ``.raw`` (EVK4 default)   stream  yes      yes
+``evt2``        ``.raw``                  stream  yes      yes
+``evt21``       ``.raw``                  stream  yes      yes
+``evt21_legacy````.raw`` (IMX636 EVT 2.1) stream  yes      yes
+``dat``         ``.dat``                  stream  yes      no
+``npz``         ``.npz``                  whole   yes      yes
+``csv``         ``.csv``, ``.txt``        whole   yes      no
+=============== ========================= ======= ======== =========
+
+The format comes from ``format=``, else the extension (a ``.raw`` file's
+header then says which EVT), else a look at the first bytes.
+
+Resolution (``width`` x ``height``): ``resolution=(w, h)`` if given, else the
+file's header / metadata, else for RAW and DAT the EVK4's 1280 x 720 (what a
+headerless stream most likely is), for npz and CSV ``(max x + 1, max y + 1)``.
+
+Bad input: every problem either raises :class:`EventFormatError` (a
+``ValueError`` with ``path`` and byte ``offset``) or is survived and counted
+in the reader's :class:`DecodeStats`:
+
+=========================================== =====================================
+case                                        outcome
+=========================================== =====================================
+missing header (RAW without ``format=``)    raise, offset 0
+garbage header line (not text)              raise, offset of the line
+header naming no format (RAW)               raise, offset of the header's end
+unknown format tag (``% format EVT4``)      raise, offset of the line
+bad width / height / time base in a header  raise, offset of the line
+DAT type other than CD, event size not 8    raise, offset of the type byte
+npz that is not an npz / lacks columns      raise (offset 0 / None)
+CSV line that is not integers               raise, offset of the line
+truncated last word or record               counted ``truncated_bytes``, bytes ignored
+unknown word type                           counted ``unknown_words``, skipped
+events before TIME_HIGH / ADDR_Y / base x   counted ``orphan_events``, dropped
+coordinates outside the sensor              counted ``out_of_bounds``, dropped
+TIME_HIGH backwards without a loop          counted ``time_backwards``; the events
+                                            after it count as ``non_monotonic``
+events earlier than their predecessors      counted ``non_monotonic``: RAW / DAT
+                                            raise them to the running max (a stream
+                                            cannot be reordered), npz / CSV sort
+=========================================== =====================================
+
+``strict=True`` turns the first counted anomaly into an
+:class:`EventFormatError` at its offset.
+
+Writers (:func:`write_events`) replace the target atomically (temp file in
+the same folder, then ``os.replace``). RAW and DAT keep times modulo their
+counter's period (2**24 us, 2**34 us, 2**32 us); when the first time is at or
+beyond one period, or negative, the writer records the whole periods in a
+``% egoev_time_base_us`` header line, which these readers add back (other
+readers see the times modulo the period, as for any camera recording).
+"""
+
+from __future__ import annotations
+
+import contextlib
+import dataclasses
+import io
+import os
+import tempfile
+from collections.abc import Iterator
+
+import numpy as np
+
+from .array import EventArray, concatenate
+from .formats import (FORMATS, TRIGGER_FORMATS, format_from_extension, make_decoder,
+                      normalize_format)
+from .formats.common import (TRIGGER_DTYPE, DecodeStats, EventFormatError, RowFilter,
+                             empty_triggers, expand_rows, make_triggers)
+from .formats.csvfile import read_csv, write_csv
+from .formats.dat import CD_TYPES, RECORD_BYTES, TRIGGER_TYPE, WRAP_TOLERANCE, encode_dat
+from .formats.evt2 import encode_evt2, encode_evt21
+from .formats.evt3 import encode_evt3
+from .formats.header import (dat_header_bytes, header_resolution, raw_format, raw_header_bytes,
+                             read_full, read_header)
+from .formats.npz import read_npz, write_npz
+from .formats.table import DEFAULT_RESOLUTION
+
+__all__ = ["Recording", "EventReader", "read_events", "read_recording", "write_events",
+           "decode_bytes", "EventFormatError", "DecodeStats", "TRIGGER_DTYPE", "FORMATS",
+           "TIME_BASE_KEY"]
+
+TIME_BASE_KEY = "egoev_time_base_us"
+_PIECE_BYTES = 1 << 18  # decode granularity (see EventReader._stream)
+_PERIOD = {"evt3": 1 << 24, "evt2": 1 << 34, "evt21": 1 << 34, "evt21_legacy": 1 << 34,
+           "dat": 1 << 32}
+_MAX_SIDE = {"evt3": 2048, "evt2": 2048, "evt21": 2048, "evt21_legacy": 2048, "dat": 16384}
+_MAX_TRIGGER_ID = {"evt3": 15, "evt2": 31, "evt21": 31, "evt21_legacy": 31, "npz": 255}
+
+
+@dataclasses.dataclass
+class Recording:
+    """A whole decoded file: change events, external triggers
+    (:data:`TRIGGER_DTYPE`: t us, id, p), the header as a dict, the format
+    name and the decode's anomaly counters."""
+
+    events: EventArray
+    triggers: np.ndarray
+    header: dict
+    format: str
+    stats: DecodeStats
+
+    @property
+    def width(self) -> int:
+        return self.events.width
+
+    @property
+    def height(self) -> int:
+        return self.events.height
+
+
+def _check_resolution(resolution):
+    if resolution is None:
+        return None
+    try:
+        w, h = (int(v) for v in resolution)
+    except (TypeError, ValueError):
+        raise ValueError(f"resolution must be (width, height), got {resolution!r}") from None
+    if not (0 < w <= 1 << 16 and 0 < h <= 1 << 16):
+        raise ValueError(f"resolution {w}x{h} is outside 1..65536")
+    return w, h
+
+
+def _sniff(f, path) -> str:
+    """Format of a file whose name says nothing: from its first bytes."""
+    f.seek(0)
+    head = read_full(f, 64)
+    f.seek(0)
+    if head.startswith(b"PK"):
+        return "npz"
+    if head.startswith(b"%"):
+        header = read_header(f, path)
+        f.seek(0)
+        if raw_format(header, path) is not None:
+            return "raw"
+        if header.find("version") is not None or header.find("data") is not None:
+            return "dat"
+        raise EventFormatError(path, header.end, "'%' header names no known format "
+                               "(neither RAW '% format'/'% evt' nor DAT '% Version')")
+    if head and all(32 <= b < 127 or b in b"\t\r\n" for b in head):
+        return "csv"
+    raise EventFormatError(path, 0, "cannot tell the event format from the name or the first "
+                           "bytes; pass format=")
+
+
+def _time_base(header, path) -> int:
+    found = header.find(TIME_BASE_KEY)
+    if found is None:
+        return 0
+    try:
+        return int(found[0])
+    except ValueError:
+        raise EventFormatError(path, found[1], f"header {TIME_BASE_KEY} {found[0]!r} is not "
+                               "an integer") from None
+
+
+class EventReader:
+    """Events of one file, chunk by chunk, with bounded memory for RAW / DAT.
+
+    ``path``: a file name or a binary file object. ``chunk_bytes``: bytes read
+    per step (any size: words split across reads are reassembled, and the
+    decoder state carries over). ``format``, ``resolution``: see the module
+    docstring. ``strict``: raise on the first counted anomaly. ``columns``:
+    CSV column order when the file has no header row.
+
+    Iterating yields non-empty :class:`EventArray` chunks in time order (one
+    pass). :meth:`windows` yields consecutive time windows instead.
+    ``.triggers`` holds the external triggers decoded so far (kept apart
+    from the change events), ``.header`` the header dict, ``.stats`` the
+    counters, ``.format``, ``.width``, ``.height`` what was found.
+    npz and CSV files are read whole when the reader opens.
+    """
+
+    def __init__(self, path, chunk_bytes: int = 1 << 20, format: str | None = None, *,
+                 resolution=None, strict: bool = False, columns=None):
+        if isinstance(chunk_bytes, bool) or not isinstance(chunk_bytes, int) or chunk_bytes < 1:
+            raise ValueError(f"chunk_bytes must be a positive int, got {chunk_bytes!r}")
+        self.chunk_bytes = chunk_bytes
+        self.strict = strict
+        self._own = not hasattr(path, "read")
+        if self._own:
+            self.path = os.fspath(path)
+            self._f = open(self.path, "rb")
+        else:
+            name = getattr(path, "name", None)
+            self.path = name if isinstance(name, str) else "<bytes>"
+            self._f = path
+        self._triggers: list[np.ndarray] = []
+        self._table = None
+        self._consumed = False
+        try:
+            self._open(format, _check_resolution(resolution), columns)
+        except BaseException:
+            self.close()
+            raise
+
+    # -- opening ---------------------------------------------------------------------
+
+    def _open(self, format, resolution, columns) -> None:
+        f, path = self._f, self.path
+        fmt = normalize_format(format) if format is not None else format_from_extension(path)
+        if fmt is None:
+            fmt = _sniff(f, path)
+        if fmt in ("npz", "csv"):
+            f.seek(0)
+            reader = read_npz if fmt == "npz" else read_csv
+            extra = {} if fmt == "npz" else {"columns": columns}
+            t, x, y, p, w, h, trig, header, stats = reader(f, path, resolution, **extra)
+            self._table = EventArray._trusted(*(_ro(a) for a in (t, x, y, p)), w, h)
+            self._triggers = [trig]
+            self.format, self.header, self.stats = fmt, header, stats
+            self.width, self.height = w, h
+            self._check_strict()
+            return
+        header = read_header(f, path)
+        named = raw_format(header, path) if fmt != "dat" else None
+        if fmt == "raw":
+            if named is None:
+                if header.end == 0:
+                    raise EventFormatError(path, 0, "no '% key value' header: not a Prophesee "
+                                           "RAW file, or a headerless stream (then pass "
+                                           "format='evt3', 'evt2', 'evt21' or 'evt21_legacy')")
+                raise EventFormatError(path, header.end, "RAW header names no format (no "
+                                       "'% format' or '% evt' line); pass format=")
+            fmt = named[0]
+        meta = header_resolution(header, path, named[1] if named else None)
+        self.width, self.height = resolution or meta or DEFAULT_RESOLUTION
+        self.format, self.header = fmt, header.as_dict()
+        self.stats = DecodeStats(bytes_read=header.end)
+        self._base = _time_base(header, path)
+        self._offset = header.end
+        if fmt == "dat":
+            self._read_dat_type(header.end)
+        self._decoder = make_decoder(fmt)
+        self._filter = RowFilter(self.width, self.height, self.stats)
+        self._check_strict()
+
+    def _read_dat_type(self, at: int) -> None:
+        """The two bytes after a DAT header: event type and size."""
+        two = read_full(self._f, 2)
+        self.stats.bytes_read += len(two)
+        if len(two) < 2:
+            self.stats.note("truncated_bytes", len(two), at)
+            self._offset = at + len(two)
+            return
+        kind, size = two
+        if kind == TRIGGER_TYPE:
+            raise EventFormatError(self.path, at, "DAT of external trigger events (type 0x0E) "
+                                   "is not supported; only CD event files are")
+        if kind not in CD_TYPES:
+            raise EventFormatError(self.path, at, f"unknown DAT event type 0x{kind:02X} "
+                                   "(expected 0x00 or 0x0C, CD events)")
+        if size != RECORD_BYTES:
+            raise EventFormatError(self.path, at + 1, f"DAT event size {size}, expected 8")
+        self._offset = at + 2
+
+    # -- context manager ---------------------------------------------------------------
+
+    def close(self) -> None:
+        if self._own and not self._f.closed:
+            self._f.close()
+
+    def __enter__(self) -> "EventReader":
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.close()
+
+    # -- events ---------------------------------------------------------------------------
+
+    @property
+    def triggers(self) -> np.ndarray:
+        """External triggers decoded so far (all of them once iterated)."""
+        if len(self._triggers) != 1:
+            self._triggers = [np.concatenate(self._triggers) if self._triggers
+                              else empty_triggers()]
+        return self._triggers[0]
+
+    def __iter__(self) -> Iterator[EventArray]:
+        if self._consumed:
+            return
+        self._consumed = True
+        if self._table is not None:
+            step = max(1, self.chunk_bytes // 8)
+            for i in range(0, len(self._table), step):
+                yield self._table[i:i + step]
+            return
+        yield from self._stream()
+
+    def _stream(self) -> Iterator[EventArray]:
+        wb = self._decoder.word_bytes
+        pending = b""
+        while True:
+            chunk = self._f.read(self.chunk_bytes)
+            if not chunk:
+                break
+            self.stats.bytes_read += len(chunk)
+            data = pending + chunk if pending else chunk
+            n = len(data) - len(data) % wb
+            pending = data[n:]
+            view = memoryview(data)
+            # Decode in pieces small enough for the CPU cache: the decoders
+            # make a dozen temporaries per word, and numpy passes over
+            # cache-resident arrays run ~1.5x faster than over RAM.
+            piece = max(wb, _PIECE_BYTES - _PIECE_BYTES % wb)
+            for start in range(0, n, piece):
+                stop = min(n, start + piece)
+                events = self._decode(view[start:stop], self._offset)
+                self._offset += stop - start
+                self._check_strict()
+                if len(events):
+                    yield events
+        if pending:
+            self.stats.note("truncated_bytes", len(pending), self._offset)
+            self._check_strict()
+
+    def _decode(self, data, offset: int) -> EventArray:
+        dec = self._decoder
+        rows, trig = dec.decode(data, offset, self.stats)
+        t, y, x, p, mask = self._filter.apply(offset, dec.word_bytes, *rows,
+                                              mask_bits=dec.mask_bits)
+        t, x, y, p = expand_rows(t, y, x, p, mask, dec.mask_bits)
+        if self._base:
+            t = t + self._base
+        self.stats.events += len(t)
+        if trig is not None:
+            self._add_triggers(offset, dec.word_bytes, *trig)
+        return EventArray._trusted(_ro(t), _ro(x), _ro(y), _ro(p), self.width, self.height)
+
+    def _add_triggers(self, offset, word_bytes, pos, t, id_, p) -> None:
+        bad = t < 0
+        if bad.any():
+            self.stats.note("orphan_events", int(bad.sum()),
+                            offset + word_bytes * int(pos[np.argmax(bad)]))
+            t, id_, p = t[~bad], id_[~bad], p[~bad]
+        self.stats.triggers += len(t)
+        self._triggers.append(make_triggers(t + self._base, id_, p))
+
+    def _check_strict(self) -> None:
+        if self.strict and self.stats.anomalies:
+            name, offset = self.stats.first_anomaly()
+            raise EventFormatError(self.path, offset, f"{name} (strict mode): "
+                                   f"{DecodeStats.describe()[name]}")
+
+    def windows(self, dt_us: int, start: int | None = None) -> Iterator[tuple[int, EventArray]]:
+        """Yield ``(t_end, events in [t_end - dt_us, t_end))`` for consecutive
+        windows, the first starting at ``start`` (default: the first event),
+        until every event has been in a window; windows in gaps are yielded
+        empty. Events before ``start`` are skipped. Reads chunk by chunk; a
+        window is yielded once an event at or after its end has been read
+        (or the file ended)."""
+        if isinstance(dt_us, bool) or not isinstance(dt_us, (int, np.integer)) or dt_us <= 0:
+            raise ValueError(f"dt_us must be a positive int (microseconds), got {dt_us!r}")
+        dt_us = int(dt_us)
+        pending, t_end = None, None
+        for chunk in self:
+            if t_end is None:
+                t_end = (int(chunk.t[0]) if start is None else int(start)) + dt_us
+            pending = chunk if pending is None else concatenate([pending, chunk])
+            last = int(pending.t[-1])
+            if last < t_end:
+                continue
+            ends = t_end + dt_us * np.arange((last - t_end) // dt_us + 1, dtype=np.int64)
+            cuts = np.searchsorted(pending.t, ends, side="left")
+            lo = int(np.searchsorted(pending.t, t_end - dt_us, side="left"))
+            for end, cut in zip(ends.tolist(), cuts.tolist()):
+                yield end, pending[lo:cut]
+                lo = cut
+            pending, t_end = pending[lo:], int(ends[-1]) + dt_us
+        if pending is not None and len(pending):  # the file ended: flush the rest
+            lo = int(np.searchsorted(pending.t, t_end - dt_us, side="left"))
+            while lo < len(pending):
+                cut = int(np.searchsorted(pending.t, t_end, side="left"))
+                yield t_end, pending[lo:cut]
+                lo, t_end = cut, t_end + dt_us
+
+
+def _ro(a: np.ndarray) -> np.ndarray:
+    a.flags.writeable = False
+    return a
+
+
+class _Columns:
+    """Growable t / x / y / p buffers that decoded chunks are copied into.
+
+    Why not collect the chunks and concatenate: every retained chunk is
+    fresh memory (page faults, cold caches) and is copied once more at the
+    end; copying each chunk into one large buffer right away lets the
+    decoder reuse warm memory for the next chunk (measured 10-20 % faster
+    whole-file decoding). The buffers start at an estimate and double when
+    it is exceeded; pages past the end are never touched, so an
+    over-estimate costs address space, not memory.
+    """
+
+    def __init__(self, capacity: int):
+        self.n = 0
+        self.cols = [np.empty(max(capacity, 1024), d)
+                     for d in (np.int64, np.uint16, np.uint16, np.int8)]
+
+    def append(self, ev: EventArray) -> None:
+        m = len(ev)
+        if self.n + m > len(self.cols[0]):
+            size = max(2 * len(self.cols[0]), self.n + m)
+            grown = [np.empty(size, a.dtype) for a in self.cols]
+            for g, a in zip(grown, self.cols):
+                g[:self.n] = a[:self.n]
+            self.cols = grown
+        for a, field in zip(self.cols, (ev.t, ev.x, ev.y, ev.p)):
+            a[self.n:self.n + m] = field
+        self.n += m
+
+    def events(self, width: int, height: int) -> EventArray:
+        return EventArray._trusted(*(_ro(a[:self.n]) for a in self.cols), width, height)
+
+
+def _remaining_bytes(f) -> int:
+    here = f.tell()
+    end = f.seek(0, io.SEEK_END)
+    f.seek(here)
+    return max(0, end - here)
+
+
+def read_recording(path, format: str | None = None, *, resolution=None, strict: bool = False,
+                   columns=None, chunk_bytes: int = 16 << 20) -> Recording:
+    """Decode a whole file: events, triggers, header, format and stats."""
+    with EventReader(path, chunk_bytes, format, resolution=resolution, strict=strict,
+                     columns=columns) as r:
+        if r._table is not None:
+            events = r._table
+            list(r)  # marks the reader consumed
+        else:
+            out = _Columns(int(_remaining_bytes(r._f) * r._decoder.events_per_byte))
+            for chunk in r:
+                out.append(chunk)
+            events = out.events(r.width, r.height)
+        return Recording(events, r.triggers, r.header, r.format, r.stats)
+
+
+def read_events(path, format: str | None = None, *, resolution=None, strict: bool = False,
+                columns=None) -> EventArray:
+    """The change events of a whole file (triggers are in :func:`read_recording`)."""
+    return read_recording(path, format, resolution=resolution, strict=strict,
+                          columns=columns).events
+
+
+def decode_bytes(data: bytes, format: str | None = None, *, resolution=None,
+                 strict: bool = False, columns=None, chunk_bytes: int = 16 << 20,
+                 name: str = "<bytes>") -> Recording:
+    """:func:`read_recording` of an in-memory file (errors name ``name``)."""
+    buf = io.BytesIO(bytes(data))
+    buf.name = name
+    return read_recording(buf, format, resolution=resolution, strict=strict, columns=columns,
+                          chunk_bytes=chunk_bytes)
+
+
+# -- writing ------------------------------------------------------------------------------
+
+
+def _as_triggers(triggers) -> np.ndarray:
+    if triggers is None:
+        return empty_triggers()
+    a = np.asarray(triggers)
+    if a.dtype.names and all(k in a.dtype.names for k in ("t", "id", "p")):
+        out = make_triggers(a["t"], a["id"], a["p"])
+    elif hasattr(triggers, "t"):
+        out = make_triggers(triggers.t, triggers.id, triggers.p)
+    else:
+        raise TypeError("triggers must be a structured array (or object) with t, id and p")
+    if len(out) and not np.isin(out["p"], (0, 1)).all():
+        raise ValueError("trigger p must be 0 (falling) or 1 (rising)")
+    return out
+
+
+def _write_format(path: str, format: str | None) -> str:
+    fmt = normalize_format(format) if format is not None else format_from_extension(path)
+    if fmt is None:
+        raise ValueError(f"cannot tell the format from the name {path!r}; pass format= "
+                         f"(one of {', '.join(FORMATS)})")
+    return "evt3" if fmt == "raw" else fmt
+
+
+_UMASK = None
+
+
+def _umask() -> int:
+    global _UMASK
+    if _UMASK is None:
+        _UMASK = os.umask(0)
+        os.umask(_UMASK)
+    return _UMASK
+
+
+def _atomic_write(path: str, write) -> None:
+    """Call ``write(f)`` on a temp file beside ``path``, then move it over ``path``."""
+    folder = os.path.dirname(os.path.abspath(path))
+    fd, tmp = tempfile.mkstemp(dir=folder, prefix=f".{os.path.basename(path)}.", suffix=".tmp")
+    try:
+        with os.fdopen(fd, "wb") as f:
+            write(f)
+            f.flush()
+            os.fsync(f.fileno())
+        os.chmod(tmp, 0o666 & ~_umask())  # mkstemp makes 0600; give it a normal file's mode
+        os.replace(tmp, path)
+    except BaseException:
+        with contextlib.suppress(FileNotFoundError):
+            os.unlink(tmp)
+        raise
+
+
+def _stream_base(fmt: str, events: EventArray, trig: np.ndarray) -> int:
+    """Whole counter periods below the first time (see the module docstring)."""
+    firsts = [int(events.t[0])] if len(events) else []
+    if len(trig):
+        firsts.append(int(trig["t"].min()))
+    if not firsts:
+        return 0
+    return min(firsts) // _PERIOD[fmt] * _PERIOD[fmt]
+
+
+def _check_dat_gaps(t: np.ndarray) -> None:
+    wraps = np.diff(t >> 32)
+    bad = (wraps > 1) | ((wraps == 1) & (np.diff(t) > WRAP_TOLERANCE))
+    if bad.any():
+        i = int(np.argmax(bad)) + 1
+        raise ValueError(f"events {i - 1} and {i} are {int(t[i] - t[i - 1])} us apart across a "
+                         "32-bit DAT time wrap; DAT cannot encode that gap (use raw or npz)")
+
+
+def write_events(path, events: EventArray, format: str | None = None, triggers=None, *,
+                 header: dict | None = None) -> str:
+    """Write ``events`` (and ``triggers``, for formats that hold them) to
+    ``path`` atomically; returns the format written.
+
+    ``format``: from the extension when None (``.raw`` is EVT 3.0; pass
+    ``format="evt2"``, ``"evt21"`` or ``"evt21_legacy"`` for the others).
+    ``header``: extra ``key -> value`` lines for RAW / DAT headers (keys the
+    writer owns, such as ``format``, are ignored) or the npz ``header_json``.
+    Raises ValueError for data the format cannot hold (coordinates beyond
+    2047 in EVT formats, trigger ids too large, triggers for DAT / CSV).
+    """
+    path = os.fspath(path)
+    if not isinstance(events, EventArray):
+        raise TypeError(f"events must be an EventArray, got {type(events).__name__}")
+    fmt = _write_format(path, format)
+    trig = _as_triggers(triggers)
+    if len(trig) and fmt not in TRIGGER_FORMATS:
+        raise ValueError(f"{fmt} cannot store external triggers ({len(trig)} given); "
+                         f"use one of {', '.join(TRIGGER_FORMATS)}")
+    if len(trig) and int(trig["id"].max()) > _MAX_TRIGGER_ID[fmt]:
+        raise ValueError(f"{fmt} trigger ids go up to {_MAX_TRIGGER_ID[fmt]}, "
+                         f"got {int(trig['id'].max())}")
+    w, h = events.width, events.height
+    if fmt in _MAX_SIDE and max(w, h) > _MAX_SIDE[fmt]:
+        raise ValueError(f"{fmt} addresses at most {_MAX_SIDE[fmt]} pixels per side; "
+                         f"the sensor is {w}x{h}")
+    ev = (events.t, events.x, events.y, events.p)
+
+    if fmt == "npz":
+        _atomic_write(path, lambda f: write_npz(f, *ev, w, h, trig, header))
+    elif fmt == "csv":
+        _atomic_write(path, lambda f: write_csv(f, *ev, w, h))
+    else:
+        base = _stream_base(fmt, events, trig)
+        t = events.t - base
+        extra = dict(header or {})
+        extra.pop(TIME_BASE_KEY, None)
+        if base:
+            extra[TIME_BASE_KEY] = base
+        if len(trig):
+            trig = trig.copy()
+            trig["t"] -= base
+        if fmt == "dat":
+            _check_dat_gaps(t)
+            head = dat_header_bytes(w, h, extra) + bytes((0x0C, RECORD_BYTES))
+            body = encode_dat(t, *ev[1:])
+        elif fmt == "evt3":
+            head, body = raw_header_bytes(fmt, w, h, extra), encode_evt3(t, *ev[1:], trig)
+        elif fmt == "evt2":
+            head, body = raw_header_bytes(fmt, w, h, extra), encode_evt2(t, *ev[1:], trig)
+        else:
+            head = raw_header_bytes(fmt, w, h, extra)
+            body = encode_evt21(t, *ev[1:], trig, legacy=fmt == "evt21_legacy")
+        data = np.ascontiguousarray(body.astype(body.dtype.newbyteorder("<"), copy=False))
+
+        def write(f):
+            f.write(head)
+            f.write(data.reshape(-1).view(np.uint8))  # the buffer itself, no copy
+        _atomic_write(path, write)
+    return fmt
+

@@ -1,0 +1,181 @@
+"""The deployment bundle: graphs, calibration, manifest and conformance vectors.
+
+Layout of a bundle folder:
+    manifest.json              schema, model, graphs (inputs/outputs with units), versions, sha256 of every file
+    backbone.onnx refiner.onnx classifier.onnx
+    calibration.yaml           the stereo rig at sensor resolution (Kalibr camchain)
+    conformance/<graph>.npz    `in.<name>` / `out.<name>` arrays, one row per sample
+    conformance/recording/     left/right event files + expected.npz: PyTorch's pose for every frame
+
+The bundle is assembled in a temporary sibling folder and renamed into place, so an
+interrupted export leaves no half bundle.
+"""
+from __future__ import annotations
+
+import hashlib
+import json
+import os
+import platform
+import shutil
+import tempfile
+from pathlib import Path
+
+import numpy as np
+import onnx
+import onnxruntime
+import torch
+
+import calibration
+import events
+from model.checkpoint import file_sha256
+from model.egoev import EgoEVHandPose
+
+from .graphs import OPSET, graph_specs, export_graph
+from .parity import (OutputParity, ParityError, compare, format_parity, onnx_session, output_tolerance,
+                     parity_inputs, run_onnx, run_torch)
+
+SCHEMA_VERSION = 1
+LNES_MODE, LNES_DT_US = "newest", 33_000
+RECORDING_OUTPUTS = ("keypoints_2d", "confidence", "joints_3d_init", "joints_3d", "keypoints_2d_refined")
+RECORDING_UNITS = {"keypoints_2d": "px", "confidence": "[0, 1]", "joints_3d_init": "mm", "joints_3d": "mm",
+                   "keypoints_2d_refined": "px"}
+
+
+def rig_tensors(rig: "calibration.StereoRig", height: int, width: int) -> tuple[torch.Tensor, ...]:
+    """The rig at the model's input resolution as (1, ...) float32 tensors K, dist, R, T."""
+    arrays = rig.scaled(width, height).to_torch_inputs()
+    return tuple(torch.as_tensor(np.asarray(arrays[k]), dtype=torch.float32)[None] for k in ("K", "dist", "R", "T"))
+
+
+def recording_lnes(left: "events.EventArray", right: "events.EventArray", t_end_us: int, height: int,
+                   width: int) -> np.ndarray:
+    """(2 views, 2, H, W) float32 LNES of the window ending at t_end_us, at model resolution."""
+    return np.stack([events.lnes(ev.rescaled(width, height), t_end_us, LNES_DT_US, mode=LNES_MODE)
+                     for ev in (left, right)])
+
+
+def reference_poses(model: EgoEVHandPose, rig: tuple[torch.Tensor, ...], left, right,
+                    t_ends_us: np.ndarray) -> dict[str, np.ndarray]:
+    """PyTorch's outputs frame by frame (full backbone + refiner every frame, gate carried)."""
+    h, w = model.image_size
+    buffer = mask = None
+    frames = {k: [] for k in RECORDING_OUTPUTS}
+    model.eval()
+    with torch.no_grad():
+        for t in t_ends_us:
+            lnes = torch.from_numpy(recording_lnes(left, right, int(t), h, w))[None]
+            out = model(lnes, *rig, buffer, mask)
+            buffer, mask = out["gate_buffer"], out["gate_mask"]
+            for k in RECORDING_OUTPUTS:
+                frames[k].append(out[k][0].numpy())
+    return {k: np.stack(v) for k, v in frames.items()}
+
+
+def _sha256_tree(root: Path) -> dict[str, str]:
+    return {p.relative_to(root).as_posix(): file_sha256(p)
+            for p in sorted(root.rglob("*")) if p.is_file() and p.name != "manifest.json"}
+
+
+def _write_vectors(path: Path, specs: dict, inputs: list[tuple], outputs: list[list[np.ndarray]]) -> dict:
+    arrays = {}
+    for k, s in enumerate(specs["inputs"]):
+        arrays[f"in.{s.name}"] = np.stack([np.asarray(a[k]) for a in inputs]).astype(np.float32)
+    tolerances = {}
+    for k, s in enumerate(specs["outputs"]):
+        ref = np.stack([o[k] for o in outputs])
+        arrays[f"out.{s.name}"] = ref
+        tolerances[s.name] = output_tolerance(s.unit, ref)[1]
+    np.savez_compressed(path, **arrays)
+    return tolerances
+
+
+def write_bundle(model: EgoEVHandPose, rig: "calibration.StereoRig", out_dir: str | Path, *,
+                 checkpoint: str | Path | None = None, recording: tuple | None = None, samples: int = 8,
+                 window_frames: int = 16, seed: int = 0, log=print) -> dict:
+    """Export, prove parity, write vectors and the manifest; return the manifest.
+
+    recording: optional (left EventArray, right EventArray, frame end times (F,) us) at the
+    rig's sensor resolution. Raises ParityError (nothing written) when a graph fails the gate.
+    """
+    out_dir = Path(out_dir)
+    cfg = model.cfg
+    h, w = model.image_size
+    if (rig.cam0.resolution[0], rig.cam0.resolution[1]) != (rig.cam1.resolution[0], rig.cam1.resolution[1]):
+        raise ValueError("calibration: both cameras must have the same resolution")
+    rig_in = rig_tensors(rig, h, w)
+    out_dir.parent.mkdir(parents=True, exist_ok=True)
+    tmp = Path(tempfile.mkdtemp(dir=out_dir.parent, prefix=f".{out_dir.name}.partial-"))
+    try:
+        (tmp / "conformance").mkdir()
+        lnes_frames = None
+        if recording is not None:
+            left, right, t_ends = recording
+            lnes_frames = [torch.from_numpy(recording_lnes(left, right, int(t), h, w)) for t in t_ends[:samples // 2]]
+        inputs = parity_inputs(model, rig_in, samples, seed, window_frames, lnes_frames)
+        specs = graph_specs(model, window_frames)
+        graphs, parity, conformance = {}, [], {}
+        for name, spec in specs.items():
+            log(f"export {name} ...")
+            proto = export_graph(spec["module"], inputs[name][0], spec["inputs"], spec["outputs"], tmp / f"{name}.onnx")
+            expected = run_torch(spec["module"], inputs[name])
+            rows = compare(name, spec["outputs"], expected, run_onnx(onnx_session(tmp / f"{name}.onnx"), inputs[name]))
+            parity += rows
+            tolerances = _write_vectors(tmp / "conformance" / f"{name}.npz", spec, inputs[name], expected)
+            ops = [n.op_type for n in proto.graph.node]
+            graphs[name] = {"file": f"{name}.onnx", "inputs": [s.as_dict() for s in spec["inputs"]],
+                            "outputs": [s.as_dict() for s in spec["outputs"]], "nodes": len(ops)}
+            if name == "refiner":
+                graphs[name]["iterations"] = cfg.refiner.iterations
+                graphs[name]["grid_sample_nodes"] = ops.count("GridSample")
+            conformance[name] = {"file": f"conformance/{name}.npz", "samples": len(inputs[name]),
+                                 "tolerances": tolerances}
+        log(format_parity(parity))
+        failed = [r for r in parity if not r.passed]
+        if failed:
+            raise ParityError("ONNX Runtime disagrees with PyTorch beyond the gate:\n" + format_parity(parity))
+        calibration.save_rig(rig, tmp / "calibration.yaml", format="kalibr")
+        recording_entry = None
+        if recording is not None:
+            recording_entry = _write_recording(model, rig_in, recording, tmp / "conformance" / "recording")
+        manifest = {
+            "schema_version": SCHEMA_VERSION,
+            "model": {"name": cfg.name, "config": cfg.to_dict(),
+                      "checkpoint_sha256": file_sha256(checkpoint) if checkpoint else None,
+                      "checkpoint": Path(checkpoint).name if checkpoint else None},
+            "input": {"height": h, "width": w, "channels": cfg.input.channels,
+                      "lnes": {"mode": LNES_MODE, "dt_us": LNES_DT_US}},
+            "opset": OPSET,
+            "versions": {"onnx": onnx.__version__, "onnxruntime": onnxruntime.__version__,
+                         "torch": torch.__version__, "numpy": np.__version__, "python": platform.python_version()},
+            "graphs": graphs,
+            "calibration": {"file": "calibration.yaml", "format": "kalibr",
+                            "sensor_resolution": list(rig.cam0.resolution)},
+            "parity": {f"{r.graph}.{r.output}": r.max_abs for r in parity},
+            "conformance": {"graphs": conformance, "recording": recording_entry},
+            "files": _sha256_tree(tmp),
+        }
+        (tmp / "manifest.json").write_text(json.dumps(manifest, indent=2) + "\n")
+        if out_dir.exists():
+            old = out_dir.with_name(f".{out_dir.name}.old-{os.getpid()}")
+            os.replace(out_dir, old)
+            os.replace(tmp, out_dir)
+            shutil.rmtree(old)
+        else:
+            os.replace(tmp, out_dir)
+        return manifest
+    except BaseException:
+        shutil.rmtree(tmp, ignore_errors=True)
+        raise
+
+
+def _write_recording(model, rig_in, recording, folder: Path) -> dict:
+    left, right, t_ends = recording
+    folder.mkdir()
+    events.write_events(folder / "left.raw", left)
+    events.write_events(folder / "right.raw", right)
+    expected = reference_poses(model, rig_in, left, right, np.asarray(t_ends))
+    np.savez_compressed(folder / "expected.npz", t_us=np.asarray(t_ends, dtype=np.int64), **expected)
+    return {"left": "conformance/recording/left.raw", "right": "conformance/recording/right.raw",
+            "expected": "conformance/recording/expected.npz", "frames": len(t_ends), "mode": "ALWAYS_FULL",
+            "units": RECORDING_UNITS,
+            "tolerances": {k: output_tolerance(RECORDING_UNITS[k], v)[1] for k, v in expected.items()}}

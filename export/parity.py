@@ -1,0 +1,136 @@
+"""Parity between PyTorch eager and ONNX Runtime CPU, output by output.
+
+Gate (per output): 3D outputs in mm within 0.05 mm absolute; every other output
+within 1e-4 after normalising by its scale, max(1, max |reference|).
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import onnxruntime as ort
+import torch
+
+from model.classifier import normalize_keypoints
+from model.egoev import EgoEVHandPose, detect_2d
+from model.geometry import project_stereo
+
+MM_TOLERANCE = 0.05
+NORMALIZED_TOLERANCE = 1e-4
+
+
+class ParityError(RuntimeError):
+    """An exported graph disagrees with PyTorch beyond the gate; the message holds the table."""
+
+
+@dataclass(frozen=True)
+class OutputParity:
+    graph: str
+    output: str
+    max_abs: float
+    scale: float
+    tolerance: float  # absolute, in the output's unit
+
+    @property
+    def passed(self) -> bool:
+        return self.max_abs <= self.tolerance
+
+
+def output_tolerance(unit: str, reference: np.ndarray) -> tuple[float, float]:
+    """(scale, absolute tolerance) of one output under the gate."""
+    scale = max(1.0, float(np.abs(reference).max())) if reference.size else 1.0
+    return scale, MM_TOLERANCE if unit.startswith("mm") else NORMALIZED_TOLERANCE * scale
+
+
+def _sparse_lnes(shape, generator: torch.Generator, density: float = 0.05) -> torch.Tensor:
+    """LNES-like input: most pixels empty, the rest in (0, 1]."""
+    values = torch.rand(shape, generator=generator)
+    return torch.where(torch.rand(shape, generator=generator) < density, values, torch.zeros(()))
+
+
+def _random_hands(batch: int, joints: int, generator: torch.Generator) -> torch.Tensor:
+    """(B, J, 3) mm: two hand-sized clouds 250-550 mm in front of camera 0."""
+    centre = torch.tensor([0.0, 40.0, 400.0]) + (torch.rand(batch, 1, 3, generator=generator) - 0.5) * torch.tensor([200.0, 80.0, 300.0])
+    side = torch.tensor([-70.0, 0.0, 0.0]).repeat(joints // 2, 1)
+    side = torch.cat([side, -side])  # left hand to the left, right hand to the right
+    return centre + side + torch.randn(batch, joints, 3, generator=generator) * 30.0
+
+
+def parity_inputs(model: EgoEVHandPose, rig: tuple[torch.Tensor, ...], samples: int = 8, seed: int = 0,
+                  window_frames: int = 16, lnes_frames: list[torch.Tensor] | None = None) -> dict[str, list[tuple]]:
+    """Inputs for each graph, as tuples of float32 tensors in the graph's input order.
+
+    Backbone inputs are LNES frames (given ones first, e.g. from a recording, then random
+    sparse ones) with the gate state carried from the previous sample, as the runtime
+    feeds it. Refiner inputs use the backbone's real features; half take its keypoints,
+    half the reprojection of random hands (so triangulation sees plausible geometry).
+    """
+    cfg = model.cfg
+    g = torch.Generator().manual_seed(seed)
+    h, w, c = cfg.input.height, cfg.input.width, cfg.input.channels
+    K, dist, R, T = rig
+    frames = list(lnes_frames or [])[:samples]
+    frames += [_sparse_lnes((2, c, h, w), g) for _ in range(samples - len(frames))]
+    buffer, mask = model.backbone.initial_state(2, h, w)
+    backbone_in, refiner_in = [], []
+    model.eval()
+    with torch.no_grad():
+        for i, lnes in enumerate(frames):
+            backbone_in.append((lnes, buffer, mask))
+            views = detect_2d(model.backbone, lnes, buffer, mask, cfg.softargmax_temperature)
+            buffer, mask = views["gate_buffer"], views["gate_mask"]
+            keypoints, conf = views["keypoints_2d"][None], views["confidence"][None]
+            if i % 2:
+                keypoints = project_stereo(_random_hands(1, cfg.backbone.num_joints, g), K, dist, R, T)
+                keypoints = keypoints + torch.randn(keypoints.shape, generator=g)
+                conf = 0.2 + 0.8 * torch.rand(conf.shape, generator=g)
+            refiner_in.append((views["features"][None], keypoints, conf, K, dist, R, T))
+        classifier_in = []
+        for _ in range(samples):
+            points = _random_hands(window_frames, cfg.backbone.num_joints, g)
+            seq = project_stereo(points, K.expand(window_frames, -1, -1, -1), dist.expand(window_frames, -1, -1),
+                                 R.expand(window_frames, -1, -1), T.expand(window_frames, -1))
+            classifier_in.append((normalize_keypoints(seq)[None],))
+    return {"backbone": backbone_in, "refiner": refiner_in, "classifier": classifier_in}
+
+
+def run_torch(module: torch.nn.Module, inputs: list[tuple]) -> list[list[np.ndarray]]:
+    module.eval()
+    with torch.no_grad():
+        results = []
+        for args in inputs:
+            out = module(*args)
+            out = out if isinstance(out, tuple) else (out,)
+            results.append([o.numpy() for o in out])
+    return results
+
+
+def onnx_session(path, threads: int = 1) -> ort.InferenceSession:
+    options = ort.SessionOptions()
+    options.intra_op_num_threads = threads
+    options.add_session_config_entry("session.set_denormal_as_zero", "1")
+    return ort.InferenceSession(str(path), options, providers=["CPUExecutionProvider"])
+
+
+def run_onnx(session: ort.InferenceSession, inputs: list[tuple]) -> list[list[np.ndarray]]:
+    names = [i.name for i in session.get_inputs()]
+    return [session.run(None, {n: a.numpy() if isinstance(a, torch.Tensor) else a for n, a in zip(names, args)})
+            for args in inputs]
+
+
+def compare(graph: str, specs, expected: list[list[np.ndarray]], got: list[list[np.ndarray]]) -> list[OutputParity]:
+    """Max absolute error per output over all samples, with its gate."""
+    rows = []
+    for k, spec in enumerate(specs):
+        ref = np.stack([e[k] for e in expected])
+        diff = float(np.abs(np.stack([g[k] for g in got]) - ref).max())
+        scale, tol = output_tolerance(spec.unit, ref)
+        rows.append(OutputParity(graph, spec.name, diff, scale, tol))
+    return rows
+
+
+def format_parity(rows: list[OutputParity]) -> str:
+    lines = [f"{'graph':<11}{'output':<22}{'max |err|':>11}{'tolerance':>11}  result"]
+    lines += [f"{r.graph:<11}{r.output:<22}{r.max_abs:>11.2e}{r.tolerance:>11.2e}  {'PASS' if r.passed else 'FAIL'}"
+              for r in rows]
+    return "\n".join(lines)

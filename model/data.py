@@ -1,0 +1,185 @@
+"""Training data from a dataset in the `sim/` layout (which real recordings are converted into).
+
+`StereoFrames` gives one stereo frame per item: LNES of both views at the model's
+input resolution, the gate's previous-frame inputs, and the targets. `KeypointClips`
+gives T-frame windows of cached 2D keypoints for the classifier.
+
+The gate is trained with teacher forcing: its buffer is the previous frame's LNES and
+its mask the previous frame's ground-truth hand mask, so a training item needs no
+recurrence; at inference the runtime feeds the backbone's own outputs back.
+"""
+from __future__ import annotations
+
+import hashlib
+import json
+from dataclasses import dataclass
+
+import numpy as np
+import torch
+from torch.utils.data import Dataset
+
+import events
+from sim.dataset import load_dataset, load_sequence
+
+from .config import ModelConfig
+from .egoev import HEATMAP_STRIDE
+
+STATUS_INVALID = 2
+VISIBILITY_OUT_OF_VIEW = 2
+
+
+@dataclass(frozen=True)
+class Augment:
+    """polarity_swap: probability of exchanging ON and OFF; window_jitter: the LNES window
+    length dT is drawn from dT * [1 - j, 1 + j]."""
+    polarity_swap: float = 0.0
+    window_jitter: float = 0.0
+
+
+def split_hash(names: list[str]) -> str:
+    """sha256 of the sorted sequence names: identifies the data a checkpoint was trained on."""
+    return hashlib.sha256(json.dumps(sorted(names)).encode()).hexdigest()
+
+
+def scale_pixels(uv: np.ndarray, sx: float, sy: float) -> np.ndarray:
+    """Pixel coordinates (..., 2) on a grid resampled by (sx, sy): u' = (u + 0.5) s - 0.5."""
+    return (uv + 0.5) * np.array([sx, sy], dtype=uv.dtype) - 0.5
+
+
+def downsample_masks(masks: np.ndarray, stride: int) -> np.ndarray:
+    """(..., H, W) bool -> (..., H/stride, W/stride) float32 fraction of hand pixels."""
+    *lead, h, w = masks.shape
+    blocks = masks.reshape(*lead, h // stride, stride, w // stride, stride)
+    return blocks.mean(axis=(-3, -1), dtype=np.float32)
+
+
+class SequenceCache:
+    """One sequence's events (rescaled to the model grid) and labels, loaded once."""
+
+    def __init__(self, seq, width: int, height: int):
+        self.name, self.meta = seq.name, seq.meta
+        src_w, src_h = seq.left.width, seq.left.height
+        if src_w % width or src_h % height:
+            raise ValueError(f"{seq.name}: sensor {src_w}x{src_h} is not an integer multiple of the model input "
+                             f"{width}x{height}")
+        self.views = (seq.left.rescaled(width, height), seq.right.rescaled(width, height))
+        lab = seq.labels
+        sx, sy = width / src_w, height / src_h
+        self.t_us = lab["t_us"]
+        self.joints_3d = lab["joints_3d"].astype(np.float32)
+        self.joints_2d = scale_pixels(lab["joints_2d"].astype(np.float32), sx, sy)
+        valid = lab["status"] != STATUS_INVALID
+        self.valid_3d = valid
+        self.valid_2d = valid[:, None, :] & (lab["visibility"] != VISIBILITY_OUT_OF_VIEW)
+        # Masks go to the model grid, then to the heatmap grid, as fractions of hand pixels.
+        stride = (src_h // height) * HEATMAP_STRIDE
+        self.masks = downsample_masks(lab["masks"], stride) if src_h // height == src_w // width else None
+        if self.masks is None:
+            raise ValueError(f"{seq.name}: sensor {src_w}x{src_h} and model {width}x{height} differ in aspect")
+        self.gesture = int(lab["gesture"])
+        self.lighting = int(lab["lighting"])
+
+
+class StereoFrames(Dataset):
+    """Items: dict of tensors for one stereo frame (see `__getitem__`).
+
+    Indexing takes an int, or (int, seed) so that augmentation is a function of the
+    sampler's seed and a resumed run sees the same augmented data.
+    """
+
+    def __init__(self, root, names: list[str], cfg: ModelConfig, dt_us: int = 33_000, mode: str = "newest",
+                 augment: Augment = Augment(), caches: list[SequenceCache] | None = None):
+        self.cfg, self.dt_us, self.mode, self.augment = cfg, dt_us, mode, augment
+        h, w = cfg.input.height, cfg.input.width
+        dataset = load_dataset(root)
+        rig = dataset.rig.scaled(w, h).to_torch_inputs()
+        self.rig = {k: torch.as_tensor(np.asarray(v), dtype=torch.float32) for k, v in rig.items()}
+        self.sequences = caches if caches is not None else [SequenceCache(load_sequence(dataset.path(n)), w, h)
+                                                            for n in names]
+        self.index = [(s, f) for s, seq in enumerate(self.sequences) for f in range(len(seq.t_us))]
+        self.offsets = np.cumsum([0] + [len(seq.t_us) for seq in self.sequences])
+
+    def __len__(self) -> int:
+        return len(self.index)
+
+    def sequence_frames(self, s: int) -> "_SequenceFrames":
+        """Sequence s's items in time order (no augmentation), for frame-by-frame inference."""
+        return _SequenceFrames(self, s)
+
+    def _lnes(self, seq: SequenceCache, t_us: int, dt_us: int, swap: bool) -> np.ndarray:
+        h, w = self.cfg.input.height, self.cfg.input.width
+        out = np.zeros((2, 2, h, w), dtype=np.float32)
+        if t_us > 0:
+            for v, ev in enumerate(seq.views):
+                events.lnes(ev, t_us, dt_us, mode=self.mode, out=out[v])
+        return out[:, ::-1].copy() if swap else out
+
+    def __getitem__(self, key) -> dict[str, torch.Tensor]:
+        """lnes (2, 2, H, W), gate_buffer (2, 2, H, W), gate_mask (2, 1, h, w), joints_3d (42, 3) mm,
+        joints_2d (2, 42, 2) px, valid_3d (42,), valid_2d (2, 42), masks (2, h, w) in [0, 1],
+        gesture (), lighting (), and the rig K (2, 3, 3), dist (2, 5), R (3, 3), T (3,) mm."""
+        i, seed = key if isinstance(key, tuple) else (key, None)
+        s, f = self.index[i]
+        seq = self.sequences[s]
+        rng = np.random.default_rng(seed) if seed is not None else None
+        swap = bool(rng is not None and rng.random() < self.augment.polarity_swap)
+        dt = self.dt_us
+        if rng is not None and self.augment.window_jitter:
+            dt = int(dt * rng.uniform(1 - self.augment.window_jitter, 1 + self.augment.window_jitter))
+        prev_t = int(seq.t_us[f - 1]) if f > 0 else 0
+        prev_mask = seq.masks[f - 1] if f > 0 else np.zeros_like(seq.masks[0])
+        return {
+            "lnes": torch.from_numpy(self._lnes(seq, int(seq.t_us[f]), dt, swap)),
+            "gate_buffer": torch.from_numpy(self._lnes(seq, prev_t, dt, swap)),
+            "gate_mask": torch.from_numpy(prev_mask[:, None].copy()),
+            "joints_3d": torch.from_numpy(seq.joints_3d[f]),
+            "joints_2d": torch.from_numpy(seq.joints_2d[f]),
+            "valid_3d": torch.from_numpy(seq.valid_3d[f]),
+            "valid_2d": torch.from_numpy(seq.valid_2d[f]),
+            "masks": torch.from_numpy(seq.masks[f]),
+            "gesture": torch.tensor(seq.gesture),
+            "lighting": torch.tensor(seq.lighting),
+            **self.rig,
+        }
+
+
+class _SequenceFrames:
+    def __init__(self, frames: StereoFrames, s: int):
+        self.frames, self.start = frames, int(frames.offsets[s])
+        self.count = int(frames.offsets[s + 1]) - self.start
+
+    def __len__(self) -> int:
+        return self.count
+
+    def __getitem__(self, f: int) -> dict[str, torch.Tensor]:
+        return self.frames[self.start + f]
+
+
+class KeypointClips(Dataset):
+    """T-frame windows of per-frame keypoints (F, 2, 42, 2) px, labelled with the sequence's gesture.
+
+    Windows start every `stride` frames; sequences shorter than T give one window padded
+    by repeating their last frame.
+    """
+
+    def __init__(self, keypoints: list[np.ndarray], labels: list[int], frames: int, stride: int):
+        self.frames = frames
+        self.windows = []
+        for k, (kp, label) in enumerate(zip(keypoints, labels)):
+            starts = range(0, max(1, len(kp) - frames + 1), stride)
+            self.windows += [(k, s, label) for s in starts]
+        self.keypoints = keypoints
+
+    def __len__(self) -> int:
+        return len(self.windows)
+
+    def window(self, k: int, start: int) -> np.ndarray:
+        kp = self.keypoints[k][start:start + self.frames]
+        if len(kp) < self.frames:
+            kp = np.concatenate([kp, np.repeat(kp[-1:], self.frames - len(kp), axis=0)])
+        return kp
+
+    def __getitem__(self, key) -> tuple[torch.Tensor, torch.Tensor]:
+        i = key[0] if isinstance(key, tuple) else key
+        k, start, label = self.windows[i]
+        return torch.from_numpy(self.window(k, start).astype(np.float32)), torch.tensor(label)

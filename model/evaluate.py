@@ -1,0 +1,201 @@
+"""Evaluation as in the paper: M-2D, MPJPE, PA-MPJPE, PCK-AUC (0-50 mm), Top-1, per scenario
+and per refinement stage, with PNG plots.
+
+Two steps, so metrics can be checked on a hand-made file: `predict` runs a checkpoint
+over a split frame by frame (the gate fed back, as the runtime runs it) and writes a
+predictions .npz; `metrics` computes everything from such a file.
+
+Conventions: 2D errors are in sensor pixels (the dataset's resolution); PA-MPJPE
+aligns each hand (21 joints) separately; Top-1 is per sequence, from the mean logits
+of its T-frame windows.
+"""
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+import torch
+
+from hands import metrics as M
+from hands.gestures import GESTURES, GROUPS, NUM_GESTURES
+from sim.dataset import load_dataset
+
+from .checkpoint import load_checkpoint
+from .data import KeypointClips, StereoFrames, scale_pixels
+from .inference import infer_sequence
+
+SCENARIOS = {
+    "normal_light": lambda light, group: light == 0,
+    "low_light": lambda light, group: light == 1,
+    "single_hand": lambda light, group: group == 0,
+    "bimanual_all": lambda light, group: group > 0,
+    "interaction": lambda light, group: group == 1,
+    "self_occlusion": lambda light, group: group == 2,
+    "mutual_occlusion": lambda light, group: group == 3,
+}
+
+
+@torch.no_grad()
+def predict(checkpoint: str | Path, data_root: str | Path, split: str = "heter", part: str = "test",
+            clip_frames: int | None = None, clip_stride: int = 4, progress: bool = True) -> dict[str, np.ndarray]:
+    """Run a checkpoint over a split; returns the arrays `metrics` takes."""
+    from tqdm import tqdm
+
+    model, state = load_checkpoint(checkpoint)
+    clip_frames = clip_frames or int(state.get("extra", {}).get("clip_frames", 24))
+    dataset = load_dataset(data_root)
+    names = dataset.list(split, part)
+    frames = StereoFrames(data_root, names, model.cfg)
+    sensor_w, sensor_h = dataset.rig.cam0.resolution
+    sx, sy = model.cfg.input.width / sensor_w, model.cfg.input.height / sensor_h
+    rows = {k: [] for k in ("joints_3d", "joints_3d_init", "joints_3d_iters", "keypoints_2d", "gt_joints_3d",
+                            "gt_joints_2d", "valid_3d", "valid_2d", "sequence")}
+    seq_logits, seq_gesture, seq_lighting, seq_group = [], [], [], []
+    for s, seq in enumerate(tqdm(frames.sequences, desc="evaluate", disable=not progress)):
+        out = infer_sequence(model, frames.sequence_frames(s))
+        unscale = lambda uv: scale_pixels(uv, 1 / sx, 1 / sy)  # noqa: E731 - model px -> sensor px
+        rows["joints_3d"].append(out["joints_3d"])
+        rows["joints_3d_init"].append(out["joints_3d_init"])
+        rows["joints_3d_iters"].append(out["joints_3d_iters"])
+        rows["keypoints_2d"].append(unscale(out["keypoints_2d_refined"]))
+        rows["gt_joints_3d"].append(seq.joints_3d)
+        rows["gt_joints_2d"].append(unscale(seq.joints_2d))
+        rows["valid_3d"].append(seq.valid_3d)
+        rows["valid_2d"].append(seq.valid_2d)
+        rows["sequence"].append(np.full(len(seq.t_us), s))
+        clips = KeypointClips([out["keypoints_2d_refined"]], [seq.gesture], clip_frames, clip_stride)
+        windows = torch.stack([clips[i][0] for i in range(len(clips))])
+        seq_logits.append(model.classify(windows).mean(0).numpy())
+        seq_gesture.append(seq.gesture)
+        seq_lighting.append(seq.lighting)
+        seq_group.append(GROUPS.index(GESTURES[seq.gesture].group))
+    out = {k: np.concatenate(v) for k, v in rows.items()}
+    out.update(seq_logits=np.stack(seq_logits), seq_gesture=np.array(seq_gesture),
+               seq_lighting=np.array(seq_lighting), seq_group=np.array(seq_group), seq_names=np.array(names))
+    return out
+
+
+def _hand_pa_mpjpe(pred, gt, valid) -> float:
+    """PA-MPJPE with each hand aligned on its own; mean over valid joints of both hands."""
+    errors, counts = 0.0, 0
+    for hand in (slice(0, 21), slice(21, 42)):
+        keep = valid[:, hand].sum(1) >= 3  # a similarity needs three points
+        if keep.any():
+            v = valid[keep][:, hand]
+            errors += M.pa_mpjpe(pred[keep][:, hand], gt[keep][:, hand], v) * v.sum()
+            counts += v.sum()
+    return float(errors / counts) if counts else float("nan")
+
+
+def pose_metrics(p: dict, frames: np.ndarray) -> dict:
+    """The pose metrics over the frames selected by the boolean mask `frames`."""
+    v3, v2 = p["valid_3d"][frames], p["valid_2d"][frames]
+    if not v3.any():
+        return {}
+    gt = p["gt_joints_3d"][frames]
+    out = {
+        "frames": int(frames.sum()),
+        "m2d_px": M.error_2d(p["keypoints_2d"][frames].reshape(-1, 42, 2),
+                             p["gt_joints_2d"][frames].reshape(-1, 42, 2), v2.reshape(-1, 42)),
+        "mpjpe_mm": M.mpjpe(p["joints_3d"][frames], gt, v3),
+        "pa_mpjpe_mm": _hand_pa_mpjpe(p["joints_3d"][frames], gt, v3),
+        "pck_auc": M.pck_auc(p["joints_3d"][frames], gt, valid=v3),
+        "init_mpjpe_mm": M.mpjpe(p["joints_3d_init"][frames], gt, v3),
+        "init_pck_auc": M.pck_auc(p["joints_3d_init"][frames], gt, valid=v3),
+    }
+    return out
+
+
+def metrics(p: dict) -> dict:
+    """All metrics from a predictions dict (see `predict`)."""
+    seq = p["sequence"]
+    light = p["seq_lighting"][seq]
+    group = p["seq_group"][seq]
+    everything = np.ones(len(seq), bool)
+    pred_labels = p["seq_logits"].argmax(-1)
+    report = {"overall": {**pose_metrics(p, everything),
+                          "top1": M.top1_accuracy(pred_labels, p["seq_gesture"]),
+                          "sequences": int(len(p["seq_gesture"]))}}
+    v3, gt = p["valid_3d"], p["gt_joints_3d"]
+    stages = {"initial": M.mpjpe(p["joints_3d_init"], gt, v3)}
+    for k in range(p["joints_3d_iters"].shape[1]):
+        stages[f"iteration_{k + 1}"] = M.mpjpe(p["joints_3d_iters"][:, k], gt, v3)
+    report["mpjpe_per_stage_mm"] = stages
+    scenarios = {}
+    for name, rule in SCENARIOS.items():
+        in_seq = np.array([rule(lt, g) for lt, g in zip(p["seq_lighting"], p["seq_group"])])
+        frames = np.array([rule(lt, g) for lt, g in zip(light, group)]) if len(seq) else everything
+        if in_seq.any():
+            scenarios[name] = {**pose_metrics(p, frames),
+                               "top1": M.top1_accuracy(pred_labels[in_seq], p["seq_gesture"][in_seq]),
+                               "sequences": int(in_seq.sum())}
+    report["scenarios"] = scenarios
+    thresholds, refined = M.pck_curve(p["joints_3d"], gt, valid=v3)
+    _, initial = M.pck_curve(p["joints_3d_init"], gt, valid=v3)
+    report["pck_curve"] = {"thresholds_mm": thresholds.tolist(), "refined": refined.tolist(), "initial": initial.tolist()}
+    report["confusion"] = M.confusion_matrix(pred_labels, p["seq_gesture"], NUM_GESTURES).tolist()
+    return report
+
+
+def format_report(report: dict) -> str:
+    o = report["overall"]
+    lines = [f"sequences {o['sequences']}, frames {o['frames']}",
+             f"M-2D {o['m2d_px']:.2f} px | MPJPE {o['mpjpe_mm']:.2f} mm | PA-MPJPE {o['pa_mpjpe_mm']:.2f} mm | "
+             f"PCK-AUC {o['pck_auc']:.3f} (initial {o['init_pck_auc']:.3f}) | Top-1 {100 * o['top1']:.1f} %",
+             "MPJPE per stage: " + ", ".join(f"{k} {v:.2f} mm" for k, v in report["mpjpe_per_stage_mm"].items()),
+             "", f"{'scenario':<18}{'seqs':>5}{'M-2D px':>9}{'MPJPE':>8}{'PA-MPJPE':>10}{'AUC':>7}{'Top-1 %':>9}"]
+    for name, s in report["scenarios"].items():
+        if "mpjpe_mm" in s:
+            lines.append(f"{name:<18}{s['sequences']:>5}{s['m2d_px']:>9.2f}{s['mpjpe_mm']:>8.2f}{s['pa_mpjpe_mm']:>10.2f}"
+                         f"{s['pck_auc']:>7.3f}{100 * s['top1']:>9.1f}")
+    return "\n".join(lines)
+
+
+def write_plots(report: dict, out_dir: str | Path) -> list[Path]:
+    """pck_curve.png, mpjpe_per_stage.png, confusion.png in out_dir."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    out_dir = Path(out_dir)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    paths = []
+    pck = report["pck_curve"]
+    fig, ax = plt.subplots(figsize=(5, 4))
+    ax.plot(pck["thresholds_mm"], pck["refined"], label=f"refined (AUC {report['overall']['pck_auc']:.3f})")
+    ax.plot(pck["thresholds_mm"], pck["initial"], "--", label=f"triangulation (AUC {report['overall']['init_pck_auc']:.3f})")
+    ax.set(xlabel="threshold (mm)", ylabel="PCK", ylim=(0, 1), title="3D PCK")
+    ax.legend()
+    paths.append(out_dir / "pck_curve.png")
+    fig.savefig(paths[-1], dpi=100, bbox_inches="tight")
+    plt.close(fig)
+    stages = report["mpjpe_per_stage_mm"]
+    fig, ax = plt.subplots(figsize=(5, 4))
+    ax.plot(list(stages), list(stages.values()), "o-")
+    ax.set(ylabel="MPJPE (mm)", title="MPJPE per refinement stage")
+    paths.append(out_dir / "mpjpe_per_stage.png")
+    fig.savefig(paths[-1], dpi=100, bbox_inches="tight")
+    plt.close(fig)
+    confusion = np.array(report["confusion"], dtype=float)
+    rows = confusion.sum(1, keepdims=True)
+    fig, ax = plt.subplots(figsize=(7, 6))
+    im = ax.imshow(np.divide(confusion, rows, out=np.zeros_like(confusion), where=rows > 0), cmap="Blues", vmin=0, vmax=1)
+    ax.set(xlabel="predicted gesture", ylabel="true gesture", title="Gesture confusion (row-normalised)")
+    fig.colorbar(im, ax=ax)
+    paths.append(out_dir / "confusion.png")
+    fig.savefig(paths[-1], dpi=100, bbox_inches="tight")
+    plt.close(fig)
+    return paths
+
+
+def save_json(report: dict, path: str | Path) -> None:
+    import os
+    import tempfile
+
+    path = Path(path)
+    fd, tmp = tempfile.mkstemp(dir=path.parent if str(path.parent) else ".", prefix=f".{path.name}.")
+    with os.fdopen(fd, "w") as f:
+        json.dump(report, f, indent=2)
+    os.replace(tmp, path)

@@ -1,0 +1,284 @@
+"""Staged training as in the paper (Sec. III-D): 2D pretraining -> KeypointBEV with the backbone
+frozen -> classifier on cached keypoint sequences -> joint fine-tuning.
+
+Each stage writes `<out>/<stage>.pt` every `save_every` steps and at its end, and resumes
+from it: the batch order and the augmentation of every step are functions of the seed
+and the step number, and the RNG state is checkpointed, so a resumed run takes the same
+steps a straight run would. Under `torchrun` (WORLD_SIZE > 1) each process takes its
+share of every batch and gradients are averaged by DistributedDataParallel (gloo on CPU).
+"""
+from __future__ import annotations
+
+import dataclasses
+import os
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+import torch
+import torch.distributed as dist
+import yaml
+from torch import nn
+from torch.nn.parallel import DistributedDataParallel
+from torch.utils.data import DataLoader, Sampler
+from tqdm import tqdm
+
+from sim.dataset import load_dataset
+
+from . import create_model
+from .checkpoint import load_checkpoint, read_checkpoint, save_checkpoint
+from .config import CONFIG_DIR, ConfigError, build_dataclass
+from .data import Augment, KeypointClips, StereoFrames, split_hash
+from .egoev import EgoEVHandPose, detect_2d, lift_3d
+from .inference import infer_sequence
+from .losses import LossWeights, gaussian_heatmaps, heatmap_loss, refinement_loss, segmentation_loss
+
+STAGES = ("pose_2d", "bev", "classifier", "joint")
+
+
+@dataclass(frozen=True)
+class StageConfig:
+    steps: int = 0
+    lr: float = 1e-4
+    decay_every: int = 0  # steps between x`decay` learning-rate steps; 0 keeps it constant
+    decay: float = 0.1
+
+
+@dataclass(frozen=True)
+class StagesConfig:
+    pose_2d: StageConfig = field(default_factory=lambda: StageConfig(1000, 1e-4))
+    bev: StageConfig = field(default_factory=lambda: StageConfig(1000, 1e-4))
+    classifier: StageConfig = field(default_factory=lambda: StageConfig(1000, 1e-4))
+    joint: StageConfig = field(default_factory=lambda: StageConfig(1000, 5e-5, 400, 0.1))
+
+
+@dataclass(frozen=True)
+class TrainConfig:
+    model: str = "small"
+    split: str = "heter"
+    seed: int = 0
+    batch_size: int = 8
+    workers: int = 1
+    clip_frames: int = 24
+    clip_stride: int = 4
+    heatmap_sigma: float = 2.0  # heatmap px
+    grad_clip: float = 5.0
+    save_every: int = 200
+    polarity_swap: float = 0.5
+    window_jitter: float = 0.25
+    stages: StagesConfig = field(default_factory=StagesConfig)
+
+
+def load_train_config(name_or_path: str) -> TrainConfig:
+    path = Path(name_or_path)
+    if not path.suffix:
+        path = CONFIG_DIR / f"train_{name_or_path}.yaml"
+    try:
+        return build_dataclass(TrainConfig, yaml.safe_load(path.read_text()) or {})
+    except FileNotFoundError:
+        raise ConfigError(f"{path}: no such training config") from None
+    except ConfigError as err:
+        raise ConfigError(f"{path}: {err}") from None
+
+
+class StepBatches(Sampler):
+    """Infinite batches from `start_step` on: step s uses permutation(seed, epoch) and this
+    process's slice of it, each index paired with a per-(step, index) augmentation seed."""
+
+    def __init__(self, n: int, batch_size: int, seed: int, start_step: int = 0, rank: int = 0, world: int = 1):
+        if n < batch_size * world:
+            raise ValueError(f"dataset of {n} items is smaller than one global batch ({batch_size} x {world})")
+        self.n, self.batch, self.seed, self.start, self.rank, self.world = n, batch_size, seed, start_step, rank, world
+        self.per_epoch = n // (batch_size * world)
+
+    def __iter__(self):
+        step = self.start
+        while True:
+            epoch, pos = divmod(step, self.per_epoch)
+            perm = torch.randperm(self.n, generator=torch.Generator().manual_seed(self.seed * 100_003 + epoch))
+            first = (pos * self.world + self.rank) * self.batch
+            yield [(int(i), self.seed * 1_000_003 + step * 7919 + int(i)) for i in perm[first:first + self.batch]]
+            step += 1
+
+    def __len__(self):
+        return self.per_epoch
+
+
+def _stack(batch: list[dict]) -> dict[str, torch.Tensor]:
+    return {k: torch.stack([b[k] for b in batch]) for k in batch[0]}
+
+
+def frame_loss(model: EgoEVHandPose, batch: dict, stage: str, tcfg: TrainConfig,
+               weights: LossWeights) -> tuple[torch.Tensor, dict]:
+    """The pose losses of a stage on a batch of StereoFrames items."""
+    b = batch["lnes"].shape[0]
+    flat = lambda x: x.reshape(b * 2, *x.shape[2:])  # noqa: E731 - (B, 2, ...) -> (2B, ...)
+    grad = torch.enable_grad() if stage != "bev" else torch.no_grad()
+    with grad:
+        views = detect_2d(model.backbone, flat(batch["lnes"]), flat(batch["gate_buffer"]), flat(batch["gate_mask"]),
+                          model.cfg.softargmax_temperature)
+    terms = {}
+    total = torch.zeros(())
+    if stage in ("pose_2d", "joint"):
+        h, w = views["heatmaps"].shape[-2:]
+        target = gaussian_heatmaps(flat(batch["joints_2d"]), (h, w), tcfg.heatmap_sigma)
+        terms["hms"] = heatmap_loss(views["heatmaps"], target, flat(batch["valid_2d"]))
+        terms["seg"] = segmentation_loss(views["mask_logits"], flat(batch["masks"]))
+        total = total + weights.hms * terms["hms"] + weights.seg * terms["seg"]
+    if stage in ("bev", "joint"):
+        unflat = lambda x: x.reshape(b, 2, *x.shape[1:])  # noqa: E731
+        lifted = lift_3d(model.refiner, unflat(views["features"]), unflat(views["keypoints_2d"]),
+                         unflat(views["confidence"]), batch["K"], batch["dist"], batch["R"], batch["T"],
+                         model.image_size, model.cfg.undistort_iterations, model.workspace_mm)
+        bev, parts = refinement_loss(lifted, batch["joints_3d"], batch["joints_2d"], batch["valid_3d"],
+                                     batch["valid_2d"], weights)
+        if stage == "joint":  # the paper's joint loss carries the iteration terms, not lambda_3d L_3D
+            bev = bev - weights.final_3d * parts["final_3d"]
+        terms.update(parts)
+        total = total + bev
+    return total, terms
+
+
+def classifier_loss(model: EgoEVHandPose, batch) -> torch.Tensor:
+    """L_Act: cross-entropy of the gesture logits of (clips (B, T, 2, 42, 2) px, labels (B,))."""
+    clips, labels = batch
+    return torch.nn.functional.cross_entropy(model.classify(clips), labels)
+
+
+class StageLoss(nn.Module):
+    """One stage's loss as a module, so DistributedDataParallel can wrap it (its forward is the step)."""
+
+    def __init__(self, model: EgoEVHandPose, stage: str, tcfg: TrainConfig):
+        super().__init__()
+        self.model, self.stage, self.tcfg, self.weights = model, stage, tcfg, LossWeights()
+
+    def forward(self, batch, clips=None) -> tuple[torch.Tensor, dict]:
+        if self.stage == "classifier":
+            act = classifier_loss(self.model, batch)
+            return act, {"act": act}
+        loss, terms = frame_loss(self.model, batch, self.stage, self.tcfg, self.weights)
+        if clips is not None:  # joint stage: the action term on cached keypoint clips
+            terms["act"] = classifier_loss(self.model, clips)
+            loss = loss + self.weights.act * terms["act"]
+        return loss, terms
+
+
+def trainable(model: EgoEVHandPose, stage: str) -> list[torch.nn.Parameter]:
+    """Freeze what the stage does not train; return the parameters it does."""
+    parts = {"pose_2d": ["backbone"], "bev": ["refiner"], "classifier": ["classifier"],
+             "joint": ["backbone", "refiner", "classifier"]}[stage]
+    for name, module in model.named_children():
+        module.requires_grad_(name in parts)
+    return [p for p in model.parameters() if p.requires_grad]
+
+
+class Trainer:
+    def __init__(self, tcfg: TrainConfig, data_root: str | Path, out_dir: str | Path, log=print):
+        self.tcfg, self.out, self.log = tcfg, Path(out_dir), log
+        self.world = int(os.environ.get("WORLD_SIZE", "1"))
+        self.rank = int(os.environ.get("RANK", "0"))
+        if self.world > 1 and not dist.is_initialized():
+            dist.init_process_group("gloo")
+        torch.manual_seed(tcfg.seed)
+        np.random.seed(tcfg.seed)
+        dataset = load_dataset(data_root)
+        self.train_names = dataset.list(tcfg.split, "train")
+        self.split_hash = split_hash(self.train_names)
+        self.model = create_model(tcfg.model, seed=tcfg.seed)
+        augment = Augment(tcfg.polarity_swap, tcfg.window_jitter)
+        self.frames = StereoFrames(data_root, self.train_names, self.model.cfg, augment=augment)
+        self.plain_frames = StereoFrames(data_root, self.train_names, self.model.cfg, caches=self.frames.sequences)
+        self.out.mkdir(parents=True, exist_ok=True)
+
+    @property
+    def is_main(self) -> bool:
+        return self.rank == 0
+
+    def checkpoint_path(self, stage: str) -> Path:
+        return self.out / f"{stage}.pt"
+
+    def run(self, stages=STAGES) -> Path:
+        previous = None
+        for stage in STAGES:
+            if stage in stages:
+                self.run_stage(stage, previous)
+            previous = self.checkpoint_path(stage)
+        return previous
+
+    def _loader(self, dataset, start_step: int) -> DataLoader:
+        sampler = StepBatches(len(dataset), self.tcfg.batch_size, self.tcfg.seed, start_step, self.rank, self.world)
+        collate = _stack if isinstance(dataset, StereoFrames) else None
+        return DataLoader(dataset, batch_sampler=sampler, num_workers=self.tcfg.workers, collate_fn=collate,
+                          persistent_workers=False)
+
+    def cached_clips(self) -> KeypointClips:
+        """The frozen pipeline's refined 2D keypoints of every training sequence, as clips."""
+        path = self.out / "keypoint_cache.npz"
+        if path.exists():
+            z = np.load(path)
+            keypoints = [z[f"kp{i}"] for i in range(len(self.frames.sequences))]
+        else:
+            keypoints = []
+            for s in tqdm(range(len(self.frames.sequences)), desc="cache keypoints", disable=not self.is_main):
+                keypoints.append(infer_sequence(self.model, self.plain_frames.sequence_frames(s))["keypoints_2d_refined"])
+            if self.is_main:
+                np.savez(path, **{f"kp{i}": k for i, k in enumerate(keypoints)})
+        labels = [seq.gesture for seq in self.frames.sequences]
+        return KeypointClips(keypoints, labels, self.tcfg.clip_frames, self.tcfg.clip_stride)
+
+    def run_stage(self, stage: str, previous: Path | None) -> None:
+        scfg: StageConfig = getattr(self.tcfg.stages, stage)
+        path = self.checkpoint_path(stage)
+        state = read_checkpoint(path) if path.exists() else None
+        if state is not None and state["step"] >= scfg.steps:
+            self.model.load_state_dict(state["model"])
+            self.log(f"[{stage}] complete at step {state['step']} ({path}), skipping")
+            return
+        source = state or (read_checkpoint(previous) if previous is not None and previous.exists() else None)
+        if source is not None:
+            self.model.load_state_dict(source["model"])
+        params = trainable(self.model, stage)
+        optimizer = torch.optim.Adam(params, lr=scfg.lr)
+        scheduler = torch.optim.lr_scheduler.StepLR(optimizer, step_size=scfg.decay_every or 10**9, gamma=scfg.decay)
+        step = 0
+        if state is not None:
+            optimizer.load_state_dict(state["optimizer"])
+            scheduler.load_state_dict(state["scheduler"])
+            torch.set_rng_state(state["extra"]["torch_rng"])
+            step = state["step"]
+            self.log(f"[{stage}] resuming at step {step} from {path}")
+        net = StageLoss(self.model, stage, self.tcfg)
+        if self.world > 1:
+            net = DistributedDataParallel(net)
+        self.model.train()
+        if stage == "bev":
+            self.model.backbone.eval()  # frozen: its BatchNorm statistics stay as pretrained
+        clips = self.cached_clips() if stage in ("classifier", "joint") else None
+        batches = iter(self._loader(clips if stage == "classifier" else self.frames, step))
+        clip_batches = iter(self._loader(clips, step)) if stage == "joint" else None
+        bar = tqdm(total=scfg.steps, initial=step, desc=stage, disable=not self.is_main, dynamic_ncols=True)
+        while step < scfg.steps:
+            loss, terms = net(next(batches), next(clip_batches) if clip_batches else None)
+            optimizer.zero_grad(set_to_none=True)
+            loss.backward()
+            torch.nn.utils.clip_grad_norm_(params, self.tcfg.grad_clip)
+            optimizer.step()
+            scheduler.step()
+            step += 1
+            bar.update(1)
+            bar.set_postfix(loss=f"{loss.item():.4f}", **{k: f"{v.item():.3f}" for k, v in list(terms.items())[:3]})
+            if self.is_main and (step % self.tcfg.save_every == 0 or step == scfg.steps):
+                save_checkpoint(path, self.model, optimizer=optimizer, scheduler=scheduler, step=step, stage=stage,
+                                split_hash=self.split_hash,
+                                extra={"torch_rng": torch.get_rng_state(), "clip_frames": self.tcfg.clip_frames})
+        bar.close()
+        if self.world > 1:
+            dist.barrier()
+
+
+def export_demo(checkpoint: str | Path, out: str | Path) -> None:
+    """A weights-only copy (no optimiser state) for committing: config, weights, step, split hash."""
+    model, state = load_checkpoint(checkpoint)
+    save_checkpoint(out, model, step=state["step"], stage=state.get("stage", ""), split_hash=state.get("split_hash", ""),
+                    extra={"clip_frames": state.get("extra", {}).get("clip_frames", 24)})

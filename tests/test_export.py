@@ -1,0 +1,224 @@
+"""Export of the three graphs, parity with PyTorch, the bundle, verify, and CPU conformance."""
+import json
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import onnx
+import pytest
+import torch
+
+import calibration
+from export.bundle import write_bundle
+from export.graphs import export_graph, graph_specs
+from export.parity import ParityError, compare, onnx_session, parity_inputs, run_onnx, run_torch
+from export.recording import load_recording
+from export.verify import BundleError, verify_bundle
+from model import create_model
+from model.bench import forward_backward  # noqa: F401 - keeps the model import path exercised
+from model.geometry import example_rig
+from runtime.conformance import run_conformance
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def tiny_rig() -> calibration.StereoRig:
+    K = np.array([[60.0, 0, 47.5], [0, 60.0, 31.5], [0, 0, 1]])
+    cam = calibration.Camera(K, np.array([-0.05, 0.01, 1e-4, -1e-4, 0.0]), "radtan", (96, 64))
+    th = np.deg2rad(2.0)
+    R = np.array([[np.cos(th), 0, np.sin(th)], [0, 1, 0], [-np.sin(th), 0, np.cos(th)]])
+    return calibration.StereoRig(cam, cam, R, np.array([-70.0, 0.0, 0.0]))
+
+
+@pytest.fixture(scope="module")
+def tiny():
+    return create_model("tiny", seed=0).eval()
+
+
+@pytest.fixture(scope="module")
+def exported(tiny, tmp_path_factory):
+    folder = tmp_path_factory.mktemp("graphs")
+    inputs = parity_inputs(tiny, example_rig(1, 64, 96), samples=8)
+    protos = {}
+    for name, spec in graph_specs(tiny).items():
+        protos[name] = export_graph(spec["module"], inputs[name][0], spec["inputs"], spec["outputs"], folder / f"{name}.onnx")
+    return folder, protos, inputs
+
+
+@pytest.fixture(scope="module")
+def bundle(tiny, tmp_path_factory):
+    out = tmp_path_factory.mktemp("bundles") / "tiny"
+    rig = tiny_rig()
+    manifest = write_bundle(tiny, rig, out, recording=load_recording(None, rig, frames=4), log=lambda *_: None)
+    return out, manifest
+
+
+def test_graphs_pass_the_checker_and_keep_module_paths(exported):
+    _, protos, _ = exported
+    for name, proto in protos.items():
+        assert proto.opset_import[0].version >= 17
+        # Layers with weights sit under their module path; the geometry between modules
+        # (triangulation) is plain functions and may sit at the top level.
+        weighted = [n for n in proto.graph.node if n.op_type in ("Conv", "Gemm", "GridSample")
+                    or (n.op_type == "MatMul" and any(i.startswith(f"{name}.") for i in n.input))]
+        assert weighted
+        prefix = f"/{name}/"
+        assert all(n.name.startswith(prefix) for n in weighted), [n.name for n in weighted if not n.name.startswith(prefix)][:3]
+    assert any(n.name.startswith("/backbone/stages.1/") for n in protos["backbone"].graph.node)
+
+
+def test_refiner_is_unrolled(exported, tiny):
+    _, protos, _ = exported
+    ops = [n.op_type for n in protos["refiner"].graph.node]
+    assert not {"Loop", "If", "Scan"} & set(ops)
+    # One GridSample (both views at once) per refinement iteration: the loop is in the graph N times.
+    assert ops.count("GridSample") == tiny.cfg.refiner.iterations
+    outputs = {o.name: [d.dim_value for d in o.type.tensor_type.shape.dim] for o in protos["refiner"].graph.output}
+    assert outputs["joints_3d_iters"][1] == tiny.cfg.refiner.iterations
+
+
+def test_parity_on_eight_inputs_for_every_output(exported, tiny):
+    folder, _, inputs = exported
+    for name, spec in graph_specs(tiny).items():
+        assert len(inputs[name]) >= 8
+        expected = run_torch(spec["module"], inputs[name])
+        got = run_onnx(onnx_session(folder / f"{name}.onnx"), inputs[name])
+        rows = compare(name, spec["outputs"], expected, got)
+        assert all(r.passed for r in rows), rows
+        if name == "refiner":
+            # Each exported iteration equals the PyTorch iteration, not only the final pose.
+            k = [s.name for s in spec["outputs"]].index("joints_3d_iters")
+            for e, g in zip(expected, got):
+                for it in range(tiny.cfg.refiner.iterations):
+                    assert np.abs(e[k][:, it] - g[k][:, it]).max() < 0.05
+
+
+def test_classifier_window_length_is_dynamic(exported, tiny):
+    folder, _, _ = exported
+    session = onnx_session(folder / "classifier.onnx")
+    for frames in (4, 16, tiny.cfg.classifier.max_frames):
+        window = np.random.default_rng(frames).normal(size=(1, frames, 168)).astype(np.float32)
+        with torch.no_grad():
+            want = tiny.classifier(torch.from_numpy(window)).numpy()
+        np.testing.assert_allclose(session.run(None, {"window": window})[0], want, atol=1e-4)
+
+
+def test_bundle_manifest_verify_and_conformance(bundle):
+    out, manifest = bundle
+    assert verify_bundle(out)["schema_version"] == manifest["schema_version"]
+    assert set(manifest["graphs"]) == {"backbone", "refiner", "classifier"}
+    assert {"onnx", "onnxruntime", "torch"} <= set(manifest["versions"])
+    io = manifest["graphs"]["refiner"]["inputs"]
+    assert [i["name"] for i in io] == ["features", "keypoints_2d", "confidence", "K", "dist", "R", "T"]
+    assert all(i["unit"] and i["dtype"] == "float32" for i in io)
+    assert manifest["conformance"]["recording"]["frames"] == 4
+    rows = run_conformance(out)
+    assert rows and all(r.passed for r in rows)
+    assert not list(out.parent.glob(".tiny.partial-*"))
+
+
+def _copy(bundle_dir: Path, tmp_path: Path) -> Path:
+    dst = tmp_path / "b"
+    shutil.copytree(bundle_dir, dst)
+    return dst
+
+
+def test_verify_names_an_altered_missing_or_unlisted_file(bundle, tmp_path):
+    out, _ = bundle
+    b = _copy(out, tmp_path)
+    with open(b / "conformance" / "classifier.npz", "ab") as f:
+        f.write(b"\0")
+    with pytest.raises(BundleError, match=r"classifier\.npz.*altered"):
+        verify_bundle(b)
+    shutil.rmtree(b)
+    b = _copy(out, tmp_path)
+    (b / "calibration.yaml").unlink()
+    with pytest.raises(BundleError, match=r"calibration\.yaml.*missing"):
+        verify_bundle(b)
+    shutil.rmtree(b)
+    b = _copy(out, tmp_path)
+    (b / "notes.txt").write_text("x")
+    with pytest.raises(BundleError, match=r"notes\.txt.*not listed"):
+        verify_bundle(b)
+
+
+def test_verify_refuses_external_data_outside_the_bundle(bundle, tmp_path):
+    out, _ = bundle
+    b = _copy(out, tmp_path)
+    proto = onnx.load(str(b / "classifier.onnx"))
+    init = max(proto.graph.initializer, key=lambda t: len(t.raw_data))
+    init.data_location = onnx.TensorProto.EXTERNAL
+    entry = init.external_data.add()
+    entry.key, entry.value = "location", "../../outside.bin"
+    init.ClearField("raw_data")
+    onnx.save(proto, str(b / "classifier.onnx"))
+    manifest = json.loads((b / "manifest.json").read_text())
+    from model.checkpoint import file_sha256
+    manifest["files"]["classifier.onnx"] = file_sha256(b / "classifier.onnx")
+    (b / "manifest.json").write_text(json.dumps(manifest))
+    with pytest.raises(BundleError, match="outside the bundle"):
+        verify_bundle(b)
+
+
+def test_a_perturbed_weight_fails_conformance(bundle, tmp_path):
+    out, _ = bundle
+    b = _copy(out, tmp_path)
+    proto = onnx.load(str(b / "refiner.onnx"))
+    init = max(proto.graph.initializer, key=lambda t: len(t.raw_data))
+    w = onnx.numpy_helper.to_array(init).copy()
+    w.flat[0] += 0.5
+    init.CopyFrom(onnx.numpy_helper.from_array(w, init.name))
+    onnx.save(proto, str(b / "refiner.onnx"))
+    rows = run_conformance(b)
+    assert not all(r.passed for r in rows)
+    assert all(r.passed for r in rows if r.graph != "refiner")
+    cli = subprocess.run([sys.executable, "-m", "runtime", "conformance", str(b), "--json", str(tmp_path / "c.json")],
+                         cwd=ROOT, capture_output=True, text=True)
+    assert cli.returncode == 1 and "FAIL" in cli.stdout
+    assert json.loads((tmp_path / "c.json").read_text())["passed"] is False
+
+
+def test_conformance_never_imports_torch(bundle):
+    out, _ = bundle
+    code = ("import sys, runtime; rows = runtime.run_conformance(sys.argv[1]); "
+            "assert all(r.passed for r in rows); print('torch' in sys.modules)")
+    result = subprocess.run([sys.executable, "-c", code, str(out)], cwd=ROOT, capture_output=True, text=True, check=True)
+    assert result.stdout.strip() == "False"
+    cli = subprocess.run([sys.executable, "-m", "runtime", "conformance", str(out)], cwd=ROOT, capture_output=True,
+                         text=True)
+    assert cli.returncode == 0 and "PASS" in cli.stdout
+
+
+def test_failed_parity_leaves_no_bundle(tiny, tmp_path, monkeypatch):
+    import export.bundle as bundle_module
+
+    real = bundle_module.export_graph
+
+    def broken(module, args, inputs, outputs, path):
+        proto = real(module, args, inputs, outputs, path)
+        if Path(path).stem == "classifier":  # scale every weight matrix: the graph no longer matches
+            for init in proto.graph.initializer:
+                w = onnx.numpy_helper.to_array(init)
+                if w.ndim == 2:
+                    init.CopyFrom(onnx.numpy_helper.from_array(w * 1.1, init.name))
+            onnx.save(proto, str(path))
+        return proto
+
+    monkeypatch.setattr(bundle_module, "export_graph", broken)
+    with pytest.raises(ParityError, match="classifier"):
+        write_bundle(tiny, tiny_rig(), tmp_path / "out", log=lambda *_: None)
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_bundle_cli_end_to_end(tmp_path):
+    rig_path = tmp_path / "rig.yaml"
+    calibration.save_rig(tiny_rig(), rig_path, format="kalibr")
+    out = tmp_path / "bundle"
+    result = subprocess.run([sys.executable, "-m", "export", "bundle", "--config", "tiny", "--calibration", str(rig_path),
+                             "--out", str(out), "--recording-frames", "3", "--samples", "8"],
+                            cwd=ROOT, capture_output=True, text=True)
+    assert result.returncode == 0, result.stderr[-2000:]
+    verify = subprocess.run([sys.executable, "-m", "export", "verify", str(out)], cwd=ROOT, capture_output=True, text=True)
+    assert verify.returncode == 0 and verify.stdout.startswith("OK")
