@@ -23,7 +23,7 @@ from sim.dataset import load_dataset
 
 from .checkpoint import load_checkpoint
 from .data import KeypointClips, StereoFrames, scale_pixels
-from .inference import infer_sequence
+from .inference import infer_sequences
 
 SCENARIOS = {
     "normal_light": lambda light, group: light == 0,
@@ -52,8 +52,9 @@ def predict(checkpoint: str | Path, data_root: str | Path, split: str = "heter",
     rows = {k: [] for k in ("joints_3d", "joints_3d_init", "joints_3d_iters", "keypoints_2d", "gt_joints_3d",
                             "gt_joints_2d", "valid_3d", "valid_2d", "sequence")}
     seq_logits, seq_gesture, seq_lighting, seq_group = [], [], [], []
-    for s, seq in enumerate(tqdm(frames.sequences, desc="evaluate", disable=not progress)):
-        out = infer_sequence(model, frames.sequence_frames(s))
+    with tqdm(total=len(frames.sequences), desc="evaluate", disable=not progress) as bar:
+        outputs = infer_sequences(model, [frames.sequence_frames(s) for s in range(len(frames.sequences))], progress=bar)
+    for s, (seq, out) in enumerate(zip(frames.sequences, outputs)):
         unscale = lambda uv: scale_pixels(uv, 1 / sx, 1 / sy)  # noqa: E731 - model px -> sensor px
         rows["joints_3d"].append(out["joints_3d"])
         rows["joints_3d_init"].append(out["joints_3d_init"])

@@ -1,4 +1,8 @@
-"""Frame-by-frame inference over a sequence, as the runtime runs it (gate state fed back)."""
+"""Frame-by-frame inference over sequences, as the runtime runs it (gate state fed back).
+
+Sequences advance in lockstep, several at a time, so that the backbone sees one large
+batch per time step instead of one frame: the same results, far less per-call overhead.
+"""
 from __future__ import annotations
 
 import numpy as np
@@ -10,18 +14,34 @@ KEEP = ("keypoints_2d", "confidence", "joints_3d_init", "joints_3d_iters", "join
 
 
 @torch.no_grad()
-def infer_sequence(model: EgoEVHandPose, frames, batch_frames: int = 1) -> dict[str, np.ndarray]:
-    """frames: a StereoFrames-like dataset restricted to one sequence's items in time order
-    (indexable, each item a dict with lnes and the rig). Returns (F, ...) arrays of KEEP."""
-    model.eval()
-    torch.set_flush_denormal(True)  # the fed-back gate state decays towards denormals (see model/__main__.py)
-    buffer = mask = None
-    out = {k: [] for k in KEEP}
-    for f in range(len(frames)):
-        item = frames[f]
-        rig = [item[k][None] for k in ("K", "dist", "R", "T")]
-        res = model(item["lnes"][None], *rig, buffer, mask)
-        buffer, mask = res["gate_buffer"], res["gate_mask"]
-        for k in KEEP:
-            out[k].append(res[k][0].numpy())
-    return {k: np.stack(v) for k, v in out.items()}
+def infer_sequences(model: EgoEVHandPose, sequences: list, batch: int = 16, progress=None) -> list[dict[str, np.ndarray]]:
+    """sequences: indexable frame lists (e.g. StereoFrames.sequence_frames(s)), each item a dict
+    with lnes (2, 2, H, W) and the rig K, dist, R, T. Returns per sequence (F, ...) arrays of KEEP."""
+    model.eval().to(memory_format=torch.channels_last)  # faster CPU depthwise convolutions
+    torch.set_flush_denormal(True)  # the fed-back gate state decays towards denormals
+    results = [None] * len(sequences)
+    for first in range(0, len(sequences), batch):
+        group = list(range(first, min(first + batch, len(sequences))))
+        length = max(len(sequences[s]) for s in group)
+        buffer = mask = None
+        out = {s: {k: [] for k in KEEP} for s in group}
+        for f in range(length):
+            # A sequence that has ended repeats its last frame; its extra outputs are dropped.
+            items = [sequences[s][min(f, len(sequences[s]) - 1)] for s in group]
+            stacked = {k: torch.stack([it[k] for it in items]) for k in ("lnes", "K", "dist", "R", "T")}
+            res = model(stacked["lnes"], stacked["K"], stacked["dist"], stacked["R"], stacked["T"], buffer, mask)
+            buffer, mask = res["gate_buffer"], res["gate_mask"]
+            for i, s in enumerate(group):
+                if f < len(sequences[s]):
+                    for k in KEEP:
+                        out[s][k].append(res[k][i].numpy())
+        for s in group:
+            results[s] = {k: np.stack(v) for k, v in out[s].items()}
+        if progress is not None:
+            progress.update(len(group))
+    return results
+
+
+def infer_sequence(model: EgoEVHandPose, frames) -> dict[str, np.ndarray]:
+    """One sequence, frame by frame; see infer_sequences."""
+    return infer_sequences(model, [frames], batch=1)[0]

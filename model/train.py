@@ -31,7 +31,7 @@ from .checkpoint import load_checkpoint, read_checkpoint, save_checkpoint
 from .config import CONFIG_DIR, ConfigError, build_dataclass
 from .data import Augment, KeypointClips, StereoFrames, split_hash
 from .egoev import EgoEVHandPose, detect_2d, lift_3d
-from .inference import infer_sequence
+from .inference import infer_sequences
 from .losses import LossWeights, gaussian_heatmaps, heatmap_loss, refinement_loss, segmentation_loss
 
 STAGES = ("pose_2d", "bev", "classifier", "joint")
@@ -114,9 +114,11 @@ def frame_loss(model: EgoEVHandPose, batch: dict, stage: str, tcfg: TrainConfig,
     """The pose losses of a stage on a batch of StereoFrames items."""
     b = batch["lnes"].shape[0]
     flat = lambda x: x.reshape(b * 2, *x.shape[2:])  # noqa: E731 - (B, 2, ...) -> (2B, ...)
+    # Channels-last: PyTorch's CPU depthwise convolutions are several times faster in it.
+    image = lambda x: flat(x).contiguous(memory_format=torch.channels_last)  # noqa: E731
     grad = torch.enable_grad() if stage != "bev" else torch.no_grad()
     with grad:
-        views = detect_2d(model.backbone, flat(batch["lnes"]), flat(batch["gate_buffer"]), flat(batch["gate_mask"]),
+        views = detect_2d(model.backbone, image(batch["lnes"]), image(batch["gate_buffer"]), image(batch["gate_mask"]),
                           model.cfg.softargmax_temperature)
     terms = {}
     total = torch.zeros(())
@@ -185,7 +187,7 @@ class Trainer:
         dataset = load_dataset(data_root)
         self.train_names = dataset.list(tcfg.split, "train")
         self.split_hash = split_hash(self.train_names)
-        self.model = create_model(tcfg.model, seed=tcfg.seed)
+        self.model = create_model(tcfg.model, seed=tcfg.seed).to(memory_format=torch.channels_last)
         augment = Augment(tcfg.polarity_swap, tcfg.window_jitter)
         self.frames = StereoFrames(data_root, self.train_names, self.model.cfg, augment=augment)
         self.plain_frames = StereoFrames(data_root, self.train_names, self.model.cfg, caches=self.frames.sequences)
@@ -219,9 +221,9 @@ class Trainer:
             z = np.load(path)
             keypoints = [z[f"kp{i}"] for i in range(len(self.frames.sequences))]
         else:
-            keypoints = []
-            for s in tqdm(range(len(self.frames.sequences)), desc="cache keypoints", disable=not self.is_main):
-                keypoints.append(infer_sequence(self.model, self.plain_frames.sequence_frames(s))["keypoints_2d_refined"])
+            sequences = [self.plain_frames.sequence_frames(s) for s in range(len(self.frames.sequences))]
+            with tqdm(total=len(sequences), desc="cache keypoints", disable=not self.is_main) as bar:
+                keypoints = [r["keypoints_2d_refined"] for r in infer_sequences(self.model, sequences, progress=bar)]
             if self.is_main:
                 np.savez(path, **{f"kp{i}": k for i, k in enumerate(keypoints)})
         labels = [seq.gesture for seq in self.frames.sequences]

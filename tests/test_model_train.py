@@ -1,0 +1,143 @@
+"""Training: the loss falls, a resumed run equals a straight one, DDP runs, evaluation is exact."""
+import dataclasses
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+import torch
+
+from model.checkpoint import read_checkpoint
+from model.data import StereoFrames
+from model.evaluate import metrics
+from model.train import StageConfig, StageLoss, Trainer, _stack, load_train_config, trainable
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def tiny_config(**stages):
+    cfg = load_train_config("tiny")
+    return dataclasses.replace(cfg, stages=dataclasses.replace(cfg.stages, **stages))
+
+
+def test_training_steps_lower_the_loss_on_a_fixed_batch(tiny_dataset, tmp_path):
+    trainer = Trainer(tiny_config(), tiny_dataset, tmp_path)
+    model = trainer.model
+    batch = _stack([trainer.frames[i] for i in range(4)])
+    for stage in ("pose_2d", "bev"):
+        params = trainable(model, stage)
+        opt = torch.optim.Adam(params, lr=3e-3)
+        net = StageLoss(model, stage, trainer.tcfg)
+        model.train()
+        first = net(batch)[0].item()
+        for _ in range(15):
+            loss, _ = net(batch)
+            opt.zero_grad()
+            loss.backward()
+            opt.step()
+        assert net(batch)[0].item() < 0.8 * first, stage
+
+
+def test_resumed_run_equals_a_straight_run(tiny_dataset, tmp_path):
+    straight = Trainer(tiny_config(pose_2d=StageConfig(4, 1e-3)), tiny_dataset, tmp_path / "a")
+    straight.run_stage("pose_2d", None)
+    first_half = Trainer(tiny_config(pose_2d=StageConfig(2, 1e-3)), tiny_dataset, tmp_path / "b")
+    first_half.run_stage("pose_2d", None)
+    assert read_checkpoint(tmp_path / "b" / "pose_2d.pt")["step"] == 2
+    resumed = Trainer(tiny_config(pose_2d=StageConfig(4, 1e-3)), tiny_dataset, tmp_path / "b")
+    resumed.run_stage("pose_2d", None)
+    a, b = read_checkpoint(tmp_path / "a" / "pose_2d.pt"), read_checkpoint(tmp_path / "b" / "pose_2d.pt")
+    assert a["step"] == b["step"] == 4
+    for k in a["model"]:
+        assert torch.equal(a["model"][k], b["model"][k]), k
+    assert a["split_hash"] == b["split_hash"] and len(a["split_hash"]) == 64
+
+
+def test_all_stages_and_evaluation_cli(tiny_dataset, tmp_path):
+    out = tmp_path / "run"
+    train = subprocess.run([sys.executable, "-m", "model", "train", "--config", "tiny", "--data", str(tiny_dataset),
+                            "--out", str(out), "--export", str(out / "final.pt")],
+                           cwd=ROOT, capture_output=True, text=True)
+    assert train.returncode == 0, train.stderr[-3000:]
+    for stage in ("pose_2d", "bev", "classifier", "joint"):
+        assert read_checkpoint(out / f"{stage}.pt")["stage"] == stage
+    assert read_checkpoint(out / "final.pt")["optimizer"] is None
+    evaluate = subprocess.run([sys.executable, "-m", "model", "evaluate", "--checkpoint", str(out / "final.pt"),
+                               "--data", str(tiny_dataset), "--json", str(tmp_path / "r.json"),
+                               "--plots", str(tmp_path / "plots")], cwd=ROOT, capture_output=True, text=True)
+    assert evaluate.returncode == 0, evaluate.stderr[-3000:]
+    assert "MPJPE per stage" in evaluate.stdout
+    assert sorted(p.name for p in (tmp_path / "plots").iterdir()) == ["confusion.png", "mpjpe_per_stage.png",
+                                                                      "pck_curve.png"]
+
+
+def test_two_process_ddp_steps(tiny_dataset, tmp_path):
+    env = dict(os.environ, OMP_NUM_THREADS="1")
+    result = subprocess.run([sys.executable, "-m", "torch.distributed.run", "--nproc_per_node", "2",
+                             "--master_port", "29517", "-m", "model", "train", "--config", "tiny",
+                             "--data", str(tiny_dataset), "--out", str(tmp_path), "--stages", "pose_2d"],
+                            cwd=ROOT, capture_output=True, text=True, env=env, timeout=300)
+    assert result.returncode == 0, result.stderr[-3000:]
+    assert read_checkpoint(tmp_path / "pose_2d.pt")["step"] == load_train_config("tiny").stages.pose_2d.steps
+
+
+def hand_made_predictions():
+    """Two frames of one sequence, every joint valid; errors chosen to be easy to sum by hand."""
+    gt = np.zeros((2, 42, 3))
+    gt[:, :, 0] = np.arange(42) * 10.0  # joints spread along x
+    gt[:, :, 2] = 400.0
+    pred = gt.copy()
+    pred[0, :, 2] += 10.0  # frame 0: every joint 10 mm too far
+    pred[1, :, 2] += 30.0  # frame 1: 30 mm
+    init = gt.copy()
+    init[:, :, 1] += 60.0  # triangulation 60 mm off everywhere
+    gt2d = np.zeros((2, 2, 42, 2))
+    pred2d = gt2d.copy()
+    pred2d[..., 0] += 3.0
+    pred2d[..., 1] += 4.0  # 5 px off everywhere
+    logits = np.zeros((1, 38))
+    logits[0, 5] = 1.0
+    return {"joints_3d": pred, "joints_3d_init": init, "joints_3d_iters": np.stack([init, pred], 1),
+            "keypoints_2d": pred2d, "gt_joints_3d": gt, "gt_joints_2d": gt2d,
+            "valid_3d": np.ones((2, 42), bool), "valid_2d": np.ones((2, 2, 42), bool), "sequence": np.zeros(2, int),
+            "seq_logits": logits, "seq_gesture": np.array([5]), "seq_lighting": np.array([1]),
+            "seq_group": np.array([2]), "seq_names": np.array(["s"])}
+
+
+def test_metrics_of_a_hand_made_prediction_file():
+    report = metrics(hand_made_predictions())
+    o = report["overall"]
+    assert o["mpjpe_mm"] == pytest.approx(20.0)  # (10 + 30) / 2
+    assert o["init_mpjpe_mm"] == pytest.approx(60.0)
+    assert o["m2d_px"] == pytest.approx(5.0)
+    # PCK is 0 below 10 mm, 0.5 from 10 mm, 1 from 30 mm; trapezoids on 1 mm steps over
+    # 0..50 mm: (0.25 + 19 * 0.5 + 0.75 + 20 * 1) / 50 = 0.61.
+    assert o["pck_auc"] == pytest.approx(0.61, abs=1e-9)
+    assert o["init_pck_auc"] == pytest.approx(0.0)
+    assert o["top1"] == 1.0
+    assert report["mpjpe_per_stage_mm"] == pytest.approx({"initial": 60.0, "iteration_1": 60.0, "iteration_2": 20.0})
+    # A depth offset along the camera axis is a translation: PA-MPJPE removes it.
+    assert o["pa_mpjpe_mm"] == pytest.approx(0.0, abs=1e-6)
+    assert set(report["scenarios"]) == {"low_light", "bimanual_all", "self_occlusion"}
+    assert report["confusion"][5][5] == 1
+
+
+def test_loader_items_match_the_labels(tiny_dataset):
+    from model import create_model
+    from sim.dataset import load_dataset, load_labels
+
+    cfg = create_model("tiny").cfg
+    names = load_dataset(tiny_dataset).list("heter", "train")
+    frames = StereoFrames(tiny_dataset, names[:1], cfg)
+    item = frames[3]
+    labels = load_labels(Path(tiny_dataset) / "sequences" / names[0] / "labels.npz")
+    assert item["lnes"].shape == (2, 2, cfg.input.height, cfg.input.width)
+    assert item["gate_mask"].shape == (2, 1, cfg.input.height // 4, cfg.input.width // 4)
+    np.testing.assert_allclose(item["joints_3d"].numpy(), labels["joints_3d"][3])
+    assert float(item["lnes"].max()) <= 1.0 and float(item["lnes"].max()) > 0
+    # Polarity swap exchanges the ON and OFF channels.
+    from model.data import Augment
+    swapped = StereoFrames(tiny_dataset, names[:1], cfg, augment=Augment(polarity_swap=1.0), caches=frames.sequences)
+    assert torch.equal(swapped[(3, 0)]["lnes"], item["lnes"].flip(1))
