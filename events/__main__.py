@@ -127,14 +127,16 @@ def _format_info(s: dict) -> str:
              f"events:      {s['events']:,}" + (f" ({100 * s['on_fraction']:.1f} % ON)"
                                                  if s['events'] else "")]
     if s["events"]:
-        lines += [f"duration:    {s['duration_s']:.6f} s (t {s['t_first_us']} .. {s['t_last_us']} us)",
+        lines += [f"duration:    {s['duration_s']:.6f} s "
+                  f"(t {s['t_first_us']} .. {s['t_last_us']} us)",
                   f"mean rate:   {s['mean_rate_ev_s'] / 1e6:.3f} Mev/s",
                   f"peak rate:   {s['peak_rate_ev_s'] / 1e6:.3f} Mev/s "
                   f"({s['peak_bin_us']} us bins)"]
     lines.append(f"triggers:    {s['triggers']}")
+    from .formats.common import DecodeStats
+
     st = s["stats"]
-    bad = {k: st[k] for k in ("truncated_bytes", "unknown_words", "orphan_events",
-                              "out_of_bounds", "time_backwards", "non_monotonic") if st[k]}
+    bad = {k: st[k] for k in DecodeStats.ANOMALIES if st[k]}
     if bad:
         lines.append("anomalies:   " + ", ".join(
             f"{k}={v} (first at byte {st['first_offset'].get(k)})" for k, v in bad.items()))
@@ -170,9 +172,9 @@ def _convert(args) -> int:
         out_fmt = _write_format(args.output, args.to)
         rec = read_recording(args.input, args.from_format, resolution=args.resolution)
         if rec.stats.anomalies:
+            where = ", ".join(f"{k} first at byte {v}" for k, v in rec.stats.first_offset.items())
             print(f"warning: {args.input}: {rec.stats.anomalies} anomalies while reading "
-                  f"({ {k: v for k, v in rec.stats.first_offset.items()} }); see "
-                  "'python -m events info'", file=sys.stderr)
+                  f"({where}); see 'python -m events info'", file=sys.stderr)
         triggers = rec.triggers if out_fmt in TRIGGER_FORMATS else None
         if len(rec.triggers) and triggers is None:
             print(f"note: {len(rec.triggers)} external triggers not written: "

@@ -162,7 +162,8 @@ def sensor_stream(n_events: int, rate_mev_s: float = 10.0, width: int = 1280, he
     return EventArray.from_arrays(t[group], x, y0[group], p[group], width, height)
 
 
-def _p50_seconds(f, repeat: int, warmup: int) -> float:
+def _timed(f, repeat: int, warmup: int) -> tuple[float, float]:
+    """(p50, best) seconds of ``repeat`` calls after ``warmup`` untimed ones."""
     for _ in range(warmup):
         f()
     times = []
@@ -170,7 +171,7 @@ def _p50_seconds(f, repeat: int, warmup: int) -> float:
         start = time.perf_counter()
         f()
         times.append(time.perf_counter() - start)
-    return statistics.median(times)
+    return statistics.median(times), min(times)
 
 
 def run_decode(n_events: int = 2_000_000, repeat: int = 5, warmup: int = 1,
@@ -209,12 +210,15 @@ def run_decode(n_events: int = 2_000_000, repeat: int = 5, warmup: int = 1,
                   "duration_s": ev.duration_us * 1e-6, "repeat": repeat, "warmup": warmup,
                   "target_mev_s": DECODE_TARGET_MEV_S,
                   "ours_identical": bool(same(got.t, got.x, got.y, got.p))}
-        result["ours_mev_s"] = len(ev) / _p50_seconds(ours, repeat, warmup) / 1e6
+        p50, best = _timed(ours, repeat, warmup)
+        result["ours_mev_s"], result["ours_best_mev_s"] = len(ev) / p50 / 1e6, len(ev) / best / 1e6
         if evt3_pkg is not None:
             e = theirs()
             result["evt3_version"] = getattr(evt3_pkg, "__version__", "?")
             result["evt3_identical"] = bool(same(e.timestamp, e.x, e.y, e.polarity))
-            result["evt3_mev_s"] = len(ev) / _p50_seconds(theirs, repeat, warmup) / 1e6
+            p50, best = _timed(theirs, repeat, warmup)
+            result["evt3_mev_s"] = len(ev) / p50 / 1e6
+            result["evt3_best_mev_s"] = len(ev) / best / 1e6
             result["ratio_ours_to_evt3"] = result["ours_mev_s"] / result["evt3_mev_s"]
         else:
             result["evt3_version"] = None
@@ -228,10 +232,11 @@ def format_decode_report(d: dict) -> str:
     verdict = "PASS" if d["ours_mev_s"] >= d["target_mev_s"] else "FAIL"
     lines = [f"EVT 3.0 decode: {d['events']} events, {d['bytes_per_event']:.2f} bytes/event, "
              f"p50 of {d['repeat']} runs, target {d['target_mev_s']:.0f} Mev/s:",
-             f"  events (numpy)  {d['ours_mev_s']:7.1f} Mev/s  {verdict}"
-             + ("" if d["ours_identical"] else "  OUTPUT DIFFERS")]
+             f"  events (numpy)  {d['ours_mev_s']:7.1f} Mev/s (best {d['ours_best_mev_s']:.1f})"
+             f"  {verdict}" + ("" if d["ours_identical"] else "  OUTPUT DIFFERS")]
     if d.get("evt3_version"):
-        lines.append(f"  evt3 {d['evt3_version']:<10} {d['evt3_mev_s']:7.1f} Mev/s"
+        lines.append(f"  evt3 {d['evt3_version']:<10} {d['evt3_mev_s']:7.1f} Mev/s "
+                     f"(best {d['evt3_best_mev_s']:.1f})"
                      + ("" if d["evt3_identical"] else "  OUTPUT DIFFERS"))
         lines.append(f"  ratio ours / evt3: {d['ratio_ours_to_evt3']:.2f}")
     else:

@@ -1,16 +1,16 @@
 """Reading and writing event files: the public entry points.
 
-=============== ========================= ======= ======== =========
-format          files                     read    write    triggers
-=============== ========================= ======= ======== =========
-``evt3``        ``.raw`` (EVK4 default)   stream  yes      yes
-``evt2``        ``.raw``                  stream  yes      yes
-``evt21``       ``.raw``                  stream  yes      yes
-``evt21_legacy````.raw`` (IMX636 EVT 2.1) stream  yes      yes
-``dat``         ``.dat``                  stream  yes      no
-``npz``         ``.npz``                  whole   yes      yes
-``csv``         ``.csv``, ``.txt``        whole   yes      no
-=============== ========================= ======= ======== =========
+================ ========================== ======= ======= ========
+format           files                      read    write   triggers
+================ ========================== ======= ======= ========
+``evt3``         ``.raw`` (EVK4 default)    stream  yes     yes
+``evt2``         ``.raw``                   stream  yes     yes
+``evt21``        ``.raw``                   stream  yes     yes
+``evt21_legacy`` ``.raw`` (IMX636 EVT 2.1)  stream  yes     yes
+``dat``          ``.dat``                   stream  yes     no
+``npz``          ``.npz``                   whole   yes     yes
+``csv``          ``.csv``, ``.txt``         whole   yes     no
+================ ========================== ======= ======= ========
 
 The format comes from ``format=``, else the extension (a ``.raw`` file's
 header then says which EVT), else a look at the first bytes.
@@ -38,15 +38,17 @@ truncated last word or record               counted ``truncated_bytes``, bytes i
 unknown word type                           counted ``unknown_words``, skipped
 events before TIME_HIGH / ADDR_Y / base x   counted ``orphan_events``, dropped
 coordinates outside the sensor              counted ``out_of_bounds``, dropped
-TIME_HIGH backwards without a loop          counted ``time_backwards``; the events
-                                            after it count as ``non_monotonic``
+TIME_HIGH backwards without a loop (a loop  counted ``time_backwards``; the events
+is "top of the counter, then near 0")       after it count as ``non_monotonic``
+                                            (DAT: a record whose time goes back)
 events earlier than their predecessors      counted ``non_monotonic``: RAW / DAT
                                             raise them to the running max (a stream
                                             cannot be reordered), npz / CSV sort
 =========================================== =====================================
 
 ``strict=True`` turns the first counted anomaly into an
-:class:`EventFormatError` at its offset.
+:class:`EventFormatError` at its offset. (An unknown ``format=`` name, bad
+``resolution`` or ``chunk_bytes`` is a programming error: plain ValueError.)
 
 Writers (:func:`write_events`) replace the target atomically (temp file in
 the same folder, then ``os.replace``). RAW and DAT keep times modulo their
@@ -192,6 +194,7 @@ class EventReader:
             self._f = path
         self._triggers: list[np.ndarray] = []
         self._table = None
+        self._alloc = None  # where decoded chunks go (read_recording: one growing buffer)
         self._consumed = False
         try:
             self._open(format, _check_resolution(resolution), columns)
@@ -218,7 +221,15 @@ class EventReader:
             self._check_strict()
             return
         header = read_header(f, path)
-        named = raw_format(header, path) if fmt != "dat" else None
+        named = None
+        if fmt != "dat":
+            try:
+                named = raw_format(header, path)
+            except EventFormatError:
+                if fmt == "raw":
+                    raise
+                # The caller named the format: an unknown tag in the header
+                # does not stop them reading the data.
         if fmt == "raw":
             if named is None:
                 if header.end == 0:
@@ -323,10 +334,11 @@ class EventReader:
         dec = self._decoder
         rows, trig = dec.decode(data, offset, self.stats)
         t, y, x, p, mask = self._filter.apply(offset, dec.word_bytes, *rows,
-                                              mask_bits=dec.mask_bits)
-        t, x, y, p = expand_rows(t, y, x, p, mask, dec.mask_bits)
+                                              mask_bits=dec.mask_bits,
+                                              t_sorted=getattr(dec, "t_sorted", False))
+        t, x, y, p = expand_rows(t, y, x, p, mask, dec.mask_bits, self._alloc)
         if self._base:
-            t = t + self._base
+            t += self._base
         self.stats.events += len(t)
         if trig is not None:
             self._add_triggers(offset, dec.word_bytes, *trig)
@@ -357,21 +369,23 @@ class EventReader:
         if isinstance(dt_us, bool) or not isinstance(dt_us, (int, np.integer)) or dt_us <= 0:
             raise ValueError(f"dt_us must be a positive int (microseconds), got {dt_us!r}")
         dt_us = int(dt_us)
-        pending, t_end = None, None
+        parts, t_end = [], None  # events not yet in a window (joined lazily: no quadratic copy)
         for chunk in self:
             if t_end is None:
                 t_end = (int(chunk.t[0]) if start is None else int(start)) + dt_us
-            pending = chunk if pending is None else concatenate([pending, chunk])
-            last = int(pending.t[-1])
+            parts.append(chunk)
+            last = int(chunk.t[-1])
             if last < t_end:
                 continue
+            pending = concatenate(parts) if len(parts) > 1 else parts[0]
             ends = t_end + dt_us * np.arange((last - t_end) // dt_us + 1, dtype=np.int64)
             cuts = np.searchsorted(pending.t, ends, side="left")
             lo = int(np.searchsorted(pending.t, t_end - dt_us, side="left"))
             for end, cut in zip(ends.tolist(), cuts.tolist()):
                 yield end, pending[lo:cut]
                 lo = cut
-            pending, t_end = pending[lo:], int(ends[-1]) + dt_us
+            parts, t_end = [pending[lo:]], int(ends[-1]) + dt_us
+        pending = concatenate(parts) if len(parts) > 1 else parts[0] if parts else None
         if pending is not None and len(pending):  # the file ended: flush the rest
             lo = int(np.searchsorted(pending.t, t_end - dt_us, side="left"))
             while lo < len(pending):
@@ -386,15 +400,16 @@ def _ro(a: np.ndarray) -> np.ndarray:
 
 
 class _Columns:
-    """Growable t / x / y / p buffers that decoded chunks are copied into.
+    """Growable t / x / y / p buffers that a whole-file read decodes into.
 
-    Why not collect the chunks and concatenate: every retained chunk is
-    fresh memory (page faults, cold caches) and is copied once more at the
-    end; copying each chunk into one large buffer right away lets the
-    decoder reuse warm memory for the next chunk (measured 10-20 % faster
-    whole-file decoding). The buffers start at an estimate and double when
-    it is exceeded; pages past the end are never touched, so an
-    over-estimate costs address space, not memory.
+    :meth:`alloc` hands out the next ``n`` slots of each buffer; the decoder
+    writes the chunk's events there directly (``np.take(..., out=...)``).
+    Why not collect the chunks and concatenate: each retained chunk would be
+    fresh memory (page faults, cold caches) copied once more at the end;
+    writing into one buffer lets the decoder's temporaries reuse warm memory
+    (measured 10-20 % faster whole-file decoding). The buffers start at an
+    estimate and double when it is exceeded; pages past the end are never
+    touched, so an over-estimate costs address space, not memory.
     """
 
     def __init__(self, capacity: int):
@@ -402,17 +417,16 @@ class _Columns:
         self.cols = [np.empty(max(capacity, 1024), d)
                      for d in (np.int64, np.uint16, np.uint16, np.int8)]
 
-    def append(self, ev: EventArray) -> None:
-        m = len(ev)
+    def alloc(self, m: int):
         if self.n + m > len(self.cols[0]):
             size = max(2 * len(self.cols[0]), self.n + m)
             grown = [np.empty(size, a.dtype) for a in self.cols]
             for g, a in zip(grown, self.cols):
                 g[:self.n] = a[:self.n]
             self.cols = grown
-        for a, field in zip(self.cols, (ev.t, ev.x, ev.y, ev.p)):
-            a[self.n:self.n + m] = field
+        views = tuple(a[self.n:self.n + m] for a in self.cols)
         self.n += m
+        return views
 
     def events(self, width: int, height: int) -> EventArray:
         return EventArray._trusted(*(_ro(a[:self.n]) for a in self.cols), width, height)
@@ -434,9 +448,13 @@ def read_recording(path, format: str | None = None, *, resolution=None, strict: 
             events = r._table
             list(r)  # marks the reader consumed
         else:
-            out = _Columns(int(_remaining_bytes(r._f) * r._decoder.events_per_byte))
-            for chunk in r:
-                out.append(chunk)
+            # Capped so that a huge file cannot ask for more address space
+            # than a small device allows up front; past the cap it grows.
+            guess = int(_remaining_bytes(r._f) * r._decoder.events_per_byte)
+            out = _Columns(min(guess, 1 << 26))
+            r._alloc = out.alloc
+            for _ in r:  # each chunk is a view of out's buffers
+                pass
             events = out.events(r.width, r.height)
         return Recording(events, r.triggers, r.header, r.format, r.stats)
 

@@ -12,7 +12,6 @@ interrupted export leaves no half bundle.
 """
 from __future__ import annotations
 
-import hashlib
 import json
 import os
 import platform
@@ -31,7 +30,7 @@ from model.checkpoint import file_sha256
 from model.egoev import EgoEVHandPose
 
 from .graphs import OPSET, graph_specs, export_graph
-from .parity import (OutputParity, ParityError, compare, format_parity, onnx_session, output_tolerance,
+from .parity import (ParityError, compare, format_parity, onnx_session, output_tolerance,
                      parity_inputs, run_onnx, run_torch)
 
 SCHEMA_VERSION = 1

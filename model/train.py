@@ -9,9 +9,7 @@ share of every batch and gradients are averaged by DistributedDataParallel (gloo
 """
 from __future__ import annotations
 
-import dataclasses
 import os
-import time
 from dataclasses import dataclass, field
 from pathlib import Path
 

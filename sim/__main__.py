@@ -68,6 +68,10 @@ def _cmd_generate(args) -> int:
             changes["fps"] = args.fps
         if args.no_noise:
             changes["noise"] = False
+        if args.max_step_us is not None:
+            if args.max_step_us < 1:
+                raise argparse.ArgumentTypeError("--max-step-us must be >= 1")
+            changes["max_step_us"] = args.max_step_us
         settings = dataclasses.replace(settings, **changes)
         if settings.duration_s <= 0 or settings.fps <= 0:
             raise argparse.ArgumentTypeError("duration and fps must be positive")
@@ -169,6 +173,9 @@ def main(argv=None) -> int:
                    "scaled to --resolution")
     g.add_argument("--workers", type=int, default=2, help="processes (default 2)")
     g.add_argument("--no-noise", action="store_true", help="no noise events or hot pixels")
+    g.add_argument("--max-step-us", type=int,
+                   help="longest render step when nothing moves (default 2000; steps are "
+                        "always short enough that nothing moves more than 0.5 px)")
     g.add_argument("--no-progress", action="store_true")
     g.set_defaults(fn=_cmd_generate)
     i = sub.add_parser("info", help="summarise a dataset")

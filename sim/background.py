@@ -32,7 +32,7 @@ class Background:
 
 
 def make_background(rng: np.random.Generator, rig: StereoRig, depth_mm: float | None = None,
-                    lo: int = 40, hi: int = 140) -> Background:
+                    lo: int = 45, hi: int = 130) -> Background:
     """Draw a background texture for a rig's field of view (with margin for head turns).
 
     Texel size follows the image scale at the plane's depth (about 1.5 texels per pixel),

@@ -28,7 +28,7 @@ import sys
 import tempfile
 import time
 import zipfile
-from collections.abc import Iterable, Sequence
+from collections.abc import Iterable
 from pathlib import Path
 
 import numpy as np
@@ -144,7 +144,7 @@ def sequence_specs(participants: Iterable[int], gestures: Iterable[int], reps: I
     return sorted(out, key=lambda s: s.name)
 
 
-def make_splits(specs: Sequence[SequenceSpec]) -> dict[str, dict]:
+def make_splits(specs: list[SequenceSpec]) -> dict[str, dict]:
     """HETER (participants 1, 2, 9 test) and HOMO (repetitions 0-2 train) splits."""
     heter = {"test_participants": list(HETER_TEST_PARTICIPANTS),
              "train": [s.name for s in specs if s.participant not in HETER_TEST_PARTICIPANTS],

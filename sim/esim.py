@@ -82,7 +82,7 @@ class Sensor:
     refractory_us: int
 
 
-def make_sensor(width: int, height: int, seed, c_mean: float = 0.3, c_sigma: float = 0.035,
+def make_sensor(width: int, height: int, seed, c_mean: float = 0.35, c_sigma: float = 0.04,
                 hot_fraction: float = 2e-4, refractory_us: int = 100) -> Sensor:
     """Draw a sensor: per-pixel thresholds ~ N(c_mean, c_sigma) clipped to
     [0.4, 2] c_mean, and ``hot_fraction`` of the pixels hot (at least one when > 0)."""
@@ -110,16 +110,12 @@ class EventSimulator:
                  rng: np.random.Generator):
         self.sensor, self.lighting, self.rng = sensor, lighting, rng
         self.lut = lighting.log_lut()
-        self._c_on2 = sensor.c_on
-        self._neg_c_off2 = -sensor.c_off
-        self.c_on = self._c_on2.reshape(-1)
-        self.neg_c_off = self._neg_c_off2.reshape(-1)
-        # 2-D state with flat views of the same memory (fancy indexing uses the flat ones).
-        self._L2 = self._log(image0)
-        self.L = self._L2.reshape(-1)
-        u = rng.uniform(-0.5, 0.5, self._L2.shape).astype(np.float32)
-        self._ref2 = self._L2 + u * np.where(u > 0, self._c_on2, -self._neg_c_off2)
-        self.ref = self._ref2.reshape(-1)
+        # Flat per-pixel state: threshold maps, log intensity at the last step, reference.
+        self.c_on = sensor.c_on.reshape(-1)
+        self.neg_c_off = -sensor.c_off.reshape(-1)
+        self.L = self._log(image0).reshape(-1)
+        u = rng.uniform(-0.5, 0.5, self.L.shape).astype(np.float32)
+        self.ref = self.L + u * np.where(u > 0, self.c_on, -self.neg_c_off)
         self.t_last = np.full(self.L.shape, np.iinfo(np.int64).min // 2, dtype=np.int64)
         self._prev = np.array(image0, dtype=np.uint8)
         self._prev_flat = self._prev.reshape(-1)

@@ -124,8 +124,8 @@ def _make_participants() -> tuple[Participant, ...]:
             phalanx_scale=tuple(tuple(float(v) for v in row)
                                 for row in rng.normal(1.0, 0.04, (5, 3)).clip(0.9, 1.1)),
             palm_width=float(rng.uniform(0.93, 1.07)),
-            skin=float(rng.uniform(0.55, 0.92)),
-            sleeve=float(rng.uniform(0.15, 0.8)),
+            skin=float(rng.uniform(0.5, 0.85)),
+            sleeve=float(rng.uniform(0.15, 0.7)),
             speed=float(rng.uniform(0.8, 1.25)),
             amplitude=float(rng.uniform(0.85, 1.15)),
             rest_offset=tuple(float(v) for v in rng.normal(0.0, [12.0, 12.0, 30.0])),

@@ -220,8 +220,8 @@ def _thumbs_up(u, a):
 
 
 def _wave_pose(u, a):
-    s = osc(u, 2.5) * ease(u, 0.0, 0.1) * (1 - ease(u, 0.9, 1.0))
-    d_e = _vec(0, 0, 28 * a * s, 0)
+    s = osc(u, 2.0) * ease(u, 0.0, 0.1) * (1 - ease(u, 0.9, 1.0))
+    d_e = _vec(0, 0, 24 * a * s, 0)
     d = _vec(20 * a * s, -40 * ease(u, 0, 0.1), 0)
     return _pose(u, euler=[0, 5, -5, 0], fingers=_fingers(u, "open"), d_pos=d, d_euler=d_e)
 

@@ -176,7 +176,6 @@ def view_geometry(parts: Parts, cam: Camera, skin: float, sleeve: float) -> View
 def _parts_to_draw(vg: ViewGeometry, s: int, hands_only: bool) -> list[int]:
     """Part indices of step ``s`` far to near, without the invalid ones and without the
     metacarpals: those lie inside the palm's hull, which covers them in every view."""
-    n_cap = vg.polys.shape[1]
     ok = np.concatenate([vg.cap_valid[s] & vg.drawn, vg.palm_valid[s]])
     if hands_only:
         ok &= vg.is_hand

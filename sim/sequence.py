@@ -6,7 +6,9 @@ Timeline of a sequence of ``duration_s``:
    functions of time. They are sampled on a 500 us grid to find how fast things move
    in the images (joints in both views, and the background under head rotation).
 2. Render steps are placed so that nothing moves more than ``px_per_step`` (0.5 px)
-   between two steps, at most ``max_step_us`` (1 ms) apart, and on every frame time.
+   between two steps, at most ``max_step_us`` (2 ms) apart, and on every frame time. So
+   steps are sub-millisecond whenever anything moves faster than 250 px/s; a still
+   scene needs no finer steps, the interpolation being exact for it.
    Between steps the event simulator interpolates log intensity linearly.
 3. Each step renders both views (background, then the hands far to near) and feeds the
    two event simulators; frame times also draw the hand masks.
@@ -61,8 +63,8 @@ class SimSettings:
     duration_s: float = 1.2
     px_per_step: float = 0.5
     max_step_us: int = 2000
-    c_mean: float = 0.3
-    c_sigma: float = 0.035
+    c_mean: float = 0.35
+    c_sigma: float = 0.04
     refractory_us: int = 100
     hot_fraction: float = 2e-4
     noise: bool = True

@@ -177,3 +177,13 @@ def test_bench_can_skip_decode(capsys):
     assert main(["bench", "--events", "2000", "--repeat", "1", "--warmup", "0",
                  "--decode-events", "0", "--json"]) == 0
     assert "decode" not in json.loads(capsys.readouterr().out)
+
+
+def test_convert_warns_about_anomalies_in_the_input(tmp_path, capsys):
+    src = tmp_path / "bad.raw"
+    words = np.array([0x8000, 0x6000 | 1, 0x0000, 0x2000 | 3, 0x1111, 0x2000 | 4], "<u2")
+    src.write_bytes(b"% evt 3.0\n% geometry 8x8\n" + words.tobytes())
+    assert main(["convert", str(src), str(tmp_path / "ok.npz")]) == 0
+    err = capsys.readouterr().err
+    assert "1 anomalies" in err and "unknown_words first at byte 33" in err
+    assert read_recording(tmp_path / "ok.npz").events.x.tolist() == [3, 4]

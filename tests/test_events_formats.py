@@ -282,6 +282,14 @@ def test_format_keyword_overrides_and_reads_headerless_data():
     assert rec.header == {}
 
 
+def test_explicit_format_reads_past_an_unknown_header_tag():
+    data = raw_file(b"% format EVT4;height=480;width=640\n% end\n", EVT3_WORDS)
+    with pytest.raises(EventFormatError, match="unknown RAW format 'EVT4'"):
+        events.decode_bytes(data, name="a.raw")
+    rec = events.decode_bytes(data, "evt3", name="a.raw", resolution=(640, 480))
+    assert rec.format == "evt3" and rec.events.x.tolist() == [3]
+
+
 def test_format_names_and_aliases():
     assert normalize_format("EVT3.0") == "evt3"
     assert normalize_format("evt 2.1") == "evt21"
@@ -340,6 +348,16 @@ def test_writes_are_atomic(tmp_path, monkeypatch):
     umask = os.umask(0)
     os.umask(umask)
     assert path.stat().st_mode & 0o777 == 0o666 & ~umask  # a normal file, not mkstemp's 0600
+
+
+def test_pinned_date_gives_byte_identical_files(tmp_path):
+    ev = sensor_like(100)
+    for ext, fmt in ((".raw", "evt3"), (".dat", "dat")):
+        a, b = tmp_path / f"a{ext}", tmp_path / f"b{ext}"
+        write_events(a, ev, format=fmt, header={"date": "2024-01-02 03:04:05"})
+        write_events(b, ev, format=fmt, header={"Date": "2024-01-02 03:04:05"})
+        assert a.read_bytes() == b.read_bytes()
+        assert b"2024-01-02 03:04:05" in a.read_bytes()[:200]
 
 
 def test_extra_header_lines(tmp_path):

@@ -137,9 +137,10 @@ def test_evt3_time_loop_many_times_over(tmp_path):
     assert ev.duration_us > 9 * LOOP
 
 
-def test_windows_are_consecutive_and_match_iter_windows(encoded):
+# Many windows per chunk; many chunks per window.
+@pytest.mark.parametrize("dt", [33_000, 20_000_000])
+def test_windows_are_consecutive_and_match_iter_windows(encoded, dt):
     ev, _, files = encoded
-    dt = 33_000
     got = list(EventReader(io.BytesIO(files["evt3"]), chunk_bytes=5000,
                            format="evt3").windows(dt))
     ref = list(ev.iter_windows(dt))
@@ -222,3 +223,12 @@ def test_property_round_trip_any_events_any_chunks(data):
         got = list(r)
     assert same(events.concatenate(got) if got else EventArray.empty(2048, 8), ev)
     assert r.stats.anomalies == 0
+
+
+def test_whole_file_read_grows_past_its_first_guess(encoded, monkeypatch):
+    ev, _, files = encoded
+    from events.formats.evt3 import Evt3Decoder
+    monkeypatch.setattr(Evt3Decoder, "events_per_byte", 1e-6)  # first buffer: 1024 events
+    rec = events.decode_bytes(files["evt3"], chunk_bytes=3000)
+    assert len(ev) > 4 * 1024
+    assert same(rec.events, ev)

@@ -17,7 +17,6 @@ from export.parity import ParityError, compare, onnx_session, parity_inputs, run
 from export.recording import load_recording
 from export.verify import BundleError, verify_bundle
 from model import create_model
-from model.bench import forward_backward  # noqa: F401 - keeps the model import path exercised
 from model.geometry import example_rig
 from runtime.conformance import run_conformance
 

@@ -1,6 +1,5 @@
 """The EgoEV-HandPose reference model: shapes, gradients, determinism, configs, counts."""
 import ast
-import dataclasses
 import json
 import subprocess
 import sys
@@ -9,7 +8,6 @@ from pathlib import Path
 import numpy as np
 import pytest
 import torch
-import torch.nn.functional as F
 
 from model import ConfigError, config_from_dict, create_model, load_config
 from model.bench import forward_backward, stereo_batch

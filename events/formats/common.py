@@ -9,8 +9,8 @@ the pixels it covers (bit i = pixel ``x + i``; a single event has mask 1).
 :class:`DecodeStats`, and :func:`expand_rows` turns the rest into events.
 
 Unknown decoder state (no TIME_HIGH / ADDR_Y / VECT_BASE_X seen yet) is
-carried as a negative sentinel, so "orphan" rows are simply rows with a
-negative field and need no separate bookkeeping.
+carried as a sentinel (negative time, :data:`UNSET` coordinate), so
+"orphan" rows need no separate bookkeeping.
 """
 
 from __future__ import annotations
@@ -22,7 +22,8 @@ import numpy as np
 
 __all__ = [
     "EventFormatError", "DecodeStats", "TRIGGER_DTYPE", "empty_triggers", "make_triggers",
-    "UNKNOWN", "UNSET", "arange", "unwrap_time_high", "time_high_schedule", "RowFilter", "expand_rows",
+    "UNKNOWN", "UNSET", "arange", "unwrap_time_high", "time_high_schedule", "RowFilter",
+    "expand_rows",
 ]
 
 #: Sentinel for "time / base x not known yet" in int64 state; large enough
@@ -158,8 +159,10 @@ def unwrap_time_high(raw: np.ndarray, bits: int, tolerance: int, prev_raw: int, 
     ``tolerance`` ticks: a real wrap shows up as "top of the range, then
     near 0". Any other decrease is a glitch ("backwards without a loop"): it
     is applied as is (the clamp downstream keeps the output sorted) and
-    counted. A half-range rule would turn a single flipped high bit into a
-    permanent 16.8 s (EVT 3.0) jump; this rule confines it to one period.
+    counted. Why not "any drop of more than half the range is a loop": a
+    single flipped high bit would then shift the rest of the recording by a
+    whole period (16.8 s in EVT 3.0); this rule limits the damage to the
+    events until time catches up again.
 
     prev_raw: the last value of the previous chunk, or -1 if none yet;
     loops: wraps so far. Returns ``(absolute values, loops after the run,
@@ -221,8 +224,14 @@ class RowFilter:
     def __init__(self, width: int, height: int, stats: DecodeStats):
         self.width, self.height, self.stats = width, height, stats
         self.last_t = -1  # running maximum of the times output so far
+        # Limits for the quick check: UNSET must fail it even on a 65536-wide
+        # sensor (no stream format has a pixel 65535, so this loses nothing).
+        self._xlim, self._ylim = min(width, UNSET), min(height, UNSET)
 
-    def apply(self, offset: int, word_bytes: int, pos, t, y, x, p, mask=None, mask_bits=1):
+    def apply(self, offset: int, word_bytes: int, pos, t, y, x, p, mask=None, mask_bits=1,
+              t_sorted=False):
+        """Filtered ``(t, y, x, p, mask)``. ``t_sorted``: the decoder knows
+        that ``t`` is non-decreasing (only its start is then checked)."""
         stats = self.stats
         cols = [pos, t, y, x, p, mask]
 
@@ -237,7 +246,7 @@ class RowFilter:
                 keep = np.flatnonzero(~bad)
                 cols[:] = [None if a is None else np.take(a, keep) for a in cols]
 
-        if len(t) and (t[0] < 0 or y.max() >= self.height or x.max() >= self.width):
+        if len(t) and (t[0] < 0 or y.max() >= self._ylim or x.max() >= self._xlim):
             drop((cols[1] < 0) | (cols[2] == UNSET) | (cols[3] == UNSET), "orphan_events")
             drop((cols[2] >= self.height) | (cols[3] >= self.width), "out_of_bounds")
         pos, t, y, x, p, mask = cols
@@ -245,7 +254,7 @@ class RowFilter:
             # A vector may run past the right edge: clear the bits beyond it.
             near = np.flatnonzero(x > self.width - mask_bits)
             if len(near):
-                room = (self.width - x[near]).astype(mask.dtype)
+                room = (self.width - x[near].astype(np.int64)).astype(mask.dtype)
                 lost = mask[near] >> room
                 over = lost != 0
                 if over.any():
@@ -253,10 +262,11 @@ class RowFilter:
                                offset + word_bytes * int(pos[near[np.argmax(over)]]))
                     mask = mask.copy()
                     mask[near] &= (np.ones(1, mask.dtype) << room) - np.ones(1, mask.dtype)
+                    cols[5] = mask
         if len(t):
             # Output must be sorted, and a stream cannot be reordered: raise
             # late events to the running maximum.
-            if t[0] < self.last_t or (t[1:] < t[:-1]).any():
+            if t[0] < self.last_t or (not t_sorted and (t[1:] < t[:-1]).any()):
                 run = np.maximum.accumulate(t)
                 np.maximum(run, self.last_t, out=run)
                 idx = np.flatnonzero(run != t)
@@ -282,9 +292,15 @@ def _bit_lut(width: int):
     return _BIT_LUT[width]
 
 
-def expand_rows(t, y, x, p, mask=None, mask_bits=1):
+def _fresh(n: int):
+    return (np.empty(n, np.int64), np.empty(n, np.uint16), np.empty(n, np.uint16),
+            np.empty(n, np.int8))
+
+
+def expand_rows(t, y, x, p, mask=None, mask_bits=1, alloc=None):
     """Events of the filtered rows: four arrays (int64 t, uint16 x, uint16 y,
-    int8 p).
+    int8 p), written into ``alloc(n)``'s four arrays of length n when given
+    (so a whole-file read can decode straight into its result buffers).
 
     Without masks each row is one event. With masks each row yields one event
     per set bit, at ``x + bit``, bits ascending, sharing the row's t, y and p.
@@ -300,16 +316,25 @@ def expand_rows(t, y, x, p, mask=None, mask_bits=1):
         t, y, p, x = (np.repeat(a, 2) for a in (t, y, p, x))
         x[1::2] += 16  # no wrap: the filter cleared every bit beyond the sensor
         mask_bits = 16
-    if mask is None or not len(mask) or (mask == 1).all():
-        return t, x, y, p
-    counts = np.bitwise_count(mask).astype(np.intp)
-    total = int(counts.sum())
+    counts = None if mask is None else np.bitwise_count(mask).astype(np.intp)
+    total = len(t) if counts is None else int(counts.sum())
+    if counts is None or (total == len(mask) and not (mask > 1).any()):  # one event per row
+        if alloc is None:
+            return t, x, y, p
+        out = alloc(len(t))
+        for o, a in zip(out, (t, x, y, p)):
+            o[:] = a
+        return out
+    ot, ox, oy, op = (alloc or _fresh)(total)
     row = np.repeat(arange(len(mask)), counts)
     flat, start = _bit_lut(12 if mask_bits <= 12 else 16)
     first = np.cumsum(counts)
     first -= counts                                  # index of each row's first event
     k = np.take(np.take(start, mask.astype(np.intp)) - first, row)
     k += arange(total)                               # table start + rank within the row
-    xs = np.take(x, row)
-    xs += np.take(flat, k)
-    return np.take(t, row), xs, np.take(y, row), np.take(p, row)
+    np.take(x, row, out=ox)
+    ox += np.take(flat, k)
+    np.take(t, row, out=ot)
+    np.take(y, row, out=oy)
+    np.take(p, row, out=op)
+    return ot, ox, oy, op

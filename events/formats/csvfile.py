@@ -11,8 +11,8 @@ Read by :func:`read_csv`: lines starting with ``#`` or ``%`` are comments
 lines are skipped; the delimiter is ``,`` if the first data line has one,
 else whitespace. A first line naming the columns (``t``/``ts``/``timestamp``,
 ``x``, ``y``, ``p``/``polarity``, any order, extra columns ignored) sets the
-order; without one the order is ``t,x,y,p`` unless the caller passes
-``columns`` (e.g. ``"x,y,p,t"``, the Metavision CSV order). t is integer
+order; without one the order is ``t,x,y,p``. A ``columns`` argument (e.g.
+``"x,y,p,t"``, the Metavision CSV order) wins over both. t is integer
 microseconds; p > 0 is ON (so 0/1 and -1/+1 both work). A line that does not
 parse raises :class:`EventFormatError` at its byte offset.
 """

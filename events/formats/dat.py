@@ -48,7 +48,8 @@ class DatDecoder:
         t, loops, back = unwrap_time_high(raw, 32, WRAP_TOLERANCE, self.prev, self.loops)
         stats.time_loops += loops - self.loops
         if back.any():
-            stats.note("time_backwards", int(back.sum()), offset + RECORD_BYTES * int(np.argmax(back)))
+            stats.note("time_backwards", int(back.sum()),
+                       offset + RECORD_BYTES * int(np.argmax(back)))
         if len(raw):
             self.prev, self.loops = int(raw[-1]), loops
         pos = np.arange(len(rec), dtype=np.int64)

@@ -25,7 +25,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .common import UNKNOWN, DecodeStats, time_high_schedule, unwrap_time_high
+from .common import UNKNOWN, DecodeStats, arange, time_high_schedule, unwrap_time_high
 
 __all__ = ["Evt2Decoder", "Evt21Decoder", "encode_evt2", "encode_evt21", "LOOP_TOLERANCE"]
 
@@ -72,7 +72,9 @@ class _Evt2Family:
             high = raw
         high_ext = np.concatenate(([self.high], high))
         self.high = int(high_ext[-1])
-        count = np.cumsum(is_high.astype(np.intp))
+        # TIME_HIGH words seen at each word (index into high_ext): one run per
+        # TIME_HIGH, cheaper than a cumsum over every word since they are sparse.
+        count = np.repeat(arange(len(hpos) + 1), np.diff(hpos, prepend=0, append=len(half)))
 
         pos = np.flatnonzero(typ <= 1)
         cw = np.take(half, pos)

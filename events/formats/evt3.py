@@ -18,13 +18,20 @@ TIME_HIGH below the previous one is a loop when the counter went over the
 top, see :func:`~events.formats.common.unwrap_time_high`
 (:data:`LOOP_TOLERANCE` ticks of 4096 us).
 
-Decoding, per chunk, with no Python loop over words: the decoder state that
-each event word sees (time, y, base x, polarity) is the value set by the
-last state word before it, found with cumulative sums (``cumsum`` of "is a
-TIME word" gives each word the index of its time word; the carried state of
-the previous chunk sits at index 0), see :meth:`Evt3Decoder.decode`. The
+Decoding, per chunk, with no Python loop over words (:meth:`Evt3Decoder.decode`):
+every event word (ADDR_X, VECT_12, VECT_8; VECT_BASE_X rides along as an
+empty row) sees the state set by the last state word before it. Splitting
+the words into x words and state words, the k-th x word at position
+``pos[k]`` has ``pos[k] - k`` state words before it; the time and y in force
+after each count of state words come from forward fills over the (few)
+state words: ``np.repeat`` of each TIME word's time over its run, and
+"state words before minus time words before" as the ADDR_Y index. The
 vector base is the last VECT_BASE_X plus the advances (12 or 8) of the
-vector words since then, a difference of cumulative sums over the x words.
+vector words since then, a difference of cumulative sums over the vector
+words. The state of the previous chunk sits at index 0 of every table, so
+chunks may split the stream anywhere. The rows then go through
+:class:`~events.formats.common.RowFilter` and
+:func:`~events.formats.common.expand_rows`.
 """
 
 from __future__ import annotations
@@ -64,6 +71,7 @@ class Evt3Decoder:
         self.y = UNSET        # y of the last ADDR_Y
         self.base = UNKNOWN   # vector base x, advanced past the vectors seen
         self.pol = 0          # polarity of the last VECT_BASE_X
+        self.t_sorted = False  # whether the last decode's row times are non-decreasing
 
     def decode(self, data, offset: int, stats: DecodeStats):
         """Decode the words of ``data`` (a multiple of 2 bytes) that start at
@@ -82,15 +90,20 @@ class Evt3Decoder:
         """
         w = np.frombuffer(data, "<u2")
         stats.words += len(w)
-        is_x = ((w >> 12) - np.uint16(2)) <= 3  # types 2..5 (uint16 wraps below 2)
+        is_x = (w - np.uint16(0x2000)) < 0x4000  # types 2..5: 0x2000 <= w < 0x6000
         pos = np.flatnonzero(is_x)
         spos = np.flatnonzero(~is_x)
         sw = np.take(w, spos)
         styp = sw >> 12
-        is_y, is_time, is_trig = styp == 0, (styp == _TIME_LOW) | (styp == _TIME_HIGH), styp == _TRIGGER
-        n_other = int(np.count_nonzero(styp == 0x7)) + int(np.count_nonzero(styp >= 0xE))
-        stats.other_words += n_other
-        n_known = n_other + sum(int(np.count_nonzero(m)) for m in (is_y, is_time, is_trig))
+        is_y, is_trig = styp == 0, styp == _TRIGGER
+        is_time = (styp == _TIME_LOW) | (styp == _TIME_HIGH)
+        n_trig = int(np.count_nonzero(is_trig))
+        n_known = int(np.count_nonzero(is_y)) + int(np.count_nonzero(is_time)) + n_trig
+        n_other = 0
+        if n_known < len(sw):  # OTHERS / CONTINUED words, or unknown types
+            n_other = int(np.count_nonzero(styp == 0x7)) + int(np.count_nonzero(styp >= 0xE))
+            stats.other_words += n_other
+            n_known += n_other
         if n_known < len(sw):
             unknown = np.isin(styp, _UNKNOWN_TYPES)
             stats.note("unknown_words", len(sw) - n_known,
@@ -104,7 +117,7 @@ class Evt3Decoder:
         t_ext, time_count = self._times(sw, spos, is_time, offset, stats)
         tc = np.take(time_count, before)
         y_ext = self._y_values(sw, is_y)
-        if n_known == len(sw) and not n_other and not is_trig.any():
+        if n_known == len(sw) and not n_other and not n_trig:
             yc = before - tc
         else:
             y_count = np.zeros(len(sw) + 1, np.intp)
@@ -112,10 +125,12 @@ class Evt3Decoder:
             yc = np.take(y_count, before)
         t = np.take(t_ext, tc)
         y = np.take(y_ext, yc)
+        # Rows take their times from t_ext in order: sorted whenever t_ext is.
+        self.t_sorted = bool(len(t_ext) < 2 or (t_ext[1:] >= t_ext[:-1]).all())
         x, p, mask = self._xwords(np.take(w, pos))
 
         triggers = None
-        if is_trig.any():
+        if n_trig:
             tp = np.flatnonzero(is_trig)
             tw = np.take(sw, tp)
             triggers = (np.take(spos, tp), np.take(t_ext, np.take(time_count, tp)),
@@ -150,26 +165,29 @@ class Evt3Decoder:
         else:
             high = raw
         high_ext = np.concatenate(([self.high], high))
-        high_at = np.take(high_ext, np.cumsum(is_high.astype(np.intp)))
+        # High part in force at each time word: the value of the last
+        # TIME_HIGH at or before it (index 0: carried in), one run per TIME_HIGH.
+        high_at = np.repeat(high_ext, np.diff(hp, prepend=0, append=len(tw)))
         # TIME_HIGH restarts the low bits at 0 (as the vendor's decoder does);
         # TIME_LOW keeps the high part.
         t_ext = np.empty(len(tw) + 1, np.int64)
         t_ext[0] = self.t
         t_ext[1:] = (high_at << 12) + (tw & 0xFFF) * ~is_high
         self.t, self.high = int(t_ext[-1]), int(high_ext[-1])
-        count = np.zeros(len(sw) + 1, np.intp)
-        np.cumsum(is_time.astype(np.intp), out=count[1:])
-        return t_ext, count
+        # count[j] = time words among the first j state words. Time words are
+        # sparse, so repeating each index over its run is ~3x faster than a
+        # cumsum over all state words.
+        runs = np.diff(tp, prepend=-1, append=len(sw))
+        return t_ext, np.repeat(arange(len(tp) + 1), runs)
 
     def _xwords(self, xw):
         """x (uint16), p (int8) and validity mask (uint16) of every x word
         (ADDR_X, VECT_BASE_X, VECT_12, VECT_8; a VECT_BASE_X is a row with an
         empty mask)."""
-        xt = xw >> 12
         x = xw & 0x7FF
         p = ((xw & 0x800) != 0).view(np.int8)
-        mask = (xt == 2).astype(np.uint16)
-        v = np.flatnonzero(xt >= 3)
+        mask = (xw < 0x3000).astype(np.uint16)  # ADDR_X: one event at bit 0
+        v = np.flatnonzero(xw >= 0x3000)         # VECT_BASE_X, VECT_12, VECT_8
         if not len(v):
             return x, p, mask
         # Vector words: base = last VECT_BASE_X + advances (12 / 8) since it,
@@ -193,9 +211,10 @@ class Evt3Decoder:
         last = int(k[-1])
         self.base = int(origin[last] + moved[-1] + adv[-1])
         self.pol = int(pol[last])
-        # -1 (cast: UNSET) where the base is not known yet; the clip also keeps
-        # a runaway garbage base from wrapping around into the sensor.
-        x[v] = np.clip(np.take(origin, k) + moved, -1, UNSET - 1).astype(np.uint16)
+        # The cap keeps a runaway garbage base from wrapping into the sensor.
+        x[v] = np.minimum(np.take(origin, k) + moved, UNSET - 1)
+        if origin[0] < 0:  # vectors before the first VECT_BASE_X of the stream
+            x[v[k == 0]] = UNSET
         p[v] = np.take(pol, k)
         mask[v] = vw & np.take(_VALID, vt)
         return x, p, mask

@@ -191,7 +191,15 @@ def header_resolution(header: Header, path, options: dict | None = None):
     return None
 
 
-def _now() -> str:
+def _date(extra: dict | None) -> str:
+    """The caller's ``date`` entry (any case), else now: a caller that needs
+    byte-identical files (fixtures, datasets) pins it."""
+    for k, v in (extra or {}).items():
+        if str(k).lower() == "date":
+            v = str(v)
+            if "\n" in v or "\r" in v or _CONTROL.search(v):
+                raise ValueError(f"header date {v!r} cannot be written as one line")
+            return v
     return datetime.datetime.now().strftime("%Y-%m-%d %H:%M:%S")
 
 
@@ -214,12 +222,13 @@ _RAW_TAGS = {"evt3": ("3.0", "EVT3"), "evt2": ("2.0", "EVT2"), "evt21": ("2.1", 
 
 def raw_header_bytes(fmt: str, width: int, height: int, extra: dict | None = None) -> bytes:
     """A RAW header for ``fmt`` ending with ``% end``; ``extra`` entries are
-    written too, except keys the writer owns (format, evt, geometry, end)."""
+    written too, except keys the writer owns (format, evt, geometry, end);
+    ``date`` defaults to now."""
     version, name = _RAW_TAGS[fmt]
     options = f"{name};height={height};width={width}"
     if fmt == "evt21_legacy":
         options += ";endianness=legacy"
-    lines = [f"% date {_now()}", f"% evt {version}", f"% format {options}",
+    lines = [f"% date {_date(extra)}", f"% evt {version}", f"% format {options}",
              f"% geometry {width}x{height}"]
     lines += _extra_lines(extra, {"date", "evt", "format", "geometry", "end"})
     lines.append("% end")
@@ -227,8 +236,9 @@ def raw_header_bytes(fmt: str, width: int, height: int, extra: dict | None = Non
 
 
 def dat_header_bytes(width: int, height: int, extra: dict | None = None) -> bytes:
-    """A DAT (version 2, CD events) header; the type/size bytes follow it."""
-    lines = ["% Data file containing CD events", f"% Date {_now()}", "% Version 2",
+    """A DAT (version 2, CD events) header; the type/size bytes follow it.
+    ``Date`` defaults to now."""
+    lines = ["% Data file containing CD events", f"% Date {_date(extra)}", "% Version 2",
              f"% Width {width}", f"% Height {height}"]
     lines += _extra_lines(extra, {"data", "date", "version", "width", "height", "end"})
     return ("\n".join(lines) + "\n").encode("utf-8")
