@@ -6,29 +6,17 @@ eager / ORT ratio of the p50s are printed with the thread count and CPU model.
 from __future__ import annotations
 
 import tempfile
-import time
 from pathlib import Path
 
 import numpy as np
 import torch
 
 from model import create_model
-from model.bench import cpu_model
+from model.bench import cpu_model, time_ms
 from model.geometry import example_rig
 
 from .graphs import export_graph, graph_specs
 from .parity import onnx_session, parity_inputs
-
-
-def _times_ms(fn, repeat: int, warmup: int) -> np.ndarray:
-    for _ in range(warmup):
-        fn()
-    out = []
-    for _ in range(repeat):
-        start = time.perf_counter()
-        fn()
-        out.append((time.perf_counter() - start) * 1e3)
-    return np.array(out)
 
 
 def _pcts(t: np.ndarray) -> str:
@@ -53,8 +41,8 @@ def run_bench(configs: list[str], repeat: int = 20, threads: int = 2, warmup: in
                 feed = {s.name: a.numpy() for s, a in zip(spec["inputs"], args)}
                 n = repeat if name != "paper" or graph == "classifier" else max(5, repeat // 4)
                 with torch.no_grad():
-                    eager = _times_ms(lambda: spec["module"](*args), n, warmup)
-                onnx_ms = _times_ms(lambda: session.run(None, feed), n, warmup)
+                    eager = time_ms(lambda: spec["module"](*args), n, warmup)
+                onnx_ms = time_ms(lambda: session.run(None, feed), n, warmup)
                 ratio = np.percentile(eager, 50) / np.percentile(onnx_ms, 50)
                 print(f"{name:<7}{graph:<11}{_pcts(eager):>27}{_pcts(onnx_ms):>27}{ratio:>10.2f}x", flush=True)
     return 0

@@ -38,7 +38,7 @@ def forward_backward(model, inputs) -> None:
     loss.backward()
 
 
-def _time(fn, repeat: int, warmup: int = 2) -> np.ndarray:
+def time_ms(fn, repeat: int, warmup: int = 2) -> np.ndarray:
     for _ in range(warmup):
         fn()
     times = []
@@ -67,11 +67,11 @@ def context_block_onnx(repeat: int) -> str:
         options.intra_op_num_threads = 1
         session = ort.InferenceSession(path, options, providers=["CPUExecutionProvider"])
     feed = {"x": x.numpy()}
-    ort_ms = _time(lambda: session.run(None, feed), repeat, warmup=3)
+    ort_ms = time_ms(lambda: session.run(None, feed), repeat, warmup=3)
     threads = torch.get_num_threads()
     torch.set_num_threads(1)
     with torch.no_grad():
-        torch_ms = _time(lambda: context(x), repeat, warmup=3)
+        torch_ms = time_ms(lambda: context(x), repeat, warmup=3)
         err = np.abs(session.run(None, feed)[0] - context(x).numpy()).max()
     torch.set_num_threads(threads)
     return (f" paper SSM context block (2 views, 23x40 tokens, 1 thread): torch p50 {np.percentile(torch_ms, 50):.1f} ms, "
@@ -86,9 +86,9 @@ def run_bench(configs: list[str], repeat: int = 5) -> int:
         inputs = stereo_batch(model.cfg)
         model.eval()
         with torch.no_grad():
-            fwd = _time(lambda: model(*inputs), repeat)
+            fwd = time_ms(lambda: model(*inputs), repeat)
         model.train()
-        train = _time(lambda: forward_backward(model, inputs), repeat)
+        train = time_ms(lambda: forward_backward(model, inputs), repeat)
         print(f"{name:>6} {model.cfg.input.width}x{model.cfg.input.height}: forward p50 {np.percentile(fwd, 50):8.1f} ms "
               f"p90 {np.percentile(fwd, 90):8.1f} ms | forward+backward p50 {np.percentile(train, 50):8.1f} ms "
               f"p90 {np.percentile(train, 90):8.1f} ms")
