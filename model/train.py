@@ -30,7 +30,8 @@ from .config import CONFIG_DIR, ConfigError, build_dataclass
 from .data import Augment, KeypointClips, StereoFrames, split_hash
 from .egoev import EgoEVHandPose, detect_2d, lift_3d
 from .inference import infer_sequences
-from .losses import LossWeights, gaussian_heatmaps, heatmap_loss, refinement_loss, segmentation_loss
+from .losses import (LossWeights, gaussian_heatmaps, heatmap_loss, refinement_loss, reprojection_loss,
+                     segmentation_loss)
 
 STAGES = ("pose_2d", "bev", "classifier", "joint")
 
@@ -61,6 +62,9 @@ class TrainConfig:
     clip_frames: int = 24
     clip_stride: int = 4
     heatmap_sigma: float = 2.0  # heatmap px
+    # Weight of a soft-argmax keypoint term (Smooth-L1, heatmap px) added to the 2D stages.
+    # 0 is the paper's loss; it supervises the coordinates triangulation consumes directly.
+    coord_2d: float = 0.0
     grad_clip: float = 5.0
     save_every: int = 200
     polarity_swap: float = 0.5
@@ -126,6 +130,9 @@ def frame_loss(model: EgoEVHandPose, batch: dict, stage: str, tcfg: TrainConfig,
         terms["hms"] = heatmap_loss(views["heatmaps"], target, flat(batch["valid_2d"]))
         terms["seg"] = segmentation_loss(views["mask_logits"], flat(batch["masks"]))
         total = total + weights.hms * terms["hms"] + weights.seg * terms["seg"]
+        if tcfg.coord_2d:
+            terms["coord"] = reprojection_loss(views["keypoints_2d"], flat(batch["joints_2d"]), flat(batch["valid_2d"]))
+            total = total + tcfg.coord_2d * terms["coord"]
     if stage in ("bev", "joint"):
         unflat = lambda x: x.reshape(b, 2, *x.shape[1:])  # noqa: E731
         lifted = lift_3d(model.refiner, unflat(views["features"]), unflat(views["keypoints_2d"]),
