@@ -30,6 +30,20 @@ def file_sha256(path: str | Path) -> str:
     return digest.hexdigest()
 
 
+def atomic_write(path: str | Path, write, mode: str = "wb") -> None:
+    """Call write(file) on a temporary file in path's folder, then rename it onto path."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    try:
+        with os.fdopen(fd, mode) as f:
+            write(f)
+        os.replace(tmp, path)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+
+
 def save_checkpoint(path: str | Path, model: EgoEVHandPose, *, optimizer: torch.optim.Optimizer | None = None,
                     scheduler=None, step: int = 0, stage: str = "", split_hash: str = "", extra: dict | None = None) -> None:
     """Write atomically: a temporary file in the same folder, then rename."""
@@ -44,16 +58,7 @@ def save_checkpoint(path: str | Path, model: EgoEVHandPose, *, optimizer: torch.
         "split_hash": split_hash,
         "extra": extra or {},
     }
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "wb") as f:
-            torch.save(state, f)
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
+    atomic_write(path, lambda f: torch.save(state, f))
 
 
 def read_checkpoint(path: str | Path) -> dict:

@@ -21,7 +21,7 @@ from hands import metrics as M
 from hands.gestures import GESTURES, GROUPS, NUM_GESTURES
 from sim.dataset import load_dataset
 
-from .checkpoint import load_checkpoint
+from .checkpoint import atomic_write, load_checkpoint
 from .data import KeypointClips, StereoFrames, scale_pixels
 from .inference import infer_sequences
 
@@ -192,11 +192,4 @@ def write_plots(report: dict, out_dir: str | Path) -> list[Path]:
 
 
 def save_json(report: dict, path: str | Path) -> None:
-    import os
-    import tempfile
-
-    path = Path(path)
-    fd, tmp = tempfile.mkstemp(dir=path.parent if str(path.parent) else ".", prefix=f".{path.name}.")
-    with os.fdopen(fd, "w") as f:
-        json.dump(report, f, indent=2)
-    os.replace(tmp, path)
+    atomic_write(path, lambda f: json.dump(report, f, indent=2), mode="w")
