@@ -14,21 +14,14 @@ import calibration
 from export.bundle import write_bundle
 from export.graphs import export_graph, graph_specs
 from export.parity import ParityError, compare, onnx_session, parity_inputs, run_onnx, run_torch
-from export.recording import load_recording
 from export.verify import BundleError, verify_bundle
 from model import create_model
 from model.geometry import example_rig
 from runtime.conformance import run_conformance
 
+from conftest import make_tiny_rig
+
 ROOT = Path(__file__).resolve().parents[1]
-
-
-def tiny_rig() -> calibration.StereoRig:
-    K = np.array([[60.0, 0, 47.5], [0, 60.0, 31.5], [0, 0, 1]])
-    cam = calibration.Camera(K, np.array([-0.05, 0.01, 1e-4, -1e-4, 0.0]), "radtan", (96, 64))
-    th = np.deg2rad(2.0)
-    R = np.array([[np.cos(th), 0, np.sin(th)], [0, 1, 0], [-np.sin(th), 0, np.cos(th)]])
-    return calibration.StereoRig(cam, cam, R, np.array([-70.0, 0.0, 0.0]))
 
 
 @pytest.fixture(scope="module")
@@ -47,11 +40,8 @@ def exported(tiny, tmp_path_factory):
 
 
 @pytest.fixture(scope="module")
-def bundle(tiny, tmp_path_factory):
-    out = tmp_path_factory.mktemp("bundles") / "tiny"
-    rig = tiny_rig()
-    manifest = write_bundle(tiny, rig, out, recording=load_recording(None, rig, frames=4), log=lambda *_: None)
-    return out, manifest
+def bundle(tiny_bundle):
+    return tiny_bundle
 
 
 def test_graphs_pass_the_checker_and_keep_module_paths(exported):
@@ -207,13 +197,13 @@ def test_failed_parity_leaves_no_bundle(tiny, tmp_path, monkeypatch):
 
     monkeypatch.setattr(bundle_module, "export_graph", broken)
     with pytest.raises(ParityError, match="classifier"):
-        write_bundle(tiny, tiny_rig(), tmp_path / "out", log=lambda *_: None)
+        write_bundle(tiny, make_tiny_rig(), tmp_path / "out", log=lambda *_: None)
     assert list(tmp_path.iterdir()) == []
 
 
 def test_bundle_cli_end_to_end(tmp_path):
     rig_path = tmp_path / "rig.yaml"
-    calibration.save_rig(tiny_rig(), rig_path, format="kalibr")
+    calibration.save_rig(make_tiny_rig(), rig_path, format="kalibr")
     out = tmp_path / "bundle"
     result = subprocess.run([sys.executable, "-m", "export", "bundle", "--config", "tiny", "--calibration", str(rig_path),
                              "--out", str(out), "--recording-frames", "3", "--samples", "8"],
