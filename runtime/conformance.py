@@ -1,5 +1,10 @@
 """CPU conformance of a bundle: every stored vector through ONNX Runtime, against its tolerance.
 
+Quantized variants (manifest["variants"][name], written by `python -m quantize`) are checked
+too: each variant graph must reproduce its own recorded outputs
+(conformance/<variant>/<graph>.npz, `out.<name>`) on the inputs of the file its entry's
+"inputs" names (the FP32 vectors), within the entry's tolerances.
+
 numpy + onnxruntime only: this runs where the glasses' software runs, without torch.
 """
 from __future__ import annotations
@@ -21,6 +26,7 @@ class ConformanceRow:
     samples: int
     max_abs: float
     tolerance: float
+    variant: str = "fp32"
 
     @property
     def passed(self) -> bool:
@@ -38,29 +44,66 @@ def _session(path: Path, threads: int) -> ort.InferenceSession:
     return ort.InferenceSession(str(path), options, providers=["CPUExecutionProvider"])
 
 
-def check_graph(root: Path, name: str, graph: dict, entry: dict, threads: int = 1) -> list[ConformanceRow]:
-    """Run one graph's vectors; one row per output."""
-    vectors_path = root / entry["file"]
+def _load_vectors(path: Path):
     try:
-        vectors = np.load(vectors_path)
+        return np.load(path)
     except (OSError, ValueError) as err:
-        raise ConformanceError(f"{vectors_path}: cannot read conformance vectors ({err})") from None
-    session = _session(root / graph["file"], threads)
+        raise ConformanceError(f"{path}: cannot read conformance vectors ({err})") from None
+
+
+def check_graph(root: Path, name: str, graph: dict, entry: dict, threads: int = 1,
+                variant: str = "fp32") -> list[ConformanceRow]:
+    """Run one graph's vectors; one row per output. `graph` gives the file and the input /
+    output names; `entry` the vectors' file (and optionally a separate "inputs" file)."""
+    vectors_path = root / entry["file"]
+    vectors = _load_vectors(vectors_path)
+    inputs_path = root / entry.get("inputs", entry["file"])
+    inputs = vectors if inputs_path == vectors_path else _load_vectors(inputs_path)
+    graph_path = root / graph["file"]
+    if not graph_path.is_file():
+        raise ConformanceError(f"{graph_path}: graph file missing")
+    session = _session(graph_path, threads)
     in_names = [i["name"] for i in graph["inputs"]]
     out_names = [o["name"] for o in graph["outputs"]]
-    for key in [f"in.{n}" for n in in_names] + [f"out.{n}" for n in out_names]:
-        if key not in vectors:
-            raise ConformanceError(f"{vectors_path}: missing array '{key}'")
-    samples = len(vectors[f"in.{in_names[0]}"])
+    for path, arrays, key in ([(inputs_path, inputs, f"in.{n}") for n in in_names]
+                              + [(vectors_path, vectors, f"out.{n}") for n in out_names]):
+        if key not in arrays:
+            raise ConformanceError(f"{path}: missing array '{key}'")
+    samples = len(inputs[f"in.{in_names[0]}"])
+    if len(vectors[f"out.{out_names[0]}"]) != samples:
+        raise ConformanceError(f"{vectors_path}: {len(vectors[f'out.{out_names[0]}'])} output samples for "
+                               f"{samples} input samples in {inputs_path}")
     worst = dict.fromkeys(out_names, 0.0)
     for i in range(samples):
-        got = session.run(out_names, {n: vectors[f"in.{n}"][i] for n in in_names})
+        got = session.run(out_names, {n: inputs[f"in.{n}"][i] for n in in_names})
         for n, g in zip(out_names, got):
-            worst[n] = max(worst[n], float(np.abs(g - vectors[f"out.{n}"][i]).max()))
-    return [ConformanceRow(name, n, samples, worst[n], float(entry["tolerances"][n])) for n in out_names]
+            diff = np.abs(g.astype(np.float64) - vectors[f"out.{n}"][i])
+            worst[n] = max(worst[n], float(diff.max()) if np.isfinite(diff).all() else float("inf"))
+    label = name if variant == "fp32" else f"{variant}/{name}"
+    return [ConformanceRow(label, n, samples, worst[n], float(entry["tolerances"][n]), variant) for n in out_names]
 
 
-def run_conformance(bundle: str | Path, threads: int = 1) -> list[ConformanceRow]:
+def _variant_rows(root: Path, manifest_path: Path, manifest: dict, threads: int) -> list[ConformanceRow]:
+    """Every variant graph against its own vectors; inputs / outputs named as the FP32 graph's."""
+    rows = []
+    variants = manifest.get("variants") or {}
+    if not isinstance(variants, dict):
+        raise ConformanceError(f"{manifest_path}: 'variants' must be an object")
+    for vname, variant in variants.items():
+        try:
+            graphs, entries = variant["graphs"], variant["conformance"]
+        except (KeyError, TypeError):
+            raise ConformanceError(f"{manifest_path}: variants.{vname} must give graphs and conformance") from None
+        for name, entry in entries.items():
+            if name not in graphs or name not in manifest["graphs"]:
+                raise ConformanceError(f"{manifest_path}: variants.{vname}.conformance.{name} has no graph")
+            graph = {**manifest["graphs"][name], "file": graphs[name]["file"]}
+            rows += check_graph(root, name, graph, entry, threads, variant=vname)
+    return rows
+
+
+def run_conformance(bundle: str | Path, threads: int = 1, variants: bool = True) -> list[ConformanceRow]:
+    """Rows for every FP32 graph output, then (variants=True) every variant graph output."""
     root = Path(bundle)
     manifest_path = root / "manifest.json"
     try:
@@ -75,12 +118,15 @@ def run_conformance(bundle: str | Path, threads: int = 1) -> list[ConformanceRow
         if name not in graphs:
             raise ConformanceError(f"{manifest_path}: conformance.graphs.{name} has no graphs.{name}")
         rows += check_graph(root, name, graphs[name], entry, threads)
+    if variants:
+        rows += _variant_rows(root, manifest_path, manifest, threads)
     return rows
 
 
 def format_rows(rows: list[ConformanceRow]) -> str:
-    lines = [f"{'graph':<11}{'output':<22}{'samples':>8}{'max |err|':>11}{'tolerance':>11}  result"]
-    lines += [f"{r.graph:<11}{r.output:<22}{r.samples:>8}{r.max_abs:>11.2e}{r.tolerance:>11.2e}  "
+    width = max([11] + [len(r.graph) + 2 for r in rows])
+    lines = [f"{'graph':<{width}}{'output':<22}{'samples':>8}{'max |err|':>11}{'tolerance':>11}  result"]
+    lines += [f"{r.graph:<{width}}{r.output:<22}{r.samples:>8}{r.max_abs:>11.2e}{r.tolerance:>11.2e}  "
               f"{'PASS' if r.passed else 'FAIL'}" for r in rows]
     passed = sum(r.passed for r in rows)
     lines.append(f"{passed}/{len(rows)} outputs within tolerance: {'PASS' if passed == len(rows) else 'FAIL'}")

@@ -1,0 +1,397 @@
+"""Static cost of an ONNX graph, node by node.
+
+Counting convention (what a node costs at run time):
+- FLOPs: 2 per multiply-accumulate for Conv, ConvTranspose, MatMul, Gemm and their
+  integer / QLinear forms (so GMACs = GFLOPs / 2, the convention of model/complexity.py);
+  GridSample (bilinear) 8 per output element for the 4 taps plus 12 per output location for
+  the tap weights; elementwise ops 1 per output element (transcendentals and norms: the
+  per-element figures in ELEMENTWISE_FLOPS); pools and resizes per tap; data movement 0.
+- Bytes: every input read once (weights included) plus every output written once, per
+  node. View ops (Reshape, Squeeze, Unsqueeze, Flatten, Identity) move nothing.
+- Folded nodes cost nothing: a node whose inputs are all constants (initialisers,
+  Constant outputs, folded outputs), and a Shape/Size of a statically shaped tensor, is
+  folded by ONNX Runtime's constant folding (and by any device compiler) before run time.
+- Fused nodes cost their FLOPs but no bytes and no dispatch: an activation or
+  constant-bias Add right after its only producer Conv/MatMul/Gemm, and Quantize/
+  DequantizeLinear next to an INT8 compute node (they become QLinear kernels).
+- Precision of a node: int8 for integer/QLinear ops and for any node fed by a
+  DequantizeLinear of an int8/uint8 tensor (except GridSample, which has no integer
+  kernel); fp16 when a float16 tensor goes in or out; fp32 otherwise.
+- Peak activation memory: tensors live from their producer to their last consumer (graph
+  inputs from the start, graph outputs to the end), in the graph's node order.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+import onnx
+from onnx import helper, numpy_helper
+
+OP_CLASSES = ("conv", "depthwise_conv", "matmul", "grid_sample", "elementwise", "reduction", "data_movement")
+PRECISIONS = ("fp32", "fp16", "int8")
+
+CONV_OPS = {"Conv", "ConvInteger", "QLinearConv", "ConvTranspose"}
+MATMUL_OPS = {"MatMul", "Gemm", "MatMulInteger", "QLinearMatMul", "DynamicQuantizeMatMul", "MatMulIntegerToFloat",
+              "FusedMatMul", "Einsum"}
+INTEGER_OPS = {"ConvInteger", "QLinearConv", "MatMulInteger", "QLinearMatMul", "DynamicQuantizeMatMul",
+               "MatMulIntegerToFloat"}
+VIEW_OPS = {"Reshape", "Squeeze", "Unsqueeze", "Flatten", "Identity", "Dropout"}
+DATA_OPS = VIEW_OPS | {"Transpose", "Concat", "Slice", "Gather", "GatherElements", "GatherND", "Pad", "Split",
+                       "Expand", "Tile", "Cast", "Shape", "Size", "ConstantOfShape", "Range", "ScatterND",
+                       "ScatterElements", "DepthToSpace", "SpaceToDepth", "NonZero", "Constant", "Where"}
+REDUCTION_OPS = {"Softmax", "LogSoftmax", "LayerNormalization", "BatchNormalization", "InstanceNormalization",
+                 "ReduceSum", "ReduceMean", "ReduceMax", "ReduceMin", "ReduceProd", "ReduceL2", "ReduceSumSquare",
+                 "ArgMax", "ArgMin", "MaxPool", "AveragePool", "GlobalAveragePool", "GlobalMaxPool", "TopK",
+                 "CumSum", "Resize", "Upsample"}
+# FLOPs per output element; anything elementwise not listed costs 1.
+ELEMENTWISE_FLOPS = {"Sigmoid": 4, "Tanh": 6, "Erf": 8, "Exp": 4, "Log": 4, "Sin": 6, "Cos": 6, "Softplus": 6,
+                     "Gelu": 10, "Sqrt": 2, "Reciprocal": 2, "Div": 2, "Pow": 4, "HardSigmoid": 3,
+                     "HardSwish": 4, "LeakyRelu": 2, "Clip": 2, "QuantizeLinear": 3, "DequantizeLinear": 2,
+                     "DynamicQuantizeLinear": 5}
+# FLOPs per input element of a normalisation / softmax (mean, variance, scale, shift).
+REDUCTION_FLOPS = {"Softmax": 5, "LogSoftmax": 5, "LayerNormalization": 8, "BatchNormalization": 2,
+                   "InstanceNormalization": 8}
+ACTIVATIONS = {"Relu", "Clip", "Sigmoid", "LeakyRelu", "HardSigmoid", "HardSwish", "Tanh", "Gelu", "Erf"}
+GRID_TAPS = {"bilinear": 4, "linear": 4, "nearest": 1, "bicubic": 16, "cubic": 16}
+
+
+class GraphCostError(ValueError):
+    """A graph the profiler cannot cost (unknown shape, bad dimension binding)."""
+
+
+@dataclass
+class NodeCost:
+    """One node's run-time cost. flops (ops), bytes (B read + written), precision, class."""
+    name: str
+    op_type: str
+    op_class: str
+    precision: str
+    flops: int
+    macs: int
+    weight_bytes: int
+    activation_bytes: int
+    folded: bool = False
+    fused: bool = False
+
+    @property
+    def bytes(self) -> int:
+        return 0 if (self.folded or self.fused) else self.weight_bytes + self.activation_bytes
+
+    @property
+    def runtime(self) -> bool:
+        return not self.folded
+
+
+@dataclass
+class GraphCost:
+    """All nodes of one graph plus its memory figures (bytes)."""
+    name: str
+    nodes: list[NodeCost]
+    weight_bytes: int
+    peak_activation_bytes: int
+    bindings: dict = field(default_factory=dict)
+
+    def total(self, what: str = "flops", precision: str | None = None) -> int:
+        return sum(getattr(n, what) for n in self.nodes if n.runtime and (precision is None or n.precision == precision))
+
+    @property
+    def macs(self) -> int:
+        return sum(n.macs for n in self.nodes if n.runtime)
+
+    @property
+    def precision(self) -> str:
+        """The precision that carries most of the graph's FLOPs."""
+        by = {p: self.total("flops", p) for p in PRECISIONS}
+        return max(by, key=by.get)
+
+    def by_class(self) -> dict[str, dict]:
+        out = {c: {"nodes": 0, "flops": 0, "bytes": 0} for c in OP_CLASSES}
+        for n in self.nodes:
+            if n.runtime:
+                out[n.op_class]["nodes"] += 0 if n.fused else 1
+                out[n.op_class]["flops"] += n.flops
+                out[n.op_class]["bytes"] += n.bytes
+        return out
+
+
+def _dtype_size(elem_type: int) -> int:
+    return np.dtype(helper.tensor_dtype_to_np_dtype(elem_type)).itemsize
+
+
+def bind_dims(model: onnx.ModelProto, bindings: dict[str, int]) -> onnx.ModelProto:
+    """A copy with symbolic input dims (e.g. `frames`) replaced by the given sizes."""
+    model = onnx.ModelProto.FromString(model.SerializeToString())
+    for vi in model.graph.input:
+        for d in vi.type.tensor_type.shape.dim:
+            if d.HasField("dim_param") and d.dim_param in bindings:
+                d.dim_value = int(bindings[d.dim_param])
+    return model
+
+
+def _symbolic_dims(model: onnx.ModelProto) -> set[str]:
+    return {d.dim_param for vi in model.graph.input for d in vi.type.tensor_type.shape.dim
+            if d.HasField("dim_param") or not d.HasField("dim_value")}
+
+
+def _static(vi) -> tuple[int, list[int] | None]:
+    t = vi.type.tensor_type
+    if not t.HasField("shape") or not all(d.HasField("dim_value") for d in t.shape.dim):
+        return t.elem_type, None
+    return t.elem_type, [d.dim_value for d in t.shape.dim]
+
+
+def tensor_types(model: onnx.ModelProto, feeds: dict[str, np.ndarray] | None = None) -> dict[str, tuple]:
+    """name -> (elem_type, shape) for every tensor of a graph with static inputs.
+
+    ONNX shape inference (with data propagation) first; tensors it leaves unshaped (e.g. a
+    Pad whose pads are computed) are shaped by one ONNX Runtime run, optimisations off,
+    with `feeds` (zeros of the input shapes when None)."""
+    types = {}
+    for init in model.graph.initializer:
+        types[init.name] = (init.data_type, list(init.dims))
+    inferred = onnx.shape_inference.infer_shapes(model, data_prop=True)
+    for vi in list(inferred.graph.input) + list(inferred.graph.value_info) + list(inferred.graph.output):
+        et, shape = _static(vi)
+        if shape is not None or vi.name not in types:
+            types[vi.name] = (et, shape)
+    for node in model.graph.node:
+        if node.op_type == "Constant":
+            for a in node.attribute:
+                if a.name == "value":
+                    types[node.output[0]] = (a.t.data_type, list(a.t.dims))
+    missing = [o for n in model.graph.node for o in n.output if o and types.get(o, (0, None))[1] is None]
+    if missing:
+        types.update(_shapes_by_running(model, missing, types, feeds))
+    return types
+
+
+def _shapes_by_running(model, names, types, feeds) -> dict[str, tuple]:
+    import onnxruntime as ort
+
+    probe = onnx.ModelProto.FromString(model.SerializeToString())
+    have = {o.name for o in probe.graph.output}
+    for n in names:
+        if n not in have:
+            probe.graph.output.append(helper.make_tensor_value_info(n, types.get(n, (0, None))[0] or 0, None))
+    so = ort.SessionOptions()
+    so.graph_optimization_level = ort.GraphOptimizationLevel.ORT_DISABLE_ALL
+    so.intra_op_num_threads = 1
+    so.log_severity_level = 3
+    sess = ort.InferenceSession(probe.SerializeToString(), so, providers=["CPUExecutionProvider"])
+    if feeds is None:
+        feeds = {}
+    run_feeds = {}
+    for i in model.graph.input:
+        et, shape = _static(i)
+        if shape is None:
+            raise GraphCostError(f"graph input '{i.name}' has a dynamic shape: bind it (e.g. --frames)")
+        run_feeds[i.name] = np.asarray(feeds[i.name]) if i.name in feeds else \
+            np.zeros(shape, dtype=helper.tensor_dtype_to_np_dtype(et))
+    outs = sess.run(names, run_feeds)
+    return {n: (helper.np_dtype_to_tensor_dtype(np.asarray(v).dtype), list(np.shape(v))) for n, v in zip(names, outs)}
+
+
+def _attr(node, name, default=None):
+    for a in node.attribute:
+        if a.name == name:
+            return helper.get_attribute_value(a)
+    return default
+
+
+def _numel(shape) -> int:
+    return int(math.prod(shape)) if shape is not None else 0
+
+
+def node_macs(node, shapes: dict[str, list[int]]) -> int:
+    """Multiply-accumulates of a Conv / ConvTranspose / MatMul / Gemm-like node (0 otherwise)."""
+    op = node.op_type
+    if op in ("Conv", "ConvInteger", "QLinearConv"):
+        x, w = (node.input[0], node.input[3]) if op == "QLinearConv" else (node.input[0], node.input[1])
+        out = shapes[node.output[0]]
+        wshape = shapes[w]  # (Cout, Cin / groups, k...)
+        return _numel(out) * int(math.prod(wshape[1:]))
+    if op == "ConvTranspose":
+        x, wshape = shapes[node.input[0]], shapes[node.input[1]]  # w: (Cin, Cout / groups, k...)
+        return _numel(x) * int(math.prod(wshape[1:]))
+    if op in MATMUL_OPS - {"Gemm", "Einsum"}:
+        a, b = (node.input[0], node.input[3]) if op == "QLinearMatMul" else (node.input[0], node.input[1])
+        sa, sb, so = shapes[a], shapes[b], shapes[node.output[0]]
+        k = sa[-1] if len(sa) >= 1 else 1
+        return _numel(so) * k
+    if op == "Gemm":
+        sa = shapes[node.input[0]]
+        k = sa[0] if _attr(node, "transA", 0) else sa[-1]
+        return _numel(shapes[node.output[0]]) * k
+    return 0
+
+
+def node_flops(node, shapes: dict[str, list[int]], macs: int) -> int:
+    """FLOPs (ops) of one node at run time, per the module's convention."""
+    op = node.op_type
+    out = _numel(shapes.get(node.output[0])) if node.output else 0
+    if macs:
+        bias = out if (op == "Gemm" and len(node.input) > 2) or (op in ("Conv", "ConvTranspose") and len(node.input) > 2) else 0
+        return 2 * macs + bias
+    if op == "GridSample":
+        ys = shapes[node.output[0]]  # (N, C, Ho, Wo)
+        mode = _attr(node, "mode", b"linear")
+        taps = GRID_TAPS[mode.decode() if isinstance(mode, bytes) else mode]
+        locations = ys[0] * int(math.prod(ys[2:]))
+        return 2 * taps * _numel(ys) + 12 * locations
+    if op in ("MaxPool", "AveragePool"):
+        return out * int(math.prod(_attr(node, "kernel_shape", [1])))
+    if op in ("GlobalAveragePool", "GlobalMaxPool") or op.startswith("Reduce") or op in ("ArgMax", "ArgMin", "CumSum"):
+        return _numel(shapes.get(node.input[0]))
+    if op in REDUCTION_FLOPS:
+        return REDUCTION_FLOPS[op] * _numel(shapes.get(node.input[0]))
+    if op in ("Resize", "Upsample"):
+        mode = _attr(node, "mode", b"nearest")
+        mode = mode.decode() if isinstance(mode, bytes) else mode
+        return out * (1 if mode == "nearest" else 8)
+    if op in DATA_OPS or op == "TopK":
+        return 0
+    return ELEMENTWISE_FLOPS.get(op, 1) * out
+
+
+def op_class(node, shapes: dict[str, list[int]]) -> str:
+    op = node.op_type
+    if op in CONV_OPS:
+        group = _attr(node, "group", 1)
+        return "depthwise_conv" if group > 1 and group == shapes[node.input[0]][1] else "conv"
+    if op in MATMUL_OPS:
+        return "matmul"
+    if op == "GridSample":
+        return "grid_sample"
+    if op in REDUCTION_OPS:
+        return "reduction"
+    if op in DATA_OPS:
+        return "data_movement"
+    return "elementwise"
+
+
+def graph_cost(model: onnx.ModelProto | str | Path, name: str = "graph", *, bindings: dict[str, int] | None = None,
+               feeds: dict[str, np.ndarray] | None = None) -> GraphCost:
+    """Per-node cost of a graph. bindings: sizes for symbolic input dims, e.g. {"frames": 16}."""
+    if not isinstance(model, onnx.ModelProto):
+        model = onnx.load(str(model))
+    bindings = dict(bindings or {})
+    model = bind_dims(model, bindings)
+    unbound = _symbolic_dims(model)
+    if unbound:
+        raise GraphCostError(f"{name}: input dims {sorted(unbound)} are dynamic: bind them (e.g. --frames N)")
+    types = tensor_types(model, feeds)
+    shapes = {k: v[1] for k, v in types.items()}
+    nbytes = {k: _numel(s) * _dtype_size(et) for k, (et, s) in types.items() if s is not None and et}
+    graph = model.graph
+    producer = {o: n for n in graph.node for o in n.output}
+    consumers: dict[str, list] = {}
+    for n in graph.node:
+        for i in n.input:
+            if i:
+                consumers.setdefault(i, []).append(n)
+    constant = {i.name for i in graph.initializer}
+    folded_nodes = set()
+    for n in graph.node:  # node order is topological in a valid ONNX graph
+        ins = [i for i in n.input if i]
+        static_shape_query = n.op_type in ("Shape", "Size") and shapes.get(n.input[0]) is not None
+        if n.op_type == "Constant" or static_shape_query or (ins and all(i in constant for i in ins)):
+            folded_nodes.add(n.name or id(n))
+            constant.update(o for o in n.output if o)
+
+    def quant_source(t):  # int8/uint8 tensor behind a DequantizeLinear, else None
+        p = producer.get(t)
+        if p is not None and p.op_type == "DequantizeLinear" and types.get(p.input[0], (0,))[0] in (
+                onnx.TensorProto.INT8, onnx.TensorProto.UINT8):
+            return p.input[0]
+        return None
+
+    precision = {}
+    for n in graph.node:
+        dtypes = {types.get(t, (0,))[0] for t in list(n.input) + list(n.output) if t}
+        if n.op_type in INTEGER_OPS or (n.op_type != "GridSample" and any(quant_source(i) for i in n.input if i)):
+            precision[id(n)] = "int8"
+        elif n.op_type in ("QuantizeLinear", "DequantizeLinear", "DynamicQuantizeLinear"):
+            precision[id(n)] = "int8"
+        elif onnx.TensorProto.FLOAT16 in dtypes:
+            precision[id(n)] = "fp16"
+        else:
+            precision[id(n)] = "fp32"
+
+    def is_int8_compute(n):
+        return n is not None and precision[id(n)] == "int8" and n.op_type not in (
+            "QuantizeLinear", "DequantizeLinear", "DynamicQuantizeLinear")
+
+    fused = set()
+    for n in graph.node:
+        if (n.name or id(n)) in folded_nodes:
+            continue
+        if n.op_type == "DequantizeLinear" and consumers.get(n.output[0]) and all(
+                is_int8_compute(c) for c in consumers[n.output[0]]):
+            fused.add(id(n))
+        elif n.op_type == "QuantizeLinear" and is_int8_compute(producer.get(n.input[0])):
+            fused.add(id(n))
+        elif n.op_type in ACTIVATIONS or (n.op_type == "Add" and any(i in constant for i in n.input)):
+            data_in = [i for i in n.input if i and i not in constant]
+            p = producer.get(data_in[0]) if len(data_in) == 1 else None
+            if p is not None and (p.op_type in CONV_OPS | MATMUL_OPS) and len(consumers.get(data_in[0], [])) == 1:
+                fused.add(id(n))
+
+    def eff_bytes(t, reader):
+        src = quant_source(t)
+        if src is not None and is_int8_compute(reader):
+            return nbytes.get(src, 0)
+        return nbytes.get(t, 0)
+
+    nodes = []
+    for n in graph.node:
+        folded = (n.name or id(n)) in folded_nodes
+        cls = op_class(n, shapes)
+        try:
+            macs = 0 if folded else node_macs(n, shapes)
+            flops = 0 if folded else node_flops(n, shapes, macs)
+        except (KeyError, TypeError) as err:
+            raise GraphCostError(f"{name}: node '{n.name}' ({n.op_type}): no shape for {err}") from None
+        w_bytes = a_bytes = 0
+        if not folded and n.op_type not in VIEW_OPS:
+            for i in n.input:
+                if not i:
+                    continue
+                src = quant_source(i)
+                is_weight = i in constant or (src is not None and src in constant)
+                if is_weight:
+                    w_bytes += eff_bytes(i, n)
+                else:
+                    a_bytes += eff_bytes(i, n)
+            a_bytes += sum(nbytes.get(o, 0) for o in n.output if o)
+        nodes.append(NodeCost(n.name or f"{n.op_type}_{len(nodes)}", n.op_type, cls, precision[id(n)], int(flops),
+                              int(macs), int(w_bytes), int(a_bytes), folded=folded, fused=id(n) in fused))
+    weight_bytes = sum(nbytes.get(i.name, 0) for i in graph.initializer) + sum(
+        nbytes.get(n.output[0], 0) for n in graph.node if n.op_type == "Constant")
+    return GraphCost(name, nodes, int(weight_bytes), peak_activation_bytes(model, nbytes, constant), bindings)
+
+
+def peak_activation_bytes(model: onnx.ModelProto, nbytes: dict[str, int], constant: set[str]) -> int:
+    """Largest sum of live non-constant tensors (B) over the graph's node order."""
+    graph = model.graph
+    last_use = {}
+    for k, n in enumerate(graph.node):
+        for i in n.input:
+            if i:
+                last_use[i] = k
+    end = len(graph.node)
+    for o in graph.output:
+        last_use[o.name] = end
+    live = {i.name: nbytes.get(i.name, 0) for i in graph.input if i.name not in constant}
+    peak = current = sum(live.values())
+    for k, n in enumerate(graph.node):
+        for o in n.output:
+            if o and o not in constant:
+                live[o] = nbytes.get(o, 0)
+                current += live[o]
+        peak = max(peak, current)
+        for t in [t for t in live if last_use.get(t, -1) <= k]:
+            current -= live.pop(t)
+    return int(peak)

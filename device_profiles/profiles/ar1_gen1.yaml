@@ -1,0 +1,159 @@
+# Snapdragon AR1 Gen 1 (Ray-Ban Meta): device profile (see device_profiles/schema.py for the layout)
+name: ar1_gen1
+display_name: Snapdragon AR1 Gen 1 (Ray-Ban Meta)
+kind: glasses
+process_node_nm:
+  value: 4
+  provenance: press
+  source: 4 nm per press coverage
+compute_units:
+  cpu:
+    peak_ops_per_s:
+      fp32:
+        value: 40000000000.0
+        provenance: estimate
+        source: small Arm cluster, ~4 cores @~1.8 GHz x ~6 FLOP/cycle (no core data published)
+      int8:
+        value: 160000000000.0
+        provenance: estimate
+        source: fp32 x 4 (SDOT)
+    efficiency:
+      conv:
+        value: 0.45
+        provenance: estimate
+        source: typical achieved fraction of the roofline for conv on a mobile CPU (same table for every profile of this unit
+          kind; replace with measurements)
+      depthwise_conv:
+        value: 0.15
+        provenance: estimate
+        source: typical achieved fraction of the roofline for depthwise_conv on a mobile CPU (same table for every profile
+          of this unit kind; replace with measurements)
+      matmul:
+        value: 0.55
+        provenance: estimate
+        source: typical achieved fraction of the roofline for matmul on a mobile CPU (same table for every profile of this
+          unit kind; replace with measurements)
+      grid_sample:
+        value: 0.05
+        provenance: estimate
+        source: typical achieved fraction of the roofline for grid_sample on a mobile CPU (same table for every profile of
+          this unit kind; replace with measurements)
+      elementwise:
+        value: 0.5
+        provenance: estimate
+        source: typical achieved fraction of the roofline for elementwise on a mobile CPU (same table for every profile of
+          this unit kind; replace with measurements)
+      reduction:
+        value: 0.3
+        provenance: estimate
+        source: typical achieved fraction of the roofline for reduction on a mobile CPU (same table for every profile of this
+          unit kind; replace with measurements)
+      data_movement:
+        value: 0.5
+        provenance: estimate
+        source: typical achieved fraction of the roofline for data_movement on a mobile CPU (same table for every profile
+          of this unit kind; replace with measurements)
+    dispatch_overhead_us:
+      value: 2.0
+      provenance: estimate
+      source: per-kernel dispatch of an interpreter runtime (ONNX Runtime-like)
+  npu:
+    peak_ops_per_s:
+      int8:
+        value: 3000000000000.0
+        provenance: estimate
+        source: Hexagon NPU (press), no TOPS published; sized for on-glass vision at ~1/10 of XR2 Gen 2
+      fp16:
+        value: 1500000000000.0
+        provenance: estimate
+        source: int8 / 2
+    efficiency:
+      conv:
+        value: 0.5
+        provenance: estimate
+        source: typical achieved fraction of the roofline for conv on a mobile NPU (same table for every profile of this unit
+          kind; replace with measurements)
+      depthwise_conv:
+        value: 0.15
+        provenance: estimate
+        source: typical achieved fraction of the roofline for depthwise_conv on a mobile NPU (same table for every profile
+          of this unit kind; replace with measurements)
+      matmul:
+        value: 0.4
+        provenance: estimate
+        source: typical achieved fraction of the roofline for matmul on a mobile NPU (same table for every profile of this
+          unit kind; replace with measurements)
+      grid_sample:
+        value: 0.02
+        provenance: estimate
+        source: typical achieved fraction of the roofline for grid_sample on a mobile NPU (same table for every profile of
+          this unit kind; replace with measurements)
+      elementwise:
+        value: 0.3
+        provenance: estimate
+        source: typical achieved fraction of the roofline for elementwise on a mobile NPU (same table for every profile of
+          this unit kind; replace with measurements)
+      reduction:
+        value: 0.2
+        provenance: estimate
+        source: typical achieved fraction of the roofline for reduction on a mobile NPU (same table for every profile of this
+          unit kind; replace with measurements)
+      data_movement:
+        value: 0.3
+        provenance: estimate
+        source: typical achieved fraction of the roofline for data_movement on a mobile NPU (same table for every profile
+          of this unit kind; replace with measurements)
+    dispatch_overhead_us:
+      value: 1.0
+      provenance: estimate
+      source: per-layer cost inside a compiled NPU graph
+default_unit:
+  fp32: cpu
+  fp16: npu
+  int8: npu
+memory_bandwidth_gb_s:
+  value: 17.0
+  provenance: estimate
+  source: LPDDR4X-4266 x 32 bit (arithmetic; 2 GB on Ray-Ban Meta per press)
+ram_for_model_mb:
+  value: 64
+  provenance: estimate
+  source: slice of 2 GB RAM
+power_budget_w:
+  value: 0.1
+  provenance: estimate
+  source: glasses run on ~1 W in all; hand tracking a tenth of it
+target_pose_rate_hz:
+  value: 30
+  provenance: estimate
+  source: 'no display (press): gesture input at 30 Hz suffices'
+latency_budget_ms:
+  value: 33.0
+  provenance: estimate
+  source: one frame at 30 Hz
+sustained_thermal_factor:
+  value: 0.5
+  provenance: estimate
+  source: passively cooled frame
+energy:
+  scaling: 'Horowitz ISSCC 2014 45 nm figures (1 MAC = mult + add = 2 ops; DRAM 1.3-2.6 nJ per 64-bit read, midpoint) scaled
+    linearly with process node: E(node) = E(45 nm) x node / 45 = x 0.089 at 4 nm (estimate; dynamic energy ~ C V^2, C ~ feature
+    size, V nearly flat below 28 nm)'
+  per_op_pj:
+    fp32:
+      value: 0.20444
+      provenance: estimate
+      source: Horowitz 45 nm fp32 (2.300 pJ/op) x 0.089
+    fp16:
+      value: 0.06667
+      provenance: estimate
+      source: Horowitz 45 nm fp16 (0.750 pJ/op) x 0.089
+    int8:
+      value: 0.01022
+      provenance: estimate
+      source: Horowitz 45 nm int8 (0.115 pJ/op) x 0.089
+  per_byte_pj:
+    value: 21.667
+    provenance: estimate
+    source: 'Horowitz 45 nm DRAM 244 pJ/B x 0.089; every byte a node reads or writes counted as DRAM traffic (upper bound:
+      caches keep some on chip)'

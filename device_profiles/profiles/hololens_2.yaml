@@ -1,0 +1,209 @@
+# Microsoft HoloLens 2: device profile (see device_profiles/schema.py for the layout)
+name: hololens_2
+display_name: Microsoft HoloLens 2
+kind: headset
+process_node_nm:
+  value: 10
+  provenance: official
+  source: Snapdragon 850, 10 nm (vendor docs)
+compute_units:
+  cpu:
+    peak_ops_per_s:
+      fp32:
+        value: 243840000000.0
+        provenance: estimate
+        source: 4 x A75 @2.96 GHz x 16 + 4 x A55 @1.7 GHz x 8 FLOP/cycle (arithmetic)
+      int8:
+        value: 975360000000.0
+        provenance: estimate
+        source: fp32 x 4 (SDOT)
+    efficiency:
+      conv:
+        value: 0.45
+        provenance: estimate
+        source: typical achieved fraction of the roofline for conv on a mobile CPU (same table for every profile of this unit
+          kind; replace with measurements)
+      depthwise_conv:
+        value: 0.15
+        provenance: estimate
+        source: typical achieved fraction of the roofline for depthwise_conv on a mobile CPU (same table for every profile
+          of this unit kind; replace with measurements)
+      matmul:
+        value: 0.55
+        provenance: estimate
+        source: typical achieved fraction of the roofline for matmul on a mobile CPU (same table for every profile of this
+          unit kind; replace with measurements)
+      grid_sample:
+        value: 0.05
+        provenance: estimate
+        source: typical achieved fraction of the roofline for grid_sample on a mobile CPU (same table for every profile of
+          this unit kind; replace with measurements)
+      elementwise:
+        value: 0.5
+        provenance: estimate
+        source: typical achieved fraction of the roofline for elementwise on a mobile CPU (same table for every profile of
+          this unit kind; replace with measurements)
+      reduction:
+        value: 0.3
+        provenance: estimate
+        source: typical achieved fraction of the roofline for reduction on a mobile CPU (same table for every profile of this
+          unit kind; replace with measurements)
+      data_movement:
+        value: 0.5
+        provenance: estimate
+        source: typical achieved fraction of the roofline for data_movement on a mobile CPU (same table for every profile
+          of this unit kind; replace with measurements)
+    dispatch_overhead_us:
+      value: 2.0
+      provenance: estimate
+      source: per-kernel dispatch of an interpreter runtime (ONNX Runtime-like)
+  gpu:
+    peak_ops_per_s:
+      fp32:
+        value: 727000000000.0
+        provenance: press
+        source: Adreno 630 ~727 GFLOPS (press)
+      fp16:
+        value: 1454000000000.0
+        provenance: estimate
+        source: fp32 x 2
+    efficiency:
+      conv:
+        value: 0.35
+        provenance: estimate
+        source: typical achieved fraction of the roofline for conv on a mobile GPU (same table for every profile of this unit
+          kind; replace with measurements)
+      depthwise_conv:
+        value: 0.1
+        provenance: estimate
+        source: typical achieved fraction of the roofline for depthwise_conv on a mobile GPU (same table for every profile
+          of this unit kind; replace with measurements)
+      matmul:
+        value: 0.45
+        provenance: estimate
+        source: typical achieved fraction of the roofline for matmul on a mobile GPU (same table for every profile of this
+          unit kind; replace with measurements)
+      grid_sample:
+        value: 0.1
+        provenance: estimate
+        source: typical achieved fraction of the roofline for grid_sample on a mobile GPU (same table for every profile of
+          this unit kind; replace with measurements)
+      elementwise:
+        value: 0.6
+        provenance: estimate
+        source: typical achieved fraction of the roofline for elementwise on a mobile GPU (same table for every profile of
+          this unit kind; replace with measurements)
+      reduction:
+        value: 0.3
+        provenance: estimate
+        source: typical achieved fraction of the roofline for reduction on a mobile GPU (same table for every profile of this
+          unit kind; replace with measurements)
+      data_movement:
+        value: 0.5
+        provenance: estimate
+        source: typical achieved fraction of the roofline for data_movement on a mobile GPU (same table for every profile
+          of this unit kind; replace with measurements)
+    dispatch_overhead_us:
+      value: 8.0
+      provenance: estimate
+      source: per-kernel launch and synchronisation on a mobile GPU
+  npu:
+    peak_ops_per_s:
+      int8:
+        value: 3000000000000.0
+        provenance: press
+        source: Snapdragon 845/850 AI engine ~3 TOPS (press; whole-SoC marketing figure)
+      fp16:
+        value: 1500000000000.0
+        provenance: estimate
+        source: int8 / 2
+    efficiency:
+      conv:
+        value: 0.5
+        provenance: estimate
+        source: typical achieved fraction of the roofline for conv on a mobile NPU (same table for every profile of this unit
+          kind; replace with measurements)
+      depthwise_conv:
+        value: 0.15
+        provenance: estimate
+        source: typical achieved fraction of the roofline for depthwise_conv on a mobile NPU (same table for every profile
+          of this unit kind; replace with measurements)
+      matmul:
+        value: 0.4
+        provenance: estimate
+        source: typical achieved fraction of the roofline for matmul on a mobile NPU (same table for every profile of this
+          unit kind; replace with measurements)
+      grid_sample:
+        value: 0.02
+        provenance: estimate
+        source: typical achieved fraction of the roofline for grid_sample on a mobile NPU (same table for every profile of
+          this unit kind; replace with measurements)
+      elementwise:
+        value: 0.3
+        provenance: estimate
+        source: typical achieved fraction of the roofline for elementwise on a mobile NPU (same table for every profile of
+          this unit kind; replace with measurements)
+      reduction:
+        value: 0.2
+        provenance: estimate
+        source: typical achieved fraction of the roofline for reduction on a mobile NPU (same table for every profile of this
+          unit kind; replace with measurements)
+      data_movement:
+        value: 0.3
+        provenance: estimate
+        source: typical achieved fraction of the roofline for data_movement on a mobile NPU (same table for every profile
+          of this unit kind; replace with measurements)
+    dispatch_overhead_us:
+      value: 1.0
+      provenance: estimate
+      source: per-layer cost inside a compiled NPU graph
+default_unit:
+  fp32: gpu
+  fp16: gpu
+  int8: npu
+memory_bandwidth_gb_s:
+  value: 29.9
+  provenance: estimate
+  source: 4 GB LPDDR4x (vendor docs) at 3733 MT/s x 64 bit (arithmetic)
+ram_for_model_mb:
+  value: 128
+  provenance: estimate
+  source: slice of 4 GB
+power_budget_w:
+  value: 0.3
+  provenance: estimate
+  source: tracking slice of a passively cooled headset
+target_pose_rate_hz:
+  value: 60
+  provenance: official
+  source: 60 Hz holographic frame rate (vendor docs)
+latency_budget_ms:
+  value: 16.7
+  provenance: estimate
+  source: one frame at 60 Hz
+sustained_thermal_factor:
+  value: 0.6
+  provenance: estimate
+  source: passive cooling
+energy:
+  scaling: 'Horowitz ISSCC 2014 45 nm figures (1 MAC = mult + add = 2 ops; DRAM 1.3-2.6 nJ per 64-bit read, midpoint) scaled
+    linearly with process node: E(node) = E(45 nm) x node / 45 = x 0.222 at 10 nm (estimate; dynamic energy ~ C V^2, C ~ feature
+    size, V nearly flat below 28 nm)'
+  per_op_pj:
+    fp32:
+      value: 0.51111
+      provenance: estimate
+      source: Horowitz 45 nm fp32 (2.300 pJ/op) x 0.222
+    fp16:
+      value: 0.16667
+      provenance: estimate
+      source: Horowitz 45 nm fp16 (0.750 pJ/op) x 0.222
+    int8:
+      value: 0.02556
+      provenance: estimate
+      source: Horowitz 45 nm int8 (0.115 pJ/op) x 0.222
+  per_byte_pj:
+    value: 54.167
+    provenance: estimate
+    source: 'Horowitz 45 nm DRAM 244 pJ/B x 0.222; every byte a node reads or writes counted as DRAM traffic (upper bound:
+      caches keep some on chip)'

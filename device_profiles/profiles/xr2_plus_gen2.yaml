@@ -1,0 +1,209 @@
+# Snapdragon XR2+ Gen 2: device profile (see device_profiles/schema.py for the layout)
+name: xr2_plus_gen2
+display_name: Snapdragon XR2+ Gen 2
+kind: headset
+process_node_nm:
+  value: 4
+  provenance: press
+  source: same 4 nm family as XR2 Gen 2 (press)
+compute_units:
+  cpu:
+    peak_ops_per_s:
+      fp32:
+        value: 168960000000.0
+        provenance: estimate
+        source: 'XR2 Gen 2 CPU estimate x 1.20 (press: +20 % CPU clock)'
+      int8:
+        value: 675840000000.0
+        provenance: estimate
+        source: fp32 x 4 (NEON SDOT)
+    efficiency:
+      conv:
+        value: 0.45
+        provenance: estimate
+        source: typical achieved fraction of the roofline for conv on a mobile CPU (same table for every profile of this unit
+          kind; replace with measurements)
+      depthwise_conv:
+        value: 0.15
+        provenance: estimate
+        source: typical achieved fraction of the roofline for depthwise_conv on a mobile CPU (same table for every profile
+          of this unit kind; replace with measurements)
+      matmul:
+        value: 0.55
+        provenance: estimate
+        source: typical achieved fraction of the roofline for matmul on a mobile CPU (same table for every profile of this
+          unit kind; replace with measurements)
+      grid_sample:
+        value: 0.05
+        provenance: estimate
+        source: typical achieved fraction of the roofline for grid_sample on a mobile CPU (same table for every profile of
+          this unit kind; replace with measurements)
+      elementwise:
+        value: 0.5
+        provenance: estimate
+        source: typical achieved fraction of the roofline for elementwise on a mobile CPU (same table for every profile of
+          this unit kind; replace with measurements)
+      reduction:
+        value: 0.3
+        provenance: estimate
+        source: typical achieved fraction of the roofline for reduction on a mobile CPU (same table for every profile of this
+          unit kind; replace with measurements)
+      data_movement:
+        value: 0.5
+        provenance: estimate
+        source: typical achieved fraction of the roofline for data_movement on a mobile CPU (same table for every profile
+          of this unit kind; replace with measurements)
+    dispatch_overhead_us:
+      value: 2.0
+      provenance: estimate
+      source: per-kernel dispatch of an interpreter runtime (ONNX Runtime-like)
+  gpu:
+    peak_ops_per_s:
+      fp32:
+        value: 3444249999999.9995
+        provenance: estimate
+        source: 'XR2 Gen 2 GPU estimate x 1.15 (press: +15 % GPU clock)'
+      fp16:
+        value: 6888499999999.999
+        provenance: estimate
+        source: fp32 x 2
+    efficiency:
+      conv:
+        value: 0.35
+        provenance: estimate
+        source: typical achieved fraction of the roofline for conv on a mobile GPU (same table for every profile of this unit
+          kind; replace with measurements)
+      depthwise_conv:
+        value: 0.1
+        provenance: estimate
+        source: typical achieved fraction of the roofline for depthwise_conv on a mobile GPU (same table for every profile
+          of this unit kind; replace with measurements)
+      matmul:
+        value: 0.45
+        provenance: estimate
+        source: typical achieved fraction of the roofline for matmul on a mobile GPU (same table for every profile of this
+          unit kind; replace with measurements)
+      grid_sample:
+        value: 0.1
+        provenance: estimate
+        source: typical achieved fraction of the roofline for grid_sample on a mobile GPU (same table for every profile of
+          this unit kind; replace with measurements)
+      elementwise:
+        value: 0.6
+        provenance: estimate
+        source: typical achieved fraction of the roofline for elementwise on a mobile GPU (same table for every profile of
+          this unit kind; replace with measurements)
+      reduction:
+        value: 0.3
+        provenance: estimate
+        source: typical achieved fraction of the roofline for reduction on a mobile GPU (same table for every profile of this
+          unit kind; replace with measurements)
+      data_movement:
+        value: 0.5
+        provenance: estimate
+        source: typical achieved fraction of the roofline for data_movement on a mobile GPU (same table for every profile
+          of this unit kind; replace with measurements)
+    dispatch_overhead_us:
+      value: 8.0
+      provenance: estimate
+      source: per-kernel launch and synchronisation on a mobile GPU
+  npu:
+    peak_ops_per_s:
+      int8:
+        value: 29600000000000.0
+        provenance: estimate
+        source: same Hexagon as XR2 Gen 2 (no NPU uplift announced); see xr2_gen2
+      fp16:
+        value: 14800000000000.0
+        provenance: estimate
+        source: int8 / 2
+    efficiency:
+      conv:
+        value: 0.5
+        provenance: estimate
+        source: typical achieved fraction of the roofline for conv on a mobile NPU (same table for every profile of this unit
+          kind; replace with measurements)
+      depthwise_conv:
+        value: 0.15
+        provenance: estimate
+        source: typical achieved fraction of the roofline for depthwise_conv on a mobile NPU (same table for every profile
+          of this unit kind; replace with measurements)
+      matmul:
+        value: 0.4
+        provenance: estimate
+        source: typical achieved fraction of the roofline for matmul on a mobile NPU (same table for every profile of this
+          unit kind; replace with measurements)
+      grid_sample:
+        value: 0.02
+        provenance: estimate
+        source: typical achieved fraction of the roofline for grid_sample on a mobile NPU (same table for every profile of
+          this unit kind; replace with measurements)
+      elementwise:
+        value: 0.3
+        provenance: estimate
+        source: typical achieved fraction of the roofline for elementwise on a mobile NPU (same table for every profile of
+          this unit kind; replace with measurements)
+      reduction:
+        value: 0.2
+        provenance: estimate
+        source: typical achieved fraction of the roofline for reduction on a mobile NPU (same table for every profile of this
+          unit kind; replace with measurements)
+      data_movement:
+        value: 0.3
+        provenance: estimate
+        source: typical achieved fraction of the roofline for data_movement on a mobile NPU (same table for every profile
+          of this unit kind; replace with measurements)
+    dispatch_overhead_us:
+      value: 1.0
+      provenance: estimate
+      source: per-layer cost inside a compiled NPU graph
+default_unit:
+  fp32: gpu
+  fp16: npu
+  int8: npu
+memory_bandwidth_gb_s:
+  value: 51.2
+  provenance: estimate
+  source: 'as XR2 Gen 2: LPDDR5-6400 x 64 bit (arithmetic)'
+ram_for_model_mb:
+  value: 512
+  provenance: estimate
+  source: share of a 12-16 GB headset
+power_budget_w:
+  value: 0.5
+  provenance: estimate
+  source: hand-tracking slice of a fanned headset envelope
+target_pose_rate_hz:
+  value: 90
+  provenance: press
+  source: 4.3K per eye at 90 fps (press)
+latency_budget_ms:
+  value: 11.0
+  provenance: estimate
+  source: one frame at 90 Hz
+sustained_thermal_factor:
+  value: 0.7
+  provenance: estimate
+  source: as XR2 Gen 2
+energy:
+  scaling: 'Horowitz ISSCC 2014 45 nm figures (1 MAC = mult + add = 2 ops; DRAM 1.3-2.6 nJ per 64-bit read, midpoint) scaled
+    linearly with process node: E(node) = E(45 nm) x node / 45 = x 0.089 at 4 nm (estimate; dynamic energy ~ C V^2, C ~ feature
+    size, V nearly flat below 28 nm)'
+  per_op_pj:
+    fp32:
+      value: 0.20444
+      provenance: estimate
+      source: Horowitz 45 nm fp32 (2.300 pJ/op) x 0.089
+    fp16:
+      value: 0.06667
+      provenance: estimate
+      source: Horowitz 45 nm fp16 (0.750 pJ/op) x 0.089
+    int8:
+      value: 0.01022
+      provenance: estimate
+      source: Horowitz 45 nm int8 (0.115 pJ/op) x 0.089
+  per_byte_pj:
+    value: 21.667
+    provenance: estimate
+    source: 'Horowitz 45 nm DRAM 244 pJ/B x 0.089; every byte a node reads or writes counted as DRAM traffic (upper bound:
+      caches keep some on chip)'

@@ -1,0 +1,66 @@
+"""Scratch INT8 variants of a bundle's graphs, for profiling and the host benchmark.
+
+Not the shipping quantizer (that is the quantize stage, gated on accuracy): a copy of the
+bundle with `int8/<graph>.onnx` beside the fp32 graphs: static QDQ (u8 activations, s8
+weights) for the backbone, calibrated on a few random LNES-like frames, and dynamic
+quantization of the MatMuls for the refiner and the classifier.
+"""
+from __future__ import annotations
+
+import json
+import shutil
+import tempfile
+from pathlib import Path
+
+import numpy as np
+from onnxruntime.quantization import CalibrationDataReader, QuantFormat, QuantType, quantize_dynamic, quantize_static
+
+from .profiler import conformance_feeds, load_manifest
+
+
+class RandomReader(CalibrationDataReader):
+    """`samples` feeds: the conformance inputs with sparse random events in the LNES planes."""
+
+    def __init__(self, base: dict[str, np.ndarray], samples: int = 4, seed: int = 0):
+        rng = np.random.default_rng(seed)
+        self._feeds = []
+        for _ in range(samples):
+            feed = {}
+            for k, v in base.items():
+                noise = (rng.random(v.shape) < 0.05) * rng.random(v.shape)
+                feed[k] = np.clip(v + noise, 0, 1).astype(v.dtype) if k != "gate_mask" else v
+            self._feeds.append(feed)
+        self._it = iter(self._feeds)
+
+    def get_next(self):
+        return next(self._it, None)
+
+
+def make_int8_bundle(bundle: str | Path, out: str | Path, samples: int = 4) -> Path:
+    """Copy `bundle` to `out` and add int8/{backbone,refiner,classifier}.onnx plus a
+    manifest["variants"]["int8"] entry; returns `out`. Replaces `out` atomically."""
+    bundle, out = Path(bundle), Path(out)
+    manifest = load_manifest(bundle)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    tmp = Path(tempfile.mkdtemp(dir=out.parent, prefix=f".{out.name}.partial-"))
+    try:
+        shutil.copytree(bundle, tmp, dirs_exist_ok=True)
+        shutil.rmtree(tmp / "int8", ignore_errors=True)
+        (tmp / "int8").mkdir()
+        feeds = conformance_feeds(bundle, manifest, "backbone")
+        quantize_static(str(bundle / "backbone.onnx"), str(tmp / "int8" / "backbone.onnx"),
+                        RandomReader(feeds, samples), quant_format=QuantFormat.QDQ,
+                        activation_type=QuantType.QUInt8, weight_type=QuantType.QInt8)
+        for g in ("refiner", "classifier"):
+            quantize_dynamic(str(bundle / f"{g}.onnx"), str(tmp / "int8" / f"{g}.onnx"), weight_type=QuantType.QInt8)
+        manifest["variants"] = dict(manifest.get("variants") or {}, int8={
+            "graphs": {g: {"file": f"int8/{g}.onnx"} for g in ("backbone", "refiner", "classifier")},
+            "method": "scratch: static QDQ u8/s8 (backbone, random calibration), dynamic s8 (refiner, classifier)"})
+        (tmp / "manifest.json").write_text(json.dumps(manifest, indent=2) + "\n")
+        if out.exists():
+            shutil.rmtree(out)
+        tmp.rename(out)
+        return out
+    except BaseException:
+        shutil.rmtree(tmp, ignore_errors=True)
+        raise

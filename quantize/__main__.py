@@ -1,0 +1,47 @@
+"""`python -m quantize BUNDLE [--precision int8|fp16|all] [--split heter] ...`: add gated variants."""
+from __future__ import annotations
+
+import argparse
+import logging
+import sys
+
+from .core import PRECISIONS, Gate, Options, quantize_bundle
+from .errors import GateError, QuantizeError
+from .variants import METHODS
+
+
+def main(argv=None) -> int:
+    p = argparse.ArgumentParser(prog="python -m quantize", description=__doc__)
+    p.add_argument("bundle", help="bundle folder (from `python -m export bundle`); variants are added in place")
+    p.add_argument("--precision", choices=sorted(PRECISIONS), default="all")
+    p.add_argument("--data", default="data/synth", help="dataset root (default data/synth)")
+    p.add_argument("--split", default="heter", help="split: train part calibrates, test part gates")
+    p.add_argument("--calibration-method", choices=METHODS, default="minmax")
+    p.add_argument("--calibration-sequences", type=int, default=4)
+    p.add_argument("--calibration-frames", type=int, default=64, help="samples per graph at most (default 64)")
+    p.add_argument("--gate-sequences", type=int, default=16, help="held-out sequences the gate runs (default 16)")
+    p.add_argument("--max-mpjpe-increase-mm", type=float, default=1.0)
+    p.add_argument("--max-top1-drop", type=float, default=1.0, help="percentage points (default 1)")
+    p.add_argument("--max-float-layers", type=int, default=4, help="layers the diagnosis may return to float")
+    p.add_argument("--runs", type=int, default=50, help="timed runs per graph after warm-up (>= 50)")
+    p.add_argument("--no-progress", action="store_true")
+    a = p.parse_args(argv)
+    logging.getLogger("root").setLevel(logging.ERROR)  # ORT quantization tools log at INFO / WARNING
+    options = Options(precision=a.precision, data=a.data, split=a.split, calibration_method=a.calibration_method,
+                      calibration_sequences=a.calibration_sequences, calibration_frames=a.calibration_frames,
+                      gate_sequences=a.gate_sequences,
+                      gate=Gate(a.max_mpjpe_increase_mm, a.max_top1_drop), max_float_layers=a.max_float_layers,
+                      runs=a.runs, progress=not a.no_progress)
+    try:
+        quantize_bundle(a.bundle, options)
+    except GateError as err:
+        print(f"error: {err}", file=sys.stderr)
+        return 1
+    except QuantizeError as err:
+        print(f"error: {err}", file=sys.stderr)
+        return 2
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

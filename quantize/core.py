@@ -1,0 +1,500 @@
+"""`quantize_bundle`: build variants, gate them on the task, diagnose failures, time them,
+record everything in the bundle.
+
+Variants (graph -> recipe):
+- int8_static:  backbone, refiner, classifier static INT8 QDQ, calibrated on recordings;
+- int8_dynamic: backbone static INT8 QDQ; refiner and classifier dynamic INT8 (MatMul / Gemm);
+- fp16:         all three FP16 with float32 inputs and outputs.
+Files: <variant>/<graph>.onnx, conformance/<variant>/<graph>.npz (the variant's own outputs on
+the FP32 vectors' inputs, which it references). FP32 files are never rewritten.
+"""
+from __future__ import annotations
+
+import hashlib
+import json
+import math
+import os
+import platform
+import shutil
+import tempfile
+import time
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import onnx
+import onnxruntime
+
+from hands import metrics as M
+
+from . import diagnose, variants as V
+from .calib import FeedReader, subsample
+from .data import DatasetDir
+from .errors import CalibrationDataError, GateError, QuantizeError
+from .pipeline import BundleSpec, load_recording, run_sequence, session
+
+GRAPHS = ("backbone", "refiner", "classifier")
+RECIPES = {
+    "int8_static": {"backbone": "int8_static", "refiner": "int8_static", "classifier": "int8_static"},
+    "int8_dynamic": {"backbone": "int8_static", "refiner": "int8_dynamic", "classifier": "int8_dynamic"},
+    "fp16": {"backbone": "fp16", "refiner": "fp16", "classifier": "fp16"},
+}
+PRECISIONS = {"int8": ("int8_static", "int8_dynamic"), "fp16": ("fp16",), "all": tuple(RECIPES)}
+MM_TOLERANCE, NORMALIZED_TOLERANCE = 0.05, 1e-4  # the export parity rule, for conformance
+
+
+@dataclass(frozen=True)
+class Gate:
+    """Allowed cost of a variant against FP32 on the held-out split."""
+
+    max_mpjpe_increase_mm: float = 1.0
+    max_top1_drop: float = 1.0  # percentage points
+
+    def check(self, fp32: dict, variant: dict) -> dict:
+        d_mpjpe = variant["mpjpe_mm"] - fp32["mpjpe_mm"]
+        d_pa = variant["pa_mpjpe_mm"] - fp32["pa_mpjpe_mm"]
+        drop = 100.0 * (fp32["top1"] - variant["top1"])
+        ok = math.isfinite(d_mpjpe) and d_mpjpe <= self.max_mpjpe_increase_mm and drop <= self.max_top1_drop
+        return {**variant, "mpjpe_increase_mm": d_mpjpe, "pa_mpjpe_increase_mm": d_pa, "top1_drop_points": drop,
+                "passed": bool(ok)}
+
+
+@dataclass(frozen=True)
+class Options:
+    precision: str = "all"
+    data: str = "data/synth"
+    split: str = "heter"
+    calibration_method: str = "minmax"
+    calibration_sequences: int = 4
+    calibration_frames: int = 64
+    gate_sequences: int = 16
+    gate: Gate = Gate()
+    max_float_layers: int = 4
+    runs: int = 50
+    warmup: int = 5
+    diagnose_frames: int = 4
+    progress: bool = True
+
+
+def file_sha256(path: Path) -> str:
+    h = hashlib.sha256()
+    with open(path, "rb") as f:
+        for block in iter(lambda: f.read(1 << 20), b""):
+            h.update(block)
+    return h.hexdigest()
+
+
+def atomic_write_text(path: Path, text: str) -> None:
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.")
+    with os.fdopen(fd, "w") as f:
+        f.write(text)
+    os.replace(tmp, path)
+
+
+def output_tolerance(unit: str, reference: np.ndarray) -> float:
+    """Conformance tolerance of one output: 0.05 mm for mm outputs, else 1e-4 x max(1, max |ref|)."""
+    scale = max(1.0, float(np.abs(reference).max())) if reference.size else 1.0
+    return MM_TOLERANCE if unit.startswith("mm") else NORMALIZED_TOLERANCE * scale
+
+
+# ------------------------------------------------------------------ metrics
+
+def _hand_pa_mpjpe(pred, gt, valid) -> float:
+    """PA-MPJPE with each hand aligned on its own (as model evaluation reports it)."""
+    errors, counts = 0.0, 0
+    for hand in (slice(0, 21), slice(21, 42)):
+        keep = valid[:, hand].sum(1) >= 3
+        if keep.any():
+            v = valid[keep][:, hand]
+            errors += M.pa_mpjpe(pred[keep][:, hand], gt[keep][:, hand], v) * v.sum()
+            counts += v.sum()
+    return float(errors / counts) if counts else float("nan")
+
+
+def task_metrics(sessions: dict, recordings: list, spec: BundleSpec) -> dict:
+    """MPJPE, PA-MPJPE (mm) and Top-1 (fraction) of one set of graphs over recordings."""
+    pred, gt, valid, logits, labels = [], [], [], [], []
+    for rec in recordings:
+        run = run_sequence(sessions, rec, spec)
+        pred.append(run.joints_3d)
+        gt.append(rec.joints_3d[:len(run.joints_3d)])
+        valid.append(rec.valid_3d[:len(run.joints_3d)])
+        logits.append(run.logits)
+        labels.append(rec.gesture)
+    pred, gt, valid = np.concatenate(pred), np.concatenate(gt), np.concatenate(valid)
+    if not np.isfinite(pred).all():
+        mpjpe = pa = float("inf")
+    else:
+        mpjpe, pa = M.mpjpe(pred, gt, valid), _hand_pa_mpjpe(pred, gt, valid)
+    logits = np.stack(logits)
+    top1 = M.top1_accuracy(np.nan_to_num(logits, nan=-np.inf), np.array(labels)) if np.isfinite(logits).any() else 0.0
+    return {"mpjpe_mm": float(mpjpe), "pa_mpjpe_mm": float(pa), "top1": float(top1),
+            "sequences": len(recordings), "frames": int(len(pred))}
+
+
+# ------------------------------------------------------------------ latency
+
+def latency(sess_list: list, feeds: list[dict], runs: int, warmup: int) -> dict:
+    """ms per call of the chained sessions (each fed its own dict): p50 / p90 / p99 over `runs`."""
+    for _ in range(warmup):
+        for s, f in zip(sess_list, feeds):
+            s.run(None, f)
+    times = []
+    for _ in range(runs):
+        t0 = time.perf_counter()
+        for s, f in zip(sess_list, feeds):
+            s.run(None, f)
+        times.append((time.perf_counter() - t0) * 1e3)
+    p50, p90, p99 = np.percentile(times, [50, 90, 99])
+    return {"p50": round(float(p50), 3), "p90": round(float(p90), 3), "p99": round(float(p99), 3), "runs": runs}
+
+
+def host_latency(paths: dict, fp32_inputs: dict, runs: int, warmup: int) -> dict:
+    """Per graph and per frame (backbone + refiner) latency on one CPU thread."""
+    sess = {g: session(paths[g]) for g in GRAPHS}
+    out = {g: latency([sess[g]], [fp32_inputs[g]], runs, warmup) for g in GRAPHS}
+    out["frame"] = latency([sess["backbone"], sess["refiner"]], [fp32_inputs["backbone"], fp32_inputs["refiner"]],
+                           runs, warmup)
+    return out
+
+
+# ------------------------------------------------------------------ bundle helpers
+
+def read_bundle(root: Path) -> dict:
+    path = root / "manifest.json"
+    try:
+        manifest = json.loads(path.read_text())
+    except FileNotFoundError:
+        raise QuantizeError(f"{path}: missing (is {root} a bundle?)") from None
+    except json.JSONDecodeError as err:
+        raise QuantizeError(f"{path}: not valid JSON at line {err.lineno}: {err.msg}") from None
+    for key in ("graphs", "input", "conformance", "files", "calibration"):
+        if key not in manifest:
+            raise QuantizeError(f"{path}: missing key '{key}'")
+    for g in GRAPHS:
+        if g not in manifest["graphs"] or g not in manifest["conformance"].get("graphs", {}):
+            raise QuantizeError(f"{path}: missing graphs.{g} or conformance.graphs.{g}")
+        f = root / manifest["graphs"][g]["file"]
+        if not f.is_file():
+            raise QuantizeError(f"{f}: graph file missing")
+    return manifest
+
+
+def conformance_inputs(root: Path, manifest: dict, graph: str) -> tuple[str, list[dict]]:
+    entry = manifest["conformance"]["graphs"][graph]
+    names = [s["name"] for s in manifest["graphs"][graph]["inputs"]]
+    with np.load(root / entry["file"]) as z:
+        missing = [n for n in names if f"in.{n}" not in z.files]
+        if missing:
+            raise QuantizeError(f"{root / entry['file']}: missing array 'in.{missing[0]}'")
+        arrays = {n: z[f"in.{n}"] for n in names}
+    samples = len(arrays[names[0]])
+    return entry["file"], [{n: arrays[n][i] for n in names} for i in range(samples)]
+
+
+def write_variant_vectors(path: Path, graph_path: Path, inputs_rel: str, feeds: list[dict], outputs: list[dict]) -> dict:
+    """The variant's own outputs on the FP32 inputs; tolerances as the export rule sets them."""
+    sess = session(graph_path)
+    names = [o["name"] for o in outputs]
+    got = [sess.run(names, f) for f in feeds]
+    arrays, tolerances = {}, {}
+    for k, spec in enumerate(outputs):
+        ref = np.stack([g[k] for g in got])
+        arrays[f"out.{spec['name']}"] = ref
+        tolerances[spec["name"]] = output_tolerance(spec.get("unit", ""), ref)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.stem}.", suffix=".npz")
+    os.close(fd)
+    np.savez_compressed(tmp, **arrays)
+    os.replace(tmp, path)
+    return {"file": path.as_posix(), "inputs": inputs_rel, "samples": len(feeds), "tolerances": tolerances}
+
+
+# ------------------------------------------------------------------ the tool
+
+class _Builder:
+    """Builds one variant's graphs into a work folder, with per-graph extra float layers."""
+
+    def __init__(self, name: str, work: Path, pre: dict, kept: dict, readers: dict, method: str):
+        self.name, self.work, self.pre, self.kept, self.readers, self.method = name, work, pre, kept, readers, method
+        self.extra = {g: [] for g in GRAPHS}
+        self.fp16_blocked = {}
+        (work / name).mkdir(parents=True, exist_ok=True)
+
+    def path(self, graph: str) -> Path:
+        return self.work / self.name / f"{graph}.onnx"
+
+    def build(self, graph: str) -> None:
+        recipe = RECIPES[self.name][graph]
+        exclude = set(self.kept[graph]) | set(self.extra[graph])
+        if recipe == "int8_static":
+            V.static_int8(self.pre[graph], self.path(graph), self.readers[graph], self.method, exclude)
+        elif recipe == "int8_dynamic":
+            V.dynamic_int8(self.pre[graph], self.path(graph), exclude)
+        else:
+            self.fp16_blocked[graph] = V.fp16(self.pre[graph], self.path(graph), exclude)
+
+    def candidates(self, graph: str, model: onnx.ModelProto) -> set[str]:
+        """Nodes that could go back to float: quantized ones for INT8, any compute node for FP16."""
+        skip = set(self.kept[graph]) | set(self.extra[graph])
+        if RECIPES[self.name][graph] == "fp16":
+            return {n.name for n in model.graph.node if n.op_type not in diagnose.SHAPE_OPS and n.name not in skip}
+        ops = V.QUANTIZED_OP_TYPES if RECIPES[self.name][graph] == "int8_static" else ("MatMul", "Gemm")
+        return {n.name for n in model.graph.node if n.op_type in ops and n.name not in skip}
+
+
+def _gate_and_fix(builder: _Builder, gate: Gate, fp32_metrics: dict, recordings, spec, diag_feeds: dict,
+                  max_layers: int, log) -> tuple[dict, list]:
+    """Gate the variant; while it fails, return the most divergent layer to float and re-check."""
+    blamed = []
+    while True:
+        sessions = {g: session(builder.path(g)) for g in GRAPHS}
+        result = gate.check(fp32_metrics, task_metrics(sessions, recordings, spec))
+        log(f"{builder.name}: MPJPE {result['mpjpe_mm']:.2f} mm ({result['mpjpe_increase_mm']:+.2f}), "
+            f"Top-1 {100 * result['top1']:.1f} % ({-result['top1_drop_points']:+.1f} points) "
+            f"-> {'PASS' if result['passed'] else 'FAIL'}")
+        if result["passed"] or len(blamed) >= max_layers:
+            return result, blamed
+        ranked = []
+        # Pose error comes from the backbone and refiner; a Top-1 loss alone is looked for in
+        # the classifier first, the graph that turns keypoints into gestures.
+        mpjpe_bad = not (math.isfinite(result["mpjpe_increase_mm"])
+                         and result["mpjpe_increase_mm"] <= gate.max_mpjpe_increase_mm)
+        order = ("backbone", "refiner") if mpjpe_bad else ("classifier",)
+        for g in order + tuple(x for x in GRAPHS if x not in order):
+            if ranked and g not in order:
+                break
+            model = onnx.load(str(builder.pre[g]))
+            cands = builder.candidates(g, model)
+            if cands:
+                found = diagnose.blame(g, builder.pre[g], builder.path(g), diag_feeds[g], cands)
+                ranked += [b for b in found if b.added > 0 or math.isinf(b.error)]
+        if not ranked:
+            log(f"{builder.name}: no diverging layer left to return to float")
+            return result, blamed
+        worst = max(ranked, key=lambda b: (b.added, b.error))
+        log(f"{builder.name}: returning {worst.graph}:{worst.node} ({worst.op_type}) to float "
+            f"(relative error {worst.error:.3g}, added {worst.added:.3g})")
+        builder.extra[worst.graph].append(worst.node)
+        blamed.append(worst)
+        builder.build(worst.graph)
+
+
+def quantize_bundle(bundle: str | Path, options: Options = Options(), log=print) -> dict:
+    """Add the variants of `options.precision` to the bundle; return the updated manifest.
+
+    Raises CalibrationDataError when there is nothing to calibrate on, GateError (after
+    writing the variants that passed) when a variant fails the gate.
+    """
+    root = Path(bundle)
+    manifest = read_bundle(root)
+    if options.precision not in PRECISIONS:
+        raise QuantizeError(f"--precision: {options.precision!r} is not one of {', '.join(PRECISIONS)}")
+    if options.calibration_method not in V.METHODS:
+        raise QuantizeError(f"--calibration-method: {options.calibration_method!r} is not one of {', '.join(V.METHODS)}")
+    if options.runs < 50:
+        raise QuantizeError(f"--runs: at least 50 runs are needed for p99, got {options.runs}")
+    spec = BundleSpec.from_bundle(root, manifest)
+    dataset = DatasetDir(options.data)
+    calib_names = subsample(dataset.names(options.split, "train"), options.calibration_sequences) \
+        if options.calibration_sequences > 0 else []
+    if not calib_names:
+        raise CalibrationDataError(f"calibration: no samples: --calibration-sequences {options.calibration_sequences} "
+                                   f"selects no sequence of {options.data} split {options.split}/train")
+    test_names = dataset.names(options.split, "test")
+    if options.gate_sequences <= 0 or not test_names:
+        raise QuantizeError(f"--gate-sequences {options.gate_sequences}: the gate needs at least one sequence of "
+                            f"{options.data} split {options.split}/test ({len(test_names)} available)")
+    gate_names = subsample(test_names, options.gate_sequences)
+    fp32_paths = {g: root / manifest["graphs"][g]["file"] for g in GRAPHS}
+    fp32_bytes = {g: p.read_bytes() for g, p in fp32_paths.items()}
+    fp32 = {g: session(p) for g, p in fp32_paths.items()}
+
+    log(f"calibration data: {len(calib_names)} {options.split}/train sequences; "
+        f"gate: {len(gate_names)} of {len(test_names)} {options.split}/test sequences")
+    feeds = {g: [] for g in GRAPHS}
+    for name in calib_names:
+        run = run_sequence(fp32, load_recording(dataset, name, spec), spec, keep_feeds=True)
+        for g in GRAPHS:
+            feeds[g] += run.feeds[g]
+    feeds = {g: subsample(f, options.calibration_frames) for g, f in feeds.items()}
+    in_names = {g: [s["name"] for s in manifest["graphs"][g]["inputs"]] for g in GRAPHS}
+    readers = {g: FeedReader(g, feeds[g], in_names[g], options.progress) for g in GRAPHS}
+
+    recordings = [load_recording(dataset, n, spec) for n in gate_names]
+    fp32_metrics = task_metrics(fp32, recordings, spec)
+    log(f"fp32: MPJPE {fp32_metrics['mpjpe_mm']:.2f} mm, PA-MPJPE {fp32_metrics['pa_mpjpe_mm']:.2f} mm, "
+        f"Top-1 {100 * fp32_metrics['top1']:.1f} % over {fp32_metrics['frames']} frames")
+    diag_run = run_sequence(fp32, recordings[0], spec, keep_feeds=True)
+    diag_feeds = {g: subsample(diag_run.feeds[g], options.diagnose_frames) for g in GRAPHS}
+
+    conf_inputs = {g: conformance_inputs(root, manifest, g) for g in GRAPHS}
+    bench_inputs = {g: conf_inputs[g][1][0] for g in GRAPHS}
+    work = Path(tempfile.mkdtemp(dir=root.parent, prefix=f".{root.name}.quantize-"))
+    try:
+        pre, kept = {}, {"int8": {}, "fp16": {}}
+        for g in GRAPHS:
+            pre[g] = _checked_preprocess(fp32_paths[g], work / f"{g}.pre.onnx", conf_inputs[g][1][:2], log)
+            for kind in kept:
+                kept[kind][g] = V.float_kept_nodes(onnx.load(str(pre[g])), g, kind)
+        fp32_latency = host_latency(fp32_paths, bench_inputs, options.runs, options.warmup)
+        results, rejected = {}, {}
+        for name in PRECISIONS[options.precision]:
+            builder = _Builder(name, work, pre, kept["fp16" if name == "fp16" else "int8"], readers,
+                               options.calibration_method)
+            for g in GRAPHS:
+                builder.build(g)
+            gate_result, blamed = _gate_and_fix(builder, options.gate, fp32_metrics, recordings, spec, diag_feeds,
+                                                options.max_float_layers, log)
+            entry = {"builder": builder, "gate": gate_result, "blamed": blamed}
+            (results if gate_result["passed"] else rejected)[name] = entry
+        for name, entry in {**results, **rejected}.items():  # rejected ones too: what they would have cost
+            entry["latency"] = host_latency({g: entry["builder"].path(g) for g in GRAPHS}, bench_inputs,
+                                            options.runs, options.warmup)
+        manifest = _record(root, manifest, work, results, rejected, kept, pre, conf_inputs, fp32_metrics,
+                           fp32_latency, options, calib_names, gate_names, len(test_names), feeds)
+    finally:
+        shutil.rmtree(work, ignore_errors=True)
+    for g, p in fp32_paths.items():  # the promise: FP32 graphs untouched
+        if p.read_bytes() != fp32_bytes[g]:
+            raise QuantizeError(f"{p}: FP32 graph changed during quantization")
+    log(format_table(manifest))
+    if rejected:
+        raise GateError(_gate_message(rejected, options.gate, fp32_metrics), manifest["quantization"]["rejected"])
+    return manifest
+
+
+def _checked_preprocess(src: Path, dst: Path, feeds: list[dict], log) -> Path:
+    """Pre-processed graph if it reproduces the original on the conformance inputs, else the original."""
+    try:
+        V.preprocess(src, dst)
+        a, b = session(src), session(dst)
+        for f in feeds:
+            for x, y in zip(a.run(None, f), b.run(None, f)):
+                if not np.allclose(x, y, rtol=1e-5, atol=1e-5, equal_nan=True):
+                    raise QuantizeError("pre-processed graph differs from the original")
+        return dst
+    except Exception as err:  # noqa: BLE001 - any failure of the optional pass falls back to the original
+        log(f"{src.name}: quantization pre-processing skipped ({type(err).__name__}: {err})")
+        shutil.copyfile(src, dst)
+        return dst
+
+
+def _gate_message(rejected: dict, gate: Gate, fp32: dict) -> str:
+    lines = [f"gate failed (allowed: MPJPE +{gate.max_mpjpe_increase_mm} mm, Top-1 -{gate.max_top1_drop} points; "
+             f"fp32 MPJPE {fp32['mpjpe_mm']:.2f} mm, Top-1 {100 * fp32['top1']:.1f} %):"]
+    for name, e in rejected.items():
+        r = e["gate"]
+        lines.append(f"  {name}: MPJPE {r['mpjpe_mm']:.2f} mm ({r['mpjpe_increase_mm']:+.2f} mm), "
+                     f"PA-MPJPE {r['pa_mpjpe_mm']:.2f} mm ({r['pa_mpjpe_increase_mm']:+.2f}), "
+                     f"Top-1 {100 * r['top1']:.1f} % ({-r['top1_drop_points']:+.1f} points); "
+                     f"layers returned to float: {len(e['blamed'])}")
+    return "\n".join(lines)
+
+
+def _precision_label(recipe: str, method: str) -> str:
+    return {"int8_static": f"int8 static QDQ, per-channel s8 weights, u8 activations, {method} calibration",
+            "int8_dynamic": "int8 dynamic (MatMul/Gemm weights s8, activations at run time)",
+            "fp16": "fp16 (float32 inputs/outputs)"}[recipe]
+
+
+def _record(root, manifest, work, results, rejected, kept, pre, conf_inputs, fp32_metrics, fp32_latency, options,
+            calib_names, gate_names, test_total, feeds) -> dict:
+    manifest = json.loads(json.dumps(manifest))
+    variants = manifest.setdefault("variants", {})
+    for name in list(results) + list(rejected):  # a rerun replaces earlier results of the same name
+        variants.pop(name, None)
+        shutil.rmtree(root / name, ignore_errors=True)
+        shutil.rmtree(root / "conformance" / name, ignore_errors=True)
+    fp32_size = sum((root / manifest["graphs"][g]["file"]).stat().st_size for g in GRAPHS)
+    for name, e in results.items():
+        b = e["builder"]
+        (root / name).mkdir(exist_ok=True)
+        graphs, conformance = {}, {}
+        for g in GRAPHS:
+            rel = f"{name}/{g}.onnx"
+            fd, tmp = tempfile.mkstemp(dir=root / name, prefix=f".{g}.", suffix=".onnx")
+            os.close(fd)
+            shutil.copyfile(b.path(g), tmp)
+            os.replace(tmp, root / rel)
+            kept_summary = V.summarize_kept(b.kept[g], onnx.load(str(pre[g])))
+            if b.fp16_blocked.get(g):
+                kept_summary["no FP16 kernel in ONNX Runtime CPU"] = {"op_types": b.fp16_blocked[g]}
+            graphs[g] = {"file": rel, "precision": _precision_label(RECIPES[name][g], options.calibration_method),
+                         "bytes": (root / rel).stat().st_size, "kept_float": kept_summary,
+                         "layers_returned_to_float": b.extra[g]}
+            vec = write_variant_vectors(root / "conformance" / name / f"{g}.npz", root / rel, conf_inputs[g][0],
+                                        conf_inputs[g][1], manifest["graphs"][g]["outputs"])
+            vec["file"] = f"conformance/{name}/{g}.npz"
+            conformance[g] = vec
+        size = sum(v["bytes"] for v in graphs.values())
+        lat = e["latency"]
+        slower = {k: lat[k]["p50"] > fp32_latency[k]["p50"] for k in ("frame",) + GRAPHS}
+        variants[name] = {
+            "graphs": graphs, "conformance": conformance,
+            "quantized_op_types": list(V.QUANTIZED_OP_TYPES) if "int8" in name else "all float ops",
+            "layers_returned_to_float": [x.as_dict() for x in e["blamed"]],
+            "size_bytes": size, "size_vs_fp32": round(size / fp32_size, 3),
+            "gate": e["gate"], "latency_ms": lat,
+            "slower_than_fp32": bool(slower["frame"] or slower["classifier"]), "slower_than_fp32_per_graph": slower,
+            "chosen_for_cpu": False,
+        }
+    fast = [n for n, v in variants.items() if not v["slower_than_fp32"] and v["gate"]["passed"]]
+    choice = min(fast, key=lambda n: variants[n]["latency_ms"]["frame"]["p50"]) if fast else "fp32"
+    for n, v in variants.items():
+        v["chosen_for_cpu"] = n == choice
+    manifest["quantization"] = {
+        "data": str(options.data), "split": options.split,
+        "calibration": {"method": options.calibration_method, "sequences": len(calib_names),
+                        "samples": {g: len(f) for g, f in feeds.items()}},
+        "gate": {"max_mpjpe_increase_mm": options.gate.max_mpjpe_increase_mm,
+                 "max_top1_drop_points": options.gate.max_top1_drop,
+                 "sequences": len(gate_names), "of_sequences": test_total, "frames": fp32_metrics["frames"],
+                 "max_float_layers": options.max_float_layers},
+        "fp32": {"gate": fp32_metrics, "latency_ms": fp32_latency, "size_bytes": fp32_size},
+        "host": {"machine": platform.machine(), "processor": platform.processor() or None,
+                 "cpu_count": os.cpu_count(), "intra_op_threads": 1, "onnxruntime": onnxruntime.__version__,
+                 "load_average": [round(x, 2) for x in os.getloadavg()], "warmup": options.warmup, "runs": options.runs},
+        "cpu_choice": choice,
+        "rejected": {n: {"gate": e["gate"], "layers_returned_to_float": [x.as_dict() for x in e["blamed"]],
+                         "size_bytes": sum(e["builder"].path(g).stat().st_size for g in GRAPHS),
+                         "latency_ms": e["latency"], "files": "not written (failed the gate)"}
+                     for n, e in rejected.items()},
+    }
+    manifest["files"] = {p.relative_to(root).as_posix(): file_sha256(p) for p in sorted(root.rglob("*"))
+                         if p.is_file() and p.name != "manifest.json"}
+    atomic_write_text(root / "manifest.json", json.dumps(manifest, indent=2) + "\n")
+    return manifest
+
+
+def format_table(manifest: dict) -> str:
+    """One line per variant (FP32 first): gate figures, size, frame latency, CPU verdict."""
+    q = manifest.get("quantization", {})
+    fp = q.get("fp32", {})
+    head = (f"{'variant':<13}{'MPJPE mm':>13}{'PA-MPJPE':>13}{'Top-1 %':>13}{'size MB':>12}"
+            f"{'frame p50/p90/p99 ms':>24}  {'gate':<5}{'CPU':<12}float layers")
+    lines = [head]
+
+    def row(name, g, size, ratio, lat, gate, cpu, layers):
+        d = lambda k: f"({g[k]:+.2f})" if k in g else ""  # noqa: E731
+        top = f"{100 * g['top1']:.1f}" + (f"({-g['top1_drop_points']:+.1f})" if "top1_drop_points" in g else "")
+        lat_s = f"{lat['p50']:.1f}/{lat['p90']:.1f}/{lat['p99']:.1f}" if lat else "-"
+        lines.append(f"{name:<13}{g['mpjpe_mm']:>7.2f}{d('mpjpe_increase_mm'):>6}{g['pa_mpjpe_mm']:>7.2f}"
+                     f"{d('pa_mpjpe_increase_mm'):>6}{top:>13}{size / 1e6:>7.2f}{ratio:>5}{lat_s:>24}  {gate:<5}"
+                     f"{cpu:<12}{layers}")
+    if fp:
+        row("fp32", fp["gate"], fp["size_bytes"], "", fp["latency_ms"]["frame"], "-",
+            "chosen" if q.get("cpu_choice") == "fp32" else "", "")
+    for name, v in manifest.get("variants", {}).items():
+        cpu = "chosen" if v["chosen_for_cpu"] else ("slower" if v["slower_than_fp32"] else "")
+        row(name, v["gate"], v["size_bytes"], f"x{v['size_vs_fp32']:.2f}", v["latency_ms"]["frame"],
+            "PASS" if v["gate"]["passed"] else "FAIL", cpu, len(v["layers_returned_to_float"]))
+    for name, v in q.get("rejected", {}).items():
+        row(name, v["gate"], v.get("size_bytes", 0), f"x{v.get('size_bytes', 0) / fp['size_bytes']:.2f}" if fp else "",
+            v.get("latency_ms", {}).get("frame"), "FAIL", "rejected", len(v["layers_returned_to_float"]))
+    lines.append(f"gate: {q.get('gate', {}).get('sequences')} of {q.get('gate', {}).get('of_sequences')} "
+                 f"{q.get('split')}/test sequences; latency on 1 thread, load average "
+                 f"{q.get('host', {}).get('load_average')}")
+    return "\n".join(lines)
+
+

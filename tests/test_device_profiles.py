@@ -1,0 +1,308 @@
+"""device_profiles: op-count formulas, profile validation, roofline, verdicts, CLI."""
+import copy
+import json
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import onnx
+import pytest
+import yaml
+from onnx import TensorProto, helper, numpy_helper
+
+from device_profiles import (ProfileError, cost_bundle, graph_cost, load_all, load_profile, parse_profile,
+                             profile_pipeline)
+from device_profiles.__main__ import main
+from device_profiles.costs import peak_activation_bytes
+from device_profiles.host import fit_efficiency
+from device_profiles.profiler import estimate_graph, node_time_s
+from device_profiles.schema import PROFILE_DIR
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def one_node(op, inputs, output, inits=(), **attrs):
+    """A one-node model: inputs [(name, dtype, shape)], output (name, dtype, shape)."""
+    node = helper.make_node(op, [i[0] for i in inputs] + [t.name for t in inits], [output[0]], **attrs)
+    g = helper.make_graph([node], "t", [helper.make_tensor_value_info(*i) for i in inputs],
+                          [helper.make_tensor_value_info(*output)], list(inits))
+    return helper.make_model(g, opset_imports=[helper.make_opsetid("", 17)])
+
+
+def weight(name, shape, dtype=np.float32):
+    return numpy_helper.from_array(np.ones(shape, dtype), name)
+
+
+def test_conv_with_groups_counts():
+    # x (1, 8, 10, 12), 16 filters over 8 / 4 = 2 channels each, 3x3, same padding
+    m = one_node("Conv", [("x", TensorProto.FLOAT, (1, 8, 10, 12))], ("y", TensorProto.FLOAT, None),
+                 [weight("w", (16, 2, 3, 3)), weight("b", (16,))], group=4, pads=[1, 1, 1, 1], kernel_shape=[3, 3])
+    n = graph_cost(m).nodes[0]
+    assert n.macs == 16 * 10 * 12 * (2 * 3 * 3) == 34560
+    assert n.flops == 2 * 34560 + 16 * 10 * 12  # + one bias add per output
+    assert n.op_class == "conv" and n.precision == "fp32"
+    assert n.weight_bytes == (16 * 2 * 9 + 16) * 4
+    assert n.activation_bytes == (8 * 10 * 12 + 16 * 10 * 12) * 4
+
+
+def test_depthwise_and_strided_conv():
+    m = one_node("Conv", [("x", TensorProto.FLOAT, (2, 8, 10, 12))], ("y", TensorProto.FLOAT, None),
+                 [weight("w", (8, 1, 5, 5))], group=8, pads=[2, 2, 2, 2], strides=[2, 2], kernel_shape=[5, 5])
+    n = graph_cost(m).nodes[0]
+    assert n.op_class == "depthwise_conv"
+    assert n.macs == 2 * 8 * 5 * 6 * 25  # output 5 x 6 at stride 2
+    assert n.flops == 2 * n.macs
+
+
+def test_conv_transpose_counts():
+    m = one_node("ConvTranspose", [("x", TensorProto.FLOAT, (1, 4, 5, 5))], ("y", TensorProto.FLOAT, None),
+                 [weight("w", (4, 6, 2, 2))], strides=[2, 2], kernel_shape=[2, 2])
+    n = graph_cost(m).nodes[0]
+    assert n.macs == 4 * 5 * 5 * 6 * 2 * 2  # every input pixel scatters into Cout x k x k
+
+
+def test_matmul_broadcast_and_gemm():
+    m = one_node("MatMul", [("a", TensorProto.FLOAT, (2, 3, 4, 5))], ("y", TensorProto.FLOAT, None),
+                 [weight("b", (5, 6))])
+    n = graph_cost(m).nodes[0]
+    assert n.macs == 2 * 3 * 4 * 6 * 5 == 720 and n.flops == 1440 and n.op_class == "matmul"
+    g = one_node("Gemm", [("a", TensorProto.FLOAT, (7, 3))], ("y", TensorProto.FLOAT, None),
+                 [weight("b", (9, 3)), weight("c", (9,))], transB=1)
+    n = graph_cost(g).nodes[0]
+    assert n.macs == 7 * 3 * 9 and n.flops == 2 * 7 * 3 * 9 + 7 * 9
+
+
+@pytest.mark.parametrize("mode,taps", [("linear", 4), ("nearest", 1)])
+def test_grid_sample_counts(mode, taps):
+    m = one_node("GridSample", [("x", TensorProto.FLOAT, (1, 4, 8, 8)), ("g", TensorProto.FLOAT, (1, 5, 7, 2))],
+                 ("y", TensorProto.FLOAT, None), mode=mode)
+    n = graph_cost(m).nodes[0]
+    # taps MACs per output element (4 x 35) + 12 ops per sampling location for the tap weights
+    assert n.flops == 2 * taps * (4 * 5 * 7) + 12 * 35
+    assert n.op_class == "grid_sample"
+
+
+def test_folding_and_fusion():
+    """An initialiser-only Add and a Shape of a static tensor fold; Relu after Conv fuses."""
+    nodes = [helper.make_node("Add", ["w0", "w1"], ["w"]),
+             helper.make_node("Conv", ["x", "w"], ["c"]),
+             helper.make_node("Relu", ["c"], ["r"]),
+             helper.make_node("Shape", ["r"], ["s"]),
+             helper.make_node("Reshape", ["r", "s"], ["y"])]
+    g = helper.make_graph(nodes, "t", [helper.make_tensor_value_info("x", TensorProto.FLOAT, (1, 2, 4, 4))],
+                          [helper.make_tensor_value_info("y", TensorProto.FLOAT, None)],
+                          [weight("w0", (3, 2, 1, 1)), weight("w1", (3, 2, 1, 1))])
+    cost = graph_cost(helper.make_model(g, opset_imports=[helper.make_opsetid("", 17)]))
+    by = {n.op_type: n for n in cost.nodes}
+    assert by["Add"].folded and by["Shape"].folded and by["Add"].flops == 0
+    assert not by["Conv"].folded and by["Relu"].fused and by["Relu"].bytes == 0 and by["Relu"].flops == 48
+    assert by["Reshape"].bytes == 0  # a view
+    assert cost.total("flops") == 2 * 3 * 16 * 2 + 48
+
+
+def test_qdq_precision_and_int8_weight_bytes():
+    s = numpy_helper.from_array(np.array(0.1, np.float32), "s")
+    zp = numpy_helper.from_array(np.array(128, np.uint8), "zp")
+    wq = numpy_helper.from_array(np.ones((4, 3, 3, 3), np.int8), "wq")
+    wzp = numpy_helper.from_array(np.array(0, np.int8), "wzp")
+    nodes = [helper.make_node("QuantizeLinear", ["x", "s", "zp"], ["xq"]),
+             helper.make_node("DequantizeLinear", ["xq", "s", "zp"], ["xd"]),
+             helper.make_node("DequantizeLinear", ["wq", "s", "wzp"], ["wd"]),
+             helper.make_node("Conv", ["xd", "wd"], ["y"], pads=[1, 1, 1, 1])]
+    g = helper.make_graph(nodes, "t", [helper.make_tensor_value_info("x", TensorProto.FLOAT, (1, 3, 6, 6))],
+                          [helper.make_tensor_value_info("y", TensorProto.FLOAT, None)], [s, zp, wq, wzp])
+    cost = graph_cost(helper.make_model(g, opset_imports=[helper.make_opsetid("", 17)]))
+    conv = cost.nodes[3]
+    assert conv.precision == "int8" and cost.precision == "int8"
+    assert conv.weight_bytes == 4 * 3 * 9  # the int8 tensor behind DequantizeLinear, 1 B each
+    assert conv.activation_bytes == 3 * 36 + 4 * 36 * 4  # u8 input, fp32 output
+    assert cost.nodes[1].fused and not cost.nodes[0].fused  # the input Q is real work, its DQ joins the conv
+    assert cost.nodes[2].folded  # weight DQ: constant in, folded into the int8 kernel
+
+
+def test_peak_activation_from_lifetimes():
+    # x (100 floats) -> a (200) -> b (50) -> y (10); x dies after a, a after b
+    nodes = [helper.make_node("Tile", ["x", "r"], ["a"]), helper.make_node("Slice", ["a", "st", "en"], ["b"]),
+             helper.make_node("Slice", ["b", "st", "e2"], ["y"])]
+    inits = [numpy_helper.from_array(np.array([2], np.int64), "r"), numpy_helper.from_array(np.array([0], np.int64), "st"),
+             numpy_helper.from_array(np.array([50], np.int64), "en"), numpy_helper.from_array(np.array([10], np.int64), "e2")]
+    g = helper.make_graph(nodes, "t", [helper.make_tensor_value_info("x", TensorProto.FLOAT, (100,))],
+                          [helper.make_tensor_value_info("y", TensorProto.FLOAT, None)], inits)
+    cost = graph_cost(helper.make_model(g, opset_imports=[helper.make_opsetid("", 17)]))
+    assert cost.peak_activation_bytes == (100 + 200) * 4  # x and a live together; later steps are smaller
+
+
+def _profile_dict(name="xr2_gen2"):
+    return yaml.safe_load((PROFILE_DIR / f"{name}.yaml").read_text())
+
+
+def test_shipped_profiles_load_with_provenance():
+    names = {p.name for p in load_all()}
+    assert {"xr2_gen2", "xr2_plus_gen2", "ar1_gen1", "ar2_gen1", "apple_m2_r1", "magic_leap_2", "hololens_2",
+            "jetson_orin_nano_8gb", "raspberry_pi_5", "host"} <= names
+    for p in load_all():
+        for f in list(p.facts.values()) + list(p.energy_per_op_pj.values()):
+            assert f.provenance in ("official", "press", "estimate", "measured") and f.source
+    host = load_profile("host")
+    assert host.units["cpu"].peak_ops_per_s["fp32"].provenance == "measured"
+
+
+@pytest.mark.parametrize("path,key", [
+    (("power_budget_w",), "power_budget_w"),
+    (("compute_units", "npu", "efficiency", "grid_sample"), "grid_sample"),
+    (("energy", "per_byte_pj", "source"), "source"),
+    (("latency_budget_ms", "provenance"), "provenance"),
+])
+def test_missing_field_is_named(path, key):
+    d = _profile_dict()
+    node = d
+    for k in path[:-1]:
+        node = node[k]
+    del node[path[-1]]
+    with pytest.raises(ProfileError, match=key):
+        parse_profile(d, "bad.yaml")
+
+
+def test_mistyped_fields_are_named():
+    d = _profile_dict()
+    d["memory_bandwidth_gb_s"]["value"] = "fast"
+    with pytest.raises(ProfileError, match=r"memory_bandwidth_gb_s\.value"):
+        parse_profile(d, "bad.yaml")
+    d = _profile_dict()
+    d["target_pose_rate_hz"]["provenance"] = "rumour"
+    with pytest.raises(ProfileError, match=r"target_pose_rate_hz\.provenance"):
+        parse_profile(d, "bad.yaml")
+    d = _profile_dict()
+    d["sustained_thermal_factor"]["value"] = 1.5
+    with pytest.raises(ProfileError, match="sustained_thermal_factor"):
+        parse_profile(d, "bad.yaml")
+    d = _profile_dict()
+    d["default_unit"]["int8"] = "dsp"
+    with pytest.raises(ProfileError, match=r"default_unit\.int8"):
+        parse_profile(d, "bad.yaml")
+
+
+def test_roofline_compute_and_memory_bound():
+    prof = load_profile("raspberry_pi_5")
+    unit = prof.units["cpu"]
+    bw = prof.fact("memory_bandwidth_gb_s") * 1e9
+    m = one_node("MatMul", [("a", TensorProto.FLOAT, (256, 256))], ("y", TensorProto.FLOAT, None),
+                 [weight("b", (256, 256))])
+    n = graph_cost(m).nodes[0]
+    t, bound = node_time_s(n, unit, bw)
+    expected = max(n.flops / unit.peak_ops_per_s["fp32"].value, n.bytes / bw) / unit.eff("matmul", "fp32") + \
+        unit.dispatch_overhead_us.value * 1e-6
+    assert t == pytest.approx(expected) and bound == "compute"
+    a = one_node("Add", [("a", TensorProto.FLOAT, (1 << 20,))], ("y", TensorProto.FLOAT, None), [weight("b", (1 << 20,))])
+    n = graph_cost(a).nodes[0]
+    t, bound = node_time_s(n, unit, bw)
+    assert bound == "memory"
+    assert t == pytest.approx(3 * 4 * (1 << 20) / bw / unit.eff("elementwise", "fp32") + unit.dispatch_overhead_us.value * 1e-6)
+
+
+@pytest.fixture(scope="module")
+def tiny_costs(tiny_bundle):
+    return cost_bundle(tiny_bundle[0])
+
+
+def test_onnx_macs_match_torch_counts(tiny_bundle, tiny_costs):
+    """The backbone graph runs both views: twice model/complexity.py's per-view MACs."""
+    import torch  # noqa: F401  (test side only)
+    from model import create_model
+    from model.complexity import complexity_report
+
+    report = complexity_report(create_model("tiny", seed=0), frames=16)
+    assert tiny_costs["backbone"][0].macs == report["modules"]["egoblaze_stereo"]["macs"]
+    cls = tiny_costs["classifier"][0]
+    assert cls.bindings == {"frames": 16}
+    # the ONNX count is a little higher: it also counts attention's score and value products
+    # as MatMuls (about 2 T^2 D), which the torch-side counter scores differently
+    assert report["modules"]["classifier"]["macs"] <= cls.macs <= 1.1 * report["modules"]["classifier"]["macs"]
+
+
+def test_verdicts_flip_when_budget_below_estimate(tiny_costs):
+    prof = load_profile("jetson_orin_nano_8gb")
+    base = profile_pipeline(tiny_costs, prof)
+    v = {x["metric"]: x for x in base["verdicts"]}
+    for metric, key in (("latency", "latency_budget_ms"), ("power", "power_budget_w"), ("memory", "ram_for_model_mb")):
+        above = profile_pipeline(tiny_costs, prof, overrides={key: v[metric]["value"] * 1.1})
+        below = profile_pipeline(tiny_costs, prof, overrides={key: v[metric]["value"] * 0.9})
+        got = {x["metric"]: x for x in above["verdicts"]}[metric]
+        assert got["status"] == "PASS" and got["headroom_pct"] == pytest.approx(100 / 11, rel=1e-6)
+        got = {x["metric"]: x for x in below["verdicts"]}[metric]
+        assert got["status"] == "FAIL" and got["headroom_pct"] == pytest.approx(-100 / 9, rel=1e-6)
+    fps = v["fps"]["value"]
+    # power scales with the pose rate; pin the power budget so only the FPS verdict moves
+    over = {"power_budget_w": 1e9}
+    assert {x["metric"]: x for x in profile_pipeline(tiny_costs, prof, overrides={**over, "target_pose_rate_hz": fps * 1.1})
+            ["verdicts"]}["fps"]["status"] == "FAIL"
+    assert {x["metric"]: x for x in profile_pipeline(tiny_costs, prof, overrides={**over, "target_pose_rate_hz": fps * 0.9})
+            ["verdicts"]}["fps"]["status"] == "PASS"
+
+
+def test_duty_cycle_and_power_definition(tiny_costs):
+    prof = load_profile("xr2_gen2")
+    full = profile_pipeline(tiny_costs, prof)
+    half = profile_pipeline(tiny_costs, prof, duty_cycle=(0.5, 0.25), classifier_stride=4)
+    g = full["graphs"]
+    e = 0.5 * g["backbone"]["energy_mj"] + 0.25 * g["refiner"]["energy_mj"] + g["classifier"]["energy_mj"] / 4
+    assert half["pipeline"]["energy_per_frame_mj"] == pytest.approx(e)
+    assert half["pipeline"]["power_w"] == pytest.approx(e * 1e-3 * prof.fact("target_pose_rate_hz"))
+    assert half["pipeline"]["latency_ms"] == pytest.approx(full["pipeline"]["latency_ms"])  # a keyframe is a keyframe
+    assert half["pipeline"]["fps"] > full["pipeline"]["fps"]
+
+
+def test_fit_recovers_known_factors():
+    rng = np.random.default_rng(0)
+    a_true, o_true = {("fp32", "conv"): 2.0, ("fp32", "matmul"): 4.0}, 1.5
+    samples = []
+    for _ in range(6):
+        ideal = {k: float(rng.uniform(1e-4, 1e-2)) for k in a_true}
+        count = {k: int(rng.integers(5, 500)) for k in a_true}
+        meas = {k: a_true[k] * ideal[k] * 1e6 + o_true * count[k] for k in a_true}
+        samples.append({"ideal": ideal, "count": count, "measured": meas, "kernels_by_key": {k: 1 for k in a_true},
+                        "wall_us": sum(meas.values())})
+    eff, o = fit_efficiency(samples)
+    assert o == pytest.approx(o_true, rel=1e-6)
+    for k, a in a_true.items():
+        assert eff[k] == pytest.approx(1 / a, rel=1e-6)
+
+
+def test_cli_profile_json_charts_and_errors(tiny_bundle, tmp_path, capsys):
+    out = tmp_path / "r.json"
+    rc = main(["profile", str(tiny_bundle[0]), "--device", "raspberry_pi_5", "--duty-cycle", "0.5,0.5",
+               "--json", str(out), "--charts", str(tmp_path / "charts")])
+    assert rc == 0
+    report = json.loads(out.read_text())
+    assert [v["metric"] for v in report["verdicts"]] == ["latency", "fps", "power", "memory"]
+    assert report["duty_cycle"] == {"keyframe": 0.5, "refine": 0.5}
+    for png in ("latency_by_op.png", "budgets.png"):
+        assert (tmp_path / "charts" / png).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    text = capsys.readouterr().out
+    assert "PASS" in text or "FAIL" in text
+    assert main(["profile", str(tiny_bundle[0]), "--device", "raspberry_pi_5", "--precision", "int8"]) == 1
+    assert "no int8 variant of backbone" in capsys.readouterr().err
+    assert main(["profile", str(tiny_bundle[0]), "--device", "no_such_device"]) == 1
+    assert "no device profile 'no_such_device'" in capsys.readouterr().err
+    assert main(["list"]) == 0
+    assert "jetson_orin_nano_8gb" in capsys.readouterr().out
+
+
+def test_int8_variant_is_profiled_at_int8(tiny_bundle, tmp_path):
+    from device_profiles.variants import make_int8_bundle
+
+    b = make_int8_bundle(tiny_bundle[0], tmp_path / "b8", samples=2)
+    costs = cost_bundle(b, "int8")
+    assert costs["backbone"][0].precision == "int8" and costs["backbone"][1] == "int8/backbone.onnx"
+    assert costs["backbone"][0].weight_bytes < cost_bundle(b, "fp32")["backbone"][0].weight_bytes
+    rep = profile_pipeline(costs, load_profile("xr2_gen2"), precision="int8")
+    assert rep["graphs"]["backbone"]["unit"] == "npu"
+
+
+def test_package_never_imports_torch():
+    code = ("import sys, device_profiles, device_profiles.host, device_profiles.variants, device_profiles.charts, "
+            "device_profiles.__main__; bad = [m for m in ('torch', 'model', 'export', 'runtime') if m in sys.modules]; "
+            "sys.exit(1 if bad else 0)")
+    assert subprocess.run([sys.executable, "-c", code], cwd=ROOT).returncode == 0
