@@ -7,6 +7,21 @@ Layout of a bundle folder:
     conformance/<graph>.npz    `in.<name>` / `out.<name>` arrays, one row per sample
     conformance/recording/     left/right event files + expected.npz: PyTorch's pose for every frame
 
+Recording tolerances. expected.npz holds, next to each output `<name>` (F, ...), an
+array `tol.<name>` of the same shape: the absolute tolerance of every element, in the
+output's unit. It is derived, not chosen: base + RECORDING_SAFETY x sensitivity, where
+base is the graph parity gate (0.05 mm for 3D, 1e-4 x scale otherwise) and sensitivity
+is how far that element moves when the 3D lift (triangulation + refiner) is run again on
+2D keypoints perturbed by RECORDING_PERTURB_PX (~ a few float32 ulps at a few hundred
+px, the size of the backbone's ONNX-vs-PyTorch rounding) and confidences perturbed by
+RECORDING_PERTURB_CONF. One coordinate group at a time (view x {u, v, confidence}), the
+absolute changes summed: for the per-joint triangulation this is the exact worst case
+over perturbations of that size. A joint whose second view is barely confident gets a
+wide tolerance (triangulation amplifies rounding thousands of times there); every other
+element stays at the gate. keypoints_2d and confidence (backbone outputs) get the base
+only. The manifest's conformance.recording.tolerances keeps the base per output and
+conformance.recording.tolerance_rule records the constants.
+
 The bundle is assembled in a temporary sibling folder and renamed into place, so an
 interrupted export leaves no half bundle.
 """
@@ -27,7 +42,7 @@ import torch
 import calibration
 import events
 from model.checkpoint import file_sha256
-from model.egoev import EgoEVHandPose
+from model.egoev import EgoEVHandPose, lift_3d
 
 from .graphs import OPSET, graph_specs, export_graph
 from .parity import (ParityError, compare, format_parity, onnx_session, output_tolerance,
@@ -36,6 +51,10 @@ from .parity import (ParityError, compare, format_parity, onnx_session, output_t
 SCHEMA_VERSION = 1
 LNES_MODE, LNES_DT_US = "newest", 33_000
 RECORDING_OUTPUTS = ("keypoints_2d", "confidence", "joints_3d_init", "joints_3d", "keypoints_2d_refined")
+RECORDING_PERTURB_PX = 1e-4
+RECORDING_PERTURB_CONF = 1e-5
+RECORDING_SAFETY = 3.0
+LIFTED_OUTPUTS = ("joints_3d_init", "joints_3d", "keypoints_2d_refined")
 RECORDING_UNITS = {"keypoints_2d": "px", "confidence": "[0, 1]", "joints_3d_init": "mm", "joints_3d": "mm",
                    "keypoints_2d_refined": "px"}
 
@@ -53,12 +72,39 @@ def recording_lnes(left: "events.EventArray", right: "events.EventArray", t_end_
                      for ev in (left, right)])
 
 
+def lift_sensitivity(model: EgoEVHandPose, rig: tuple[torch.Tensor, ...], out: dict[str, torch.Tensor]
+                     ) -> dict[str, np.ndarray]:
+    """Per element of the lifted outputs (joints_3d_init, joints_3d (42, 3) mm,
+    keypoints_2d_refined (2, 42, 2) px): the summed |change| over six perturbations of the
+    2D input, one group at a time (view 0/1 x u, v by RECORDING_PERTURB_PX; view 0/1
+    confidence by RECORDING_PERTURB_CONF, towards 0.5 so it stays in [0, 1])."""
+    kp, conf = out["keypoints_2d"], out["confidence"]
+    base = {k: out[k][0].numpy().astype(np.float64) for k in LIFTED_OUTPUTS}
+    sens = {k: np.zeros_like(v) for k, v in base.items()}
+    cfg = model.cfg
+    for view in range(2):
+        for axis in range(3):
+            kp2, conf2 = kp.clone(), conf.clone()
+            if axis < 2:
+                kp2[:, view, :, axis] += RECORDING_PERTURB_PX
+            else:
+                c = conf2[:, view]
+                conf2[:, view] = c + torch.where(c < 0.5, 1.0, -1.0) * RECORDING_PERTURB_CONF
+            lifted = lift_3d(model.refiner, out["features"], kp2, conf2, *rig, model.image_size,
+                             cfg.undistort_iterations, model.workspace_mm)
+            for k in LIFTED_OUTPUTS:
+                sens[k] += np.abs(lifted[k][0].numpy().astype(np.float64) - base[k])
+    return sens
+
+
 def reference_poses(model: EgoEVHandPose, rig: tuple[torch.Tensor, ...], left, right,
                     t_ends_us: np.ndarray) -> dict[str, np.ndarray]:
-    """PyTorch's outputs frame by frame (full backbone + refiner every frame, gate carried)."""
+    """PyTorch's outputs frame by frame (full backbone + refiner every frame, gate carried),
+    and `tol.<name>` per-element tolerances (see the module docstring)."""
     h, w = model.image_size
     buffer = mask = None
     frames = {k: [] for k in RECORDING_OUTPUTS}
+    sens = {k: [] for k in LIFTED_OUTPUTS}
     model.eval()
     with torch.no_grad():
         for t in t_ends_us:
@@ -67,7 +113,14 @@ def reference_poses(model: EgoEVHandPose, rig: tuple[torch.Tensor, ...], left, r
             buffer, mask = out["gate_buffer"], out["gate_mask"]
             for k in RECORDING_OUTPUTS:
                 frames[k].append(out[k][0].numpy())
-    return {k: np.stack(v) for k, v in frames.items()}
+            for k, v in lift_sensitivity(model, rig, out).items():
+                sens[k].append(v)
+    result = {k: np.stack(v) for k, v in frames.items()}
+    for k in RECORDING_OUTPUTS:
+        base = output_tolerance(RECORDING_UNITS[k], result[k])[1]
+        extra = RECORDING_SAFETY * np.stack(sens[k]) if k in sens else 0.0
+        result[f"tol.{k}"] = (base + extra + np.zeros(result[k].shape)).astype(np.float32)
+    return result
 
 
 def _sha256_tree(root: Path) -> dict[str, str]:
@@ -177,4 +230,9 @@ def _write_recording(model, rig_in, recording, folder: Path) -> dict:
     return {"left": "conformance/recording/left.raw", "right": "conformance/recording/right.raw",
             "expected": "conformance/recording/expected.npz", "frames": len(t_ends), "mode": "ALWAYS_FULL",
             "units": RECORDING_UNITS,
-            "tolerances": {k: output_tolerance(RECORDING_UNITS[k], v)[1] for k, v in expected.items()}}
+            "tolerances": {k: output_tolerance(RECORDING_UNITS[k], expected[k])[1] for k in RECORDING_OUTPUTS},
+            "tolerance_rule": {"per_element": "expected.npz tol.<output>", "perturb_px": RECORDING_PERTURB_PX,
+                               "perturb_confidence": RECORDING_PERTURB_CONF, "safety": RECORDING_SAFETY,
+                               "formula": "tolerances[output] + safety * sum over (view x u|v|confidence) "
+                                          "of |lift(perturbed 2D) - lift(2D)|"},
+            "max_tolerances": {k: float(expected[f"tol.{k}"].max()) for k in RECORDING_OUTPUTS}}

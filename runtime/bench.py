@@ -1,0 +1,177 @@
+"""ALWAYS-FULL against KEYFRAME on the synthetic HETER test sequences: accuracy, tiers, speed.
+
+MPJPE over label frames (frames whose end time equals a label time; status != invalid),
+Top-1 per sequence from the mean logits of the classifier runs, frames/s over the
+pipeline (events to poses, no sinks), latency p50 / p99, tier fractions; and, per
+segment of ground-truth hand speed, the fraction of frames that ran REFINE and the
+runtime's own (event-based) speed estimate.
+
+The two modes run sequence by sequence, interleaved, the order alternating, each on a
+fresh pipeline; the 1-min load average is sampled after every sequence, so a shared host's
+load is visible next to the figures and hits both modes alike.
+"""
+from __future__ import annotations
+
+import os
+import time
+
+import numpy as np
+
+from hands import metrics as M
+
+from .bundle import open_bundle
+from .config import load_config
+from .pipeline import REFINE, TIERS, TRACK, Pipeline
+from .runner import run_stream
+from .sinks import SinkSet
+from .sources import FileSource
+
+SPEED_BINS_MM_S = (0, 100, 300, 1000, np.inf)
+
+
+def _gt_speed(labels: dict) -> np.ndarray:
+    """(F,) mm/s: per label frame, the larger over hands of the median joint speed (valid joints)."""
+    j, t = labels["joints_3d"].astype(np.float64), labels["t_us"] / 1e6
+    v = np.zeros(len(t))
+    if len(t) > 1:
+        d = np.linalg.norm(np.diff(j, axis=0), axis=-1) / np.diff(t)[:, None]
+        ok = (labels["status"][1:] != 2) & (labels["status"][:-1] != 2)
+        d = np.where(ok, d, np.nan).reshape(len(t) - 1, 2, 21)
+        with np.errstate(all="ignore"):
+            import warnings
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore")
+                v[1:] = np.nan_to_num(np.nanmax(np.nanmedian(d, axis=2), axis=1))
+    return v
+
+
+def _run_sequence(bundle, seq_dir, mode: str, cfg) -> dict:
+    """One sequence through a fresh pipeline: its frames, summary, labels and classifier logits."""
+    import sim
+
+    lab = sim.load_labels(seq_dir / "labels.npz")
+    pipe = Pipeline(bundle, cfg, mode)
+    res = []
+    with FileSource(seq_dir / "left.raw", seq_dir / "right.raw", bundle.width, bundle.height, pipe.dt_us,
+                    resolution=tuple(bundle.rig.cam0.resolution), rate_hz=cfg.rate_hz,
+                    time_offset_us=bundle.rig.time_offset_us) as src:
+        summary = run_stream(pipe, src, SinkSet([]), on_frame=res.append)
+    logits = np.mean(pipe.gestures.logits, axis=0) if pipe.gestures.logits else None
+    return {"res": res, "summary": summary, "labels": lab, "logits": logits}
+
+
+def _aggregate(mode: str, runs: list[dict]) -> dict:
+    pred, gt, valid, lat, logits, labels_g, tiers_at, speed_at, est_at = [], [], [], [], [], [], [], [], []
+    frames, elapsed, counts = 0, 0.0, dict.fromkeys(TIERS, 0)
+    for run in runs:
+        res, s, lab = run["res"], run["summary"], run["labels"]
+        frames += s["frames"]
+        elapsed += s["elapsed_s"]
+        for k in TIERS:
+            counts[k] += s["tiers"][k]
+        lat += [r.latency_ms for r in res]
+        times = np.array([r.t_us for r in res])
+        gspeed = _gt_speed(lab)
+        # Every frame gets the speed of the label segment it falls in.
+        seg = np.clip(np.searchsorted(lab["t_us"], times), 0, len(lab["t_us"]) - 1)
+        tiers_at += [r.tier for r in res]
+        speed_at += list(gspeed[seg])
+        est_at += [r.speed_mm_s for r in res]
+        for i, tl in enumerate(lab["t_us"]):
+            j = int(np.searchsorted(times, tl))
+            if j < len(times) and times[j] == tl:
+                pred.append(res[j].joints_3d)
+                gt.append(lab["joints_3d"][i])
+                valid.append(lab["status"][i] != 2)
+        if run["logits"] is not None:
+            logits.append(run["logits"])
+            labels_g.append(int(lab["gesture"]))
+    pred, gt, valid = np.stack(pred), np.stack(gt), np.stack(valid)
+    pred = np.where(np.isfinite(pred), pred, 0.0)
+    lat = np.asarray(lat)
+    tiers_at, speed_at, est_at = np.array(tiers_at), np.array(speed_at), np.array(est_at)
+    segments = []
+    for lo, hi in zip(SPEED_BINS_MM_S[:-1], SPEED_BINS_MM_S[1:]):
+        m = (speed_at >= lo) & (speed_at < hi)
+        segments.append({"speed_mm_s": [lo, None if np.isinf(hi) else hi], "frames": int(m.sum()),
+                         "refine_fraction": float((tiers_at[m] == REFINE).mean()) if m.any() else None,
+                         "model_fraction": float((tiers_at[m] != TRACK).mean()) if m.any() else None,
+                         "estimated_speed_median": float(np.median(est_at[m])) if m.any() else None})
+    return {"mode": mode, "sequences": len(runs), "frames": frames, "fps": frames / max(elapsed, 1e-9),
+            "mpjpe_mm": M.mpjpe(pred, gt, valid), "label_frames": int(len(pred)),
+            "top1": M.top1_accuracy(np.argmax(logits, -1), labels_g) if logits else float("nan"),
+            "classified_sequences": len(logits),
+            "tiers": {k: counts[k] / max(frames, 1) for k in TIERS},
+            "latency_ms": {"p50": float(np.percentile(lat, 50)), "p99": float(np.percentile(lat, 99))},
+            "segments": segments}
+
+
+def bench_rate(bundle, dataset, names, rate_hz: float, threads: int, config=None) -> dict:
+    """Both modes on every sequence, interleaved sequence by sequence (the order alternating),
+    so that load from other processes on a shared host hits both alike."""
+    cfg = load_config(config, threads=threads, rate_hz=rate_hz)
+    runs = {"full": [], "keyframe": []}
+    loads = []
+    for k, name in enumerate(names):
+        order = ("full", "keyframe") if k % 2 == 0 else ("keyframe", "full")
+        for mode in order:
+            runs[mode].append(_run_sequence(bundle, dataset.path(name), mode, cfg))
+        loads.append(os.getloadavg()[0])
+    full, key = _aggregate("full", runs["full"]), _aggregate("keyframe", runs["keyframe"])
+    return {"full": full, "keyframe": key, "fps_ratio": key["fps"] / full["fps"],
+            "mpjpe_ratio": key["mpjpe_mm"] / full["mpjpe_mm"],
+            "load_average_1min": {"min": min(loads), "max": max(loads), "mean": float(np.mean(loads))}}
+
+
+def run_bench(bundle_dir, data_root, sequences: int | None = 24, rates=(30.0, 60.0), threads: int = 1,
+              config=None, split: str = "test") -> dict:
+    """Both modes at each output rate; config: a runtime YAML overriding runtime/default.yaml;
+    split: the HETER split (tune the scheduler on "train", report "test")."""
+    import sim
+
+    dataset = sim.load_dataset(data_root)
+    names = dataset.list("heter", split)
+    if sequences:
+        # Spread over the split (participants, gestures, lighting), not its first names.
+        names = [names[i] for i in np.linspace(0, len(names) - 1, min(sequences, len(names))).round().astype(int)]
+    bundle = open_bundle(bundle_dir, threads)
+    t0 = time.perf_counter()
+    out = {"bundle": str(bundle_dir), "sequences": len(names), "split": split, "threads": threads,
+           "default_rate_hz": load_config().rate_hz, "config": str(config) if config else None,
+           "cpu_count": os.cpu_count(),
+           "load_average_before": list(os.getloadavg()), "rates": {}}
+    for rate in rates:
+        out["rates"][f"{rate:g}"] = bench_rate(bundle, dataset, names, rate, threads, config)
+    out["load_average_after"] = list(os.getloadavg())
+    out["wall_s"] = time.perf_counter() - t0
+    return out
+
+
+def format_bench(report: dict) -> str:
+    lines = [f"{report['sequences']} HETER {report.get('split', 'test')} sequences, bundle {report['bundle']}, "
+             f"{report['threads']} thread(s); "
+             f"load average before {report['load_average_before'][0]:.2f}, after {report['load_average_after'][0]:.2f}"]
+    for rate, r in report["rates"].items():
+        la = r["load_average_1min"]
+        default = " (default)" if float(rate) == report.get("default_rate_hz") else ""
+        lines.append(f"\n{rate} Hz output{default}; modes interleaved per sequence; 1-min load average "
+                     f"{la['min']:.2f}-{la['max']:.2f} (mean {la['mean']:.2f}) on {report.get('cpu_count')} CPUs")
+        lines.append(f"{'mode':<10}{'MPJPE mm':>10}{'Top-1':>8}{'TRACK':>8}{'KEYFR':>8}{'REFINE':>8}{'fps':>8}"
+                     f"{'p50 ms':>8}{'p99 ms':>8}")
+        for mode in ("full", "keyframe"):
+            m = r[mode]
+            lines.append(f"{mode:<10}{m['mpjpe_mm']:>10.2f}{m['top1'] * 100:>7.1f}%" +
+                         "".join(f"{m['tiers'][k] * 100:>7.1f}%" for k in TIERS) +
+                         f"{m['fps']:>8.1f}{m['latency_ms']['p50']:>8.2f}{m['latency_ms']['p99']:>8.2f}")
+        lines.append(f"KEYFRAME / FULL: fps x{r['fps_ratio']:.2f} (goal >= 3), "
+                     f"MPJPE x{r['mpjpe_ratio']:.3f} (goal <= 1.10)")
+        lines.append("REFINE per segment of ground-truth hand speed (keyframe mode; estimate = the runtime's "
+                     "event-based speed, median):")
+        for s in r["keyframe"]["segments"]:
+            lo, hi = s["speed_mm_s"]
+            rng = f"{lo:g}-{hi:g}" if hi is not None else f">= {lo:g}"
+            pct = lambda x: "-" if x is None else f"{x * 100:.1f}%"  # noqa: E731
+            est = "-" if s["estimated_speed_median"] is None else f"{s['estimated_speed_median']:.0f}"
+            lines.append(f"  {rng:>10} mm/s  {s['frames']:>6} frames  REFINE {pct(s['refine_fraction']):>6}  "
+                         f"any model tier {pct(s['model_fraction']):>6}  estimate {est:>5} mm/s")
+    return "\n".join(lines)

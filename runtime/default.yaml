@@ -1,0 +1,59 @@
+# Runtime settings (python -m runtime run --config FILE overrides any of these keys).
+#
+# Output rate and model cadence. The backbone's gate (its memory of the previous frame)
+# was trained on frames 33 ms apart: fed every 16.7 ms it sees half the motion it expects
+# and ALWAYS-FULL at 60 Hz is worse than at 30 Hz (bench, 24 HETER test sequences, demo
+# checkpoint: 102.5 mm against 77.2 mm). So the default keeps a 60 Hz output but lets the
+# model tiers run at most every `model_interval_ms` (the trained 30 Hz cadence); the frames
+# in between are TRACK frames (KEYFRAME mode at 60 Hz: 81.3 mm). `python -m runtime bench`
+# prints both 30 and 60 Hz.
+rate_hz: 60.0              # output frames per second
+dt_us: null                # LNES window; null = the bundle's manifest (input.lnes.dt_us): windows overlap at 60 Hz
+threads: 1                 # ONNX Runtime intra-op threads per session
+mode: keyframe             # keyframe | full (every tier every frame, for comparison)
+scheduler:
+  # Thresholds tuned on 24 HETER *train* sequences at 30 Hz (bench --split train):
+  # speed/travel 300/25 -> 2.8x fps, 450/35 -> 3.3x, 600/35 -> 3.55x, 800/35 -> 3.8x, all
+  # with MPJPE below ALWAYS-FULL's there (held poses are no worse than this model's
+  # frame-to-frame noise); 600/35 leaves margin on the fps goal (ratios as measured while
+  # tuning). KEYFRAME alone is rarely worth it with this model: the triangulated backbone
+  # 2D is several times worse than the refiner, so with `hold` (no tracking confidence)
+  # the equal intervals below make every scheduled model frame a REFINE; KEYFRAME runs
+  # with `tracker.method: lk` when tracking confidence drops.
+  model_interval_ms: 33.0      # no KEYFRAME / REFINE sooner than this after the last (the gate's trained cadence)
+  min_history_ms: 25.0         # no model tier until events span this long (the first 60 Hz frame has 17 ms: empty frame)
+  track_confidence_min: 0.35   # mean tracking confidence below this -> KEYFRAME
+  max_keyframe_interval_ms: 400.0  # a KEYFRAME at least this often
+  refine_speed_mm_s: 600.0     # smoothed hand-speed estimate (see `motion`) above this -> REFINE
+  refine_displacement_mm: 35.0 # estimated hand travel since the last REFINE above this -> REFINE
+  refine_confidence_min: 0.25  # mean 2D confidence of a KEYFRAME below this -> REFINE
+  max_refine_interval_ms: 400.0    # a REFINE at least this often (while still, the pose is refreshed this often)
+  speed_smoothing_ms: 50.0     # time constant of the speed estimate's exponential smoothing
+motion:
+  # Hand speed from the events alone (no model, no LK): a moving edge sweeps pixels, a
+  # still hand makes almost none. Per hand and view, the event pixels in the box around
+  # the hand's keypoints, less the image's background (noise) density, over the box
+  # perimeter, give the px swept per LNES window; times depth / focal length -> mm/s.
+  margin_px: 10            # box around the hand's keypoints, model px
+  gain: 2.85               # swept px -> hand travel: median GT speed / estimate over moving frames of 48 HETER train sequences (label boxes)
+tracker:
+  # hold: TRACK keeps the last model pose (measured: LK on LNES images is no better than
+  # holding the points and costs ~10 ms a frame); lk: pyramidal LK + delta triangulation.
+  method: hold
+  window_px: 15            # LK search window side, model px
+  levels: 2                # pyramid levels above the base image
+  max_error: 1.0           # forward-backward LK error (px) at which a point's fit reaches 0
+  max_step_px: 8.0         # a larger LK step per frame is rejected
+  density_radius_px: 3     # events counted in this neighbourhood
+  density_events: 4        # events in the neighbourhood for full density confidence
+  decay: 0.92              # confidence carried per tracked frame
+classifier:
+  window: 24               # T: frames of the window, sampled at `sample_hz`
+  every: 8                 # S: run every S output frames
+  sample_hz: 30.0          # the label rate the classifier was trained at
+  enter: 0.6               # probability to start a gesture event (hysteresis high)
+  exit: 0.4                # probability below which it ends (hysteresis low)
+  hold: 2                  # consecutive runs above `enter` before a gesture starts
+load:
+  max_events_per_view: 200000   # per window; beyond it the oldest events of the window are dropped
+  silent_us: 100000              # no events in a view for this long -> degraded (monocular)

@@ -1,0 +1,112 @@
+"""Gesture recognition on the device: the classifier graph over the last T frames every S
+frames, with hysteresis so gesture events do not flicker.
+
+`normalize_keypoints` re-implements the model's input normalisation in numpy: each
+hand in each view is centred on its wrist (joint 0) and divided by its palm length (wrist
+to middle MCP, joint 9).
+"""
+from __future__ import annotations
+
+from collections import deque
+from dataclasses import dataclass
+
+import numpy as np
+
+JOINTS_PER_HAND, WRIST, MIDDLE_MCP = 21, 0, 9
+
+
+def normalize_keypoints(keypoints: np.ndarray, eps: float = 1e-5) -> np.ndarray:
+    """(..., 2 views, 42, 2) px -> (..., 168) float32, ordered view, hand, joint, (u, v)."""
+    kp = np.asarray(keypoints, dtype=np.float32)
+    if kp.shape[-3:] != (2, 2 * JOINTS_PER_HAND, 2):
+        raise ValueError(f"keypoints: expected (..., 2, 42, 2), got {kp.shape}")
+    hands = kp.reshape(kp.shape[:-2] + (2, JOINTS_PER_HAND, 2))
+    centred = hands - hands[..., WRIST:WRIST + 1, :]
+    palm = np.linalg.norm(centred[..., MIDDLE_MCP:MIDDLE_MCP + 1, :], axis=-1, keepdims=True)
+    out = centred / (palm + np.float32(eps))
+    return out.reshape(kp.shape[:-3] + (-1,)).astype(np.float32)
+
+
+def softmax(logits: np.ndarray) -> np.ndarray:
+    z = np.exp(logits - logits.max(-1, keepdims=True))
+    return z / z.sum(-1, keepdims=True)
+
+
+@dataclass(frozen=True)
+class GestureEvent:
+    """A gesture starting ("start") or ending ("end") at t_us, with its probability."""
+
+    t_us: int
+    kind: str
+    gesture: int
+    confidence: float
+
+    def as_dict(self) -> dict:
+        return {"t_us": self.t_us, "kind": self.kind, "gesture": self.gesture, "confidence": round(self.confidence, 4)}
+
+
+class Hysteresis:
+    """Starts a gesture after `hold` consecutive runs with the same class at probability >=
+    `enter`; ends it when its probability falls below `exit`."""
+
+    def __init__(self, enter: float, exit: float, hold: int):
+        self.enter, self.exit, self.hold = enter, exit, hold
+        self.active: int | None = None
+        self._candidate, self._count = None, 0
+
+    def update(self, t_us: int, probs: np.ndarray) -> list[GestureEvent]:
+        out = []
+        if self.active is not None and probs[self.active] < self.exit:
+            out.append(GestureEvent(t_us, "end", self.active, float(probs[self.active])))
+            self.active = None
+        best = int(np.argmax(probs))
+        if best != self.active and probs[best] >= self.enter:
+            self._count = self._count + 1 if best == self._candidate else 1
+            self._candidate = best
+            if self._count >= self.hold:
+                if self.active is not None:
+                    out.append(GestureEvent(t_us, "end", self.active, float(probs[self.active])))
+                self.active, self._candidate, self._count = best, None, 0
+                out.append(GestureEvent(t_us, "start", best, float(probs[best])))
+        else:
+            self._candidate, self._count = None, 0
+        return out
+
+
+class GestureRunner:
+    """Keeps the 2D keypoints of recent frames; every `every` frames samples `window`
+    of them at `sample_hz` back from now and runs the classifier session."""
+
+    def __init__(self, session, cfg: dict, max_frames: int):
+        # A graph built for shorter windows (the tiny config) caps T at its max_frames.
+        self.session, self.cfg = session, {**cfg, "window": min(int(cfg["window"]), int(max_frames))}
+        self.step_us = 1e6 / self.cfg["sample_hz"]
+        self.history: deque = deque()
+        self.frames = 0
+        self.hysteresis = Hysteresis(self.cfg["enter"], self.cfg["exit"], self.cfg["hold"])
+        self.logits: list[np.ndarray] = []
+
+    def _window(self, t_now: int) -> np.ndarray | None:
+        times = np.array([t for t, _ in self.history])
+        want = t_now - self.step_us * np.arange(self.cfg["window"] - 1, -1, -1)
+        if want[0] < times[0] - self.step_us / 2:
+            return None  # not yet T samples of history
+        idx = np.clip(np.searchsorted(times, want - self.step_us / 2), 0, len(times) - 1)
+        return np.stack([self.history[i][1] for i in idx])
+
+    def update(self, t_us: int, keypoints_2d: np.ndarray) -> tuple[np.ndarray | None, list[GestureEvent]]:
+        """Add a frame's (2, 42, 2) px; returns (probabilities or None, events)."""
+        self.history.append((int(t_us), np.asarray(keypoints_2d, np.float32)))
+        horizon = self.step_us * (self.cfg["window"] + 1)
+        while self.history and self.history[0][0] < t_us - horizon:
+            self.history.popleft()
+        self.frames += 1
+        if self.frames % self.cfg["every"]:
+            return None, []
+        window = self._window(int(t_us))
+        if window is None:
+            return None, []
+        logits = self.session.run(None, {"window": normalize_keypoints(window)[None]})[0][0]
+        self.logits.append(logits)
+        probs = softmax(logits.astype(np.float64))
+        return probs, self.hysteresis.update(int(t_us), probs)

@@ -1,0 +1,341 @@
+"""The per-frame pipeline: LNES, the three tiers, the scheduler, gestures.
+
+Tiers, cheapest first (each frame reports the highest that ran):
+    TRACK     no model. `tracker.method: hold` keeps the last model pose and 2D points
+              (confidence decaying per frame); `lk` moves every keypoint by LK in both
+              views and the pose by the change of the triangulated tracked points.
+    KEYFRAME  the backbone on both views: 2D keypoints, confidences, features, gate state;
+              3D = DLT triangulation plus the per-joint correction of the last REFINE.
+    REFINE    the backbone and the refiner graph (KeypointBEV): 3D from the model.
+The ALWAYS-FULL mode runs backbone + refiner every frame (the reference behaviour).
+
+Scheduler (keyframe mode). Every frame the hand speed is estimated from the events
+alone (:func:`swept_speed`, smoothed over frames) and integrated into the travel since
+the last REFINE. No model tier runs before `min_history_ms` of events (a half-filled
+LNES window gives a poor first pose, and a held pose lives on). Once
+`model_interval_ms` has passed since the last model tier (the backbone's trained
+cadence), REFINE runs when the smoothed speed exceeds `refine_speed_mm_s`, the travel
+exceeds `refine_displacement_mm`, or `max_refine_interval_ms` passed; KEYFRAME runs
+when tracking confidence is low (LK) or `max_keyframe_interval_ms` passed, and is
+promoted to REFINE when its 2D confidence is below `refine_confidence_min`.
+
+A view that has been silent for `load.silent_us` is degraded: the tracker and the 3D
+update use the live view only (monocular: each joint keeps its previous depth along the
+live camera's new ray), and no model tier runs until both views speak again.
+"""
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field
+
+import cv2
+import numpy as np
+
+import events
+
+from .bundle import Bundle
+from .config import RuntimeConfig
+from .gestures import GestureEvent, GestureRunner
+from .tracker import KeypointTracker, tracking_image
+
+TRACK, KEYFRAME, REFINE = "TRACK", "KEYFRAME", "REFINE"
+TIERS = (TRACK, KEYFRAME, REFINE)
+
+
+@dataclass
+class FrameResult:
+    """One output frame. Pixel arrays are at model resolution (see `to_sensor_px`)."""
+
+    t_us: int
+    joints_3d: np.ndarray            # (42, 3) mm, camera-0 frame
+    keypoints_2d: np.ndarray         # (2, 42, 2) px, model resolution, both views
+    confidence: np.ndarray           # (2, 42) in [0, 1]
+    tier: str
+    latency_ms: float
+    degraded: bool = False
+    live: tuple = (True, True)
+    dropped: tuple = (0, 0)
+    speed_mm_s: float = 0.0
+    gestures: list = field(default_factory=list)   # GestureEvent
+    probs: np.ndarray | None = None
+    model: dict = field(default_factory=dict)      # raw graph outputs of this frame (model tiers)
+
+
+def to_sensor_px(uv: np.ndarray, model_wh: tuple[int, int], sensor_wh: tuple[int, int]) -> np.ndarray:
+    """Model px -> sensor px with pixel centres at integers: u = (u' + 0.5) sx - 0.5."""
+    sx, sy = sensor_wh[0] / model_wh[0], sensor_wh[1] / model_wh[1]
+    out = np.array(uv, dtype=np.float64)
+    out[..., 0] = (out[..., 0] + 0.5) * sx - 0.5
+    out[..., 1] = (out[..., 1] + 0.5) * sy - 0.5
+    return out
+
+
+def presence_integrals(views, t_end_us: int, dt_us: int, width: int, height: int) -> np.ndarray:
+    """(2, H+1, W+1) cv2.integral of each view's event-presence image (1 where an event of
+    [t_end - dt, t_end) lies): what the LNES would mark, without building it."""
+    out = []
+    for ev in views:
+        win = ev.window(t_end_us - dt_us, t_end_us)
+        img = np.zeros((height, width), np.uint8)
+        img[win.y, win.x] = 1
+        out.append(cv2.integral(img))
+    return np.stack(out)
+
+
+def swept_speed(present_integral: np.ndarray, uv: np.ndarray, pose: np.ndarray, rig, window_s: float,
+                margin_px: int, gain: float) -> np.ndarray:
+    """Per hand, mm/s, from where the events of the window lie (no model, no LK).
+
+    present_integral: (2, H+1, W+1) cv2.integral of each view's event-presence image
+    (1 where the LNES has an event); uv (2, 42, 2) px the current keypoints; pose (42, 3)
+    mm camera 0. Per view and hand: event pixels in the keypoint box (+ margin) less the
+    background density times the box area, over the keypoint box perimeter = px swept by
+    the hand's outline during the window; x gain x depth / focal length / window = mm/s.
+    The two views are averaged; (2,) with NaN for a hand not in view."""
+    h, w = present_integral.shape[1] - 1, present_integral.shape[2] - 1
+    out = np.full(2, np.nan)
+    cams = (rig.cam0, rig.cam1)
+    pose = np.asarray(pose, np.float64)
+    depth = (pose[:, 2], (pose @ rig.R.T + rig.T)[:, 2])
+    for hand in range(2):
+        sl = slice(21 * hand, 21 * hand + 21)
+        vals = []
+        for v in range(2):
+            pts = uv[v, sl]
+            pts = pts[np.isfinite(pts).all(1)]
+            z = depth[v][sl]
+            z = z[np.isfinite(z)]
+            z = float(np.median(z)) if len(z) else np.nan  # np.nanmedian is ~10x slower
+            if not len(pts) or not np.isfinite(z) or z <= 0:
+                continue
+            (ux0, uy0), (ux1, uy1) = pts.min(0).tolist(), pts.max(0).tolist()
+            # python scalars: this runs every frame and numpy's per-call overhead dominates
+            x0, y0 = min(max(int(np.floor(ux0 - margin_px)), 0), w), min(max(int(np.floor(uy0 - margin_px)), 0), h)
+            x1 = min(max(int(np.ceil(ux1 + margin_px)) + 1, 0), w)
+            y1 = min(max(int(np.ceil(uy1 + margin_px)) + 1, 0), h)
+            if x1 <= x0 or y1 <= y0:
+                continue
+            ii = present_integral[v]
+            inside = float(ii[y1, x1] - ii[y0, x1] - ii[y1, x0] + ii[y0, x0])
+            area = (x1 - x0) * (y1 - y0)
+            noise = (float(ii[h, w]) - inside) / max(h * w - area, 1) * area
+            perimeter = max(2.0 * ((ux1 - ux0) + (uy1 - uy0)), 1.0)
+            swept_px = max(inside - noise, 0.0) / perimeter * gain
+            vals.append(swept_px * z / cams[v].K[0, 0] / window_s)
+        if vals:
+            out[hand] = float(np.mean(vals))
+    return out
+
+
+def hand_confidence(conf: np.ndarray) -> float:
+    """The better hand's mean 2D confidence (both views): low when neither hand is seen well."""
+    return float(conf.mean(0).reshape(2, 21).mean(1).max())
+
+
+class Pipeline:
+    """Runs frames of a :class:`sources.StereoWindow` through the bundle's graphs.
+
+    mode: "keyframe" (scheduled tiers) or "full" (backbone + refiner every frame).
+    """
+
+    def __init__(self, bundle: Bundle, cfg: RuntimeConfig, mode: str | None = None):
+        self.bundle, self.cfg = bundle, cfg
+        self.mode = mode or cfg.mode
+        if self.mode not in ("keyframe", "full"):
+            raise ValueError(f"mode: expected 'keyframe' or 'full', got {self.mode!r}")
+        self.dt_us = int(cfg.dt_us or bundle.lnes_dt_us)
+        self.lnes_mode = bundle.lnes_mode
+        self.w, self.h = bundle.width, bundle.height
+        self.rig = bundle.model_rig
+        self.backbone, self.refiner = bundle.sessions["backbone"], bundle.sessions["refiner"]
+        gb, gm = bundle.gate_shapes
+        self.gate_buffer = np.zeros(gb, np.float32)
+        self.gate_mask = np.zeros(gm, np.float32)
+        self.tracker = KeypointTracker(cfg.tracker)
+        self.gestures = GestureRunner(bundle.sessions["classifier"], cfg.classifier, bundle.classifier_max_frames)
+        self.sched = cfg.scheduler
+        self.counts = dict.fromkeys(TIERS, 0)
+        self.degraded_frames = 0
+        self._pose = self._tri_prev = self._conf2d = self._uv = None
+        self._quality = None
+        self._bias = np.zeros((42, 3))
+        self._bias_from = None
+        self._model_t = self._key_t = self._refine_t = None
+        self._prev_t = self._t_first = None
+        self._speed = 0.0          # smoothed speed estimate, mm/s
+        self._travel = 0.0         # estimated hand travel since the last REFINE, mm
+        self._was_degraded = False
+        self._lk = cfg.tracker["method"] == "lk"
+
+    # -- graph calls -----------------------------------------------------------------------
+
+    def _run_backbone(self, lnes: np.ndarray) -> dict:
+        names = ["heatmaps", "mask", "features", "keypoints_2d", "confidence", "gate_buffer_out"]
+        out = dict(zip(names, self.backbone.run(names, {"lnes": lnes, "gate_buffer": self.gate_buffer,
+                                                        "gate_mask": self.gate_mask})))
+        self.gate_buffer, self.gate_mask = out["gate_buffer_out"], out["mask"]
+        return out
+
+    def _run_refiner(self, bb: dict) -> dict:
+        names = ["joints_3d_init", "joints_3d", "keypoints_2d_refined"]
+        feed = {"features": bb["features"][None], "keypoints_2d": bb["keypoints_2d"][None],
+                "confidence": bb["confidence"][None], **self.bundle.rig_inputs}
+        return {k: v[0] for k, v in zip(names, self.refiner.run(names, feed))}
+
+    def _triangulate(self, uv: np.ndarray, conf: np.ndarray) -> np.ndarray:
+        return self.rig.triangulate(uv, np.maximum(conf, 1e-3))
+
+    def _monocular(self, uv: np.ndarray, view: int) -> np.ndarray:
+        """Each joint at its previous depth in camera `view`, along the new ray of uv (42, 2)."""
+        cam = self.rig.cam0 if view == 0 else self.rig.cam1
+        prev = self._pose if view == 0 else self.rig.to_cam1(self._pose)
+        xy = cam.undistort_points(uv)
+        pts = np.concatenate([xy, np.ones((len(xy), 1))], -1) * prev[:, 2:3]
+        pts = np.where(np.isfinite(pts), pts, prev)
+        return pts if view == 0 else (pts - self.rig.T) @ self.rig.R
+
+    # -- one frame ---------------------------------------------------------------------------
+
+    def _motion(self, window, dt_s: float) -> float:
+        """Update the smoothed speed estimate and the travel since the last REFINE (mm/s)."""
+        if self._pose is None or self._uv is None:
+            return self._speed
+        integral = presence_integrals(window.views, int(window.t_end_us), self.dt_us, self.w, self.h)
+        m = self.cfg.motion
+        per_hand = swept_speed(integral, self._uv, self._pose, self.rig, self.dt_us / 1e6, m["margin_px"], m["gain"])
+        if self._conf2d is not None:  # a hand seen far less confidently than the other is not in view
+            hc = self._conf2d.mean(0).reshape(2, 21).mean(1)
+            per_hand = np.where(hc >= 0.5 * hc.max(), per_hand, np.nan)
+        now = float(np.nanmax(per_hand)) if np.isfinite(per_hand).any() else 0.0
+        # A time constant, not a per-frame weight, so 30 and 60 Hz smooth alike.
+        a = 1.0 - np.exp(-dt_s * 1e3 / self.sched["speed_smoothing_ms"])
+        self._speed = a * now + (1 - a) * self._speed
+        self._travel += self._speed * dt_s
+        return self._speed
+
+    def _lnes(self, window) -> np.ndarray:
+        """(2 views, 2, H, W) float32 LNES of the window."""
+        lnes = np.zeros((2, 2, self.h, self.w), np.float32)
+        for v in range(2):
+            events.lnes(window.views[v], int(window.t_end_us), self.dt_us, mode=self.lnes_mode, out=lnes[v])
+        return lnes
+
+    def _keyframe_bias(self) -> np.ndarray:
+        """(42, 3) mm: the last REFINE's pose minus the triangulation of its backbone 2D."""
+        if self._bias is None and self._bias_from is None:
+            self._bias = np.zeros((42, 3))
+        if self._bias is None:
+            kp, conf, pose = self._bias_from
+            tri = self._triangulate(kp, conf)
+            self._bias = np.where(np.isfinite(tri), pose - tri, 0.0)
+        return self._bias
+
+    def _schedule(self, t: int, low_track: bool) -> tuple[bool, bool]:
+        """(run the backbone, run the refiner) for a healthy frame with a pose."""
+        s = self.sched
+        ms = lambda t0: (t - t0) / 1e3 if t0 is not None else np.inf  # noqa: E731
+        # Half a millisecond of slack: frame times are rounded to whole us at 60 Hz.
+        if ms(self._model_t) + 0.5 < s["model_interval_ms"]:
+            return False, False
+        refine = (self._speed > s["refine_speed_mm_s"] or self._travel > s["refine_displacement_mm"]
+                  or ms(self._refine_t) + 0.5 >= s["max_refine_interval_ms"])
+        key = refine or low_track or ms(self._key_t) + 0.5 >= s["max_keyframe_interval_ms"]
+        return key, refine
+
+    def process(self, window) -> FrameResult:
+        """One StereoWindow -> FrameResult (and the scheduler's state carried on)."""
+        start = time.perf_counter()
+        t = int(window.t_end_us)
+        lnes = self._lnes(window) if self._lk else None  # TRACK by hold needs no LNES
+        live = tuple(not s for s in window.silent)
+        degraded = not all(live)
+        dt_s = (t - self._prev_t) / 1e6 if self._prev_t is not None else 1.0 / self.cfg.rate_hz
+        model_out: dict = {}
+        run_backbone = run_refine = False
+        full = self.mode == "full"
+        if self._t_first is None:
+            firsts = [int(v.t[0]) for v in window.views if len(v)]
+            self._t_first = min(firsts) if firsts else None
+        # A model pose from a window the stream has barely begun to fill is a poor one (and
+        # a held pose lives on): no model tier before `min_history_ms` of events.
+        warm = self._t_first is not None and (t - self._t_first) / 1e3 >= self.sched["min_history_ms"]
+        if full and not degraded and warm:
+            run_backbone = run_refine = True
+        elif self._pose is None or self._was_degraded:
+            # First frame, or stereo back after a silent view: the tracked state is stale.
+            run_backbone = run_refine = not degraded and warm
+        speed = self._motion(window, dt_s)  # ALWAYS-FULL pays for it too: every tier, every frame
+        images = np.stack([tracking_image(lnes[v]) for v in range(2)]) if self._lk else None
+        tracked = None
+        if not run_backbone and self._pose is not None and (self.tracker.ready or not self._lk):
+            if self._lk:
+                uv, quality = self.tracker.track(images, lnes, live)
+            else:
+                uv, quality = self._uv, self._quality * np.float32(self.cfg.tracker["decay"])
+            conf = self._conf2d * quality
+            if degraded:
+                view = 0 if live[0] else 1
+                pose = self._monocular(uv[view], view) if any(live) else self._pose.copy()
+                tri = self._tri_prev
+            elif self._lk:
+                tri = self._triangulate(uv, conf)
+                delta = np.where(np.isfinite(tri - self._tri_prev), tri - self._tri_prev, 0.0)
+                pose = self._pose + delta
+            else:
+                tri, pose = None, self._pose
+            tracked = (uv, conf, tri, pose, quality)
+            if not degraded:
+                # Hold has no measurement of its own: its staleness is bounded by the intervals.
+                low_track = self._lk and float(quality.mean()) < self.sched["track_confidence_min"]
+                run_backbone, run_refine = self._schedule(t, low_track)
+        if run_backbone:
+            bb = self._run_backbone(lnes if lnes is not None else self._lnes(window))
+            model_out.update(keypoints_2d=bb["keypoints_2d"], confidence=bb["confidence"])
+            conf = bb["confidence"].astype(np.float64)
+            if not run_refine and self._pose is not None:
+                run_refine = hand_confidence(conf) < self.sched["refine_confidence_min"]
+            if run_refine:
+                ref = self._run_refiner(bb)
+                model_out.update(ref)
+                pose = ref["joints_3d"].astype(np.float64)
+                uv = ref["keypoints_2d_refined"].astype(np.float64)
+                # The KEYFRAME correction is triangulated only if a KEYFRAME needs it.
+                self._bias, self._bias_from = None, (bb["keypoints_2d"], conf, pose)
+                tier = REFINE
+                self._refine_t, self._travel = t, 0.0
+            else:
+                tri_raw = self._triangulate(bb["keypoints_2d"], conf)
+                pose = np.where(np.isfinite(tri_raw), tri_raw + self._keyframe_bias(), self._pose)
+                uv = self.rig.project(pose).reshape(2, 42, 2)
+                tier = KEYFRAME
+            self._model_t = self._key_t = t
+            self._conf2d = conf
+            self._quality = np.ones((2, 42), np.float32)
+            if self._lk:
+                self.tracker.reset(images, uv)
+                self._tri_prev = self._triangulate(uv, conf)
+        elif tracked is not None:
+            uv, conf, tri, pose, self._quality = tracked
+            self._tri_prev = tri
+            tier = TRACK
+        else:  # degraded before any pose: nothing to report but an empty frame
+            pose = np.full((42, 3), np.nan)
+            uv = np.full((2, 42, 2), np.nan)
+            conf = np.zeros((2, 42))
+            tier = TRACK
+            if self._lk:
+                self.tracker.step_image(images)
+        self._pose = pose if np.isfinite(pose).any() else None
+        self._uv = uv if self._pose is not None else None
+        self._prev_t, self._was_degraded = t, degraded
+        self.counts[tier] += 1
+        self.degraded_frames += degraded
+        conf = np.asarray(conf, np.float64)
+        if degraded:
+            conf = conf * np.array(live, np.float64)[:, None]
+        probs, gest = (None, [])
+        if np.isfinite(uv).all():
+            probs, gest = self.gestures.update(t, uv)
+        latency = (time.perf_counter() - start) * 1e3
+        return FrameResult(t, pose, uv, conf, tier, latency, degraded, live, tuple(window.dropped), speed,
+                           gest, probs, model_out)

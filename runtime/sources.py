@@ -1,0 +1,226 @@
+"""Stereo event sources: two event streams read in chunks, aligned on camera 0's clock,
+cut into overlapping LNES windows at the output rate.
+
+Load policy (bursts): a window holding more than ``max_events_per_view`` events of one
+view keeps only its newest ``max_events_per_view``; the oldest are dropped from that
+window. With the "newest" LNES those are the events of least weight (the surface is
+``1 - age / dT``), so the image keeps the recent motion, and the LNES and tracker work per
+frame stay bounded by the cap. ``StereoWindow.dropped`` counts, per view, the events
+each window left out; the source's ``stats`` sum them.
+
+End of input: the run ends when either stream ends (end of file, a truncated file, a
+decode error): frames need both clocks, and a stream that ended says nothing about the
+other. The error, if any, is kept in ``stats["error"]``; nothing is raised.
+"""
+from __future__ import annotations
+
+import time
+from abc import ABC, abstractmethod
+from collections.abc import Iterable, Iterator
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+import events
+from events import EventArray
+
+
+@dataclass(frozen=True)
+class StereoWindow:
+    """One output frame's input: t_end_us (camera-0 clock), events of [t_end - dT, t_end)
+    of each view at model resolution, events dropped by the load policy, silent views."""
+
+    t_end_us: int
+    views: tuple[EventArray, EventArray]
+    dropped: tuple[int, int]
+    silent: tuple[bool, bool]
+
+
+class _ViewStream:
+    """One view's chunks, rescaled and shifted onto camera 0's clock, buffered for windows."""
+
+    def __init__(self, chunks: Iterable[EventArray], width: int, height: int, offset_us: int, name: str):
+        self._it = iter(chunks)
+        self.w, self.h, self.offset, self.name = width, height, int(offset_us), name
+        self.buffer = EventArray.empty(width, height)
+        self.exhausted = False
+        self.error: str | None = None
+        self.events_in = 0
+
+    def _convert(self, chunk: EventArray) -> EventArray:
+        small = chunk.rescaled(self.w, self.h) if (chunk.width, chunk.height) != (self.w, self.h) else chunk
+        if self.offset:
+            t = small.t.astype(np.int64) + self.offset
+            small = EventArray.from_arrays(t, small.x, small.y, small.p, self.w, self.h)
+        return small
+
+    def fill(self, t_end: int) -> None:
+        """Read until an event at or after t_end is buffered, or the stream ends."""
+        parts = [self.buffer]
+        last = int(self.buffer.t[-1]) if len(self.buffer) else None
+        while not self.exhausted and (last is None or last < t_end):
+            try:
+                chunk = next(self._it)
+            except StopIteration:
+                self.exhausted = True
+                break
+            except (ValueError, OSError) as err:  # EventFormatError is a ValueError
+                self.exhausted, self.error = True, f"{self.name}: {err}"
+                break
+            if len(chunk):
+                chunk = self._convert(chunk)
+                self.events_in += len(chunk)
+                parts.append(chunk)
+                last = int(chunk.t[-1])
+        if len(parts) > 1:
+            self.buffer = events.concatenate(parts)
+
+    def covers(self, t_end: int, grace_us: int) -> bool:
+        """Whether the stream still speaks for the window ending at t_end: not ended, or
+        its last event is less than grace_us (one frame) before t_end."""
+        return not self.exhausted or (len(self.buffer) > 0 and int(self.buffer.t[-1]) + grace_us >= t_end)
+
+    def trim(self, keep_from: int) -> None:
+        cut = int(np.searchsorted(self.buffer.t, keep_from, side="left"))
+        if cut:
+            self.buffer = self.buffer[cut:]
+
+
+class Source(ABC):
+    """A stereo source: iterate :meth:`windows` (StereoWindow per output frame); a context
+    manager that closes what it opened."""
+
+    def __init__(self, width: int, height: int, dt_us: int, rate_hz: float = 60.0, *,
+                 frame_times=None, start_us: int | None = None, time_offset_us: float = 0.0,
+                 max_events_per_view: int = 200_000, silent_us: int = 100_000, realtime: bool = False,
+                 speed: float = 1.0):
+        self.width, self.height, self.dt_us = int(width), int(height), int(dt_us)
+        self.rate_hz = float(rate_hz)
+        self.frame_times = None if frame_times is None else [int(t) for t in frame_times]
+        self.start_us = start_us
+        self.offset_us = int(round(time_offset_us))
+        self.cap, self.silent_us = int(max_events_per_view), int(silent_us)
+        self.realtime, self.speed = realtime, float(speed)
+        self.stats = {"frames": 0, "dropped": [0, 0], "events": [0, 0], "error": None, "ended_by": None}
+
+    @abstractmethod
+    def _chunks(self, view: int) -> Iterable[EventArray]:
+        """Sensor-resolution chunks of view 0 (left) or 1 (right), in time order."""
+
+    def close(self) -> None:
+        pass
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.close()
+
+    def _times(self, streams) -> Iterator[int]:
+        if self.frame_times is not None:
+            yield from self.frame_times
+            return
+        start = self.start_us
+        if start is None:
+            for s in streams:
+                s.fill(-(1 << 62))
+            firsts = [int(s.buffer.t[0]) for s in streams if len(s.buffer)]
+            first = min(firsts) if firsts else 0
+            # Sequences whose clock starts at 0 keep frame times on the label grid.
+            start = 0 if first < 1_000_000 else first
+        k = 1
+        while True:
+            yield start + int(round(k * 1e6 / self.rate_hz))
+            k += 1
+
+    def _cut(self, stream: _ViewStream, t_end: int) -> tuple[EventArray, int, bool]:
+        win = stream.buffer.window(t_end - self.dt_us, t_end)
+        dropped = max(0, len(win) - self.cap)
+        if dropped:
+            win = win[dropped:]
+        silent = not len(stream.buffer.window(t_end - self.silent_us, t_end))
+        return win, dropped, silent
+
+    def windows(self) -> Iterator[StereoWindow]:
+        streams = [_ViewStream(self._chunks(v), self.width, self.height, 0 if v == 0 else self.offset_us,
+                               ("left", "right")[v]) for v in (0, 1)]
+        wall0 = first_t = None
+        keep = max(self.dt_us, self.silent_us)
+        if self.frame_times is not None and len(self.frame_times) > 1:
+            grace = int(np.max(np.diff(self.frame_times)))
+        else:
+            grace = int(round(1e6 / self.rate_hz))
+        try:
+            for t_end in self._times(streams):
+                for s in streams:
+                    s.fill(t_end)
+                ended = [s for s in streams if not s.covers(t_end, grace)]
+                if ended:
+                    s = ended[0]
+                    self.stats["error"] = s.error or next((x.error for x in streams if x.error), None)
+                    self.stats["ended_by"] = s.name
+                    return
+                cut = [self._cut(s, t_end) for s in streams]
+                if self.realtime:
+                    if wall0 is None:
+                        wall0, first_t = time.perf_counter(), t_end
+                    delay = wall0 + (t_end - first_t) / 1e6 / self.speed - time.perf_counter()
+                    if delay > 0:
+                        time.sleep(delay)
+                for v in (0, 1):
+                    self.stats["dropped"][v] += cut[v][1]
+                    self.stats["events"][v] = streams[v].events_in
+                self.stats["frames"] += 1
+                yield StereoWindow(t_end, (cut[0][0], cut[1][0]), (cut[0][1], cut[1][1]), (cut[0][2], cut[1][2]))
+                for s in streams:
+                    s.trim(t_end - keep)
+            self.stats["ended_by"] = "frame_times"
+        finally:
+            for v in (0, 1):
+                self.stats["events"][v] = streams[v].events_in
+
+
+class FileSource(Source):
+    """Two event files in any `events` format, read `chunk_bytes` at a time.
+
+    resolution: the sensor (w, h) of both files (the rig's); the events are rescaled to
+    the model's width x height.
+    """
+
+    def __init__(self, left, right, width: int, height: int, dt_us: int, *, resolution=None,
+                 chunk_bytes: int = 1 << 18, **kw):
+        super().__init__(width, height, dt_us, **kw)
+        self.paths = (Path(left), Path(right))
+        self.readers = [events.EventReader(p, chunk_bytes=chunk_bytes, resolution=resolution) for p in self.paths]
+
+    def _chunks(self, view: int):
+        return iter(self.readers[view])
+
+    def close(self) -> None:
+        for r in self.readers:
+            r.close()
+
+    @property
+    def decode_stats(self) -> list[dict]:
+        return [r.stats.as_dict() for r in self.readers]
+
+
+class ArraySource(Source):
+    """Two in-memory EventArrays (sensor resolution), fed in `chunk_us` slices as a file
+    would be: for tests and benchmarks."""
+
+    def __init__(self, left: EventArray, right: EventArray, width: int, height: int, dt_us: int, *,
+                 chunk_us: int = 10_000, **kw):
+        super().__init__(width, height, dt_us, **kw)
+        self.arrays, self.chunk_us = (left, right), int(chunk_us)
+
+    def _chunks(self, view: int):
+        ev = self.arrays[view]
+        if not len(ev):
+            return
+        t0, t1 = int(ev.t[0]), int(ev.t[-1])
+        for a in range(t0, t1 + 1, self.chunk_us):
+            part = ev.window(a, a + self.chunk_us)
+            if len(part):
+                yield part
