@@ -2,8 +2,9 @@ PYTHON ?= python3
 VENV := .venv
 PY := $(VENV)/bin/python
 DATA ?= data/synth
+BUNDLES ?= out/bundles
 
-.PHONY: setup test bench complexity data train evaluate clean
+.PHONY: setup test bench complexity data train evaluate quantize demo clean
 
 TRAIN_OUT ?= out/train
 DEMO_CHECKPOINT := checkpoints/demo_small.pt
@@ -19,10 +20,31 @@ $(VENV)/.installed: requirements.txt
 test: setup
 	$(PY) -m pytest -q
 
-bench: setup
+# Speed targets, each printed as a ratio measured in the same run. The runtime and
+# host-latency parts need the demo bundle and `make data`.
+bench: setup $(BUNDLES)/small/manifest.json $(BUNDLES)/tiny/manifest.json $(BUNDLES)/paper/manifest.json
 	$(PY) -m events bench
 	$(PY) -m model bench
 	$(PY) -m export bench
+	$(PY) -m runtime bench --bundle $(BUNDLES)/small --data $(DATA) --sequences 24
+	$(PY) -m device_profiles make-int8 $(BUNDLES)/tiny --out $(BUNDLES)/tiny_int8
+	$(PY) -m device_profiles make-int8 $(BUNDLES)/paper --out $(BUNDLES)/paper_int8
+	$(PY) -m device_profiles host-report --bundles $(BUNDLES)/tiny_int8 $(BUNDLES)/paper_int8
+
+
+$(BUNDLES)/small/manifest.json: $(DEMO_CHECKPOINT) $(DATA)/dataset.json
+	$(PY) -m export bundle --checkpoint $(DEMO_CHECKPOINT) --calibration $(DATA)/calibration.yaml --out $(BUNDLES)/small
+
+$(BUNDLES)/%/manifest.json: $(DATA)/dataset.json
+	$(PY) -m export bundle --config $* --calibration $(DATA)/calibration.yaml --out $(BUNDLES)/$* --samples 2 --recording-frames 2
+
+# INT8 / FP16 variants of the demo bundle behind the task-accuracy gate (HETER test split).
+quantize: setup $(BUNDLES)/small/manifest.json
+	$(PY) -m quantize $(BUNDLES)/small --precision all --data $(DATA) --split heter
+
+# The whole toolchain on the embedded default, ending in out/demo/report.md.
+demo: setup
+	$(PY) -m demo --out out/demo
 
 complexity: setup
 	$(PY) -m model complexity --config paper

@@ -36,10 +36,11 @@ def _profile(args) -> int:
     from .schema import atomic_write_text, load_profile
 
     profile = load_profile(args.device)
-    costs = cost_bundle(args.bundle, args.precision, args.frames)
+    costs = cost_bundle(args.bundle, args.precision, args.frames, args.variant)
     report = profile_pipeline(costs, profile, unit=args.unit, precision=args.precision, duty_cycle=args.duty_cycle,
                               classifier_stride=args.classifier_stride)
     report["bundle"] = str(args.bundle)
+    report["files"] = {g: f for g, (_, f) in costs.items()}
     print(format_report(report))
     if args.json:
         atomic_write_text(args.json, json.dumps(report, indent=2) + "\n")
@@ -87,6 +88,8 @@ def main(argv=None) -> int:
     p.add_argument("bundle")
     p.add_argument("--device", required=True, help="profile name (see `list`) or a YAML path")
     p.add_argument("--precision", default="fp32", choices=("fp32", "fp16", "int8"))
+    p.add_argument("--variant", help="bundle variant to read the graphs from (e.g. int8_dynamic; default: the "
+                                     "variant of --precision the quantize stage chose for the CPU, else the first)")
     p.add_argument("--unit", help="compute unit (default: the profile's unit for the precision)")
     p.add_argument("--duty-cycle", type=_duty, default=(1.0, 1.0), metavar="KEYFRAME,REFINE",
                    help="fractions of frames running the backbone and the refiner (default 1.0,1.0)")

@@ -110,21 +110,33 @@ def load_manifest(bundle: str | Path) -> dict:
         raise BundleError(f"{path}: not valid JSON: {err}") from None
 
 
-def graph_file(bundle: str | Path, manifest: dict, graph: str, precision: str) -> Path:
-    """The ONNX file of `graph` at `precision`: the fp32 graph, or <precision>/<graph>.onnx,
-    as manifest["variants"] names it when it does."""
+def variant_name(manifest: dict, precision: str) -> str | None:
+    """The bundle variant holding `precision` graphs: a variant of that name, else the
+    quantize stage's variants whose names start with it (its CPU choice first)."""
+    variants = manifest.get("variants") or {}
+    if precision == "fp32" or precision in variants:
+        return None if precision == "fp32" else precision
+    named = sorted((n for n in variants if n.startswith(precision)),
+                   key=lambda n: (not variants[n].get("chosen_for_cpu"), n))
+    return named[0] if named else None
+
+
+def graph_file(bundle: str | Path, manifest: dict, graph: str, precision: str, variant: str | None = None) -> Path:
+    """The ONNX file of `graph`: the fp32 graph, the file manifest["variants"][variant] names,
+    or <precision>/<graph>.onnx."""
     bundle = Path(bundle)
     if graph not in manifest.get("graphs", {}):
         raise BundleError(f"{bundle}/manifest.json: graphs.{graph} missing")
-    if precision == "fp32":
+    variant = variant or variant_name(manifest, precision)
+    if precision == "fp32" and variant is None:
         path = bundle / manifest["graphs"][graph]["file"]
     else:
-        variant = (manifest.get("variants") or {}).get(precision) or {}
-        entry = (variant.get("graphs") or {}).get(graph) if isinstance(variant, dict) else None
+        name = variant or precision
+        entry = ((manifest.get("variants") or {}).get(name) or {}).get("graphs", {}).get(graph)
         rel = entry.get("file") if isinstance(entry, dict) else entry if isinstance(entry, str) else None
-        path = bundle / (rel or f"{precision}/{graph}.onnx")
+        path = bundle / (rel or f"{name}/{graph}.onnx")
         if not path.exists():
-            raise BundleError(f"{bundle}: no {precision} variant of {graph} ({path.relative_to(bundle)} absent; "
+            raise BundleError(f"{bundle}: no {name} variant of {graph} ({path.relative_to(bundle)} absent; "
                               f"build it with the quantize stage or pick --precision fp32)")
     if not path.exists():
         raise BundleError(f"{bundle}: {path.name} missing")
@@ -140,14 +152,15 @@ def conformance_feeds(bundle: str | Path, manifest: dict, graph: str) -> dict[st
         return {k[3:]: z[k][0] for k in z.files if k.startswith("in.")}
 
 
-def cost_bundle(bundle: str | Path, precision: str = "fp32", frames: int | None = None) -> dict[str, tuple]:
-    """graph -> (GraphCost, file) for every graph of a bundle at `precision`.
-
-    frames binds the classifier's dynamic axis; default: the T of its conformance vectors."""
+def cost_bundle(bundle: str | Path, precision: str = "fp32", frames: int | None = None,
+                variant: str | None = None) -> dict[str, tuple]:
+    """graph -> (GraphCost, file) for every graph of a bundle at `precision` (from `variant`
+    when given). frames binds the classifier's dynamic axis; default: the T of its
+    conformance vectors."""
     manifest = load_manifest(bundle)
     out = {}
     for g in GRAPHS:
-        path = graph_file(bundle, manifest, g, precision)
+        path = graph_file(bundle, manifest, g, precision, variant)
         feeds = conformance_feeds(bundle, manifest, g)
         bindings = {}
         if g == "classifier":

@@ -87,7 +87,7 @@ def graph_specs(model: EgoEVHandPose, window_frames: int = 16) -> dict[str, dict
                         TensorSpec("features", (2, f, fh, fw), "feature map"),
                         TensorSpec("keypoints_2d", (2, j, 2), "px, image coordinates (u, v)"),
                         TensorSpec("confidence", (2, j), "[0, 1]"),
-                        TensorSpec("gate_buffer_out", (2, c, h, w), "gated LNES, next call's gate_buffer")],
+                        TensorSpec("gate_buffer_out", (2, c, h, w), "this call's LNES, next call's gate_buffer")],
         },
         "refiner": {
             "module": RefinerGraph(model),

@@ -20,11 +20,13 @@ class ConfidenceGate(nn.Module):
     """Recurrent gate on the input: keeps last frame's evidence where last frame saw a hand.
 
     conf = sigmoid(key * CNN(key)) with key the previous frame's hand-mask probability;
-    out = buffer * conf + lnes. `out` is both the backbone input and the next buffer.
-    The state is explicit (inputs and outputs) so that an exported graph stays
-    stateless and the runtime owns the recurrence. Values below `floor` are zeroed:
-    repeated decay would otherwise drive old evidence into denormal floats, which
-    make every later convolution an order of magnitude slower on CPUs.
+    out = buffer * conf + lnes, with buffer the previous frame's LNES. The next call's
+    buffer is this call's LNES, not `out`: training shows the gate the previous frame's
+    LNES, and feeding `out` back instead compounds evidence frame after frame into
+    values training never saw (small config, HETER test: backbone 2D median error
+    23.5 px that way against 14.2 px this way). The state is explicit (inputs and
+    outputs) so that an exported graph stays stateless and the runtime owns the
+    recurrence. Values below `floor` are zeroed, as in training.
     """
 
     floor = 1e-3
@@ -97,9 +99,7 @@ class EgoBlaze(nn.Module):
         b, _, h, w = lnes.shape
         if buffer is None or prev_mask is None:
             buffer, prev_mask = self.initial_state(b, h, w, lnes.device)
-        x = self.gate(lnes, buffer, prev_mask)
-        gated = x
-        x = self.stem(x)
+        x = self.stem(self.gate(lnes, buffer, prev_mask))
         skips = []
         for stage in self.stages:
             x = stage(x)
@@ -112,6 +112,6 @@ class EgoBlaze(nn.Module):
             "heatmaps": self.hm_head(features),
             "mask_logits": mask_logits,
             "features": features,
-            "gate_buffer": gated,
+            "gate_buffer": lnes,
             "gate_mask": torch.sigmoid(mask_logits),
         }

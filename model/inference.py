@@ -18,7 +18,7 @@ def infer_sequences(model: EgoEVHandPose, sequences: list, batch: int = 16, prog
     """sequences: indexable frame lists (e.g. StereoFrames.sequence_frames(s)), each item a dict
     with lnes (2, 2, H, W) and the rig K, dist, R, T. Returns per sequence (F, ...) arrays of KEEP."""
     model.eval().to(memory_format=torch.channels_last)  # faster CPU depthwise convolutions
-    torch.set_flush_denormal(True)  # the fed-back gate state decays towards denormals
+    torch.set_flush_denormal(True)  # saturated sigmoids reach denormal floats, slow on CPUs
     results = [None] * len(sequences)
     for first in range(0, len(sequences), batch):
         group = list(range(first, min(first + batch, len(sequences))))

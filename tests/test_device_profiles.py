@@ -306,3 +306,14 @@ def test_package_never_imports_torch():
             "device_profiles.__main__; bad = [m for m in ('torch', 'model', 'export', 'runtime') if m in sys.modules]; "
             "sys.exit(1 if bad else 0)")
     assert subprocess.run([sys.executable, "-c", code], cwd=ROOT).returncode == 0
+
+
+def test_precision_finds_the_quantize_stage_variant_it_chose_for_the_cpu():
+    from device_profiles.profiler import variant_name
+
+    manifest = {"variants": {"int8_static": {"chosen_for_cpu": False}, "int8_dynamic": {"chosen_for_cpu": True},
+                             "fp16": {}}}
+    assert variant_name(manifest, "int8") == "int8_dynamic"
+    assert variant_name(manifest, "fp16") == "fp16"
+    assert variant_name(manifest, "fp32") is None
+    assert variant_name({"variants": {}}, "int8") is None

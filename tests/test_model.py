@@ -51,6 +51,20 @@ def test_output_shapes(tiny):
     assert all(torch.isfinite(v).all() for v in out.values())
 
 
+def test_the_gate_state_carries_the_previous_lnes_as_training_shows_it(tiny):
+    """Training feeds the gate the previous frame's LNES; the next call's buffer must be
+    that, not the gated sum, and a previous mask of zeros lets only half of it through."""
+    tiny.eval()
+    lnes, K, dist, R, T = stereo_batch(tiny.cfg)
+    with torch.no_grad():
+        first = tiny(lnes, K, dist, R, T)
+        views = lnes.flatten(0, 1)
+        assert torch.equal(first["gate_buffer"], views)
+        gated = tiny.backbone.gate(views, views, torch.zeros_like(first["gate_mask"]))
+    expected = 1.5 * views
+    assert torch.allclose(gated, torch.where(expected > tiny.backbone.gate.floor, expected, torch.zeros_like(expected)))
+
+
 def test_iterations_are_returned_and_consistent(tiny):
     tiny.eval()
     lnes, K, dist, R, T = stereo_batch(tiny.cfg)

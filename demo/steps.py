@@ -1,0 +1,127 @@
+"""The demo's steps: each one a command line of a stage, run in order, timed and logged.
+
+Every step is a `python -m <stage> <verb>` a user could type; the demo adds nothing
+those commands do not do, so the report's figures can be reproduced one by one.
+"""
+from __future__ import annotations
+
+import subprocess
+import sys
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from hands.gestures import GESTURES
+
+# Participant 1 is in the HETER test split, participant 0 in its train split (sim/dataset.py):
+# the gate is measured on unseen people, calibration uses seen ones.
+TEST_PARTICIPANT, TRAIN_PARTICIPANT = 1, 0
+
+
+@dataclass
+class Step:
+    name: str
+    argv: list[str]
+    allowed_codes: tuple[int, ...] = (0,)
+    why: str = ""
+    seconds: float = 0.0
+    code: int | None = None
+    log: Path | None = None  # stderr, and stdout unless the step keeps it apart
+    stdout: Path | None = None
+
+    @property
+    def command(self) -> str:
+        return " ".join(["python"] + self.argv[1:])
+
+
+class StepError(RuntimeError):
+    """A step exited with a code it is not allowed to."""
+
+
+@dataclass
+class Plan:
+    out: Path
+    checkpoint: Path
+    device_names: list[str]
+    steps: list[Step] = field(default_factory=list)
+
+    @property
+    def data(self) -> Path:
+        return self.out / "data"
+
+    @property
+    def bundle(self) -> Path:
+        return self.out / "bundle"
+
+    def recording(self) -> Path:
+        """The runtime's input: the first HETER test sequence with both hands moving."""
+        gesture = next(g.index for g in GESTURES if g.hands == "both")
+        return self.data / "sequences" / f"p{TEST_PARTICIPANT:02d}_g{gesture:02d}_r0_normal"
+
+
+def build_plan(out: Path, checkpoint: Path, device_names: list[str], gate_sequences: int) -> Plan:
+    """The fixed steps, data to evaluation; the profiler steps follow from the runtime's run."""
+    py = sys.executable
+    plan = Plan(out, checkpoint, device_names)
+    data, bundle = plan.data, plan.bundle
+    add = plan.steps.append
+    add(Step("data", [py, "-m", "sim", "generate", "--out", str(data), "--preset", "default",
+                      "--participants", f"{TRAIN_PARTICIPANT},{TEST_PARTICIPANT}", "--reps", "0",
+                      "--lighting", "normal", "--seed", "0", "--workers", "2", "--no-progress"],
+             why="one repetition of all 38 gestures for a seen and an unseen participant, 320x180"))
+    add(Step("bundle", [py, "-m", "export", "bundle", "--checkpoint", str(checkpoint),
+                        "--calibration", str(data / "calibration.yaml"), "--out", str(bundle),
+                        "--recording", str(plan.recording())],
+             why="FP32 graphs, parity with PyTorch, conformance vectors and the recording"))
+    add(Step("quantize", [py, "-m", "quantize", str(bundle), "--precision", "all", "--data", str(data),
+                          "--split", "heter", "--gate-sequences", str(gate_sequences),
+                          "--calibration-sequences", "4", "--runs", "50", "--no-progress"],
+             allowed_codes=(0, 1), why="INT8 / FP16 variants; exit 1 means a variant failed the gate and was left out"))
+    add(Step("conformance", [py, "-m", "runtime", "conformance", str(bundle), "--json", str(out / "conformance.json")],
+             why="every conformance vector, FP32 and variants, on ONNX Runtime CPU"))
+    add(Step("replay", [py, "-m", "runtime", "replay", str(bundle)],
+             why="the bundle's recording frame by frame in ALWAYS-FULL mode against PyTorch"))
+    rec = plan.recording()
+    add(Step("runtime", [py, "-m", "runtime", "run", "--bundle", str(bundle), "--left", str(rec / "left.raw"),
+                         "--right", str(rec / "right.raw"), "--mode", "keyframe", "--out", str(out / "poses.jsonl"),
+                         "--can", "virtual:demo", "--quiet"],
+             why="KEYFRAME mode with JSONL and virtual-CAN outputs"))
+    add(Step("evaluate", [py, "-m", "model", "evaluate", "--checkpoint", str(checkpoint), "--data", str(data),
+                          "--split", "heter", "--json", str(out / "eval.json"), "--plots", str(out / "figures")],
+             why="PCK curve and gesture confusion of the checkpoint on the unseen participant"))
+    return plan
+
+
+def profile_steps(plan: Plan, keyframe_fraction: float, refine_fraction: float, variant: str | None = None,
+                  precision: str = "fp32") -> list[Step]:
+    """One profiler step per device, at the duty cycle the runtime measured, on the FP32
+    graphs or on a quantized variant's."""
+    py, out = sys.executable, plan.out
+    steps = []
+    for name in plan.device_names:
+        tag = f"{name}@{variant}" if variant else name
+        argv = [py, "-m", "device_profiles", "profile", str(plan.bundle), "--device", name,
+                "--duty-cycle", f"{keyframe_fraction:.4f},{refine_fraction:.4f}", "--precision", precision,
+                "--json", str(out / "profiles" / f"{tag}.json"), "--charts", str(out / "profiles" / tag)]
+        if variant:
+            argv += ["--variant", variant]
+        steps.append(Step(f"profile:{tag}", argv, why="latency, FPS, power and memory verdicts"))
+    return steps
+
+
+def run_step(step: Step, logs: Path, echo=print) -> Step:
+    """Run one step: stdout to logs/<name>.out, stderr to logs/<name>.log; raise StepError on
+    an exit code the step may not return."""
+    logs.mkdir(parents=True, exist_ok=True)
+    stem = step.name.replace(":", "_")
+    step.log, step.stdout = logs / f"{stem}.log", logs / f"{stem}.out"
+    echo(f"[{step.name}] {step.command}")
+    start = time.perf_counter()
+    with open(step.stdout, "w") as out, open(step.log, "w") as err:
+        step.code = subprocess.call(step.argv, stdout=out, stderr=err, stdin=subprocess.DEVNULL)
+    step.seconds = time.perf_counter() - start
+    echo(f"[{step.name}] exit {step.code} in {step.seconds:.1f} s")
+    if step.code not in step.allowed_codes:
+        tail = (step.stdout.read_text(errors="replace") + step.log.read_text(errors="replace"))[-2000:]
+        raise StepError(f"step '{step.name}' failed with exit code {step.code} (log {step.log}):\n{tail}")
+    return step

@@ -1,0 +1,87 @@
+"""The demo's report pieces: speeds, figures and tables from real stage outputs."""
+import json
+import sys
+
+import numpy as np
+import pytest
+
+import events
+from demo.report import (as_array, budget_figure, device_rows, hand_speed_mm_s, read_jsonl, skeleton_figure,
+                         timeline_figure)
+from demo.steps import Step, StepError, run_step
+from sim.dataset import load_dataset
+
+PNG = b"\x89PNG\r\n\x1a\n"
+
+
+def test_hand_speed_is_the_faster_hands_mean_joint_speed():
+    t = np.arange(5, dtype=np.int64) * 100_000  # 10 Hz
+    joints = np.zeros((5, 42, 3))
+    joints[:, :21, 0] = np.arange(5)[:, None] * 10.0  # left hand: 10 mm per 0.1 s
+    joints[:, 21:, 1] = np.arange(5)[:, None] * 30.0  # right hand: 30 mm per 0.1 s
+    np.testing.assert_allclose(hand_speed_mm_s(t, joints), 300.0)
+
+
+def test_as_array_turns_nulls_into_nan():
+    a = as_array([[1.0, None], [None, 4.0]], (2, 2))
+    assert np.isnan(a[0, 1]) and np.isnan(a[1, 0]) and a[1, 1] == 4.0
+
+
+def test_read_jsonl_names_the_bad_line(tmp_path):
+    path = tmp_path / "p.jsonl"
+    path.write_text('{"t_us": 1}\n{"t_us": 2\n')
+    with pytest.raises(ValueError, match=r"p\.jsonl:2"):
+        read_jsonl(path)
+
+
+@pytest.fixture(scope="module")
+def sequence(tiny_dataset):
+    ds = load_dataset(tiny_dataset)
+    return ds.sequence(ds.list("heter", "test")[0])
+
+
+def _records(labels, rng):
+    """Runtime-like records at twice the label rate: ground truth plus 2 px noise."""
+    out = []
+    for k, t in enumerate(labels["t_us"]):
+        for dt, tier in ((-16_000, "TRACK"), (0, "REFINE" if k % 3 == 0 else "TRACK")):
+            uv = labels["joints_2d"][k] + rng.normal(0, 2, (2, 42, 2))
+            out.append({"t_us": int(t + dt), "tier": tier, "speed_mm_s": 100.0 * k,
+                        "keypoints_2d": uv.tolist(), "joints_3d": labels["joints_3d"][k].tolist()})
+    return out
+
+
+def test_figures_are_written_as_png(sequence, tmp_path):
+    labels = sequence.labels
+    records = _records(labels, np.random.default_rng(0))
+    timeline = timeline_figure(records, labels, tmp_path / "timeline.png")
+    skeletons = skeleton_figure(records, labels, sequence.left, sequence.right, tmp_path / "sk.png", frames=2)
+    for path in (timeline, skeletons):
+        assert path.read_bytes()[:8] == PNG
+    assert not list(tmp_path.glob(".*"))  # no temporary files left behind
+
+
+def test_device_table_and_chart_from_real_profiler_reports(tiny_bundle, tmp_path):
+    from device_profiles import cost_bundle, load_profile, profile_pipeline
+
+    bundle, _ = tiny_bundle
+    costs = cost_bundle(bundle)
+    reports = {name: profile_pipeline(costs, load_profile(name), duty_cycle=(0.3, 0.2))
+               for name in ("raspberry_pi_5", "jetson_orin_nano_8gb")}
+    rows = device_rows(reports)
+    assert len(rows) == 2 + len(reports)
+    for row, report in zip(rows[2:], reports.values()):
+        assert report["display_name"] in row
+        assert row.count("PASS") + row.count("FAIL") == 4
+    assert budget_figure(reports, tmp_path / "budgets.png").read_bytes()[:8] == PNG
+
+
+def test_a_step_that_fails_names_itself_and_shows_its_output(tmp_path):
+    ok = run_step(Step("ok", [sys.executable, "-c", "print('fine')"]), tmp_path, echo=lambda *_: None)
+    assert ok.code == 0 and ok.stdout.read_text() == "fine\n"
+    allowed = run_step(Step("gate", [sys.executable, "-c", "raise SystemExit(1)"], allowed_codes=(0, 1)), tmp_path,
+                       echo=lambda *_: None)
+    assert allowed.code == 1
+    with pytest.raises(StepError, match=r"(?s)step .bad. failed with exit code 3.*boom"):
+        run_step(Step("bad", [sys.executable, "-c", "import sys; print('boom'); sys.exit(3)"]), tmp_path,
+                 echo=lambda *_: None)
