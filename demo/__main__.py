@@ -123,7 +123,7 @@ def main(argv=None) -> int:
     parser.add_argument("--out", default="out/demo", help="demo folder (replaced; default out/demo)")
     parser.add_argument("--checkpoint", default="checkpoints/demo_small.pt")
     parser.add_argument("--devices", nargs="*", help="device profiles (default: every profile)")
-    parser.add_argument("--gate-sequences", type=int, default=38, help="held-out sequences for the quantize gate")
+    parser.add_argument("--gate-sequences", type=int, default=76, help="held-out sequences for the quantize gate (all 76 of the demo data)")
     args = parser.parse_args(argv)
     started = time.perf_counter()
     out = Path(args.out)

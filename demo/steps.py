@@ -66,9 +66,9 @@ def build_plan(out: Path, checkpoint: Path, device_names: list[str], gate_sequen
     data, bundle = plan.data, plan.bundle
     add = plan.steps.append
     add(Step("data", [py, "-m", "sim", "generate", "--out", str(data), "--preset", "default",
-                      "--participants", f"{TRAIN_PARTICIPANT},{TEST_PARTICIPANT}", "--reps", "0",
+                      "--participants", f"{TRAIN_PARTICIPANT},{TEST_PARTICIPANT}", "--reps", "0-1",
                       "--lighting", "normal", "--seed", "0", "--workers", "2", "--no-progress"],
-             why="one repetition of all 38 gestures for a seen and an unseen participant, 320x180"))
+             why="two repetitions of all 38 gestures for a seen and an unseen participant, 320x180"))
     add(Step("bundle", [py, "-m", "export", "bundle", "--checkpoint", str(checkpoint),
                         "--calibration", str(data / "calibration.yaml"), "--out", str(bundle),
                         "--recording", str(plan.recording())],

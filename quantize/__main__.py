@@ -19,7 +19,7 @@ def main(argv=None) -> int:
     p.add_argument("--calibration-method", choices=METHODS, default="minmax")
     p.add_argument("--calibration-sequences", type=int, default=4)
     p.add_argument("--calibration-frames", type=int, default=64, help="samples per graph at most (default 64)")
-    p.add_argument("--gate-sequences", type=int, default=16, help="held-out sequences the gate runs (default 16)")
+    p.add_argument("--gate-sequences", type=int, default=100, help="held-out sequences the gate runs (default 100: Top-1 in 1-point steps)")
     p.add_argument("--max-mpjpe-increase-mm", type=float, default=1.0)
     p.add_argument("--max-top1-drop", type=float, default=1.0, help="percentage points (default 1)")
     p.add_argument("--max-float-layers", type=int, default=4, help="layers the diagnosis may return to float")

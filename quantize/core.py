@@ -31,7 +31,7 @@ from . import diagnose, variants as V
 from .calib import FeedReader, subsample
 from .data import DatasetDir
 from .errors import CalibrationDataError, GateError, QuantizeError
-from .pipeline import BundleSpec, load_recording, run_sequence, session
+from .pipeline import BundleSpec, SequenceRun, load_recording, run_sequence, session, windows
 
 GRAPHS = ("backbone", "refiner", "classifier")
 RECIPES = {
@@ -53,7 +53,9 @@ class Gate:
     def check(self, fp32: dict, variant: dict) -> dict:
         d_mpjpe = variant["mpjpe_mm"] - fp32["mpjpe_mm"]
         d_pa = variant["pa_mpjpe_mm"] - fp32["pa_mpjpe_mm"]
-        drop = 100.0 * (fp32["top1"] - variant["top1"])
+        # rounded: one sequence of 100 is 100 * (0.40 - 0.39) = 1.0000000000000009 points in floats
+        drop = round(100.0 * (fp32["top1"] - variant["top1"]), 9)
+        d_mpjpe = round(d_mpjpe, 9) if math.isfinite(d_mpjpe) else d_mpjpe
         ok = math.isfinite(d_mpjpe) and d_mpjpe <= self.max_mpjpe_increase_mm and drop <= self.max_top1_drop
         return {**variant, "mpjpe_increase_mm": d_mpjpe, "pa_mpjpe_increase_mm": d_pa, "top1_drop_points": drop,
                 "passed": bool(ok)}
@@ -67,7 +69,7 @@ class Options:
     calibration_method: str = "minmax"
     calibration_sequences: int = 4
     calibration_frames: int = 64
-    gate_sequences: int = 16
+    gate_sequences: int = 100
     gate: Gate = Gate()
     max_float_layers: int = 4
     runs: int = 50
@@ -113,9 +115,13 @@ def _hand_pa_mpjpe(pred, gt, valid) -> float:
 
 def task_metrics(sessions: dict, recordings: list, spec: BundleSpec) -> dict:
     """MPJPE, PA-MPJPE (mm) and Top-1 (fraction) of one set of graphs over recordings."""
+    return metrics_from_runs([run_sequence(sessions, rec, spec) for rec in recordings], recordings)
+
+
+def metrics_from_runs(runs: list, recordings: list) -> dict:
+    """Gate figures from per-recording SequenceRun-like objects (joints_3d, logits)."""
     pred, gt, valid, logits, labels = [], [], [], [], []
-    for rec in recordings:
-        run = run_sequence(sessions, rec, spec)
+    for run, rec in zip(runs, recordings):
         pred.append(run.joints_3d)
         gt.append(rec.joints_3d[:len(run.joints_3d)])
         valid.append(rec.valid_3d[:len(run.joints_3d)])
@@ -129,7 +135,32 @@ def task_metrics(sessions: dict, recordings: list, spec: BundleSpec) -> dict:
     logits = np.stack(logits)
     top1 = M.top1_accuracy(np.nan_to_num(logits, nan=-np.inf), np.array(labels)) if np.isfinite(logits).any() else 0.0
     return {"mpjpe_mm": float(mpjpe), "pa_mpjpe_mm": float(pa), "top1": float(top1),
-            "sequences": len(recordings), "frames": int(len(pred))}
+            "sequences": len(recordings), "frames": int(len(pred)),
+            "top1_resolution_points": round(100.0 / len(recordings), 3)}
+
+
+class Evaluator:
+    """Gate figures of a mix of graphs (graph -> ONNX path; missing graphs run FP32).
+
+    The FP32 runs are kept (poses and refined keypoints only, a few kB per sequence), so
+    a mix that changes only the classifier re-runs only the classifier.
+    """
+
+    def __init__(self, fp32_sessions: dict, recordings: list, spec: BundleSpec):
+        self.fp32, self.recordings, self.spec = fp32_sessions, recordings, spec
+        self.fp32_runs = [run_sequence(fp32_sessions, rec, spec) for rec in recordings]
+        self.fp32_metrics = metrics_from_runs(self.fp32_runs, recordings)
+
+    def metrics(self, paths: dict) -> dict:
+        sessions = {g: session(paths[g]) if g in paths else self.fp32[g] for g in GRAPHS}
+        if set(paths) <= {"classifier"}:
+            runs = [SequenceRun(r.joints_3d, r.keypoints_2d_refined,
+                                np.stack([sessions["classifier"].run(["logits"], {"window": w})[0][0]
+                                          for w in windows(r.keypoints_2d_refined, self.spec.window,
+                                                           self.spec.stride)]).mean(0), {})
+                    for r in self.fp32_runs]
+            return metrics_from_runs(runs, self.recordings)
+        return task_metrics(sessions, self.recordings, self.spec)
 
 
 # ------------------------------------------------------------------ latency
@@ -147,6 +178,31 @@ def latency(sess_list: list, feeds: list[dict], runs: int, warmup: int) -> dict:
         times.append((time.perf_counter() - t0) * 1e3)
     p50, p90, p99 = np.percentile(times, [50, 90, 99])
     return {"p50": round(float(p50), 3), "p90": round(float(p90), 3), "p99": round(float(p99), 3), "runs": runs}
+
+
+def host_latency_interleaved(path_sets: dict, fp32_inputs: dict, runs: int, warmup: int) -> dict:
+    """host_latency of several variants (name -> graph paths), run round-robin one run at a
+    time, so a change of load on a shared host reaches every variant alike."""
+    sess = {n: {g: session(p[g]) for g in GRAPHS} for n, p in path_sets.items()}
+    chains = {n: {**{g: [s[g]] for g in GRAPHS}, "frame": [s["backbone"], s["refiner"]]} for n, s in sess.items()}
+    feeds = {**{g: [fp32_inputs[g]] for g in GRAPHS}, "frame": [fp32_inputs["backbone"], fp32_inputs["refiner"]]}
+    times = {n: {k: [] for k in feeds} for n in path_sets}
+    for i in range(warmup + runs):
+        for n in path_sets:
+            for k in feeds:
+                t0 = time.perf_counter()
+                for s, f in zip(chains[n][k], feeds[k]):
+                    s.run(None, f)
+                if i >= warmup:
+                    times[n][k].append((time.perf_counter() - t0) * 1e3)
+    out = {}
+    for n in path_sets:
+        out[n] = {}
+        for k, t in times[n].items():
+            p50, p90, p99 = np.percentile(t, [50, 90, 99])
+            out[n][k] = {"p50": round(float(p50), 3), "p90": round(float(p90), 3), "p99": round(float(p99), 3),
+                         "runs": runs}
+    return out
 
 
 def host_latency(paths: dict, fp32_inputs: dict, runs: int, warmup: int) -> dict:
@@ -215,14 +271,26 @@ def write_variant_vectors(path: Path, graph_path: Path, inputs_rel: str, feeds: 
 class _Builder:
     """Builds one variant's graphs into a work folder, with per-graph extra float layers."""
 
-    def __init__(self, name: str, work: Path, pre: dict, kept: dict, readers: dict, method: str):
+    def __init__(self, name: str, work: Path, pre: dict, kept: dict, readers: dict, method: str,
+                 fp32_paths: dict | None = None):
         self.name, self.work, self.pre, self.kept, self.readers, self.method = name, work, pre, kept, readers, method
+        self.fp32_paths = fp32_paths or pre
         self.extra = {g: [] for g in GRAPHS}
+        self.fp32_graphs: dict[str, str] = {}  # graph -> why the whole graph stays FP32 (a mixed variant)
         self.fp16_blocked = {}
         (work / name).mkdir(parents=True, exist_ok=True)
 
     def path(self, graph: str) -> Path:
         return self.work / self.name / f"{graph}.onnx"
+
+    def keep_fp32(self, graph: str, reason: str) -> None:
+        self.fp32_graphs[graph] = reason
+        self.extra[graph] = []
+        self.fp16_blocked.pop(graph, None)
+        shutil.copyfile(self.fp32_paths[graph], self.path(graph))
+
+    def recipe(self, graph: str) -> str:
+        return "fp32" if graph in self.fp32_graphs else RECIPES[self.name][graph]
 
     def build(self, graph: str) -> None:
         recipe = RECIPES[self.name][graph]
@@ -243,41 +311,97 @@ class _Builder:
         return {n.name for n in model.graph.node if n.op_type in ops and n.name not in skip}
 
 
-def _gate_and_fix(builder: _Builder, gate: Gate, fp32_metrics: dict, recordings, spec, diag_feeds: dict,
-                  max_layers: int, log) -> tuple[dict, list]:
-    """Gate the variant; while it fails, return the most divergent layer to float and re-check."""
-    blamed = []
-    while True:
-        sessions = {g: session(builder.path(g)) for g in GRAPHS}
-        result = gate.check(fp32_metrics, task_metrics(sessions, recordings, spec))
-        log(f"{builder.name}: MPJPE {result['mpjpe_mm']:.2f} mm ({result['mpjpe_increase_mm']:+.2f}), "
-            f"Top-1 {100 * result['top1']:.1f} % ({-result['top1_drop_points']:+.1f} points) "
-            f"-> {'PASS' if result['passed'] else 'FAIL'}")
-        if result["passed"] or len(blamed) >= max_layers:
-            return result, blamed
-        ranked = []
-        # Pose error comes from the backbone and refiner; a Top-1 loss alone is looked for in
-        # the classifier first, the graph that turns keypoints into gestures.
-        mpjpe_bad = not (math.isfinite(result["mpjpe_increase_mm"])
-                         and result["mpjpe_increase_mm"] <= gate.max_mpjpe_increase_mm)
-        order = ("backbone", "refiner") if mpjpe_bad else ("classifier",)
-        for g in order + tuple(x for x in GRAPHS if x not in order):
-            if ranked and g not in order:
-                break
+def _cost(result: dict, gate: Gate) -> float:
+    """How far a gate result is from its limits, in units of the allowed change (>1: fails)."""
+    d, drop = result["mpjpe_increase_mm"], result["top1_drop_points"]
+    if not math.isfinite(d):
+        return math.inf
+    return max(d / max(gate.max_mpjpe_increase_mm, 1e-9), drop / max(gate.max_top1_drop, 1e-9))
+
+
+def _describe(result: dict) -> str:
+    return (f"MPJPE {result['mpjpe_mm']:.2f} mm ({result['mpjpe_increase_mm']:+.2f}), "
+            f"Top-1 {100 * result['top1']:.1f} % ({-result['top1_drop_points']:+.1f} points)")
+
+
+def attribute(builder: _Builder, gate: Gate, evaluator: Evaluator, log) -> dict:
+    """Per graph, the gate result with only that graph taken from the variant (others FP32)."""
+    out = {}
+    for g in GRAPHS:
+        if builder.recipe(g) == "fp32":
+            continue
+        out[g] = gate.check(evaluator.fp32_metrics, evaluator.metrics({g: builder.path(g)}))
+        log(f"{builder.name}: {g} alone: {_describe(out[g])} -> {'PASS' if out[g]['passed'] else 'FAIL'}")
+    return out
+
+
+def _gate_and_fix(builder: _Builder, gate: Gate, evaluator: Evaluator, diag_feeds: dict,
+                  max_layers: int, log) -> tuple[dict, list, dict]:
+    """Gate the variant; when it fails, find the graph(s) that cost the accuracy and mend them.
+
+    1. each graph quantized alone (the others FP32) is gated: a graph that fails alone is
+       responsible; when every graph passes alone but the whole fails, the costliest one is;
+    2. in a responsible graph the layer adding the most error (float vs quantized run of the
+       graph on its own FP32 inputs) goes back to float and the graph alone is re-gated,
+       until it passes or `max_layers` layers (over all graphs) are spent;
+    3. a responsible graph that still fails alone stays FP32 (a mixed variant);
+    4. while the whole still fails, the costliest remaining graph is mended the same way
+       against the whole variant's gate (graphs that each cost one sequence can add up).
+    Returns the final gate result, the layers returned to float and the attribution.
+    """
+    paths = lambda: {g: builder.path(g) for g in GRAPHS}  # noqa: E731
+    result = gate.check(evaluator.fp32_metrics, evaluator.metrics(paths()))
+    log(f"{builder.name}: {_describe(result)} -> {'PASS' if result['passed'] else 'FAIL'}")
+    if result["passed"]:
+        return result, [], {}
+    attribution = attribute(builder, gate, evaluator, log)
+    responsible = [g for g, r in attribution.items() if not r["passed"]]
+    responsible.sort(key=lambda g: _cost(attribution[g], gate), reverse=True)
+    blamed, done = [], set()
+    while not result["passed"]:
+        # Graphs failing alone first (each mended until it passes alone); then, while the
+        # whole still fails, the costliest remaining graph, mended until the whole passes.
+        left = [g for g in responsible if g not in done] or sorted(
+            (g for g in attribution if g not in done and g not in builder.fp32_graphs),
+            key=lambda g: _cost(attribution[g], gate), reverse=True)
+        if not left:
+            break
+        g = left[0]
+        done.add(g)
+        whole = attribution[g]["passed"]
+        check = lambda: gate.check(evaluator.fp32_metrics,  # noqa: E731
+                                   evaluator.metrics(paths() if whole else {g: builder.path(g)}))
+        current = result if whole else attribution[g]
+        while not current["passed"] and len(blamed) < max_layers:
             model = onnx.load(str(builder.pre[g]))
             cands = builder.candidates(g, model)
-            if cands:
-                found = diagnose.blame(g, builder.pre[g], builder.path(g), diag_feeds[g], cands)
-                ranked += [b for b in found if b.added > 0 or math.isinf(b.error)]
-        if not ranked:
-            log(f"{builder.name}: no diverging layer left to return to float")
-            return result, blamed
-        worst = max(ranked, key=lambda b: (b.added, b.error))
-        log(f"{builder.name}: returning {worst.graph}:{worst.node} ({worst.op_type}) to float "
-            f"(relative error {worst.error:.3g}, added {worst.added:.3g})")
-        builder.extra[worst.graph].append(worst.node)
-        blamed.append(worst)
-        builder.build(worst.graph)
+            found = [b for b in diagnose.blame(g, builder.pre[g], builder.path(g), diag_feeds[g], cands)
+                     if b.added > 0 or math.isinf(b.error)] if cands else []
+            if not found:
+                log(f"{builder.name}: {g}: no diverging layer left to return to float")
+                break
+            worst = found[0]
+            log(f"{builder.name}: returning {g}:{worst.node} ({worst.op_type}) to float "
+                f"(relative error {worst.error:.3g}, added {worst.added:.3g})")
+            builder.extra[g].append(worst.node)
+            blamed.append(worst)
+            builder.build(g)
+            current = check()
+            log(f"{builder.name}: {g}{'' if whole else ' alone'}: {_describe(current)} -> "
+                f"{'PASS' if current['passed'] else 'FAIL'}")
+            attribution[g]["after_float_layers"] = {k: current[k] for k in
+                                                    ("mpjpe_increase_mm", "top1_drop_points", "passed")}
+        if not current["passed"]:
+            reason = (f"{RECIPES[builder.name][g]} of this graph " + ("" if whole else "alone ")
+                      + f"fails the gate ({_describe(current)}, {len(builder.extra[g])} layer(s) returned to float)")
+            log(f"{builder.name}: {g} stays FP32: {reason}")
+            builder.keep_fp32(g, reason)
+            blamed = [x for x in blamed if x.graph != g]
+        result = gate.check(evaluator.fp32_metrics, evaluator.metrics(paths()))
+        log(f"{builder.name}: {_describe(result)} -> {'PASS' if result['passed'] else 'FAIL'}")
+    if len(builder.fp32_graphs) == len(GRAPHS):
+        result = {**result, "passed": False, "note": "every graph had to stay FP32: no variant"}
+    return result, blamed, attribution
 
 
 def quantize_bundle(bundle: str | Path, options: Options = Options(), log=print) -> dict:
@@ -322,7 +446,8 @@ def quantize_bundle(bundle: str | Path, options: Options = Options(), log=print)
     readers = {g: FeedReader(g, feeds[g], in_names[g], options.progress) for g in GRAPHS}
 
     recordings = [load_recording(dataset, n, spec) for n in gate_names]
-    fp32_metrics = task_metrics(fp32, recordings, spec)
+    evaluator = Evaluator(fp32, recordings, spec)
+    fp32_metrics = evaluator.fp32_metrics
     log(f"fp32: MPJPE {fp32_metrics['mpjpe_mm']:.2f} mm, PA-MPJPE {fp32_metrics['pa_mpjpe_mm']:.2f} mm, "
         f"Top-1 {100 * fp32_metrics['top1']:.1f} % over {fp32_metrics['frames']} frames")
     diag_run = run_sequence(fp32, recordings[0], spec, keep_feeds=True)
@@ -337,20 +462,23 @@ def quantize_bundle(bundle: str | Path, options: Options = Options(), log=print)
             pre[g] = _checked_preprocess(fp32_paths[g], work / f"{g}.pre.onnx", conf_inputs[g][1][:2], log)
             for kind in kept:
                 kept[kind][g] = V.float_kept_nodes(onnx.load(str(pre[g])), g, kind)
-        fp32_latency = host_latency(fp32_paths, bench_inputs, options.runs, options.warmup)
         results, rejected = {}, {}
         for name in PRECISIONS[options.precision]:
             builder = _Builder(name, work, pre, kept["fp16" if name == "fp16" else "int8"], readers,
-                               options.calibration_method)
+                               options.calibration_method, fp32_paths)
             for g in GRAPHS:
                 builder.build(g)
-            gate_result, blamed = _gate_and_fix(builder, options.gate, fp32_metrics, recordings, spec, diag_feeds,
-                                                options.max_float_layers, log)
-            entry = {"builder": builder, "gate": gate_result, "blamed": blamed}
+            gate_result, blamed, attribution = _gate_and_fix(builder, options.gate, evaluator, diag_feeds,
+                                                             options.max_float_layers, log)
+            entry = {"builder": builder, "gate": gate_result, "blamed": blamed, "attribution": attribution}
             (results if gate_result["passed"] else rejected)[name] = entry
-        for name, entry in {**results, **rejected}.items():  # rejected ones too: what they would have cost
-            entry["latency"] = host_latency({g: entry["builder"].path(g) for g in GRAPHS}, bench_inputs,
-                                            options.runs, options.warmup)
+        everything = {**results, **rejected}  # rejected ones too: what they would have cost
+        timed = host_latency_interleaved({"fp32": fp32_paths, **{n: {g: e["builder"].path(g) for g in GRAPHS}
+                                                                  for n, e in everything.items()}},
+                                         bench_inputs, options.runs, options.warmup)
+        fp32_latency = timed["fp32"]
+        for name, entry in everything.items():
+            entry["latency"] = timed[name]
         manifest = _record(root, manifest, work, results, rejected, kept, pre, conf_inputs, fp32_metrics,
                            fp32_latency, options, calib_names, gate_names, len(test_names), feeds)
     finally:
@@ -381,19 +509,29 @@ def _checked_preprocess(src: Path, dst: Path, feeds: list[dict], log) -> Path:
 
 
 def _gate_message(rejected: dict, gate: Gate, fp32: dict) -> str:
+    n = fp32["sequences"]
+    step = 100.0 / n
     lines = [f"gate failed (allowed: MPJPE +{gate.max_mpjpe_increase_mm} mm, Top-1 -{gate.max_top1_drop} points; "
-             f"fp32 MPJPE {fp32['mpjpe_mm']:.2f} mm, Top-1 {100 * fp32['top1']:.1f} %):"]
+             f"fp32 MPJPE {fp32['mpjpe_mm']:.2f} mm, Top-1 {100 * fp32['top1']:.1f} % over {n} sequences, "
+             f"Top-1 resolution {step:.2f} points):"]
+    if gate.max_top1_drop < step:
+        lines.append(f"  note: the allowed Top-1 drop ({gate.max_top1_drop} points) is below one sequence's worth "
+                     f"({step:.2f} points): no gate sequence may change its gesture; run more sequences "
+                     f"(--gate-sequences >= {math.ceil(100.0 / gate.max_top1_drop)}) to allow one")
     for name, e in rejected.items():
         r = e["gate"]
         lines.append(f"  {name}: MPJPE {r['mpjpe_mm']:.2f} mm ({r['mpjpe_increase_mm']:+.2f} mm), "
                      f"PA-MPJPE {r['pa_mpjpe_mm']:.2f} mm ({r['pa_mpjpe_increase_mm']:+.2f}), "
                      f"Top-1 {100 * r['top1']:.1f} % ({-r['top1_drop_points']:+.1f} points); "
-                     f"layers returned to float: {len(e['blamed'])}")
+                     f"layers returned to float: {len(e['blamed'])}"
+                     + (f"; graphs kept FP32: {', '.join(e['builder'].fp32_graphs)}" if e["builder"].fp32_graphs else "")
+                     + "".join(f"; {g} alone {r['mpjpe_increase_mm']:+.2f} mm / {-r['top1_drop_points']:+.1f} points"
+                               for g, r in e["attribution"].items()))
     return "\n".join(lines)
 
 
 def _precision_label(recipe: str, method: str) -> str:
-    return {"int8_static": f"int8 static QDQ, per-channel s8 weights, u8 activations, {method} calibration",
+    return {"fp32": "fp32 (the bundle's FP32 graph: its quantization alone fails the gate)","int8_static": f"int8 static QDQ, per-channel s8 weights, u8 activations, {method} calibration",
             "int8_dynamic": "int8 dynamic (MatMul/Gemm weights s8, activations at run time)",
             "fp16": "fp16 (float32 inputs/outputs)"}[recipe]
 
@@ -417,12 +555,20 @@ def _record(root, manifest, work, results, rejected, kept, pre, conf_inputs, fp3
             os.close(fd)
             shutil.copyfile(b.path(g), tmp)
             os.replace(tmp, root / rel)
-            kept_summary = V.summarize_kept(b.kept[g], onnx.load(str(pre[g])))
+            if g in b.fp32_graphs:
+                kept_summary = {"whole graph FP32": {"reason": b.fp32_graphs[g]}}
+            else:
+                kept_summary = V.summarize_kept(b.kept[g], onnx.load(str(pre[g])))
             if b.fp16_blocked.get(g):
                 kept_summary["no FP16 kernel in ONNX Runtime CPU"] = {"op_types": b.fp16_blocked[g]}
-            graphs[g] = {"file": rel, "precision": _precision_label(RECIPES[name][g], options.calibration_method),
+            graphs[g] = {"file": rel, "precision": _precision_label(b.recipe(g), options.calibration_method),
                          "bytes": (root / rel).stat().st_size, "kept_float": kept_summary,
                          "layers_returned_to_float": b.extra[g]}
+            if g in e["attribution"]:
+                graphs[g]["gate_alone"] = {k: e["attribution"][g][k] for k in
+                                           ("mpjpe_increase_mm", "top1_drop_points", "passed")}
+                if "after_float_layers" in e["attribution"][g]:
+                    graphs[g]["gate_alone"]["after_float_layers"] = e["attribution"][g]["after_float_layers"]
             vec = write_variant_vectors(root / "conformance" / name / f"{g}.npz", root / rel, conf_inputs[g][0],
                                         conf_inputs[g][1], manifest["graphs"][g]["outputs"])
             vec["file"] = f"conformance/{name}/{g}.npz"
@@ -434,6 +580,7 @@ def _record(root, manifest, work, results, rejected, kept, pre, conf_inputs, fp3
             "graphs": graphs, "conformance": conformance,
             "quantized_op_types": list(V.QUANTIZED_OP_TYPES) if "int8" in name else "all float ops",
             "layers_returned_to_float": [x.as_dict() for x in e["blamed"]],
+            "mixed": bool(b.fp32_graphs), "graphs_kept_fp32": dict(b.fp32_graphs),
             "size_bytes": size, "size_vs_fp32": round(size / fp32_size, 3),
             "gate": e["gate"], "latency_ms": lat,
             "slower_than_fp32": bool(slower["frame"] or slower["classifier"]), "slower_than_fp32_per_graph": slower,
@@ -450,6 +597,7 @@ def _record(root, manifest, work, results, rejected, kept, pre, conf_inputs, fp3
         "gate": {"max_mpjpe_increase_mm": options.gate.max_mpjpe_increase_mm,
                  "max_top1_drop_points": options.gate.max_top1_drop,
                  "sequences": len(gate_names), "of_sequences": test_total, "frames": fp32_metrics["frames"],
+                 "top1_resolution_points": round(100.0 / len(gate_names), 3),
                  "max_float_layers": options.max_float_layers},
         "fp32": {"gate": fp32_metrics, "latency_ms": fp32_latency, "size_bytes": fp32_size},
         "host": {"machine": platform.machine(), "processor": platform.processor() or None,
@@ -457,6 +605,9 @@ def _record(root, manifest, work, results, rejected, kept, pre, conf_inputs, fp3
                  "load_average": [round(x, 2) for x in os.getloadavg()], "warmup": options.warmup, "runs": options.runs},
         "cpu_choice": choice,
         "rejected": {n: {"gate": e["gate"], "layers_returned_to_float": [x.as_dict() for x in e["blamed"]],
+                         "graphs_kept_fp32": dict(e["builder"].fp32_graphs),
+                         "attribution": {g: {k: r[k] for k in ("mpjpe_increase_mm", "top1_drop_points", "passed")}
+                                         for g, r in e["attribution"].items()},
                          "size_bytes": sum(e["builder"].path(g).stat().st_size for g in GRAPHS),
                          "latency_ms": e["latency"], "files": "not written (failed the gate)"}
                      for n, e in rejected.items()},
@@ -465,6 +616,14 @@ def _record(root, manifest, work, results, rejected, kept, pre, conf_inputs, fp3
                          if p.is_file() and p.name != "manifest.json"}
     atomic_write_text(root / "manifest.json", json.dumps(manifest, indent=2) + "\n")
     return manifest
+
+
+def _float_note(v: dict) -> str:
+    """'2 layers' plus the graphs a mixed variant keeps FP32."""
+    note = f"{len(v['layers_returned_to_float'])} layers"
+    if v.get("graphs_kept_fp32"):
+        note += f"; FP32 graphs: {', '.join(v['graphs_kept_fp32'])}"
+    return note
 
 
 def format_table(manifest: dict) -> str:
@@ -488,12 +647,13 @@ def format_table(manifest: dict) -> str:
     for name, v in manifest.get("variants", {}).items():
         cpu = "chosen" if v["chosen_for_cpu"] else ("slower" if v["slower_than_fp32"] else "")
         row(name, v["gate"], v["size_bytes"], f"x{v['size_vs_fp32']:.2f}", v["latency_ms"]["frame"],
-            "PASS" if v["gate"]["passed"] else "FAIL", cpu, len(v["layers_returned_to_float"]))
+            "PASS" if v["gate"]["passed"] else "FAIL", cpu, _float_note(v))
     for name, v in q.get("rejected", {}).items():
         row(name, v["gate"], v.get("size_bytes", 0), f"x{v.get('size_bytes', 0) / fp['size_bytes']:.2f}" if fp else "",
-            v.get("latency_ms", {}).get("frame"), "FAIL", "rejected", len(v["layers_returned_to_float"]))
+            v.get("latency_ms", {}).get("frame"), "FAIL", "rejected", _float_note(v))
     lines.append(f"gate: {q.get('gate', {}).get('sequences')} of {q.get('gate', {}).get('of_sequences')} "
-                 f"{q.get('split')}/test sequences; latency on 1 thread, load average "
+                 f"{q.get('split')}/test sequences (Top-1 resolution {q.get('gate', {}).get('top1_resolution_points')}"
+                 f" points); latency on 1 thread, load average "
                  f"{q.get('host', {}).get('load_average')}")
     return "\n".join(lines)
 

@@ -10,6 +10,10 @@ Kept float on purpose, whatever the precision:
   current 3D estimate through the rig to sample the views), for the same reason;
 - for FP16 also the refiner's top-level arithmetic on mm values (squares overflow FP16).
 INT8 quantizes only Conv, MatMul and Gemm; every other operation runs float between them.
+FP16: ONNX Runtime's float16 converter puts a float32 -> float16 -> float32 Cast pair
+between two adjacent kept nodes, so values of a kept float32 region beyond 65504 (squared
+mm distances in the triangulation) still overflowed to inf; `drop_fp16_round_trips` removes
+those pairs, which is what makes the FP16 refiner finite.
 """
 from __future__ import annotations
 
@@ -61,15 +65,20 @@ def float_kept_nodes(model: onnx.ModelProto, graph: str, precision: str = "int8"
     return kept
 
 
-def summarize_kept(kept: dict[str, str], model: onnx.ModelProto) -> dict:
-    """Manifest form: per reason, the op types and a count (node lists would bloat the manifest)."""
+def summarize_kept(kept: dict[str, str], model: onnx.ModelProto, list_limit: int = 40) -> dict:
+    """Manifest form: per reason, the op types, a count and (up to `list_limit`) the node names;
+    the longest groups (hundreds of unrolled nodes) are named by count only."""
     op_of = {n.name: n.op_type for n in model.graph.node}
     out = {}
     for name, reason in kept.items():
-        entry = out.setdefault(reason, {"nodes": 0, "op_types": []})
+        entry = out.setdefault(reason, {"nodes": 0, "op_types": [], "names": []})
         entry["nodes"] += 1
+        entry["names"].append(name)
         if op_of.get(name) not in entry["op_types"]:
             entry["op_types"].append(op_of.get(name))
+    for entry in out.values():
+        if len(entry["names"]) > list_limit:
+            del entry["names"]
     return out
 
 
@@ -119,6 +128,35 @@ def dynamic_int8(src: Path, dst: Path, exclude: set[str]) -> None:
                      weight_type=QuantType.QInt8, nodes_to_exclude=sorted(exclude))
 
 
+def drop_fp16_round_trips(model: onnx.ModelProto) -> int:
+    """Remove float32 -> float16 -> float32 Cast pairs in place; returns how many.
+
+    The float16 converter casts every output of a float32-kept node to float16, also when
+    the consumer is another kept node, which then casts it back: a kept float32 region is
+    split by float16 round trips, and mm-scale values (or their squares) beyond 65504 turn
+    into inf there. The second Cast becomes an Identity of the float32 value; the first goes
+    when nothing else reads it.
+    """
+    fp16_cast = {n.output[0]: n for n in model.graph.node if n.op_type == "Cast"
+                 and any(a.name == "to" and a.i == onnx.TensorProto.FLOAT16 for a in n.attribute)}
+    dropped = 0
+    for node in model.graph.node:
+        if node.op_type != "Cast" or node.input[0] not in fp16_cast:
+            continue
+        if not any(a.name == "to" and a.i == onnx.TensorProto.FLOAT for a in node.attribute):
+            continue
+        first = fp16_cast[node.input[0]]
+        node.op_type = "Identity"
+        node.input[0] = first.input[0]
+        del node.attribute[:]
+        dropped += 1
+    read = {i for n in model.graph.node for i in n.input} | {o.name for o in model.graph.output}
+    unused = [n for n in fp16_cast.values() if n.output[0] not in read]
+    for n in unused:
+        model.graph.node.remove(n)
+    return dropped
+
+
 _NO_KERNEL = re.compile(r"Could not find an implementation for (\w+)\(")
 
 
@@ -134,6 +172,7 @@ def fp16(src: Path, dst: Path, exclude: set[str], max_tries: int = 40) -> list[s
         half = convert_float_to_float16(model, keep_io_types=True,
                                         op_block_list=list(DEFAULT_OP_BLOCK_LIST) + ["GridSample"] + blocked,
                                         node_block_list=sorted(exclude))
+        drop_fp16_round_trips(half)
         onnx.save(half, str(dst))
         try:
             ort.InferenceSession(str(dst), providers=["CPUExecutionProvider"])

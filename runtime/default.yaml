@@ -29,6 +29,10 @@ scheduler:
   refine_confidence_min: 0.25  # mean 2D confidence of a KEYFRAME below this -> REFINE
   max_refine_interval_ms: 400.0    # a REFINE at least this often (while still, the pose is refreshed this often)
   speed_smoothing_ms: 50.0     # time constant of the speed estimate's exponential smoothing
+  # The gate's state is the LNES (and hand mask) of the last backbone run; training showed
+  # it the frame 33 ms earlier, or zeros on a sequence's first frame. Older state shows
+  # hands where they no longer are, so past this age the backbone gets the zero state.
+  gate_max_age_ms: 50.0
 motion:
   # Hand speed from the events alone (no model, no LK): a moving edge sweeps pixels, a
   # still hand makes almost none. Per hand and view, the event pixels in the box around

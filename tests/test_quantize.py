@@ -113,9 +113,14 @@ def test_impossible_gate_fails_with_figures(tiny_bundle, tiny_dataset, tmp_path)
                           "--max-float-layers", "1", "--no-progress"], capture_output=True, text=True)
     assert cli.returncode == 1, cli.stderr[-2000:]
     assert "gate failed" in cli.stderr and "int8_static: MPJPE" in cli.stderr and "int8_dynamic: MPJPE" in cli.stderr
-    assert "layers returned to float: 1" in cli.stderr  # the diagnosis tried before giving up
+    # the diagnosis gated each graph alone, tried a layer, then fell back to FP32 graphs
+    assert "backbone alone" in cli.stderr and "graphs kept FP32: backbone" in cli.stderr
+    assert "below one sequence's worth (100.00 points)" in cli.stderr  # 1 gate sequence: Top-1 is 0 or 100 %
     manifest = json.loads((b / "manifest.json").read_text())
     assert set(manifest["quantization"]["rejected"]) == {"int8_static", "int8_dynamic"}
+    rej = manifest["quantization"]["rejected"]["int8_static"]
+    assert set(rej["attribution"]) == {"backbone", "refiner", "classifier"}
+    assert rej["gate"]["note"].startswith("every graph had to stay FP32")
     assert not manifest.get("variants") and not (b / "int8_static").exists()
 
 
@@ -168,3 +173,168 @@ def test_quantize_and_runtime_never_import_torch():
             "bad = [m for m in sys.modules if m.split('.')[0] in ('torch', 'model', 'export')]; "
             "assert not bad, bad")
     subprocess.run([sys.executable, "-c", code], check=True)
+
+
+def test_fp16_refiner_stays_finite_and_close(tiny_bundle, tiny_dataset, tmp_path):
+    """The FP16 refiner (kept-float mm arithmetic, no float16 round trips inside it) gives
+    finite poses within a few mm of FP32 on recorded inputs."""
+    from quantize import variants as V
+    from quantize.data import DatasetDir
+    from quantize.pipeline import BundleSpec, load_recording, run_sequence, session
+
+    src, manifest = tiny_bundle
+    spec = BundleSpec.from_bundle(src, manifest)
+    ds = DatasetDir(tiny_dataset)
+    fp32 = {g: session(src / f"{g}.onnx") for g in ("backbone", "refiner", "classifier")}
+    run = run_sequence(fp32, load_recording(ds, ds.names("heter", "test")[0], spec), spec, keep_feeds=True,
+                       max_frames=4)
+    pre = V.preprocess(src / "refiner.onnx", tmp_path / "pre.onnx")
+    kept = V.float_kept_nodes(onnx.load(str(pre)), "refiner", "fp16")
+    assert any("FP16" in r for r in kept.values())
+    V.fp16(pre, tmp_path / "half.onnx", set(kept))
+    half = onnx.load(str(tmp_path / "half.onnx"))
+    assert any(i.data_type == TensorProto.FLOAT16 for i in half.graph.initializer)  # really FP16 inside
+    names = {n.output[0]: n for n in half.graph.node}
+    round_trips = [n.name for n in half.graph.node if n.op_type == "Cast" and n.input[0] in names
+                   and names[n.input[0]].op_type == "Cast"]
+    assert not round_trips
+    a, b = session(pre), session(tmp_path / "half.onnx")
+    for feed in run.feeds["refiner"]:
+        want, got = a.run(["joints_3d"], feed)[0], b.run(["joints_3d"], feed)[0]
+        assert np.isfinite(got).all()
+        assert np.abs(got - want).max() < 5.0  # mm
+
+
+def test_drop_fp16_round_trips_keeps_large_values():
+    """A float32 -> float16 -> float32 pair between two kept nodes overflows at 7e4; removed, it does not."""
+    import onnxruntime as ort
+
+    from quantize.variants import drop_fp16_round_trips
+
+    nodes = [helper.make_node("Mul", ["x", "x"], ["sq"], name="sq"),
+             helper.make_node("Cast", ["sq"], ["sq16"], name="c16", to=TensorProto.FLOAT16),
+             helper.make_node("Cast", ["sq16"], ["sq32"], name="c32", to=TensorProto.FLOAT),
+             helper.make_node("Sqrt", ["sq32"], ["y"], name="root")]
+    graph = helper.make_graph(nodes, "g", [helper.make_tensor_value_info("x", TensorProto.FLOAT, [2])],
+                              [helper.make_tensor_value_info("y", TensorProto.FLOAT, [2])])
+    model = helper.make_model(graph, opset_imports=[helper.make_opsetid("", 17)])
+    x = {"x": np.array([300.0, 3.0], np.float32)}
+    before = ort.InferenceSession(model.SerializeToString(), providers=["CPUExecutionProvider"]).run(None, x)[0]
+    assert np.isinf(before[0])
+    assert drop_fp16_round_trips(model) == 1
+    assert "c16" not in {n.name for n in model.graph.node}
+    after = ort.InferenceSession(model.SerializeToString(), providers=["CPUExecutionProvider"]).run(None, x)[0]
+    np.testing.assert_allclose(after, [300.0, 3.0], rtol=1e-6)
+
+
+class _FakeBuilder:
+    """A variant whose graphs are files in a folder; 'quantized' means a given perturbed copy."""
+
+    name = "int8_static"
+
+    def __init__(self, paths, fp32_paths):
+        self.paths, self.fp32_paths = dict(paths), fp32_paths
+        self.pre = fp32_paths
+        self.extra = {g: [] for g in paths}
+        self.fp32_graphs = {}
+
+    def path(self, g):
+        return self.paths[g]
+
+    def recipe(self, g):
+        return "fp32" if g in self.fp32_graphs else "int8_static"
+
+    def candidates(self, g, model):
+        return {n.name for n in model.graph.node if n.op_type == "MatMul" and n.name not in self.extra[g]}
+
+    def build(self, g):  # returning a layer to float: here the only bad layer is repaired
+        pass
+
+    def keep_fp32(self, g, reason):
+        self.fp32_graphs[g] = reason
+        self.paths[g] = self.fp32_paths[g]
+
+
+class _FakeEvaluator:
+    """MPJPE grows with the output error of each graph's file on a fixed input (no dataset needed)."""
+
+    def __init__(self, fp32_paths):
+        import onnxruntime as ort
+        self.ort, self.fp32_paths = ort, fp32_paths
+        self.fp32_metrics = self._metrics(fp32_paths)
+
+    def _out(self, path):
+        return self.ort.InferenceSession(str(path), providers=["CPUExecutionProvider"]).run(
+            None, {"x": np.ones((1, 4), np.float32)})[0]
+
+    def _metrics(self, paths):
+        err = sum(float(np.abs(self._out(paths[g]) - self._out(self.fp32_paths[g])).sum()) for g in paths)
+        return {"mpjpe_mm": 10.0 + err, "pa_mpjpe_mm": 5.0 + err, "top1": 0.5, "sequences": 100, "frames": 100}
+
+    def metrics(self, paths):
+        return self._metrics({**self.fp32_paths, **paths})
+
+
+def test_attribution_blames_only_the_graph_that_breaks_the_gate(tmp_path):
+    from quantize.core import _gate_and_fix
+
+    w2 = np.eye(4, dtype=np.float32)
+    fp32 = {g: _chain(tmp_path / f"{g}.onnx", w2) for g in ("backbone", "refiner", "classifier")}
+    quant = {"backbone": _chain(tmp_path / "bq.onnx", w2 + 0.001),  # small, harmless error
+             "refiner": _chain(tmp_path / "rq.onnx", w2 + 0.5),     # breaks the gate
+             "classifier": _chain(tmp_path / "cq.onnx", w2)}
+    builder = _FakeBuilder(quant, fp32)
+    feeds = {g: [{"x": np.ones((1, 4), np.float32)}] for g in fp32}
+    logs = []
+    result, blamed, attribution = _gate_and_fix(builder, Gate(1.0, 1.0), _FakeEvaluator(fp32), feeds, 1, logs.append)
+    assert attribution["backbone"]["passed"] and attribution["classifier"]["passed"]
+    assert not attribution["refiner"]["passed"] and attribution["refiner"]["mpjpe_increase_mm"] > 1.0
+    # the layer search looked only inside the refiner, then kept it FP32 (its fake rebuild repairs nothing)
+    assert builder.extra == {"backbone": [], "refiner": ["mm2"], "classifier": []}
+    assert list(builder.fp32_graphs) == ["refiner"] and "alone fails the gate" in builder.fp32_graphs["refiner"]
+    assert result["passed"] and blamed == []  # the mixed variant: backbone and classifier INT8, refiner FP32
+    assert any("refiner stays FP32" in line for line in logs)
+
+
+def test_gate_message_says_when_the_allowed_drop_is_below_one_sequence():
+    from quantize.core import _gate_message
+
+    fp32 = {"mpjpe_mm": 10.0, "top1": 0.5, "sequences": 16}
+
+    class B:
+        fp32_graphs = {}
+
+    gate = {"mpjpe_mm": 10.0, "mpjpe_increase_mm": 0.0, "pa_mpjpe_mm": 5.0, "pa_mpjpe_increase_mm": 0.0,
+            "top1": 0.4375, "top1_drop_points": 6.25}
+    msg = _gate_message({"v": {"gate": gate, "blamed": [], "builder": B(), "attribution": {}}}, Gate(), fp32)
+    assert "below one sequence's worth (6.25 points)" in msg and "--gate-sequences >= 100" in msg
+    msg = _gate_message({"v": {"gate": gate, "blamed": [], "builder": B(), "attribution": {}}}, Gate(),
+                        {**fp32, "sequences": 100})
+    assert "below one sequence" not in msg
+
+
+def test_gate_allows_exactly_the_configured_drop():
+    """One sequence of 100 changing is a 1-point drop and passes the default gate; two do not."""
+    fp32 = {"mpjpe_mm": 80.0, "pa_mpjpe_mm": 30.0, "top1": 0.40}
+    assert Gate().check(fp32, {**fp32, "top1": 0.39, "mpjpe_mm": 81.0})["passed"]
+    assert not Gate().check(fp32, {**fp32, "top1": 0.38})["passed"]
+    assert not Gate().check(fp32, {**fp32, "mpjpe_mm": 81.01})["passed"]
+    assert not Gate().check(fp32, {**fp32, "mpjpe_mm": float("inf")})["passed"]
+
+
+def test_attribution_mends_graphs_that_only_fail_together(tmp_path):
+    """Backbone and refiner each cost 0.6 mm alone (pass) and 1.2 mm together (fail): one of
+    them goes back to FP32, the classifier (harmless) stays quantized."""
+    from quantize.core import _gate_and_fix
+
+    w2 = np.eye(4, dtype=np.float32)
+    fp32 = {g: _chain(tmp_path / f"{g}.onnx", w2) for g in ("backbone", "refiner", "classifier")}
+    quant = {"backbone": _chain(tmp_path / "bq.onnx", w2 * 1.05),  # output sums 12 -> 0.6 mm
+             "refiner": _chain(tmp_path / "rq.onnx", w2 * 1.05),
+             "classifier": _chain(tmp_path / "cq.onnx", w2)}
+    builder = _FakeBuilder(quant, fp32)
+    feeds = {g: [{"x": np.ones((1, 4), np.float32)}] for g in fp32}
+    result, _, attribution = _gate_and_fix(builder, Gate(1.0, 1.0), _FakeEvaluator(fp32), feeds, 1, lambda *_: None)
+    assert all(r["passed"] for r in attribution.values())
+    assert len(builder.fp32_graphs) == 1 and set(builder.fp32_graphs) <= {"backbone", "refiner"}
+    assert result["passed"] and 0.5 < result["mpjpe_increase_mm"] < 0.7
