@@ -7,20 +7,14 @@ Layout of a bundle folder:
     conformance/<graph>.npz    `in.<name>` / `out.<name>` arrays, one row per sample
     conformance/recording/     left/right event files + expected.npz: PyTorch's pose for every frame
 
-Recording tolerances. expected.npz holds, next to each output `<name>` (F, ...), an
-array `tol.<name>` of the same shape: the absolute tolerance of every element, in the
-output's unit. It is derived, not chosen: base + RECORDING_SAFETY x sensitivity, where
-base is the graph parity gate (0.05 mm for 3D, 1e-4 x scale otherwise) and sensitivity
-is how far that element moves when the 3D lift (triangulation + refiner) is run again on
-2D keypoints perturbed by RECORDING_PERTURB_PX (~ a few float32 ulps at a few hundred
-px, the size of the backbone's ONNX-vs-PyTorch rounding) and confidences perturbed by
-RECORDING_PERTURB_CONF. One coordinate group at a time (view x {u, v, confidence}), the
-absolute changes summed: for the per-joint triangulation this is the exact worst case
-over perturbations of that size. A joint whose second view is barely confident gets a
-wide tolerance (triangulation amplifies rounding thousands of times there); every other
-element stays at the gate. keypoints_2d and confidence (backbone outputs) get the base
-only. The manifest's conformance.recording.tolerances keeps the base per output and
-conformance.recording.tolerance_rule records the constants.
+Tolerances. Conformance vectors of the refiner graph hold, next to each output
+`out.<name>` (samples, ...), an array `tol.<name>` of the same shape, and the recording's
+expected.npz holds `tol.<name>` beside each `<name>` (F, ...): absolute tolerances per
+element, derived as export.parity describes (the parity gate's base plus a safety factor
+times the element's sensitivity to float32-sized changes of the 2D input). A joint whose
+second view is barely confident gets a wide tolerance; every other element stays at the
+gate. Backbone and classifier outputs use the gate's scalar. The manifest keeps the base
+per output (`tolerances`) and the rule (`tolerance_rule`).
 
 The bundle is assembled in a temporary sibling folder and renamed into place, so an
 interrupted export leaves no half bundle.
@@ -42,19 +36,20 @@ import torch
 import calibration
 import events
 from model.checkpoint import file_sha256
-from model.egoev import EgoEVHandPose, lift_3d
+from model.egoev import EgoEVHandPose
 
-from .graphs import OPSET, graph_specs, export_graph
-from .parity import (ParityError, compare, format_parity, onnx_session, output_tolerance,
-                     parity_inputs, run_onnx, run_torch)
+from .graphs import OPSET, RefinerGraph, export_graph, graph_specs
+from .parity import (PERTURB_CONF, PERTURB_PX, SENSITIVITY_SAFETY, ParityError, compare, format_parity,
+                     lift_sensitivity, onnx_session, output_tolerance, parity_inputs, run_onnx, run_torch,
+                     sensitivity_tolerances)
 
 SCHEMA_VERSION = 1
 LNES_MODE, LNES_DT_US = "newest", 33_000
 RECORDING_OUTPUTS = ("keypoints_2d", "confidence", "joints_3d_init", "joints_3d", "keypoints_2d_refined")
-RECORDING_PERTURB_PX = 1e-4
-RECORDING_PERTURB_CONF = 1e-5
-RECORDING_SAFETY = 3.0
-LIFTED_OUTPUTS = ("joints_3d_init", "joints_3d", "keypoints_2d_refined")
+REFINER_OUTPUTS = ("joints_3d_init", "joints_3d_iters", "joints_3d", "keypoints_2d_refined", "keypoints_2d_iters")
+TOLERANCE_RULE = {"perturb_px": PERTURB_PX, "perturb_confidence": PERTURB_CONF, "safety": SENSITIVITY_SAFETY,
+                  "formula": "tolerances[output] + safety * sum over (view x u|v|confidence) "
+                             "of |lift(perturbed 2D) - lift(2D)|"}
 RECORDING_UNITS = {"keypoints_2d": "px", "confidence": "[0, 1]", "joints_3d_init": "mm", "joints_3d": "mm",
                    "keypoints_2d_refined": "px"}
 
@@ -72,39 +67,15 @@ def recording_lnes(left: "events.EventArray", right: "events.EventArray", t_end_
                      for ev in (left, right)])
 
 
-def lift_sensitivity(model: EgoEVHandPose, rig: tuple[torch.Tensor, ...], out: dict[str, torch.Tensor]
-                     ) -> dict[str, np.ndarray]:
-    """Per element of the lifted outputs (joints_3d_init, joints_3d (42, 3) mm,
-    keypoints_2d_refined (2, 42, 2) px): the summed |change| over six perturbations of the
-    2D input, one group at a time (view 0/1 x u, v by RECORDING_PERTURB_PX; view 0/1
-    confidence by RECORDING_PERTURB_CONF, towards 0.5 so it stays in [0, 1])."""
-    kp, conf = out["keypoints_2d"], out["confidence"]
-    base = {k: out[k][0].numpy().astype(np.float64) for k in LIFTED_OUTPUTS}
-    sens = {k: np.zeros_like(v) for k, v in base.items()}
-    cfg = model.cfg
-    for view in range(2):
-        for axis in range(3):
-            kp2, conf2 = kp.clone(), conf.clone()
-            if axis < 2:
-                kp2[:, view, :, axis] += RECORDING_PERTURB_PX
-            else:
-                c = conf2[:, view]
-                conf2[:, view] = c + torch.where(c < 0.5, 1.0, -1.0) * RECORDING_PERTURB_CONF
-            lifted = lift_3d(model.refiner, out["features"], kp2, conf2, *rig, model.image_size,
-                             cfg.undistort_iterations, model.workspace_mm)
-            for k in LIFTED_OUTPUTS:
-                sens[k] += np.abs(lifted[k][0].numpy().astype(np.float64) - base[k])
-    return sens
-
-
 def reference_poses(model: EgoEVHandPose, rig: tuple[torch.Tensor, ...], left, right,
                     t_ends_us: np.ndarray) -> dict[str, np.ndarray]:
     """PyTorch's outputs frame by frame (full backbone + refiner every frame, gate carried),
     and `tol.<name>` per-element tolerances (see the module docstring)."""
     h, w = model.image_size
+    refiner = RefinerGraph(model)
     buffer = mask = None
     frames = {k: [] for k in RECORDING_OUTPUTS}
-    sens = {k: [] for k in LIFTED_OUTPUTS}
+    sens = {k: [] for k in RECORDING_OUTPUTS if k in REFINER_OUTPUTS}
     model.eval()
     with torch.no_grad():
         for t in t_ends_us:
@@ -113,12 +84,14 @@ def reference_poses(model: EgoEVHandPose, rig: tuple[torch.Tensor, ...], left, r
             buffer, mask = out["gate_buffer"], out["gate_mask"]
             for k in RECORDING_OUTPUTS:
                 frames[k].append(out[k][0].numpy())
-            for k, v in lift_sensitivity(model, rig, out).items():
-                sens[k].append(v)
+            lifted = lift_sensitivity(refiner, (out["features"], out["keypoints_2d"], out["confidence"], *rig))
+            for k, v in zip(REFINER_OUTPUTS, lifted):
+                if k in sens:
+                    sens[k].append(v[0])
     result = {k: np.stack(v) for k, v in frames.items()}
     for k in RECORDING_OUTPUTS:
         base = output_tolerance(RECORDING_UNITS[k], result[k])[1]
-        extra = RECORDING_SAFETY * np.stack(sens[k]) if k in sens else 0.0
+        extra = SENSITIVITY_SAFETY * np.stack(sens[k]) if k in sens else 0.0
         result[f"tol.{k}"] = (base + extra + np.zeros(result[k].shape)).astype(np.float32)
     return result
 
@@ -128,7 +101,8 @@ def _sha256_tree(root: Path) -> dict[str, str]:
             for p in sorted(root.rglob("*")) if p.is_file() and p.name != "manifest.json"}
 
 
-def _write_vectors(path: Path, specs: dict, inputs: list[tuple], outputs: list[list[np.ndarray]]) -> dict:
+def _write_vectors(path: Path, specs: dict, inputs: list[tuple], outputs: list[list[np.ndarray]],
+                   per_element: list[np.ndarray] | None = None) -> dict:
     arrays = {}
     for k, s in enumerate(specs["inputs"]):
         arrays[f"in.{s.name}"] = np.stack([np.asarray(a[k]) for a in inputs]).astype(np.float32)
@@ -137,6 +111,8 @@ def _write_vectors(path: Path, specs: dict, inputs: list[tuple], outputs: list[l
         ref = np.stack([o[k] for o in outputs])
         arrays[f"out.{s.name}"] = ref
         tolerances[s.name] = output_tolerance(s.unit, ref)[1]
+        if per_element is not None:
+            arrays[f"tol.{s.name}"] = per_element[k]
     np.savez_compressed(path, **arrays)
     return tolerances
 
@@ -170,9 +146,12 @@ def write_bundle(model: EgoEVHandPose, rig: "calibration.StereoRig", out_dir: st
             log(f"export {name} ...")
             proto = export_graph(spec["module"], inputs[name][0], spec["inputs"], spec["outputs"], tmp / f"{name}.onnx")
             expected = run_torch(spec["module"], inputs[name])
-            rows = compare(name, spec["outputs"], expected, run_onnx(onnx_session(tmp / f"{name}.onnx"), inputs[name]))
+            per_element = (sensitivity_tolerances(spec["module"], spec["outputs"], inputs[name], expected)
+                           if name == "refiner" else None)
+            got = run_onnx(onnx_session(tmp / f"{name}.onnx"), inputs[name])
+            rows = compare(name, spec["outputs"], expected, got, per_element)
             parity += rows
-            tolerances = _write_vectors(tmp / "conformance" / f"{name}.npz", spec, inputs[name], expected)
+            tolerances = _write_vectors(tmp / "conformance" / f"{name}.npz", spec, inputs[name], expected, per_element)
             ops = [n.op_type for n in proto.graph.node]
             graphs[name] = {"file": f"{name}.onnx", "inputs": [s.as_dict() for s in spec["inputs"]],
                             "outputs": [s.as_dict() for s in spec["outputs"]], "nodes": len(ops)}
@@ -181,6 +160,8 @@ def write_bundle(model: EgoEVHandPose, rig: "calibration.StereoRig", out_dir: st
                 graphs[name]["grid_sample_nodes"] = ops.count("GridSample")
             conformance[name] = {"file": f"conformance/{name}.npz", "samples": len(inputs[name]),
                                  "tolerances": tolerances}
+            if per_element is not None:
+                conformance[name]["tolerance_rule"] = {"per_element": "tol.<output>", **TOLERANCE_RULE}
         log(format_parity(parity))
         failed = [r for r in parity if not r.passed]
         if failed:
@@ -231,8 +212,5 @@ def _write_recording(model, rig_in, recording, folder: Path) -> dict:
             "expected": "conformance/recording/expected.npz", "frames": len(t_ends), "mode": "ALWAYS_FULL",
             "units": RECORDING_UNITS,
             "tolerances": {k: output_tolerance(RECORDING_UNITS[k], expected[k])[1] for k in RECORDING_OUTPUTS},
-            "tolerance_rule": {"per_element": "expected.npz tol.<output>", "perturb_px": RECORDING_PERTURB_PX,
-                               "perturb_confidence": RECORDING_PERTURB_CONF, "safety": RECORDING_SAFETY,
-                               "formula": "tolerances[output] + safety * sum over (view x u|v|confidence) "
-                                          "of |lift(perturbed 2D) - lift(2D)|"},
+            "tolerance_rule": {"per_element": "expected.npz tol.<output>", **TOLERANCE_RULE},
             "max_tolerances": {k: float(expected[f"tol.{k}"].max()) for k in RECORDING_OUTPUTS}}

@@ -1,7 +1,11 @@
 """Parity between PyTorch eager and ONNX Runtime CPU, output by output.
 
 Gate (per output): 3D outputs in mm within 0.05 mm absolute; every other output
-within 1e-4 after normalising by its scale, max(1, max |reference|).
+within 1e-4 after normalising by its scale, max(1, max |reference|). Outputs of the 3D
+lift (the refiner graph) add, element by element, SENSITIVITY_SAFETY x their measured
+sensitivity to float32-sized changes of the 2D input (`lift_sensitivity`): triangulating
+a joint that one view barely sees amplifies rounding thousands of times, and a flat
+gate would fail there on rounding alone while a wrong graph fails everywhere.
 """
 from __future__ import annotations
 
@@ -17,6 +21,9 @@ from model.geometry import project_stereo
 
 MM_TOLERANCE = 0.05
 NORMALIZED_TOLERANCE = 1e-4
+PERTURB_PX = 1e-4  # a few float32 ulps at a few hundred px
+PERTURB_CONF = 1e-5
+SENSITIVITY_SAFETY = 3.0
 
 
 class ParityError(RuntimeError):
@@ -29,11 +36,48 @@ class OutputParity:
     output: str
     max_abs: float
     scale: float
-    tolerance: float  # absolute, in the output's unit
+    tolerance: float  # absolute, in the output's unit, at the element nearest its tolerance
+    ratio: float  # worst |error| / tolerance over all elements
 
     @property
     def passed(self) -> bool:
-        return self.max_abs <= self.tolerance
+        return self.ratio <= 1.0
+
+
+def lift_sensitivity(lift, args: tuple, keypoints_index: int = 1, confidence_index: int = 2) -> list[np.ndarray]:
+    """Per output of `lift(*args)` (e.g. the refiner graph: features, keypoints (B, 2, J, 2)
+    px, confidence (B, 2, J), rig...): the summed |change| over six perturbations of the 2D
+    input, one group at a time (view 0/1 x u, v by PERTURB_PX; view 0/1 confidence by
+    PERTURB_CONF, towards 0.5 so it stays in [0, 1]). Same shapes as the outputs."""
+    with torch.no_grad():
+        base = [o.numpy().astype(np.float64) for o in lift(*args)]
+        sens = [np.zeros_like(b) for b in base]
+        for view in range(2):
+            for axis in range(3):
+                moved = list(args)
+                if axis < 2:
+                    kp = moved[keypoints_index].clone()
+                    kp[:, view, :, axis] += PERTURB_PX
+                    moved[keypoints_index] = kp
+                else:
+                    conf = moved[confidence_index].clone()
+                    c = conf[:, view]
+                    conf[:, view] = c + torch.where(c < 0.5, 1.0, -1.0) * PERTURB_CONF
+                    moved[confidence_index] = conf
+                for k, o in enumerate(lift(*moved)):
+                    sens[k] += np.abs(o.numpy().astype(np.float64) - base[k])
+    return sens
+
+
+def sensitivity_tolerances(module, specs, inputs: list[tuple], expected: list[list[np.ndarray]]) -> list[np.ndarray]:
+    """Per output, (samples, ...) float32 absolute tolerances: the gate's base plus
+    SENSITIVITY_SAFETY x `lift_sensitivity` of every sample."""
+    sens = [lift_sensitivity(module, args) for args in inputs]
+    out = []
+    for k, spec in enumerate(specs):
+        base = output_tolerance(spec.unit, np.stack([e[k] for e in expected]))[1]
+        out.append((base + SENSITIVITY_SAFETY * np.stack([s[k] for s in sens])).astype(np.float32))
+    return out
 
 
 def output_tolerance(unit: str, reference: np.ndarray) -> tuple[float, float]:
@@ -118,14 +162,21 @@ def run_onnx(session: ort.InferenceSession, inputs: list[tuple]) -> list[list[np
             for args in inputs]
 
 
-def compare(graph: str, specs, expected: list[list[np.ndarray]], got: list[list[np.ndarray]]) -> list[OutputParity]:
-    """Max absolute error per output over all samples, with its gate."""
+def compare(graph: str, specs, expected: list[list[np.ndarray]], got: list[list[np.ndarray]],
+            tolerances: list[np.ndarray] | None = None) -> list[OutputParity]:
+    """Max absolute error per output over all samples, against the gate's scalar tolerance
+    or, when given, per-element tolerances (one (samples, ...) array per output)."""
     rows = []
     for k, spec in enumerate(specs):
         ref = np.stack([e[k] for e in expected])
-        diff = float(np.abs(np.stack([g[k] for g in got]) - ref).max())
+        err = np.abs(np.stack([g[k] for g in got]).astype(np.float64) - ref)
+        err = np.where(np.isfinite(err), err, np.inf)
         scale, tol = output_tolerance(spec.unit, ref)
-        rows.append(OutputParity(graph, spec.name, diff, scale, tol))
+        tol = np.broadcast_to(np.asarray(tol if tolerances is None else tolerances[k], np.float64), err.shape)
+        ratio = err / np.maximum(tol, 1e-30)
+        worst = int(np.argmax(ratio))
+        rows.append(OutputParity(graph, spec.name, float(err.max()), scale, float(tol.flat[worst]),
+                                 float(ratio.flat[worst])))
     return rows
 
 

@@ -25,12 +25,13 @@ class ConformanceRow:
     output: str
     samples: int
     max_abs: float
-    tolerance: float
+    tolerance: float  # at the element nearest its tolerance
     variant: str = "fp32"
+    ratio: float | None = None  # worst |error| / tolerance; None: max_abs against the scalar
 
     @property
     def passed(self) -> bool:
-        return bool(self.max_abs <= self.tolerance)
+        return bool(self.ratio <= 1.0 if self.ratio is not None else self.max_abs <= self.tolerance)
 
 
 class ConformanceError(ValueError):
@@ -73,14 +74,24 @@ def check_graph(root: Path, name: str, graph: dict, entry: dict, threads: int = 
     if len(vectors[f"out.{out_names[0]}"]) != samples:
         raise ConformanceError(f"{vectors_path}: {len(vectors[f'out.{out_names[0]}'])} output samples for "
                                f"{samples} input samples in {inputs_path}")
-    worst = dict.fromkeys(out_names, 0.0)
+    # A vector file may carry per-element tolerances `tol.<name>`; otherwise the manifest's scalar.
+    errors, tolerances = {n: [] for n in out_names}, {n: [] for n in out_names}
     for i in range(samples):
         got = session.run(out_names, {n: inputs[f"in.{n}"][i] for n in in_names})
         for n, g in zip(out_names, got):
             diff = np.abs(g.astype(np.float64) - vectors[f"out.{n}"][i])
-            worst[n] = max(worst[n], float(diff.max()) if np.isfinite(diff).all() else float("inf"))
+            errors[n].append(np.where(np.isfinite(diff), diff, np.inf))
+            tol = vectors[f"tol.{n}"][i] if f"tol.{n}" in vectors else float(entry["tolerances"][n])
+            tolerances[n].append(np.broadcast_to(np.asarray(tol, np.float64), diff.shape))
     label = name if variant == "fp32" else f"{variant}/{name}"
-    return [ConformanceRow(label, n, samples, worst[n], float(entry["tolerances"][n]), variant) for n in out_names]
+    rows = []
+    for n in out_names:
+        err, tol = np.stack(errors[n]), np.stack(tolerances[n])
+        ratio = err / np.maximum(tol, 1e-30)
+        k = int(np.argmax(ratio))
+        rows.append(ConformanceRow(label, n, samples, float(err.max()), float(tol.flat[k]), variant,
+                                   float(ratio.flat[k])))
+    return rows
 
 
 def _variant_rows(root: Path, manifest_path: Path, manifest: dict, threads: int) -> list[ConformanceRow]:
