@@ -52,7 +52,6 @@ _SCHEMA = {
         "refine_confidence_min": ("f", 0, 1, False),
         "max_refine_interval_ms": ("f", 0, None, True),
         "speed_smoothing_ms": ("f", 0, None, True),
-        "gate_max_age_ms": ("f", 0, None, True),
     },
     "motion": {
         "margin_px": ("i", 0, 100, False),

@@ -12,27 +12,22 @@ dt_us: null                # LNES window; null = the bundle's manifest (input.ln
 threads: 1                 # ONNX Runtime intra-op threads per session
 mode: keyframe             # keyframe | full (every tier every frame, for comparison)
 scheduler:
-  # Thresholds tuned on 24 HETER *train* sequences at 30 Hz (bench --split train):
-  # speed/travel 300/25 -> 2.8x fps, 450/35 -> 3.3x, 600/35 -> 3.55x, 800/35 -> 3.8x, all
-  # with MPJPE below ALWAYS-FULL's there (held poses are no worse than this model's
-  # frame-to-frame noise); 600/35 leaves margin on the fps goal (ratios as measured while
-  # tuning). KEYFRAME alone is rarely worth it with this model: the triangulated backbone
-  # 2D is several times worse than the refiner, so with `hold` (no tracking confidence)
-  # the equal intervals below make every scheduled model frame a REFINE; KEYFRAME runs
-  # with `tracker.method: lk` when tracking confidence drops.
+  # Thresholds tuned on 24 HETER *train* sequences at the default 60 Hz (bench --split
+  # train --rates 60), demo checkpoint: speed/travel/intervals 600/35/400 -> fps x6.1 but
+  # MPJPE x1.15 of ALWAYS-FULL; 300/15/200 -> x3.94, MPJPE x0.97; 200/10/150 -> x3.32,
+  # x0.97; 250/12/100 -> x3.15, x0.95. KEYFRAME alone is rarely worth it with this model:
+  # the triangulated backbone 2D is several times worse than the refiner, so with `hold`
+  # (no tracking confidence) every scheduled model frame is a REFINE; KEYFRAME runs with
+  # `tracker.method: lk` when tracking confidence drops.
   model_interval_ms: 33.0      # no KEYFRAME / REFINE sooner than this after the last (the gate's trained cadence)
   min_history_ms: 25.0         # no model tier until events span this long (the first 60 Hz frame has 17 ms: empty frame)
   track_confidence_min: 0.35   # mean tracking confidence below this -> KEYFRAME
-  max_keyframe_interval_ms: 400.0  # a KEYFRAME at least this often
-  refine_speed_mm_s: 600.0     # smoothed hand-speed estimate (see `motion`) above this -> REFINE
-  refine_displacement_mm: 35.0 # estimated hand travel since the last REFINE above this -> REFINE
+  max_keyframe_interval_ms: 200.0  # a KEYFRAME at least this often
+  refine_speed_mm_s: 300.0     # smoothed hand-speed estimate (see `motion`) above this -> REFINE
+  refine_displacement_mm: 15.0 # estimated hand travel since the last REFINE above this -> REFINE
   refine_confidence_min: 0.25  # mean 2D confidence of a KEYFRAME below this -> REFINE
-  max_refine_interval_ms: 400.0    # a REFINE at least this often (while still, the pose is refreshed this often)
+  max_refine_interval_ms: 200.0    # a REFINE at least this often (while still, the pose is refreshed this often)
   speed_smoothing_ms: 50.0     # time constant of the speed estimate's exponential smoothing
-  # The gate's state is the LNES (and hand mask) of the last backbone run; training showed
-  # it the frame 33 ms earlier, or zeros on a sequence's first frame. Older state shows
-  # hands where they no longer are, so past this age the backbone gets the zero state.
-  gate_max_age_ms: 50.0
 motion:
   # Hand speed from the events alone (no model, no LK): a moving edge sweeps pixels, a
   # still hand makes almost none. Per hand and view, the event pixels in the box around

@@ -169,10 +169,10 @@ class Pipeline:
 
     # -- graph calls -----------------------------------------------------------------------
 
-    def _run_backbone(self, lnes: np.ndarray, t_us: int) -> dict:
+    def _run_backbone(self, lnes: np.ndarray) -> dict:
+        # The gate state is the last backbone run's, however old: zeroing state older than
+        # 50 ms was measured worse (KEYFRAME 67.6 against 62.4 mm, 24 HETER train sequences).
         names = ["heatmaps", "mask", "features", "keypoints_2d", "confidence", "gate_buffer_out"]
-        if self._model_t is None or (t_us - self._model_t) / 1e3 > self.sched["gate_max_age_ms"]:
-            self.gate_buffer[:], self.gate_mask[:] = 0.0, 0.0
         out = dict(zip(names, self.backbone.run(names, {"lnes": lnes, "gate_buffer": self.gate_buffer,
                                                         "gate_mask": self.gate_mask})))
         self.gate_buffer, self.gate_mask = out["gate_buffer_out"], out["mask"]
@@ -291,7 +291,7 @@ class Pipeline:
                 low_track = self._lk and float(quality.mean()) < self.sched["track_confidence_min"]
                 run_backbone, run_refine = self._schedule(t, low_track)
         if run_backbone:
-            bb = self._run_backbone(lnes if lnes is not None else self._lnes(window), t)
+            bb = self._run_backbone(lnes if lnes is not None else self._lnes(window))
             model_out.update(keypoints_2d=bb["keypoints_2d"], confidence=bb["confidence"])
             conf = bb["confidence"].astype(np.float64)
             if not run_refine and self._pose is not None:
