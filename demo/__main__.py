@@ -70,6 +70,7 @@ def write_report(plan: Plan, steps: list, started: float) -> Path:
     if op_chart is not None:
         shutil.copyfile(op_chart, fig / "latency_by_op.png")
     kf, rf = duty_cycle(summary)
+    graph_list = ", ".join(f"{g} ({v['nodes']} nodes)" for g, v in manifest["graphs"].items())
     passed_rows = sum(r["passed"] for r in conformance["rows"])
     lines = [
         "# EgoEV-HandPose toolchain demo", "",
@@ -79,9 +80,9 @@ def write_report(plan: Plan, steps: list, started: float) -> Path:
         "## Steps", "", "| step | command | exit | s |", "|---|---|---|---|",
         *[f"| {s.name} | `{s.command}` | {s.code} | {s.seconds:.1f} |" for s in steps], "",
         "## Bundle and quantization", "",
-        f"Graphs: {', '.join(f'{g} ({v['nodes']} nodes)' for g, v in manifest['graphs'].items())}; the refiner's "
-        f"{manifest['graphs']['refiner']['iterations']} iterations unrolled. Largest ONNX-vs-PyTorch difference: "
-        f"{max(manifest['parity'].values()):.2e}.", "",
+        f"Graphs: {graph_list}; the refiner's "
+        f"{manifest['graphs']['refiner']['iterations']} iterations unrolled. All {len(manifest['parity'])} graph "
+        "outputs matched PyTorch within the parity gate (export writes no bundle otherwise).", "",
         *variant_rows(manifest), "",
         f"CPU conformance: {passed_rows} of {len(conformance['rows'])} outputs within tolerance "
         f"({'PASS' if conformance['passed'] else 'FAIL'}).", "",

@@ -75,7 +75,8 @@ def build_plan(out: Path, checkpoint: Path, device_names: list[str], gate_sequen
              why="FP32 graphs, parity with PyTorch, conformance vectors and the recording"))
     add(Step("quantize", [py, "-m", "quantize", str(bundle), "--precision", "all", "--data", str(data),
                           "--split", "heter", "--gate-sequences", str(gate_sequences),
-                          "--calibration-sequences", "4", "--runs", "50", "--no-progress"],
+                          "--calibration-sequences", "4", "--max-float-layers", "2", "--runs", "50",
+                          "--no-progress"],
              allowed_codes=(0, 1), why="INT8 / FP16 variants; exit 1 means a variant failed the gate and was left out"))
     add(Step("conformance", [py, "-m", "runtime", "conformance", str(bundle), "--json", str(out / "conformance.json")],
              why="every conformance vector, FP32 and variants, on ONNX Runtime CPU"))
