@@ -10,130 +10,217 @@ compute_units:
   cpu:
     peak_ops_per_s:
       fp32:
-        value: 26717561412.605682
+        value: 160287420170.63065
         provenance: measured
-        source: MatMul fp32 768^3, median of 7 (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-14 06:07 UTC, load average 5.58
-          3.70 2.44 -> 5.89 4.25 2.73)
+        source: MatMul fp32 768^3, median of 7 (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-14 07:28 UTC, load average 1.24
+          1.11 1.42 -> 1.13 1.10 1.40)
       int8:
-        value: 1831647856707.7874
+        value: 1918378650105.0056
         provenance: measured
-        source: MatMulInteger u8 x s8 768^3, median of 7 (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-14 06:07 UTC, load average
-          5.58 3.70 2.44 -> 5.89 4.25 2.73)
-    efficiency: &id001
+        source: MatMulInteger u8 x s8 768^3, median of 7 (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-14 07:28 UTC, load average
+          1.24 1.11 1.42 -> 1.13 1.10 1.40)
+    efficiency:
       conv:
-        value: 1.9923
+        value: 0.6199
         provenance: measured
-        source: fitted to per-node ORT profiles of bundle_paper/fp32, bundle_paper/int8, bundle_small/fp32, bundle_small/int8,
-          bundle_tiny/fp32, bundle_tiny/int8 (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-14 06:07 UTC, load average 5.58 3.70
-          2.44 -> 5.89 4.25 2.73)
+        source: fitted to per-node ORT profiles of paper_int8/fp32, paper_int8/int8, small_int8/fp32, small_int8/int8, tiny_int8/fp32,
+          tiny_int8/int8 (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-14 07:28 UTC, load average 1.24 1.11 1.42 -> 1.13 1.10
+          1.40)
       depthwise_conv:
-        value: 2.6586
+        value: 1.2246
         provenance: measured
-        source: fitted to per-node ORT profiles of bundle_paper/fp32, bundle_paper/int8, bundle_small/fp32, bundle_small/int8,
-          bundle_tiny/fp32, bundle_tiny/int8 (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-14 06:07 UTC, load average 5.58 3.70
-          2.44 -> 5.89 4.25 2.73)
+        source: fitted to per-node ORT profiles of paper_int8/fp32, paper_int8/int8, small_int8/fp32, small_int8/int8, tiny_int8/fp32,
+          tiny_int8/int8 (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-14 07:28 UTC, load average 1.24 1.11 1.42 -> 1.13 1.10
+          1.40)
       matmul:
-        value: 3.357
+        value: 0.9592
         provenance: measured
-        source: fitted to per-node ORT profiles of bundle_paper/fp32, bundle_paper/int8, bundle_small/fp32, bundle_small/int8,
-          bundle_tiny/fp32, bundle_tiny/int8 (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-14 06:07 UTC, load average 5.58 3.70
-          2.44 -> 5.89 4.25 2.73)
+        source: fitted to per-node ORT profiles of paper_int8/fp32, paper_int8/int8, small_int8/fp32, small_int8/int8, tiny_int8/fp32,
+          tiny_int8/int8 (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-14 07:28 UTC, load average 1.24 1.11 1.42 -> 1.13 1.10
+          1.40)
       grid_sample:
         value: 10.0
         provenance: measured
-        source: fitted to per-node ORT profiles of bundle_paper/fp32, bundle_paper/int8, bundle_small/fp32, bundle_small/int8,
-          bundle_tiny/fp32, bundle_tiny/int8 (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-14 06:07 UTC, load average 5.58 3.70
-          2.44 -> 5.89 4.25 2.73)
+        source: fitted to per-node ORT profiles of paper_int8/fp32, paper_int8/int8, small_int8/fp32, small_int8/int8, tiny_int8/fp32,
+          tiny_int8/int8 (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-14 07:28 UTC, load average 1.24 1.11 1.42 -> 1.13 1.10
+          1.40)
       elementwise:
-        value: 10.0
+        value: 3.1827
         provenance: measured
-        source: fitted to per-node ORT profiles of bundle_paper/fp32, bundle_paper/int8, bundle_small/fp32, bundle_small/int8,
-          bundle_tiny/fp32, bundle_tiny/int8 (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-14 06:07 UTC, load average 5.58 3.70
-          2.44 -> 5.89 4.25 2.73)
+        source: fitted to per-node ORT profiles of paper_int8/fp32, paper_int8/int8, small_int8/fp32, small_int8/int8, tiny_int8/fp32,
+          tiny_int8/int8 (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-14 07:28 UTC, load average 1.24 1.11 1.42 -> 1.13 1.10
+          1.40)
       reduction:
-        value: 2.7167
+        value: 1.0442
         provenance: measured
-        source: fitted to per-node ORT profiles of bundle_paper/fp32, bundle_paper/int8, bundle_small/fp32, bundle_small/int8,
-          bundle_tiny/fp32, bundle_tiny/int8 (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-14 06:07 UTC, load average 5.58 3.70
-          2.44 -> 5.89 4.25 2.73)
+        source: fitted to per-node ORT profiles of paper_int8/fp32, paper_int8/int8, small_int8/fp32, small_int8/int8, tiny_int8/fp32,
+          tiny_int8/int8 (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-14 07:28 UTC, load average 1.24 1.11 1.42 -> 1.13 1.10
+          1.40)
       data_movement:
-        value: 3.3735
+        value: 1.0363
         provenance: measured
-        source: fitted to per-node ORT profiles of bundle_paper/fp32, bundle_paper/int8, bundle_small/fp32, bundle_small/int8,
-          bundle_tiny/fp32, bundle_tiny/int8 (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-14 06:07 UTC, load average 5.58 3.70
-          2.44 -> 5.89 4.25 2.73)
-    precision_efficiency: &id002
+        source: fitted to per-node ORT profiles of paper_int8/fp32, paper_int8/int8, small_int8/fp32, small_int8/int8, tiny_int8/fp32,
+          tiny_int8/int8 (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-14 07:28 UTC, load average 1.24 1.11 1.42 -> 1.13 1.10
+          1.40)
+    precision_efficiency:
       int8:
         conv:
-          value: 0.4604
+          value: 0.2198
           provenance: measured
-          source: fitted to per-node ORT profiles of bundle_paper/fp32, bundle_paper/int8, bundle_small/fp32, bundle_small/int8,
-            bundle_tiny/fp32, bundle_tiny/int8 (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-14 06:07 UTC, load average 5.58
-            3.70 2.44 -> 5.89 4.25 2.73)
+          source: fitted to per-node ORT profiles of paper_int8/fp32, paper_int8/int8, small_int8/fp32, small_int8/int8, tiny_int8/fp32,
+            tiny_int8/int8 (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-14 07:28 UTC, load average 1.24 1.11 1.42 -> 1.13 1.10
+            1.40)
         depthwise_conv:
-          value: 0.862
+          value: 0.9621
           provenance: measured
-          source: fitted to per-node ORT profiles of bundle_paper/fp32, bundle_paper/int8, bundle_small/fp32, bundle_small/int8,
-            bundle_tiny/fp32, bundle_tiny/int8 (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-14 06:07 UTC, load average 5.58
-            3.70 2.44 -> 5.89 4.25 2.73)
+          source: fitted to per-node ORT profiles of paper_int8/fp32, paper_int8/int8, small_int8/fp32, small_int8/int8, tiny_int8/fp32,
+            tiny_int8/int8 (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-14 07:28 UTC, load average 1.24 1.11 1.42 -> 1.13 1.10
+            1.40)
         matmul:
-          value: 10.0
+          value: 2.7507
           provenance: measured
-          source: fitted to per-node ORT profiles of bundle_paper/fp32, bundle_paper/int8, bundle_small/fp32, bundle_small/int8,
-            bundle_tiny/fp32, bundle_tiny/int8 (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-14 06:07 UTC, load average 5.58
-            3.70 2.44 -> 5.89 4.25 2.73)
+          source: fitted to per-node ORT profiles of paper_int8/fp32, paper_int8/int8, small_int8/fp32, small_int8/int8, tiny_int8/fp32,
+            tiny_int8/int8 (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-14 07:28 UTC, load average 1.24 1.11 1.42 -> 1.13 1.10
+            1.40)
         elementwise:
-          value: 1.6233
+          value: 0.4688
           provenance: measured
-          source: fitted to per-node ORT profiles of bundle_paper/fp32, bundle_paper/int8, bundle_small/fp32, bundle_small/int8,
-            bundle_tiny/fp32, bundle_tiny/int8 (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-14 06:07 UTC, load average 5.58
-            3.70 2.44 -> 5.89 4.25 2.73)
+          source: fitted to per-node ORT profiles of paper_int8/fp32, paper_int8/int8, small_int8/fp32, small_int8/int8, tiny_int8/fp32,
+            tiny_int8/int8 (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-14 07:28 UTC, load average 1.24 1.11 1.42 -> 1.13 1.10
+            1.40)
         reduction:
-          value: 0.8546
+          value: 0.235
           provenance: measured
-          source: fitted to per-node ORT profiles of bundle_paper/fp32, bundle_paper/int8, bundle_small/fp32, bundle_small/int8,
-            bundle_tiny/fp32, bundle_tiny/int8 (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-14 06:07 UTC, load average 5.58
-            3.70 2.44 -> 5.89 4.25 2.73)
+          source: fitted to per-node ORT profiles of paper_int8/fp32, paper_int8/int8, small_int8/fp32, small_int8/int8, tiny_int8/fp32,
+            tiny_int8/int8 (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-14 07:28 UTC, load average 1.24 1.11 1.42 -> 1.13 1.10
+            1.40)
         data_movement:
-          value: 1.0759
+          value: 0.4354
           provenance: measured
-          source: fitted to per-node ORT profiles of bundle_paper/fp32, bundle_paper/int8, bundle_small/fp32, bundle_small/int8,
-            bundle_tiny/fp32, bundle_tiny/int8 (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-14 06:07 UTC, load average 5.58
-            3.70 2.44 -> 5.89 4.25 2.73)
-    dispatch_overhead_us: &id003
-      value: 0.476
+          source: fitted to per-node ORT profiles of paper_int8/fp32, paper_int8/int8, small_int8/fp32, small_int8/int8, tiny_int8/fp32,
+            tiny_int8/int8 (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-14 07:28 UTC, load average 1.24 1.11 1.42 -> 1.13 1.10
+            1.40)
+    dispatch_overhead_us:
+      value: 0.565
       provenance: measured
-      source: fitted with the efficiencies; a chain of 400 tiny Adds gave 0.26 us per node (ONNX Runtime 1.32.0 CPU, 1 thread,
-        2026-12-14 06:07 UTC, load average 5.58 3.70 2.44 -> 5.89 4.25 2.73)
-    inference_overhead_us: &id004
-      value: 5.96
+      source: fitted with the efficiencies; a chain of 400 tiny Adds gave 0.25 us per node (ONNX Runtime 1.32.0 CPU, 1 thread,
+        2026-12-14 07:28 UTC, load average 1.24 1.11 1.42 -> 1.13 1.10 1.40)
+    inference_overhead_us:
+      value: 6.34
       provenance: measured
-      source: session.run of a one-Add graph, median of 15 (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-14 06:07 UTC, load
-        average 5.58 3.70 2.44 -> 5.89 4.25 2.73)
+      source: session.run of a one-Add graph, median of 15 (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-14 07:28 UTC, load
+        average 1.24 1.11 1.42 -> 1.13 1.10 1.40)
   cpu_2t:
     peak_ops_per_s:
       fp32:
-        value: 33274639118.041164
+        value: 332346165173.74945
         provenance: measured
-        source: same micro-benchmark on 2 threads (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-14 06:07 UTC, load average 5.58
-          3.70 2.44 -> 5.89 4.25 2.73)
+        source: same micro-benchmark on 2 threads (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-14 07:28 UTC, load average 1.24
+          1.11 1.42 -> 1.13 1.10 1.40)
       int8:
-        value: 2975523912282.178
+        value: 3853812519192.4404
         provenance: measured
-        source: same micro-benchmark on 2 threads (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-14 06:07 UTC, load average 5.58
-          3.70 2.44 -> 5.89 4.25 2.73)
-    efficiency: *id001
-    precision_efficiency: *id002
-    dispatch_overhead_us: *id003
-    inference_overhead_us: *id004
+        source: same micro-benchmark on 2 threads (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-14 07:28 UTC, load average 1.24
+          1.11 1.42 -> 1.13 1.10 1.40)
+    efficiency:
+      conv:
+        value: 0.6199
+        provenance: measured
+        source: fitted to per-node ORT profiles of paper_int8/fp32, paper_int8/int8, small_int8/fp32, small_int8/int8, tiny_int8/fp32,
+          tiny_int8/int8 (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-14 07:28 UTC, load average 1.24 1.11 1.42 -> 1.13 1.10
+          1.40)
+      depthwise_conv:
+        value: 1.2246
+        provenance: measured
+        source: fitted to per-node ORT profiles of paper_int8/fp32, paper_int8/int8, small_int8/fp32, small_int8/int8, tiny_int8/fp32,
+          tiny_int8/int8 (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-14 07:28 UTC, load average 1.24 1.11 1.42 -> 1.13 1.10
+          1.40)
+      matmul:
+        value: 0.9592
+        provenance: measured
+        source: fitted to per-node ORT profiles of paper_int8/fp32, paper_int8/int8, small_int8/fp32, small_int8/int8, tiny_int8/fp32,
+          tiny_int8/int8 (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-14 07:28 UTC, load average 1.24 1.11 1.42 -> 1.13 1.10
+          1.40)
+      grid_sample:
+        value: 10.0
+        provenance: measured
+        source: fitted to per-node ORT profiles of paper_int8/fp32, paper_int8/int8, small_int8/fp32, small_int8/int8, tiny_int8/fp32,
+          tiny_int8/int8 (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-14 07:28 UTC, load average 1.24 1.11 1.42 -> 1.13 1.10
+          1.40)
+      elementwise:
+        value: 3.1827
+        provenance: measured
+        source: fitted to per-node ORT profiles of paper_int8/fp32, paper_int8/int8, small_int8/fp32, small_int8/int8, tiny_int8/fp32,
+          tiny_int8/int8 (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-14 07:28 UTC, load average 1.24 1.11 1.42 -> 1.13 1.10
+          1.40)
+      reduction:
+        value: 1.0442
+        provenance: measured
+        source: fitted to per-node ORT profiles of paper_int8/fp32, paper_int8/int8, small_int8/fp32, small_int8/int8, tiny_int8/fp32,
+          tiny_int8/int8 (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-14 07:28 UTC, load average 1.24 1.11 1.42 -> 1.13 1.10
+          1.40)
+      data_movement:
+        value: 1.0363
+        provenance: measured
+        source: fitted to per-node ORT profiles of paper_int8/fp32, paper_int8/int8, small_int8/fp32, small_int8/int8, tiny_int8/fp32,
+          tiny_int8/int8 (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-14 07:28 UTC, load average 1.24 1.11 1.42 -> 1.13 1.10
+          1.40)
+    precision_efficiency:
+      int8:
+        conv:
+          value: 0.2198
+          provenance: measured
+          source: fitted to per-node ORT profiles of paper_int8/fp32, paper_int8/int8, small_int8/fp32, small_int8/int8, tiny_int8/fp32,
+            tiny_int8/int8 (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-14 07:28 UTC, load average 1.24 1.11 1.42 -> 1.13 1.10
+            1.40)
+        depthwise_conv:
+          value: 0.9621
+          provenance: measured
+          source: fitted to per-node ORT profiles of paper_int8/fp32, paper_int8/int8, small_int8/fp32, small_int8/int8, tiny_int8/fp32,
+            tiny_int8/int8 (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-14 07:28 UTC, load average 1.24 1.11 1.42 -> 1.13 1.10
+            1.40)
+        matmul:
+          value: 2.7507
+          provenance: measured
+          source: fitted to per-node ORT profiles of paper_int8/fp32, paper_int8/int8, small_int8/fp32, small_int8/int8, tiny_int8/fp32,
+            tiny_int8/int8 (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-14 07:28 UTC, load average 1.24 1.11 1.42 -> 1.13 1.10
+            1.40)
+        elementwise:
+          value: 0.4688
+          provenance: measured
+          source: fitted to per-node ORT profiles of paper_int8/fp32, paper_int8/int8, small_int8/fp32, small_int8/int8, tiny_int8/fp32,
+            tiny_int8/int8 (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-14 07:28 UTC, load average 1.24 1.11 1.42 -> 1.13 1.10
+            1.40)
+        reduction:
+          value: 0.235
+          provenance: measured
+          source: fitted to per-node ORT profiles of paper_int8/fp32, paper_int8/int8, small_int8/fp32, small_int8/int8, tiny_int8/fp32,
+            tiny_int8/int8 (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-14 07:28 UTC, load average 1.24 1.11 1.42 -> 1.13 1.10
+            1.40)
+        data_movement:
+          value: 0.4354
+          provenance: measured
+          source: fitted to per-node ORT profiles of paper_int8/fp32, paper_int8/int8, small_int8/fp32, small_int8/int8, tiny_int8/fp32,
+            tiny_int8/int8 (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-14 07:28 UTC, load average 1.24 1.11 1.42 -> 1.13 1.10
+            1.40)
+    dispatch_overhead_us:
+      value: 0.565
+      provenance: measured
+      source: fitted with the efficiencies; a chain of 400 tiny Adds gave 0.25 us per node (ONNX Runtime 1.32.0 CPU, 1 thread,
+        2026-12-14 07:28 UTC, load average 1.24 1.11 1.42 -> 1.13 1.10 1.40)
+    inference_overhead_us:
+      value: 6.34
+      provenance: measured
+      source: session.run of a one-Add graph, median of 15 (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-14 07:28 UTC, load
+        average 1.24 1.11 1.42 -> 1.13 1.10 1.40)
 default_unit:
   fp32: cpu
   int8: cpu
 memory_bandwidth_gb_s:
-  value: 3.714
+  value: 14.058
   provenance: measured
-  source: 64 MiB fp32 Add, 3 x 4 B per element (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-14 06:07 UTC, load average 5.58
-    3.70 2.44 -> 5.89 4.25 2.73)
+  source: 64 MiB fp32 Add, 3 x 4 B per element (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-14 07:28 UTC, load average 1.24
+    1.11 1.42 -> 1.13 1.10 1.40)
 ram_for_model_mb:
   value: 1024.0
   provenance: estimate
