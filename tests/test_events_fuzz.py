@@ -107,8 +107,10 @@ def test_random_bytes(fmt, name, data):
     check_decode(data, fmt, name)
 
 
+# Positions as fractions of the file; no subnormals: ONNX Runtime sessions that flush
+# denormals (as the runtime runs) leave that CPU state behind for later tests.
 MUTATION = st.tuples(st.sampled_from(["flip", "set", "insert", "delete", "truncate"]),
-                     st.floats(0, 1), st.integers(0, 255), st.integers(1, 16))
+                     st.floats(0, 1, allow_subnormal=False), st.integers(0, 255), st.integers(1, 16))
 
 
 def mutate(data: bytes, ops) -> bytes:
