@@ -24,6 +24,7 @@ from .metrics import (
     top1_accuracy,
 )
 from .skeleton import (
+    normalize_keypoints,
     BONES,
     FINGERS,
     HAND_BONES,
@@ -40,6 +41,7 @@ from .skeleton import (
 )
 
 __all__ = [
+    "normalize_keypoints",
     "BONES", "FINGERS", "HAND_BONES", "JOINT_NAMES", "JOINTS_PER_HAND", "MIDDLE_MCP",
     "NUM_HANDS", "NUM_JOINTS", "PARENTS", "WRIST", "bone_lengths", "hand_joints", "hand_slice",
     "GESTURES", "GROUPS", "NUM_GESTURES", "Gesture", "gesture_by_name", "gestures_in_group",

@@ -103,3 +103,21 @@ def bone_lengths(joints: np.ndarray) -> np.ndarray:
         )
     parents, children = np.asarray(BONES).T
     return np.linalg.norm(joints[..., children, :] - joints[..., parents, :], axis=-1)
+
+
+def normalize_keypoints(keypoints: np.ndarray, eps: float = 1e-5) -> np.ndarray:
+    """The gesture classifier's input (paper eqs. 6-7), as `model.classifier` computes it.
+
+    keypoints: (..., 2 views, 42, 2) px. Each hand in each view is shifted so its wrist
+    (joint 0) is the origin and divided by its palm length (wrist to middle MCP, joint 9).
+    Returns (..., 168) float32, ordered view, hand, joint, (u, v).
+    """
+    kp = np.asarray(keypoints, dtype=np.float32)
+    if kp.shape[-3:] != (2, 2 * JOINTS_PER_HAND, 2):
+        raise ValueError(f"keypoints: expected (..., 2, 42, 2), got {kp.shape}")
+    hands = kp.reshape(kp.shape[:-2] + (2, JOINTS_PER_HAND, 2))
+    centred = hands - hands[..., WRIST:WRIST + 1, :]
+    palm = np.linalg.norm(centred[..., MIDDLE_MCP:MIDDLE_MCP + 1, :], axis=-1, keepdims=True)
+    out = centred / (palm + np.float32(eps))
+    return out.reshape(kp.shape[:-3] + (-1,)).astype(np.float32)
+

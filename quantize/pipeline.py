@@ -15,31 +15,13 @@ import onnxruntime as ort
 
 import calibration
 import events
+from hands import normalize_keypoints
 
 from .errors import QuantizeError
 
-JOINTS_PER_HAND = 21
-WRIST, MIDDLE_MCP = 0, 9
 BACKBONE_OUTPUTS = ("heatmaps", "mask", "features", "keypoints_2d", "confidence", "gate_buffer_out")
 REFINER_INPUTS = ("features", "keypoints_2d", "confidence", "K", "dist", "R", "T")
 STATUS_INVALID = 2
-
-
-def normalize_keypoints(keypoints: np.ndarray, eps: float = 1e-5) -> np.ndarray:
-    """(..., 2 views, 42, 2) px -> (..., 168) wrist-centred, palm-scaled frame vectors.
-
-    Each hand in each view is shifted so its wrist (joint 0) is the origin and divided
-    by its palm length (wrist to middle MCP, joint 9); ordered view, joint, coordinate.
-    The classifier graph was trained on exactly this normalisation.
-    """
-    kp = np.asarray(keypoints, dtype=np.float32)
-    if kp.shape[-3:] != (2, 2 * JOINTS_PER_HAND, 2):
-        raise ValueError(f"keypoints: expected (..., 2, 42, 2), got {kp.shape}")
-    hands = kp.reshape(kp.shape[:-2] + (2, JOINTS_PER_HAND, 2))
-    centred = hands - hands[..., WRIST:WRIST + 1, :]
-    palm = np.linalg.norm(centred[..., MIDDLE_MCP:MIDDLE_MCP + 1, :], axis=-1, keepdims=True)
-    out = centred / (palm + np.float32(eps))
-    return out.reshape(kp.shape[:-3] + (-1,)).astype(np.float32)
 
 
 def window_starts(frames: int, window: int, stride: int) -> list[int]:

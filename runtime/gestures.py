@@ -1,9 +1,7 @@
 """Gesture recognition on the device: the classifier graph over the last T frames every S
 frames, with hysteresis so gesture events do not flicker.
 
-`normalize_keypoints` re-implements the model's input normalisation in numpy: each
-hand in each view is centred on its wrist (joint 0) and divided by its palm length (wrist
-to middle MCP, joint 9).
+The classifier's input is `hands.normalize_keypoints` (the model's normalisation, numpy).
 """
 from __future__ import annotations
 
@@ -12,19 +10,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-JOINTS_PER_HAND, WRIST, MIDDLE_MCP = 21, 0, 9
-
-
-def normalize_keypoints(keypoints: np.ndarray, eps: float = 1e-5) -> np.ndarray:
-    """(..., 2 views, 42, 2) px -> (..., 168) float32, ordered view, hand, joint, (u, v)."""
-    kp = np.asarray(keypoints, dtype=np.float32)
-    if kp.shape[-3:] != (2, 2 * JOINTS_PER_HAND, 2):
-        raise ValueError(f"keypoints: expected (..., 2, 42, 2), got {kp.shape}")
-    hands = kp.reshape(kp.shape[:-2] + (2, JOINTS_PER_HAND, 2))
-    centred = hands - hands[..., WRIST:WRIST + 1, :]
-    palm = np.linalg.norm(centred[..., MIDDLE_MCP:MIDDLE_MCP + 1, :], axis=-1, keepdims=True)
-    out = centred / (palm + np.float32(eps))
-    return out.reshape(kp.shape[:-3] + (-1,)).astype(np.float32)
+from hands import normalize_keypoints
 
 
 def softmax(logits: np.ndarray) -> np.ndarray:
