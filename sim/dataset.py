@@ -54,7 +54,7 @@ LOW_LIGHT_FRACTION = 0.3  # share of sequences in low light with lighting="mixed
 LIGHTING_MODES = ("mixed", "normal", "low", "both")
 EVENT_EXTENSIONS = {"evt3": ".raw", "evt2": ".raw", "evt21": ".raw", "dat": ".dat",
                     "npz": ".npz"}
-_FIXED_DATE = b"1970-01-01 00:00:00"
+_FIXED_DATE = "1970-01-01 00:00:00"
 
 #: Named dataset sizes. "default" is what ``make data`` writes; "tiny" is for tests.
 PRESETS: dict[str, dict] = {
@@ -94,26 +94,9 @@ def _write_json(path: Path, obj) -> None:
 
 
 def _write_events(path: Path, ev: EventArray, fmt: str) -> None:
-    """Write one view's events; the RAW / DAT header's date line is pinned.
-
-    ``events.write_events`` stamps the current time into RAW and DAT headers; the date
-    is replaced in place by a fixed one of the same length so that a dataset does not
-    depend on when it was generated.
-    """
-    write_events(path, ev, fmt)
-    if fmt == "npz":
-        return
-    with open(path, "r+b") as f:
-        head = f.read(4096)
-        for key in (b"% date ", b"% Date "):
-            i = head.find(key)
-            if i >= 0 and (i == 0 or head[i - 1:i] == b"\n"):
-                start = i + len(key)
-                end = head.find(b"\n", start)
-                if end - start == len(_FIXED_DATE):
-                    f.seek(start)
-                    f.write(_FIXED_DATE)
-                break
+    """Write one view's events with a fixed RAW / DAT header date, so that a dataset does
+    not depend on when it was generated (npz files carry no date)."""
+    write_events(path, ev, fmt, header=None if fmt == "npz" else {"date": _FIXED_DATE})
 
 
 # ---------------------------------------------------------------- specs and splits
