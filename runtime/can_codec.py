@@ -50,22 +50,24 @@ def message_layout() -> list[dict]:
     status += [(f"Conf{j:02d}", 72 + 8 * j, 8, False, 1 / 255, 0, "", f"joint {j} confidence") for j in range(JOINTS)]
     msgs.append({"name": "EGOEV_STATUS", "id": STATUS_ID, "size": FD_BYTES, "fd": True, "signals": status})
     for k, g in enumerate(_groups(JOINTS, J3D_PER_MSG)):
-        sig = [("Counter", 0, 8, False, 1, 0, "", "frame counter, mod 256")]
-        for i, j in enumerate(g):
-            for c, axis in enumerate("XYZ"):
-                sig.append((f"J{j:02d}{axis}", 8 + 16 * (3 * i + c), 16, True, 0.1, 0, "mm",
-                            f"joint {j} {axis}, camera-0 frame"))
-        msgs.append({"name": f"EGOEV_J3D_{k}", "id": J3D_ID + k, "size": FD_BYTES, "fd": True, "signals": sig})
+        msgs.append({"name": f"EGOEV_J3D_{k}", "id": J3D_ID + k, "size": FD_BYTES, "fd": True,
+                     "signals": _joint_signals(g, "XYZ", "mm", "{j} {axis}, camera-0 frame")})
     for v in range(2):
         for k, g in enumerate(_groups(JOINTS, J2D_PER_MSG)):
-            sig = [("Counter", 0, 8, False, 1, 0, "", "frame counter, mod 256")]
-            for i, j in enumerate(g):
-                for c, axis in enumerate("UV"):
-                    sig.append((f"J{j:02d}{axis}", 8 + 16 * (2 * i + c), 16, True, 0.1, 0, "px",
-                                f"joint {j} {axis} in view {v}, sensor pixels"))
             msgs.append({"name": f"EGOEV_J2D_V{v}_{k}", "id": J2D_ID + 3 * v + k, "size": FD_BYTES, "fd": True,
-                         "signals": sig})
+                         "signals": _joint_signals(g, "UV", "px", f"{{j}} {{axis}} in view {v}, sensor pixels")})
     return msgs
+
+
+def _joint_signals(joints: range, axes: str, unit: str, comment: str) -> list[tuple]:
+    """The frame counter, then one int16 signal of 0.1 `unit` per joint and axis, packed in
+    that order from bit 8; `comment` is formatted with j (joint) and axis."""
+    sig = [("Counter", 0, 8, False, 1, 0, "", "frame counter, mod 256")]
+    for i, j in enumerate(joints):
+        for c, axis in enumerate(axes):
+            sig.append((f"J{j:02d}{axis}", 8 + 16 * (len(axes) * i + c), 16, True, 0.1, 0, unit,
+                        "joint " + comment.format(j=j, axis=axis)))
+    return sig
 
 
 def dbc_text() -> str:

@@ -5,18 +5,20 @@ too: each variant graph must reproduce its own recorded outputs
 (conformance/<variant>/<graph>.npz, `out.<name>`) on the inputs of the file its entry's
 "inputs" names (the FP32 vectors), within the entry's tolerances.
 
-numpy + onnxruntime only: this runs where the glasses' software runs, without torch.
+numpy + onnxruntime (and the project's numpy-only calibration): this runs where the glasses'
+software runs, without torch.
 """
 from __future__ import annotations
 
 import json
-import os
-import tempfile
 from dataclasses import asdict, dataclass
 from pathlib import Path
 
 import numpy as np
 import onnxruntime as ort
+
+from .bundle import BundleError, make_session
+from .util import atomic_write_text, pass_fail_summary
 
 
 @dataclass(frozen=True)
@@ -39,10 +41,11 @@ class ConformanceError(ValueError):
 
 
 def _session(path: Path, threads: int) -> ort.InferenceSession:
-    options = ort.SessionOptions()
-    options.intra_op_num_threads = threads
-    options.add_session_config_entry("session.set_denormal_as_zero", "1")  # as the runtime runs
-    return ort.InferenceSession(str(path), options, providers=["CPUExecutionProvider"])
+    """The runtime's own CPU session (denormals flushed), so conformance runs as the runtime does."""
+    try:
+        return make_session(path, threads)
+    except BundleError as err:
+        raise ConformanceError(str(err)) from None
 
 
 def _load_vectors(path: Path):
@@ -139,16 +142,11 @@ def format_rows(rows: list[ConformanceRow]) -> str:
     lines = [f"{'graph':<{width}}{'output':<22}{'samples':>8}{'max |err|':>11}{'tolerance':>11}  result"]
     lines += [f"{r.graph:<{width}}{r.output:<22}{r.samples:>8}{r.max_abs:>11.2e}{r.tolerance:>11.2e}  "
               f"{'PASS' if r.passed else 'FAIL'}" for r in rows]
-    passed = sum(r.passed for r in rows)
-    lines.append(f"{passed}/{len(rows)} outputs within tolerance: {'PASS' if passed == len(rows) else 'FAIL'}")
+    lines.append(pass_fail_summary(rows))
     return "\n".join(lines)
 
 
 def write_json(rows: list[ConformanceRow], path: str | Path) -> None:
-    """Atomically: temporary file in the same folder, then rename."""
-    path = Path(path)
+    """The rows and the verdict as JSON, written atomically."""
     data = {"passed": all(r.passed for r in rows), "rows": [{**asdict(r), "passed": r.passed} for r in rows]}
-    fd, tmp = tempfile.mkstemp(dir=path.parent if str(path.parent) else ".", prefix=f".{path.name}.")
-    with os.fdopen(fd, "w") as f:
-        json.dump(data, f, indent=2)
-    os.replace(tmp, path)
+    atomic_write_text(path, json.dumps(data, indent=2))

@@ -40,6 +40,8 @@ from .tracker import KeypointTracker, tracking_image
 
 TRACK, KEYFRAME, REFINE = "TRACK", "KEYFRAME", "REFINE"
 TIERS = (TRACK, KEYFRAME, REFINE)
+BACKBONE_OUTPUTS = ["heatmaps", "mask", "features", "keypoints_2d", "confidence", "gate_buffer_out"]
+REFINER_OUTPUTS = ["joints_3d_init", "joints_3d", "keypoints_2d_refined"]
 
 
 @dataclass
@@ -127,9 +129,14 @@ def swept_speed(present_integral: np.ndarray, uv: np.ndarray, pose: np.ndarray, 
     return out
 
 
+def hand_confidences(conf: np.ndarray) -> np.ndarray:
+    """(2,) each hand's mean 2D confidence over both views, from conf (2 views, 42)."""
+    return conf.mean(0).reshape(2, 21).mean(1)
+
+
 def hand_confidence(conf: np.ndarray) -> float:
     """The better hand's mean 2D confidence (both views): low when neither hand is seen well."""
-    return float(conf.mean(0).reshape(2, 21).mean(1).max())
+    return float(hand_confidences(conf).max())
 
 
 class Pipeline:
@@ -172,17 +179,15 @@ class Pipeline:
     def _run_backbone(self, lnes: np.ndarray) -> dict:
         # The gate state is the last backbone run's, however old: zeroing state older than
         # 50 ms was measured worse (KEYFRAME 67.6 against 62.4 mm, 24 HETER train sequences).
-        names = ["heatmaps", "mask", "features", "keypoints_2d", "confidence", "gate_buffer_out"]
-        out = dict(zip(names, self.backbone.run(names, {"lnes": lnes, "gate_buffer": self.gate_buffer,
+        out = dict(zip(BACKBONE_OUTPUTS, self.backbone.run(BACKBONE_OUTPUTS, {"lnes": lnes, "gate_buffer": self.gate_buffer,
                                                         "gate_mask": self.gate_mask})))
         self.gate_buffer, self.gate_mask = out["gate_buffer_out"], out["mask"]
         return out
 
     def _run_refiner(self, bb: dict) -> dict:
-        names = ["joints_3d_init", "joints_3d", "keypoints_2d_refined"]
         feed = {"features": bb["features"][None], "keypoints_2d": bb["keypoints_2d"][None],
                 "confidence": bb["confidence"][None], **self.bundle.rig_inputs}
-        return {k: v[0] for k, v in zip(names, self.refiner.run(names, feed))}
+        return {k: v[0] for k, v in zip(REFINER_OUTPUTS, self.refiner.run(REFINER_OUTPUTS, feed))}
 
     def _triangulate(self, uv: np.ndarray, conf: np.ndarray) -> np.ndarray:
         return self.rig.triangulate(uv, np.maximum(conf, 1e-3))
@@ -206,7 +211,7 @@ class Pipeline:
         m = self.cfg.motion
         per_hand = swept_speed(integral, self._uv, self._pose, self.rig, self.dt_us / 1e6, m["margin_px"], m["gain"])
         if self._conf2d is not None:  # a hand seen far less confidently than the other is not in view
-            hc = self._conf2d.mean(0).reshape(2, 21).mean(1)
+            hc = hand_confidences(self._conf2d)
             per_hand = np.where(hc >= 0.5 * hc.max(), per_hand, np.nan)
         now = float(np.nanmax(per_hand)) if np.isfinite(per_hand).any() else 0.0
         # A time constant, not a per-frame weight, so 30 and 60 Hz smooth alike.
@@ -223,9 +228,8 @@ class Pipeline:
         return lnes
 
     def _keyframe_bias(self) -> np.ndarray:
-        """(42, 3) mm: the last REFINE's pose minus the triangulation of its backbone 2D."""
-        if self._bias is None and self._bias_from is None:
-            self._bias = np.zeros((42, 3))
+        """(42, 3) mm: the last REFINE's pose minus the triangulation of its backbone 2D
+        (zeros before any REFINE)."""
         if self._bias is None:
             kp, conf, pose = self._bias_from
             tri = self._triangulate(kp, conf)
@@ -281,8 +285,8 @@ class Pipeline:
                 tri = self._tri_prev
             elif self._lk:
                 tri = self._triangulate(uv, conf)
-                delta = np.where(np.isfinite(tri - self._tri_prev), tri - self._tri_prev, 0.0)
-                pose = self._pose + delta
+                delta = tri - self._tri_prev
+                pose = self._pose + np.where(np.isfinite(delta), delta, 0.0)
             else:
                 tri, pose = None, self._pose
             tracked = (uv, conf, tri, pose, quality)

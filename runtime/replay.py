@@ -18,6 +18,7 @@ from .bundle import BundleError, open_bundle
 from .config import load_config
 from .pipeline import Pipeline
 from .sources import FileSource
+from .util import pass_fail_summary
 
 OUTPUTS = ("keypoints_2d", "confidence", "joints_3d_init", "joints_3d", "keypoints_2d_refined")
 
@@ -100,6 +101,5 @@ def format_replay(rows: list[ReplayRow]) -> str:
     lines = [f"{'output':<22}{'frames':>7}{'max |err|':>11}{'tol@worst':>11}{'err/tol':>9}  result"]
     lines += [f"{r.output:<22}{r.frames:>7}{r.max_abs:>11.2e}{r.tolerance:>11.2e}{r.ratio:>9.3f}  "
               f"{'PASS' if r.passed else 'FAIL'}" for r in rows]
-    ok = all(r.passed for r in rows)
-    lines.append(f"{sum(r.passed for r in rows)}/{len(rows)} outputs within tolerance: {'PASS' if ok else 'FAIL'}")
+    lines.append(pass_fail_summary(rows))
     return "\n".join(lines)

@@ -16,6 +16,7 @@ from pathlib import Path
 import numpy as np
 
 from . import can_codec
+from .util import Closing
 
 
 def frame_record(result, model_wh, sensor_wh) -> dict:
@@ -34,20 +35,13 @@ def frame_record(result, model_wh, sensor_wh) -> dict:
     return rec
 
 
-class Sink(ABC):
+class Sink(Closing, ABC):
+    """An output: ``write(record)`` per frame record, ``close()`` (also on leaving a ``with``)."""
+
     name = "sink"
 
     @abstractmethod
     def write(self, record: dict) -> None: ...
-
-    def close(self) -> None:
-        pass
-
-    def __enter__(self):
-        return self
-
-    def __exit__(self, *exc):
-        self.close()
 
 
 class JsonlSink(Sink):
@@ -164,7 +158,7 @@ def make_sink(kind: str, target, **kw) -> Sink:
     return SINKS[kind](target, **kw)
 
 
-class SinkSet:
+class SinkSet(Closing):
     """Writes each record to every sink; one failing sink does not stop the others."""
 
     def __init__(self, sinks=()):
@@ -189,9 +183,3 @@ class SinkSet:
                 s.close()
             except Exception as err:  # noqa: BLE001
                 self.last_error[s.name] = f"{type(err).__name__}: {err}"
-
-    def __enter__(self):
-        return self
-
-    def __exit__(self, *exc):
-        self.close()

@@ -25,6 +25,8 @@ import numpy as np
 import events
 from events import EventArray
 
+from .util import Closing
+
 
 @dataclass(frozen=True)
 class StereoWindow:
@@ -87,7 +89,7 @@ class _ViewStream:
             self.buffer = self.buffer[cut:]
 
 
-class Source(ABC):
+class Source(Closing, ABC):
     """A stereo source: iterate :meth:`windows` (StereoWindow per output frame); a context
     manager that closes what it opened."""
 
@@ -107,15 +109,6 @@ class Source(ABC):
     @abstractmethod
     def _chunks(self, view: int) -> Iterable[EventArray]:
         """Sensor-resolution chunks of view 0 (left) or 1 (right), in time order."""
-
-    def close(self) -> None:
-        pass
-
-    def __enter__(self):
-        return self
-
-    def __exit__(self, *exc):
-        self.close()
 
     def _times(self, streams) -> Iterator[int]:
         if self.frame_times is not None:

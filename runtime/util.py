@@ -1,20 +1,27 @@
 """Small helpers of the runtime package."""
 from __future__ import annotations
 
-import os
-import tempfile
-from pathlib import Path
+# The project's one atomic writer (temporary file in the same folder, fsync, rename).
+from calibration.formats import atomic_write_text
+
+__all__ = ["Closing", "atomic_write_text", "pass_fail_summary"]
 
 
-def atomic_write_text(path, text: str) -> None:
-    """Write to a temporary file in the same folder, then rename over `path`."""
-    path = Path(path)
-    fd, tmp = tempfile.mkstemp(dir=path.parent if str(path.parent) else ".", prefix=f".{path.name}.")
-    try:
-        with os.fdopen(fd, "w") as f:
-            f.write(text)
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
+class Closing:
+    """A context manager that calls ``close()`` on exit (here a no-op; subclasses close
+    what they opened)."""
+
+    def close(self) -> None:
+        pass
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.close()
+
+
+def pass_fail_summary(rows) -> str:
+    """The last line of a conformance / replay table: rows have a boolean ``passed``."""
+    passed = sum(bool(r.passed) for r in rows)
+    return f"{passed}/{len(rows)} outputs within tolerance: {'PASS' if passed == len(rows) else 'FAIL'}"
