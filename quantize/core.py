@@ -31,7 +31,7 @@ from . import diagnose, variants as V
 from .calib import FeedReader, subsample
 from .data import DatasetDir
 from .errors import CalibrationDataError, GateError, QuantizeError
-from .pipeline import BundleSpec, SequenceRun, load_recording, run_sequence, session, windows
+from .pipeline import BundleSpec, SequenceRun, classify, load_recording, run_sequence, session
 
 GRAPHS = ("backbone", "refiner", "classifier")
 RECIPES = {
@@ -86,11 +86,21 @@ def file_sha256(path: Path) -> str:
     return h.hexdigest()
 
 
+def atomic_write(path: Path, write) -> None:
+    """Call write(tmp) on a temporary sibling of `path` (same suffix), then os.replace it
+    onto `path`, so readers never see half a file; the temporary goes on failure."""
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.stem}.", suffix=path.suffix)
+    os.close(fd)
+    try:
+        write(Path(tmp))
+        os.replace(tmp, path)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+
+
 def atomic_write_text(path: Path, text: str) -> None:
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.")
-    with os.fdopen(fd, "w") as f:
-        f.write(text)
-    os.replace(tmp, path)
+    atomic_write(path, lambda tmp: tmp.write_text(text))
 
 
 def output_tolerance(unit: str, reference: np.ndarray) -> float:
@@ -143,21 +153,21 @@ class Evaluator:
     """Gate figures of a mix of graphs (graph -> ONNX path; missing graphs run FP32).
 
     The FP32 runs are kept (poses and refined keypoints only, a few kB per sequence), so
-    a mix that changes only the classifier re-runs only the classifier.
+    a mix that changes only the classifier re-runs only the classifier; the first run also
+    keeps its graph feeds (`fp32_runs[0].feeds`), the inputs the layer diagnosis replays.
     """
 
     def __init__(self, fp32_sessions: dict, recordings: list, spec: BundleSpec):
         self.fp32, self.recordings, self.spec = fp32_sessions, recordings, spec
-        self.fp32_runs = [run_sequence(fp32_sessions, rec, spec) for rec in recordings]
+        self.fp32_runs = [run_sequence(fp32_sessions, rec, spec, keep_feeds=i == 0)
+                          for i, rec in enumerate(recordings)]
         self.fp32_metrics = metrics_from_runs(self.fp32_runs, recordings)
 
     def metrics(self, paths: dict) -> dict:
         sessions = {g: session(paths[g]) if g in paths else self.fp32[g] for g in GRAPHS}
         if set(paths) <= {"classifier"}:
             runs = [SequenceRun(r.joints_3d, r.keypoints_2d_refined,
-                                np.stack([sessions["classifier"].run(["logits"], {"window": w})[0][0]
-                                          for w in windows(r.keypoints_2d_refined, self.spec.window,
-                                                           self.spec.stride)]).mean(0), {})
+                                classify(sessions["classifier"], r.keypoints_2d_refined, self.spec)[0], {})
                     for r in self.fp32_runs]
             return metrics_from_runs(runs, self.recordings)
         return task_metrics(sessions, self.recordings, self.spec)
@@ -165,24 +175,18 @@ class Evaluator:
 
 # ------------------------------------------------------------------ latency
 
-def latency(sess_list: list, feeds: list[dict], runs: int, warmup: int) -> dict:
-    """ms per call of the chained sessions (each fed its own dict): p50 / p90 / p99 over `runs`."""
-    for _ in range(warmup):
-        for s, f in zip(sess_list, feeds):
-            s.run(None, f)
-    times = []
-    for _ in range(runs):
-        t0 = time.perf_counter()
-        for s, f in zip(sess_list, feeds):
-            s.run(None, f)
-        times.append((time.perf_counter() - t0) * 1e3)
-    p50, p90, p99 = np.percentile(times, [50, 90, 99])
-    return {"p50": round(float(p50), 3), "p90": round(float(p90), 3), "p99": round(float(p99), 3), "runs": runs}
+def _percentiles(times_ms: list[float]) -> dict:
+    """p50 / p90 / p99 (ms, 3 decimals) and the number of runs of a list of call times in ms."""
+    p50, p90, p99 = np.percentile(times_ms, [50, 90, 99])
+    return {"p50": round(float(p50), 3), "p90": round(float(p90), 3), "p99": round(float(p99), 3),
+            "runs": len(times_ms)}
 
 
 def host_latency_interleaved(path_sets: dict, fp32_inputs: dict, runs: int, warmup: int) -> dict:
-    """host_latency of several variants (name -> graph paths), run round-robin one run at a
-    time, so a change of load on a shared host reaches every variant alike."""
+    """ms per call on one CPU thread, per graph and per frame (backbone + refiner), of several
+    variants (name -> graph -> path): p50 / p90 / p99 over `runs` after `warmup`. The variants
+    run round-robin one run at a time, so a change of load on a shared host reaches every
+    variant alike."""
     sess = {n: {g: session(p[g]) for g in GRAPHS} for n, p in path_sets.items()}
     chains = {n: {**{g: [s[g]] for g in GRAPHS}, "frame": [s["backbone"], s["refiner"]]} for n, s in sess.items()}
     feeds = {**{g: [fp32_inputs[g]] for g in GRAPHS}, "frame": [fp32_inputs["backbone"], fp32_inputs["refiner"]]}
@@ -195,23 +199,7 @@ def host_latency_interleaved(path_sets: dict, fp32_inputs: dict, runs: int, warm
                     s.run(None, f)
                 if i >= warmup:
                     times[n][k].append((time.perf_counter() - t0) * 1e3)
-    out = {}
-    for n in path_sets:
-        out[n] = {}
-        for k, t in times[n].items():
-            p50, p90, p99 = np.percentile(t, [50, 90, 99])
-            out[n][k] = {"p50": round(float(p50), 3), "p90": round(float(p90), 3), "p99": round(float(p99), 3),
-                         "runs": runs}
-    return out
-
-
-def host_latency(paths: dict, fp32_inputs: dict, runs: int, warmup: int) -> dict:
-    """Per graph and per frame (backbone + refiner) latency on one CPU thread."""
-    sess = {g: session(paths[g]) for g in GRAPHS}
-    out = {g: latency([sess[g]], [fp32_inputs[g]], runs, warmup) for g in GRAPHS}
-    out["frame"] = latency([sess["backbone"], sess["refiner"]], [fp32_inputs["backbone"], fp32_inputs["refiner"]],
-                           runs, warmup)
-    return out
+    return {n: {k: _percentiles(t) for k, t in times[n].items()} for n in path_sets}
 
 
 # ------------------------------------------------------------------ bundle helpers
@@ -259,10 +247,7 @@ def write_variant_vectors(path: Path, graph_path: Path, inputs_rel: str, feeds: 
         arrays[f"out.{spec['name']}"] = ref
         tolerances[spec["name"]] = output_tolerance(spec.get("unit", ""), ref)
     path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.stem}.", suffix=".npz")
-    os.close(fd)
-    np.savez_compressed(tmp, **arrays)
-    os.replace(tmp, path)
+    atomic_write(path, lambda tmp: np.savez_compressed(tmp, **arrays))
     return {"file": path.as_posix(), "inputs": inputs_rel, "samples": len(feeds), "tolerances": tolerances}
 
 
@@ -271,10 +256,9 @@ def write_variant_vectors(path: Path, graph_path: Path, inputs_rel: str, feeds: 
 class _Builder:
     """Builds one variant's graphs into a work folder, with per-graph extra float layers."""
 
-    def __init__(self, name: str, work: Path, pre: dict, kept: dict, readers: dict, method: str,
-                 fp32_paths: dict | None = None):
+    def __init__(self, name: str, work: Path, pre: dict, kept: dict, readers: dict, method: str, fp32_paths: dict):
         self.name, self.work, self.pre, self.kept, self.readers, self.method = name, work, pre, kept, readers, method
-        self.fp32_paths = fp32_paths or pre
+        self.fp32_paths = fp32_paths
         self.extra = {g: [] for g in GRAPHS}
         self.fp32_graphs: dict[str, str] = {}  # graph -> why the whole graph stays FP32 (a mixed variant)
         self.fp16_blocked = {}
@@ -372,8 +356,8 @@ def _gate_and_fix(builder: _Builder, gate: Gate, evaluator: Evaluator, diag_feed
         check = lambda: gate.check(evaluator.fp32_metrics,  # noqa: E731
                                    evaluator.metrics(paths() if whole else {g: builder.path(g)}))
         current = result if whole else attribution[g]
+        model = onnx.load(str(builder.pre[g]))
         while not current["passed"] and len(blamed) < max_layers:
-            model = onnx.load(str(builder.pre[g]))
             cands = builder.candidates(g, model)
             found = [b for b in diagnose.blame(g, builder.pre[g], builder.path(g), diag_feeds[g], cands)
                      if b.added > 0 or math.isinf(b.error)] if cands else []
@@ -450,18 +434,18 @@ def quantize_bundle(bundle: str | Path, options: Options = Options(), log=print)
     fp32_metrics = evaluator.fp32_metrics
     log(f"fp32: MPJPE {fp32_metrics['mpjpe_mm']:.2f} mm, PA-MPJPE {fp32_metrics['pa_mpjpe_mm']:.2f} mm, "
         f"Top-1 {100 * fp32_metrics['top1']:.1f} % over {fp32_metrics['frames']} frames")
-    diag_run = run_sequence(fp32, recordings[0], spec, keep_feeds=True)
-    diag_feeds = {g: subsample(diag_run.feeds[g], options.diagnose_frames) for g in GRAPHS}
+    diag_feeds = {g: subsample(evaluator.fp32_runs[0].feeds[g], options.diagnose_frames) for g in GRAPHS}
 
     conf_inputs = {g: conformance_inputs(root, manifest, g) for g in GRAPHS}
     bench_inputs = {g: conf_inputs[g][1][0] for g in GRAPHS}
     work = Path(tempfile.mkdtemp(dir=root.parent, prefix=f".{root.name}.quantize-"))
     try:
-        pre, kept = {}, {"int8": {}, "fp16": {}}
+        pre, pre_models, kept = {}, {}, {"int8": {}, "fp16": {}}
         for g in GRAPHS:
-            pre[g] = _checked_preprocess(fp32_paths[g], work / f"{g}.pre.onnx", conf_inputs[g][1][:2], log)
+            pre[g] = _checked_preprocess(fp32_paths[g], fp32[g], work / f"{g}.pre.onnx", conf_inputs[g][1][:2], log)
+            pre_models[g] = onnx.load(str(pre[g]))
             for kind in kept:
-                kept[kind][g] = V.float_kept_nodes(onnx.load(str(pre[g])), g, kind)
+                kept[kind][g] = V.float_kept_nodes(pre_models[g], g, kind)
         results, rejected = {}, {}
         for name in PRECISIONS[options.precision]:
             builder = _Builder(name, work, pre, kept["fp16" if name == "fp16" else "int8"], readers,
@@ -479,7 +463,7 @@ def quantize_bundle(bundle: str | Path, options: Options = Options(), log=print)
         fp32_latency = timed["fp32"]
         for name, entry in everything.items():
             entry["latency"] = timed[name]
-        manifest = _record(root, manifest, work, results, rejected, kept, pre, conf_inputs, fp32_metrics,
+        manifest = _record(root, manifest, results, rejected, pre_models, conf_inputs, fp32_metrics,
                            fp32_latency, options, calib_names, gate_names, len(test_names), feeds)
     finally:
         shutil.rmtree(work, ignore_errors=True)
@@ -492,11 +476,12 @@ def quantize_bundle(bundle: str | Path, options: Options = Options(), log=print)
     return manifest
 
 
-def _checked_preprocess(src: Path, dst: Path, feeds: list[dict], log) -> Path:
-    """Pre-processed graph if it reproduces the original on the conformance inputs, else the original."""
+def _checked_preprocess(src: Path, src_session, dst: Path, feeds: list[dict], log) -> Path:
+    """Pre-processed graph if it reproduces the original (run by `src_session`) on the
+    conformance inputs, else the original."""
     try:
         V.preprocess(src, dst)
-        a, b = session(src), session(dst)
+        a, b = src_session, session(dst)
         for f in feeds:
             for x, y in zip(a.run(None, f), b.run(None, f)):
                 if not np.allclose(x, y, rtol=1e-5, atol=1e-5, equal_nan=True):
@@ -531,12 +516,13 @@ def _gate_message(rejected: dict, gate: Gate, fp32: dict) -> str:
 
 
 def _precision_label(recipe: str, method: str) -> str:
-    return {"fp32": "fp32 (the bundle's FP32 graph: its quantization alone fails the gate)","int8_static": f"int8 static QDQ, per-channel s8 weights, u8 activations, {method} calibration",
+    return {"fp32": "fp32 (the bundle's FP32 graph: its quantization alone fails the gate)",
+            "int8_static": f"int8 static QDQ, per-channel s8 weights, u8 activations, {method} calibration",
             "int8_dynamic": "int8 dynamic (MatMul/Gemm weights s8, activations at run time)",
             "fp16": "fp16 (float32 inputs/outputs)"}[recipe]
 
 
-def _record(root, manifest, work, results, rejected, kept, pre, conf_inputs, fp32_metrics, fp32_latency, options,
+def _record(root, manifest, results, rejected, pre_models, conf_inputs, fp32_metrics, fp32_latency, options,
             calib_names, gate_names, test_total, feeds) -> dict:
     manifest = json.loads(json.dumps(manifest))
     variants = manifest.setdefault("variants", {})
@@ -551,14 +537,11 @@ def _record(root, manifest, work, results, rejected, kept, pre, conf_inputs, fp3
         graphs, conformance = {}, {}
         for g in GRAPHS:
             rel = f"{name}/{g}.onnx"
-            fd, tmp = tempfile.mkstemp(dir=root / name, prefix=f".{g}.", suffix=".onnx")
-            os.close(fd)
-            shutil.copyfile(b.path(g), tmp)
-            os.replace(tmp, root / rel)
+            atomic_write(root / rel, lambda tmp: shutil.copyfile(b.path(g), tmp))
             if g in b.fp32_graphs:
                 kept_summary = {"whole graph FP32": {"reason": b.fp32_graphs[g]}}
             else:
-                kept_summary = V.summarize_kept(b.kept[g], onnx.load(str(pre[g])))
+                kept_summary = V.summarize_kept(b.kept[g], pre_models[g])
             if b.fp16_blocked.get(g):
                 kept_summary["no FP16 kernel in ONNX Runtime CPU"] = {"op_types": b.fp16_blocked[g]}
             graphs[g] = {"file": rel, "precision": _precision_label(b.recipe(g), options.calibration_method),

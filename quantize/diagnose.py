@@ -48,8 +48,8 @@ def _float_tensors(model: onnx.ModelProto) -> dict[str, onnx.NodeProto]:
             for o in n.output if o and types.get(o) in float_types}
 
 
-def _run_exposed(path: Path, names: list[str], feeds: list[dict]) -> list[dict[str, np.ndarray]]:
-    model = onnx.load(str(path))
+def _run_exposed(model: onnx.ModelProto, names: list[str], feeds: list[dict]) -> list[dict[str, np.ndarray]]:
+    """Per feed, tensor name -> value of the `names` the model produces (added to its outputs in place)."""
     present = {o for n in model.graph.node for o in n.output}
     existing = {o.name for o in model.graph.output}
     names = [n for n in names if n in present]
@@ -60,8 +60,7 @@ def _run_exposed(path: Path, names: list[str], feeds: list[dict]) -> list[dict[s
     options.intra_op_num_threads = 1
     options.graph_optimization_level = ort.GraphOptimizationLevel.ORT_DISABLE_ALL  # keep every tensor
     sess = ort.InferenceSession(model.SerializeToString(), options, providers=["CPUExecutionProvider"])
-    wanted = [n for n in names]
-    return [dict(zip(wanted, sess.run(wanted, f))) for f in feeds]
+    return [dict(zip(names, sess.run(names, f))) for f in feeds]
 
 
 def relative_error(float_value: np.ndarray, quant_value: np.ndarray) -> float:
@@ -75,11 +74,12 @@ def relative_error(float_value: np.ndarray, quant_value: np.ndarray) -> float:
 
 def tensor_errors(float_path: Path, quant_path: Path, feeds: list[dict]) -> tuple[dict[str, float], dict]:
     """Per shared float tensor, the worst relative error over the feeds; and tensor -> node."""
-    producers = _float_tensors(onnx.load(str(float_path)))
-    quant_names = {o for n in onnx.load(str(quant_path)).graph.node for o in n.output}
+    float_model, quant_model = onnx.load(str(float_path)), onnx.load(str(quant_path))
+    producers = _float_tensors(float_model)
+    quant_names = {o for n in quant_model.graph.node for o in n.output}
     names = [t for t in producers if t in quant_names]
-    ref = _run_exposed(float_path, names, feeds)
-    got = _run_exposed(quant_path, names, feeds)
+    ref = _run_exposed(float_model, names, feeds)
+    got = _run_exposed(quant_model, names, feeds)
     errors = {}
     for name in names:
         if all(name in r and name in g for r, g in zip(ref, got)):

@@ -121,6 +121,14 @@ def frame_lnes(rec: Recording, t_end_us: int, spec: BundleSpec) -> np.ndarray:
                      for ev in (rec.left, rec.right)])
 
 
+def classify(classifier: ort.InferenceSession, keypoints: np.ndarray, spec: BundleSpec) -> tuple[np.ndarray, np.ndarray]:
+    """(F, 2, 42, 2) px refined keypoints -> the (38,) logits averaged over the sequence's
+    windows, and those (N, 1, T, 168) windows."""
+    win = windows(keypoints, spec.window, spec.stride)
+    logits = np.stack([classifier.run(["logits"], {"window": w})[0][0] for w in win])
+    return logits.mean(0), win
+
+
 @dataclass
 class SequenceRun:
     """Outputs of one sequence: per-frame poses and graph feeds, and the sequence's logits."""
@@ -152,8 +160,7 @@ def run_sequence(sessions: dict, rec: Recording, spec: BundleSpec, keep_feeds: b
             feeds["backbone"].append(bb_in)
             feeds["refiner"].append(ref_in)
     refined = np.stack(refined)
-    win = windows(refined, spec.window, spec.stride)
-    logits = np.stack([sessions["classifier"].run(["logits"], {"window": w})[0][0] for w in win])
+    logits, win = classify(sessions["classifier"], refined, spec)
     if keep_feeds:
         feeds["classifier"] = [{"window": w} for w in win]
-    return SequenceRun(np.stack(joints), refined, logits.mean(0), feeds)
+    return SequenceRun(np.stack(joints), refined, logits, feeds)

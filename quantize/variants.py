@@ -18,11 +18,8 @@ those pairs, which is what makes the FP16 refiner finite.
 from __future__ import annotations
 
 import re
-import shutil
-import tempfile
 from pathlib import Path
 
-import numpy as np
 import onnx
 
 from .errors import QuantizeError
@@ -91,11 +88,6 @@ def preprocess(src: Path, dst: Path) -> Path:
     return dst
 
 
-def quantized_nodes(model: onnx.ModelProto, excluded: set[str]) -> list[str]:
-    """Names of the nodes INT8 would quantize: Conv / MatMul / Gemm not excluded."""
-    return [n.name for n in model.graph.node if n.op_type in QUANTIZED_OP_TYPES and n.name not in excluded]
-
-
 def static_int8(src: Path, dst: Path, reader, method: str, exclude: set[str]) -> None:
     """QDQ, per-channel signed INT8 weights, unsigned INT8 activations (the faster kind on x86)."""
     from onnxruntime.quantization import CalibrationMethod, QuantFormat, QuantType, quantize_static
@@ -108,16 +100,14 @@ def static_int8(src: Path, dst: Path, reader, method: str, exclude: set[str]) ->
     # Ranges are merged every `chunk` samples to bound memory; ORT's calibrator finds "no data"
     # when the sample count is a multiple of the chunk, so pick a chunk that does not divide it.
     chunk = next(k for k in range(16, 1, -1) if len(reader) % k) if len(reader) > 1 else 16
-    with tempfile.TemporaryDirectory() as tmp:  # calibration writes an augmented model beside it
-        quantize_static(str(src), str(dst), reader, quant_format=QuantFormat.QDQ,
-                        op_types_to_quantize=list(QUANTIZED_OP_TYPES), per_channel=True,
-                        activation_type=QuantType.QUInt8, weight_type=QuantType.QInt8,
-                        nodes_to_exclude=sorted(exclude), calibrate_method=methods[method],
-                        calibration_providers=["CPUExecutionProvider"],
-                        extra_options={"CalibTensorRangeSymmetric": False, "CalibMaxIntermediateOutputs": chunk,
-                                       "CalibPercentile": 99.99, "WeightSymmetric": True},
-                        use_external_data_format=False)
-        del tmp
+    quantize_static(str(src), str(dst), reader, quant_format=QuantFormat.QDQ,
+                    op_types_to_quantize=list(QUANTIZED_OP_TYPES), per_channel=True,
+                    activation_type=QuantType.QUInt8, weight_type=QuantType.QInt8,
+                    nodes_to_exclude=sorted(exclude), calibrate_method=methods[method],
+                    calibration_providers=["CPUExecutionProvider"],
+                    extra_options={"CalibTensorRangeSymmetric": False, "CalibMaxIntermediateOutputs": chunk,
+                                   "CalibPercentile": 99.99, "WeightSymmetric": True},
+                    use_external_data_format=False)
 
 
 def dynamic_int8(src: Path, dst: Path, exclude: set[str]) -> None:
@@ -183,15 +173,3 @@ def fp16(src: Path, dst: Path, exclude: set[str], max_tries: int = 40) -> list[s
                 raise QuantizeError(f"{dst}: FP16 graph does not load in ONNX Runtime: {err}") from None
             blocked.append(match.group(1))
     raise QuantizeError(f"{dst}: FP16 conversion kept failing after blocking {blocked}")
-
-
-def graph_size(path: Path) -> int:
-    return Path(path).stat().st_size
-
-
-def copy_graph(src: Path, dst: Path) -> None:
-    shutil.copyfile(src, dst)
-
-
-def max_abs_diff(a: list[np.ndarray], b: list[np.ndarray]) -> float:
-    return max(float(np.abs(np.asarray(x, np.float64) - np.asarray(y, np.float64)).max()) for x, y in zip(a, b))
