@@ -28,7 +28,7 @@ from pathlib import Path
 
 import numpy as np
 import onnx
-from onnx import helper, numpy_helper
+from onnx import helper
 
 OP_CLASSES = ("conv", "depthwise_conv", "matmul", "grid_sample", "elementwise", "reduction", "data_movement")
 PRECISIONS = ("fp32", "fp16", "int8")
@@ -106,15 +106,6 @@ class GraphCost:
         """The precision that carries most of the graph's FLOPs."""
         by = {p: self.total("flops", p) for p in PRECISIONS}
         return max(by, key=by.get)
-
-    def by_class(self) -> dict[str, dict]:
-        out = {c: {"nodes": 0, "flops": 0, "bytes": 0} for c in OP_CLASSES}
-        for n in self.nodes:
-            if n.runtime:
-                out[n.op_class]["nodes"] += 0 if n.fused else 1
-                out[n.op_class]["flops"] += n.flops
-                out[n.op_class]["bytes"] += n.bytes
-        return out
 
 
 def _dtype_size(elem_type: int) -> int:
@@ -209,9 +200,8 @@ def node_macs(node, shapes: dict[str, list[int]]) -> int:
     """Multiply-accumulates of a Conv / ConvTranspose / MatMul / Gemm-like node (0 otherwise)."""
     op = node.op_type
     if op in ("Conv", "ConvInteger", "QLinearConv"):
-        x, w = (node.input[0], node.input[3]) if op == "QLinearConv" else (node.input[0], node.input[1])
         out = shapes[node.output[0]]
-        wshape = shapes[w]  # (Cout, Cin / groups, k...)
+        wshape = shapes[node.input[3] if op == "QLinearConv" else node.input[1]]  # (Cout, Cin / groups, k...)
         return _numel(out) * int(math.prod(wshape[1:]))
     if op == "ConvTranspose":
         x, wshape = shapes[node.input[0]], shapes[node.input[1]]  # w: (Cin, Cout / groups, k...)

@@ -23,7 +23,7 @@ import yaml
 from onnx import TensorProto, helper
 
 from .costs import DATA_OPS, OP_CLASSES, REDUCTION_OPS, GraphCost
-from .profiler import GRAPHS, conformance_feeds, cost_bundle, load_manifest, node_time_s, unit_precision
+from .profiler import GRAPHS, conformance_feeds, cost_bundle, estimate_graph, load_manifest
 from .schema import PROFILE_DIR, atomic_write_text, load_profile
 
 MEASURED_PRECISIONS = ("fp32", "int8")
@@ -344,10 +344,8 @@ def calibrate_host(bundles: list[str | Path], out: str | Path | None = None, log
 
 
 def predict_us(cost: GraphCost, profile, unit: str = "cpu") -> float:
-    u = profile.units[unit]
-    bw = profile.fact("memory_bandwidth_gb_s") * 1e9
-    t = sum(node_time_s(n, u, bw)[0] for n in cost.nodes if n.runtime)
-    return (t + (u.inference_overhead_us.value * 1e-6 if u.inference_overhead_us else 0.0)) * 1e6
+    """The profiler's roofline latency (us) of one call of `cost` on `unit`."""
+    return estimate_graph(cost, profile, unit).latency_s * 1e6
 
 
 def host_report(bundles: list[str | Path], profile: str | Path = "host", log=print) -> list[dict]:
