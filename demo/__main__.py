@@ -18,6 +18,8 @@ from pathlib import Path
 
 import numpy as np
 
+import events
+
 from .report import budget_figure, device_rows, read_jsonl, skeleton_figure, timeline_figure, variant_rows
 from .steps import Plan, StepError, build_plan, profile_steps, run_step
 
@@ -45,17 +47,15 @@ def chosen_precision(manifest: dict) -> tuple[str, str | None]:
     return ("int8" if name.startswith("int8") else "fp16" if name.startswith("fp16") else "fp32"), name
 
 
-def write_report(plan: Plan, steps: list, started: float) -> Path:
+def write_report(plan: Plan, steps: list, started: float, manifest: dict, summary: dict) -> Path:
+    """Write <out>/report.md (and its figures) from the steps' outputs; `manifest` is the
+    bundle's manifest.json after quantize, `summary` the runtime step's JSON summary."""
     out = plan.out
     fig = out / "figures"
-    manifest = json.loads((plan.bundle / "manifest.json").read_text())
-    summary = json.loads(next(s for s in steps if s.name == "runtime").stdout.read_text())
     records = read_jsonl(out / "poses.jsonl")
     rec = plan.recording()
     with np.load(rec / "labels.npz") as z:
         labels = {k: z[k] for k in ("t_us", "joints_3d", "joints_2d")}
-    import events
-
     left, right = (events.read_events(rec / f"{v}.raw") for v in ("left", "right"))
     timeline_figure(records, labels, fig / "keyframe_timeline.png")
     skeleton_figure(records, labels, left, right, fig / "skeletons.png")
@@ -136,17 +136,18 @@ def main(argv=None) -> int:
         for step in plan.steps:
             done.append(run_step(step, out / "logs"))
         summary = json.loads(next(s for s in done if s.name == "runtime").stdout.read_text())
-        for step in profile_steps(plan, *duty_cycle(summary)):
+        duty = duty_cycle(summary)
+        for step in profile_steps(plan, *duty):
             done.append(run_step(step, out / "logs"))
         manifest = json.loads((plan.bundle / "manifest.json").read_text())
         precision, variant = chosen_precision(manifest)
         if variant is not None:
-            for step in profile_steps(plan, *duty_cycle(summary), variant=variant, precision=precision):
+            for step in profile_steps(plan, *duty, variant=variant, precision=precision):
                 done.append(run_step(step, out / "logs"))
     except StepError as err:
         print(f"error: {err}", file=sys.stderr)
         return 1
-    report = write_report(plan, done, started)
+    report = write_report(plan, done, started, manifest, summary)
     print(f"report: {report} ({time.perf_counter() - started:.0f} s)")
     return 0
 

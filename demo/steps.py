@@ -26,8 +26,8 @@ class Step:
     why: str = ""
     seconds: float = 0.0
     code: int | None = None
-    log: Path | None = None  # stderr, and stdout unless the step keeps it apart
-    stdout: Path | None = None
+    log: Path | None = None  # the step's stderr (set by run_step)
+    stdout: Path | None = None  # the step's stdout (set by run_step)
 
     @property
     def command(self) -> str:

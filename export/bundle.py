@@ -45,11 +45,11 @@ from .parity import (PERTURB_CONF, PERTURB_PX, SENSITIVITY_SAFETY, ParityError, 
 
 SCHEMA_VERSION = 1
 LNES_MODE, LNES_DT_US = "newest", 33_000
-RECORDING_OUTPUTS = ("keypoints_2d", "confidence", "joints_3d_init", "joints_3d", "keypoints_2d_refined")
 REFINER_OUTPUTS = ("joints_3d_init", "joints_3d_iters", "joints_3d", "keypoints_2d_refined", "keypoints_2d_iters")
 TOLERANCE_RULE = {"perturb_px": PERTURB_PX, "perturb_confidence": PERTURB_CONF, "safety": SENSITIVITY_SAFETY,
                   "formula": "tolerances[output] + safety * sum over (view x u|v|confidence) "
                              "of |lift(perturbed 2D) - lift(2D)|"}
+# The recording's expected outputs (their keys, in this order) and units.
 RECORDING_UNITS = {"keypoints_2d": "px", "confidence": "[0, 1]", "joints_3d_init": "mm", "joints_3d": "mm",
                    "keypoints_2d_refined": "px"}
 
@@ -70,27 +70,30 @@ def recording_lnes(left: "events.EventArray", right: "events.EventArray", t_end_
 def reference_poses(model: EgoEVHandPose, rig: tuple[torch.Tensor, ...], left, right,
                     t_ends_us: np.ndarray) -> dict[str, np.ndarray]:
     """PyTorch's outputs frame by frame (full backbone + refiner every frame, gate carried),
-    and `tol.<name>` per-element tolerances (see the module docstring)."""
+    and `tol.<name>` per-element tolerances (see the module docstring). The model's own
+    3D outputs are the unperturbed lift of the sensitivity, so the refiner runs only for the
+    perturbations."""
     h, w = model.image_size
     refiner = RefinerGraph(model)
     buffer = mask = None
-    frames = {k: [] for k in RECORDING_OUTPUTS}
-    sens = {k: [] for k in RECORDING_OUTPUTS if k in REFINER_OUTPUTS}
+    frames = {k: [] for k in RECORDING_UNITS}
+    sens = {k: [] for k in RECORDING_UNITS if k in REFINER_OUTPUTS}
     model.eval()
     with torch.no_grad():
         for t in t_ends_us:
             lnes = torch.from_numpy(recording_lnes(left, right, int(t), h, w))[None]
             out = model(lnes, *rig, buffer, mask)
             buffer, mask = out["gate_buffer"], out["gate_mask"]
-            for k in RECORDING_OUTPUTS:
+            for k in RECORDING_UNITS:
                 frames[k].append(out[k][0].numpy())
-            lifted = lift_sensitivity(refiner, (out["features"], out["keypoints_2d"], out["confidence"], *rig))
+            lifted = lift_sensitivity(refiner, (out["features"], out["keypoints_2d"], out["confidence"], *rig),
+                                      [out[k] for k in REFINER_OUTPUTS])
             for k, v in zip(REFINER_OUTPUTS, lifted):
                 if k in sens:
                     sens[k].append(v[0])
     result = {k: np.stack(v) for k, v in frames.items()}
-    for k in RECORDING_OUTPUTS:
-        base = output_tolerance(RECORDING_UNITS[k], result[k])[1]
+    for k, unit in RECORDING_UNITS.items():
+        base = output_tolerance(unit, result[k])[1]
         extra = SENSITIVITY_SAFETY * np.stack(sens[k]) if k in sens else 0.0
         result[f"tol.{k}"] = (base + extra + np.zeros(result[k].shape)).astype(np.float32)
     return result
@@ -211,6 +214,6 @@ def _write_recording(model, rig_in, recording, folder: Path) -> dict:
     return {"left": "conformance/recording/left.raw", "right": "conformance/recording/right.raw",
             "expected": "conformance/recording/expected.npz", "frames": len(t_ends), "mode": "ALWAYS_FULL",
             "units": RECORDING_UNITS,
-            "tolerances": {k: output_tolerance(RECORDING_UNITS[k], expected[k])[1] for k in RECORDING_OUTPUTS},
+            "tolerances": {k: output_tolerance(unit, expected[k])[1] for k, unit in RECORDING_UNITS.items()},
             "tolerance_rule": {"per_element": "expected.npz tol.<output>", **TOLERANCE_RULE},
-            "max_tolerances": {k: float(expected[f"tol.{k}"].max()) for k in RECORDING_OUTPUTS}}
+            "max_tolerances": {k: float(expected[f"tol.{k}"].max()) for k in RECORDING_UNITS}}

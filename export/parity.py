@@ -44,13 +44,19 @@ class OutputParity:
         return self.ratio <= 1.0
 
 
-def lift_sensitivity(lift, args: tuple, keypoints_index: int = 1, confidence_index: int = 2) -> list[np.ndarray]:
+def lift_sensitivity(lift, args: tuple, base: list | None = None, keypoints_index: int = 1,
+                     confidence_index: int = 2) -> list[np.ndarray]:
     """Per output of `lift(*args)` (e.g. the refiner graph: features, keypoints (B, 2, J, 2)
     px, confidence (B, 2, J), rig...): the summed |change| over six perturbations of the 2D
     input, one group at a time (view 0/1 x u, v by PERTURB_PX; view 0/1 confidence by
-    PERTURB_CONF, towards 0.5 so it stays in [0, 1]). Same shapes as the outputs."""
+    PERTURB_CONF, towards 0.5 so it stays in [0, 1]). Same shapes as the outputs.
+
+    base: the outputs of `lift(*args)` when the caller already has them (arrays or
+    tensors, in output order); otherwise they are computed here."""
     with torch.no_grad():
-        base = [o.numpy().astype(np.float64) for o in lift(*args)]
+        if base is None:
+            base = lift(*args)
+        base = [np.asarray(o, dtype=np.float64) for o in base]
         sens = [np.zeros_like(b) for b in base]
         for view in range(2):
             for axis in range(3):
@@ -71,8 +77,9 @@ def lift_sensitivity(lift, args: tuple, keypoints_index: int = 1, confidence_ind
 
 def sensitivity_tolerances(module, specs, inputs: list[tuple], expected: list[list[np.ndarray]]) -> list[np.ndarray]:
     """Per output, (samples, ...) float32 absolute tolerances: the gate's base plus
-    SENSITIVITY_SAFETY x `lift_sensitivity` of every sample."""
-    sens = [lift_sensitivity(module, args) for args in inputs]
+    SENSITIVITY_SAFETY x `lift_sensitivity` of every sample; `expected` holds
+    `module(*args)` per sample (run_torch's result), reused as the unperturbed outputs."""
+    sens = [lift_sensitivity(module, args, base) for args, base in zip(inputs, expected)]
     out = []
     for k, spec in enumerate(specs):
         base = output_tolerance(spec.unit, np.stack([e[k] for e in expected]))[1]

@@ -1,7 +1,9 @@
-"""Frame-by-frame inference over sequences, as the runtime runs it (gate state fed back).
+"""Frame-by-frame inference over sequences, as the runtime's ALWAYS-FULL mode runs it:
+backbone and refiner on every frame, the gate state fed back from the previous frame.
 
 Sequences advance in lockstep, several at a time, so that the backbone sees one large
-batch per time step instead of one frame: the same results, far less per-call overhead.
+batch per time step instead of one frame: the same results up to float rounding (each
+sequence keeps its own gate state), far less per-call overhead.
 """
 from __future__ import annotations
 
@@ -16,7 +18,11 @@ KEEP = ("keypoints_2d", "confidence", "joints_3d_init", "joints_3d_iters", "join
 @torch.no_grad()
 def infer_sequences(model: EgoEVHandPose, sequences: list, batch: int = 16, progress=None) -> list[dict[str, np.ndarray]]:
     """sequences: indexable frame lists (e.g. StereoFrames.sequence_frames(s)), each item a dict
-    with lnes (2, 2, H, W) and the rig K, dist, R, T. Returns per sequence (F, ...) arrays of KEEP."""
+    with lnes (2 views, 2, H, W) and the rig at H x W: K (2, 3, 3) px, dist (2, 5), R (3, 3),
+    T (3,) mm. Returns per sequence (F, ...) arrays of KEEP (px, [0, 1] and mm, camera-0 frame).
+
+    Side effects: puts `model` in eval mode with channels-last weights, and turns on
+    torch's flush-denormal mode for the process."""
     model.eval().to(memory_format=torch.channels_last)  # faster CPU depthwise convolutions
     torch.set_flush_denormal(True)  # saturated sigmoids reach denormal floats, slow on CPUs
     results = [None] * len(sequences)
