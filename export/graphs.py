@@ -2,7 +2,8 @@
 
 - backbone:   both views as one batch of 2 (index 0 = left, 1 = right), gate state in and out.
 - refiner:    triangulation + KeypointBEV with its iterations unrolled; the rig is an input.
-- classifier: a (1, T, 168) window of normalised keypoints -> 38 logits; T is a dynamic axis.
+- classifier: a (1, T, 188) window of frame features (`model.classifier.frame_features`:
+  normalised keypoints and hand placement) -> 38 logits; T is a dynamic axis.
 
 Each wrapper holds the submodule under the model's own attribute name, so ONNX node
 names read `/backbone/stages.1/...`, the module path in the PyTorch model.
@@ -107,7 +108,7 @@ def graph_specs(model: EgoEVHandPose, window_frames: int = 16) -> dict[str, dict
         "classifier": {
             "module": ClassifierGraph(model),
             "inputs": [TensorSpec("window", (1, "frames", FRAME_FEATURES),
-                                  f"wrist-centred, palm-scaled keypoints; frames <= {cfg.classifier.max_frames}")],
+                                  f"frame features (hands.frame_features); frames <= {cfg.classifier.max_frames}")],
             "outputs": [TensorSpec("logits", (1, cfg.classifier.num_classes), "gesture logits")],
             "example_frames": window_frames,
         },

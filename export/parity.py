@@ -15,7 +15,7 @@ import numpy as np
 import onnxruntime as ort
 import torch
 
-from model.classifier import normalize_keypoints
+from model.classifier import frame_features
 from model.egoev import EgoEVHandPose, detect_2d
 from model.geometry import project_stereo
 
@@ -141,7 +141,8 @@ def parity_inputs(model: EgoEVHandPose, rig: tuple[torch.Tensor, ...], samples: 
             points = _random_hands(window_frames, cfg.backbone.num_joints, g)
             seq = project_stereo(points, K.expand(window_frames, -1, -1, -1), dist.expand(window_frames, -1, -1),
                                  R.expand(window_frames, -1, -1), T.expand(window_frames, -1))
-            classifier_in.append((normalize_keypoints(seq)[None],))
+            conf = 0.2 + 0.8 * torch.rand(seq.shape[:-1], generator=g)
+            classifier_in.append((frame_features(seq, conf, w, h)[None],))
     return {"backbone": backbone_in, "refiner": refiner_in, "classifier": classifier_in}
 
 

@@ -25,6 +25,8 @@ from .metrics import (
 )
 from .skeleton import (
     normalize_keypoints,
+    frame_features,
+    FRAME_FEATURES,
     BONES,
     FINGERS,
     HAND_BONES,
@@ -42,6 +44,8 @@ from .skeleton import (
 
 __all__ = [
     "normalize_keypoints",
+    "frame_features",
+    "FRAME_FEATURES",
     "BONES", "FINGERS", "HAND_BONES", "JOINT_NAMES", "JOINTS_PER_HAND", "MIDDLE_MCP",
     "NUM_HANDS", "NUM_JOINTS", "PARENTS", "WRIST", "bone_lengths", "hand_joints", "hand_slice",
     "GESTURES", "GROUPS", "NUM_GESTURES", "Gesture", "gesture_by_name", "gestures_in_group",

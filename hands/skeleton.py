@@ -121,3 +121,32 @@ def normalize_keypoints(keypoints: np.ndarray, eps: float = 1e-5) -> np.ndarray:
     out = centred / (palm + np.float32(eps))
     return out.reshape(kp.shape[:-3] + (-1,)).astype(np.float32)
 
+
+#: Length of a `frame_features` vector: the paper's 168 plus 20 numbers of hand placement.
+FRAME_FEATURES = 2 * NUM_JOINTS * 2 + 20
+
+
+def frame_features(keypoints: np.ndarray, confidence: np.ndarray, image_width: float, image_height: float,
+                   eps: float = 1e-5) -> np.ndarray:
+    """The gesture classifier's frame vectors, as `model.classifier.frame_features` computes them.
+
+    keypoints: (..., 2 views, 42, 2) px in a W x H image; confidence: (..., 2 views, 42).
+    Returns (..., 188) float32: normalize_keypoints (168), then wrist offset from the image
+    centre / W (view, hand, u/v: 8), wrist of hand 1 - wrist of hand 0 / mean palm / 5
+    (view, u/v: 4), log(palm / W + 1e-4) (view, hand: 4), mean confidence (view, hand: 4).
+    """
+    kp = np.asarray(keypoints, dtype=np.float32)
+    conf = np.asarray(confidence, dtype=np.float32)
+    if conf.shape != kp.shape[:-1]:
+        raise ValueError(f"confidence: expected {kp.shape[:-1]}, got {conf.shape}")
+    lead = kp.shape[:-3]
+    hands = kp.reshape(lead + (2, NUM_HANDS, JOINTS_PER_HAND, 2))
+    wrist = hands[..., WRIST, :]  # (..., view, hand, 2)
+    palm = np.linalg.norm(hands[..., MIDDLE_MCP, :] - wrist, axis=-1)  # (..., view, hand)
+    centre = np.array([image_width / 2, image_height / 2], np.float32)
+    between = (wrist[..., 1, :] - wrist[..., 0, :]) / (palm.mean(-1, keepdims=True) + np.float32(eps)) / 5
+    parts = [normalize_keypoints(kp, eps), (wrist - centre) / np.float32(image_width), between,
+             np.log(palm / np.float32(image_width) + np.float32(1e-4)),
+             conf.reshape(lead + (2, NUM_HANDS, JOINTS_PER_HAND)).mean(-1)]
+    return np.concatenate([p.reshape(lead + (-1,)) for p in parts], axis=-1).astype(np.float32)
+

@@ -59,6 +59,8 @@ def _evaluate(args) -> int:
 
 
 def main(argv=None) -> int:
+    from .train import STAGES
+
     parser = argparse.ArgumentParser(prog="python -m model", description=__doc__)
     sub = parser.add_subparsers(dest="verb", required=True)
     p = sub.add_parser("complexity", help="parameters, MACs and FLOPs per module beside the paper's Table VI")
@@ -70,11 +72,11 @@ def main(argv=None) -> int:
     p.add_argument("--configs", nargs="+", default=["tiny", "small"], help="configs to time (default: tiny small)")
     p.add_argument("--repeat", type=int, default=5)
     p.set_defaults(run=_bench)
-    p = sub.add_parser("train", help="staged training (2D -> BEV -> classifier -> joint), resumable")
+    p = sub.add_parser("train", help="staged training (2D -> BEV -> classifier -> joint -> refit), resumable")
     p.add_argument("--config", default="demo", help="training config name (model/configs/train_<name>.yaml) or path")
     p.add_argument("--data", default="data/synth", help="dataset root in the sim/ layout (default data/synth)")
     p.add_argument("--out", default="out/train", help="folder for the stage checkpoints (default out/train)")
-    p.add_argument("--stages", nargs="+", choices=["pose_2d", "bev", "classifier", "joint"],
+    p.add_argument("--stages", nargs="+", choices=STAGES,
                    help="run only these stages (default: all, skipping completed ones)")
     p.add_argument("--export", help="also write a weights-only copy of the final checkpoint here")
     p.set_defaults(run=_train)

@@ -34,7 +34,7 @@ def stereo_batch(cfg, batch: int = 2):
 def forward_backward(model, inputs) -> None:
     out = model(*inputs)
     loss = out["joints_3d"].square().mean() + out["heatmaps"].square().mean() + out["mask_logits"].square().mean()
-    loss = loss + model.classify(out["keypoints_2d_refined"].unsqueeze(1)).square().mean()
+    loss = loss + model.classify(out["keypoints_2d_refined"].unsqueeze(1), out["confidence"].unsqueeze(1)).square().mean()
     loss.backward()
 
 

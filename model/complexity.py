@@ -10,6 +10,7 @@ from __future__ import annotations
 import torch
 from torch.utils.flop_counter import FlopCounterMode
 
+from .classifier import FRAME_FEATURES
 from .egoev import HEATMAP_STRIDE, EgoEVHandPose
 from .geometry import example_rig
 
@@ -44,7 +45,7 @@ def complexity_report(model: EgoEVHandPose, frames: int = 32) -> dict:
     lnes = torch.zeros(1, cfg.input.channels, h, w)
     features = torch.randn(1, 2, cfg.backbone.feature_channels, fh, fw)
     points = torch.randn(1, cfg.backbone.num_joints, 3) * 50 + torch.tensor(cfg.refiner.pose_center_mm)
-    window = torch.randn(1, frames, 168)
+    window = torch.randn(1, frames, FRAME_FEATURES)
 
     bb_params, bb_macs = count_parameters(model.backbone), count_macs(model.backbone, lnes)
     ref_params = count_parameters(model.refiner)
@@ -66,7 +67,7 @@ def complexity_report(model: EgoEVHandPose, frames: int = 32) -> dict:
     # A counter that hooks nn.Linear but not attention's fused input projections sees
     # only the embedding and the head, and misses q/k/v weights.
     qkv_params = c.layers * 3 * (c.dim * c.dim + c.dim)
-    linear_only_macs = frames * 168 * c.dim + c.dim * c.head_hidden + c.head_hidden * c.num_classes
+    linear_only_macs = frames * FRAME_FEATURES * c.dim + c.dim * c.head_hidden + c.head_hidden * c.num_classes
     notes = [
         f"EgoBlaze: {bb_macs / 1e9:.2f} GMACs = {2 * bb_macs / 1e9:.2f} GFLOPs per view at {w}x{h}. The paper's "
         f"5.51 G states no resolution; MACs grow with pixel count, so 5.51 GFLOPs would mean about "

@@ -156,30 +156,36 @@ class _SequenceFrames:
 
 
 class KeypointClips(Dataset):
-    """T-frame windows of per-frame keypoints (F, 2, 42, 2) px, labelled with the sequence's gesture.
+    """T-frame windows of per-frame keypoints (F, 2, 42, 2) px and their confidence (F, 2, 42),
+    labelled with the sequence's gesture.
 
     Windows start every `stride` frames; sequences shorter than T give one window padded
     by repeating their last frame.
     """
 
-    def __init__(self, keypoints: list[np.ndarray], labels: list[int], frames: int, stride: int):
+    def __init__(self, keypoints: list[np.ndarray], confidence: list[np.ndarray], labels: list[int],
+                 frames: int, stride: int):
         self.frames = frames
         self.windows = []
-        for k, (kp, label) in enumerate(zip(keypoints, labels)):
+        for k, (kp, conf, label) in enumerate(zip(keypoints, confidence, labels, strict=True)):
+            if conf.shape != kp.shape[:-1]:
+                raise ValueError(f"sequence {k}: confidence {conf.shape} does not match keypoints {kp.shape}")
             starts = range(0, max(1, len(kp) - frames + 1), stride)
             self.windows += [(k, s, label) for s in starts]
-        self.keypoints = keypoints
+        self.keypoints, self.confidence = keypoints, confidence
 
     def __len__(self) -> int:
         return len(self.windows)
 
-    def window(self, k: int, start: int) -> np.ndarray:
-        kp = self.keypoints[k][start:start + self.frames]
-        if len(kp) < self.frames:
-            kp = np.concatenate([kp, np.repeat(kp[-1:], self.frames - len(kp), axis=0)])
-        return kp
+    def _window(self, x: np.ndarray, start: int) -> np.ndarray:
+        x = x[start:start + self.frames]
+        if len(x) < self.frames:
+            x = np.concatenate([x, np.repeat(x[-1:], self.frames - len(x), axis=0)])
+        return x.astype(np.float32)
 
-    def __getitem__(self, key) -> tuple[torch.Tensor, torch.Tensor]:
+    def __getitem__(self, key) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
+        """(T, 2, 42, 2) px, (T, 2, 42) confidence, () label."""
         i = key[0] if isinstance(key, tuple) else key
         k, start, label = self.windows[i]
-        return torch.from_numpy(self.window(k, start).astype(np.float32)), torch.tensor(label)
+        return (torch.from_numpy(self._window(self.keypoints[k], start)),
+                torch.from_numpy(self._window(self.confidence[k], start)), torch.tensor(label))

@@ -9,7 +9,7 @@ from __future__ import annotations
 import torch
 from torch import nn
 
-from .classifier import GestureClassifier, normalize_keypoints
+from .classifier import GestureClassifier, frame_features
 from .config import ModelConfig, load_config
 from .egoblaze import EgoBlaze
 from .geometry import heatmap_to_image_coords, soft_argmax_2d, triangulate_pixels
@@ -76,9 +76,11 @@ class EgoEVHandPose(nn.Module):
                          K, dist, R, T, self.image_size, self.cfg.undistort_iterations, self.workspace_mm)
         return {**per_view, **lifted, "gate_buffer": views["gate_buffer"], "gate_mask": views["gate_mask"]}
 
-    def classify(self, keypoints_seq: torch.Tensor) -> torch.Tensor:
-        """(B, T, 2, 42, 2) refined 2D keypoints px -> (B, 38) gesture logits."""
-        return self.classifier(normalize_keypoints(keypoints_seq))
+    def classify(self, keypoints_seq: torch.Tensor, confidence_seq: torch.Tensor) -> torch.Tensor:
+        """(B, T, 2, 42, 2) refined 2D keypoints px and (B, T, 2, 42) their backbone
+        confidence -> (B, 38) gesture logits."""
+        h, w = self.image_size
+        return self.classifier(frame_features(keypoints_seq, confidence_seq, w, h))
 
 
 def create_model(name: str | ModelConfig = "small", seed: int | None = None) -> EgoEVHandPose:

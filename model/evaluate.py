@@ -65,9 +65,10 @@ def predict(checkpoint: str | Path, data_root: str | Path, split: str = "heter",
         rows["valid_3d"].append(seq.valid_3d)
         rows["valid_2d"].append(seq.valid_2d)
         rows["sequence"].append(np.full(len(seq.t_us), s))
-        clips = KeypointClips([out["keypoints_2d_refined"]], [seq.gesture], clip_frames, clip_stride)
-        windows = torch.stack([clips[i][0] for i in range(len(clips))])
-        seq_logits.append(model.classify(windows).mean(0).numpy())
+        clips = KeypointClips([out["keypoints_2d_refined"]], [out["confidence"]], [seq.gesture], clip_frames,
+                              clip_stride)
+        keypoints, confidence, _ = (torch.stack(x) for x in zip(*(clips[i] for i in range(len(clips)))))
+        seq_logits.append(model.classify(keypoints, confidence).mean(0).numpy())
         seq_gesture.append(seq.gesture)
         seq_lighting.append(seq.lighting)
         seq_group.append(GROUPS.index(GESTURES[seq.gesture].group))

@@ -1,5 +1,9 @@
 """Staged training as in the paper (Sec. III-D): 2D pretraining -> KeypointBEV with the backbone
-frozen -> classifier on cached keypoint sequences -> joint fine-tuning.
+frozen -> classifier on cached keypoint sequences -> joint fine-tuning, then one stage the
+paper does not have: `refit`, the classifier fine-tuned on keypoints cached from the jointly
+fine-tuned model. The joint stage moves the backbone and refiner, so the keypoints the
+deployed classifier sees are no longer those it was trained on; on the demo model that shift
+cost about 10 points of Top-1.
 
 Each stage writes `<out>/<stage>.pt` every `save_every` steps and at its end, and resumes
 from it: the batch order and the augmentation of every step are functions of the seed
@@ -9,6 +13,7 @@ share of every batch and gradients are averaged by DistributedDataParallel (gloo
 """
 from __future__ import annotations
 
+import hashlib
 import os
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -33,7 +38,8 @@ from .inference import infer_sequences
 from .losses import (LossWeights, gaussian_heatmaps, heatmap_loss, refinement_loss, reprojection_loss,
                      segmentation_loss)
 
-STAGES = ("pose_2d", "bev", "classifier", "joint")
+STAGES = ("pose_2d", "bev", "classifier", "joint", "refit")
+CLASSIFIER_STAGES = ("classifier", "refit")  # trained on cached keypoint clips alone
 
 
 @dataclass(frozen=True)
@@ -42,6 +48,8 @@ class StageConfig:
     lr: float = 1e-4
     decay_every: int = 0  # steps between x`decay` learning-rate steps; 0 keeps it constant
     decay: float = 0.1
+    weight_decay: float = 0.0  # AdamW's decoupled weight decay; 0 is the paper's Adam
+    batch_size: int = 0  # 0 takes the training config's batch_size
 
 
 @dataclass(frozen=True)
@@ -50,6 +58,7 @@ class StagesConfig:
     bev: StageConfig = field(default_factory=lambda: StageConfig(1000, 1e-4))
     classifier: StageConfig = field(default_factory=lambda: StageConfig(1000, 1e-4))
     joint: StageConfig = field(default_factory=lambda: StageConfig(1000, 5e-5, 400, 0.1))
+    refit: StageConfig = field(default_factory=lambda: StageConfig(0, 1e-4))  # 0 steps: the paper's recipe
 
 
 @dataclass(frozen=True)
@@ -66,6 +75,7 @@ class TrainConfig:
     # 0 is the paper's loss; it supervises the coordinates triangulation consumes directly.
     coord_2d: float = 0.0
     grad_clip: float = 5.0
+    label_smoothing: float = 0.0  # of the gesture cross-entropy; 0 is the paper's L_Act
     save_every: int = 200
     polarity_swap: float = 0.5
     window_jitter: float = 0.25
@@ -147,10 +157,22 @@ def frame_loss(model: EgoEVHandPose, batch: dict, stage: str, tcfg: TrainConfig,
     return total, terms
 
 
-def classifier_loss(model: EgoEVHandPose, batch) -> torch.Tensor:
-    """L_Act: cross-entropy of the gesture logits of (clips (B, T, 2, 42, 2) px, labels (B,))."""
-    clips, labels = batch
-    return torch.nn.functional.cross_entropy(model.classify(clips), labels)
+def classifier_loss(model: EgoEVHandPose, batch, label_smoothing: float = 0.0) -> torch.Tensor:
+    """L_Act: cross-entropy of the gesture logits of KeypointClips items (keypoints (B, T, 2, 42, 2)
+    px, confidence (B, T, 2, 42), labels (B,))."""
+    keypoints, confidence, labels = batch
+    return torch.nn.functional.cross_entropy(model.classify(keypoints, confidence), labels,
+                                             label_smoothing=label_smoothing)
+
+
+def pose_weights_hash(model: EgoEVHandPose) -> str:
+    """sha256 of the backbone and refiner weights and buffers: what cached keypoints depend on."""
+    digest = hashlib.sha256()
+    for name, tensor in model.state_dict().items():
+        if not name.startswith("classifier."):
+            digest.update(name.encode())
+            digest.update(tensor.detach().cpu().contiguous().numpy().tobytes())
+    return digest.hexdigest()
 
 
 class StageLoss(nn.Module):
@@ -161,12 +183,12 @@ class StageLoss(nn.Module):
         self.model, self.stage, self.tcfg, self.weights = model, stage, tcfg, LossWeights()
 
     def forward(self, batch, clips=None) -> tuple[torch.Tensor, dict]:
-        if self.stage == "classifier":
-            act = classifier_loss(self.model, batch)
+        if self.stage in CLASSIFIER_STAGES:
+            act = classifier_loss(self.model, batch, self.tcfg.label_smoothing)
             return act, {"act": act}
         loss, terms = frame_loss(self.model, batch, self.stage, self.tcfg, self.weights)
         if clips is not None:  # joint stage: the action term on cached keypoint clips
-            terms["act"] = classifier_loss(self.model, clips)
+            terms["act"] = classifier_loss(self.model, clips, self.tcfg.label_smoothing)
             loss = loss + self.weights.act * terms["act"]
         return loss, terms
 
@@ -174,7 +196,7 @@ class StageLoss(nn.Module):
 def trainable(model: EgoEVHandPose, stage: str) -> list[torch.nn.Parameter]:
     """Freeze what the stage does not train; return the parameters it does."""
     parts = {"pose_2d": ["backbone"], "bev": ["refiner"], "classifier": ["classifier"],
-             "joint": ["backbone", "refiner", "classifier"]}[stage]
+             "joint": ["backbone", "refiner", "classifier"], "refit": ["classifier"]}[stage]
     for name, module in model.named_children():
         module.requires_grad_(name in parts)
     return [p for p in model.parameters() if p.requires_grad]
@@ -208,31 +230,43 @@ class Trainer:
     def run(self, stages=STAGES) -> Path:
         previous = None
         for stage in STAGES:
+            if getattr(self.tcfg.stages, stage).steps == 0:
+                continue  # a stage the config leaves out (refit, in the paper's recipe)
             if stage in stages:
                 self.run_stage(stage, previous)
             previous = self.checkpoint_path(stage)
         return previous
 
-    def _loader(self, dataset, start_step: int) -> DataLoader:
-        sampler = StepBatches(len(dataset), self.tcfg.batch_size, self.tcfg.seed, start_step, self.rank, self.world)
+    def _loader(self, dataset, start_step: int, batch_size: int) -> DataLoader:
+        sampler = StepBatches(len(dataset), batch_size, self.tcfg.seed, start_step, self.rank, self.world)
         collate = _stack if isinstance(dataset, StereoFrames) else None
         return DataLoader(dataset, batch_sampler=sampler, num_workers=self.tcfg.workers, collate_fn=collate,
                           persistent_workers=False)
 
-    def cached_clips(self) -> KeypointClips:
-        """The frozen pipeline's refined 2D keypoints of every training sequence, as clips."""
-        path = self.out / "keypoint_cache.npz"
-        if path.exists():
-            z = np.load(path)
-            keypoints = [z[f"kp{i}"] for i in range(len(self.frames.sequences))]
+    def cached_clips(self, source: str) -> KeypointClips:
+        """The current model's refined 2D keypoints and confidence on every training sequence, as
+        clips; cached in `<out>/keypoints_<source>.npz`, `source` naming the stage whose weights
+        the model holds. A cache made by other backbone or refiner weights is made again."""
+        path = self.out / f"keypoints_{source}.npz"
+        n = len(self.frames.sequences)
+        weights = pose_weights_hash(self.model)
+        cached = np.load(path) if path.exists() else None
+        if cached is not None and str(cached.get("weights", "")) == weights:
+            keypoints, confidence = [cached[f"kp{i}"] for i in range(n)], [cached[f"conf{i}"] for i in range(n)]
         else:
-            sequences = [self.plain_frames.sequence_frames(s) for s in range(len(self.frames.sequences))]
-            with tqdm(total=len(sequences), desc="cache keypoints", disable=not self.is_main) as bar:
-                keypoints = [r["keypoints_2d_refined"] for r in infer_sequences(self.model, sequences, progress=bar)]
+            sequences = [self.plain_frames.sequence_frames(s) for s in range(n)]
+            with tqdm(total=n, desc=f"cache keypoints ({source})", disable=not self.is_main) as bar:
+                results = infer_sequences(self.model, sequences, progress=bar)
+            keypoints = [r["keypoints_2d_refined"] for r in results]
+            confidence = [r["confidence"] for r in results]
             if self.is_main:
-                np.savez(path, **{f"kp{i}": k for i, k in enumerate(keypoints)})
+                tmp = path.with_suffix(".tmp")
+                with open(tmp, "wb") as f:
+                    np.savez(f, weights=np.array(weights), **{f"kp{i}": k for i, k in enumerate(keypoints)},
+                             **{f"conf{i}": c for i, c in enumerate(confidence)})
+                os.replace(tmp, path)
         labels = [seq.gesture for seq in self.frames.sequences]
-        return KeypointClips(keypoints, labels, self.tcfg.clip_frames, self.tcfg.clip_stride)
+        return KeypointClips(keypoints, confidence, labels, self.tcfg.clip_frames, self.tcfg.clip_stride)
 
     def run_stage(self, stage: str, previous: Path | None) -> None:
         scfg: StageConfig = getattr(self.tcfg.stages, stage)
@@ -246,7 +280,7 @@ class Trainer:
         if source is not None:
             self.model.load_state_dict(source["model"])
         params = trainable(self.model, stage)
-        optimizer = torch.optim.Adam(params, lr=scfg.lr)
+        optimizer = torch.optim.AdamW(params, lr=scfg.lr, weight_decay=scfg.weight_decay)
         scheduler = torch.optim.lr_scheduler.StepLR(optimizer, step_size=scfg.decay_every or 10**9, gamma=scfg.decay)
         step = 0
         if state is not None:
@@ -258,12 +292,14 @@ class Trainer:
         net = StageLoss(self.model, stage, self.tcfg)
         if self.world > 1:
             net = DistributedDataParallel(net)
+        # Before model.train(): computing the cache puts the model in eval mode.
+        clips = self.cached_clips("joint" if stage == "refit" else "bev") if stage not in ("pose_2d", "bev") else None
         self.model.train()
         if stage == "bev":
             self.model.backbone.eval()  # frozen: its BatchNorm statistics stay as pretrained
-        clips = self.cached_clips() if stage in ("classifier", "joint") else None
-        batches = iter(self._loader(clips if stage == "classifier" else self.frames, step))
-        clip_batches = iter(self._loader(clips, step)) if stage == "joint" else None
+        batch_size = scfg.batch_size or self.tcfg.batch_size
+        batches = iter(self._loader(clips if stage in CLASSIFIER_STAGES else self.frames, step, batch_size))
+        clip_batches = iter(self._loader(clips, step, batch_size)) if stage == "joint" else None
         bar = tqdm(total=scfg.steps, initial=step, desc=stage, disable=not self.is_main, dynamic_ncols=True)
         while step < scfg.steps:
             loss, terms = net(next(batches), next(clip_batches) if clip_batches else None)

@@ -4,7 +4,6 @@ numpy, onnx, onnxruntime, events, hands and calibration only: never torch.
 """
 from .core import GRAPHS, PRECISIONS, RECIPES, Gate, Options, format_table, quantize_bundle, task_metrics
 from .errors import CalibrationDataError, GateError, QuantizeError
-from .pipeline import normalize_keypoints
 
 __all__ = ["GRAPHS", "PRECISIONS", "RECIPES", "CalibrationDataError", "Gate", "GateError", "Options",
-           "QuantizeError", "format_table", "normalize_keypoints", "quantize_bundle", "task_metrics"]
+           "QuantizeError", "format_table", "quantize_bundle", "task_metrics"]

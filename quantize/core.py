@@ -166,8 +166,8 @@ class Evaluator:
     def metrics(self, paths: dict) -> dict:
         sessions = {g: session(paths[g]) if g in paths else self.fp32[g] for g in GRAPHS}
         if set(paths) <= {"classifier"}:
-            runs = [SequenceRun(r.joints_3d, r.keypoints_2d_refined,
-                                classify(sessions["classifier"], r.keypoints_2d_refined, self.spec)[0], {})
+            runs = [SequenceRun(r.joints_3d, r.keypoints_2d_refined, r.confidence,
+                                classify(sessions["classifier"], r.keypoints_2d_refined, r.confidence, self.spec)[0], {})
                     for r in self.fp32_runs]
             return metrics_from_runs(runs, self.recordings)
         return task_metrics(sessions, self.recordings, self.spec)

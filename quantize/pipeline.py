@@ -15,7 +15,7 @@ import onnxruntime as ort
 
 import calibration
 import events
-from hands import normalize_keypoints
+from hands import frame_features
 
 from .errors import QuantizeError
 
@@ -29,14 +29,16 @@ def window_starts(frames: int, window: int, stride: int) -> list[int]:
     return list(range(0, max(1, frames - window + 1), stride))
 
 
-def windows(keypoints: np.ndarray, window: int, stride: int) -> np.ndarray:
-    """(F, 2, 42, 2) px -> (N, 1, T, 168) classifier inputs; short sequences repeat their last frame."""
+def windows(keypoints: np.ndarray, confidence: np.ndarray, spec: "BundleSpec") -> np.ndarray:
+    """(F, 2, 42, 2) px and (F, 2, 42) confidence -> (N, 1, T, 188) classifier inputs
+    (`hands.frame_features`); short sequences repeat their last frame."""
+    features = frame_features(keypoints, confidence, spec.width, spec.height)
     out = []
-    for s in window_starts(len(keypoints), window, stride):
-        kp = keypoints[s:s + window]
-        if len(kp) < window:
-            kp = np.concatenate([kp, np.repeat(kp[-1:], window - len(kp), axis=0)])
-        out.append(normalize_keypoints(kp)[None])
+    for s in window_starts(len(features), spec.window, spec.stride):
+        f = features[s:s + spec.window]
+        if len(f) < spec.window:
+            f = np.concatenate([f, np.repeat(f[-1:], spec.window - len(f), axis=0)])
+        out.append(f[None])
     return np.stack(out)
 
 
@@ -121,10 +123,11 @@ def frame_lnes(rec: Recording, t_end_us: int, spec: BundleSpec) -> np.ndarray:
                      for ev in (rec.left, rec.right)])
 
 
-def classify(classifier: ort.InferenceSession, keypoints: np.ndarray, spec: BundleSpec) -> tuple[np.ndarray, np.ndarray]:
-    """(F, 2, 42, 2) px refined keypoints -> the (38,) logits averaged over the sequence's
-    windows, and those (N, 1, T, 168) windows."""
-    win = windows(keypoints, spec.window, spec.stride)
+def classify(classifier: ort.InferenceSession, keypoints: np.ndarray, confidence: np.ndarray,
+             spec: BundleSpec) -> tuple[np.ndarray, np.ndarray]:
+    """(F, 2, 42, 2) px refined keypoints and (F, 2, 42) backbone confidence -> the (38,)
+    logits averaged over the sequence's windows, and those (N, 1, T, 188) windows."""
+    win = windows(keypoints, confidence, spec)
     logits = np.stack([classifier.run(["logits"], {"window": w})[0][0] for w in win])
     return logits.mean(0), win
 
@@ -135,6 +138,7 @@ class SequenceRun:
 
     joints_3d: np.ndarray             # (F, 42, 3) mm
     keypoints_2d_refined: np.ndarray  # (F, 2, 42, 2) px, model resolution
+    confidence: np.ndarray            # (F, 2, 42) backbone 2D confidence
     logits: np.ndarray                # (38,) mean over windows
     feeds: dict                       # graph -> list of input dicts (kept when asked)
 
@@ -145,7 +149,7 @@ def run_sequence(sessions: dict, rec: Recording, spec: BundleSpec, keep_feeds: b
     buffer = np.zeros(spec.gate_shapes["gate_buffer"], np.float32)
     mask = np.zeros(spec.gate_shapes["gate_mask"], np.float32)
     feeds = {"backbone": [], "refiner": [], "classifier": []}
-    joints, refined = [], []
+    joints, refined, confidence = [], [], []
     t_ends = rec.t_us if max_frames is None else rec.t_us[:max_frames]
     for t in t_ends:
         bb_in = {"lnes": frame_lnes(rec, int(t), spec), "gate_buffer": buffer, "gate_mask": mask}
@@ -156,11 +160,12 @@ def run_sequence(sessions: dict, rec: Recording, spec: BundleSpec, keep_feeds: b
         j3d, kp = sessions["refiner"].run(["joints_3d", "keypoints_2d_refined"], ref_in)
         joints.append(j3d[0])
         refined.append(kp[0])
+        confidence.append(out["confidence"])
         if keep_feeds:
             feeds["backbone"].append(bb_in)
             feeds["refiner"].append(ref_in)
-    refined = np.stack(refined)
-    logits, win = classify(sessions["classifier"], refined, spec)
+    refined, confidence = np.stack(refined), np.stack(confidence)
+    logits, win = classify(sessions["classifier"], refined, confidence, spec)
     if keep_feeds:
         feeds["classifier"] = [{"window": w} for w in win]
-    return SequenceRun(np.stack(joints), refined, logits, feeds)
+    return SequenceRun(np.stack(joints), refined, confidence, logits, feeds)

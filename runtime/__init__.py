@@ -2,7 +2,7 @@
 from .bundle import Bundle, BundleError, open_bundle
 from .config import ConfigError, RuntimeConfig, load_config
 from .conformance import ConformanceError, ConformanceRow, format_rows, run_conformance
-from .gestures import GestureEvent, Hysteresis, normalize_keypoints
+from .gestures import GestureEvent, Hysteresis
 from .pipeline import KEYFRAME, REFINE, TIERS, TRACK, FrameResult, Pipeline
 from .replay import ReplayRow, format_replay, replay_recording
 from .runner import run_stream
@@ -11,7 +11,7 @@ from .sources import ArraySource, FileSource, Source, StereoWindow
 
 __all__ = ["ConformanceError", "ConformanceRow", "format_rows", "run_conformance",
            "Bundle", "BundleError", "open_bundle", "ConfigError", "RuntimeConfig", "load_config",
-           "GestureEvent", "Hysteresis", "normalize_keypoints", "TRACK", "KEYFRAME", "REFINE", "TIERS",
+           "GestureEvent", "Hysteresis", "TRACK", "KEYFRAME", "REFINE", "TIERS",
            "FrameResult", "Pipeline", "ReplayRow", "format_replay", "replay_recording", "run_stream",
            "Sink", "SinkSet", "JsonlSink", "CsvSink", "CanSink", "make_sink", "frame_record",
            "Source", "FileSource", "ArraySource", "StereoWindow"]

@@ -1,7 +1,7 @@
 """Gesture recognition on the device: the classifier graph over the last T frames every S
 frames, with hysteresis so gesture events do not flicker.
 
-The classifier's input is `hands.normalize_keypoints` (the model's normalisation, numpy).
+The classifier's input is `hands.frame_features` (the model's frame vectors, numpy).
 """
 from __future__ import annotations
 
@@ -10,7 +10,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from hands import normalize_keypoints
+from hands import frame_features
 
 
 def softmax(logits: np.ndarray) -> np.ndarray:
@@ -60,11 +60,13 @@ class Hysteresis:
 
 
 class GestureRunner:
-    """Keeps the 2D keypoints of recent frames; every `every` frames samples `window`
-    of them at `sample_hz` back from now and runs the classifier session."""
+    """Keeps the frame features of recent frames; every `every` frames samples `window`
+    of them at `sample_hz` back from now and runs the classifier session. Keypoints are px
+    in the model's `image_size` (width, height)."""
 
-    def __init__(self, session, cfg: dict, max_frames: int):
+    def __init__(self, session, cfg: dict, max_frames: int, image_size: tuple[int, int]):
         # A graph built for shorter windows (the tiny config) caps T at its max_frames.
+        self.image_size = image_size
         self.session, self.cfg = session, {**cfg, "window": min(int(cfg["window"]), int(max_frames))}
         self.step_us = 1e6 / self.cfg["sample_hz"]
         self.history: deque = deque()
@@ -80,9 +82,10 @@ class GestureRunner:
         idx = np.clip(np.searchsorted(times, want - self.step_us / 2), 0, len(times) - 1)
         return np.stack([self.history[i][1] for i in idx])
 
-    def update(self, t_us: int, keypoints_2d: np.ndarray) -> tuple[np.ndarray | None, list[GestureEvent]]:
-        """Add a frame's (2, 42, 2) px; returns (probabilities or None, events)."""
-        self.history.append((int(t_us), np.asarray(keypoints_2d, np.float32)))
+    def update(self, t_us: int, keypoints_2d: np.ndarray, confidence: np.ndarray
+               ) -> tuple[np.ndarray | None, list[GestureEvent]]:
+        """Add a frame's (2, 42, 2) px and (2, 42) confidence; returns (probabilities or None, events)."""
+        self.history.append((int(t_us), frame_features(keypoints_2d, confidence, *self.image_size)))
         horizon = self.step_us * (self.cfg["window"] + 1)
         while self.history and self.history[0][0] < t_us - horizon:
             self.history.popleft()
@@ -92,7 +95,7 @@ class GestureRunner:
         window = self._window(int(t_us))
         if window is None:
             return None, []
-        logits = self.session.run(None, {"window": normalize_keypoints(window)[None]})[0][0]
+        logits = self.session.run(None, {"window": window[None]})[0][0]
         self.logits.append(logits)
         probs = softmax(logits.astype(np.float64))
         return probs, self.hysteresis.update(int(t_us), probs)

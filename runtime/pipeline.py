@@ -159,7 +159,8 @@ class Pipeline:
         self.gate_buffer = np.zeros(gb, np.float32)
         self.gate_mask = np.zeros(gm, np.float32)
         self.tracker = KeypointTracker(cfg.tracker)
-        self.gestures = GestureRunner(bundle.sessions["classifier"], cfg.classifier, bundle.classifier_max_frames)
+        self.gestures = GestureRunner(bundle.sessions["classifier"], cfg.classifier, bundle.classifier_max_frames,
+                                      (self.w, self.h))
         self.sched = cfg.scheduler
         self.counts = dict.fromkeys(TIERS, 0)
         self.degraded_frames = 0
@@ -341,7 +342,7 @@ class Pipeline:
             conf = conf * np.array(live, np.float64)[:, None]
         probs, gest = (None, [])
         if np.isfinite(uv).all():
-            probs, gest = self.gestures.update(t, uv)
+            probs, gest = self.gestures.update(t, uv, conf)
         latency = (time.perf_counter() - start) * 1e3
         return FrameResult(t, pose, uv, conf, tier, latency, degraded, live, tuple(window.dropped), speed,
                            gest, probs, model_out)

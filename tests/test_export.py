@@ -16,6 +16,7 @@ from export.graphs import export_graph, graph_specs
 from export.parity import ParityError, compare, onnx_session, parity_inputs, run_onnx, run_torch
 from export.verify import BundleError, verify_bundle
 from model import create_model
+from model.classifier import FRAME_FEATURES
 from model.geometry import example_rig
 from runtime.conformance import run_conformance
 
@@ -88,7 +89,7 @@ def test_classifier_window_length_is_dynamic(exported, tiny):
     folder, _, _ = exported
     session = onnx_session(folder / "classifier.onnx")
     for frames in (4, 16, tiny.cfg.classifier.max_frames):
-        window = np.random.default_rng(frames).normal(size=(1, frames, 168)).astype(np.float32)
+        window = np.random.default_rng(frames).normal(size=(1, frames, FRAME_FEATURES)).astype(np.float32)
         with torch.no_grad():
             want = tiny.classifier(torch.from_numpy(window)).numpy()
         np.testing.assert_allclose(session.run(None, {"window": window})[0], want, atol=1e-4)

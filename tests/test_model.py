@@ -12,7 +12,7 @@ import torch
 from model import ConfigError, config_from_dict, create_model, load_config
 from model.bench import forward_backward, stereo_batch
 from model.blocks import AxialSSM, BlazeBlock, DiagonalSSMKernel
-from model.classifier import normalize_keypoints
+from model.classifier import FRAME_FEATURES, frame_features, normalize_keypoints
 from model.complexity import PAPER, complexity_report, count_parameters
 from model.geometry import project_stereo
 from model.keypoint_bev import sample_views
@@ -31,7 +31,7 @@ def test_output_shapes(tiny):
     tiny.eval()
     with torch.no_grad():
         out = tiny(*stereo_batch(cfg, batch=3))
-        logits = tiny.classify(torch.randn(3, 5, 2, 42, 2) * 20 + 40)
+        logits = tiny.classify(torch.randn(3, 5, 2, 42, 2) * 20 + 40, torch.rand(3, 5, 2, 42))
     expected = {
         "heatmaps": (3, 2, 42, h // 4, w // 4),
         "mask_logits": (3, 2, 1, h // 4, w // 4),
@@ -227,11 +227,39 @@ def test_normalize_keypoints_is_wrist_centred_and_palm_scaled():
         normalize_keypoints(torch.zeros(2, 21, 2))
 
 
+def test_frame_features_place_the_hands():
+    """Hand placement values worked out by hand; the numpy copy the runtime uses agrees."""
+    import hands
+
+    rng = np.random.default_rng(0)
+    kp = rng.uniform(0, 300, (2, 42, 2)).astype(np.float32)
+    kp[:, 0], kp[:, 9] = (100, 50), (100, 40)    # left: wrist, middle MCP -> palm 10 px
+    kp[:, 21], kp[:, 30] = (200, 50), (200, 30)  # right: palm 20 px
+    conf = rng.uniform(0, 1, (2, 42)).astype(np.float32)
+    f = frame_features(torch.from_numpy(kp), torch.from_numpy(conf), 320, 180).numpy()
+    assert f.shape == (FRAME_FEATURES,) == (188,)
+    np.testing.assert_allclose(f[:168], normalize_keypoints(torch.from_numpy(kp)).numpy())
+    wrists = [(100 - 160) / 320, (50 - 90) / 320, (200 - 160) / 320, (50 - 90) / 320]
+    np.testing.assert_allclose(f[168:176], wrists * 2, atol=1e-6)
+    np.testing.assert_allclose(f[176:180], [100 / 15 / 5, 0.0] * 2, atol=1e-5)
+    np.testing.assert_allclose(f[180:184], np.log([10 / 320 + 1e-4, 20 / 320 + 1e-4] * 2), atol=1e-5)
+    np.testing.assert_allclose(f[184:188], conf.reshape(2, 2, 21).mean(-1).ravel(), atol=1e-6)
+    batch = rng.uniform(0, 300, (5, 3, 2, 42, 2)).astype(np.float32)
+    bconf = rng.uniform(0, 1, (5, 3, 2, 42)).astype(np.float32)
+    np.testing.assert_allclose(hands.frame_features(batch, bconf, 320, 180),
+                               frame_features(torch.from_numpy(batch), torch.from_numpy(bconf), 320, 180).numpy(),
+                               rtol=1e-5, atol=1e-5)
+    with pytest.raises(ValueError, match="confidence"):
+        frame_features(torch.from_numpy(kp), torch.from_numpy(conf[:, :21]), 320, 180)
+    with pytest.raises(ValueError, match="confidence"):
+        hands.frame_features(kp, conf[None], 320, 180)
+
+
 def test_classifier_rejects_a_wrong_frame_vector(tiny):
-    with pytest.raises(ValueError, match="168"):
+    with pytest.raises(ValueError, match=str(FRAME_FEATURES)):
         tiny.classifier(torch.zeros(1, 4, 84))
     with pytest.raises(ValueError, match="max_frames"):
-        tiny.classifier(torch.zeros(1, tiny.cfg.classifier.max_frames + 1, 168))
+        tiny.classifier(torch.zeros(1, tiny.cfg.classifier.max_frames + 1, FRAME_FEATURES))
 
 
 def test_forward_rejects_wrong_input_size(tiny):
@@ -285,8 +313,8 @@ def test_complexity_counts_a_known_layer():
     model = create_model("tiny", seed=0)
     report = complexity_report(model, frames=4)
     c = model.cfg.classifier
-    # Embedding alone is T * 168 * D MACs; the whole classifier must count at least that.
-    assert report["modules"]["classifier"]["macs"] >= 4 * 168 * c.dim
+    # Embedding alone is T * 188 * D MACs; the whole classifier must count at least that.
+    assert report["modules"]["classifier"]["macs"] >= 4 * FRAME_FEATURES * c.dim
     assert report["modules"]["classifier"]["params"] == count_parameters(model.classifier)
 
 

@@ -12,7 +12,7 @@ import torch
 from model.checkpoint import read_checkpoint
 from model.data import StereoFrames
 from model.evaluate import metrics
-from model.train import StageConfig, StageLoss, Trainer, _stack, load_train_config, trainable
+from model.train import STAGES, StageConfig, StageLoss, Trainer, _stack, load_train_config, trainable
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -61,8 +61,14 @@ def test_all_stages_and_evaluation_cli(tiny_dataset, tmp_path):
                             "--out", str(out), "--export", str(out / "final.pt")],
                            cwd=ROOT, capture_output=True, text=True)
     assert train.returncode == 0, train.stderr[-3000:]
-    for stage in ("pose_2d", "bev", "classifier", "joint"):
+    for stage in STAGES:
         assert read_checkpoint(out / f"{stage}.pt")["stage"] == stage
+    # refit trains on keypoints of the jointly fine-tuned model, not on the classifier stage's
+    bev, joint = np.load(out / "keypoints_bev.npz"), np.load(out / "keypoints_joint.npz")
+    assert sorted(bev.files) == sorted(joint.files) and "conf0" in bev.files
+    assert not np.array_equal(bev["kp0"], joint["kp0"])
+    final, refit = read_checkpoint(out / "final.pt"), read_checkpoint(out / "refit.pt")
+    assert all(torch.equal(final["model"][k], refit["model"][k]) for k in refit["model"])
     assert read_checkpoint(out / "final.pt")["optimizer"] is None
     evaluate = subprocess.run([sys.executable, "-m", "model", "evaluate", "--checkpoint", str(out / "final.pt"),
                                "--data", str(tiny_dataset), "--json", str(tmp_path / "r.json"),
@@ -141,3 +147,32 @@ def test_loader_items_match_the_labels(tiny_dataset):
     from model.data import Augment
     swapped = StereoFrames(tiny_dataset, names[:1], cfg, augment=Augment(polarity_swap=1.0), caches=frames.sequences)
     assert torch.equal(swapped[(3, 0)]["lnes"], item["lnes"].flip(1))
+
+
+def test_keypoint_clips_pair_keypoints_with_their_confidence():
+    from model.data import KeypointClips
+
+    kp = [np.arange(10 * 2 * 42 * 2, dtype=np.float32).reshape(10, 2, 42, 2), np.ones((3, 2, 42, 2), np.float32)]
+    conf = [np.linspace(0, 1, 10 * 2 * 42, dtype=np.float32).reshape(10, 2, 42), np.full((3, 2, 42), 0.5, np.float32)]
+    clips = KeypointClips(kp, conf, [4, 7], frames=4, stride=3)
+    assert len(clips) == 3 + 1  # starts 0, 3, 6 of the first; one padded window of the second
+    k, c, label = clips[1]
+    assert torch.equal(k, torch.from_numpy(kp[0][3:7])) and torch.equal(c, torch.from_numpy(conf[0][3:7]))
+    k, c, label = clips[3]
+    assert label.item() == 7 and k.shape == (4, 2, 42, 2) and torch.equal(c[3], c[2])  # last frame repeated
+    with pytest.raises(ValueError, match="sequence 1: confidence"):
+        KeypointClips(kp, [conf[0], conf[1][:, :, :21]], [4, 7], frames=4, stride=3)
+
+
+def test_keypoint_cache_key_follows_the_pose_weights_only():
+    from model import create_model
+    from model.train import pose_weights_hash
+
+    model = create_model("tiny", seed=0)
+    before = pose_weights_hash(model)
+    with torch.no_grad():
+        model.classifier.head[0].weight.add_(1.0)
+    assert pose_weights_hash(model) == before  # the classifier does not change cached keypoints
+    with torch.no_grad():
+        next(model.backbone.parameters()).add_(1e-3)
+    assert pose_weights_hash(model) != before

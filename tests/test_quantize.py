@@ -9,7 +9,7 @@ import onnx
 import pytest
 from onnx import TensorProto, helper, numpy_helper
 
-from quantize import CalibrationDataError, Gate, Options, normalize_keypoints, quantize_bundle
+from quantize import CalibrationDataError, Gate, Options, quantize_bundle
 from quantize.calib import FeedReader
 from quantize.diagnose import blame
 from runtime.conformance import run_conformance
@@ -134,15 +134,6 @@ def test_calibration_with_no_samples_fails_clearly(tiny_bundle, tiny_dataset, tm
     with pytest.raises(CalibrationDataError, match="calibration of backbone: no samples"):
         FeedReader("backbone", [], ["lnes"])
     assert (b / "manifest.json").read_bytes() == before
-
-
-def test_normalize_keypoints_matches_the_model():
-    import torch
-
-    from model.classifier import normalize_keypoints as reference
-
-    kp = np.random.default_rng(0).normal(50, 20, (3, 5, 2, 42, 2)).astype(np.float32)
-    np.testing.assert_allclose(normalize_keypoints(kp), reference(torch.from_numpy(kp)).numpy(), rtol=1e-5, atol=1e-5)
 
 
 def _chain(path, w2):

@@ -10,7 +10,7 @@ import pytest
 
 import events
 from runtime import (ArraySource, ConfigError, FileSource, Hysteresis, Pipeline, SinkSet, load_config,
-                     make_sink, normalize_keypoints, open_bundle, replay_recording, run_stream)
+                     make_sink, open_bundle, replay_recording, run_stream)
 from runtime.can_codec import DBC_PATH, dbc_text
 from runtime.sinks import CanSink, JsonlSink
 
@@ -124,14 +124,6 @@ def test_config_errors_name_the_key(tmp_path):
     with pytest.raises(ConfigError, match="classifier.exit"):
         load_config(classifier={"enter": 0.3, "exit": 0.5})
     assert load_config(rate_hz=30).frame_us == pytest.approx(33333.33, abs=0.01)
-
-
-def test_normalize_matches_model():
-    torch = pytest.importorskip("torch")
-    from model.classifier import normalize_keypoints as ref
-
-    kp = np.random.default_rng(0).uniform(0, 300, (5, 2, 42, 2)).astype(np.float32)
-    np.testing.assert_allclose(normalize_keypoints(kp), ref(torch.from_numpy(kp)).numpy(), rtol=1e-5, atol=1e-5)
 
 
 def test_hysteresis_does_not_flicker():
