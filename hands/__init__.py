@@ -24,10 +24,8 @@ from .metrics import (
     top1_accuracy,
 )
 from .skeleton import (
-    normalize_keypoints,
-    frame_features,
-    FRAME_FEATURES,
     BONES,
+    FRAME_FEATURES,
     FINGERS,
     HAND_BONES,
     JOINT_NAMES,
@@ -38,16 +36,16 @@ from .skeleton import (
     PARENTS,
     WRIST,
     bone_lengths,
+    frame_features,
     hand_joints,
     hand_slice,
+    normalize_keypoints,
 )
 
 __all__ = [
+    "BONES", "FINGERS", "FRAME_FEATURES", "HAND_BONES", "JOINT_NAMES", "JOINTS_PER_HAND", "MIDDLE_MCP",
+    "NUM_HANDS", "NUM_JOINTS", "PARENTS", "WRIST", "bone_lengths", "frame_features", "hand_joints", "hand_slice",
     "normalize_keypoints",
-    "frame_features",
-    "FRAME_FEATURES",
-    "BONES", "FINGERS", "HAND_BONES", "JOINT_NAMES", "JOINTS_PER_HAND", "MIDDLE_MCP",
-    "NUM_HANDS", "NUM_JOINTS", "PARENTS", "WRIST", "bone_lengths", "hand_joints", "hand_slice",
     "GESTURES", "GROUPS", "NUM_GESTURES", "Gesture", "gesture_by_name", "gestures_in_group",
     "group_of",
     "confusion_matrix", "error_2d", "mpjpe", "pa_mpjpe", "pck_auc", "pck_curve",
