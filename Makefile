@@ -57,8 +57,8 @@ data: setup
 $(DATA)/dataset.json:
 	$(MAKE) data
 
-# The demo model (config small) in four resumable stages; the weights-only final
-# checkpoint lands in $(DEMO_CHECKPOINT). About 35 minutes on 2 cores.
+# The demo model (config small) in five resumable stages; the weights-only final
+# checkpoint lands in $(DEMO_CHECKPOINT). About 40 minutes on 2 cores.
 train: setup $(DATA)/dataset.json
 	$(PY) -m model train --config demo --data $(DATA) --out $(TRAIN_OUT) --export $(DEMO_CHECKPOINT)
 

@@ -7,8 +7,8 @@ cost about 10 points of Top-1.
 
 Each stage writes `<out>/<stage>.pt` every `save_every` steps and at its end, and resumes
 from it: the batch order and the augmentation of every step are functions of the seed
-and the step number, and the RNG state is checkpointed, so a resumed run takes the same
-steps a straight run would. Under `torchrun` (WORLD_SIZE > 1) each process takes its
+and the step number, each stage seeds torch's RNG at its start and the RNG state is
+checkpointed, so a resumed run takes the same steps a straight run would. Under `torchrun` (WORLD_SIZE > 1) each process takes its
 share of every batch and gradients are averaged by DistributedDataParallel (gloo on CPU).
 """
 from __future__ import annotations
@@ -283,6 +283,9 @@ class Trainer:
         optimizer = torch.optim.AdamW(params, lr=scfg.lr, weight_decay=scfg.weight_decay)
         scheduler = torch.optim.lr_scheduler.StepLR(optimizer, step_size=scfg.decay_every or 10**9, gamma=scfg.decay)
         step = 0
+        # Each stage starts from its own seed, so its dropout draws do not depend on whether the
+        # stages before it ran in this process or were loaded complete from their checkpoints.
+        torch.manual_seed(self.tcfg.seed * 1000 + STAGES.index(stage))
         if state is not None:
             optimizer.load_state_dict(state["optimizer"])
             scheduler.load_state_dict(state["scheduler"])

@@ -176,3 +176,26 @@ def test_keypoint_cache_key_follows_the_pose_weights_only():
     with torch.no_grad():
         next(model.backbone.parameters()).add_(1e-3)
     assert pose_weights_hash(model) != before
+
+
+def test_a_stage_trains_the_same_after_earlier_stages_ran_or_were_loaded(tiny_dataset, tmp_path):
+    """Dropout draws must not depend on what this process did before the stage started."""
+    import shutil
+
+    import yaml
+
+    model_cfg = yaml.safe_load((ROOT / "model" / "configs" / "tiny.yaml").read_text())
+    model_cfg["classifier"]["dropout"] = 0.3  # tiny's 0.0 would draw nothing
+    (tmp_path / "tiny_dropout.yaml").write_text(yaml.safe_dump(model_cfg))
+    cfg = dataclasses.replace(tiny_config(), model=str(tmp_path / "tiny_dropout.yaml"))
+    straight = Trainer(cfg, tiny_dataset, tmp_path / "a")
+    straight.run_stage("pose_2d", None)
+    straight.run_stage("bev", tmp_path / "a" / "pose_2d.pt")
+    shutil.copytree(tmp_path / "a", tmp_path / "b")
+    straight.run_stage("classifier", tmp_path / "a" / "bev.pt")
+    torch.manual_seed(12345)  # a process that did something else first
+    loaded = Trainer(cfg, tiny_dataset, tmp_path / "b")
+    loaded.run_stage("classifier", tmp_path / "b" / "bev.pt")
+    a, b = read_checkpoint(tmp_path / "a" / "classifier.pt"), read_checkpoint(tmp_path / "b" / "classifier.pt")
+    for k in a["model"]:
+        assert torch.equal(a["model"][k], b["model"][k]), k

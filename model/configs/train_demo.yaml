@@ -1,10 +1,11 @@
 # The demo model: config `small` on the default synthetic dataset (`make data`), on a
-# 2-core CPU in about 30 minutes. Steps replace the paper's epochs (a CPU budget); the
+# 2-core CPU in about 40 minutes. Steps replace the paper's epochs (a CPU budget); the
 # losses, loss weights, Adam, the joint stage's step decay and gradient clipping 5.0
 # are the paper's. Two departures, both for the budget: learning rates of the
 # from-scratch stages are raised, and a soft-argmax keypoint term (coord_2d) joins the
 # heatmap loss - without it the 2D stage was still at a 37 px median error after 2,750
-# steps; with it, 18 px after 600.
+# steps; with it, 18 px after 600. The gesture classifier departs further: AdamW with weight
+# decay and label smoothing on its cached-clip stages, and the `refit` stage (model/train.py).
 model: small
 split: heter
 batch_size: 8
