@@ -13,14 +13,10 @@ from __future__ import annotations
 import torch
 from torch import nn
 
+from hands.skeleton import FRAME_FEATURES, JOINTS_PER_HAND, MIDDLE_MCP, WRIST
+
 from .blocks import EncoderLayer
 from .config import ClassifierConfig
-
-JOINTS_PER_HAND = 21
-WRIST, MIDDLE_MCP = 0, 9
-PAPER_FEATURES = 2 * 2 * 2 * JOINTS_PER_HAND  # views x hands x 21 joints x (u, v) = 168
-# + wrist (u, v) and log palm and confidence per view and hand, + wrist-to-wrist (u, v) per view
-FRAME_FEATURES = PAPER_FEATURES + 2 * 2 * 2 + 2 * 2 + 2 * 2 + 2 * 2  # = 188
 
 
 def normalize_keypoints(keypoints: torch.Tensor, eps: float = 1e-5) -> torch.Tensor:

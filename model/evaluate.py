@@ -16,6 +16,7 @@ from pathlib import Path
 
 import numpy as np
 import torch
+from torch.utils.data import default_collate
 
 from hands import metrics as M
 from hands.gestures import GESTURES, GROUPS, NUM_GESTURES
@@ -67,7 +68,7 @@ def predict(checkpoint: str | Path, data_root: str | Path, split: str = "heter",
         rows["sequence"].append(np.full(len(seq.t_us), s))
         clips = KeypointClips([out["keypoints_2d_refined"]], [out["confidence"]], [seq.gesture], clip_frames,
                               clip_stride)
-        keypoints, confidence, _ = (torch.stack(x) for x in zip(*(clips[i] for i in range(len(clips)))))
+        keypoints, confidence, _ = default_collate([clips[i] for i in range(len(clips))])
         seq_logits.append(model.classify(keypoints, confidence).mean(0).numpy())
         seq_gesture.append(seq.gesture)
         seq_lighting.append(seq.lighting)

@@ -250,8 +250,11 @@ class Trainer:
         path = self.out / f"keypoints_{source}.npz"
         n = len(self.frames.sequences)
         weights = pose_weights_hash(self.model)
-        cached = np.load(path) if path.exists() else None
-        if cached is not None and str(cached.get("weights", "")) == weights:
+        cached = {}
+        if path.exists():
+            with np.load(path) as z:
+                cached = dict(z)
+        if str(cached.get("weights", "")) == weights:
             keypoints, confidence = [cached[f"kp{i}"] for i in range(n)], [cached[f"conf{i}"] for i in range(n)]
         else:
             sequences = [self.plain_frames.sequence_frames(s) for s in range(n)]
@@ -296,7 +299,11 @@ class Trainer:
         if self.world > 1:
             net = DistributedDataParallel(net)
         # Before model.train(): computing the cache puts the model in eval mode.
-        clips = self.cached_clips("joint" if stage == "refit" else "bev") if stage not in ("pose_2d", "bev") else None
+        clips = None
+        if stage in ("classifier", "joint"):
+            clips = self.cached_clips("bev")
+        elif stage == "refit":
+            clips = self.cached_clips("joint")
         self.model.train()
         if stage == "bev":
             self.model.backbone.eval()  # frozen: its BatchNorm statistics stay as pretrained
