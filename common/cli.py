@@ -1,0 +1,62 @@
+"""The one command-line helper behind every `python -m <stage> <verb>`.
+
+    parser, verbs = make_parser("python -m stage", __doc__)
+    p = add_verb(verbs, "info", _info, "what it does")
+    p.add_argument(...)
+    sys.exit(run_cli(parser, argv))
+
+A verb's function takes the parsed arguments and returns its exit code (None is 0).
+Exit codes: 0 done; 1 the command ran and its check failed (a FAIL verdict); 2 bad input
+or usage, printed as one line `error: ...` naming the file or option, no traceback;
+130 interrupted (Ctrl-C).
+"""
+from __future__ import annotations
+
+import argparse
+import sys
+
+EXIT_OK, EXIT_FAILED, EXIT_USAGE, EXIT_INTERRUPTED = 0, 1, 2, 130
+
+
+class UsageError(ValueError):
+    """A mistake of the user's (bad option, missing file, wrong format): one line, exit 2."""
+
+
+def make_parser(prog: str, doc: str | None) -> tuple[argparse.ArgumentParser, argparse._SubParsersAction]:
+    """The top-level parser (with --version) and the sub-parser group its verbs go in."""
+    from . import __version__
+
+    parser = argparse.ArgumentParser(prog=prog, description=doc, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--version", action="version", version=f"%(prog)s {__version__}")
+    return parser, parser.add_subparsers(dest="verb", required=True, metavar="VERB")
+
+
+def add_verb(verbs, name: str, run, help: str) -> argparse.ArgumentParser:
+    """A verb's sub-parser; `run(args) -> exit code` is called when it is chosen."""
+    p = verbs.add_parser(name, help=help, description=help)
+    p.set_defaults(run=run)
+    return p
+
+
+def one_line(err: BaseException) -> str:
+    """The error's message on one line (OSError gives the file it was about)."""
+    if isinstance(err, OSError) and err.filename is not None and err.strerror:
+        text = f"{err.filename}: {err.strerror}"
+    else:
+        text = str(err) or type(err).__name__
+    return " | ".join(line.strip() for line in text.splitlines() if line.strip())
+
+
+def run_cli(parser: argparse.ArgumentParser, argv=None, errors: tuple = (ValueError, OSError)) -> int:
+    """Parse, run the chosen verb, and turn ordinary mistakes (`errors`: ValueError, which
+    every project error derives from, and OSError) into `error: ...` and exit 2."""
+    args = parser.parse_args(argv)
+    try:
+        code = args.run(args)
+    except KeyboardInterrupt:
+        print("interrupted", file=sys.stderr)
+        return EXIT_INTERRUPTED
+    except errors as err:
+        print(f"error: {one_line(err)}", file=sys.stderr)
+        return EXIT_USAGE
+    return EXIT_OK if code is None else int(code)
