@@ -1,9 +1,9 @@
 """``python -m calibration <verb> ...``: convert, check, from-events.
 
-Each verb is one entry in :data:`COMMANDS` (a function adding its sub-parser and setting
-``func``, which returns the exit code). Exit codes: 0 success, 1 bad input (a
-CalibrationError or an unreadable event file; the message names the file and field),
-2 bad usage (argparse).
+Each verb is one entry in :data:`COMMANDS` (a function adding its sub-parser with
+:func:`common.cli.add_verb`). Exit codes: 0 success, 2 bad input or usage (a
+CalibrationError, an unreadable event file or a bad option; the message names the file
+and field), 130 interrupted.
 """
 
 from __future__ import annotations
@@ -12,6 +12,8 @@ import argparse
 import json
 import sys
 from pathlib import Path
+
+from common.cli import UsageError, add_verb, make_parser, run_cli
 
 from .errors import CalibrationError
 
@@ -27,28 +29,20 @@ def _out_format(path: str, explicit: str | None) -> str:
     return "kalibr"
 
 
-def _error(msg) -> int:
-    print(f"error: {msg}", file=sys.stderr)
-    return 1
-
-
 # --------------------------------------------------------------------------- convert
 
 def _convert(args) -> int:
     from .formats import load_rig, save_rig
 
-    try:
-        rig = load_rig(args.input, args.source_format)
-        written = save_rig(rig, args.output, _out_format(args.output, args.to))
-    except CalibrationError as e:
-        return _error(e)
+    rig = load_rig(args.input, args.source_format)
+    written = save_rig(rig, args.output, _out_format(args.output, args.to))
     for p in written:
         print(p)
     return 0
 
 
 def _register_convert(sub) -> None:
-    p = sub.add_parser("convert", help="convert a stereo calibration between formats")
+    p = add_verb(sub, "convert", _convert, "convert a stereo calibration between formats")
     p.add_argument("input", help="calibration file (format detected), ROS stem or folder")
     p.add_argument("output", help="file to write (ROS: <stem>_left/_right.yaml, or a folder)")
     p.add_argument("--to", choices=("kalibr", "opencv", "ros", "json"),
@@ -56,7 +50,6 @@ def _register_convert(sub) -> None:
     p.add_argument("--from", dest="source_format",
                    choices=("kalibr", "opencv", "ros", "json", "dsec"),
                    help="input format (default: detected)")
-    p.set_defaults(func=_convert)
 
 
 # --------------------------------------------------------------------------- check
@@ -65,19 +58,14 @@ def _check(args) -> int:
     from .formats import detect_format, load_file_rectification, load_rig
     from .summary import describe, format_description
 
-    try:
-        fmt = args.format or detect_format(args.file)
-        rig = load_rig(args.file, fmt)
-        file_rect = load_file_rectification(args.file, rig, fmt)
-        if args.events:
-            from events import read_events
+    fmt = args.format or detect_format(args.file)
+    rig = load_rig(args.file, fmt)
+    file_rect = load_file_rectification(args.file, rig, fmt)
+    if args.events:
+        from events import read_events
 
-            left, right = (read_events(p) for p in args.events)
-            rig.check_events(left, right, args.file)
-    except CalibrationError as e:
-        return _error(e)
-    except (OSError, ValueError) as e:
-        return _error(e)
+        left, right = (read_events(p) for p in args.events)
+        rig.check_events(left, right, args.file)
     d = describe(rig, file_rect)
     d["file"], d["format"] = str(args.file), fmt
     if args.json:
@@ -89,40 +77,32 @@ def _check(args) -> int:
 
 
 def _register_check(sub) -> None:
-    p = sub.add_parser("check", help="print intrinsics, field of view, baseline, rotation and "
-                                     "rectification residual of a calibration")
+    p = add_verb(sub, "check", _check, "print intrinsics, field of view, baseline, rotation and "
+                                       "rectification residual of a calibration")
     p.add_argument("file", help="calibration file (format detected)")
     p.add_argument("--format", choices=("kalibr", "opencv", "ros", "json", "dsec"))
     p.add_argument("--events", nargs=2, metavar=("LEFT", "RIGHT"),
                    help="event recordings whose sensor sizes must match the calibration")
     p.add_argument("--json", action="store_true", help="print JSON")
-    p.set_defaults(func=_check)
 
 
 # --------------------------------------------------------------------------- from-events
 
 def _from_events(args) -> int:
+    from common.atomic import atomic_write_text
     from events import read_events
 
-    from .formats import atomic_write_text, load_rig, save_rig
+    from .formats import load_rig, save_rig
     from .from_events import calibrate_from_events, parse_board
 
-    try:
-        board = parse_board(args.board)
-    except ValueError as e:
-        return _error(e)
+    board = parse_board(args.board)
     if args.square <= 0:
-        return _error(f"--square must be positive, got {args.square}")
+        raise UsageError(f"--square must be positive, got {args.square}")
     out_format = _out_format(args.out, args.format)
     if args.k3 and out_format == "kalibr":
-        return _error("--k3: Kalibr radtan holds k1 k2 p1 p2 only; write --format opencv or "
-                      "json to keep k3")
-    streams = []
-    for path in (args.left, args.right):
-        try:
-            streams.append(read_events(path))
-        except (OSError, ValueError) as e:
-            return _error(f"{path}: {e}")
+        raise UsageError("--k3: Kalibr radtan holds k1 k2 p1 p2 only; write --format opencv or "
+                         "json to keep k3")
+    streams = [read_events(path) for path in (args.left, args.right)]
     try:
         initial = load_rig(args.initial) if args.initial else None
         if initial is not None:
@@ -133,22 +113,19 @@ def _from_events(args) -> int:
             progress=not args.no_progress)
     except CalibrationError as e:
         if e.file is None:
-            e = e.located(f"{args.left} + {args.right}")
-        return _error(e)
-    try:
-        written = save_rig(rig, args.out, out_format)
-        if args.report:
-            atomic_write_text(args.report, json.dumps(report.to_dict(), indent=2) + "\n")
-    except CalibrationError as e:
-        return _error(e)
+            raise e.located(f"{args.left} + {args.right}") from None
+        raise
+    written = save_rig(rig, args.out, out_format)
+    if args.report:
+        atomic_write_text(args.report, json.dumps(report.to_dict(), indent=2) + "\n")
     print(report.format())
     print("wrote " + ", ".join(str(p) for p in written))
     return 0
 
 
 def _register_from_events(sub) -> None:
-    p = sub.add_parser("from-events", help="calibrate a stereo rig from two recordings of a "
-                                           "blinking checkerboard")
+    p = add_verb(sub, "from-events", _from_events, "calibrate a stereo rig from two recordings "
+                                                   "of a blinking checkerboard")
     p.add_argument("left", help="camera-0 event file (any format events.read_events reads)")
     p.add_argument("right", help="camera-1 event file")
     p.add_argument("--board", required=True, help="inner corners, columns x rows, e.g. 9x6")
@@ -164,7 +141,6 @@ def _register_from_events(sub) -> None:
     p.add_argument("--initial", help="calibration whose intrinsics seed the solver")
     p.add_argument("--report", help="also write the report as JSON here")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
-    p.set_defaults(func=_from_events)
 
 
 COMMANDS = {"convert": _register_convert, "check": _register_check,
@@ -172,17 +148,14 @@ COMMANDS = {"convert": _register_convert, "check": _register_check,
 
 
 def build_parser() -> argparse.ArgumentParser:
-    parser = argparse.ArgumentParser(prog="python -m calibration",
-                                     description="Stereo calibration tools (numpy + OpenCV).")
-    sub = parser.add_subparsers(dest="verb", required=True)
+    parser, sub = make_parser("python -m calibration", "Stereo calibration tools (numpy + OpenCV).")
     for register in COMMANDS.values():
         register(sub)
     return parser
 
 
 def main(argv=None) -> int:
-    args = build_parser().parse_args(argv)
-    return args.func(args)
+    return run_cli(build_parser(), argv)
 
 
 if __name__ == "__main__":

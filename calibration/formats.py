@@ -35,8 +35,8 @@ ROS paths: ``save_rig(rig, "dir/rig.yaml", "ros")`` writes ``dir/rig_left.yaml``
 ``left.yaml`` and ``right.yaml`` inside it. ``load_rig`` accepts either file of a pair,
 the stem path (``dir/rig.yaml``) or the folder.
 
-Every file is written atomically (temporary file in the same folder, then
-``os.replace``); a ROS pair is two such writes. Every error is a
+Every file is written atomically (:mod:`common.atomic`: temporary file in the same folder,
+then ``os.replace``; a missing folder is created); a ROS pair is two such writes. Every error is a
 :class:`CalibrationError` naming the file and the field.
 """
 
@@ -44,12 +44,13 @@ from __future__ import annotations
 
 import json
 import os
-import tempfile
 import warnings
 from pathlib import Path
 
 import numpy as np
 import yaml
+
+from common.atomic import atomic_write_text  # also re-exported: older callers import it from here
 
 from .camera import Camera
 from .errors import (CalibrationError, as_matrix, as_resolution, as_rotation, check_focal)
@@ -68,37 +69,6 @@ _ROS_MODELS = {"plumb_bob": "radtan", "rational_polynomial": "radtan", "radtan":
                "equidistant": "equidistant", "fisheye": "equidistant"}
 _OPENCV_MODELS = {"radtan": "radtan", "plumb_bob": "radtan", "pinhole": "radtan",
                   "equidistant": "equidistant", "fisheye": "equidistant"}
-
-
-# --------------------------------------------------------------------------- atomic writes
-
-def _umask() -> int:
-    mask = os.umask(0)
-    os.umask(mask)
-    return mask
-
-
-def atomic_write_text(path, text: str) -> Path:
-    """Write ``text`` to ``path`` via a temporary file in the same folder and ``os.replace``.
-
-    A crash or error leaves either the old file or the new one, never a partial file.
-    """
-    path = Path(path)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8", newline="\n") as f:
-            f.write(text)
-            f.flush()
-            os.fsync(f.fileno())
-        os.chmod(tmp, 0o666 & ~_umask())  # mkstemp makes 0600; give it a normal file's mode
-        os.replace(tmp, path)
-    except BaseException:
-        try:
-            os.unlink(tmp)
-        except FileNotFoundError:
-            pass
-        raise
-    return path
 
 
 # --------------------------------------------------------------------------- helpers

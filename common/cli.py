@@ -22,12 +22,17 @@ class UsageError(ValueError):
     """A mistake of the user's (bad option, missing file, wrong format): one line, exit 2."""
 
 
-def make_parser(prog: str, doc: str | None) -> tuple[argparse.ArgumentParser, argparse._SubParsersAction]:
-    """The top-level parser (with --version) and the sub-parser group its verbs go in."""
+def make_parser(prog: str, doc: str | None, *, verbs: bool = True):
+    """The top-level parser (with --version) and the sub-parser group its verbs go in.
+
+    A command without verbs (``verbs=False``, e.g. ``python -m demo``) gets ``(parser, None)``
+    and sets its function with ``parser.set_defaults(run=...)``."""
     from . import __version__
 
     parser = argparse.ArgumentParser(prog=prog, description=doc, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--version", action="version", version=f"%(prog)s {__version__}")
+    if not verbs:
+        return parser, None
     return parser, parser.add_subparsers(dest="verb", required=True, metavar="VERB")
 
 

@@ -7,7 +7,6 @@ CAN) -> evaluate -> one profile per device -> report.
 """
 from __future__ import annotations
 
-import argparse
 import json
 import os
 import platform
@@ -19,9 +18,12 @@ from pathlib import Path
 import numpy as np
 
 import events
+from bundle import read_manifest
+from common.atomic import atomic_write_text
+from common.cli import EXIT_FAILED, make_parser, run_cli
 
 from .report import budget_figure, device_rows, read_jsonl, skeleton_figure, timeline_figure, variant_rows
-from .steps import Plan, StepError, build_plan, profile_steps, run_step
+from .steps import Plan, StepError, bench_step, build_plan, profile_steps, run_step
 
 
 def device_names() -> list[str]:
@@ -37,19 +39,33 @@ def duty_cycle(summary: dict) -> tuple[float, float]:
 
 
 def chosen_precision(manifest: dict) -> tuple[str, str | None]:
-    """(precision, variant) to show op-type latency for: the quantize stage's CPU choice, else
-    the first variant that passed the gate, else FP32."""
-    variants = manifest.get("variants") or {}
-    choice = (manifest.get("quantization") or {}).get("cpu_choice")
-    name = choice if choice in variants else next(iter(variants), None)
-    if name is None:
-        return "fp32", None
-    return ("int8" if name.startswith("int8") else "fp16" if name.startswith("fp16") else "fp32"), name
+    """(precision, variant) to profile and run beside FP32: the quantize stage's NPU choice,
+    else its CPU choice, else the first other variant that passed the gate; (fp32, None)
+    when there is none."""
+    others = [n for n in manifest["variants"] if n != "fp32"]
+    choice = manifest["choice"]
+    name = next((n for n in (choice.get("npu"), choice.get("cpu")) if n in others), others[0] if others else None)
+    return (manifest["variants"][name]["precision"], name) if name else ("fp32", None)
 
 
-def write_report(plan: Plan, steps: list, started: float, manifest: dict, summary: dict) -> Path:
+def bench_rows(bench: dict | None) -> list[str]:
+    """Markdown rows: FP32 and the variant side by side, from `runtime bench`'s JSON."""
+    if not bench:
+        return ["No variant passed the gate: the runtime ran FP32 only."]
+    rows = ["| variant | mode | MPJPE mm | Top-1 % | frames/s |", "|---|---|---|---|---|"]
+    for rate, r in bench["rates"].items():
+        for v, vr in r["variants"].items():
+            for mode in ("full", "keyframe"):
+                m = vr[mode]
+                rows.append(f"| {v} | {mode} @ {rate} Hz | {m['mpjpe_mm']:.2f} | {100 * m['top1']:.1f} | {m['fps']:.1f} |")
+    return [f"`runtime bench` on {bench['sequences']} HETER test sequences, the variants interleaved:", "", *rows]
+
+
+def write_report(plan: Plan, steps: list, started: float, manifest: dict, summary: dict,
+                 bench: dict | None = None) -> Path:
     """Write <out>/report.md (and its figures) from the steps' outputs; `manifest` is the
-    bundle's manifest.json after quantize, `summary` the runtime step's JSON summary."""
+    bundle's manifest.json after quantize, `summary` the runtime step's JSON summary, `bench`
+    the FP32-beside-variant bench's JSON (None without a variant)."""
     out = plan.out
     fig = out / "figures"
     records = read_jsonl(out / "poses.jsonl")
@@ -58,7 +74,8 @@ def write_report(plan: Plan, steps: list, started: float, manifest: dict, summar
         labels = {k: z[k] for k in ("t_us", "joints_3d", "joints_2d")}
     left, right = (events.read_events(rec / f"{v}.raw") for v in ("left", "right"))
     timeline_figure(records, labels, fig / "keyframe_timeline.png")
-    skeleton_figure(records, labels, left, right, fig / "skeletons.png")
+    skeleton_figure(records, labels, left, right, fig / "skeletons.png",
+                    dt_us=int(manifest["input"]["lnes"]["dt_us"]))
     reports = {p.stem: json.loads(p.read_text()) for p in sorted((out / "profiles").glob("*.json"))}
     budget_figure(reports, fig / "device_budgets.png")
     conformance = json.loads((out / "conformance.json").read_text())
@@ -94,6 +111,7 @@ def write_report(plan: Plan, steps: list, started: float, manifest: dict, summar
         f"{summary['sink_errors']}. Outputs: `poses.jsonl` and virtual CAN (`runtime/egoev_hands.dbc`).", "",
         "![keyframe timeline](figures/keyframe_timeline.png)", "",
         "![skeletons](figures/skeletons.png)", "",
+        "### FP32 and the chosen variant", "", *bench_rows(bench), "",
         "## Devices", "",
         f"Duty cycle from the runtime run above (backbone {kf:.2f}, refiner {rf:.2f}). Each cell: estimate / budget, "
         "verdict (headroom).", "",
@@ -111,21 +129,10 @@ def write_report(plan: Plan, steps: list, started: float, manifest: dict, summar
         f"(initial {evaluation['init_pck_auc']:.3f}), Top-1 {100 * evaluation['top1']:.1f} %.", "",
         "![PCK curve](figures/pck_curve.png)", "", "![confusion](figures/confusion.png)", "",
     ]
-    path = out / "report.md"
-    tmp = path.with_name(".report.md.partial")
-    tmp.write_text("\n".join(lines) + "\n")
-    os.replace(tmp, path)
-    return path
+    return atomic_write_text(out / "report.md", "\n".join(lines) + "\n")
 
 
-def main(argv=None) -> int:
-    parser = argparse.ArgumentParser(prog="python -m demo", description=__doc__,
-                                     formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("--out", default="out/demo", help="demo folder (replaced; default out/demo)")
-    parser.add_argument("--checkpoint", default="checkpoints/demo_small.pt")
-    parser.add_argument("--devices", nargs="*", help="device profiles (default: every profile)")
-    parser.add_argument("--gate-sequences", type=int, default=76, help="held-out sequences for the quantize gate (all 76 of the demo data)")
-    args = parser.parse_args(argv)
+def _demo(args) -> int:
     started = time.perf_counter()
     out = Path(args.out)
     if out.exists():
@@ -139,17 +146,29 @@ def main(argv=None) -> int:
         duty = duty_cycle(summary)
         for step in profile_steps(plan, *duty):
             done.append(run_step(step, out / "logs"))
-        manifest = json.loads((plan.bundle / "manifest.json").read_text())
+        manifest = read_manifest(plan.bundle)
         precision, variant = chosen_precision(manifest)
+        bench = None
         if variant is not None:
-            for step in profile_steps(plan, *duty, variant=variant, precision=precision):
+            for step in [bench_step(plan, variant)] + profile_steps(plan, *duty, variant=variant, precision=precision):
                 done.append(run_step(step, out / "logs"))
-    except StepError as err:
+            bench = json.loads((out / "bench.json").read_text())
+    except StepError as err:  # a stage ran and failed: the demo's check failed, not its input
         print(f"error: {err}", file=sys.stderr)
-        return 1
-    report = write_report(plan, done, started, manifest, summary)
+        return EXIT_FAILED
+    report = write_report(plan, done, started, manifest, summary, bench)
     print(f"report: {report} ({time.perf_counter() - started:.0f} s)")
     return 0
+
+
+def main(argv=None) -> int:
+    parser, _ = make_parser("python -m demo", __doc__, verbs=False)
+    parser.add_argument("--out", default="out/demo", help="demo folder (replaced; default out/demo)")
+    parser.add_argument("--checkpoint", default="checkpoints/demo_small.pt")
+    parser.add_argument("--devices", nargs="*", help="device profiles (default: every profile)")
+    parser.add_argument("--gate-sequences", type=int, default=76, help="held-out sequences for the quantize gate (all 76 of the demo data)")
+    parser.set_defaults(run=_demo)
+    return run_cli(parser, argv)
 
 
 if __name__ == "__main__":

@@ -7,8 +7,6 @@ figures/ (model evaluate), and the recording's labels.npz.
 from __future__ import annotations
 
 import json
-import os
-import tempfile
 from pathlib import Path
 
 import matplotlib
@@ -18,6 +16,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 import events  # noqa: E402
+from common.atomic import atomic_path  # noqa: E402
 from hands.skeleton import BONES  # noqa: E402
 
 TIERS = ("TRACK", "KEYFRAME", "REFINE")
@@ -26,12 +25,11 @@ TIER_COLOURS = {"TRACK": "#9db4c0", "KEYFRAME": "#f2a541", "REFINE": "#c0392b"}
 
 def save_figure(fig, path: Path) -> Path:
     """Write a figure atomically (a reader never sees half a PNG)."""
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.stem}.", suffix=".png")
-    os.close(fd)
-    fig.savefig(tmp, dpi=110, bbox_inches="tight")
-    plt.close(fig)
-    os.replace(tmp, path)
+    try:
+        with atomic_path(path) as tmp:  # keeps the .png suffix savefig picks the format from
+            fig.savefig(tmp, dpi=110, bbox_inches="tight")
+    finally:
+        plt.close(fig)
     return path
 
 
@@ -99,8 +97,9 @@ def draw_skeleton(ax, uv: np.ndarray, colour: str, label: str) -> None:
 
 
 def skeleton_figure(records: list[dict], labels: dict, left: "events.EventArray", right: "events.EventArray",
-                    path: Path, frames: int = 3, dt_us: int = 33_000) -> Path:
-    """A few labelled frames: both views' LNES with ground-truth and predicted skeletons."""
+                    path: Path, frames: int = 3, dt_us: int = events.DEFAULT_DT_US) -> Path:
+    """A few labelled frames: both views' LNES with ground-truth and predicted skeletons;
+    `dt_us` is the LNES window, the bundle's (manifest input.lnes.dt_us) in the demo."""
     picks = np.linspace(len(labels["t_us"]) // 4, len(labels["t_us"]) - 1, frames).astype(int)
     nearest = nearest_records(records, labels["t_us"][picks])
     fig, axes = plt.subplots(frames, 2, figsize=(9, 2.7 * frames), squeeze=False)
@@ -157,12 +156,13 @@ def variant_rows(manifest: dict) -> list[str]:
     fp32 = q["fp32"]["gate"]
     rows = [f"Gate: MPJPE at most +{q['gate']['max_mpjpe_increase_mm']} mm, Top-1 at most "
             f"-{q['gate']['max_top1_drop_points']} points, on {q['gate']['sequences']} of {q['gate']['of_sequences']} "
-            f"held-out sequences. CPU choice: **{q['cpu_choice']}**.", "",
+            f"held-out sequences. Choice per unit: "
+            + ", ".join(f"{u} **{manifest['choice'].get(u) or 'none'}**" for u in ("cpu", "npu", "gpu")) + ".", "",
             "| variant | result | MPJPE mm | PA-MPJPE mm | Top-1 % | size vs FP32 | frame p50 ms |",
             "|---|---|---|---|---|---|---|",
             f"| fp32 | reference | {fp32['mpjpe_mm']:.2f} | {fp32['pa_mpjpe_mm']:.2f} | {100 * fp32['top1']:.1f} | 1.00 | "
             f"{q['fp32']['latency_ms']['frame']['p50']:.2f} |"]
-    entries = [(n, v, "passed") for n, v in (manifest.get("variants") or {}).items()]
+    entries = [(n, v, "passed") for n, v in manifest["variants"].items() if n != "fp32"]
     entries += [(n, v, "rejected") for n, v in q.get("rejected", {}).items()]
     for name, v, result in entries:
         g = v["gate"]

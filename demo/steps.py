@@ -93,6 +93,17 @@ def build_plan(out: Path, checkpoint: Path, device_names: list[str], gate_sequen
     return plan
 
 
+BENCH_SEQUENCES = 8
+
+
+def bench_step(plan: Plan, variant: str) -> Step:
+    """FP32 and `variant` side by side in the runtime, both modes, on held-out sequences."""
+    return Step("bench", [sys.executable, "-m", "runtime", "bench", "--bundle", str(plan.bundle), "--data",
+                          str(plan.data), "--sequences", str(BENCH_SEQUENCES), "--rates", "60", "--variant", variant,
+                          "--json", str(plan.out / "bench.json")],
+                why=f"MPJPE, Top-1 and frames/s of FP32 and {variant} in the runtime, interleaved")
+
+
 def profile_steps(plan: Plan, keyframe_fraction: float, refine_fraction: float, variant: str | None = None,
                   precision: str = "fp32") -> list[Step]:
     """One profiler step per device, at the duty cycle the runtime measured, on the FP32

@@ -5,6 +5,9 @@ import argparse
 import json
 import sys
 
+from common.atomic import atomic_write_text
+from common.cli import EXIT_FAILED, add_verb, make_parser, run_cli
+
 
 def _duty(text: str) -> tuple[float, float]:
     try:
@@ -32,7 +35,7 @@ def _list(args) -> int:
 def _profile(args) -> int:
     from .charts import write_charts
     from .profiler import cost_bundle, format_report, profile_pipeline
-    from .schema import atomic_write_text, load_profile
+    from .schema import load_profile
 
     profile = load_profile(args.device)
     costs = cost_bundle(args.bundle, args.precision, args.frames, args.variant)
@@ -47,7 +50,7 @@ def _profile(args) -> int:
     if args.charts:
         for p in write_charts(report, args.charts):
             print(f"wrote {p}")
-    return 0 if all(v["status"] == "PASS" for v in report["verdicts"]) or not args.strict else 2
+    return 0 if all(v["status"] == "PASS" for v in report["verdicts"]) or not args.strict else EXIT_FAILED
 
 
 def _calibrate(args) -> int:
@@ -59,7 +62,6 @@ def _calibrate(args) -> int:
 
 def _host_report(args) -> int:
     from .host import host_report
-    from .schema import atomic_write_text
 
     rows = host_report(args.bundles, args.profile)
     if args.json:
@@ -75,15 +77,9 @@ def _make_int8(args) -> int:
 
 
 def main(argv=None) -> int:
-    from .costs import GraphCostError
-    from .profiler import BundleError
-    from .schema import ProfileError
-
-    parser = argparse.ArgumentParser(prog="python -m device_profiles", description=__doc__)
-    sub = parser.add_subparsers(dest="verb", required=True)
-    p = sub.add_parser("list", help="every profile with its key figures and their provenance")
-    p.set_defaults(run=_list)
-    p = sub.add_parser("profile", help="latency, FPS, power and memory of a bundle on a device, with verdicts")
+    parser, sub = make_parser("python -m device_profiles", __doc__)
+    add_verb(sub, "list", _list, "every profile with its key figures and their provenance")
+    p = add_verb(sub, "profile", _profile, "latency, FPS, power and memory of a bundle on a device, with verdicts")
     p.add_argument("bundle")
     p.add_argument("--device", required=True, help="profile name (see `list`) or a YAML path")
     p.add_argument("--precision", default="fp32", choices=("fp32", "fp16", "int8"))
@@ -96,27 +92,18 @@ def main(argv=None) -> int:
     p.add_argument("--frames", type=int, help="classifier window T (default: the conformance vectors' T)")
     p.add_argument("--json", help="write the report as JSON")
     p.add_argument("--charts", help="folder for latency_by_op.png and budgets.png")
-    p.add_argument("--strict", action="store_true", help="exit 2 when any verdict fails")
-    p.set_defaults(run=_profile)
-    p = sub.add_parser("calibrate-host", help="measure this machine and write the host profile")
+    p.add_argument("--strict", action="store_true", help="exit 1 when any verdict fails")
+    p = add_verb(sub, "calibrate-host", _calibrate, "measure this machine and write the host profile")
     p.add_argument("--bundles", nargs="+", required=True, help="bundles (with int8/ variants where present)")
     p.add_argument("--out", help="profile path (default device_profiles/profiles/host.yaml)")
-    p.set_defaults(run=_calibrate)
-    p = sub.add_parser("host-report", help="predicted against measured latency per bundle graph on this host")
+    p = add_verb(sub, "host-report", _host_report, "predicted against measured latency per bundle graph on this host")
     p.add_argument("--bundles", nargs="+", required=True)
     p.add_argument("--profile", default="host")
     p.add_argument("--json")
-    p.set_defaults(run=_host_report)
-    p = sub.add_parser("make-int8", help="copy a bundle and add scratch int8/ graphs (static QDQ / dynamic)")
+    p = add_verb(sub, "make-int8", _make_int8, "copy a bundle and add scratch int8/ graphs (static QDQ / dynamic)")
     p.add_argument("bundle")
     p.add_argument("--out", required=True)
-    p.set_defaults(run=_make_int8)
-    args = parser.parse_args(argv)
-    try:
-        return args.run(args)
-    except (ProfileError, BundleError, GraphCostError, ValueError) as err:
-        print(f"error: {err}", file=sys.stderr)
-        return 1
+    return run_cli(parser, argv)
 
 
 if __name__ == "__main__":

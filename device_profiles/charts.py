@@ -4,7 +4,7 @@ from __future__ import annotations
 import io
 from pathlib import Path
 
-from .schema import atomic_write_bytes
+from common.atomic import atomic_write_bytes
 
 
 def _save(fig, path: Path) -> None:

@@ -22,9 +22,12 @@ import onnxruntime as ort
 import yaml
 from onnx import TensorProto, helper
 
+from bundle import make_session
+from common.atomic import atomic_write_text
+
 from .costs import DATA_OPS, OP_CLASSES, REDUCTION_OPS, GraphCost
 from .profiler import GRAPHS, conformance_feeds, cost_bundle, estimate_graph, load_manifest
-from .schema import PROFILE_DIR, atomic_write_text, load_profile
+from .schema import PROFILE_DIR, load_profile
 
 MEASURED_PRECISIONS = ("fp32", "int8")
 INTEGER_KERNELS = {"QLinearConv", "QLinearMatMul", "MatMulInteger", "ConvInteger", "DynamicQuantizeMatMul",
@@ -39,15 +42,8 @@ KERNEL_CLASS = {"ReorderInput": "conv", "ReorderOutput": "conv", "FusedConv": "c
 
 
 def session(model, threads: int = 1, profile_prefix: str | None = None) -> ort.InferenceSession:
-    so = ort.SessionOptions()
-    so.intra_op_num_threads = threads
-    so.inter_op_num_threads = 1
-    so.log_severity_level = 3
-    if profile_prefix:
-        so.enable_profiling = True
-        so.profile_file_prefix = profile_prefix
-    src = model.SerializeToString() if isinstance(model, onnx.ModelProto) else str(model)
-    return ort.InferenceSession(src, so, providers=["CPUExecutionProvider"])
+    src = model.SerializeToString() if isinstance(model, onnx.ModelProto) else model
+    return make_session(src, threads, profile_prefix=profile_prefix)
 
 
 def median_run_s(sess, feeds, runs: int, warmup: int = 2) -> float:
@@ -253,7 +249,7 @@ def measure_bundles(bundles: list[str | Path], precisions=MEASURED_PRECISIONS, p
     for b in bundles:
         manifest = load_manifest(b)
         for p in precisions:
-            if p != "fp32" and not all((Path(b) / p / f"{g}.onnx").exists() for g in GRAPHS):
+            if p not in manifest["variants"]:
                 log(f"{b}: no {p} variant, skipped")
                 continue
             costs = cost_bundle(b, p)

@@ -21,21 +21,19 @@ estimate of a few kFLOPs of 2D updates, negligible here).
 """
 from __future__ import annotations
 
-import json
 from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
+
+import bundle as fmt
+from bundle import BundleError
 
 from .costs import OP_CLASSES, GraphCost, graph_cost
 from .schema import DeviceProfile
 
 GRAPHS = ("backbone", "refiner", "classifier")
 FALLBACK = {"fp32": ("fp32", "fp16", "int8"), "fp16": ("fp16", "fp32", "int8"), "int8": ("int8", "fp16", "fp32")}
-
-
-class BundleError(ValueError):
-    """A bundle that cannot be profiled (missing manifest, graph or precision variant)."""
 
 
 @dataclass
@@ -101,55 +99,42 @@ def estimate_graph(cost: GraphCost, profile: DeviceProfile, unit_name: str | Non
 
 
 def load_manifest(bundle: str | Path) -> dict:
-    path = Path(bundle) / "manifest.json"
-    if not path.exists():
-        raise BundleError(f"{bundle}: no manifest.json (not a bundle folder)")
-    try:
-        return json.loads(path.read_text())
-    except json.JSONDecodeError as err:
-        raise BundleError(f"{path}: not valid JSON: {err}") from None
+    """The bundle's manifest, its files verified (the profile costs what would ship)."""
+    return fmt.verify(bundle)
 
 
-def variant_name(manifest: dict, precision: str) -> str | None:
-    """The bundle variant holding `precision` graphs: a variant of that name, else the
-    quantize stage's variants whose names start with it (its CPU choice first)."""
-    variants = manifest.get("variants") or {}
-    if precision == "fp32" or precision in variants:
-        return None if precision == "fp32" else precision
-    named = sorted((n for n in variants if n.startswith(precision)),
-                   key=lambda n: (not variants[n].get("chosen_for_cpu"), n))
-    return named[0] if named else None
+def variant_name(manifest: dict, precision: str, where: str = fmt.MANIFEST) -> str:
+    """The bundle variant holding `precision` graphs: fp32 for fp32; else a variant of
+    that name, else the one the quantize stage chose for a unit among those of that
+    precision, else the first of that precision."""
+    if precision == fmt.FP32:
+        return fmt.FP32
+    variants = manifest["variants"]
+    if precision in variants:
+        return precision
+    chosen = set((manifest.get("choice") or {}).values())
+    named = sorted((n for n, v in variants.items() if v.get("precision") == precision),
+                   key=lambda n: (n not in chosen, n))
+    if not named:
+        raise BundleError(f"{where}: variants: no {precision} variant (has {', '.join(variants)}); build it with "
+                          "the quantize stage or pick --precision fp32")
+    return named[0]
 
 
 def graph_file(bundle: str | Path, manifest: dict, graph: str, precision: str, variant: str | None = None) -> Path:
-    """The ONNX file of `graph`: the fp32 graph, the file manifest["variants"][variant] names,
-    or <precision>/<graph>.onnx."""
-    bundle = Path(bundle)
-    if graph not in manifest.get("graphs", {}):
-        raise BundleError(f"{bundle}/manifest.json: graphs.{graph} missing")
-    variant = variant or variant_name(manifest, precision)
-    if precision == "fp32" and variant is None:
-        path = bundle / manifest["graphs"][graph]["file"]
-    else:
-        name = variant or precision
-        entry = ((manifest.get("variants") or {}).get(name) or {}).get("graphs", {}).get(graph)
-        rel = entry.get("file") if isinstance(entry, dict) else entry if isinstance(entry, str) else None
-        path = bundle / (rel or f"{name}/{graph}.onnx")
-        if not path.exists():
-            raise BundleError(f"{bundle}: no {name} variant of {graph} ({path.relative_to(bundle)} absent; "
-                              f"build it with the quantize stage or pick --precision fp32)")
-    if not path.exists():
-        raise BundleError(f"{bundle}: {path.name} missing")
-    return path
+    """The ONNX file of `graph` in `variant` (default: `variant_name` for `precision`)."""
+    where = f"{Path(bundle) / fmt.MANIFEST}"
+    name = fmt.resolve_variant(manifest, variant or variant_name(manifest, precision, where), where=where)
+    return Path(bundle) / fmt.graph_entry(manifest, name, graph)["file"]
 
 
 def conformance_feeds(bundle: str | Path, manifest: dict, graph: str) -> dict[str, np.ndarray]:
-    """First conformance sample's inputs of a graph ({} when the bundle has none)."""
-    entry = ((manifest.get("conformance") or {}).get("graphs") or {}).get(graph)
+    """First FP32 conformance sample's inputs of a graph ({} when the bundle has none)."""
+    entry = fmt.graph_entry(manifest, fmt.FP32, graph).get("conformance")
     if not entry or not (Path(bundle) / entry["file"]).exists():
         return {}
-    with np.load(Path(bundle) / entry["file"]) as z:
-        return {k[3:]: z[k][0] for k in z.files if k.startswith("in.")}
+    arrays = fmt.read_vectors(Path(bundle) / entry["file"])
+    return {k[3:]: v[0] for k, v in arrays.items() if k.startswith("in.")}
 
 
 def cost_bundle(bundle: str | Path, precision: str = "fp32", frames: int | None = None,

@@ -19,8 +19,6 @@ source: "..."}`. Layout (units in the key names):
 """
 from __future__ import annotations
 
-import os
-import tempfile
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -198,23 +196,3 @@ def profile_names() -> list[str]:
 
 def load_all() -> list[DeviceProfile]:
     return [load_profile(n) for n in profile_names()]
-
-
-def atomic_write_bytes(path: str | Path, data: bytes) -> None:
-    """Write via a temporary sibling and os.replace, so readers never see half a file."""
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.")
-    try:
-        with os.fdopen(fd, "wb") as f:
-            f.write(data)
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
-
-
-def atomic_write_text(path: str | Path, text: str) -> None:
-    """atomic_write_bytes of `text` in UTF-8."""
-    atomic_write_bytes(path, text.encode("utf-8"))

@@ -7,13 +7,14 @@ quantization of the MatMuls for the refiner and the classifier.
 """
 from __future__ import annotations
 
-import json
 import shutil
 import tempfile
 from pathlib import Path
 
 import numpy as np
 from onnxruntime.quantization import CalibrationDataReader, QuantFormat, QuantType, quantize_dynamic, quantize_static
+
+import bundle as fmt
 
 from .profiler import conformance_feeds, load_manifest
 
@@ -38,7 +39,8 @@ class RandomReader(CalibrationDataReader):
 
 def make_int8_bundle(bundle: str | Path, out: str | Path, samples: int = 4) -> Path:
     """Copy `bundle` to `out` and add int8/{backbone,refiner,classifier}.onnx plus a
-    manifest["variants"]["int8"] entry; returns `out`. Replaces `out` atomically."""
+    `variants.int8` entry (no conformance vectors: for costing and timing only); returns
+    `out`. Replaces `out` atomically."""
     bundle, out = Path(bundle), Path(out)
     manifest = load_manifest(bundle)
     out.parent.mkdir(parents=True, exist_ok=True)
@@ -48,15 +50,17 @@ def make_int8_bundle(bundle: str | Path, out: str | Path, samples: int = 4) -> P
         shutil.rmtree(tmp / "int8", ignore_errors=True)
         (tmp / "int8").mkdir()
         feeds = conformance_feeds(bundle, manifest, "backbone")
-        quantize_static(str(bundle / "backbone.onnx"), str(tmp / "int8" / "backbone.onnx"),
+        src = {g: bundle / fmt.graph_entry(manifest, fmt.FP32, g)["file"] for g in fmt.GRAPHS}
+        quantize_static(str(src["backbone"]), str(tmp / "int8" / "backbone.onnx"),
                         RandomReader(feeds, samples), quant_format=QuantFormat.QDQ,
                         activation_type=QuantType.QUInt8, weight_type=QuantType.QInt8)
         for g in ("refiner", "classifier"):
-            quantize_dynamic(str(bundle / f"{g}.onnx"), str(tmp / "int8" / f"{g}.onnx"), weight_type=QuantType.QInt8)
-        manifest["variants"] = dict(manifest.get("variants") or {}, int8={
-            "graphs": {g: {"file": f"int8/{g}.onnx"} for g in ("backbone", "refiner", "classifier")},
-            "method": "scratch: static QDQ u8/s8 (backbone, random calibration), dynamic s8 (refiner, classifier)"})
-        (tmp / "manifest.json").write_text(json.dumps(manifest, indent=2) + "\n")
+            quantize_dynamic(str(src[g]), str(tmp / "int8" / f"{g}.onnx"), weight_type=QuantType.QInt8)
+        manifest["variants"]["int8"] = {
+            "precision": "int8", "gate": None,
+            "graphs": {g: {"file": f"int8/{g}.onnx", "precision": "int8", "sha256": ""} for g in fmt.GRAPHS},
+            "method": "scratch: static QDQ u8/s8 (backbone, random calibration), dynamic s8 (refiner, classifier)"}
+        fmt.write_manifest(tmp, manifest)
         if out.exists():
             shutil.rmtree(out)
         tmp.rename(out)

@@ -1,15 +1,15 @@
 """``python -m events <verb> ...``.
 
 Each verb is one entry in :data:`COMMANDS`: a function that adds its
-sub-parser and sets ``func`` (called with the parsed args, returns an exit
-code). Add a verb by writing such a function and adding it to the dict;
-imports heavy for a verb belong inside its ``func``.
+sub-parser with :func:`common.cli.add_verb` (its function is called with the
+parsed args and returns an exit code). Add a verb by writing such a function
+and adding it to the dict; imports heavy for a verb belong inside it.
 
 Verbs: ``bench`` (LNES and EVT 3.0 decode throughput), ``info FILE``
 (format, resolution, events, duration, mean / peak rate, anomalies),
 ``convert IN OUT`` (any readable format to any writable one; the output
 format from the extension or ``--to``). Errors in a file print
-``error: <file>: byte <offset>: ...`` and exit 1.
+``error: <file>: byte <offset>: ...`` and exit 2.
 """
 
 from __future__ import annotations
@@ -19,6 +19,8 @@ import json
 import sys
 
 import numpy as np
+
+from common.cli import add_verb, make_parser, run_cli
 
 
 def _bench(args) -> int:
@@ -39,7 +41,7 @@ def _bench(args) -> int:
 
 
 def _register_bench(sub) -> None:
-    p = sub.add_parser("bench", help="LNES and EVT 3.0 decode throughput on one core (Mev/s)")
+    p = add_verb(sub, "bench", _bench, "LNES and EVT 3.0 decode throughput on one core (Mev/s)")
     p.add_argument("--events", type=int, default=1_500_000,
                    help="events in the 33 ms synthetic window (default 1.5 M)")
     p.add_argument("--repeat", type=int, default=20, help="timed runs per mode (p50 reported)")
@@ -49,12 +51,6 @@ def _register_bench(sub) -> None:
     p.add_argument("--decode-repeat", type=int, default=None,
                    help="timed decode runs, ours and evt3's (default: min(--repeat, 7))")
     p.add_argument("--json", action="store_true", help="print the result as JSON")
-    p.set_defaults(func=_bench)
-
-
-def _fail(err) -> int:
-    print(f"error: {err}", file=sys.stderr)
-    return 1
 
 
 def _resolution(text):
@@ -68,18 +64,14 @@ def _resolution(text):
 
 def _info(args) -> int:
     from .formats import DESCRIPTIONS
-    from .formats.common import EventFormatError
     from .io import EventReader
 
-    try:
-        with EventReader(args.file, format=args.format, resolution=args.resolution) as r:
-            summary = _summarise(r, args.peak_bin_us)
-            summary.update(file=args.file, format=r.format, description=DESCRIPTIONS[r.format],
-                           width=r.width, height=r.height, triggers=len(r.triggers),
-                           header=r.header, stats=r.stats.as_dict(),
-                           anomalies=r.stats.anomalies)
-    except (EventFormatError, OSError) as err:
-        return _fail(err)
+    with EventReader(args.file, format=args.format, resolution=args.resolution) as r:
+        summary = _summarise(r, args.peak_bin_us)
+        summary.update(file=args.file, format=r.format, description=DESCRIPTIONS[r.format],
+                       width=r.width, height=r.height, triggers=len(r.triggers),
+                       header=r.header, stats=r.stats.as_dict(),
+                       anomalies=r.stats.anomalies)
     if args.json:
         print(json.dumps(summary, indent=2, default=str))
     else:
@@ -150,8 +142,8 @@ def _format_info(s: dict) -> str:
 
 
 def _register_info(sub) -> None:
-    p = sub.add_parser("info", help="format, resolution, event count, duration and rates of "
-                                    "an event file")
+    p = add_verb(sub, "info", _info, "format, resolution, event count, duration and rates of "
+                                     "an event file")
     p.add_argument("file")
     p.add_argument("--format", default=None, help="override the format (default: from the "
                                                   "extension and header)")
@@ -160,40 +152,33 @@ def _register_info(sub) -> None:
     p.add_argument("--peak-bin-us", type=int, default=1000,
                    help="bin of the peak rate, microseconds (default 1000)")
     p.add_argument("--json", action="store_true", help="print the summary as JSON")
-    p.set_defaults(func=_info)
 
 
 def _convert(args) -> int:
     from .formats import RAW_FORMATS, TRIGGER_FORMATS, normalize_format
-    from .formats.common import EventFormatError
     from .io import _write_format, read_recording, write_events
 
-    try:
-        out_fmt = _write_format(args.output, args.to)
-        rec = read_recording(args.input, args.from_format, resolution=args.resolution)
-        if rec.stats.anomalies:
-            where = ", ".join(f"{k} first at byte {v}" for k, v in rec.stats.first_offset.items())
-            print(f"warning: {args.input}: {rec.stats.anomalies} anomalies while reading "
-                  f"({where}); see 'python -m events info'", file=sys.stderr)
-        triggers = rec.triggers if out_fmt in TRIGGER_FORMATS else None
-        if len(rec.triggers) and triggers is None:
-            print(f"note: {len(rec.triggers)} external triggers not written: "
-                  f"{out_fmt} cannot store them", file=sys.stderr)
-        # Carry the header between RAW files only: DAT / npz keys mean nothing in RAW.
-        header = rec.header if rec.format in RAW_FORMATS and out_fmt in RAW_FORMATS else None
-        write_events(args.output, rec.events, out_fmt, triggers, header=header)
-    except (EventFormatError, OSError) as err:
-        return _fail(err)
-    except ValueError as err:  # data the target format cannot hold
-        return _fail(err)
+    out_fmt = _write_format(args.output, args.to)
+    rec = read_recording(args.input, args.from_format, resolution=args.resolution)
+    if rec.stats.anomalies:
+        where = ", ".join(f"{k} first at byte {v}" for k, v in rec.stats.first_offset.items())
+        print(f"warning: {args.input}: {rec.stats.anomalies} anomalies while reading "
+              f"({where}); see 'python -m events info'", file=sys.stderr)
+    triggers = rec.triggers if out_fmt in TRIGGER_FORMATS else None
+    if len(rec.triggers) and triggers is None:
+        print(f"note: {len(rec.triggers)} external triggers not written: "
+              f"{out_fmt} cannot store them", file=sys.stderr)
+    # Carry the header between RAW files only: DAT / npz keys mean nothing in RAW.
+    header = rec.header if rec.format in RAW_FORMATS and out_fmt in RAW_FORMATS else None
+    write_events(args.output, rec.events, out_fmt, triggers, header=header)
     print(f"{args.input} ({rec.format}) -> {args.output} ({normalize_format(out_fmt)}): "
           f"{len(rec.events):,} events, {0 if triggers is None else len(triggers)} triggers")
     return 0
 
 
 def _register_convert(sub) -> None:
-    p = sub.add_parser("convert", help="convert an event file (format from the extension "
-                                       "or --to)")
+    p = add_verb(sub, "convert", _convert, "convert an event file (format from the extension "
+                                           "or --to)")
     p.add_argument("input")
     p.add_argument("output")
     p.add_argument("--to", default=None, help="output format: evt3, evt2, evt21, "
@@ -202,24 +187,20 @@ def _register_convert(sub) -> None:
                    help="input format (default: from the extension and header)")
     p.add_argument("--resolution", type=_resolution, default=None,
                    help="WxH of the input, for files that do not say")
-    p.set_defaults(func=_convert)
 
 
 COMMANDS = {"bench": _register_bench, "info": _register_info, "convert": _register_convert}
 
 
 def build_parser() -> argparse.ArgumentParser:
-    parser = argparse.ArgumentParser(prog="python -m events",
-                                     description="Event-camera data tools (numpy only).")
-    sub = parser.add_subparsers(dest="verb", required=True)
+    parser, sub = make_parser("python -m events", "Event-camera data tools (numpy only).")
     for register in COMMANDS.values():
         register(sub)
     return parser
 
 
 def main(argv=None) -> int:
-    args = build_parser().parse_args(argv)
-    return args.func(args)
+    return run_cli(build_parser(), argv)
 
 
 if __name__ == "__main__":

@@ -50,7 +50,7 @@ events earlier than their predecessors      counted ``non_monotonic``: RAW / DAT
 :class:`EventFormatError` at its offset. (An unknown ``format=`` name, bad
 ``resolution`` or ``chunk_bytes`` is a programming error: plain ValueError.)
 
-Writers (:func:`write_events`) replace the target atomically (temp file in
+Writers (:func:`write_events`) replace the target atomically (common.atomic: temp file in
 the same folder, then ``os.replace``). RAW and DAT keep times modulo their
 counter's period (2**24 us, 2**34 us, 2**32 us); when the first time is at or
 beyond one period, or negative, the writer records the whole periods in a
@@ -60,14 +60,14 @@ readers see the times modulo the period, as for any camera recording).
 
 from __future__ import annotations
 
-import contextlib
 import dataclasses
 import io
 import os
-import tempfile
 from collections.abc import Iterator
 
 import numpy as np
+
+from common.atomic import atomic_path
 
 from .array import EventArray, concatenate
 from .formats import (FORMATS, TRIGGER_FORMATS, format_from_extension, make_decoder,
@@ -502,32 +502,10 @@ def _write_format(path: str, format: str | None) -> str:
     return "evt3" if fmt == "raw" else fmt
 
 
-_UMASK = None
-
-
-def _umask() -> int:
-    global _UMASK
-    if _UMASK is None:
-        _UMASK = os.umask(0)
-        os.umask(_UMASK)
-    return _UMASK
-
-
 def _atomic_write(path: str, write) -> None:
-    """Call ``write(f)`` on a temp file beside ``path``, then move it over ``path``."""
-    folder = os.path.dirname(os.path.abspath(path))
-    fd, tmp = tempfile.mkstemp(dir=folder, prefix=f".{os.path.basename(path)}.", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "wb") as f:
-            write(f)
-            f.flush()
-            os.fsync(f.fileno())
-        os.chmod(tmp, 0o666 & ~_umask())  # mkstemp makes 0600; give it a normal file's mode
-        os.replace(tmp, path)
-    except BaseException:
-        with contextlib.suppress(FileNotFoundError):
-            os.unlink(tmp)
-        raise
+    """Call ``write(f)`` on a binary file that replaces ``path`` once it is complete."""
+    with atomic_path(path) as tmp, open(tmp, "wb") as f:
+        write(f)
 
 
 def _stream_base(fmt: str, events: EventArray, trig: np.ndarray) -> int:

@@ -1,8 +1,16 @@
-"""Command line for the export stage: `python -m export {bundle,verify,bench} ...`."""
+"""Command line for the export stage.
+
+    python -m export bundle --checkpoint C --calibration rig.yaml --out B   # graphs, parity, vectors, manifest
+    python -m export verify B                                              # schema and sha256 of every file
+    python -m export bench                                                 # ONNX Runtime against PyTorch
+
+Exit codes: 0 done; 1 parity or verification failed; 2 bad input (one `error:` line).
+"""
 from __future__ import annotations
 
-import argparse
 import sys
+
+from common.cli import add_verb, make_parser, run_cli
 
 
 def _bundle(args) -> int:
@@ -25,21 +33,23 @@ def _bundle(args) -> int:
         manifest = write_bundle(model, rig, args.out, checkpoint=args.checkpoint, recording=recording,
                                 samples=args.samples, window_frames=args.frames)
     except ParityError as err:
-        print(f"error: {err}", file=sys.stderr)
+        print(f"FAIL: {err}", file=sys.stderr)
         return 1
     print(f"wrote {args.out}: {len(manifest['files'])} files, graphs {', '.join(manifest['graphs'])}")
     return 0
 
 
 def _verify(args) -> int:
-    from .verify import BundleError, verify_bundle
+    from bundle import BundleError, read_manifest, verify
 
+    manifest = read_manifest(args.bundle)  # an unreadable manifest is bad input (exit 2)
     try:
-        manifest = verify_bundle(args.bundle)
+        verify(args.bundle, manifest)
     except BundleError as err:
         print(f"FAIL: {err}", file=sys.stderr)
         return 1
-    print(f"OK: {args.bundle}: schema {manifest['schema_version']}, {len(manifest['files'])} files verified")
+    print(f"OK: {args.bundle}: schema {manifest['schema_version']}, {len(manifest['files'])} files verified, "
+          f"variants {', '.join(manifest['variants'])}")
     return 0
 
 
@@ -50,30 +60,25 @@ def _bench(args) -> int:
 
 
 def main(argv=None) -> int:
-    parser = argparse.ArgumentParser(prog="python -m export", description=__doc__)
-    sub = parser.add_subparsers(dest="verb", required=True)
-    p = sub.add_parser("bundle", help="export the graphs, prove parity and write a deployment bundle")
+    parser, verbs = make_parser("python -m export", __doc__)
+    p = add_verb(verbs, "bundle", _bundle, "export the graphs, prove parity and write a deployment bundle")
     p.add_argument("--checkpoint", help="trained checkpoint (.pt); without it, random weights of --config")
     p.add_argument("--config", default="tiny", help="config for random weights when no checkpoint (default tiny)")
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--calibration", required=True, help="stereo rig file (Kalibr, OpenCV, ROS, JSON)")
-    p.add_argument("--out", required=True, help="bundle folder to write (replaced atomically)")
+    p.add_argument("--out", required=True, help="bundle folder to write (an existing bundle is replaced atomically)")
     p.add_argument("--recording", help="sequence folder with left/right event files for the recording conformance "
                                        "(default: a short synthetic recording through the rig)")
     p.add_argument("--recording-frames", type=int, default=10, help="frames of the recording to keep (default 10)")
     p.add_argument("--samples", type=int, default=8, help="parity and conformance samples per graph (default 8)")
     p.add_argument("--frames", type=int, default=16, help="classifier window length T (default 16)")
-    p.set_defaults(run=_bundle)
-    p = sub.add_parser("verify", help="check a bundle's schema and file hashes")
+    p = add_verb(verbs, "verify", _verify, "check a bundle's schema and file hashes")
     p.add_argument("bundle")
-    p.set_defaults(run=_verify)
-    p = sub.add_parser("bench", help="ONNX Runtime CPU against PyTorch eager, per graph")
+    p = add_verb(verbs, "bench", _bench, "ONNX Runtime CPU against PyTorch eager, per graph")
     p.add_argument("--configs", nargs="+", default=["tiny", "paper"])
     p.add_argument("--repeat", type=int, default=20)
     p.add_argument("--threads", type=int, default=2)
-    p.set_defaults(run=_bench)
-    args = parser.parse_args(argv)
-    return args.run(args)
+    return run_cli(parser, argv)
 
 
 if __name__ == "__main__":

@@ -16,7 +16,9 @@ from model.bench import cpu_model, time_ms
 from model.geometry import example_rig
 
 from .graphs import export_graph, graph_specs
-from .parity import onnx_session, parity_inputs
+from bundle import make_session
+
+from .parity import parity_inputs
 
 
 def _pcts(t: np.ndarray) -> str:
@@ -37,7 +39,7 @@ def run_bench(configs: list[str], repeat: int = 20, threads: int = 2, warmup: in
                 args = inputs[graph][0]
                 path = Path(tmp) / f"{graph}.onnx"
                 export_graph(spec["module"], args, spec["inputs"], spec["outputs"], path)
-                session = onnx_session(path, threads)
+                session = make_session(path, threads)
                 feed = {s.name: a.numpy() for s, a in zip(spec["inputs"], args)}
                 n = repeat if name != "paper" or graph == "classifier" else max(5, repeat // 4)
                 with torch.no_grad():

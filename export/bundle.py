@@ -1,7 +1,7 @@
 """The deployment bundle: graphs, calibration, manifest and conformance vectors.
 
 Layout of a bundle folder:
-    manifest.json              schema, model, graphs (inputs/outputs with units), versions, sha256 of every file
+    manifest.json              schema 2 (the `bundle` package owns it; README "Bundle format")
     backbone.onnx refiner.onnx classifier.onnx
     calibration.yaml           the stereo rig at sensor resolution (Kalibr camchain)
     conformance/<graph>.npz    `in.<name>` / `out.<name>` arrays, one row per sample
@@ -21,7 +21,6 @@ interrupted export leaves no half bundle.
 """
 from __future__ import annotations
 
-import json
 import os
 import platform
 import shutil
@@ -33,25 +32,27 @@ import onnx
 import onnxruntime
 import torch
 
+import bundle as fmt
 import calibration
 import events
-from model.checkpoint import file_sha256
+from common.atomic import atomic_path, file_sha256
+from hands import FRAME_FEATURES
 from model.egoev import EgoEVHandPose
 
 from .graphs import OPSET, RefinerGraph, export_graph, graph_specs
-from .parity import (PERTURB_CONF, PERTURB_PX, SENSITIVITY_SAFETY, ParityError, compare, format_parity,
-                     lift_sensitivity, onnx_session, output_tolerance, parity_inputs, run_onnx, run_torch,
+from .parity import (ParityError, compare, format_parity, lift_sensitivity, parity_inputs, run_onnx, run_torch,
                      sensitivity_tolerances)
 
-SCHEMA_VERSION = 1
-LNES_MODE, LNES_DT_US = "newest", 33_000
 REFINER_OUTPUTS = ("joints_3d_init", "joints_3d_iters", "joints_3d", "keypoints_2d_refined", "keypoints_2d_iters")
-TOLERANCE_RULE = {"perturb_px": PERTURB_PX, "perturb_confidence": PERTURB_CONF, "safety": SENSITIVITY_SAFETY,
-                  "formula": "tolerances[output] + safety * sum over (view x u|v|confidence) "
-                             "of |lift(perturbed 2D) - lift(2D)|"}
 # The recording's expected outputs (their keys, in this order) and units.
 RECORDING_UNITS = {"keypoints_2d": "px", "confidence": "[0, 1]", "joints_3d_init": "mm", "joints_3d": "mm",
                    "keypoints_2d_refined": "px"}
+
+
+def preprocessing(model: EgoEVHandPose) -> "fmt.Preprocessing":
+    """The model config's input settings as the bundle records them."""
+    i = model.cfg.input
+    return fmt.Preprocessing(i.height, i.width, i.channels, i.lnes_mode, i.lnes_dt_us)
 
 
 def rig_tensors(rig: "calibration.StereoRig", height: int, width: int) -> tuple[torch.Tensor, ...]:
@@ -60,11 +61,10 @@ def rig_tensors(rig: "calibration.StereoRig", height: int, width: int) -> tuple[
     return tuple(torch.as_tensor(np.asarray(arrays[k]), dtype=torch.float32)[None] for k in ("K", "dist", "R", "T"))
 
 
-def recording_lnes(left: "events.EventArray", right: "events.EventArray", t_end_us: int, height: int,
-                   width: int) -> np.ndarray:
-    """(2 views, 2, H, W) float32 LNES of the window ending at t_end_us, at model resolution."""
-    return np.stack([events.lnes(ev.rescaled(width, height), t_end_us, LNES_DT_US, mode=LNES_MODE)
-                     for ev in (left, right)])
+def recording_lnes(left: "events.EventArray", right: "events.EventArray", t_end_us: int,
+                   pre: "fmt.Preprocessing") -> np.ndarray:
+    """(2 views, C, H, W) float32 LNES of the window ending at t_end_us, at model resolution."""
+    return pre.lnes([ev.rescaled(pre.width, pre.height) for ev in (left, right)], t_end_us)
 
 
 def reference_poses(model: EgoEVHandPose, rig: tuple[torch.Tensor, ...], left, right,
@@ -73,7 +73,7 @@ def reference_poses(model: EgoEVHandPose, rig: tuple[torch.Tensor, ...], left, r
     and `tol.<name>` per-element tolerances (see the module docstring). The model's own
     3D outputs are the unperturbed lift of the sensitivity, so the refiner runs only for the
     perturbations."""
-    h, w = model.image_size
+    pre = preprocessing(model)
     refiner = RefinerGraph(model)
     buffer = mask = None
     frames = {k: [] for k in RECORDING_UNITS}
@@ -81,7 +81,7 @@ def reference_poses(model: EgoEVHandPose, rig: tuple[torch.Tensor, ...], left, r
     model.eval()
     with torch.no_grad():
         for t in t_ends_us:
-            lnes = torch.from_numpy(recording_lnes(left, right, int(t), h, w))[None]
+            lnes = torch.from_numpy(recording_lnes(left, right, int(t), pre))[None]
             out = model(lnes, *rig, buffer, mask)
             buffer, mask = out["gate_buffer"], out["gate_mask"]
             for k in RECORDING_UNITS:
@@ -93,15 +93,10 @@ def reference_poses(model: EgoEVHandPose, rig: tuple[torch.Tensor, ...], left, r
                     sens[k].append(v[0])
     result = {k: np.stack(v) for k, v in frames.items()}
     for k, unit in RECORDING_UNITS.items():
-        base = output_tolerance(unit, result[k])[1]
-        extra = SENSITIVITY_SAFETY * np.stack(sens[k]) if k in sens else 0.0
+        base = fmt.output_tolerance(unit, result[k])[1]
+        extra = fmt.SENSITIVITY_SAFETY * np.stack(sens[k]) if k in sens else 0.0
         result[f"tol.{k}"] = (base + extra + np.zeros(result[k].shape)).astype(np.float32)
     return result
-
-
-def _sha256_tree(root: Path) -> dict[str, str]:
-    return {p.relative_to(root).as_posix(): file_sha256(p)
-            for p in sorted(root.rglob("*")) if p.is_file() and p.name != "manifest.json"}
 
 
 def _write_vectors(path: Path, specs: dict, inputs: list[tuple], outputs: list[list[np.ndarray]],
@@ -113,10 +108,10 @@ def _write_vectors(path: Path, specs: dict, inputs: list[tuple], outputs: list[l
     for k, s in enumerate(specs["outputs"]):
         ref = np.stack([o[k] for o in outputs])
         arrays[f"out.{s.name}"] = ref
-        tolerances[s.name] = output_tolerance(s.unit, ref)[1]
+        tolerances[s.name] = fmt.output_tolerance(s.unit, ref)[1]
         if per_element is not None:
             arrays[f"tol.{s.name}"] = per_element[k]
-    np.savez_compressed(path, **arrays)
+    fmt.write_vectors(path, arrays)
     return tolerances
 
 
@@ -129,42 +124,45 @@ def write_bundle(model: EgoEVHandPose, rig: "calibration.StereoRig", out_dir: st
     rig's sensor resolution. Raises ParityError (nothing written) when a graph fails the gate.
     """
     out_dir = Path(out_dir)
+    _check_replaceable(out_dir)
     cfg = model.cfg
-    h, w = model.image_size
+    pre = preprocessing(model)
+    h, w = pre.height, pre.width
     if (rig.cam0.resolution[0], rig.cam0.resolution[1]) != (rig.cam1.resolution[0], rig.cam1.resolution[1]):
         raise ValueError("calibration: both cameras must have the same resolution")
     rig_in = rig_tensors(rig, h, w)
     out_dir.parent.mkdir(parents=True, exist_ok=True)
     tmp = Path(tempfile.mkdtemp(dir=out_dir.parent, prefix=f".{out_dir.name}.partial-"))
     try:
+        os.chmod(tmp, 0o777 & ~_umask())  # mkdtemp makes 0700; a bundle is an ordinary folder
         (tmp / "conformance").mkdir()
         lnes_frames = None
         if recording is not None:
             left, right, t_ends = recording
-            lnes_frames = [torch.from_numpy(recording_lnes(left, right, int(t), h, w)) for t in t_ends[:samples // 2]]
+            lnes_frames = [torch.from_numpy(recording_lnes(left, right, int(t), pre)) for t in t_ends[:samples // 2]]
         inputs = parity_inputs(model, rig_in, samples, seed, window_frames, lnes_frames)
         specs = graph_specs(model, window_frames)
-        graphs, parity, conformance = {}, [], {}
+        graphs, parity, fp32 = {}, [], {}
         for name, spec in specs.items():
             log(f"export {name} ...")
             proto = export_graph(spec["module"], inputs[name][0], spec["inputs"], spec["outputs"], tmp / f"{name}.onnx")
             expected = run_torch(spec["module"], inputs[name])
             per_element = (sensitivity_tolerances(spec["module"], spec["outputs"], inputs[name], expected)
                            if name == "refiner" else None)
-            got = run_onnx(onnx_session(tmp / f"{name}.onnx"), inputs[name])
+            got = run_onnx(fmt.make_session(tmp / f"{name}.onnx"), inputs[name])
             rows = compare(name, spec["outputs"], expected, got, per_element)
             parity += rows
             tolerances = _write_vectors(tmp / "conformance" / f"{name}.npz", spec, inputs[name], expected, per_element)
             ops = [n.op_type for n in proto.graph.node]
-            graphs[name] = {"file": f"{name}.onnx", "inputs": [s.as_dict() for s in spec["inputs"]],
+            graphs[name] = {"inputs": [s.as_dict() for s in spec["inputs"]],
                             "outputs": [s.as_dict() for s in spec["outputs"]], "nodes": len(ops)}
             if name == "refiner":
                 graphs[name]["iterations"] = cfg.refiner.iterations
                 graphs[name]["grid_sample_nodes"] = ops.count("GridSample")
-            conformance[name] = {"file": f"conformance/{name}.npz", "samples": len(inputs[name]),
-                                 "tolerances": tolerances}
+            vectors = {"file": f"conformance/{name}.npz", "samples": len(inputs[name]), "tolerances": tolerances}
             if per_element is not None:
-                conformance[name]["tolerance_rule"] = {"per_element": "tol.<output>", **TOLERANCE_RULE}
+                vectors["tolerance_rule"] = {"per_element": "tol.<output>", **fmt.TOLERANCE_RULE}
+            fp32[name] = {"file": f"{name}.onnx", "precision": fmt.FP32, "sha256": "", "conformance": vectors}
         log(format_parity(parity))
         failed = [r for r in parity if not r.passed]
         if failed:
@@ -174,23 +172,28 @@ def write_bundle(model: EgoEVHandPose, rig: "calibration.StereoRig", out_dir: st
         if recording is not None:
             recording_entry = _write_recording(model, rig_in, recording, tmp / "conformance" / "recording")
         manifest = {
-            "schema_version": SCHEMA_VERSION,
+            "schema_version": fmt.SCHEMA_VERSION,
             "model": {"name": cfg.name, "config": cfg.to_dict(),
                       "checkpoint_sha256": file_sha256(checkpoint) if checkpoint else None,
                       "checkpoint": Path(checkpoint).name if checkpoint else None},
-            "input": {"height": h, "width": w, "channels": cfg.input.channels,
-                      "lnes": {"mode": LNES_MODE, "dt_us": LNES_DT_US}},
+            "input": {"height": h, "width": w, "channels": pre.channels,
+                      "lnes": {"mode": pre.lnes_mode, "dt_us": pre.lnes_dt_us},
+                      "frame_features": {"size": FRAME_FEATURES, "function": "hands.frame_features"}},
             "opset": OPSET,
             "versions": {"onnx": onnx.__version__, "onnxruntime": onnxruntime.__version__,
                          "torch": torch.__version__, "numpy": np.__version__, "python": platform.python_version()},
             "graphs": graphs,
+            "variants": {fmt.FP32: {"precision": fmt.FP32, "graphs": fp32, "gate": None}},
+            # Until the quantize stage chooses, every unit runs the export; an integer-only
+            # NPU has no choice yet.
+            "choice": {"cpu": fmt.FP32, "gpu": fmt.FP32, "npu": None},
             "calibration": {"file": "calibration.yaml", "format": "kalibr",
                             "sensor_resolution": list(rig.cam0.resolution)},
             "parity": {f"{r.graph}.{r.output}": r.max_abs for r in parity},
-            "conformance": {"graphs": conformance, "recording": recording_entry},
-            "files": _sha256_tree(tmp),
+            "conformance": {"recording": recording_entry},
+            "files": {},
         }
-        (tmp / "manifest.json").write_text(json.dumps(manifest, indent=2) + "\n")
+        manifest = fmt.write_manifest(tmp, manifest)
         if out_dir.exists():
             old = out_dir.with_name(f".{out_dir.name}.old-{os.getpid()}")
             os.replace(out_dir, old)
@@ -204,16 +207,33 @@ def write_bundle(model: EgoEVHandPose, rig: "calibration.StereoRig", out_dir: st
         raise
 
 
+def _umask() -> int:
+    mask = os.umask(0)
+    os.umask(mask)
+    return mask
+
+
+def _check_replaceable(out_dir: Path) -> None:
+    """Only a bundle (a folder with a manifest.json) or an empty folder may be replaced:
+    anything else is a user's folder, whose files the replacement would delete."""
+    if out_dir.exists() and not out_dir.is_dir():
+        raise fmt.BundleError(f"{out_dir}: exists and is not a folder; not replaced")
+    if out_dir.is_dir() and any(out_dir.iterdir()) and not (out_dir / fmt.MANIFEST).is_file():
+        raise fmt.BundleError(f"{out_dir}: a non-empty folder without {fmt.MANIFEST} (not a bundle); "
+                              "not replaced, choose another --out")
+
+
 def _write_recording(model, rig_in, recording, folder: Path) -> dict:
     left, right, t_ends = recording
     folder.mkdir()
     events.write_events(folder / "left.raw", left)
     events.write_events(folder / "right.raw", right)
     expected = reference_poses(model, rig_in, left, right, np.asarray(t_ends))
-    np.savez_compressed(folder / "expected.npz", t_us=np.asarray(t_ends, dtype=np.int64), **expected)
+    with atomic_path(folder / "expected.npz") as tmp:
+        np.savez_compressed(tmp, t_us=np.asarray(t_ends, dtype=np.int64), **expected)
     return {"left": "conformance/recording/left.raw", "right": "conformance/recording/right.raw",
             "expected": "conformance/recording/expected.npz", "frames": len(t_ends), "mode": "ALWAYS_FULL",
             "units": RECORDING_UNITS,
-            "tolerances": {k: output_tolerance(unit, expected[k])[1] for k, unit in RECORDING_UNITS.items()},
-            "tolerance_rule": {"per_element": "expected.npz tol.<output>", **TOLERANCE_RULE},
+            "tolerances": {k: fmt.output_tolerance(unit, expected[k])[1] for k, unit in RECORDING_UNITS.items()},
+            "tolerance_rule": {"per_element": "expected.npz tol.<output>", **fmt.TOLERANCE_RULE},
             "max_tolerances": {k: float(expected[f"tol.{k}"].max()) for k in RECORDING_UNITS}}

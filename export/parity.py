@@ -1,11 +1,6 @@
-"""Parity between PyTorch eager and ONNX Runtime CPU, output by output.
-
-Gate (per output): 3D outputs in mm within 0.05 mm absolute; every other output
-within 1e-4 after normalising by its scale, max(1, max |reference|). Outputs of the 3D
-lift (the refiner graph) add, element by element, SENSITIVITY_SAFETY x their measured
-sensitivity to float32-sized changes of the 2D input (`lift_sensitivity`): triangulating
-a joint that one view barely sees amplifies rounding thousands of times, and a flat
-gate would fail there on rounding alone while a wrong graph fails everywhere.
+"""Parity between PyTorch eager and ONNX Runtime CPU, output by output, under the
+bundle's tolerance rule (`bundle.vectors`); this module measures the 3D lift's
+sensitivity that the rule's per-element part needs (`lift_sensitivity`).
 """
 from __future__ import annotations
 
@@ -15,15 +10,11 @@ import numpy as np
 import onnxruntime as ort
 import torch
 
+from bundle import PERTURB_CONF, PERTURB_PX, SENSITIVITY_SAFETY, agreement, output_tolerance
+
 from model.classifier import frame_features
 from model.egoev import EgoEVHandPose, detect_2d
 from model.geometry import project_stereo
-
-MM_TOLERANCE = 0.05
-NORMALIZED_TOLERANCE = 1e-4
-PERTURB_PX = 1e-4  # a few float32 ulps at a few hundred px
-PERTURB_CONF = 1e-5
-SENSITIVITY_SAFETY = 3.0
 
 
 class ParityError(RuntimeError):
@@ -85,12 +76,6 @@ def sensitivity_tolerances(module, specs, inputs: list[tuple], expected: list[li
         base = output_tolerance(spec.unit, np.stack([e[k] for e in expected]))[1]
         out.append((base + SENSITIVITY_SAFETY * np.stack([s[k] for s in sens])).astype(np.float32))
     return out
-
-
-def output_tolerance(unit: str, reference: np.ndarray) -> tuple[float, float]:
-    """(scale, absolute tolerance) of one output under the gate."""
-    scale = max(1.0, float(np.abs(reference).max())) if reference.size else 1.0
-    return scale, MM_TOLERANCE if unit.startswith("mm") else NORMALIZED_TOLERANCE * scale
 
 
 def _sparse_lnes(shape, generator: torch.Generator, density: float = 0.05) -> torch.Tensor:
@@ -157,13 +142,6 @@ def run_torch(module: torch.nn.Module, inputs: list[tuple]) -> list[list[np.ndar
     return results
 
 
-def onnx_session(path, threads: int = 1) -> ort.InferenceSession:
-    options = ort.SessionOptions()
-    options.intra_op_num_threads = threads
-    options.add_session_config_entry("session.set_denormal_as_zero", "1")
-    return ort.InferenceSession(str(path), options, providers=["CPUExecutionProvider"])
-
-
 def run_onnx(session: ort.InferenceSession, inputs: list[tuple]) -> list[list[np.ndarray]]:
     names = [i.name for i in session.get_inputs()]
     return [session.run(None, {n: a.numpy() if isinstance(a, torch.Tensor) else a for n, a in zip(names, args)})
@@ -177,14 +155,9 @@ def compare(graph: str, specs, expected: list[list[np.ndarray]], got: list[list[
     rows = []
     for k, spec in enumerate(specs):
         ref = np.stack([e[k] for e in expected])
-        err = np.abs(np.stack([g[k] for g in got]).astype(np.float64) - ref)
-        err = np.where(np.isfinite(err), err, np.inf)
         scale, tol = output_tolerance(spec.unit, ref)
-        tol = np.broadcast_to(np.asarray(tol if tolerances is None else tolerances[k], np.float64), err.shape)
-        ratio = err / np.maximum(tol, 1e-30)
-        worst = int(np.argmax(ratio))
-        rows.append(OutputParity(graph, spec.name, float(err.max()), scale, float(tol.flat[worst]),
-                                 float(ratio.flat[worst])))
+        a = agreement(np.stack([g[k] for g in got]), ref, tol if tolerances is None else tolerances[k])
+        rows.append(OutputParity(graph, spec.name, a.max_abs, scale, a.tolerance, a.ratio))
     return rows
 
 

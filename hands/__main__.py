@@ -2,8 +2,9 @@
 
 from __future__ import annotations
 
-import argparse
 import sys
+
+from common.cli import add_verb, make_parser, run_cli
 
 from .gestures import GESTURES, GROUPS, gestures_in_group
 from .skeleton import BONES, JOINT_NAMES, PARENTS
@@ -30,17 +31,11 @@ def _print_gestures(group: str | None) -> None:
 
 
 def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(prog="python -m hands", description=__doc__)
-    verbs = parser.add_subparsers(dest="verb", required=True)
-    verbs.add_parser("skeleton", help="print the 42 joints and 40 bones")
-    g = verbs.add_parser("gestures", help="print the 38-gesture vocabulary")
+    parser, verbs = make_parser("python -m hands", __doc__)
+    add_verb(verbs, "skeleton", lambda args: _print_skeleton(), "print the 42 joints and 40 bones")
+    g = add_verb(verbs, "gestures", lambda args: _print_gestures(args.group), "print the 38-gesture vocabulary")
     g.add_argument("--group", choices=GROUPS, help="only this group")
-    args = parser.parse_args(argv)
-    if args.verb == "skeleton":
-        _print_skeleton()
-    else:
-        _print_gestures(args.group)
-    return 0
+    return run_cli(parser, argv)
 
 
 if __name__ == "__main__":

@@ -1,10 +1,11 @@
 """Command line for the model stage: `python -m model {complexity,bench} ...`."""
 from __future__ import annotations
 
-import argparse
 import json
 import sys
 from pathlib import Path
+
+from common.cli import UsageError, add_verb, make_parser, run_cli
 
 
 def _complexity(args) -> int:
@@ -37,6 +38,7 @@ def _train(args) -> int:
 def _evaluate(args) -> int:
     import numpy as np
 
+    from .checkpoint import atomic_write
     from .evaluate import format_report, metrics, predict, save_json, write_plots
 
     if args.predictions and Path(args.predictions).exists() and not args.checkpoint:
@@ -44,10 +46,11 @@ def _evaluate(args) -> int:
             preds = {k: z[k] for k in z.files}
     else:
         if not args.checkpoint:
-            raise SystemExit("evaluate: give --checkpoint (or --predictions of an earlier run)")
+            raise UsageError("evaluate: give --checkpoint (or --predictions of an earlier run)")
         preds = predict(args.checkpoint, args.data, args.split, args.part)
         if args.predictions:
-            np.savez_compressed(args.predictions, **preds)
+            # a file object, so the name is kept as given (np.savez would append .npz)
+            atomic_write(args.predictions, lambda f: np.savez_compressed(f, **preds))
     report = metrics(preds)
     print(format_report(report))
     if args.json:
@@ -59,28 +62,26 @@ def _evaluate(args) -> int:
 
 
 def main(argv=None) -> int:
+    import torch
+
     from .train import STAGES
 
-    parser = argparse.ArgumentParser(prog="python -m model", description=__doc__)
-    sub = parser.add_subparsers(dest="verb", required=True)
-    p = sub.add_parser("complexity", help="parameters, MACs and FLOPs per module beside the paper's Table VI")
+    parser, verbs = make_parser("python -m model", __doc__)
+    p = add_verb(verbs, "complexity", _complexity, "parameters, MACs and FLOPs per module beside the paper's Table VI")
     p.add_argument("--config", default="paper", help="config name or YAML path (default: paper)")
     p.add_argument("--frames", type=int, default=32, help="classifier window length T (default: 32)")
     p.add_argument("--json", action="store_true", help="print JSON instead of a table")
-    p.set_defaults(run=_complexity)
-    p = sub.add_parser("bench", help="CPU latency of forward and forward+backward per config")
+    p = add_verb(verbs, "bench", _bench, "CPU latency of forward and forward+backward per config")
     p.add_argument("--configs", nargs="+", default=["tiny", "small"], help="configs to time (default: tiny small)")
     p.add_argument("--repeat", type=int, default=5)
-    p.set_defaults(run=_bench)
-    p = sub.add_parser("train", help="staged training (2D -> BEV -> classifier -> joint -> refit), resumable")
+    p = add_verb(verbs, "train", _train, "staged training (2D -> BEV -> classifier -> joint -> refit), resumable")
     p.add_argument("--config", default="demo", help="training config name (model/configs/train_<name>.yaml) or path")
     p.add_argument("--data", default="data/synth", help="dataset root in the sim/ layout (default data/synth)")
     p.add_argument("--out", default="out/train", help="folder for the stage checkpoints (default out/train)")
     p.add_argument("--stages", nargs="+", choices=STAGES,
                    help="run only these stages (default: all, skipping completed ones)")
     p.add_argument("--export", help="also write a weights-only copy of the final checkpoint here")
-    p.set_defaults(run=_train)
-    p = sub.add_parser("evaluate", help="metrics of a checkpoint on a split, per scenario and refinement stage")
+    p = add_verb(verbs, "evaluate", _evaluate, "metrics of a checkpoint on a split, per scenario and refinement stage")
     p.add_argument("--checkpoint", help="checkpoint to evaluate")
     p.add_argument("--data", default="data/synth", help="dataset root (default data/synth)")
     p.add_argument("--split", default="heter", choices=["heter", "homo"])
@@ -88,14 +89,10 @@ def main(argv=None) -> int:
     p.add_argument("--json", help="write the report as JSON here")
     p.add_argument("--plots", help="write PNG plots (PCK curve, MPJPE per stage, confusion) into this folder")
     p.add_argument("--predictions", help="save the predictions here (.npz); alone, re-score a saved file")
-    p.set_defaults(run=_evaluate)
-    args = parser.parse_args(argv)
     # Decaying recurrent state and saturated sigmoids reach denormal floats, which slow
     # CPU convolutions by an order of magnitude; flushing them changes nothing visible.
-    import torch
-
     torch.set_flush_denormal(True)
-    return args.run(args)
+    return run_cli(parser, argv)
 
 
 if __name__ == "__main__":

@@ -5,12 +5,11 @@ Everything stored is a tensor, a number, a string or a container of those, so
 """
 from __future__ import annotations
 
-import hashlib
-import os
-import tempfile
 from pathlib import Path
 
 import torch
+
+from common.atomic import atomic_path, file_sha256  # noqa: F401  (file_sha256: kept importable from here)
 
 from .config import ConfigError, config_from_dict
 from .egoev import EgoEVHandPose
@@ -22,26 +21,11 @@ class CheckpointError(ValueError):
     """A checkpoint file is unreadable, incomplete, or does not match its config."""
 
 
-def file_sha256(path: str | Path) -> str:
-    digest = hashlib.sha256()
-    with open(path, "rb") as f:
-        for block in iter(lambda: f.read(1 << 20), b""):
-            digest.update(block)
-    return digest.hexdigest()
-
-
 def atomic_write(path: str | Path, write, mode: str = "wb") -> None:
-    """Call write(file) on a temporary file in path's folder, then rename it onto path."""
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(fd, mode) as f:
-            write(f)
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
+    """Call write(file) on a file object (opened with `mode`) that replaces `path` only once
+    write returns; common.atomic does the rest."""
+    with atomic_path(path) as tmp, open(tmp, mode) as f:
+        write(f)
 
 
 def save_checkpoint(path: str | Path, model: EgoEVHandPose, *, optimizer: torch.optim.Optimizer | None = None,

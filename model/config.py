@@ -13,6 +13,8 @@ from pathlib import Path
 
 import yaml
 
+from events.lnes import LNES_MODES
+
 CONFIG_DIR = Path(__file__).parent / "configs"
 
 
@@ -25,6 +27,10 @@ class InputConfig:
     height: int = 720  # px, LNES rows fed to the backbone
     width: int = 1280  # px
     channels: int = 2  # LNES polarity channels
+    # How events become the network's input; these travel with the weights (checkpoint
+    # config, bundle manifest) so that every stage preprocesses as training did.
+    lnes_mode: str = "newest"  # events.lnes mode: "newest" or "signed_sum"
+    lnes_dt_us: int = 33_000  # LNES window, microseconds
 
 
 @dataclass(frozen=True)
@@ -156,6 +162,8 @@ def _validate(cfg: ModelConfig) -> ModelConfig:
         (r.iterations >= 1, "refiner.iterations", "must be >= 1"),
         (cfg.classifier.dim % cfg.classifier.heads == 0, "classifier.heads", "must divide classifier.dim"),
         (cfg.softargmax_temperature > 0, "softargmax_temperature", "must be > 0"),
+        (cfg.input.lnes_mode in LNES_MODES, "input.lnes_mode", f"must be one of {', '.join(LNES_MODES)}"),
+        (cfg.input.lnes_dt_us > 0, "input.lnes_dt_us", "must be > 0 microseconds"),
     ]
     for ok, key, why in checks:
         if not ok:

@@ -19,12 +19,11 @@ import torch
 from torch.utils.data import Dataset
 
 import events
-from sim.dataset import load_dataset, load_sequence
+from dataset import STATUS_INVALID, load_dataset, load_sequence
 
 from .config import ModelConfig
 from .egoev import HEATMAP_STRIDE
 
-STATUS_INVALID = 2
 VISIBILITY_OUT_OF_VIEW = 2
 
 
@@ -87,9 +86,10 @@ class StereoFrames(Dataset):
     sampler's seed and a resumed run sees the same augmented data.
     """
 
-    def __init__(self, root, names: list[str], cfg: ModelConfig, dt_us: int = 33_000, mode: str = "newest",
-                 augment: Augment = Augment(), caches: list[SequenceCache] | None = None):
-        self.cfg, self.dt_us, self.mode, self.augment = cfg, dt_us, mode, augment
+    def __init__(self, root, names: list[str], cfg: ModelConfig, augment: Augment = Augment(),
+                 caches: list[SequenceCache] | None = None):
+        # The LNES settings are the model config's, so training and every later stage agree.
+        self.cfg, self.dt_us, self.mode, self.augment = cfg, cfg.input.lnes_dt_us, cfg.input.lnes_mode, augment
         h, w = cfg.input.height, cfg.input.width
         dataset = load_dataset(root)
         rig = dataset.rig.scaled(w, h).to_torch_inputs()

@@ -18,9 +18,9 @@ import numpy as np
 import torch
 from torch.utils.data import default_collate
 
+from dataset import load_dataset
 from hands import metrics as M
 from hands.gestures import GESTURES, GROUPS, NUM_GESTURES
-from sim.dataset import load_dataset
 
 from .checkpoint import atomic_write, load_checkpoint
 from .data import KeypointClips, StereoFrames, scale_pixels

@@ -27,7 +27,8 @@ from torch.nn.parallel import DistributedDataParallel
 from torch.utils.data import DataLoader, Sampler
 from tqdm import tqdm
 
-from sim.dataset import load_dataset
+from common.atomic import atomic_path
+from dataset import load_dataset
 
 from . import create_model
 from .checkpoint import load_checkpoint, read_checkpoint, save_checkpoint
@@ -263,11 +264,9 @@ class Trainer:
             keypoints = [r["keypoints_2d_refined"] for r in results]
             confidence = [r["confidence"] for r in results]
             if self.is_main:
-                tmp = path.with_suffix(".tmp")
-                with open(tmp, "wb") as f:
-                    np.savez(f, weights=np.array(weights), **{f"kp{i}": k for i, k in enumerate(keypoints)},
+                with atomic_path(path) as tmp:
+                    np.savez(tmp, weights=np.array(weights), **{f"kp{i}": k for i, k in enumerate(keypoints)},
                              **{f"conf{i}": c for i, c in enumerate(confidence)})
-                os.replace(tmp, path)
         labels = [seq.gesture for seq in self.frames.sequences]
         return KeypointClips(keypoints, confidence, labels, self.tcfg.clip_frames, self.tcfg.clip_stride)
 

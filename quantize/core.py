@@ -6,11 +6,13 @@ Variants (graph -> recipe):
 - int8_dynamic: backbone static INT8 QDQ; refiner and classifier dynamic INT8 (MatMul / Gemm);
 - fp16:         all three FP16 with float32 inputs and outputs.
 Files: <variant>/<graph>.onnx, conformance/<variant>/<graph>.npz (the variant's own outputs on
-the FP32 vectors' inputs, which it references). FP32 files are never rewritten.
+the FP32 vectors' inputs, which it references). FP32 files are never rewritten. Each passing
+variant becomes a `variants.<name>` entry of the manifest (`bundle.manifest`), and `choice`
+names the variant per target unit: cpu the fastest passing one not slower than FP32 on this
+host, npu a passing variant whose every graph is static INT8, gpu a passing FP16 one.
 """
 from __future__ import annotations
 
-import hashlib
 import json
 import math
 import os
@@ -25,13 +27,16 @@ import numpy as np
 import onnx
 import onnxruntime
 
+import bundle as fmt
+from bundle import Engine, SequenceRun, make_session as session
+from common.atomic import atomic_path
+from dataset import load_dataset
 from hands import metrics as M
 
 from . import diagnose, variants as V
 from .calib import FeedReader, subsample
-from .data import DatasetDir
 from .errors import CalibrationDataError, GateError, QuantizeError
-from .pipeline import BundleSpec, SequenceRun, classify, load_recording, run_sequence, session
+from .pipeline import classify, load_recording, run_sequence
 
 GRAPHS = ("backbone", "refiner", "classifier")
 RECIPES = {
@@ -40,7 +45,6 @@ RECIPES = {
     "fp16": {"backbone": "fp16", "refiner": "fp16", "classifier": "fp16"},
 }
 PRECISIONS = {"int8": ("int8_static", "int8_dynamic"), "fp16": ("fp16",), "all": tuple(RECIPES)}
-MM_TOLERANCE, NORMALIZED_TOLERANCE = 0.05, 1e-4  # the export parity rule, for conformance
 
 
 @dataclass(frozen=True)
@@ -78,37 +82,6 @@ class Options:
     progress: bool = True
 
 
-def file_sha256(path: Path) -> str:
-    h = hashlib.sha256()
-    with open(path, "rb") as f:
-        for block in iter(lambda: f.read(1 << 20), b""):
-            h.update(block)
-    return h.hexdigest()
-
-
-def atomic_write(path: Path, write) -> None:
-    """Call write(tmp) on a temporary sibling of `path` (same suffix), then os.replace it
-    onto `path`, so readers never see half a file; the temporary goes on failure."""
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.stem}.", suffix=path.suffix)
-    os.close(fd)
-    try:
-        write(Path(tmp))
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
-
-
-def atomic_write_text(path: Path, text: str) -> None:
-    atomic_write(path, lambda tmp: tmp.write_text(text))
-
-
-def output_tolerance(unit: str, reference: np.ndarray) -> float:
-    """Conformance tolerance of one output: 0.05 mm for mm outputs, else 1e-4 x max(1, max |ref|)."""
-    scale = max(1.0, float(np.abs(reference).max())) if reference.size else 1.0
-    return MM_TOLERANCE if unit.startswith("mm") else NORMALIZED_TOLERANCE * scale
-
-
 # ------------------------------------------------------------------ metrics
 
 def _hand_pa_mpjpe(pred, gt, valid) -> float:
@@ -123,9 +96,9 @@ def _hand_pa_mpjpe(pred, gt, valid) -> float:
     return float(errors / counts) if counts else float("nan")
 
 
-def task_metrics(sessions: dict, recordings: list, spec: BundleSpec) -> dict:
+def task_metrics(engine: Engine, recordings: list) -> dict:
     """MPJPE, PA-MPJPE (mm) and Top-1 (fraction) of one set of graphs over recordings."""
-    return metrics_from_runs([run_sequence(sessions, rec, spec) for rec in recordings], recordings)
+    return metrics_from_runs([run_sequence(engine, rec) for rec in recordings], recordings)
 
 
 def metrics_from_runs(runs: list, recordings: list) -> dict:
@@ -157,20 +130,20 @@ class Evaluator:
     keeps its graph feeds (`fp32_runs[0].feeds`), the inputs the layer diagnosis replays.
     """
 
-    def __init__(self, fp32_sessions: dict, recordings: list, spec: BundleSpec):
-        self.fp32, self.recordings, self.spec = fp32_sessions, recordings, spec
-        self.fp32_runs = [run_sequence(fp32_sessions, rec, spec, keep_feeds=i == 0)
-                          for i, rec in enumerate(recordings)]
+    def __init__(self, fp32: "fmt.Bundle", recordings: list):
+        self.fp32, self.recordings = fp32, recordings
+        engine = Engine(fp32)
+        self.fp32_runs = [run_sequence(engine, rec, keep_feeds=i == 0) for i, rec in enumerate(recordings)]
         self.fp32_metrics = metrics_from_runs(self.fp32_runs, recordings)
 
     def metrics(self, paths: dict) -> dict:
-        sessions = {g: session(paths[g]) if g in paths else self.fp32[g] for g in GRAPHS}
+        engine = Engine(self.fp32, {g: session(p) for g, p in paths.items()})
         if set(paths) <= {"classifier"}:
             runs = [SequenceRun(r.joints_3d, r.keypoints_2d_refined, r.confidence,
-                                classify(sessions["classifier"], r.keypoints_2d_refined, r.confidence, self.spec)[0], {})
+                                classify(engine, r.keypoints_2d_refined, r.confidence))
                     for r in self.fp32_runs]
             return metrics_from_runs(runs, self.recordings)
-        return task_metrics(sessions, self.recordings, self.spec)
+        return task_metrics(engine, self.recordings)
 
 
 # ------------------------------------------------------------------ latency
@@ -204,36 +177,12 @@ def host_latency_interleaved(path_sets: dict, fp32_inputs: dict, runs: int, warm
 
 # ------------------------------------------------------------------ bundle helpers
 
-def read_bundle(root: Path) -> dict:
-    path = root / "manifest.json"
-    try:
-        manifest = json.loads(path.read_text())
-    except FileNotFoundError:
-        raise QuantizeError(f"{path}: missing (is {root} a bundle?)") from None
-    except json.JSONDecodeError as err:
-        raise QuantizeError(f"{path}: not valid JSON at line {err.lineno}: {err.msg}") from None
-    for key in ("graphs", "input", "conformance", "files", "calibration"):
-        if key not in manifest:
-            raise QuantizeError(f"{path}: missing key '{key}'")
-    for g in GRAPHS:
-        if g not in manifest["graphs"] or g not in manifest["conformance"].get("graphs", {}):
-            raise QuantizeError(f"{path}: missing graphs.{g} or conformance.graphs.{g}")
-        f = root / manifest["graphs"][g]["file"]
-        if not f.is_file():
-            raise QuantizeError(f"{f}: graph file missing")
-    return manifest
-
-
 def conformance_inputs(root: Path, manifest: dict, graph: str) -> tuple[str, list[dict]]:
-    entry = manifest["conformance"]["graphs"][graph]
+    """The FP32 vectors' file (relative) and their feeds, one dict per sample."""
+    entry = fmt.graph_entry(manifest, fmt.FP32, graph)["conformance"]
     names = [s["name"] for s in manifest["graphs"][graph]["inputs"]]
-    with np.load(root / entry["file"]) as z:
-        missing = [n for n in names if f"in.{n}" not in z.files]
-        if missing:
-            raise QuantizeError(f"{root / entry['file']}: missing array 'in.{missing[0]}'")
-        arrays = {n: z[f"in.{n}"] for n in names}
-    samples = len(arrays[names[0]])
-    return entry["file"], [{n: arrays[n][i] for n in names} for i in range(samples)]
+    arrays = fmt.read_vectors(root / entry["file"], [f"in.{n}" for n in names])
+    return entry["file"], fmt.feeds(arrays, names)
 
 
 def write_variant_vectors(path: Path, graph_path: Path, inputs_rel: str, feeds: list[dict], outputs: list[dict]) -> dict:
@@ -245,9 +194,8 @@ def write_variant_vectors(path: Path, graph_path: Path, inputs_rel: str, feeds: 
     for k, spec in enumerate(outputs):
         ref = np.stack([g[k] for g in got])
         arrays[f"out.{spec['name']}"] = ref
-        tolerances[spec["name"]] = output_tolerance(spec.get("unit", ""), ref)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    atomic_write(path, lambda tmp: np.savez_compressed(tmp, **arrays))
+        tolerances[spec["name"]] = fmt.output_tolerance(spec.get("unit", ""), ref)[1]
+    fmt.write_vectors(path, arrays)
     return {"file": path.as_posix(), "inputs": inputs_rel, "samples": len(feeds), "tolerances": tolerances}
 
 
@@ -395,15 +343,15 @@ def quantize_bundle(bundle: str | Path, options: Options = Options(), log=print)
     writing the variants that passed) when a variant fails the gate.
     """
     root = Path(bundle)
-    manifest = read_bundle(root)
+    fp32 = fmt.open_bundle(root)  # verifies every file first
+    manifest = fp32.manifest
     if options.precision not in PRECISIONS:
         raise QuantizeError(f"--precision: {options.precision!r} is not one of {', '.join(PRECISIONS)}")
     if options.calibration_method not in V.METHODS:
         raise QuantizeError(f"--calibration-method: {options.calibration_method!r} is not one of {', '.join(V.METHODS)}")
     if options.runs < 50:
         raise QuantizeError(f"--runs: at least 50 runs are needed for p99, got {options.runs}")
-    spec = BundleSpec.from_bundle(root, manifest)
-    dataset = DatasetDir(options.data)
+    dataset = load_dataset(options.data)
     calib_names = subsample(dataset.names(options.split, "train"), options.calibration_sequences) \
         if options.calibration_sequences > 0 else []
     if not calib_names:
@@ -414,23 +362,22 @@ def quantize_bundle(bundle: str | Path, options: Options = Options(), log=print)
         raise QuantizeError(f"--gate-sequences {options.gate_sequences}: the gate needs at least one sequence of "
                             f"{options.data} split {options.split}/test ({len(test_names)} available)")
     gate_names = subsample(test_names, options.gate_sequences)
-    fp32_paths = {g: root / manifest["graphs"][g]["file"] for g in GRAPHS}
+    fp32_paths = {g: root / fmt.graph_entry(manifest, fmt.FP32, g)["file"] for g in GRAPHS}
     fp32_bytes = {g: p.read_bytes() for g, p in fp32_paths.items()}
-    fp32 = {g: session(p) for g, p in fp32_paths.items()}
 
     log(f"calibration data: {len(calib_names)} {options.split}/train sequences; "
         f"gate: {len(gate_names)} of {len(test_names)} {options.split}/test sequences")
     feeds = {g: [] for g in GRAPHS}
     for name in calib_names:
-        run = run_sequence(fp32, load_recording(dataset, name, spec), spec, keep_feeds=True)
+        run = run_sequence(Engine(fp32), load_recording(dataset, name, fp32.preprocessing), keep_feeds=True)
         for g in GRAPHS:
             feeds[g] += run.feeds[g]
     feeds = {g: subsample(f, options.calibration_frames) for g, f in feeds.items()}
     in_names = {g: [s["name"] for s in manifest["graphs"][g]["inputs"]] for g in GRAPHS}
     readers = {g: FeedReader(g, feeds[g], in_names[g], options.progress) for g in GRAPHS}
 
-    recordings = [load_recording(dataset, n, spec) for n in gate_names]
-    evaluator = Evaluator(fp32, recordings, spec)
+    recordings = [load_recording(dataset, n, fp32.preprocessing) for n in gate_names]
+    evaluator = Evaluator(fp32, recordings)
     fp32_metrics = evaluator.fp32_metrics
     log(f"fp32: MPJPE {fp32_metrics['mpjpe_mm']:.2f} mm, PA-MPJPE {fp32_metrics['pa_mpjpe_mm']:.2f} mm, "
         f"Top-1 {100 * fp32_metrics['top1']:.1f} % over {fp32_metrics['frames']} frames")
@@ -442,7 +389,7 @@ def quantize_bundle(bundle: str | Path, options: Options = Options(), log=print)
     try:
         pre, pre_models, kept = {}, {}, {"int8": {}, "fp16": {}}
         for g in GRAPHS:
-            pre[g] = _checked_preprocess(fp32_paths[g], fp32[g], work / f"{g}.pre.onnx", conf_inputs[g][1][:2], log)
+            pre[g] = _checked_preprocess(fp32_paths[g], fp32.sessions[g], work / f"{g}.pre.onnx", conf_inputs[g][1][:2], log)
             pre_models[g] = onnx.load(str(pre[g]))
             for kind in kept:
                 kept[kind][g] = V.float_kept_nodes(pre_models[g], g, kind)
@@ -525,54 +472,51 @@ def _precision_label(recipe: str, method: str) -> str:
 def _record(root, manifest, results, rejected, pre_models, conf_inputs, fp32_metrics, fp32_latency, options,
             calib_names, gate_names, test_total, feeds) -> dict:
     manifest = json.loads(json.dumps(manifest))
-    variants = manifest.setdefault("variants", {})
+    variants = manifest["variants"]
     for name in list(results) + list(rejected):  # a rerun replaces earlier results of the same name
         variants.pop(name, None)
         shutil.rmtree(root / name, ignore_errors=True)
         shutil.rmtree(root / "conformance" / name, ignore_errors=True)
-    fp32_size = sum((root / manifest["graphs"][g]["file"]).stat().st_size for g in GRAPHS)
+    fp32_size = sum((root / fmt.graph_entry(manifest, fmt.FP32, g)["file"]).stat().st_size for g in GRAPHS)
     for name, e in results.items():
         b = e["builder"]
-        (root / name).mkdir(exist_ok=True)
-        graphs, conformance = {}, {}
+        graphs = {}
         for g in GRAPHS:
             rel = f"{name}/{g}.onnx"
-            atomic_write(root / rel, lambda tmp: shutil.copyfile(b.path(g), tmp))
+            with atomic_path(root / rel) as tmp:
+                shutil.copyfile(b.path(g), tmp)
             if g in b.fp32_graphs:
                 kept_summary = {"whole graph FP32": {"reason": b.fp32_graphs[g]}}
             else:
                 kept_summary = V.summarize_kept(b.kept[g], pre_models[g])
             if b.fp16_blocked.get(g):
                 kept_summary["no FP16 kernel in ONNX Runtime CPU"] = {"op_types": b.fp16_blocked[g]}
-            graphs[g] = {"file": rel, "precision": _precision_label(b.recipe(g), options.calibration_method),
+            recipe = b.recipe(g)
+            vec = write_variant_vectors(root / "conformance" / name / f"{g}.npz", root / rel, conf_inputs[g][0],
+                                        conf_inputs[g][1], manifest["graphs"][g]["outputs"])
+            vec["file"] = f"conformance/{name}/{g}.npz"
+            graphs[g] = {"file": rel, "precision": "fp32" if recipe == "fp32" else recipe.split("_")[0],
+                         "recipe": _precision_label(recipe, options.calibration_method), "sha256": "",
                          "bytes": (root / rel).stat().st_size, "kept_float": kept_summary,
-                         "layers_returned_to_float": b.extra[g]}
+                         "layers_returned_to_float": b.extra[g], "conformance": vec}
             if g in e["attribution"]:
                 graphs[g]["gate_alone"] = {k: e["attribution"][g][k] for k in
                                            ("mpjpe_increase_mm", "top1_drop_points", "passed")}
                 if "after_float_layers" in e["attribution"][g]:
                     graphs[g]["gate_alone"]["after_float_layers"] = e["attribution"][g]["after_float_layers"]
-            vec = write_variant_vectors(root / "conformance" / name / f"{g}.npz", root / rel, conf_inputs[g][0],
-                                        conf_inputs[g][1], manifest["graphs"][g]["outputs"])
-            vec["file"] = f"conformance/{name}/{g}.npz"
-            conformance[g] = vec
         size = sum(v["bytes"] for v in graphs.values())
         lat = e["latency"]
         slower = {k: lat[k]["p50"] > fp32_latency[k]["p50"] for k in ("frame",) + GRAPHS}
         variants[name] = {
-            "graphs": graphs, "conformance": conformance,
+            "precision": "fp16" if name == "fp16" else "int8", "graphs": graphs,
             "quantized_op_types": list(V.QUANTIZED_OP_TYPES) if "int8" in name else "all float ops",
             "layers_returned_to_float": [x.as_dict() for x in e["blamed"]],
             "mixed": bool(b.fp32_graphs), "graphs_kept_fp32": dict(b.fp32_graphs),
             "size_bytes": size, "size_vs_fp32": round(size / fp32_size, 3),
             "gate": e["gate"], "latency_ms": lat,
             "slower_than_fp32": bool(slower["frame"] or slower["classifier"]), "slower_than_fp32_per_graph": slower,
-            "chosen_for_cpu": False,
         }
-    fast = [n for n, v in variants.items() if not v["slower_than_fp32"] and v["gate"]["passed"]]
-    choice = min(fast, key=lambda n: variants[n]["latency_ms"]["frame"]["p50"]) if fast else "fp32"
-    for n, v in variants.items():
-        v["chosen_for_cpu"] = n == choice
+    manifest["choice"], manifest["choice_reasons"] = choose(variants)
     manifest["quantization"] = {
         "data": str(options.data), "split": options.split,
         "calibration": {"method": options.calibration_method, "sequences": len(calib_names),
@@ -586,7 +530,6 @@ def _record(root, manifest, results, rejected, pre_models, conf_inputs, fp32_met
         "host": {"machine": platform.machine(), "processor": platform.processor() or None,
                  "cpu_count": os.cpu_count(), "intra_op_threads": 1, "onnxruntime": onnxruntime.__version__,
                  "load_average": [round(x, 2) for x in os.getloadavg()], "warmup": options.warmup, "runs": options.runs},
-        "cpu_choice": choice,
         "rejected": {n: {"gate": e["gate"], "layers_returned_to_float": [x.as_dict() for x in e["blamed"]],
                          "graphs_kept_fp32": dict(e["builder"].fp32_graphs),
                          "attribution": {g: {k: r[k] for k in ("mpjpe_increase_mm", "top1_drop_points", "passed")}
@@ -595,10 +538,28 @@ def _record(root, manifest, results, rejected, pre_models, conf_inputs, fp32_met
                          "latency_ms": e["latency"], "files": "not written (failed the gate)"}
                      for n, e in rejected.items()},
     }
-    manifest["files"] = {p.relative_to(root).as_posix(): file_sha256(p) for p in sorted(root.rglob("*"))
-                         if p.is_file() and p.name != "manifest.json"}
-    atomic_write_text(root / "manifest.json", json.dumps(manifest, indent=2) + "\n")
-    return manifest
+    return fmt.write_manifest(root, manifest)
+
+
+def choose(variants: dict) -> tuple[dict, dict]:
+    """The variant per target unit, and why. cpu: the passing variant with the fastest frame
+    on this host among those not slower than FP32, else FP32; npu: a passing variant whose
+    every graph is static INT8 (an integer NPU runs nothing else), else none; gpu: a passing
+    all-FP16 variant, else FP32."""
+    passed = {n: v for n, v in variants.items() if n != fmt.FP32 and v["gate"]["passed"]}
+    fast = [n for n, v in passed.items() if not v["slower_than_fp32"]]
+    cpu = min(fast, key=lambda n: passed[n]["latency_ms"]["frame"]["p50"]) if fast else fmt.FP32
+    integer = [n for n, v in passed.items()
+               if all(g.get("recipe", "").startswith("int8 static") for g in v["graphs"].values())]
+    half = [n for n, v in passed.items() if all(g["precision"] == "fp16" for g in v["graphs"].values())]
+    reasons = {
+        "cpu": (f"{cpu}: passes the gate, fastest frame on this host" if cpu != fmt.FP32 else
+                "fp32: no passing variant is faster than FP32 on this host"),
+        "npu": (f"{integer[0]}: passes the gate with every graph static INT8" if integer else
+                "none: no variant with every graph static INT8 passes the gate"),
+        "gpu": f"{half[0]}: passes the gate, all FP16" if half else "fp32: no all-FP16 variant passes the gate",
+    }
+    return {"cpu": cpu, "npu": integer[0] if integer else None, "gpu": half[0] if half else fmt.FP32}, reasons
 
 
 def _float_note(v: dict) -> str:
@@ -626,9 +587,11 @@ def format_table(manifest: dict) -> str:
                      f"{cpu:<12}{layers}")
     if fp:
         row("fp32", fp["gate"], fp["size_bytes"], "", fp["latency_ms"]["frame"], "-",
-            "chosen" if q.get("cpu_choice") == "fp32" else "", "")
+            "chosen" if manifest["choice"]["cpu"] == fmt.FP32 else "", "")
     for name, v in manifest.get("variants", {}).items():
-        cpu = "chosen" if v["chosen_for_cpu"] else ("slower" if v["slower_than_fp32"] else "")
+        if name == fmt.FP32:
+            continue
+        cpu = "chosen" if manifest["choice"]["cpu"] == name else ("slower" if v["slower_than_fp32"] else "")
         row(name, v["gate"], v["size_bytes"], f"x{v['size_vs_fp32']:.2f}", v["latency_ms"]["frame"],
             "PASS" if v["gate"]["passed"] else "FAIL", cpu, _float_note(v))
     for name, v in q.get("rejected", {}).items():

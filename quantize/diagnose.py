@@ -15,7 +15,8 @@ from pathlib import Path
 
 import numpy as np
 import onnx
-import onnxruntime as ort
+
+from bundle import make_session
 
 SHAPE_OPS = {"Shape", "Gather", "Unsqueeze", "Squeeze", "Concat", "Constant", "ConstantOfShape", "Range",
              "Cast", "Identity", "Reshape", "Slice", "Expand", "Transpose"}
@@ -56,10 +57,7 @@ def _run_exposed(model: onnx.ModelProto, names: list[str], feeds: list[dict]) ->
     for name in names:
         if name not in existing:
             model.graph.output.append(onnx.ValueInfoProto(name=name))
-    options = ort.SessionOptions()
-    options.intra_op_num_threads = 1
-    options.graph_optimization_level = ort.GraphOptimizationLevel.ORT_DISABLE_ALL  # keep every tensor
-    sess = ort.InferenceSession(model.SerializeToString(), options, providers=["CPUExecutionProvider"])
+    sess = make_session(model.SerializeToString(), optimize=False)  # unoptimized: every tensor stays
     return [dict(zip(names, sess.run(names, f))) for f in feeds]
 
 

@@ -22,6 +22,8 @@ from pathlib import Path
 
 import onnx
 
+from bundle import BundleError, make_session
+
 from .errors import QuantizeError
 
 QUANTIZED_OP_TYPES = ("Conv", "MatMul", "Gemm")
@@ -153,7 +155,6 @@ _NO_KERNEL = re.compile(r"Could not find an implementation for (\w+)\(")
 def fp16(src: Path, dst: Path, exclude: set[str], max_tries: int = 40) -> list[str]:
     """FP16 weights and compute, float32 inputs / outputs; returns the op types kept float
     because ONNX Runtime's CPU provider has no FP16 kernel for them (found by trying)."""
-    import onnxruntime as ort
     from onnxruntime.transformers.float16 import DEFAULT_OP_BLOCK_LIST, convert_float_to_float16
 
     blocked: list[str] = []
@@ -165,9 +166,9 @@ def fp16(src: Path, dst: Path, exclude: set[str], max_tries: int = 40) -> list[s
         drop_fp16_round_trips(half)
         onnx.save(half, str(dst))
         try:
-            ort.InferenceSession(str(dst), providers=["CPUExecutionProvider"])
+            make_session(dst)
             return blocked
-        except Exception as err:  # noqa: BLE001 - ORT raises its own exception types
+        except BundleError as err:
             match = _NO_KERNEL.search(str(err))
             if not match or match.group(1) in blocked:
                 raise QuantizeError(f"{dst}: FP16 graph does not load in ONNX Runtime: {err}") from None

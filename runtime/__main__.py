@@ -1,27 +1,36 @@
 """Command line for the runtime.
 
     python -m runtime conformance DIR [--json OUT]
-    python -m runtime run --bundle DIR --left L --right R [--mode keyframe|full] [--out poses.jsonl]
-                          [--csv poses.csv] [--can INTERFACE:CHANNEL] [--config YAML] [--realtime]
+    python -m runtime run --bundle DIR --left L --right R [--variant NAME|auto] [--mode keyframe|full]
+                          [--out poses.jsonl] [--csv poses.csv] [--can INTERFACE:CHANNEL] [--config YAML]
     python -m runtime replay DIR          # the bundle's recording in ALWAYS-FULL mode against expected.npz
-    python -m runtime bench --bundle DIR --data DIR [--sequences N] [--rates 30,60] [--config YAML] [--json OUT]
+    python -m runtime bench --bundle DIR --data DIR [--sequences N] [--rates 30,60] [--variant NAME|auto]
     python -m runtime dbc [--out FILE]    # write the CAN description (runtime/egoev_hands.dbc)
+
+Every verb that opens a bundle checks each file's sha256 against the manifest first and
+refuses a mismatch naming the file (`--no-verify` skips that, with a warning). `--variant`
+picks the graphs: a variant name, or `auto` for the quantize stage's choice for the unit
+the execution provider runs on (default fp32).
+
+Exit codes: 0 done; 1 a check failed (conformance, replay); 2 bad input (one `error:` line).
 """
 from __future__ import annotations
 
-import argparse
 import json
+import logging
 import sys
 
-from .conformance import ConformanceError, format_rows, run_conformance, write_json
+from common.cli import UsageError, add_verb, make_parser, run_cli
+
+
+def _providers(args) -> tuple[str, ...]:
+    return tuple(p.strip() for p in args.providers.split(",") if p.strip())
 
 
 def _conformance(args) -> int:
-    try:
-        rows = run_conformance(args.bundle, threads=args.threads)
-    except ConformanceError as err:
-        print(f"error: {err}", file=sys.stderr)
-        return 2
+    from .conformance import format_rows, run_conformance, write_json
+
+    rows = run_conformance(args.bundle, threads=args.threads, verify_files=not args.no_verify)
     print(format_rows(rows))
     if args.json:
         write_json(rows, args.json)
@@ -29,34 +38,34 @@ def _conformance(args) -> int:
 
 
 def _run(args) -> int:
-    from .bundle import BundleError, open_bundle
-    from .config import ConfigError, load_config
+    from bundle import open_bundle
+
+    from .config import load_config
     from .pipeline import Pipeline
     from .runner import run_stream
     from .sinks import SinkSet, make_sink
     from .sources import FileSource
 
-    try:
-        over = {"threads": args.threads} if args.threads else {}
-        if args.rate:
-            over["rate_hz"] = args.rate
-        cfg = load_config(args.config, **over)
-        bundle = open_bundle(args.bundle, cfg.threads)
-        pipe = Pipeline(bundle, cfg, args.mode)
-        source = FileSource(args.left, args.right, bundle.width, bundle.height, pipe.dt_us,
-                            resolution=tuple(bundle.rig.cam0.resolution), rate_hz=cfg.rate_hz,
-                            time_offset_us=bundle.rig.time_offset_us, max_events_per_view=cfg.load["max_events_per_view"],
-                            silent_us=cfg.load["silent_us"], realtime=args.realtime)
-        sinks = []
-        if args.out:
-            sinks.append(make_sink("jsonl", args.out))
-        if args.csv:
-            sinks.append(make_sink("csv", args.csv))
-        if args.can:
-            sinks.append(make_sink("can", args.can))
-    except (ConfigError, BundleError, ValueError, OSError) as err:
-        print(f"error: {err}", file=sys.stderr)
-        return 2
+    over = {"threads": args.threads} if args.threads else {}
+    if args.rate is not None:
+        if not args.rate > 0:
+            raise UsageError(f"--rate {args.rate}: must be > 0 Hz")
+        over["rate_hz"] = args.rate
+    cfg = load_config(args.config, **over)
+    bundle = open_bundle(args.bundle, args.variant, threads=cfg.threads, providers=_providers(args),
+                         verify_files=not args.no_verify)
+    pipe = Pipeline(bundle, cfg, args.mode)
+    source = FileSource(args.left, args.right, bundle.width, bundle.height, pipe.dt_us,
+                        resolution=tuple(bundle.rig.cam0.resolution), rate_hz=cfg.rate_hz,
+                        time_offset_us=bundle.rig.time_offset_us, max_events_per_view=cfg.load["max_events_per_view"],
+                        silent_us=cfg.load["silent_us"], realtime=args.realtime)
+    sinks = []
+    if args.out:
+        sinks.append(make_sink("jsonl", args.out))
+    if args.csv:
+        sinks.append(make_sink("csv", args.csv))
+    if args.can:
+        sinks.append(make_sink("can", args.can))
     with source, SinkSet(sinks) as sink_set:
         summary = run_stream(pipe, source, sink_set, status=None if args.quiet else sys.stderr)
     print(json.dumps(summary, indent=2))
@@ -64,15 +73,13 @@ def _run(args) -> int:
 
 
 def _replay(args) -> int:
-    from .bundle import BundleError
     from .replay import format_replay, replay_recording
 
-    try:
-        rows = replay_recording(args.bundle, threads=args.threads)
-    except (BundleError, OSError, ValueError) as err:
-        print(f"error: {err}", file=sys.stderr)
-        return 2
+    rows = replay_recording(args.bundle, threads=args.threads, variant=args.variant, verify_files=not args.no_verify)
     print(format_replay(rows))
+    if args.variant != "fp32":
+        print(f"variant {args.variant}: compared with FP32's PyTorch poses and tolerances (informational)")
+        return 0
     return 0 if all(r.passed for r in rows) else 1
 
 
@@ -81,7 +88,8 @@ def _bench(args) -> int:
     from .util import atomic_write_text
 
     rates = tuple(float(r) for r in args.rates.split(","))
-    report = run_bench(args.bundle, args.data, args.sequences, rates, args.threads, args.config, args.split)
+    report = run_bench(args.bundle, args.data, args.sequences, rates, args.threads, args.config, args.split,
+                       variant=args.variant, verify_files=not args.no_verify)
     print(format_bench(report))
     if args.json:
         atomic_write_text(args.json, json.dumps(report, indent=2, default=float) + "\n")
@@ -97,20 +105,28 @@ def _dbc(args) -> int:
     return 0
 
 
+def _bundle_options(p, variant_help: str) -> None:
+    p.add_argument("--variant", default="fp32", help=variant_help)
+    p.add_argument("--no-verify", action="store_true", help="skip the sha256 check of the bundle's files (warns)")
+
+
 def main(argv=None) -> int:
-    parser = argparse.ArgumentParser(prog="python -m runtime", description=__doc__,
-                                     formatter_class=argparse.RawDescriptionHelpFormatter)
-    sub = parser.add_subparsers(dest="verb", required=True)
-    p = sub.add_parser("conformance", help="run a bundle's conformance vectors on ONNX Runtime CPU")
+    logging.basicConfig(format="warning: %(message)s", level=logging.WARNING)
+    parser, verbs = make_parser("python -m runtime", __doc__)
+    p = add_verb(verbs, "conformance", _conformance, "run every variant's conformance vectors on ONNX Runtime CPU")
     p.add_argument("bundle", help="bundle folder (from `python -m export bundle`)")
     p.add_argument("--json", help="also write the results as JSON here")
     p.add_argument("--threads", type=int, default=1, help="ONNX Runtime intra-op threads (default 1)")
-    p.set_defaults(run=_conformance)
+    p.add_argument("--no-verify", action="store_true", help="skip the sha256 check of the bundle's files (warns)")
 
-    p = sub.add_parser("run", help="poses from a stereo pair of event files")
+    p = add_verb(verbs, "run", _run, "poses from a stereo pair of event files")
     p.add_argument("--bundle", required=True)
     p.add_argument("--left", required=True, help="camera-0 event file (any events/ format)")
     p.add_argument("--right", required=True, help="camera-1 event file")
+    _bundle_options(p, "graphs to run: a variant name, or auto (the manifest's choice for the provider's unit); "
+                       "default fp32")
+    p.add_argument("--providers", default="cpu",
+                   help="ONNX Runtime execution providers in order, e.g. qnn,cpu (default cpu; missing ones fall back)")
     p.add_argument("--mode", choices=("keyframe", "full"), default=None, help="default: the config's mode")
     p.add_argument("--out", help="JSONL output (one record per frame, flushed)")
     p.add_argument("--csv", help="CSV output")
@@ -120,14 +136,13 @@ def main(argv=None) -> int:
     p.add_argument("--threads", type=int, help="ONNX Runtime threads (overrides the config)")
     p.add_argument("--realtime", action="store_true", help="replay at recording speed")
     p.add_argument("--quiet", action="store_true", help="no status line")
-    p.set_defaults(run=_run)
 
-    p = sub.add_parser("replay", help="the bundle's recording in ALWAYS-FULL mode against its expected poses")
+    p = add_verb(verbs, "replay", _replay, "the bundle's recording in ALWAYS-FULL mode against its expected poses")
     p.add_argument("bundle")
     p.add_argument("--threads", type=int, default=1)
-    p.set_defaults(run=_replay)
+    _bundle_options(p, "graphs to replay (default fp32; another variant is compared informationally)")
 
-    p = sub.add_parser("bench", help="ALWAYS-FULL vs KEYFRAME on HETER test sequences")
+    p = add_verb(verbs, "bench", _bench, "ALWAYS-FULL vs KEYFRAME on HETER test sequences, FP32 beside a variant")
     p.add_argument("--bundle", required=True)
     p.add_argument("--data", required=True)
     p.add_argument("--sequences", type=int, default=24, help="HETER test sequences, spread over the split (0: all)")
@@ -137,13 +152,11 @@ def main(argv=None) -> int:
     p.add_argument("--split", choices=("test", "train"), default="test",
                    help="HETER split (tune on train, report test; default test)")
     p.add_argument("--json", help="also write the report as JSON here")
-    p.set_defaults(run=_bench)
+    _bundle_options(p, "a variant measured beside FP32, interleaved (auto: the CPU choice; default fp32 alone)")
 
-    p = sub.add_parser("dbc", help="write the DBC describing the CAN output")
+    p = add_verb(verbs, "dbc", _dbc, "write the DBC describing the CAN output")
     p.add_argument("--out")
-    p.set_defaults(run=_dbc)
-    args = parser.parse_args(argv)
-    return args.run(args)
+    return run_cli(parser, argv)
 
 
 if __name__ == "__main__":

@@ -6,9 +6,10 @@ pipeline (events to poses, no sinks), latency p50 / p99, tier fractions; and, pe
 segment of ground-truth hand speed, the fraction of frames that ran REFINE and the
 runtime's own (event-based) speed estimate.
 
-The two modes run sequence by sequence, interleaved, the order alternating, each on a
-fresh pipeline; the 1-min load average is sampled after every sequence, so a shared host's
-load is visible next to the figures and hits both modes alike.
+The two modes (and, with a variant, both modes of FP32 and of the variant) run sequence by
+sequence, interleaved, the order rotating, each on a fresh pipeline; the 1-min load average
+is sampled after every sequence, so a shared host's load is visible next to the figures
+and hits every run alike.
 """
 from __future__ import annotations
 
@@ -17,9 +18,9 @@ import time
 
 import numpy as np
 
+import bundle as fmt
+from dataset import load_dataset, load_labels
 from hands import metrics as M
-
-from .bundle import open_bundle
 from .config import load_config
 from .pipeline import REFINE, TIERS, TRACK, Pipeline
 from .runner import run_stream
@@ -47,9 +48,7 @@ def _gt_speed(labels: dict) -> np.ndarray:
 
 def _run_sequence(bundle, seq_dir, mode: str, cfg) -> dict:
     """One sequence through a fresh pipeline: its frames, summary, labels and classifier logits."""
-    import sim
-
-    lab = sim.load_labels(seq_dir / "labels.npz")
+    lab = load_labels(seq_dir / "labels.npz")
     pipe = Pipeline(bundle, cfg, mode)
     res = []
     with FileSource(seq_dir / "left.raw", seq_dir / "right.raw", bundle.width, bundle.height, pipe.dt_us,
@@ -106,42 +105,49 @@ def _aggregate(mode: str, runs: list[dict]) -> dict:
             "segments": segments}
 
 
-def bench_rate(bundle, dataset, names, rate_hz: float, threads: int, config=None) -> dict:
-    """Both modes on every sequence, interleaved sequence by sequence (the order alternating),
-    so that load from other processes on a shared host hits both alike."""
+def bench_rate(bundles: dict, dataset, names, rate_hz: float, threads: int, config=None) -> dict:
+    """Both modes of every opened bundle variant (name -> Bundle, FP32 first) on every
+    sequence, interleaved sequence by sequence with the order rotating, so that load from
+    other processes on a shared host hits every run alike."""
     cfg = load_config(config, threads=threads, rate_hz=rate_hz)
-    runs = {"full": [], "keyframe": []}
+    keys = [(v, mode) for v in bundles for mode in ("full", "keyframe")]
+    runs = {k: [] for k in keys}
     loads = []
-    for k, name in enumerate(names):
-        order = ("full", "keyframe") if k % 2 == 0 else ("keyframe", "full")
-        for mode in order:
-            runs[mode].append(_run_sequence(bundle, dataset.path(name), mode, cfg))
+    for i, name in enumerate(names):
+        for v, mode in keys[i % len(keys):] + keys[:i % len(keys)]:
+            runs[(v, mode)].append(_run_sequence(bundles[v], dataset.path(name), mode, cfg))
         loads.append(os.getloadavg()[0])
-    full, key = _aggregate("full", runs["full"]), _aggregate("keyframe", runs["keyframe"])
-    return {"full": full, "keyframe": key, "fps_ratio": key["fps"] / full["fps"],
-            "mpjpe_ratio": key["mpjpe_mm"] / full["mpjpe_mm"],
-            "load_average_1min": {"min": min(loads), "max": max(loads), "mean": float(np.mean(loads))}}
+    out = {"variants": {}, "load_average_1min": {"min": min(loads), "max": max(loads), "mean": float(np.mean(loads))}}
+    for v in bundles:
+        full, key = _aggregate("full", runs[(v, "full")]), _aggregate("keyframe", runs[(v, "keyframe")])
+        out["variants"][v] = {"full": full, "keyframe": key, "fps_ratio": key["fps"] / full["fps"],
+                              "mpjpe_ratio": key["mpjpe_mm"] / full["mpjpe_mm"]}
+    out.update(out["variants"][fmt.FP32])  # FP32's figures at the top, as the report reads them
+    return out
 
 
 def run_bench(bundle_dir, data_root, sequences: int | None = 24, rates=(30.0, 60.0), threads: int = 1,
-              config=None, split: str = "test") -> dict:
-    """Both modes at each output rate; config: a runtime YAML overriding runtime/default.yaml;
-    split: the HETER split (tune the scheduler on "train", report "test")."""
-    import sim
-
-    dataset = sim.load_dataset(data_root)
+              config=None, split: str = "test", variant: str = fmt.FP32, verify_files: bool = True) -> dict:
+    """Both modes at each output rate, for FP32 and (when `variant` names another, or
+    "auto" picks one for the CPU) that variant beside it; config: a runtime YAML overriding
+    runtime/default.yaml; split: the HETER split (tune the scheduler on "train", report "test")."""
+    dataset = load_dataset(data_root)
     names = dataset.list("heter", split)
     if sequences:
         # Spread over the split (participants, gestures, lighting), not its first names.
         names = [names[i] for i in np.linspace(0, len(names) - 1, min(sequences, len(names))).round().astype(int)]
-    bundle = open_bundle(bundle_dir, threads)
+    bundles = {fmt.FP32: fmt.open_bundle(bundle_dir, fmt.FP32, threads=threads, verify_files=verify_files)}
+    chosen = fmt.resolve_variant(bundles[fmt.FP32].manifest, variant, "cpu", str(bundle_dir))
+    if chosen != fmt.FP32:
+        bundles[chosen] = fmt.open_bundle(bundle_dir, chosen, threads=threads, verify_files=False)
     t0 = time.perf_counter()
     out = {"bundle": str(bundle_dir), "sequences": len(names), "split": split, "threads": threads,
+           "variants": list(bundles), "execution_providers": bundles[fmt.FP32].providers,
            "default_rate_hz": load_config().rate_hz, "config": str(config) if config else None,
            "cpu_count": os.cpu_count(),
            "load_average_before": list(os.getloadavg()), "rates": {}}
     for rate in rates:
-        out["rates"][f"{rate:g}"] = bench_rate(bundle, dataset, names, rate, threads, config)
+        out["rates"][f"{rate:g}"] = bench_rate(bundles, dataset, names, rate, threads, config)
     out["load_average_after"] = list(os.getloadavg())
     out["wall_s"] = time.perf_counter() - t0
     return out
@@ -156,13 +162,14 @@ def format_bench(report: dict) -> str:
         default = " (default)" if float(rate) == report.get("default_rate_hz") else ""
         lines.append(f"\n{rate} Hz output{default}; modes interleaved per sequence; 1-min load average "
                      f"{la['min']:.2f}-{la['max']:.2f} (mean {la['mean']:.2f}) on {report.get('cpu_count')} CPUs")
-        lines.append(f"{'mode':<10}{'MPJPE mm':>10}{'Top-1':>8}{'TRACK':>8}{'KEYFR':>8}{'REFINE':>8}{'fps':>8}"
-                     f"{'p50 ms':>8}{'p99 ms':>8}")
-        for mode in ("full", "keyframe"):
-            m = r[mode]
-            lines.append(f"{mode:<10}{m['mpjpe_mm']:>10.2f}{m['top1'] * 100:>7.1f}%" +
-                         "".join(f"{m['tiers'][k] * 100:>7.1f}%" for k in TIERS) +
-                         f"{m['fps']:>8.1f}{m['latency_ms']['p50']:>8.2f}{m['latency_ms']['p99']:>8.2f}")
+        lines.append(f"{'variant':<14}{'mode':<10}{'MPJPE mm':>10}{'Top-1':>8}{'TRACK':>8}{'KEYFR':>8}{'REFINE':>8}"
+                     f"{'fps':>8}{'p50 ms':>8}{'p99 ms':>8}")
+        for v, vr in r.get("variants", {"fp32": r}).items():
+            for mode in ("full", "keyframe"):
+                m = vr[mode]
+                lines.append(f"{v:<14}{mode:<10}{m['mpjpe_mm']:>10.2f}{m['top1'] * 100:>7.1f}%" +
+                             "".join(f"{m['tiers'][k] * 100:>7.1f}%" for k in TIERS) +
+                             f"{m['fps']:>8.1f}{m['latency_ms']['p50']:>8.2f}{m['latency_ms']['p99']:>8.2f}")
         lines.append(f"KEYFRAME / FULL: fps x{r['fps_ratio']:.2f} (goal >= 3), "
                      f"MPJPE x{r['mpjpe_ratio']:.3f} (goal <= 1.10)")
         lines.append("REFINE per segment of ground-truth hand speed (keyframe mode; estimate = the runtime's "

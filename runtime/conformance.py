@@ -1,12 +1,13 @@
-"""CPU conformance of a bundle: every stored vector through ONNX Runtime, against its tolerance.
+"""CPU conformance of a bundle: every variant's stored vectors through ONNX Runtime, against
+their tolerances (the rule and the vector format are `bundle.vectors`').
 
-Quantized variants (manifest["variants"][name], written by `python -m quantize`) are checked
-too: each variant graph must reproduce its own recorded outputs
-(conformance/<variant>/<graph>.npz, `out.<name>`) on the inputs of the file its entry's
-"inputs" names (the FP32 vectors), within the entry's tolerances.
+Each graph of each variant (`variants.<name>.graphs.<graph>.conformance`) must reproduce
+its recorded outputs (`out.<name>`) on the inputs of its own file or of the file its
+entry's "inputs" names (a quantized variant's vectors reference the FP32 inputs), within
+its per-element `tol.<name>` arrays or the entry's scalar tolerances. The bundle's files
+are verified (sha256) first: a tampered bundle is refused before anything runs.
 
-numpy + onnxruntime (and the project's numpy-only calibration): this runs where the glasses'
-software runs, without torch.
+numpy + onnxruntime: this runs where the glasses' software runs, without torch.
 """
 from __future__ import annotations
 
@@ -15,9 +16,9 @@ from dataclasses import asdict, dataclass
 from pathlib import Path
 
 import numpy as np
-import onnxruntime as ort
 
-from .bundle import BundleError, make_session
+import bundle as fmt
+
 from .util import atomic_write_text, pass_fail_summary
 
 
@@ -28,112 +29,56 @@ class ConformanceRow:
     samples: int
     max_abs: float
     tolerance: float  # at the element nearest its tolerance
-    variant: str = "fp32"
-    ratio: float | None = None  # worst |error| / tolerance; None: max_abs against the scalar
+    variant: str = fmt.FP32
+    ratio: float = 0.0  # worst |error| / tolerance
 
     @property
     def passed(self) -> bool:
-        return bool(self.ratio <= 1.0 if self.ratio is not None else self.max_abs <= self.tolerance)
+        return bool(self.ratio <= 1.0)
 
 
-class ConformanceError(ValueError):
-    """The bundle cannot be checked (missing manifest entry or vector file)."""
-
-
-def _session(path: Path, threads: int) -> ort.InferenceSession:
-    """The runtime's own CPU session (denormals flushed), so conformance runs as the runtime does."""
-    try:
-        return make_session(path, threads)
-    except BundleError as err:
-        raise ConformanceError(str(err)) from None
-
-
-def _load_vectors(path: Path):
-    try:
-        return np.load(path)
-    except (OSError, ValueError) as err:
-        raise ConformanceError(f"{path}: cannot read conformance vectors ({err})") from None
-
-
-def check_graph(root: Path, name: str, graph: dict, entry: dict, threads: int = 1,
-                variant: str = "fp32") -> list[ConformanceRow]:
-    """Run one graph's vectors; one row per output. `graph` gives the file and the input /
-    output names; `entry` the vectors' file (and optionally a separate "inputs" file)."""
-    vectors_path = root / entry["file"]
-    vectors = _load_vectors(vectors_path)
-    inputs_path = root / entry.get("inputs", entry["file"])
-    inputs = vectors if inputs_path == vectors_path else _load_vectors(inputs_path)
-    graph_path = root / graph["file"]
-    if not graph_path.is_file():
-        raise ConformanceError(f"{graph_path}: graph file missing")
-    session = _session(graph_path, threads)
-    in_names = [i["name"] for i in graph["inputs"]]
-    out_names = [o["name"] for o in graph["outputs"]]
-    for path, arrays, key in ([(inputs_path, inputs, f"in.{n}") for n in in_names]
-                              + [(vectors_path, vectors, f"out.{n}") for n in out_names]):
-        if key not in arrays:
-            raise ConformanceError(f"{path}: missing array '{key}'")
-    samples = len(inputs[f"in.{in_names[0]}"])
-    if len(vectors[f"out.{out_names[0]}"]) != samples:
-        raise ConformanceError(f"{vectors_path}: {len(vectors[f'out.{out_names[0]}'])} output samples for "
-                               f"{samples} input samples in {inputs_path}")
-    # A vector file may carry per-element tolerances `tol.<name>`; otherwise the manifest's scalar.
-    errors, tolerances = {n: [] for n in out_names}, {n: [] for n in out_names}
-    for i in range(samples):
-        got = session.run(out_names, {n: inputs[f"in.{n}"][i] for n in in_names})
-        for n, g in zip(out_names, got):
-            diff = np.abs(g.astype(np.float64) - vectors[f"out.{n}"][i])
-            errors[n].append(np.where(np.isfinite(diff), diff, np.inf))
-            tol = vectors[f"tol.{n}"][i] if f"tol.{n}" in vectors else float(entry["tolerances"][n])
-            tolerances[n].append(np.broadcast_to(np.asarray(tol, np.float64), diff.shape))
-    label = name if variant == "fp32" else f"{variant}/{name}"
+def check_graph(root: Path, name: str, spec: dict, entry: dict, threads: int = 1,
+                variant: str = fmt.FP32) -> list[ConformanceRow]:
+    """Run one graph's vectors; one row per output. `spec` is the graph's interface
+    (manifest `graphs.<name>`), `entry` its variant entry (file, conformance)."""
+    vec = entry.get("conformance")
+    if not vec:
+        raise fmt.BundleError(f"{root / fmt.MANIFEST}: variants.{variant}.graphs.{name}.conformance: missing")
+    in_names = [i["name"] for i in spec["inputs"]]
+    out_names = [o["name"] for o in spec["outputs"]]
+    vectors_path = root / vec["file"]
+    inputs_path = root / vec.get("inputs", vec["file"])
+    vectors = fmt.read_vectors(vectors_path, [f"out.{n}" for n in out_names])
+    inputs = vectors if inputs_path == vectors_path else fmt.read_vectors(inputs_path)
+    for n in in_names:
+        if f"in.{n}" not in inputs:
+            raise fmt.BundleError(f"{inputs_path}: missing array 'in.{n}'")
+    feeds = fmt.feeds(inputs, in_names)
+    if len(vectors[f"out.{out_names[0]}"]) != len(feeds):
+        raise fmt.BundleError(f"{vectors_path}: {len(vectors[f'out.{out_names[0]}'])} output samples for "
+                              f"{len(feeds)} input samples in {inputs_path}")
+    session = fmt.make_session(root / entry["file"], threads)
+    got = [session.run(out_names, f) for f in feeds]
+    label = name if variant == fmt.FP32 else f"{variant}/{name}"
     rows = []
-    for n in out_names:
-        err, tol = np.stack(errors[n]), np.stack(tolerances[n])
-        ratio = err / np.maximum(tol, 1e-30)
-        k = int(np.argmax(ratio))
-        rows.append(ConformanceRow(label, n, samples, float(err.max()), float(tol.flat[k]), variant,
-                                   float(ratio.flat[k])))
+    for k, n in enumerate(out_names):
+        tol = vectors[f"tol.{n}"] if f"tol.{n}" in vectors else float(vec["tolerances"][n])
+        a = fmt.agreement(np.stack([g[k] for g in got]), vectors[f"out.{n}"], tol)
+        rows.append(ConformanceRow(label, n, len(feeds), a.max_abs, a.tolerance, variant, a.ratio))
     return rows
 
 
-def _variant_rows(root: Path, manifest_path: Path, manifest: dict, threads: int) -> list[ConformanceRow]:
-    """Every variant graph against its own vectors; inputs / outputs named as the FP32 graph's."""
-    rows = []
-    variants = manifest.get("variants") or {}
-    if not isinstance(variants, dict):
-        raise ConformanceError(f"{manifest_path}: 'variants' must be an object")
-    for vname, variant in variants.items():
-        try:
-            graphs, entries = variant["graphs"], variant["conformance"]
-        except (KeyError, TypeError):
-            raise ConformanceError(f"{manifest_path}: variants.{vname} must give graphs and conformance") from None
-        for name, entry in entries.items():
-            if name not in graphs or name not in manifest["graphs"]:
-                raise ConformanceError(f"{manifest_path}: variants.{vname}.conformance.{name} has no graph")
-            graph = {**manifest["graphs"][name], "file": graphs[name]["file"]}
-            rows += check_graph(root, name, graph, entry, threads, variant=vname)
-    return rows
-
-
-def run_conformance(bundle: str | Path, threads: int = 1, variants: bool = True) -> list[ConformanceRow]:
-    """Rows for every FP32 graph output, then (variants=True) every variant graph output."""
+def run_conformance(bundle: str | Path, threads: int = 1, variants: bool = True,
+                    verify_files: bool = True) -> list[ConformanceRow]:
+    """Rows for every FP32 graph output, then (variants=True) every other variant's."""
     root = Path(bundle)
-    manifest_path = root / "manifest.json"
-    try:
-        manifest = json.loads(manifest_path.read_text())
-        graphs, entries = manifest["graphs"], manifest["conformance"]["graphs"]
-    except FileNotFoundError:
-        raise ConformanceError(f"{manifest_path}: missing") from None
-    except (json.JSONDecodeError, KeyError, TypeError) as err:
-        raise ConformanceError(f"{manifest_path}: not a bundle manifest ({type(err).__name__}: {err})") from None
+    manifest = fmt.read_manifest(root)
+    fmt.verify_unless(root, manifest, verify_files)
+    names = list(manifest["variants"]) if variants else [fmt.FP32]
     rows = []
-    for name, entry in entries.items():
-        if name not in graphs:
-            raise ConformanceError(f"{manifest_path}: conformance.graphs.{name} has no graphs.{name}")
-        rows += check_graph(root, name, graphs[name], entry, threads)
-    if variants:
-        rows += _variant_rows(root, manifest_path, manifest, threads)
+    for vname in names:
+        for g in fmt.GRAPHS:
+            rows += check_graph(root, g, manifest["graphs"][g], fmt.graph_entry(manifest, vname, g), threads, vname)
     return rows
 
 

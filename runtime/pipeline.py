@@ -31,17 +31,14 @@ from dataclasses import dataclass, field
 import cv2
 import numpy as np
 
-import events
+from bundle import Bundle, Engine
 
-from .bundle import Bundle
 from .config import RuntimeConfig
 from .gestures import GestureEvent, GestureRunner
 from .tracker import KeypointTracker, tracking_image
 
 TRACK, KEYFRAME, REFINE = "TRACK", "KEYFRAME", "REFINE"
 TIERS = (TRACK, KEYFRAME, REFINE)
-BACKBONE_OUTPUTS = ["heatmaps", "mask", "features", "keypoints_2d", "confidence", "gate_buffer_out"]
-REFINER_OUTPUTS = ["joints_3d_init", "joints_3d", "keypoints_2d_refined"]
 
 
 @dataclass
@@ -151,13 +148,9 @@ class Pipeline:
         if self.mode not in ("keyframe", "full"):
             raise ValueError(f"mode: expected 'keyframe' or 'full', got {self.mode!r}")
         self.dt_us = int(cfg.dt_us or bundle.lnes_dt_us)
-        self.lnes_mode = bundle.lnes_mode
         self.w, self.h = bundle.width, bundle.height
         self.rig = bundle.model_rig
-        self.backbone, self.refiner = bundle.sessions["backbone"], bundle.sessions["refiner"]
-        gb, gm = bundle.gate_shapes
-        self.gate_buffer = np.zeros(gb, np.float32)
-        self.gate_mask = np.zeros(gm, np.float32)
+        self.engine = Engine(bundle)
         self.tracker = KeypointTracker(cfg.tracker)
         self.gestures = GestureRunner(bundle.sessions["classifier"], cfg.classifier, bundle.classifier_max_frames,
                                       (self.w, self.h))
@@ -174,21 +167,6 @@ class Pipeline:
         self._travel = 0.0         # estimated hand travel since the last REFINE, mm
         self._was_degraded = False
         self._lk = cfg.tracker["method"] == "lk"
-
-    # -- graph calls -----------------------------------------------------------------------
-
-    def _run_backbone(self, lnes: np.ndarray) -> dict:
-        # The gate state is the last backbone run's, however old: zeroing state older than
-        # 50 ms was measured worse (KEYFRAME 67.6 against 62.4 mm, 24 HETER train sequences).
-        out = dict(zip(BACKBONE_OUTPUTS, self.backbone.run(BACKBONE_OUTPUTS, {"lnes": lnes, "gate_buffer": self.gate_buffer,
-                                                        "gate_mask": self.gate_mask})))
-        self.gate_buffer, self.gate_mask = out["gate_buffer_out"], out["mask"]
-        return out
-
-    def _run_refiner(self, bb: dict) -> dict:
-        feed = {"features": bb["features"][None], "keypoints_2d": bb["keypoints_2d"][None],
-                "confidence": bb["confidence"][None], **self.bundle.rig_inputs}
-        return {k: v[0] for k, v in zip(REFINER_OUTPUTS, self.refiner.run(REFINER_OUTPUTS, feed))}
 
     def _triangulate(self, uv: np.ndarray, conf: np.ndarray) -> np.ndarray:
         return self.rig.triangulate(uv, np.maximum(conf, 1e-3))
@@ -223,10 +201,7 @@ class Pipeline:
 
     def _lnes(self, window) -> np.ndarray:
         """(2 views, 2, H, W) float32 LNES of the window."""
-        lnes = np.zeros((2, 2, self.h, self.w), np.float32)
-        for v in range(2):
-            events.lnes(window.views[v], int(window.t_end_us), self.dt_us, mode=self.lnes_mode, out=lnes[v])
-        return lnes
+        return self.engine.lnes(window.views, int(window.t_end_us), self.dt_us)
 
     def _keyframe_bias(self) -> np.ndarray:
         """(42, 3) mm: the last REFINE's pose minus the triangulation of its backbone 2D
@@ -296,13 +271,15 @@ class Pipeline:
                 low_track = self._lk and float(quality.mean()) < self.sched["track_confidence_min"]
                 run_backbone, run_refine = self._schedule(t, low_track)
         if run_backbone:
-            bb = self._run_backbone(lnes if lnes is not None else self._lnes(window))
+            # The gate state is the last backbone run's, however old: resetting stale state
+            # was measured worse on train sequences.
+            bb = self.engine.backbone(lnes if lnes is not None else self._lnes(window))
             model_out.update(keypoints_2d=bb["keypoints_2d"], confidence=bb["confidence"])
             conf = bb["confidence"].astype(np.float64)
             if not run_refine and self._pose is not None:
                 run_refine = hand_confidence(conf) < self.sched["refine_confidence_min"]
             if run_refine:
-                ref = self._run_refiner(bb)
+                ref = self.engine.refine(bb)
                 model_out.update(ref)
                 pose = ref["joints_3d"].astype(np.float64)
                 uv = ref["keypoints_2d_refined"].astype(np.float64)

@@ -5,7 +5,9 @@ The recording (`conformance/recording/left.raw`, `right.raw`, frame end times `t
 frame's graph outputs must match `expected.npz` within its tolerances: per element from
 the `tol.<output>` arrays of expected.npz where the bundle has them (derived at export
 from the sensitivity of the 3D lift to float32-sized 2D changes, see export/bundle.py),
-else the manifest's flat `conformance.recording.tolerances`.
+else the manifest's flat `conformance.recording.tolerances`. Those tolerances are FP32's:
+a quantized variant replays against the same PyTorch poses, and its rows show how far it
+moved (`informational`), not a verdict.
 """
 from __future__ import annotations
 
@@ -14,7 +16,9 @@ from pathlib import Path
 
 import numpy as np
 
-from .bundle import BundleError, open_bundle
+import bundle as fmt
+from bundle import BundleError, open_bundle
+
 from .config import load_config
 from .pipeline import Pipeline
 from .sources import FileSource
@@ -32,27 +36,23 @@ class ReplayRow:
     frames: int
     max_abs: float
     tolerance: float
-    ratio: float = float("nan")
+    ratio: float
 
     @property
     def passed(self) -> bool:
-        ratio = self.ratio if self.ratio == self.ratio else self.max_abs / max(self.tolerance, 1e-30)
-        return bool(ratio <= 1.0)
+        return bool(self.ratio <= 1.0)
 
 
 def compare_output(name: str, got: np.ndarray, expected: np.ndarray, tolerance) -> ReplayRow:
     """got, expected (F, ...) in the output's unit; tolerance a scalar or an array of their shape."""
-    err = np.abs(got.astype(np.float64) - expected)
-    tol = np.broadcast_to(np.asarray(tolerance, np.float64), err.shape)
-    err = np.where(np.isfinite(err), err, np.inf)
-    ratio = err / np.maximum(tol, 1e-30)
-    worst = int(np.argmax(ratio))
-    return ReplayRow(name, len(got), float(err.max()), float(tol.flat[worst]), float(ratio.flat[worst]))
+    a = fmt.agreement(got, expected, tolerance)
+    return ReplayRow(name, len(got), a.max_abs, a.tolerance, a.ratio)
 
 
-def replay_recording(bundle_dir: str | Path, threads: int = 1) -> list[ReplayRow]:
+def replay_recording(bundle_dir: str | Path, threads: int = 1, variant: str = fmt.FP32,
+                     verify_files: bool = True) -> list[ReplayRow]:
     """One row per recorded output: worst |runtime - expected| over all frames."""
-    bundle = open_bundle(bundle_dir, threads)
+    bundle = open_bundle(bundle_dir, variant, threads=threads, verify_files=verify_files)
     entry = (bundle.manifest.get("conformance") or {}).get("recording")
     mpath = bundle.root / "manifest.json"
     if not entry:

@@ -46,6 +46,7 @@ def run_stream(pipeline: Pipeline, source, sinks: SinkSet, *, status=None, statu
     elapsed = time.perf_counter() - t0
     lat = np.asarray(latencies) if latencies else np.zeros(1)
     summary = {
+        **pipeline.bundle.describe(), "mode": pipeline.mode,
         "frames": frames, "elapsed_s": round(elapsed, 3), "fps": round(frames / max(elapsed, 1e-9), 2),
         "tiers": dict(pipeline.counts), "degraded_frames": pipeline.degraded_frames,
         "latency_ms": {"p50": round(float(np.percentile(lat, 50)), 3), "p99": round(float(np.percentile(lat, 99)), 3),

@@ -1,8 +1,7 @@
 """Small helpers of the runtime package."""
 from __future__ import annotations
 
-# The project's one atomic writer (temporary file in the same folder, fsync, rename).
-from calibration.formats import atomic_write_text
+from common.atomic import atomic_write_text
 
 __all__ = ["Closing", "atomic_write_text", "pass_fail_summary"]
 

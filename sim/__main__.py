@@ -2,15 +2,17 @@
 
 from __future__ import annotations
 
-import argparse
 import json
 import os
 import sys
 from pathlib import Path
 
+from common.cli import UsageError, add_verb, make_parser, run_cli
 
-def _int_list(text: str, upper: int | None = None, names: dict | None = None) -> list[int]:
-    """``"0-3,7"`` -> [0, 1, 2, 3, 7]; names (e.g. gesture names) map to their index."""
+
+def _int_list(option: str, text: str, upper: int | None = None, names: dict | None = None) -> list[int]:
+    """``"0-3,7"`` -> [0, 1, 2, 3, 7]; names (e.g. gesture names) map to their index.
+    Errors name `option`."""
     out: list[int] = []
     for part in str(text).split(","):
         part = part.strip()
@@ -21,7 +23,7 @@ def _int_list(text: str, upper: int | None = None, names: dict | None = None) ->
         elif "-" in part and part.replace("-", "").isdigit():
             a, b = (int(v) for v in part.split("-", 1))
             if b < a:
-                raise argparse.ArgumentTypeError(f"range {part!r} runs backwards")
+                raise UsageError(f"{option}: range {part!r} runs backwards")
             out.extend(range(a, b + 1))
         elif part.isdigit():
             out.append(int(part))
@@ -31,13 +33,13 @@ def _int_list(text: str, upper: int | None = None, names: dict | None = None) ->
             try:
                 out.append(gesture_by_name(part).index)
             except KeyError as e:
-                raise argparse.ArgumentTypeError(str(e.args[0])) from None
+                raise UsageError(f"{option}: {e.args[0]}") from None
         else:
-            raise argparse.ArgumentTypeError(f"expected integers or ranges like 0-3, got {part!r}")
+            raise UsageError(f"{option}: expected integers or ranges like 0-3, got {part!r}")
     if upper is not None:
         bad = [v for v in out if not 0 <= v < upper]
         if bad:
-            raise argparse.ArgumentTypeError(f"{bad[0]} is outside 0..{upper - 1}")
+            raise UsageError(f"{option}: {bad[0]} is outside 0..{upper - 1}")
     return sorted(set(out))
 
 
@@ -52,34 +54,30 @@ def _cmd_generate(args) -> int:
 
     preset = PRESETS[args.preset]
     names = {g.name: g.index for g in GESTURES}
-    try:
-        participants = (_int_list(args.participants, NUM_PARTICIPANTS) if args.participants
-                        else list(preset["participants"]))
-        gestures = (_int_list(args.gestures, NUM_GESTURES, names) if args.gestures
-                    else list(preset["gestures"]))
-        reps = _int_list(args.reps) if args.reps else list(preset["reps"])
-        settings = preset["settings"]
-        changes = {}
-        if args.resolution:
-            changes["resolution"] = parse_resolution(args.resolution)
-        if args.duration is not None:
-            changes["duration_s"] = args.duration
-        if args.fps is not None:
-            changes["fps"] = args.fps
-        if args.no_noise:
-            changes["noise"] = False
-        if args.max_step_us is not None:
-            if args.max_step_us < 1:
-                raise argparse.ArgumentTypeError("--max-step-us must be >= 1")
-            changes["max_step_us"] = args.max_step_us
-        settings = dataclasses.replace(settings, **changes)
-        if settings.duration_s <= 0 or settings.fps <= 0:
-            raise argparse.ArgumentTypeError("duration and fps must be positive")
-        if int(settings.duration_s * settings.fps + 1e-6) < 1:
-            raise argparse.ArgumentTypeError("a sequence must hold at least one frame")
-    except (argparse.ArgumentTypeError, ValueError) as e:
-        print(f"error: {e}", file=sys.stderr)
-        return 2
+    participants = (_int_list("--participants", args.participants, NUM_PARTICIPANTS) if args.participants
+                    else list(preset["participants"]))
+    gestures = (_int_list("--gestures", args.gestures, NUM_GESTURES, names) if args.gestures
+                else list(preset["gestures"]))
+    reps = _int_list("--reps", args.reps) if args.reps else list(preset["reps"])
+    settings = preset["settings"]
+    changes = {}
+    if args.resolution:
+        changes["resolution"] = parse_resolution(args.resolution)
+    if args.duration is not None:
+        changes["duration_s"] = args.duration
+    if args.fps is not None:
+        changes["fps"] = args.fps
+    if args.no_noise:
+        changes["noise"] = False
+    if args.max_step_us is not None:
+        if args.max_step_us < 1:
+            raise UsageError("--max-step-us must be >= 1")
+        changes["max_step_us"] = args.max_step_us
+    settings = dataclasses.replace(settings, **changes)
+    if settings.duration_s <= 0 or settings.fps <= 0:
+        raise UsageError("--duration and --fps must be positive")
+    if int(settings.duration_s * settings.fps + 1e-6) < 1:
+        raise UsageError("a sequence must hold at least one frame")
     rig = None
     if args.calibration:
         from calibration import load_rig
@@ -116,10 +114,13 @@ def _cmd_info(args) -> int:
 
 
 def _cmd_preview(args) -> int:
-    """A PNG per view: the events of a 33 ms window (ON red, OFF blue), the hand mask
+    """A PNG per view: the events of the LNES window (ON red, OFF blue), the hand mask
     (green) and the joints (white visible, yellow occluded)."""
     import cv2
     import numpy as np
+
+    from common.atomic import atomic_path
+    from events.lnes import DEFAULT_DT_US
 
     from .dataset import load_sequence
 
@@ -129,7 +130,7 @@ def _cmd_preview(args) -> int:
     t1 = int(L["t_us"][k])
     tiles = []
     for v, ev in enumerate((seq.left, seq.right)):
-        win = ev.window(t1 - 33_000, t1)
+        win = ev.window(t1 - DEFAULT_DT_US, t1)
         img = np.zeros((ev.height, ev.width, 3), np.uint8)
         img[..., 1] = L["masks"][k, v] * 70
         on = win.p == 1
@@ -145,15 +146,20 @@ def _cmd_preview(args) -> int:
                            (255, 255, 255) if vis == 0 else (0, 255, 255), -1)
         tiles.append(img)
     out = Path(args.out)
-    cv2.imwrite(os.fspath(out), np.concatenate(tiles, axis=1))
+    with atomic_path(out) as tmp:
+        try:  # an unknown extension raises cv2.error, a failed write only returns False
+            written = cv2.imwrite(os.fspath(tmp), np.concatenate(tiles, axis=1))
+        except cv2.error:
+            written = False
+        if not written:
+            raise UsageError(f"{out}: could not write the image (is the extension .png?)")
     print(f"wrote {out} ({seq.name}, frame {k} at {t1} us)")
     return 0
 
 
 def main(argv=None) -> int:
-    ap = argparse.ArgumentParser(prog="python -m sim", description=__doc__)
-    sub = ap.add_subparsers(dest="cmd", required=True)
-    g = sub.add_parser("generate", help="write a synthetic dataset")
+    parser, sub = make_parser("python -m sim", __doc__)
+    g = add_verb(sub, "generate", _cmd_generate, "write a synthetic dataset")
     g.add_argument("--out", required=True, help="dataset folder (created)")
     g.add_argument("--preset", choices=("default", "tiny"), default="default",
                    help="size preset; the options below override it")
@@ -177,18 +183,14 @@ def main(argv=None) -> int:
                    help="longest render step when nothing moves (default 2000; steps are "
                         "always short enough that nothing moves more than 0.5 px)")
     g.add_argument("--no-progress", action="store_true")
-    g.set_defaults(fn=_cmd_generate)
-    i = sub.add_parser("info", help="summarise a dataset")
+    i = add_verb(sub, "info", _cmd_info, "summarise a dataset")
     i.add_argument("dir")
     i.add_argument("--json", action="store_true")
-    i.set_defaults(fn=_cmd_info)
-    p = sub.add_parser("preview", help="PNG of one frame of a sequence (both views)")
+    p = add_verb(sub, "preview", _cmd_preview, "PNG of one frame of a sequence (both views)")
     p.add_argument("seq", help="a sequence folder")
     p.add_argument("--out", default="preview.png")
     p.add_argument("--frame", type=int, default=-1, help="frame index (default: middle)")
-    p.set_defaults(fn=_cmd_preview)
-    args = ap.parse_args(argv)
-    return args.fn(args)
+    return run_cli(parser, argv)
 
 
 if __name__ == "__main__":

@@ -1,4 +1,5 @@
-"""The on-disk dataset: generating it, and the loaders the training code uses.
+"""Writing the on-disk dataset. Reading it is the top-level ``dataset`` package's job;
+its readers are re-exported here for existing callers.
 
 Layout (also in the README, "Synthetic data")::
 
@@ -9,7 +10,7 @@ Layout (also in the README, "Synthetic data")::
       splits/homo.json        {"train": [...], "test": [...]}: repetitions 0-2 train
       sequences/p03_g14_r2_low/
         left.raw  right.raw   events of camera 0 / 1 (Prophesee RAW EVT 3.0 by default)
-        labels.npz            per-frame ground truth (see load_labels)
+        labels.npz            per-frame ground truth (see dataset.load_labels)
         meta.json             gesture, participant, repetition, lighting, counts, ...
 
 Everything written is a function of the seed and the settings only (no dates, no
@@ -19,13 +20,10 @@ files. Sequence names are ``p{participant:02d}_g{gesture:02d}_r{rep}_{lighting}`
 
 from __future__ import annotations
 
-import contextlib
 import dataclasses
 import io
 import json
-import os
 import sys
-import tempfile
 import time
 import zipfile
 from collections.abc import Iterable
@@ -34,7 +32,9 @@ from pathlib import Path
 import numpy as np
 
 from calibration import StereoRig, load_rig, save_rig
-from events import EventArray, read_events, write_events
+from common.atomic import atomic_path, atomic_write_text
+from dataset import Dataset, Sequence, list_sequences, load_dataset, load_labels, load_sequence
+from events import EventArray, write_events
 from hands.gestures import GESTURES, NUM_GESTURES
 
 from .esim import LIGHTING, make_sensor
@@ -71,26 +71,18 @@ PRESETS: dict[str, dict] = {
 def save_npz(path, arrays: dict) -> None:
     """``np.savez_compressed`` without the zip entries' wall-clock dates, so that equal
     arrays give equal bytes. Written atomically; readable with ``np.load``."""
-    path = Path(path)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=path.name, suffix=".tmp")
-    try:
-        with os.fdopen(fd, "wb") as raw, zipfile.ZipFile(raw, "w", zipfile.ZIP_DEFLATED) as zf:
-            for name, value in arrays.items():
-                info = zipfile.ZipInfo(f"{name}.npy", date_time=(1980, 1, 1, 0, 0, 0))
-                info.compress_type = zipfile.ZIP_DEFLATED
-                info.external_attr = 0o644 << 16
-                buf = io.BytesIO()
-                np.lib.format.write_array(buf, np.asanyarray(value), allow_pickle=False)
-                zf.writestr(info, buf.getvalue())
-        os.replace(tmp, path)
-    except BaseException:
-        with contextlib.suppress(OSError):
-            os.unlink(tmp)
-        raise
+    with atomic_path(path) as tmp, open(tmp, "wb") as raw, zipfile.ZipFile(raw, "w", zipfile.ZIP_DEFLATED) as zf:
+        for name, value in arrays.items():
+            info = zipfile.ZipInfo(f"{name}.npy", date_time=(1980, 1, 1, 0, 0, 0))
+            info.compress_type = zipfile.ZIP_DEFLATED
+            info.external_attr = 0o644 << 16
+            buf = io.BytesIO()
+            np.lib.format.write_array(buf, np.asanyarray(value), allow_pickle=False)
+            zf.writestr(info, buf.getvalue())
 
 
 def _write_json(path: Path, obj) -> None:
-    path.write_text(json.dumps(obj, indent=2, sort_keys=True) + "\n", encoding="utf-8")
+    atomic_write_text(path, json.dumps(obj, indent=2, sort_keys=True) + "\n")
 
 
 def _write_events(path: Path, ev: EventArray, fmt: str) -> None:
@@ -273,93 +265,3 @@ def generate_dataset(out, participants: Iterable[int] = range(NUM_PARTICIPANTS),
               f"{summary['events_per_s'] / 1e6:.2f} M events/s, "
               f"{len(results) / max(elapsed, 1e-9):.2f} sequences/s", file=log)
     return summary
-
-
-# ---------------------------------------------------------------- loading
-
-def load_labels(path) -> dict:
-    """Read a ``labels.npz``; masks come back unpacked.
-
-    Returns a dict of numpy arrays: ``t_us (F,) int64`` frame end times; ``joints_3d
-    (F, 42, 3) float32`` mm, left-camera frame; ``joints_2d (F, 2, 42, 2) float32`` px
-    (view 0 = left); ``visibility (F, 2, 42) int8`` (0 visible, 1 occluded, 2 out of
-    view); ``status (F, 42) int8`` (0 original, 1 interpolated, 2 invalid); ``masks (F, 2,
-    H, W) bool`` hand masks; and 0-d ``gesture``, ``group``, ``participant``, ``rep``,
-    ``lighting`` (0 normal, 1 low). ``masks_packed`` keeps the stored bits.
-    """
-    with np.load(path, allow_pickle=False) as z:
-        out = {k: z[k] for k in z.files}
-    h, w = (int(v) for v in out["mask_shape"])
-    packed = out.pop("masks")
-    F = packed.shape[0]
-    out["masks_packed"] = packed
-    out["masks"] = np.unpackbits(packed, axis=-1, count=h * w).reshape(F, 2, h, w).astype(bool)
-    return out
-
-
-@dataclasses.dataclass
-class Sequence:
-    """One loaded sequence: name, left / right EventArray, labels (load_labels), meta."""
-
-    name: str
-    left: EventArray
-    right: EventArray
-    labels: dict
-    meta: dict
-
-
-def load_sequence(seq_dir) -> Sequence:
-    """Load one sequence folder (events of both views, labels, meta)."""
-    d = Path(seq_dir)
-    meta = json.loads((d / "meta.json").read_text(encoding="utf-8"))
-    files = meta.get("files", {"left": "left.raw", "right": "right.raw"})
-    w, h = meta["resolution"]
-    left = read_events(d / files["left"], resolution=(w, h))
-    right = read_events(d / files["right"], resolution=(w, h))
-    return Sequence(meta["name"], left, right, load_labels(d / "labels.npz"), meta)
-
-
-@dataclasses.dataclass
-class Dataset:
-    """A generated dataset: root, dataset.json contents, the rig, names and splits."""
-
-    root: Path
-    info: dict
-    rig: StereoRig
-    sequences: list
-    splits: dict
-
-    def path(self, name: str) -> Path:
-        return self.root / "sequences" / name
-
-    def sequence(self, name: str) -> Sequence:
-        return load_sequence(self.path(name))
-
-    def list(self, split: str | None = None, part: str | None = None) -> list[str]:
-        """Sequence names of a split part (``split`` "heter" / "homo", ``part`` "train" /
-        "test"); all names when ``split`` is None."""
-        if split is None:
-            if part is not None:
-                raise ValueError("part needs a split")
-            return list(self.sequences)
-        if split not in self.splits:
-            raise KeyError(f"unknown split {split!r}; this dataset has {sorted(self.splits)}")
-        if part not in ("train", "test"):
-            raise ValueError(f"part must be 'train' or 'test', got {part!r}")
-        return list(self.splits[split][part])
-
-
-def load_dataset(root) -> Dataset:
-    """Open a dataset folder written by :func:`generate_dataset`."""
-    root = Path(root)
-    info = json.loads((root / "dataset.json").read_text(encoding="utf-8"))
-    rig = load_rig(root / info.get("calibration", "calibration.yaml"))
-    splits = {}
-    for name, rel in info.get("splits", {}).items():
-        splits[name] = json.loads((root / rel).read_text(encoding="utf-8"))
-    return Dataset(root, info, rig, list(info["sequences"]), splits)
-
-
-def list_sequences(root, split: str | None = None, part: str | None = None) -> list[str]:
-    """Names of the sequences of ``root`` in a split part (see :meth:`Dataset.list`)."""
-    return load_dataset(root).list(split, part)

@@ -25,11 +25,12 @@ import dataclasses
 import numpy as np
 
 from calibration import StereoRig
+from dataset import STATUS_INTERPOLATED, STATUS_INVALID, STATUS_ORIGINAL
 from hands.gestures import GESTURES, GROUPS
 from hands.skeleton import JOINTS_PER_HAND, NUM_JOINTS
 
 from .background import Background, make_background, pixel_rays, render_background
-from .esim import LIGHTING, EventSimulator, Sensor
+from .esim import LIGHTING, EventSimulator, Sensor, make_sensor
 from .geometry import FOREARM, Parts, hand_parts, joint_visibility, stack_parts
 from .hand import HandGeometry, forward_kinematics, participant
 from .motion import HeadMotion, MotionStyle, draw_style, gesture_trajectory, head_motion, \
@@ -38,9 +39,8 @@ from .render import draw_mask, draw_view, view_geometry
 
 __all__ = ["SimSettings", "SequenceSpec", "SequenceResult", "simulate_sequence", "make_scene",
            "STATUS_ORIGINAL", "STATUS_INTERPOLATED", "STATUS_INVALID", "frame_times_us",
-           "Scene"]
+           "Scene", "simulate_recording"]
 
-STATUS_ORIGINAL, STATUS_INTERPOLATED, STATUS_INVALID = 0, 1, 2
 LIGHTING_CODES = ("normal", "low")
 _GRID_US = 500
 _CHUNK = 256  # render steps whose geometry is computed at once
@@ -361,6 +361,20 @@ def simulate_sequence(spec: SequenceSpec, settings: SimSettings, rig: StereoRig,
         "entropy": [int(x) for x in spec.entropy],
     }
     return SequenceResult(events=ev, labels=labels, meta=meta, render_steps=int(len(steps)))
+
+
+def simulate_recording(rig: StereoRig, frames: int = 10, seed: int = 0):
+    """A short bimanual recording through ``rig`` at its resolution: (left EventArray,
+    right EventArray, frame end times (frames,) int64 us at 30 Hz). Participant 0, the
+    first two-hand gesture, normal light; deterministic given ``seed``."""
+    w, h = rig.cam0.resolution
+    gesture = next(g.index for g in GESTURES if g.hands == "both")
+    settings = SimSettings(resolution=(w, h), duration_s=frames / 30.0)
+    spec = SequenceSpec(0, gesture, 0, "normal", (seed, 0, gesture, 0, 0))
+    sensors = tuple(make_sensor(w, h, [seed, view], settings.c_mean, settings.c_sigma, settings.hot_fraction,
+                                settings.refractory_us) for view in range(2))
+    left, right = simulate_sequence(spec, settings, rig, sensors).events
+    return left, right, frame_times_us(settings.duration_s, settings.fps)[:frames]
 
 
 def _labels(scene: Scene, frames: np.ndarray, masks: np.ndarray,

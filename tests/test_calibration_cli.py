@@ -83,10 +83,10 @@ def test_errors_name_file_and_field(tmp_path, capsys):
     d = yaml.safe_load(bad.read_text())
     d["cam1"]["intrinsics"][1] = -1.0
     bad.write_text(yaml.safe_dump(d))
-    assert main(["check", str(bad)]) == 1
+    assert main(["check", str(bad)]) == 2
     err = capsys.readouterr().err
     assert f"{bad}: cam1.intrinsics: focal lengths must be positive" in err
-    assert main(["convert", str(tmp_path / "missing.yaml"), str(tmp_path / "o.yaml")]) == 1
+    assert main(["convert", str(tmp_path / "missing.yaml"), str(tmp_path / "o.yaml")]) == 2
     assert "missing.yaml: <file>: no such file" in capsys.readouterr().err
 
 
@@ -95,7 +95,7 @@ def test_check_events_resolution(tmp_path, capsys):
     ev = events.EventArray.from_arrays([1, 2], [0, 1], [0, 1], [1, 0], 640, 480)
     events.write_events(tmp_path / "a.npz", ev)
     assert main(["check", str(tmp_path / "r.yaml"), "--events", str(tmp_path / "a.npz"),
-                 str(tmp_path / "a.npz")]) == 1
+                 str(tmp_path / "a.npz")]) == 2
     assert "r.yaml: cam0.resolution: calibration is 320x240 but the events are 640x480" in \
         capsys.readouterr().err
 
@@ -145,19 +145,19 @@ def test_from_events_bad_input(recording_files, tmp_path, capsys):
     _, folder = recording_files
     args = [str(folder / "left.npz"), str(folder / "right.raw"), "--out",
             str(tmp_path / "o.yaml"), "--no-progress"]
-    assert main(["from-events", *args, "--board", "9", "--square", "25"]) == 1
+    assert main(["from-events", *args, "--board", "9", "--square", "25"]) == 2
     assert "board must look like 9x6" in capsys.readouterr().err
-    assert main(["from-events", *args, "--board", "9x6", "--square", "-1"]) == 1
+    assert main(["from-events", *args, "--board", "9x6", "--square", "-1"]) == 2
     assert "--square must be positive" in capsys.readouterr().err
-    assert main(["from-events", *args, "--board", "9x6", "--square", "25", "--k3"]) == 1
+    assert main(["from-events", *args, "--board", "9x6", "--square", "25", "--k3"]) == 2
     assert "Kalibr radtan holds k1 k2 p1 p2 only" in capsys.readouterr().err
     assert main(["from-events", str(tmp_path / "none.npz"), *args[1:], "--board", "9x6",
-                 "--square", "25"]) == 1
+                 "--square", "25"]) == 2
     assert "none.npz" in capsys.readouterr().err
     wrong = tmp_path / "wrong.json"
     save_rig(small_rig().scaled(640, 480), wrong, "json")
     assert main(["from-events", *args, "--board", "9x6", "--square", "25", "--initial",
-                 str(wrong)]) == 1
+                 str(wrong)]) == 2
     assert f"{wrong}: cam0.resolution: calibration is 640x480 but the events are 320x240" in \
         capsys.readouterr().err
     assert not (tmp_path / "o.yaml").exists()

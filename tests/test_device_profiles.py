@@ -12,6 +12,7 @@ import pytest
 import yaml
 from onnx import TensorProto, helper, numpy_helper
 
+from bundle import BundleError
 from device_profiles import (ProfileError, cost_bundle, graph_cost, load_all, load_profile, parse_profile,
                              profile_pipeline)
 from device_profiles.__main__ import main
@@ -282,9 +283,9 @@ def test_cli_profile_json_charts_and_errors(tiny_bundle, tmp_path, capsys):
         assert (tmp_path / "charts" / png).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     text = capsys.readouterr().out
     assert "PASS" in text or "FAIL" in text
-    assert main(["profile", str(tiny_bundle[0]), "--device", "raspberry_pi_5", "--precision", "int8"]) == 1
-    assert "no int8 variant of backbone" in capsys.readouterr().err
-    assert main(["profile", str(tiny_bundle[0]), "--device", "no_such_device"]) == 1
+    assert main(["profile", str(tiny_bundle[0]), "--device", "raspberry_pi_5", "--precision", "int8"]) == 2
+    assert "manifest.json: variants: no int8 variant" in capsys.readouterr().err
+    assert main(["profile", str(tiny_bundle[0]), "--device", "no_such_device"]) == 2
     assert "no device profile 'no_such_device'" in capsys.readouterr().err
     assert main(["list"]) == 0
     assert "jetson_orin_nano_8gb" in capsys.readouterr().out
@@ -308,12 +309,16 @@ def test_package_never_imports_torch():
     assert subprocess.run([sys.executable, "-c", code], cwd=ROOT).returncode == 0
 
 
-def test_precision_finds_the_quantize_stage_variant_it_chose_for_the_cpu():
+def test_precision_finds_the_variant_the_quantize_stage_chose():
     from device_profiles.profiler import variant_name
 
-    manifest = {"variants": {"int8_static": {"chosen_for_cpu": False}, "int8_dynamic": {"chosen_for_cpu": True},
-                             "fp16": {}}}
+    manifest = {"variants": {"fp32": {"precision": "fp32"}, "int8_static": {"precision": "int8"},
+                             "int8_dynamic": {"precision": "int8"}, "fp16": {"precision": "fp16"}},
+                "choice": {"cpu": "int8_dynamic", "npu": None, "gpu": "fp32"}}
     assert variant_name(manifest, "int8") == "int8_dynamic"
+    manifest["choice"] = {"cpu": "fp32", "npu": "int8_static", "gpu": "fp32"}
+    assert variant_name(manifest, "int8") == "int8_static"
     assert variant_name(manifest, "fp16") == "fp16"
-    assert variant_name(manifest, "fp32") is None
-    assert variant_name({"variants": {}}, "int8") is None
+    assert variant_name(manifest, "fp32") == "fp32"
+    with pytest.raises(BundleError, match="no int8 variant"):
+        variant_name({"variants": {"fp32": {}}}, "int8")

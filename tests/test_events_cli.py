@@ -81,10 +81,10 @@ def test_info_reports_anomalies(tmp_path, capsys):
 def test_info_on_a_bad_file_names_file_and_offset(tmp_path, capsys):
     path = tmp_path / "junk.raw"
     path.write_bytes(b"% format HISTO3D;width=1;height=1\n")
-    assert main(["info", str(path)]) == 1
+    assert main(["info", str(path)]) == 2
     err = capsys.readouterr().err
     assert f"error: {path}: byte 0: unknown RAW format 'HISTO3D'" in err
-    assert main(["info", str(tmp_path / "missing.raw")]) == 1
+    assert main(["info", str(tmp_path / "missing.raw")]) == 2
 
 
 @pytest.mark.parametrize("ext, fmt", [(".dat", "dat"), (".npz", "npz"), (".csv", "csv"),
@@ -135,15 +135,15 @@ def test_convert_csv_needs_and_takes_a_resolution(tmp_path):
 def test_convert_errors(tmp_path, capsys):
     src = tmp_path / "a.raw"
     write_events(src, sensor_stream(100, width=64, height=64))
-    assert main(["convert", str(src), str(tmp_path / "out.xyz")]) == 1
+    assert main(["convert", str(src), str(tmp_path / "out.xyz")]) == 2
     assert "cannot tell the format" in capsys.readouterr().err
     big = tmp_path / "big.npz"
     write_events(big, EventArray.from_arrays([0], [4000], [0], [1], 4096, 8))
-    assert main(["convert", str(big), str(tmp_path / "big.raw")]) == 1
+    assert main(["convert", str(big), str(tmp_path / "big.raw")]) == 2
     assert "at most 2048" in capsys.readouterr().err
     garbage = tmp_path / "g.dat"
     garbage.write_bytes(b"% Version 2\n\x55\x08")
-    assert main(["convert", str(garbage), str(tmp_path / "g.npz")]) == 1
+    assert main(["convert", str(garbage), str(tmp_path / "g.npz")]) == 2
     assert f"{garbage}: byte 12: unknown DAT event type 0x55" in capsys.readouterr().err
 
 

@@ -13,8 +13,9 @@ import torch
 import calibration
 from export.bundle import write_bundle
 from export.graphs import export_graph, graph_specs
-from export.parity import ParityError, compare, onnx_session, parity_inputs, run_onnx, run_torch
-from export.verify import BundleError, verify_bundle
+from bundle import make_session as onnx_session
+from export.parity import ParityError, compare, parity_inputs, run_onnx, run_torch
+from bundle import BundleError, verify as verify_bundle
 from model import create_model
 from model.classifier import FRAME_FEATURES
 from model.geometry import example_rig
@@ -145,8 +146,9 @@ def test_verify_refuses_external_data_outside_the_bundle(bundle, tmp_path):
     init.ClearField("raw_data")
     onnx.save(proto, str(b / "classifier.onnx"))
     manifest = json.loads((b / "manifest.json").read_text())
-    from model.checkpoint import file_sha256
+    from common.atomic import file_sha256
     manifest["files"]["classifier.onnx"] = file_sha256(b / "classifier.onnx")
+    manifest["variants"]["fp32"]["graphs"]["classifier"]["sha256"] = manifest["files"]["classifier.onnx"]
     (b / "manifest.json").write_text(json.dumps(manifest))
     with pytest.raises(BundleError, match="outside the bundle"):
         verify_bundle(b)
@@ -161,12 +163,15 @@ def test_a_perturbed_weight_fails_conformance(bundle, tmp_path):
     w.flat[0] += 0.5
     init.CopyFrom(onnx.numpy_helper.from_array(w, init.name))
     onnx.save(proto, str(b / "refiner.onnx"))
-    rows = run_conformance(b)
+    with pytest.raises(BundleError, match=r"refiner\.onnx: sha256 differs"):
+        run_conformance(b)
+    # Past the hash check, the vectors catch the change in that graph alone.
+    rows = run_conformance(b, verify_files=False)
     assert not all(r.passed for r in rows)
     assert all(r.passed for r in rows if r.graph != "refiner")
-    cli = subprocess.run([sys.executable, "-m", "runtime", "conformance", str(b), "--json", str(tmp_path / "c.json")],
-                         cwd=ROOT, capture_output=True, text=True)
-    assert cli.returncode == 1 and "FAIL" in cli.stdout
+    cli = subprocess.run([sys.executable, "-m", "runtime", "conformance", str(b), "--no-verify",
+                          "--json", str(tmp_path / "c.json")], cwd=ROOT, capture_output=True, text=True)
+    assert cli.returncode == 1 and "FAIL" in cli.stdout and "not verified" in cli.stderr
     assert json.loads((tmp_path / "c.json").read_text())["passed"] is False
 
 

@@ -9,6 +9,7 @@ import onnx
 import pytest
 from onnx import TensorProto, helper, numpy_helper
 
+from bundle import read_manifest, write_manifest
 from quantize import CalibrationDataError, Gate, Options, quantize_bundle
 from quantize.calib import FeedReader
 from quantize.diagnose import blame
@@ -31,10 +32,10 @@ def quantized(tiny_bundle, tiny_dataset, tmp_path_factory):
 
 
 def test_int8_variants_pass_their_own_conformance_and_verify(quantized):
-    from export.verify import verify_bundle
+    from bundle import verify
 
     out, manifest = quantized
-    verify_bundle(out)  # every new file listed with its sha256
+    verify(out)  # every new file listed with its sha256
     rows = run_conformance(out)
     by_variant = {}
     for r in rows:
@@ -54,11 +55,13 @@ def test_variant_conformance_catches_a_changed_output(quantized, tmp_path):
     out, manifest = quantized
     b = tmp_path / "b"
     shutil.copytree(out, b)
-    rel = manifest["variants"]["int8_static"]["conformance"]["refiner"]["file"]
+    rel = manifest["variants"]["int8_static"]["graphs"]["refiner"]["conformance"]["file"]
     with np.load(b / rel) as z:
         arrays = {k: z[k] for k in z.files}
     arrays["out.joints_3d"] = arrays["out.joints_3d"] + 1.0  # 1 mm, beyond the 0.05 mm tolerance
     np.savez_compressed(b / rel, **arrays)
+    # Re-hashed, as a bundle whose vectors were rewritten on purpose would be.
+    write_manifest(b, read_manifest(b))
     failed = [r for r in run_conformance(b) if not r.passed]
     assert [(r.graph, r.output) for r in failed] == [("int8_static/refiner", "joints_3d")]
     cli = subprocess.run([sys.executable, "-m", "runtime", "conformance", str(b)], capture_output=True, text=True)
@@ -89,7 +92,8 @@ def test_manifest_records_variants_gate_kept_float_and_latency(quantized):
         assert any("GridSample" in reason for reason in refiner_kept)
         assert any("triangulation" in reason for reason in refiner_kept)
         assert any("soft-argmax" in reason for reason in v["graphs"]["backbone"]["kept_float"])
-        assert "int8" in v["graphs"]["backbone"]["precision"]
+        assert v["graphs"]["backbone"]["precision"] == "int8"
+        assert all(g["sha256"] == manifest["files"][g["file"]] for g in v["graphs"].values())
         for key in ("mpjpe_mm", "pa_mpjpe_mm", "top1", "mpjpe_increase_mm", "top1_drop_points"):
             assert np.isfinite(v["gate"][key]), key
         assert v["gate"]["passed"] and v["gate"]["sequences"] == 2
@@ -98,9 +102,10 @@ def test_manifest_records_variants_gate_kept_float_and_latency(quantized):
             assert 0 < lat["p50"] <= lat["p90"] <= lat["p99"] and lat["runs"] >= 50
         assert v["slower_than_fp32_per_graph"]["frame"] == (v["latency_ms"]["frame"]["p50"] > fp32_p50)
         if v["slower_than_fp32"]:
-            assert not v["chosen_for_cpu"]
-    chosen = [n for n, v in manifest["variants"].items() if v["chosen_for_cpu"]]
-    assert chosen == ([] if q["cpu_choice"] == "fp32" else [q["cpu_choice"]])
+            assert manifest["choice"]["cpu"] != name
+    assert manifest["choice"]["cpu"] in manifest["variants"]
+    # Every graph of int8_static is static INT8 and it passed: the NPU runs it.
+    assert manifest["choice"]["npu"] == "int8_static" and "static INT8" in manifest["choice_reasons"]["npu"]
     on_disk = json.loads((out / "manifest.json").read_text())
     assert on_disk["variants"].keys() == manifest["variants"].keys()
 
@@ -121,7 +126,8 @@ def test_impossible_gate_fails_with_figures(tiny_bundle, tiny_dataset, tmp_path)
     rej = manifest["quantization"]["rejected"]["int8_static"]
     assert set(rej["attribution"]) == {"backbone", "refiner", "classifier"}
     assert rej["gate"]["note"].startswith("every graph had to stay FP32")
-    assert not manifest.get("variants") and not (b / "int8_static").exists()
+    assert set(manifest["variants"]) == {"fp32"} and not (b / "int8_static").exists()
+    assert manifest["choice"]["npu"] is None
 
 
 def test_calibration_with_no_samples_fails_clearly(tiny_bundle, tiny_dataset, tmp_path):
@@ -169,16 +175,16 @@ def test_quantize_and_runtime_never_import_torch():
 def test_fp16_refiner_stays_finite_and_close(tiny_bundle, tiny_dataset, tmp_path):
     """The FP16 refiner (kept-float mm arithmetic, no float16 round trips inside it) gives
     finite poses within a few mm of FP32 on recorded inputs."""
+    from bundle import Engine, make_session as session, open_bundle, run_full
+    from dataset import load_dataset
     from quantize import variants as V
-    from quantize.data import DatasetDir
-    from quantize.pipeline import BundleSpec, load_recording, run_sequence, session
+    from quantize.pipeline import load_recording
 
     src, manifest = tiny_bundle
-    spec = BundleSpec.from_bundle(src, manifest)
-    ds = DatasetDir(tiny_dataset)
-    fp32 = {g: session(src / f"{g}.onnx") for g in ("backbone", "refiner", "classifier")}
-    run = run_sequence(fp32, load_recording(ds, ds.names("heter", "test")[0], spec), spec, keep_feeds=True,
-                       max_frames=4)
+    fp32 = open_bundle(src)
+    ds = load_dataset(tiny_dataset)
+    rec = load_recording(ds, ds.names("heter", "test")[0], fp32.preprocessing)
+    run = run_full(Engine(fp32), (rec.left, rec.right), rec.t_us[:4], window=fp32.classifier_window, keep_feeds=True)
     pre = V.preprocess(src / "refiner.onnx", tmp_path / "pre.onnx")
     kept = V.float_kept_nodes(onnx.load(str(pre)), "refiner", "fp16")
     assert any("FP16" in r for r in kept.values())

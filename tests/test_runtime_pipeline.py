@@ -9,6 +9,7 @@ import numpy as np
 import pytest
 
 import events
+from bundle import BundleError
 from runtime import (ArraySource, ConfigError, FileSource, Hysteresis, Pipeline, SinkSet, load_config,
                      make_sink, open_bundle, replay_recording, run_stream)
 from runtime.can_codec import DBC_PATH, dbc_text
@@ -84,7 +85,11 @@ def test_replay_fails_on_wrong_input(tiny_bundle, tmp_path, tamper):
         rig = calibration.load_rig(folder / "calibration.yaml")
         calibration.save_rig(calibration.StereoRig(rig.cam0, rig.cam1, rig.R, rig.T + [2.0, 0, 0], rig.time_offset_us),
                              folder / "calibration.yaml", format="kalibr")
-    rows = {r.output: r for r in replay_recording(folder, threads=1)}
+    if tamper != "lnes_dt":  # a changed file is refused by its hash before anything runs
+        with pytest.raises(BundleError, match="sha256 differs"):
+            replay_recording(folder, threads=1)
+    # Past the hash check, the replay itself catches each change.
+    rows = {r.output: r for r in replay_recording(folder, threads=1, verify_files=False)}
     if tamper == "rig":
         assert rows["keypoints_2d"].passed
         assert not rows["joints_3d_init"].passed
