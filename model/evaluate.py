@@ -47,6 +47,9 @@ def predict(checkpoint: str | Path, data_root: str | Path, split: str = "heter",
     clip_frames = clip_frames or int(state.get("extra", {}).get("clip_frames", 24))
     dataset = load_dataset(data_root)
     names = dataset.list(split, part)
+    if not names:
+        raise ValueError(f"{dataset.root / dataset.info['splits'][split]}: split {split!r} has no {part} "
+                         "sequences; nothing to evaluate")
     frames = StereoFrames(data_root, names, model.cfg)
     sensor_w, sensor_h = dataset.rig.cam0.resolution
     sx, sy = model.cfg.input.width / sensor_w, model.cfg.input.height / sensor_h

@@ -12,7 +12,9 @@ refuses a mismatch naming the file (`--no-verify` skips that, with a warning). `
 picks the graphs: a variant name, or `auto` for the quantize stage's choice for the unit
 the execution provider runs on (default fp32).
 
-Exit codes: 0 done; 1 a check failed (conformance, replay); 2 bad input (one `error:` line).
+Exit codes: 0 done; 1 a check failed (conformance, replay); 2 bad input (one `error:` line;
+for `run` also a recording from which no frame came out); 130 interrupted (`run` stops at
+the next frame, closes its outputs and prints the summary first).
 """
 from __future__ import annotations
 
@@ -38,12 +40,14 @@ def _conformance(args) -> int:
 
 
 def _run(args) -> int:
+    import signal
+
     from bundle import open_bundle
 
     from .config import load_config
     from .pipeline import Pipeline
-    from .runner import run_stream
-    from .sinks import SinkSet, make_sink
+    from .runner import input_warnings, run_stream
+    from .sinks import SinkSet, open_sinks
     from .sources import FileSource
 
     over = {"threads": args.threads} if args.threads else {}
@@ -55,20 +59,31 @@ def _run(args) -> int:
     bundle = open_bundle(args.bundle, args.variant, threads=cfg.threads, providers=_providers(args),
                          verify_files=not args.no_verify)
     pipe = Pipeline(bundle, cfg, args.mode)
+    targets = [(k, t) for k, t in (("jsonl", args.out), ("csv", args.csv), ("can", args.can)) if t]
     source = FileSource(args.left, args.right, bundle.width, bundle.height, pipe.dt_us,
                         resolution=tuple(bundle.rig.cam0.resolution), rate_hz=cfg.rate_hz,
                         time_offset_us=bundle.rig.time_offset_us, max_events_per_view=cfg.load["max_events_per_view"],
                         silent_us=cfg.load["silent_us"], realtime=args.realtime)
-    sinks = []
-    if args.out:
-        sinks.append(make_sink("jsonl", args.out))
-    if args.csv:
-        sinks.append(make_sink("csv", args.csv))
-    if args.can:
-        sinks.append(make_sink("can", args.can))
-    with source, SinkSet(sinks) as sink_set:
-        summary = run_stream(pipe, source, sink_set, status=None if args.quiet else sys.stderr)
+    with source:
+        sinks = open_sinks(targets, inputs=(args.left, args.right))
+        # Ctrl-C ends the run at the next frame: every sink flushed and closed, the summary printed.
+        interrupted = []
+        previous = signal.signal(signal.SIGINT, lambda *_: interrupted.append(True))
+        try:
+            with SinkSet(sinks) as sink_set:
+                summary = run_stream(pipe, source, sink_set, status=None if args.quiet else sys.stderr,
+                                     stop=lambda: bool(interrupted))
+        finally:
+            signal.signal(signal.SIGINT, previous)
     print(json.dumps(summary, indent=2))
+    for line in input_warnings(summary, (args.left, args.right)):
+        print(f"warning: {line}", file=sys.stderr)
+    if summary["ended_by"] == "interrupted":
+        return 130
+    if not summary["frames"]:
+        print(f"error: no frame came out of {args.left} and {args.right}"
+              + (f" ({summary['input_error']})" if summary["input_error"] else ""), file=sys.stderr)
+        return 2
     return 0
 
 

@@ -20,17 +20,23 @@ def status_line(frames: int, elapsed_s: float, counts: dict, latencies: list[flo
 
 
 def run_stream(pipeline: Pipeline, source, sinks: SinkSet, *, status=None, status_every_s: float = 0.5,
-               on_frame=None) -> dict:
+               on_frame=None, stop=None) -> dict:
     """Process every window of `source`; write each frame to `sinks`; return a summary.
 
     status: a text stream for the live status line (None: quiet). on_frame(result): an
-    optional callback (bench, tests). Sink failures are counted, never raised.
+    optional callback (bench, tests). stop(): checked before each frame; when it returns
+    True the run ends there (`ended_by: "interrupted"`). Sink failures are counted, never
+    raised.
     """
     model_wh = (pipeline.w, pipeline.h)
     sensor_wh = tuple(int(v) for v in pipeline.bundle.rig.cam0.resolution)
     latencies, frames = [], 0
     t0 = last = time.perf_counter()
+    interrupted = False
     for window in source.windows():
+        if stop is not None and stop():
+            interrupted = True
+            break
         result = pipeline.process(window)
         latencies.append(result.latency_ms)
         frames += 1
@@ -52,16 +58,38 @@ def run_stream(pipeline: Pipeline, source, sinks: SinkSet, *, status=None, statu
         "latency_ms": {"p50": round(float(np.percentile(lat, 50)), 3), "p99": round(float(np.percentile(lat, 99)), 3),
                        "max": round(float(lat.max()), 3)},
         "dropped_events": list(source.stats["dropped"]), "events": list(source.stats["events"]),
-        "input_error": source.stats["error"], "ended_by": source.stats["ended_by"],
+        "input_error": source.stats["error"], "ended_by": "interrupted" if interrupted else source.stats["ended_by"],
         "sink_errors": sinks.error_counts(), "sink_last_error": dict(sinks.last_error),
     }
     if hasattr(source, "decode_stats"):
-        summary["decode"] = [{k: v for k, v in d.items() if v and k != "first_offset"} for d in source.decode_stats]
+        stats = source.decode_stats
+        summary["decode"] = [{k: v for k, v in d.items() if v and k != "first_offset"} for d in stats]
+        summary["decode_first_offset"] = [d["first_offset"] for d in stats]
     if status is not None:
         status.write("\r" + status_line(frames, elapsed, pipeline.counts, latencies, pipeline.degraded_frames,
                                         sum(source.stats["dropped"]), sum(sinks.error_counts().values())) + "\n")
         status.flush()
     return summary
+
+
+def input_warnings(summary: dict, names=("left", "right")) -> list[str]:
+    """One line per view whose recording decoded to nothing or with anomalies (unknown words,
+    time going backwards, events out of bounds, ...): counts and the first byte offset."""
+    from events import DecodeStats
+
+    out = []
+    decode = summary.get("decode") or [{}, {}]
+    for v, name in enumerate(names):
+        d = decode[v] if v < len(decode) else {}
+        counts = {k: d[k] for k in DecodeStats.ANOMALIES if d.get(k)}
+        if counts:
+            first = (summary.get("decode_first_offset") or [{}, {}])[v]
+            out.append(f"{name}: " + ", ".join(f"{n} {c}" + (f" (first at byte {first[n]})" if first.get(n) is not None
+                                                            else "") for n, c in counts.items())
+                       + f" in {d.get('words', 0)} words; {summary['events'][v]} events decoded")
+        elif not summary["events"][v]:
+            out.append(f"{name}: no events decoded")
+    return out
 
 
 def stderr_status():

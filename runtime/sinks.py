@@ -5,11 +5,14 @@ Each is a context manager with ``write(record)`` for a frame record (see
 stops (a crash, a truncated input) leaves every frame written so far.
 A :class:`SinkSet` fans records out and isolates failures: a sink whose ``write`` raises
 has its errors counted (``errors``, ``last_error``) and the other sinks carry on.
+:func:`open_sinks` opens a run's sinks so that a failing one loses nothing: every target
+is checked, and every CAN bus opened, before any file is created or truncated.
 """
 from __future__ import annotations
 
 import csv
 import json
+import os
 from abc import ABC, abstractmethod
 from pathlib import Path
 
@@ -114,8 +117,12 @@ class CanSink(Sink):
         if isinstance(target, str):
             interface, sep, channel = target.partition(":")
             if not sep or not interface or not channel:
-                raise ValueError(f"--can: expected INTERFACE:CHANNEL (e.g. virtual:vcan0), got {target!r}")
-            self.bus = can.Bus(interface=interface, channel=channel, fd=True, **bus_kwargs)
+                raise SinkError(f"--can: expected INTERFACE:CHANNEL (e.g. virtual:vcan0), got {target!r}")
+            try:
+                self.bus = can.Bus(interface=interface, channel=channel, fd=True, **bus_kwargs)
+            except (can.CanError, can.CanInterfaceNotImplementedError, OSError, ValueError, ImportError) as err:
+                # python-can names unknown interfaces and missing drivers in its own words
+                raise SinkError(f"--can {target}: CAN bus unavailable ({type(err).__name__}: {err})") from None
             self._own = True
         else:
             self.bus, self._own = target, False
@@ -149,13 +156,51 @@ class CanSink(Sink):
 
 
 SINKS = {"jsonl": JsonlSink, "csv": CsvSink, "can": CanSink}
+FILE_SINKS = ("jsonl", "csv")
+
+
+class SinkError(ValueError):
+    """A sink that cannot be opened; names the option and target."""
 
 
 def make_sink(kind: str, target, **kw) -> Sink:
     """A sink by name ("jsonl", "csv", "can") for a path or a CAN target."""
     if kind not in SINKS:
-        raise ValueError(f"sink: unknown kind {kind!r} (one of {', '.join(SINKS)})")
+        raise SinkError(f"sink: unknown kind {kind!r} (one of {', '.join(SINKS)})")
     return SINKS[kind](target, **kw)
+
+
+def check_file_target(path: str | Path, inputs=()) -> Path:
+    """A file sink's path, refused (SinkError naming it) when it is a folder, resolves to
+    one of `inputs`, or cannot be written; a missing parent folder is created."""
+    path = Path(path)
+    resolved = path.resolve()
+    for i in inputs:
+        if resolved == Path(i).resolve():
+            raise SinkError(f"{path}: output is the input {i}; refusing to overwrite a recording")
+    if path.is_dir():
+        raise SinkError(f"{path}: is a folder, not an output file")
+    path.parent.mkdir(parents=True, exist_ok=True)
+    if not os.access(path.parent, os.W_OK) or (path.exists() and not os.access(path, os.W_OK)):
+        raise SinkError(f"{path}: not writable")
+    return path
+
+
+def open_sinks(targets: list[tuple[str, object]], inputs=()) -> list[Sink]:
+    """Sinks for (kind, target) pairs: file targets checked first, CAN buses opened next,
+    files opened (truncated) last, so that a failure leaves every existing file as it was."""
+    opened: list[Sink] = []
+    try:
+        files = [(k, check_file_target(t, inputs)) for k, t in targets if k in FILE_SINKS]
+        if len({p.resolve() for _, p in files}) < len(files):
+            raise SinkError(f"{files[0][1]}: the same file given to two outputs")
+        opened += [make_sink(k, t) for k, t in targets if k not in FILE_SINKS]
+        opened += [make_sink(k, p) for k, p in files]
+    except BaseException:
+        for s in opened:
+            s.close()
+        raise
+    return opened
 
 
 class SinkSet(Closing):

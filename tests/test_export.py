@@ -217,3 +217,32 @@ def test_bundle_cli_end_to_end(tmp_path):
     assert result.returncode == 0, result.stderr[-2000:]
     verify = subprocess.run([sys.executable, "-m", "export", "verify", str(out)], cwd=ROOT, capture_output=True, text=True)
     assert verify.returncode == 0 and verify.stdout.startswith("OK")
+
+
+def test_bundle_cli_refuses_a_folder_that_is_not_a_bundle_and_writes_ordinary_folders(tmp_path):
+    rig_path = tmp_path / "rig.yaml"
+    calibration.save_rig(make_tiny_rig(), rig_path, format="kalibr")
+    mine = tmp_path / "mine"
+    mine.mkdir()
+    (mine / "notes.txt").write_text("keep me")
+    args = [sys.executable, "-m", "export", "bundle", "--config", "tiny", "--calibration", str(rig_path),
+            "--recording-frames", "2", "--samples", "2"]
+    result = subprocess.run(args + ["--out", str(mine)], cwd=ROOT, capture_output=True, text=True)
+    assert result.returncode == 2 and "not a bundle" in result.stderr and "Traceback" not in result.stderr
+    assert (mine / "notes.txt").read_text() == "keep me" and (mine.stat().st_mode & 0o777) != 0o700
+    fresh = tmp_path / "fresh"
+    assert subprocess.run(args + ["--out", str(fresh)], cwd=ROOT, capture_output=True).returncode == 0
+    assert fresh.stat().st_mode & 0o777 == 0o777 & ~_umask()
+    bad_rig = tmp_path / "bad.yaml"
+    bad_rig.write_text("cam0: {camera_model: pinhole}\n")
+    result = subprocess.run(args + ["--out", str(tmp_path / "b2"), "--calibration", str(bad_rig)], cwd=ROOT,
+                            capture_output=True, text=True)
+    assert result.returncode == 2 and "bad.yaml" in result.stderr and "Traceback" not in result.stderr
+
+
+def _umask() -> int:
+    import os
+
+    mask = os.umask(0)
+    os.umask(mask)
+    return mask

@@ -199,3 +199,24 @@ def test_a_stage_trains_the_same_after_earlier_stages_ran_or_were_loaded(tiny_da
     a, b = read_checkpoint(tmp_path / "a" / "classifier.pt"), read_checkpoint(tmp_path / "b" / "classifier.pt")
     for k in a["model"]:
         assert torch.equal(a["model"][k], b["model"][k]), k
+
+
+def test_evaluate_on_a_split_without_test_sequences_says_so(tiny_dataset, tmp_path):
+    import json
+    import shutil
+    import subprocess
+    import sys
+
+    from model import create_model
+    from model.checkpoint import save_checkpoint
+
+    data = tmp_path / "data"
+    shutil.copytree(tiny_dataset, data)
+    split = data / json.loads((data / "dataset.json").read_text())["splits"]["heter"]
+    lists = json.loads(split.read_text())
+    split.write_text(json.dumps({**lists, "test": []}))
+    save_checkpoint(tmp_path / "c.pt", create_model("tiny", seed=0))
+    result = subprocess.run([sys.executable, "-m", "model", "evaluate", "--checkpoint", str(tmp_path / "c.pt"),
+                             "--data", str(data), "--split", "heter"], capture_output=True, text=True,
+                            cwd=Path(__file__).resolve().parents[1])
+    assert result.returncode == 2 and "has no test sequences" in result.stderr and "Traceback" not in result.stderr
