@@ -160,7 +160,7 @@ def main(argv=None) -> int:
     p = add_verb(verbs, "bench", _bench, "ALWAYS-FULL vs KEYFRAME on HETER test sequences, FP32 beside a variant")
     p.add_argument("--bundle", required=True)
     p.add_argument("--data", required=True)
-    p.add_argument("--sequences", type=int, default=24, help="HETER test sequences, spread over the split (0: all)")
+    p.add_argument("--sequences", type=int, default=48, help="HETER test sequences, spread over the split (0: all)")
     p.add_argument("--rates", default="30,60", help="output rates, Hz, comma-separated")
     p.add_argument("--threads", type=int, default=1)
     p.add_argument("--config", help="YAML overriding runtime/default.yaml (both modes)")

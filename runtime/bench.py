@@ -21,6 +21,7 @@ import numpy as np
 import bundle as fmt
 from dataset import load_dataset, load_labels
 from hands import metrics as M
+from hands import stats
 from .config import load_config
 from .pipeline import REFINE, TIERS, TRACK, Pipeline
 from .runner import run_stream
@@ -28,6 +29,11 @@ from .sinks import SinkSet
 from .sources import FileSource
 
 SPEED_BINS_MM_S = (0, 100, 300, 1000, np.inf)
+# What KEYFRAME must deliver against ALWAYS-FULL (rate Hz -> least frames/s ratio).
+FPS_GOALS = {30.0: 3.0, 60.0: 5.0}
+MPJPE_RATIO_GOAL = 1.05
+TOP1_DROP_GOAL_POINTS = 1.0
+ALPHA = 0.05
 
 
 def _gt_speed(labels: dict) -> np.ndarray:
@@ -62,7 +68,9 @@ def _run_sequence(bundle, seq_dir, mode: str, cfg) -> dict:
 def _aggregate(mode: str, runs: list[dict]) -> dict:
     pred, gt, valid, lat, logits, labels_g, tiers_at, speed_at, est_at = [], [], [], [], [], [], [], [], []
     frames, elapsed, counts = 0, 0.0, dict.fromkeys(TIERS, 0)
+    per_seq = {"error_sum_mm": [], "joints": [], "correct": []}
     for run in runs:
+        first = len(pred)
         res, s, lab = run["res"], run["summary"], run["labels"]
         frames += s["frames"]
         elapsed += s["elapsed_s"]
@@ -85,6 +93,12 @@ def _aggregate(mode: str, runs: list[dict]) -> dict:
         if run["logits"] is not None:
             logits.append(run["logits"])
             labels_g.append(int(lab["gesture"]))
+        p, g, v = (np.stack(a[first:]) for a in (pred, gt, valid))
+        err = np.linalg.norm(np.where(np.isfinite(p), p, 0.0) - g, axis=-1)
+        per_seq["error_sum_mm"].append(float(err[v].sum()))
+        per_seq["joints"].append(int(v.sum()))
+        # A sequence the classifier never ran on names no gesture: it counts as wrong.
+        per_seq["correct"].append(run["logits"] is not None and int(np.argmax(run["logits"])) == int(lab["gesture"]))
     pred, gt, valid = np.stack(pred), np.stack(gt), np.stack(valid)
     pred = np.where(np.isfinite(pred), pred, 0.0)
     lat = np.asarray(lat)
@@ -102,7 +116,32 @@ def _aggregate(mode: str, runs: list[dict]) -> dict:
             "classified_sequences": len(logits),
             "tiers": {k: counts[k] / max(frames, 1) for k in TIERS},
             "latency_ms": {"p50": float(np.percentile(lat, 50)), "p99": float(np.percentile(lat, 99))},
-            "segments": segments}
+            "segments": segments, "per_sequence": per_seq}
+
+
+def judge(full: dict, key: dict, rate_hz: float) -> dict:
+    """KEYFRAME against ALWAYS-FULL on the same sequences: frames/s ratio, MPJPE ratio with a
+    bootstrap interval over sequences, Top-1 drop with the flips both ways and an exact
+    McNemar test; PASS / FAIL per goal. Top-1 passes when the drop is within the goal or
+    KEYFRAME is not significantly worse (one-sided p >= ALPHA)."""
+    f, k = full["per_sequence"], key["per_sequence"]
+    lo, hi = stats.bootstrap_ratio_bounds(k["error_sum_mm"], f["error_sum_mm"], ALPHA)
+    lost, gained = stats.flips(f["correct"], k["correct"])
+    n = len(f["correct"])
+    drop = 100.0 * (lost - gained) / max(n, 1)
+    p_worse = stats.mcnemar_worse_p(lost, gained)
+    fps_ratio, mpjpe_ratio = key["fps"] / full["fps"], key["mpjpe_mm"] / full["mpjpe_mm"]
+    fps_goal = FPS_GOALS.get(float(rate_hz))
+    verdict = lambda ok: "PASS" if ok else "FAIL"  # noqa: E731
+    return {
+        "fps_ratio": fps_ratio, "fps_goal": fps_goal,
+        "fps": verdict(fps_ratio >= fps_goal) if fps_goal else None,
+        "mpjpe_ratio": mpjpe_ratio, "mpjpe_ratio_interval": [lo, hi], "mpjpe_goal": MPJPE_RATIO_GOAL,
+        "mpjpe": verdict(mpjpe_ratio <= MPJPE_RATIO_GOAL),
+        "top1_drop_points": drop, "top1_lost": lost, "top1_gained": gained, "sequences": n,
+        "top1_p_worse": p_worse, "top1_goal_points": TOP1_DROP_GOAL_POINTS,
+        "top1": verdict(drop <= TOP1_DROP_GOAL_POINTS or p_worse >= ALPHA),
+    }
 
 
 def bench_rate(bundles: dict, dataset, names, rate_hz: float, threads: int, config=None) -> dict:
@@ -120,8 +159,7 @@ def bench_rate(bundles: dict, dataset, names, rate_hz: float, threads: int, conf
     out = {"variants": {}, "load_average_1min": {"min": min(loads), "max": max(loads), "mean": float(np.mean(loads))}}
     for v in bundles:
         full, key = _aggregate("full", runs[(v, "full")]), _aggregate("keyframe", runs[(v, "keyframe")])
-        out["variants"][v] = {"full": full, "keyframe": key, "fps_ratio": key["fps"] / full["fps"],
-                              "mpjpe_ratio": key["mpjpe_mm"] / full["mpjpe_mm"]}
+        out["variants"][v] = {"full": full, "keyframe": key, **judge(full, key, rate_hz)}
     out.update(out["variants"][fmt.FP32])  # FP32's figures at the top, as the report reads them
     return out
 
@@ -170,8 +208,14 @@ def format_bench(report: dict) -> str:
                 lines.append(f"{v:<14}{mode:<10}{m['mpjpe_mm']:>10.2f}{m['top1'] * 100:>7.1f}%" +
                              "".join(f"{m['tiers'][k] * 100:>7.1f}%" for k in TIERS) +
                              f"{m['fps']:>8.1f}{m['latency_ms']['p50']:>8.2f}{m['latency_ms']['p99']:>8.2f}")
-        lines.append(f"KEYFRAME / FULL: fps x{r['fps_ratio']:.2f} (goal >= 3), "
-                     f"MPJPE x{r['mpjpe_ratio']:.3f} (goal <= 1.10)")
+        for v, vr in r.get("variants", {"fp32": r}).items():
+            lo, hi = vr["mpjpe_ratio_interval"]
+            fps_goal = f"goal >= {vr['fps_goal']:g}: {vr['fps']}" if vr["fps_goal"] else "no goal"
+            lines.append(f"{v} KEYFRAME / FULL: fps x{vr['fps_ratio']:.2f} ({fps_goal}); "
+                         f"MPJPE x{vr['mpjpe_ratio']:.3f} [{lo:.3f}, {hi:.3f}] (goal <= {vr['mpjpe_goal']}: "
+                         f"{vr['mpjpe']}); Top-1 {-vr['top1_drop_points']:+.1f} points, {vr['top1_lost']} lost / "
+                         f"{vr['top1_gained']} gained of {vr['sequences']}, McNemar p(worse) {vr['top1_p_worse']:.3f} "
+                         f"(goal: within {vr['top1_goal_points']:g} point or not worse at p < {ALPHA}: {vr['top1']})")
         lines.append("REFINE per segment of ground-truth hand speed (keyframe mode; estimate = the runtime's "
                      "event-based speed, median):")
         for s in r["keyframe"]["segments"]:

@@ -1,0 +1,57 @@
+"""`runtime bench`: KEYFRAME judged against ALWAYS-FULL on the same sequences, and the paired
+statistics it uses."""
+import numpy as np
+import pytest
+
+from hands import stats
+from runtime.bench import format_bench, judge, run_bench
+
+
+def test_binomial_tail_and_mcnemar_by_hand():
+    assert stats.binomial_half_tail(0, 5) == 1.0 and stats.binomial_half_tail(6, 5) == 0.0
+    assert stats.binomial_half_tail(3, 4) == pytest.approx(5 / 16)  # C(4,3) + C(4,4) over 16
+    assert stats.mcnemar_worse_p(0, 0) == 1.0
+    assert stats.mcnemar_worse_p(5, 0) == pytest.approx(1 / 32)
+    assert stats.flips([True, True, False, False], [True, False, True, False]) == (1, 1)
+
+
+def test_bootstrap_ratio_bounds_contain_the_ratio_and_shrink_with_data():
+    rng = np.random.default_rng(1)
+    den = rng.uniform(50, 70, 40)
+    num = den * 1.1 + rng.normal(0, 2, 40)
+    lo, hi = stats.bootstrap_ratio_bounds(num, den)
+    assert lo < num.sum() / den.sum() < hi and hi - lo < 0.05
+    lo4, hi4 = stats.bootstrap_ratio_bounds(num[:4], den[:4])
+    assert hi4 - lo4 > hi - lo
+    assert stats.bootstrap_ratio_bounds(num, den) == (lo, hi)  # fixed seed: reproducible
+
+
+def _mode(fps, errors, correct):
+    joints = [10] * len(errors)
+    return {"fps": fps, "mpjpe_mm": sum(errors) / sum(joints),
+            "per_sequence": {"error_sum_mm": errors, "joints": joints, "correct": correct}}
+
+
+def test_judge_counts_flips_and_gives_verdicts():
+    full = _mode(30.0, [600.0] * 50, [True] * 40 + [False] * 10)
+    same = judge(full, _mode(100.0, [610.0] * 50, [True] * 40 + [False] * 10), 30)
+    assert same["fps"] == "PASS" and same["mpjpe"] == "PASS" and same["top1"] == "PASS"
+    assert (same["top1_lost"], same["top1_gained"]) == (0, 0)
+    worse = judge(full, _mode(60.0, [700.0] * 50, [False] * 8 + [True] * 32 + [False] * 10), 30)
+    assert worse["fps"] == "FAIL" and worse["mpjpe"] == "FAIL"
+    assert worse["top1_lost"] == 8 and worse["top1_drop_points"] == pytest.approx(16.0)
+    assert worse["top1"] == "FAIL" and worse["top1_p_worse"] == pytest.approx(1 / 256)
+    # one flip of 50 is 2 points but no evidence of harm: not significantly worse
+    one = judge(full, _mode(100.0, [600.0] * 50, [False] + [True] * 39 + [False] * 10), 30)
+    assert one["top1_drop_points"] == pytest.approx(2.0) and one["top1"] == "PASS"
+
+
+def test_bench_runs_both_modes_on_the_same_sequences(tiny_bundle, tiny_dataset):
+    report = run_bench(tiny_bundle[0], tiny_dataset, sequences=2, rates=(30.0,))
+    r = report["rates"]["30"]
+    assert set(r["variants"]) == {"fp32"}
+    for mode in ("full", "keyframe"):
+        assert r[mode]["sequences"] == 2 and len(r[mode]["per_sequence"]["correct"]) == 2
+    assert r["sequences"] == 2 and r["mpjpe"] in ("PASS", "FAIL") and r["fps"] in ("PASS", "FAIL")
+    text = format_bench(report)
+    assert "McNemar" in text and "fp32 KEYFRAME / FULL" in text
