@@ -12,6 +12,7 @@ never typed here.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from functools import cached_property
 from pathlib import Path
 
 import numpy as np
@@ -93,7 +94,7 @@ class Bundle:
     def classifier_max_frames(self) -> int:
         return int(self.manifest["model"]["config"]["classifier"]["max_frames"])
 
-    @property
+    @cached_property
     def classifier_window(self) -> int:
         """The classifier's T as exported: its conformance windows' length, else max_frames."""
         entry = graph_entry(self.manifest, FP32, "classifier").get("conformance") or {}
@@ -121,7 +122,7 @@ def open_bundle(folder: str | Path, variant: str = FP32, *, threads: int = 1, pr
     verify_unless(root, manifest, verify_files)
     chosen = resolve_providers(providers)
     name = resolve_variant(manifest, variant, provider_unit(chosen), str(root / "manifest.json"))
-    sessions = {g: make_session(root / graph_entry(manifest, name, g)["file"], threads, providers) for g in GRAPHS}
+    sessions = {g: make_session(root / graph_entry(manifest, name, g)["file"], threads, chosen) for g in GRAPHS}
     # The providers that really run (a provider may decline a graph it cannot place).
     ran = list(sessions["backbone"].get_providers())
     rig = calibration.load_rig(root / manifest["calibration"]["file"])

@@ -34,7 +34,7 @@ import numpy as np
 from bundle import Bundle, Engine
 
 from .config import RuntimeConfig
-from .gestures import GestureEvent, GestureRunner
+from .gestures import GestureRunner
 from .tracker import KeypointTracker, tracking_image
 
 TRACK, KEYFRAME, REFINE = "TRACK", "KEYFRAME", "REFINE"
