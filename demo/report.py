@@ -138,13 +138,24 @@ def budget_figure(reports: dict[str, dict], path: Path) -> Path:
     return save_figure(fig, path)
 
 
+def _band_cell(v: dict) -> str:
+    lo, hi = v.get("band", (v["value"], v["value"]))
+    return "" if lo == hi else f" [{lo:.3g}-{hi:.3g}]"
+
+
 def device_rows(reports: dict[str, dict]) -> list[str]:
-    """Markdown table rows: one per device, each verdict with its headroom."""
-    rows = ["| device | precision | latency ms | FPS | power W | memory MiB |", "|---|---|---|---|---|---|"]
+    """Markdown table rows: one per device, each verdict (PASS / FAIL / MARGINAL) with the
+    estimate, its error band [low-high] where the profile has one, the budget and the
+    headroom; the last column says where each device's bands come from (measured against
+    published latencies, or an estimate)."""
+    rows = ["| device | precision | latency ms | FPS | power W | memory MiB | bands |", "|---|---|---|---|---|---|---|"]
     for name, r in reports.items():
-        cells = [f"{v['value']:.3g} / {v['budget']:.3g} **{v['status']}** ({v['headroom_pct']:+.0f} %)"
+        cells = [f"{v['value']:.3g}{_band_cell(v)} / {v['budget']:.3g} **{v['status']}** ({v['headroom_pct']:+.0f} %)"
                  for v in r["verdicts"]]
-        rows.append(f"| {r['display_name']} | {r['precision']} | " + " | ".join(cells) + " |")
+        lb, pb = r.get("latency_band") or {}, r.get("power_band") or {}
+        bands = (f"latency x{lb['low']:.2f}-x{lb['high']:.2f} {lb['provenance']}; power x{pb['low']:.2g}-x{pb['high']:.2g} "
+                 f"{pb['provenance']}") if lb and pb else "none"
+        rows.append(f"| {r['display_name']} | {r['precision']} | " + " | ".join(cells) + f" | {bands} |")
     return rows
 
 

@@ -1,4 +1,4 @@
-"""Command line: `python -m device_profiles {list,profile,calibrate-host,host-report,make-int8}`."""
+"""Command line: `python -m device_profiles {list,profile,fit,calibrate-host,host-report,make-int8}`."""
 from __future__ import annotations
 
 import argparse
@@ -32,16 +32,54 @@ def _list(args) -> int:
     return 0
 
 
+def _dims(text: str) -> dict:
+    out = {}
+    for part in filter(None, (p.strip() for p in text.split(","))):
+        name, sep, value = part.partition("=")
+        if not sep or not name.strip():
+            raise argparse.ArgumentTypeError(f"--dims expects name=value[,name=value], got '{text}'")
+        try:
+            out[name.strip()] = int(value)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"--dims: '{value}' is not an integer (in '{text}')") from None
+    return out
+
+
 def _profile(args) -> int:
+    from pathlib import Path
+
     from .charts import write_charts
-    from .profiler import cost_bundle, format_report, profile_pipeline
+    from .profiler import cost_bundle, cost_model, format_report, profile_pipeline
     from .schema import load_profile
 
-    profile = load_profile(args.device)
-    costs = cost_bundle(args.bundle, args.precision, args.frames, args.variant)
-    report = profile_pipeline(costs, profile, unit=args.unit, precision=args.precision, duty_cycle=args.duty_cycle,
+    profile = load_profile(args.device)  # an unknown device fails first, naming it
+    target = Path(args.model)
+    dims = {}
+    for d in args.dims or []:
+        dims.update(d)
+    if args.device == "host" and not args.no_host_check:
+        from .host import check_host, format_check, refit_host
+
+        check = check_host(profile.path)
+        print(format_check(check))
+        if check["differs"] and args.refit_host:
+            refit_host(check)
+            print(f"refitted {profile.path} from the probe")
+            profile = load_profile(args.device)
+    if target.is_dir():
+        frames = args.frames or dims.get("frames")
+        precision = args.precision or "fp32"
+        costs = cost_bundle(target, precision, frames, args.variant)
+        kind = "bundle"
+    else:
+        if args.variant:
+            raise ValueError(f"{target}: --variant applies to bundles; this is a file")
+        costs = cost_model(target, args.precision, dims)
+        precision = args.precision or next(iter(costs.values()))[0].precision
+        kind = "model"
+    report = profile_pipeline(costs, profile, unit=args.unit, precision=precision, duty_cycle=args.duty_cycle,
                               classifier_stride=args.classifier_stride)
-    report["bundle"] = str(args.bundle)
+    report[kind] = str(target)
     report["files"] = {g: f for g, (_, f) in costs.items()}
     print(format_report(report))
     if args.json:
@@ -51,6 +89,78 @@ def _profile(args) -> int:
         for p in write_charts(report, args.charts):
             print(f"wrote {p}")
     return 0 if all(v["status"] == "PASS" for v in report["verdicts"]) or not args.strict else EXIT_FAILED
+
+
+def _fit(args) -> int:
+    from pathlib import Path
+
+    import yaml
+
+    from . import measured
+    from .fit import cross_validate, error_summary, fit_profile, format_fit, select
+    from .schema import PROFILE_DIR, load_profile
+
+    if args.measurements is None and not args.ort_profile:
+        args.measurements = [str(p) for p in sorted(measured.DB_DIR.glob("*.csv"))]
+    args.measurements = args.measurements or []
+    rows = []
+    for f in args.measurements:
+        rows += measured.read(f)
+    for prof_json in args.ort_profile or []:
+        if not (args.ort_onnx and args.ort_unit and args.ort_precision):
+            raise ValueError(f"{prof_json}: an ONNX Runtime profile needs --ort-onnx, --ort-unit and --ort-precision")
+        rows += measured.read_ort_profile(prof_json, args.ort_onnx, args.ort_device_label or args.device, args.ort_unit,
+                                          args.ort_precision, profile=args.device)
+    files = list(args.measurements) + list(args.ort_profile or [])
+    if not rows:
+        raise ValueError("no measurements given (--measurements FILE... or --ort-profile)")
+    holdout = [h for h in (args.holdout or "").split(",") if h]
+    prof0 = load_profile(args.device)  # the priors, before this fit
+    data, fits = fit_profile(args.device, rows, files, unit=args.unit, runtime=args.runtime,
+                             fraction=args.holdout_fraction, seed=args.seed, holdout=holdout or None,
+                             tune=not args.no_tune)
+    print(format_fit(args.device, fits))
+    out = Path(args.out) if args.out else PROFILE_DIR / f"{args.device}.yaml"
+    report = {"device": args.device, "files": files, "units": {}}
+    for u, f in fits.items():
+        report["units"][u] = {"train_models": f.train, "held_out_models": f.held_out, "held_out": f.rows_held,
+                              "train": f.rows_train, "held_out_error": error_summary(f.rows_held),
+                              "train_error": error_summary(f.rows_train)}
+    if args.cv:
+        sel = select(rows, args.device, args.unit, args.runtime, log=lambda *_: None)
+        for u in fits:
+            cv = cross_validate(sel[u], prof0, u, fits[u].prior_weight)
+            e = error_summary(cv)
+            report["units"][u]["leave_one_model_out"] = {"rows": cv, "error": e}
+            print(f"{args.device}/{u} leave-one-model-out: {e['n']} measurements, median |error| "
+                  f"{e['median_abs_error_pct']:.1f} %, worst x{e['worst_factor']:.2f}, {e['within_1_5x']}/{e['n']} within "
+                  f"1.5x, {e['within_25pct']}/{e['n']} within 25 %")
+    if not args.dry_run:
+        header = (f"# {data['display_name']}: device profile (see device_profiles/schema.py for the layout).\n"
+                  f"# Units {', '.join(fits)} fitted by `python -m device_profiles fit` to {', '.join(files)}.\n")
+        atomic_write_text(out, header + yaml.safe_dump(data, sort_keys=False, width=120))
+        print(f"wrote {out}")
+    if args.json:
+        atomic_write_text(args.json, json.dumps(report, indent=2) + "\n")
+        print(f"wrote {args.json}")
+    return 0
+
+
+def _zoo(args) -> int:
+    import onnx
+
+    from . import zoo
+
+    if not args.name:
+        for name, spec in zoo.MODELS.items():
+            print(f"{name:<22}{spec['params'] / 1e6:>8.2f} M params  {spec['reference']}")
+        return 0
+    if not args.out:
+        raise ValueError("zoo: --out FILE is needed to write a model")
+    m = zoo.build(args.name, weights=True, input_size=args.input)
+    onnx.save(m, args.out)
+    print(f"wrote {args.out} ({args.name}, {zoo.parameters(m) / 1e6:.2f} M parameters, random weights)")
+    return 0
 
 
 def _calibrate(args) -> int:
@@ -79,20 +189,56 @@ def _make_int8(args) -> int:
 def main(argv=None) -> int:
     parser, sub = make_parser("python -m device_profiles", __doc__)
     add_verb(sub, "list", _list, "every profile with its key figures and their provenance")
-    p = add_verb(sub, "profile", _profile, "latency, FPS, power and memory of a bundle on a device, with verdicts")
-    p.add_argument("bundle")
+    p = add_verb(sub, "profile", _profile, "latency, FPS, power and memory of a bundle or any ONNX graph on a device, "
+                                          "with PASS / FAIL / MARGINAL verdicts and their error bands")
+    p.add_argument("model", metavar="MODEL.onnx|BUNDLE", help="an ONNX file or a bundle folder")
     p.add_argument("--device", required=True, help="profile name (see `list`) or a YAML path")
-    p.add_argument("--precision", default="fp32", choices=("fp32", "fp16", "int8"))
+    p.add_argument("--precision", choices=("fp32", "fp16", "int8"),
+                   help="bundle: the variant precision (default fp32); ONNX file: cost an fp32 graph as compiled at "
+                        "this precision (fp16, or int8 = w8a8; default: the graph's own)")
+    p.add_argument("--dims", type=_dims, action="append", metavar="NAME=VALUE[,...]",
+                   help="sizes of symbolic input dims (ONNX file), e.g. --dims batch=1,frames=16")
     p.add_argument("--variant", help="bundle variant to read the graphs from (e.g. int8_dynamic; default: the "
                                      "variant of --precision the quantize stage chose for the CPU, else the first)")
     p.add_argument("--unit", help="compute unit (default: the profile's unit for the precision)")
     p.add_argument("--duty-cycle", type=_duty, default=(1.0, 1.0), metavar="KEYFRAME,REFINE",
-                   help="fractions of frames running the backbone and the refiner (default 1.0,1.0)")
+                   help="fractions of frames running the backbone and the refiner (default 1.0,1.0; bundles)")
     p.add_argument("--classifier-stride", type=int, default=8, help="classifier runs every S frames (default 8)")
     p.add_argument("--frames", type=int, help="classifier window T (default: the conformance vectors' T)")
     p.add_argument("--json", help="write the report as JSON")
     p.add_argument("--charts", help="folder for latency_by_op.png and budgets.png")
-    p.add_argument("--strict", action="store_true", help="exit 1 when any verdict fails")
+    p.add_argument("--strict", action="store_true", help="exit 1 when any verdict is not PASS")
+    p.add_argument("--no-host-check", action="store_true", help="--device host: skip the few-second CPU probe")
+    p.add_argument("--refit-host", action="store_true",
+                   help="--device host: when the probe differs from the profile, refit its peaks and bandwidth")
+    p = add_verb(sub, "fit", _fit, "fit a profile's efficiencies and overheads to measured latencies, with held-out "
+                                   "models and the error band they give")
+    p.add_argument("--device", required=True, help="profile name (rows of the measurement files naming it are used)")
+    p.add_argument("--measurements", nargs="*", metavar="FILE",
+                   help="measurement CSV / JSON files (layout: device_profiles/measured.py, README; default: every "
+                        "CSV under device_profiles/measurements/)")
+    p.add_argument("--unit", help="fit only this compute unit (default: every unit the measurements name)")
+    p.add_argument("--runtime", help="use only this runtime's rows (default: the one with the most rows per unit)")
+    p.add_argument("--holdout", help="comma-separated model names to hold out (default: a seeded hash split)")
+    p.add_argument("--holdout-fraction", type=float, default=0.3, help="share of models held out (default 0.3)")
+    p.add_argument("--seed", type=int, default=0, help="seed of the hash split (default 0)")
+    p.add_argument("--cv", action="store_true", help="also report leave-one-model-out cross-validation over every "
+                                                        "model (held-out ones included), at the chosen prior weight")
+    p.add_argument("--no-tune", action="store_true", help="skip choosing the prior weight by leave-one-model-out over "
+                                                           "the training models (faster)")
+    p.add_argument("--out", help="profile to write (default: the device's profile under device_profiles/profiles)")
+    p.add_argument("--json", help="write the fit report (held-out table, errors) as JSON")
+    p.add_argument("--dry-run", action="store_true", help="fit and report, write no profile")
+    p.add_argument("--ort-profile", nargs="*", metavar="PROFILE.json",
+                   help="ONNX Runtime profiling traces taken on the device (one model: --ort-onnx)")
+    p.add_argument("--ort-onnx", help="the ONNX graph the --ort-profile traces ran")
+    p.add_argument("--ort-unit", help="the unit those traces ran on (cpu, gpu, npu, ...)")
+    p.add_argument("--ort-precision", choices=("fp32", "fp16", "int8"), help="the precision they ran at")
+    p.add_argument("--ort-device-label", help="the device's name for the traces' rows (default: --device)")
+    p = add_verb(sub, "zoo", _zoo, "list the rebuilt public architectures, or write one as ONNX (random weights)")
+    p.add_argument("name", nargs="?")
+    p.add_argument("--out", help="ONNX file to write")
+    p.add_argument("--input", type=int, help="image size (default: the model's)")
     p = add_verb(sub, "calibrate-host", _calibrate, "measure this machine and write the host profile")
     p.add_argument("--bundles", nargs="+", required=True, help="bundles (with int8/ variants where present)")
     p.add_argument("--out", help="profile path (default device_profiles/profiles/host.yaml)")

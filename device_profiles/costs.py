@@ -45,7 +45,7 @@ DATA_OPS = VIEW_OPS | {"Transpose", "Concat", "Slice", "Gather", "GatherElements
 REDUCTION_OPS = {"Softmax", "LogSoftmax", "LayerNormalization", "BatchNormalization", "InstanceNormalization",
                  "ReduceSum", "ReduceMean", "ReduceMax", "ReduceMin", "ReduceProd", "ReduceL2", "ReduceSumSquare",
                  "ArgMax", "ArgMin", "MaxPool", "AveragePool", "GlobalAveragePool", "GlobalMaxPool", "TopK",
-                 "CumSum", "Resize", "Upsample"}
+                 "CumSum", "Resize", "Upsample", "LRN"}
 # FLOPs per output element; anything elementwise not listed costs 1.
 ELEMENTWISE_FLOPS = {"Sigmoid": 4, "Tanh": 6, "Erf": 8, "Exp": 4, "Log": 4, "Sin": 6, "Cos": 6, "Softplus": 6,
                      "Gelu": 10, "Sqrt": 2, "Reciprocal": 2, "Div": 2, "Pow": 4, "HardSigmoid": 3,
@@ -53,7 +53,7 @@ ELEMENTWISE_FLOPS = {"Sigmoid": 4, "Tanh": 6, "Erf": 8, "Exp": 4, "Log": 4, "Sin
                      "DynamicQuantizeLinear": 5}
 # FLOPs per input element of a normalisation / softmax (mean, variance, scale, shift).
 REDUCTION_FLOPS = {"Softmax": 5, "LogSoftmax": 5, "LayerNormalization": 8, "BatchNormalization": 2,
-                   "InstanceNormalization": 8}
+                   "InstanceNormalization": 8, "LRN": 20}  # LRN: 5-channel sum of squares, pow, scale
 ACTIVATIONS = {"Relu", "Clip", "Sigmoid", "LeakyRelu", "HardSigmoid", "HardSwish", "Tanh", "Gelu", "Erf"}
 GRID_TAPS = {"bilinear": 4, "linear": 4, "nearest": 1, "bicubic": 16, "cubic": 16}
 

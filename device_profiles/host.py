@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import copy
 import json
+import math
 import os
 import platform
 import statistics
@@ -26,7 +27,7 @@ from bundle import make_session
 from common.atomic import atomic_write_text
 
 from .costs import DATA_OPS, OP_CLASSES, REDUCTION_OPS, GraphCost
-from .profiler import GRAPHS, conformance_feeds, cost_bundle, estimate_graph, load_manifest
+from .profiler import conformance_feeds, cost_bundle, estimate_graph, load_manifest
 from .schema import PROFILE_DIR, load_profile
 
 MEASURED_PRECISIONS = ("fp32", "int8")
@@ -365,3 +366,82 @@ def host_report(bundles: list[str | Path], profile: str | Path = "host", log=pri
     within = sum(abs(r["error_pct"]) <= 15 for r in rows)
     log(f"{within} of {len(rows)} graphs within 15 %, {sum(abs(r['error_pct']) <= 10 for r in rows)} within 10 %")
     return rows
+
+
+# --- `profile --device host`: does the host profile describe this machine? ----------------------
+HOST_TOLERANCE = 0.25   # a measured peak more than 25 % off the profile's: the profile describes another machine
+
+
+def probe_host(seconds_budget: float = 3.0) -> dict:
+    """A few-second probe of this CPU: model name, 1-thread fp32 and int8 MatMul peaks, fp32
+    Add bandwidth, load average before and after."""
+    t0 = time.perf_counter()
+    load0 = load_average()
+    fp32 = measure_matmul_ops_s(512, "fp32", runs=5)
+    int8 = measure_matmul_ops_s(512, "int8", runs=5)
+    bw = measure_bandwidth_b_s(32, runs=5)
+    return {"cpu_model": cpu_model(), "fp32_ops_s": fp32, "int8_ops_s": int8, "bandwidth_b_s": bw,
+            "load_average": f"{load0} -> {load_average()}", "seconds": time.perf_counter() - t0,
+            "onnxruntime": ort.__version__, "when": time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime())}
+
+
+def check_host(profile_path: str | Path | None = None, probe: dict | None = None) -> dict:
+    """Compare the host profile with a probe of this machine: {"probe", "profile": {...},
+    "ratios": {measured / profile}, "differs": [reasons], "cpu_model_profile"}."""
+    path = Path(profile_path or PROFILE_DIR / "host.yaml")
+    data = yaml.safe_load(path.read_text())
+    probe = probe or probe_host()
+    cpu = data["compute_units"]["cpu"]
+    have = {"fp32_ops_s": cpu["peak_ops_per_s"]["fp32"]["value"], "int8_ops_s": cpu["peak_ops_per_s"]["int8"]["value"],
+            "bandwidth_b_s": data["memory_bandwidth_gb_s"]["value"] * 1e9}
+    ratios = {k: probe[k] / v for k, v in have.items()}
+    prof_cpu = (data.get("host") or {}).get("cpu_model") or data.get("display_name", "")
+    label = {"fp32_ops_s": ("fp32 MatMul", "GFLOP/s"), "int8_ops_s": ("int8 MatMul", "GOP/s"),
+             "bandwidth_b_s": ("bandwidth", "GB/s")}
+    differs = [f"{label[k][0]} measured {probe[k] / 1e9:.3g} {label[k][1]} against the profile's {have[k] / 1e9:.3g} "
+               f"(x{r:.2f})" for k, r in ratios.items() if abs(math.log(r)) > math.log(1 + HOST_TOLERANCE)]
+    if probe["cpu_model"] and probe["cpu_model"] not in prof_cpu:
+        differs.insert(0, f"CPU '{probe['cpu_model']}' is not the profile's ({prof_cpu})")
+    return {"probe": probe, "profile": have, "ratios": ratios, "differs": differs, "cpu_model_profile": prof_cpu,
+            "path": str(path)}
+
+
+def refit_host(check: dict, out: str | Path | None = None) -> dict:
+    """Rewrite the host profile's peaks (both CPU units, scaled by the probe's ratios) and
+    bandwidth from a probe (provenance measured); efficiencies, which are shares of those
+    peaks, are kept (a first-order refit: `calibrate-host` refits them too). Returns the
+    profile mapping written."""
+    path = Path(out or check["path"])
+    data = yaml.safe_load(Path(check["path"]).read_text())
+    p = check["probe"]
+    how = (f"`profile --device host` probe: MatMul 512^3 and 32 MiB Add, median of 5, ONNX Runtime {p['onnxruntime']} "
+           f"CPU, {p['when']}, load average {p['load_average']}")
+    for name, u in data["compute_units"].items():
+        for prec, key in (("fp32", "fp32_ops_s"), ("int8", "int8_ops_s")):
+            if prec in u["peak_ops_per_s"]:
+                f = u["peak_ops_per_s"][prec]
+                scale = p[key] / check["profile"][key]
+                f.update(_fact(f["value"] * scale, "measured",
+                               f"{how}; x{scale:.3f} of the previous figure ({'1 thread' if name == 'cpu' else name})"))
+    data["memory_bandwidth_gb_s"] = _fact(round(p["bandwidth_b_s"] / 1e9, 3), "measured", how)
+    data["display_name"] = f"development host ({p['cpu_model']}, ONNX Runtime CPU)"
+    data["host"] = {"cpu_model": p["cpu_model"], "probe": {k: (float(v) if isinstance(v, float) else v)
+                                                            for k, v in p.items()},
+                    "refit": "peaks and bandwidth from the probe; efficiencies kept from the last calibrate-host"}
+    from .schema import parse_profile
+    parse_profile(data, str(path))
+    atomic_write_text(path, "# The development host: peaks refitted by `profile --device host --refit-host`.\n"
+                      + yaml.safe_dump(data, sort_keys=False, width=120))
+    return data
+
+
+def format_check(check: dict) -> str:
+    p = check["probe"]
+    lines = [f"host check: {p['cpu_model']}, probe {p['seconds']:.1f} s, load average {p['load_average']}: "
+             f"fp32 {p['fp32_ops_s'] / 1e9:.1f} GFLOP/s (x{check['ratios']['fp32_ops_s']:.2f} of the profile), "
+             f"int8 {p['int8_ops_s'] / 1e9:.1f} GOP/s (x{check['ratios']['int8_ops_s']:.2f}), bandwidth "
+             f"{p['bandwidth_b_s'] / 1e9:.1f} GB/s (x{check['ratios']['bandwidth_b_s']:.2f})"]
+    if check["differs"]:
+        lines.append("warning: the host profile describes another machine: " + "; ".join(check["differs"])
+                     + " (pass --refit-host to refit it from this probe, or run calibrate-host)")
+    return "\n".join(lines)

@@ -1,7 +1,11 @@
 """Roofline latency, energy, power and budget verdicts of a bundle on a device profile.
 
 Latency of a node on a compute unit at precision p (s):
-    t = max(FLOPs / peak[p], bytes / bandwidth) / efficiency[class, p] + dispatch overhead
+    t = max(FLOPs / peak[p], bytes / bandwidth) / efficiency[class, p] + dispatch overhead[p]
+or, on a unit whose memory efficiency was measured apart (`fit`):
+    t = max(FLOPs / peak[p] / efficiency[class, p],
+            activation bytes / bandwidth / memory_efficiency[p] + weight bytes / bandwidth / weight_memory_efficiency[p])
+        + dispatch[p]
 (fused nodes: compute only, no dispatch; folded nodes: nothing). A graph adds its unit's
 per-call overhead. Nodes at a precision the unit lacks run at the nearest one it has
 (fp32 -> fp16 -> int8 on an NPU without fp32, int8 -> fp16 -> fp32 on a float-only unit).
@@ -67,9 +71,17 @@ def node_time_s(node, unit, bandwidth_b_s: float) -> tuple[float, str]:
     p = unit_precision(unit, node.precision)
     compute = node.flops / unit.peak_ops_per_s[p].value
     memory = node.bytes / bandwidth_b_s
-    t = max(compute, memory) / unit.eff(node.op_class, p)
+    mem_eff = (unit.memory_efficiency or {}).get(p)
+    if mem_eff is not None:  # measured apart: compute, activation and weight traffic scale separately
+        w_eff = (unit.weight_memory_efficiency or {}).get(p) or mem_eff
+        w = node.weight_bytes if node.bytes else 0
+        compute = compute / unit.eff(node.op_class, p)
+        memory = (node.bytes - w) / bandwidth_b_s / mem_eff.value + w / bandwidth_b_s / w_eff.value
+        t = max(compute, memory)
+    else:
+        t = max(compute, memory) / unit.eff(node.op_class, p)
     if not node.fused:
-        t += unit.dispatch_overhead_us.value * 1e-6
+        t += unit.dispatch_us(p) * 1e-6
     return t, ("compute" if compute >= memory else "memory")
 
 
@@ -92,7 +104,7 @@ def estimate_graph(cost: GraphCost, profile: DeviceProfile, unit_name: str | Non
         bound[b] += 1
         p = unit_precision(unit, n.precision)
         energy += n.flops * profile.energy_per_op_pj[p].value * 1e-12 + n.bytes * profile.energy_per_byte_pj.value * 1e-12
-    call = unit.inference_overhead_us.value * 1e-6 if unit.inference_overhead_us else 0.0
+    call = unit.call_us(unit_precision(unit, cost.precision)) * 1e-6
     return GraphEstimate(cost.name, file, precision, unit.name, sum(by_class.values()) + call, energy, cost.total("flops"),
                          cost.macs, cost.total("bytes"), cost.weight_bytes, cost.peak_activation_bytes, by_class, by_op,
                          bound)
@@ -159,18 +171,76 @@ def cost_bundle(bundle: str | Path, precision: str = "fp32", frames: int | None 
     return out
 
 
-def verdict(name: str, value: float, budget: float, unit: str, higher_is_better: bool = False) -> dict:
-    """PASS/FAIL with headroom in % of the budget (positive = room left)."""
+def verdict(name: str, value: float, budget: float, unit: str, higher_is_better: bool = False,
+            band: tuple[float, float] | None = None, band_source: str = "") -> dict:
+    """PASS / FAIL / MARGINAL with headroom in % of the budget (positive = room left).
+
+    band: (lowest, highest) value the estimate's error band allows (default: the value
+    itself). PASS when the whole band meets the budget, FAIL when none of it does,
+    MARGINAL when the budget lies inside the band."""
     headroom = (value - budget) / budget * 100 if higher_is_better else (budget - value) / budget * 100
-    return {"metric": name, "value": value, "budget": budget, "unit": unit,
-            "status": "PASS" if headroom >= 0 else "FAIL", "headroom_pct": headroom}
+    lo, hi = band if band is not None else (value, value)
+    if higher_is_better:
+        status = "PASS" if lo >= budget else "FAIL" if hi < budget else "MARGINAL"
+    else:
+        status = "PASS" if hi <= budget else "FAIL" if lo > budget else "MARGINAL"
+    return {"metric": name, "value": value, "budget": budget, "unit": unit, "status": status,
+            "headroom_pct": headroom, "band": [lo, hi], "band_source": band_source}
+
+
+PLAIN = "model"  # the graph name of a plain ONNX file
+
+
+def cost_model(path: str | Path, precision: str | None = None, dims: dict | None = None) -> dict[str, tuple]:
+    """{"model": (GraphCost, file)} of any ONNX graph. dims binds symbolic input dims;
+    precision: the precision to cost an fp32 graph at (what a device compiler makes of it:
+    fp16, or int8 as w8a8); a graph already at fp16 / int8 is costed as it is.
+    Errors (GraphCostError) name the file."""
+    import onnx
+
+    from .costs import GraphCostError, _symbolic_dims, bind_dims
+    from .fit import as_precision
+
+    path = Path(path)
+    if not path.exists():
+        raise GraphCostError(f"{path}: no such file")
+    try:
+        model = onnx.load(str(path))
+    except Exception as err:  # noqa: BLE001  (protobuf DecodeError and friends: not an ONNX file)
+        raise GraphCostError(f"{path}: not an ONNX model ({type(err).__name__}: {str(err).splitlines()[0][:80]})") \
+            from None
+    if not model.graph.node:
+        raise GraphCostError(f"{path}: not an ONNX model (no graph nodes)")
+    unbound = sorted(_symbolic_dims(bind_dims(model, dims or {})))
+    if unbound:
+        raise GraphCostError(f"{path}: input dims {', '.join(unbound)} are symbolic: bind them with --dims "
+                             + ",".join(f"{d}=N" for d in unbound))
+    try:
+        cost = graph_cost(model, path.stem, bindings=dims or {})
+    except GraphCostError as err:
+        raise GraphCostError(f"{path}: {err}") from None
+    if precision and precision != cost.precision and cost.precision == "fp32":
+        cost = as_precision(cost, precision)
+    return {PLAIN: (cost, path.name)}
+
+
+def widest_band(profile: DeviceProfile, units) -> tuple:
+    """(low, high, provenance, source) of the widest latency band among `units`."""
+    bands = [profile.band(u) for u in units]
+    lo = min(bands, key=lambda b: b.low.value)
+    hi = max(bands, key=lambda b: b.high.value)
+    return lo.low.value, hi.high.value, hi.high.provenance, hi.high.source
 
 
 def profile_pipeline(costs: dict[str, tuple], profile: DeviceProfile, *, unit: str | None = None,
                      precision: str = "fp32", duty_cycle: tuple[float, float] = (1.0, 1.0),
                      classifier_stride: int = 8, overrides: dict | None = None) -> dict:
-    """The full report: per-graph estimates, pipeline figures and the four verdicts.
+    """The full report: per-graph estimates, pipeline figures and the four verdicts, each
+    with the error band of the profile (latency and FPS: the unit's measured band; power:
+    the profile's power band; memory: none, it is counted).
 
+    A bundle's graphs run as the runtime schedules them (see the module doc); any other set
+    of graphs (a plain ONNX file: {"model": ...}) runs once per frame, all on the pose path.
     overrides: budget values replacing the profile's (keys latency_budget_ms,
     target_pose_rate_hz, power_budget_w, ram_for_model_mb)."""
     kf, rf = duty_cycle
@@ -183,22 +253,39 @@ def profile_pipeline(costs: dict[str, tuple], profile: DeviceProfile, *, unit: s
     budgets.update(overrides or {})
     est = {g: estimate_graph(c, profile, unit, precision if precision != "fp32" else None, f)
            for g, (c, f) in costs.items()}
-    weights = {"backbone": kf, "refiner": rf, "classifier": 1.0 / classifier_stride}
+    bundle_like = set(GRAPHS) <= set(est)
+    if bundle_like:
+        weights = {"backbone": kf, "refiner": rf, "classifier": 1.0 / classifier_stride}
+        pose = ("backbone", "refiner")
+    else:
+        weights = {g: 1.0 for g in est}
+        pose = tuple(est)
     sustained = profile.fact("sustained_thermal_factor")
     frame_s = sum(est[g].latency_s * w for g, w in weights.items())
     energy = sum(est[g].energy_j * w for g, w in weights.items())
-    latency_ms = (est["backbone"].latency_s + est["refiner"].latency_s) / sustained * 1e3
+    latency_ms = sum(est[g].latency_s for g in pose) / sustained * 1e3
     fps = sustained / frame_s if frame_s > 0 else float("inf")
     power = energy * budgets["target_pose_rate_hz"]
     ram_mb = (sum(e.weight_bytes for e in est.values()) + max(e.peak_activation_bytes for e in est.values())) / 2**20
-    verdicts = [verdict("latency", latency_ms, budgets["latency_budget_ms"], "ms"),
-                verdict("fps", fps, budgets["target_pose_rate_hz"], "Hz", higher_is_better=True),
-                verdict("power", power, budgets["power_budget_w"], "W"),
-                verdict("memory", ram_mb, budgets["ram_for_model_mb"], "MiB")]
+    lo, hi, prov, src = widest_band(profile, sorted({e.unit for e in est.values()}))
+    pb = profile.power_band()
+    band_src = f"{prov}: {src}"
+    power_src = f"{pb.high.provenance}: {pb.high.source}"
+    verdicts = [verdict("latency", latency_ms, budgets["latency_budget_ms"], "ms", band=(latency_ms * lo, latency_ms * hi),
+                        band_source=band_src),
+                verdict("fps", fps, budgets["target_pose_rate_hz"], "Hz", higher_is_better=True,
+                        band=(fps / hi, fps / lo), band_source=band_src),
+                verdict("power", power, budgets["power_budget_w"], "W", band=(power * pb.low.value, power * pb.high.value),
+                        band_source=power_src),
+                verdict("memory", ram_mb, budgets["ram_for_model_mb"], "MiB", band_source="counted from the graphs")]
     return {
         "device": profile.name, "display_name": profile.display_name, "precision": precision,
         "duty_cycle": {"keyframe": kf, "refine": rf}, "classifier_stride": classifier_stride,
         "sustained_thermal_factor": sustained,
+        "latency_band": {"low": lo, "high": hi, "provenance": prov, "source": src},
+        "power_band": {"low": pb.low.value, "high": pb.high.value, "provenance": pb.high.provenance,
+                       "source": pb.high.source},
+        "power_reference": profile.power_reference or {},
         "graphs": {g: {"file": e.file, "unit": e.unit, "precision": e.precision, "latency_ms": e.latency_s * 1e3,
                        "energy_mj": e.energy_j * 1e3, "gflops": e.flops / 1e9, "gmacs": e.macs / 1e9,
                        "mbytes_moved": e.bytes / 1e6, "weights_mib": e.weight_bytes / 2**20,
@@ -213,9 +300,12 @@ def profile_pipeline(costs: dict[str, tuple], profile: DeviceProfile, *, unit: s
 
 
 def format_report(report: dict) -> str:
-    lines = [f"{report['display_name']} ({report['device']}), precision {report['precision']}, duty cycle "
-             f"keyframe {report['duty_cycle']['keyframe']:.2f} / refine {report['duty_cycle']['refine']:.2f}, "
-             f"classifier every {report['classifier_stride']} frames, sustained factor "
+    if report["duty_cycle"] and set(GRAPHS) <= set(report["graphs"]):
+        how = (f"duty cycle keyframe {report['duty_cycle']['keyframe']:.2f} / refine "
+               f"{report['duty_cycle']['refine']:.2f}, classifier every {report['classifier_stride']} frames")
+    else:
+        how = "every graph once per frame"
+    lines = [f"{report['display_name']} ({report['device']}), precision {report['precision']}, {how}, sustained factor "
              f"{report['sustained_thermal_factor']:.2f}", "",
              f"{'graph':<11}{'unit':<7}{'prec':<6}{'GFLOPs':>9}{'MB moved':>10}{'lat ms':>9}{'mJ':>8}{'weights MiB':>12}"
              f"{'peak act MiB':>13}"]
@@ -224,10 +314,17 @@ def format_report(report: dict) -> str:
                      f"{e['latency_ms']:>9.3f}{e['energy_mj']:>8.3f}{e['weights_mib']:>12.2f}"
                      f"{e['peak_activation_mib']:>13.2f}")
     p = report["pipeline"]
+    lb, pb = report["latency_band"], report["power_band"]
     lines += ["", f"pipeline: {p['time_per_frame_ms']:.3f} ms compute per frame, {p['energy_per_frame_mj']:.3f} mJ "
                   f"per frame", "",
-              f"{'budget':<9}{'estimate':>12}{'budget':>12}{'unit':>6}{'headroom':>11}  verdict"]
+              f"{'budget':<9}{'estimate':>12}  {'band':<21}{'budget':>10}{'unit':>6}{'headroom':>11}  verdict"]
     for v in report["verdicts"]:
-        lines.append(f"{v['metric']:<9}{v['value']:>12.3f}{v['budget']:>12.3f}{v['unit']:>6}"
+        band = f"{v['band'][0]:.3g}-{v['band'][1]:.3g}" if v["band"][0] != v["band"][1] else "exact (counted)"
+        lines.append(f"{v['metric']:<9}{v['value']:>12.3f}  {band:<21}{v['budget']:>10.3f}{v['unit']:>6}"
                      f"{v['headroom_pct']:>+10.1f}%  {v['status']}")
+    lines += ["", f"latency band x{lb['low']:.2f}-x{lb['high']:.2f} ({lb['provenance']}): {lb['source']}",
+              f"power band x{pb['low']:.2f}-x{pb['high']:.2f} ({pb['provenance']}): {pb['source']}"]
+    ref = report.get("power_reference") or {}
+    if ref.get("summary"):
+        lines.append(f"power: {ref['summary']}")
     return "\n".join(lines)

@@ -12,10 +12,27 @@ source: "..."}`. Layout (units in the key names):
         precision_efficiency: {int8: {<op class>: fact}}   optional per-precision overrides
         dispatch_overhead_us: fact               per executed node
         inference_overhead_us: fact (optional)   per graph call
+        precision_overheads: {int8: {dispatch_overhead_us: fact, inference_overhead_us: fact}}  optional
+        memory_efficiency: {fp16: fact, ...}     optional: achieved share of the bandwidth; where
+                                                 given, a node takes max(compute / efficiency,
+                                                 memory / memory_efficiency), else
+                                                 max(compute, memory) / efficiency
+        weight_memory_efficiency: {fp16: fact}   optional: the same for weight bytes, which add to
+                                                 the activations' memory time
+        latency_error_band: {low: fact, high: fact}   optional: measured / predicted latency of
+                                                 held-out models (written by `fit`)
+        fit: {...}                               optional: the record `fit` writes (free form)
     default_unit: {fp32: unit, fp16: unit, int8: unit}
     memory_bandwidth_gb_s, ram_for_model_mb, power_budget_w, target_pose_rate_hz,
     latency_budget_ms, sustained_thermal_factor (0-1]: facts
     energy: {scaling: "rule", per_op_pj: {fp32|fp16|int8: fact}, per_byte_pj: fact}
+    latency_error_band: {low: fact, high: fact}  optional: the band of a unit without its own
+    power_error_band: {low: fact, high: fact}    optional: measured / predicted power
+    power_reference: {...}                       optional: where energy figures come from and
+                                                 published power measurements compared
+
+A band {low, high} bounds measured / predicted: a predicted latency L means L x low to
+L x high. Profiles without one get DEFAULT_BAND (an estimate).
 """
 from __future__ import annotations
 
@@ -45,6 +62,23 @@ class Fact:
 
 
 @dataclass(frozen=True)
+class Band:
+    """measured / predicted lies in [low, high] (facts with their provenance)."""
+    low: Fact
+    high: Fact
+
+    def as_dict(self) -> dict:
+        return {"low": self.low.value, "high": self.high.value, "provenance": self.high.provenance,
+                "source": self.high.source}
+
+
+DEFAULT_BAND = Band(Fact(1 / 3, "estimate", "no measured band recorded for this profile: the unfitted profiles "
+                              "were off by 1.6x-4.7x on public models (DESIGN.md section 9), so x1/3-x3 is assumed"),
+                    Fact(3.0, "estimate", "no measured band recorded for this profile: the unfitted profiles "
+                              "were off by 1.6x-4.7x on public models (DESIGN.md section 9), so x1/3-x3 is assumed"))
+
+
+@dataclass(frozen=True)
 class ComputeUnit:
     name: str
     peak_ops_per_s: dict          # precision -> Fact (ops/s)
@@ -52,10 +86,23 @@ class ComputeUnit:
     precision_efficiency: dict    # precision -> {op class -> Fact}
     dispatch_overhead_us: Fact
     inference_overhead_us: Fact | None
+    precision_overheads: dict = None     # precision -> {"dispatch_overhead_us"|"inference_overhead_us": Fact}
+    memory_efficiency: dict = None       # precision -> Fact: achieved share of the bandwidth, apart from compute
+    weight_memory_efficiency: dict = None  # precision -> Fact: the same for weight bytes (default: memory_efficiency)
+    latency_error_band: Band | None = None
+    fit: dict | None = None
 
     def eff(self, op_class: str, precision: str) -> float:
         over = self.precision_efficiency.get(precision, {})
         return (over.get(op_class) or self.efficiency[op_class]).value
+
+    def dispatch_us(self, precision: str) -> float:
+        f = (self.precision_overheads or {}).get(precision, {}).get("dispatch_overhead_us")
+        return (f or self.dispatch_overhead_us).value
+
+    def call_us(self, precision: str) -> float:
+        f = (self.precision_overheads or {}).get(precision, {}).get("inference_overhead_us") or self.inference_overhead_us
+        return f.value if f else 0.0
 
 
 @dataclass(frozen=True)
@@ -70,6 +117,18 @@ class DeviceProfile:
     energy_per_op_pj: dict        # precision -> Fact (pJ per op)
     energy_per_byte_pj: Fact
     path: str = ""
+    latency_error_band: Band | None = None
+    power_error_band: Band | None = None
+    power_reference: dict | None = None
+
+    def band(self, unit: str | None = None) -> Band:
+        """The latency band of `unit` (its own, else the profile's, else DEFAULT_BAND)."""
+        u = self.units.get(unit) if unit else None
+        return (u.latency_error_band if u is not None and u.latency_error_band else None) or \
+            self.latency_error_band or DEFAULT_BAND
+
+    def power_band(self) -> Band:
+        return self.power_error_band or DEFAULT_BAND
 
     def fact(self, key: str) -> float:
         return self.facts[key].value
@@ -134,7 +193,42 @@ def _parse_unit(name, d, where) -> ComputeUnit:
     dispatch = parse_fact(_need(d, "dispatch_overhead_us", where), f"{where}.dispatch_overhead_us", positive=False)
     inf = d.get("inference_overhead_us")
     inference = parse_fact(inf, f"{where}.inference_overhead_us", positive=False) if inf is not None else None
-    return ComputeUnit(name, peak, eff, over, dispatch, inference)
+    povers = {}
+    for p, table in (d.get("precision_overheads") or {}).items():
+        if p not in PRECISIONS:
+            raise ProfileError(f"{where}.precision_overheads.{p}: unknown precision")
+        if not isinstance(table, dict):
+            raise ProfileError(f"{where}.precision_overheads.{p}: expected a mapping")
+        for k, f in table.items():
+            if k not in ("dispatch_overhead_us", "inference_overhead_us"):
+                raise ProfileError(f"{where}.precision_overheads.{p}.{k}: unknown field")
+            povers.setdefault(p, {})[k] = parse_fact(f, f"{where}.precision_overheads.{p}.{k}", positive=False)
+    band = parse_band(d.get("latency_error_band"), f"{where}.latency_error_band")
+    fit = d.get("fit")
+    if fit is not None and not isinstance(fit, dict):
+        raise ProfileError(f"{where}.fit: expected a mapping")
+    memeff = {}
+    for p, f in (d.get("memory_efficiency") or {}).items():
+        if p not in PRECISIONS:
+            raise ProfileError(f"{where}.memory_efficiency.{p}: unknown precision")
+        memeff[p] = parse_fact(f, f"{where}.memory_efficiency.{p}", at_most=10.0)
+    wmemeff = {}
+    for p, f in (d.get("weight_memory_efficiency") or {}).items():
+        if p not in PRECISIONS:
+            raise ProfileError(f"{where}.weight_memory_efficiency.{p}: unknown precision")
+        wmemeff[p] = parse_fact(f, f"{where}.weight_memory_efficiency.{p}", at_most=10.0)
+    return ComputeUnit(name, peak, eff, over, dispatch, inference, povers, memeff, wmemeff, band, fit)
+
+
+def parse_band(d, where: str) -> Band | None:
+    """An optional {low, high} band of facts with low <= 1 <= high."""
+    if d is None:
+        return None
+    low = parse_fact(_need(d, "low", where), f"{where}.low")
+    high = parse_fact(_need(d, "high", where), f"{where}.high")
+    if not low.value <= 1.0 <= high.value:
+        raise ProfileError(f"{where}: expected low <= 1 <= high, got {low.value:g} and {high.value:g}")
+    return Band(low, high)
 
 
 def parse_profile(data: dict, path: str = "<profile>") -> DeviceProfile:
@@ -172,8 +266,13 @@ def parse_profile(data: dict, path: str = "<profile>") -> DeviceProfile:
     e_op = {p: parse_fact(_need(per_op, p, f"{path}: energy.per_op_pj"), f"{path}: energy.per_op_pj.{p}")
             for p in PRECISIONS}
     e_byte = parse_fact(_need(energy, "per_byte_pj", f"{path}: energy"), f"{path}: energy.per_byte_pj")
+    pref = data.get("power_reference")
+    if pref is not None and not isinstance(pref, dict):
+        raise ProfileError(f"{path}: power_reference: expected a mapping")
     return DeviceProfile(data["name"], data["display_name"], data["kind"], facts, units, dict(defaults),
-                         scaling.strip(), e_op, e_byte, str(path))
+                         scaling.strip(), e_op, e_byte, str(path),
+                         parse_band(data.get("latency_error_band"), f"{path}: latency_error_band"),
+                         parse_band(data.get("power_error_band"), f"{path}: power_error_band"), pref)
 
 
 def load_profile(name_or_path: str | Path) -> DeviceProfile:

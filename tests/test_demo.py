@@ -1,11 +1,9 @@
 """The demo's report pieces: speeds, figures and tables from real stage outputs."""
-import json
 import sys
 
 import numpy as np
 import pytest
 
-import events
 from demo.report import (as_array, budget_figure, device_rows, hand_speed_mm_s, read_jsonl, skeleton_figure,
                          timeline_figure)
 from demo.steps import Step, StepError, run_step
@@ -72,7 +70,7 @@ def test_device_table_and_chart_from_real_profiler_reports(tiny_bundle, tmp_path
     assert len(rows) == 2 + len(reports)
     for row, report in zip(rows[2:], reports.values()):
         assert report["display_name"] in row
-        assert row.count("PASS") + row.count("FAIL") == 4
+        assert sum(row.count(s) for s in ("PASS", "FAIL", "MARGINAL")) == 4
     assert budget_figure(reports, tmp_path / "budgets.png").read_bytes()[:8] == PNG
 
 

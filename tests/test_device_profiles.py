@@ -1,13 +1,10 @@
 """device_profiles: op-count formulas, profile validation, roofline, verdicts, CLI."""
-import copy
 import json
-import shutil
 import subprocess
 import sys
 from pathlib import Path
 
 import numpy as np
-import onnx
 import pytest
 import yaml
 from onnx import TensorProto, helper, numpy_helper
@@ -16,9 +13,8 @@ from bundle import BundleError
 from device_profiles import (ProfileError, cost_bundle, graph_cost, load_all, load_profile, parse_profile,
                              profile_pipeline)
 from device_profiles.__main__ import main
-from device_profiles.costs import peak_activation_bytes
 from device_profiles.host import fit_efficiency
-from device_profiles.profiler import estimate_graph, node_time_s
+from device_profiles.profiler import node_time_s
 from device_profiles.schema import PROFILE_DIR
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -224,23 +220,27 @@ def test_onnx_macs_match_torch_counts(tiny_bundle, tiny_costs):
 
 
 def test_verdicts_flip_when_budget_below_estimate(tiny_costs):
+    """PASS above the whole error band, FAIL below it, MARGINAL inside; headroom is against the
+    point estimate either way."""
     prof = load_profile("jetson_orin_nano_8gb")
     base = profile_pipeline(tiny_costs, prof)
     v = {x["metric"]: x for x in base["verdicts"]}
     for metric, key in (("latency", "latency_budget_ms"), ("power", "power_budget_w"), ("memory", "ram_for_model_mb")):
-        above = profile_pipeline(tiny_costs, prof, overrides={key: v[metric]["value"] * 1.1})
-        below = profile_pipeline(tiny_costs, prof, overrides={key: v[metric]["value"] * 0.9})
-        got = {x["metric"]: x for x in above["verdicts"]}[metric]
-        assert got["status"] == "PASS" and got["headroom_pct"] == pytest.approx(100 / 11, rel=1e-6)
-        got = {x["metric"]: x for x in below["verdicts"]}[metric]
-        assert got["status"] == "FAIL" and got["headroom_pct"] == pytest.approx(-100 / 9, rel=1e-6)
-    fps = v["fps"]["value"]
+        lo, hi = v[metric]["band"]
+        cases = ((hi * 1.01, "PASS"), (lo * 0.99, "FAIL"), (v[metric]["value"] * 1.1, "MARGINAL" if hi > lo else "PASS"),
+                 (v[metric]["value"] * 0.9, "MARGINAL" if hi > lo else "FAIL"))
+        for budget, status in cases:
+            got = {x["metric"]: x for x in profile_pipeline(tiny_costs, prof, overrides={key: budget})["verdicts"]}[metric]
+            assert got["status"] == status, (metric, budget, got)
+            assert got["headroom_pct"] == pytest.approx((budget - got["value"]) / budget * 100, rel=1e-6)
+    assert v["memory"]["band"][0] == v["memory"]["band"][1]  # counted, no band
+    fps = v["fps"]
     # power scales with the pose rate; pin the power budget so only the FPS verdict moves
     over = {"power_budget_w": 1e9}
-    assert {x["metric"]: x for x in profile_pipeline(tiny_costs, prof, overrides={**over, "target_pose_rate_hz": fps * 1.1})
-            ["verdicts"]}["fps"]["status"] == "FAIL"
-    assert {x["metric"]: x for x in profile_pipeline(tiny_costs, prof, overrides={**over, "target_pose_rate_hz": fps * 0.9})
-            ["verdicts"]}["fps"]["status"] == "PASS"
+    for target, status in ((fps["band"][1] * 1.01, "FAIL"), (fps["band"][0] * 0.99, "PASS"), (fps["value"], "MARGINAL")):
+        got = {x["metric"]: x for x in profile_pipeline(tiny_costs, prof, overrides={**over, "target_pose_rate_hz": target})
+               ["verdicts"]}["fps"]
+        assert got["status"] == status
 
 
 def test_duty_cycle_and_power_definition(tiny_costs):
@@ -304,6 +304,7 @@ def test_int8_variant_is_profiled_at_int8(tiny_bundle, tmp_path):
 
 def test_package_never_imports_torch():
     code = ("import sys, device_profiles, device_profiles.host, device_profiles.variants, device_profiles.charts, "
+            "device_profiles.fit, device_profiles.zoo, device_profiles.measured, "
             "device_profiles.__main__; bad = [m for m in ('torch', 'model', 'export', 'runtime') if m in sys.modules]; "
             "sys.exit(1 if bad else 0)")
     assert subprocess.run([sys.executable, "-c", code], cwd=ROOT).returncode == 0

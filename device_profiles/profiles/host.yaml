@@ -260,3 +260,34 @@ energy:
     value: 54.166666666666664
     provenance: estimate
     source: Horowitz 45 nm DRAM 244 pJ/B x 0.222
+latency_error_band:
+  low:
+    value: 0.333
+    provenance: estimate
+    source: 'no published latency measurement of this device in device_profiles/measurements/: the unfitted profiles were
+      off by 1.6x-4.7x on public models (DESIGN.md section 9), so x1/3-x3 is assumed'
+  high:
+    value: 3.0
+    provenance: estimate
+    source: 'no published latency measurement of this device in device_profiles/measurements/: the unfitted profiles were
+      off by 1.6x-4.7x on public models (DESIGN.md section 9), so x1/3-x3 is assumed'
+power_error_band:
+  low:
+    value: 0.2
+    provenance: estimate
+    source: 'no published energy per inference for this device was found (Qualcomm AI Hub''s perf.yaml and the ncnn benchmark
+      publish latency only): the power verdict is an estimate. It counts every byte a node moves as DRAM traffic (an upper
+      bound: caches and on-chip memory keep most activations, up to ~5x less) and only the model''s dynamic energy (no leakage,
+      clocks, sensors or display: measured SoC power can be several times more), so x0.2-x5 is assumed'
+  high:
+    value: 5.0
+    provenance: estimate
+    source: 'no published energy per inference for this device was found (Qualcomm AI Hub''s perf.yaml and the ncnn benchmark
+      publish latency only): the power verdict is an estimate. It counts every byte a node moves as DRAM traffic (an upper
+      bound: caches and on-chip memory keep most activations, up to ~5x less) and only the model''s dynamic energy (no leakage,
+      clocks, sensors or display: measured SoC power can be several times more), so x0.2-x5 is assumed'
+power_reference:
+  energy_source: 'Horowitz ISSCC 2014 45 nm per-op and DRAM energies scaled by process node (the profile''s energy.scaling):
+    an estimate'
+  published: none found
+  summary: 'estimate (no published measured energy per inference for this device): error up to x5 either way (band x0.2-x5)'

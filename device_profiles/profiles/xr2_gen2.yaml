@@ -1,4 +1,5 @@
-# Snapdragon XR2 Gen 2 (Meta Quest 3): device profile (see device_profiles/schema.py for the layout)
+# Snapdragon XR2 Gen 2 (Meta Quest 3): device profile (see device_profiles/schema.py for the layout).
+# Units npu fitted by `python -m device_profiles fit` to device_profiles/measurements/aihub_v0.46.1.csv.
 name: xr2_gen2
 display_name: Snapdragon XR2 Gen 2 (Meta Quest 3)
 kind: headset
@@ -121,44 +122,268 @@ compute_units:
         source: int8 / 2 (Hexagon fp16 at half the int8 MAC rate)
     efficiency:
       conv:
-        value: 0.5
-        provenance: estimate
-        source: typical achieved fraction of the roofline for conv on a mobile NPU (same table for every profile of this unit
-          kind; replace with measurements)
+        value: 0.6438
+        provenance: measured
+        source: fitted 2026-12-17 by `python -m device_profiles fit` to 21 published measurements of 13 models (xr2_gen2/npu,
+          runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
+          6 held-out models never in the fit; share of a prediction up to 4%
       depthwise_conv:
-        value: 0.15
+        value: 0.1369
         provenance: estimate
-        source: typical achieved fraction of the roofline for depthwise_conv on a mobile NPU (same table for every profile
-          of this unit kind; replace with measurements)
+        source: int8/depthwise_conv x the median fp16/int8 ratio of conv, matmul (fp16 depthwise_conv not identified by the
+          measurements); as used by the fit 2026-12-17 (xr2_gen2/npu, runtime qnn_dlc, precisions fp16, int8, devices QCS8450
+          (Proxy))
       matmul:
-        value: 0.4
-        provenance: estimate
-        source: typical achieved fraction of the roofline for matmul on a mobile NPU (same table for every profile of this
-          unit kind; replace with measurements)
+        value: 0.219
+        provenance: measured
+        source: fitted 2026-12-17 by `python -m device_profiles fit` to 21 published measurements of 13 models (xr2_gen2/npu,
+          runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
+          6 held-out models never in the fit; share of a prediction up to 56%
       grid_sample:
         value: 0.02
         provenance: estimate
-        source: typical achieved fraction of the roofline for grid_sample on a mobile NPU (same table for every profile of
-          this unit kind; replace with measurements)
+        source: the prior (no measurement exercised it); as used by the fit 2026-12-17 (xr2_gen2/npu, runtime qnn_dlc, precisions
+          fp16, int8, devices QCS8450 (Proxy))
       elementwise:
-        value: 0.3
+        value: 0.2718
         provenance: estimate
-        source: typical achieved fraction of the roofline for elementwise on a mobile NPU (same table for every profile of
-          this unit kind; replace with measurements)
+        source: int8/elementwise x the median fp16/int8 ratio of conv, matmul (fp16 elementwise not identified by the measurements);
+          as used by the fit 2026-12-17 (xr2_gen2/npu, runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy))
       reduction:
-        value: 0.2
+        value: 0.1825
         provenance: estimate
-        source: typical achieved fraction of the roofline for reduction on a mobile NPU (same table for every profile of this
-          unit kind; replace with measurements)
+        source: int8/reduction x the median fp16/int8 ratio of conv, matmul (fp16 reduction not identified by the measurements);
+          as used by the fit 2026-12-17 (xr2_gen2/npu, runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy))
       data_movement:
-        value: 0.3
+        value: 0.2738
         provenance: estimate
-        source: typical achieved fraction of the roofline for data_movement on a mobile NPU (same table for every profile
-          of this unit kind; replace with measurements)
+        source: int8/data_movement x the median fp16/int8 ratio of conv, matmul (fp16 data_movement not identified by the
+          measurements); as used by the fit 2026-12-17 (xr2_gen2/npu, runtime qnn_dlc, precisions fp16, int8, devices QCS8450
+          (Proxy))
     dispatch_overhead_us:
-      value: 1.0
-      provenance: estimate
-      source: per-layer cost inside a compiled NPU graph
+      value: 2.178
+      provenance: measured
+      source: fitted 2026-12-17 by `python -m device_profiles fit` to 21 published measurements of 13 models (xr2_gen2/npu,
+        runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
+        6 held-out models never in the fit; share of a prediction up to 21%
+    inference_overhead_us:
+      value: 926.2
+      provenance: measured
+      source: fitted 2026-12-17 by `python -m device_profiles fit` to 21 published measurements of 13 models (xr2_gen2/npu,
+        runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
+        6 held-out models never in the fit; share of a prediction up to 67%
+    precision_overheads:
+      int8:
+        inference_overhead_us:
+          value: 260.4
+          provenance: measured
+          source: fitted 2026-12-17 by `python -m device_profiles fit` to 21 published measurements of 13 models (xr2_gen2/npu,
+            runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
+            6 held-out models never in the fit; share of a prediction up to 59%
+        dispatch_overhead_us:
+          value: 1.762
+          provenance: measured
+          source: fitted 2026-12-17 by `python -m device_profiles fit` to 21 published measurements of 13 models (xr2_gen2/npu,
+            runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
+            6 held-out models never in the fit; share of a prediction up to 43%
+    precision_efficiency:
+      int8:
+        conv:
+          value: 0.7646
+          provenance: measured
+          source: fitted 2026-12-17 by `python -m device_profiles fit` to 21 published measurements of 13 models (xr2_gen2/npu,
+            runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
+            6 held-out models never in the fit; share of a prediction up to 15%
+        data_movement:
+          value: 0.3235
+          provenance: estimate
+          source: 'not identified by the measurements (share of a prediction up to 0%): set by its tie to fp16/data_movement
+            x the fitted int8/fp16 ratio; fitted 2026-12-17 by `python -m device_profiles fit` to 21 published measurements
+            of 13 models (xr2_gen2/npu, runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
+            6 held-out models never in the fit'
+        depthwise_conv:
+          value: 0.1618
+          provenance: estimate
+          source: 'not identified by the measurements (share of a prediction up to 0%): set by its tie to fp16/depthwise_conv
+            x the fitted int8/fp16 ratio; fitted 2026-12-17 by `python -m device_profiles fit` to 21 published measurements
+            of 13 models (xr2_gen2/npu, runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
+            6 held-out models never in the fit'
+        elementwise:
+          value: 0.3211
+          provenance: estimate
+          source: 'not identified by the measurements (share of a prediction up to 0%): set by its tie to fp16/elementwise
+            x the fitted int8/fp16 ratio; fitted 2026-12-17 by `python -m device_profiles fit` to 21 published measurements
+            of 13 models (xr2_gen2/npu, runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
+            6 held-out models never in the fit'
+        grid_sample:
+          value: 0.02
+          provenance: estimate
+          source: the prior (no measurement exercised it); as used by the fit 2026-12-17 (xr2_gen2/npu, runtime qnn_dlc, precisions
+            fp16, int8, devices QCS8450 (Proxy))
+        matmul:
+          value: 0.2614
+          provenance: estimate
+          source: 'not identified by the measurements (share of a prediction up to 0%): set by its tie to fp16/matmul x the
+            fitted int8/fp16 ratio; fitted 2026-12-17 by `python -m device_profiles fit` to 21 published measurements of 13
+            models (xr2_gen2/npu, runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
+            6 held-out models never in the fit'
+        reduction:
+          value: 0.2157
+          provenance: estimate
+          source: 'not identified by the measurements (share of a prediction up to 0%): set by its tie to fp16/reduction x
+            the fitted int8/fp16 ratio; fitted 2026-12-17 by `python -m device_profiles fit` to 21 published measurements
+            of 13 models (xr2_gen2/npu, runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
+            6 held-out models never in the fit'
+    memory_efficiency:
+      fp16:
+        value: 1.108
+        provenance: measured
+        source: fitted 2026-12-17 by `python -m device_profiles fit` to 21 published measurements of 13 models (xr2_gen2/npu,
+          runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
+          6 held-out models never in the fit; share of a prediction up to 64%
+      int8:
+        value: 2.096
+        provenance: measured
+        source: fitted 2026-12-17 by `python -m device_profiles fit` to 21 published measurements of 13 models (xr2_gen2/npu,
+          runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
+          6 held-out models never in the fit; share of a prediction up to 34%
+    weight_memory_efficiency:
+      fp16:
+        value: 0.9473
+        provenance: measured
+        source: fitted 2026-12-17 by `python -m device_profiles fit` to 21 published measurements of 13 models (xr2_gen2/npu,
+          runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
+          6 held-out models never in the fit; share of a prediction up to 30%
+      int8:
+        value: 1.242
+        provenance: measured
+        source: fitted 2026-12-17 by `python -m device_profiles fit` to 21 published measurements of 13 models (xr2_gen2/npu,
+          runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
+          6 held-out models never in the fit; share of a prediction up to 27%
+    latency_error_band:
+      low:
+        value: 0.599
+        provenance: measured
+        source: 'measured / predicted latency of the 10 held-out measurements (convnext_tiny, efficientnet_b0, googlenet,
+          resnet18, resnext101, wideresnet50): median |error| 12.1 %, worst x1.67; at least +-10%'
+      high:
+        value: 1.44
+        provenance: measured
+        source: 'measured / predicted latency of the 10 held-out measurements (convnext_tiny, efficientnet_b0, googlenet,
+          resnet18, resnext101, wideresnet50): median |error| 12.1 %, worst x1.67; at least +-10%'
+    fit:
+      date: '2026-12-17'
+      files:
+      - device_profiles/measurements/aihub_v0.46.1.csv
+      selection: xr2_gen2/npu, runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy)
+      method: 'Huber IRLS Gauss-Newton on log latency, huber 0.1, prior weight 0.001 (chosen by leave-one-model-out over the
+        training models: {''1e-05'': 0.1401, ''0.0001'': 0.1383, ''0.001'': 0.1377, ''0.01'': 0.3154}), tie weight 1.0; parameters
+        under 2% of every prediction kept at the prior'
+      train_models:
+      - efficientnet_b4
+      - mnasnet05
+      - mobilenet_v2
+      - mobilenet_v3_large
+      - mobilenet_v3_small
+      - regnet
+      - regnet_y_800mf
+      - resnet101
+      - resnet50
+      - resnext50
+      - shufflenet_v2
+      - squeezenet1_1
+      - vit
+      held_out_models:
+      - convnext_tiny
+      - efficientnet_b0
+      - googlenet
+      - resnet18
+      - resnext101
+      - wideresnet50
+      not_identified:
+      - fp16/data_movement
+      - fp16/depthwise_conv
+      - fp16/elementwise
+      - fp16/reduction
+      train_error:
+        n: 21
+        median_abs_error_pct: 6.238
+        max_abs_error_pct: 14.38
+        worst_factor: 1.168
+        within_1_5x: 21
+        within_25pct: 21
+        band_low: 0.8774
+        band_high: 1.168
+      held_out_error:
+        n: 10
+        median_abs_error_pct: 12.12
+        max_abs_error_pct: 66.93
+        worst_factor: 1.669
+        within_1_5x: 9
+        within_25pct: 8
+        band_low: 0.599
+        band_high: 1.435
+      held_out:
+      - model: resnet18
+        precision: fp16
+        runtime: qnn_dlc
+        predicted_ms: 1.922
+        measured_ms: 2.432
+        error_pct: -21.0
+      - model: resnet18
+        precision: int8
+        runtime: qnn_dlc
+        predicted_ms: 0.6565
+        measured_ms: 0.743
+        error_pct: -11.6
+      - model: resnext101
+        precision: fp16
+        runtime: qnn_dlc
+        predicted_ms: 8.841
+        measured_ms: 9.874
+        error_pct: -10.5
+      - model: resnext101
+        precision: int8
+        runtime: qnn_dlc
+        predicted_ms: 3.065
+        measured_ms: 3.877
+        error_pct: -21.0
+      - model: wideresnet50
+        precision: fp16
+        runtime: qnn_dlc
+        predicted_ms: 6.403
+        measured_ms: 9.191
+        error_pct: -30.3
+      - model: wideresnet50
+        precision: int8
+        runtime: qnn_dlc
+        predicted_ms: 2.27
+        measured_ms: 2.537
+        error_pct: -10.5
+      - model: efficientnet_b0
+        precision: fp16
+        runtime: qnn_dlc
+        predicted_ms: 3.488
+        measured_ms: 3.601
+        error_pct: -3.2
+      - model: googlenet
+        precision: fp16
+        runtime: qnn_dlc
+        predicted_ms: 1.988
+        measured_ms: 1.766
+        error_pct: 12.6
+      - model: googlenet
+        precision: int8
+        runtime: qnn_dlc
+        predicted_ms: 0.6928
+        measured_ms: 0.415
+        error_pct: 66.9
+      - model: convnext_tiny
+        precision: fp16
+        runtime: qnn_dlc
+        predicted_ms: 8.916
+        measured_ms: 9.628
+        error_pct: -7.4
 default_unit:
   fp32: gpu
   fp16: npu
@@ -209,3 +434,34 @@ energy:
     provenance: estimate
     source: 'Horowitz 45 nm DRAM 244 pJ/B x 0.089; every byte a node reads or writes counted as DRAM traffic (upper bound:
       caches keep some on chip)'
+latency_error_band:
+  low:
+    value: 0.333
+    provenance: estimate
+    source: 'units without a measured band (cpu, gpu): not measured, x1/3-x3 assumed as for the unfitted profiles (DESIGN.md
+      section 9)'
+  high:
+    value: 3.0
+    provenance: estimate
+    source: 'units without a measured band (cpu, gpu): not measured, x1/3-x3 assumed as for the unfitted profiles (DESIGN.md
+      section 9)'
+power_error_band:
+  low:
+    value: 0.2
+    provenance: estimate
+    source: 'no published energy per inference for this device was found (Qualcomm AI Hub''s perf.yaml and the ncnn benchmark
+      publish latency only): the power verdict is an estimate. It counts every byte a node moves as DRAM traffic (an upper
+      bound: caches and on-chip memory keep most activations, up to ~5x less) and only the model''s dynamic energy (no leakage,
+      clocks, sensors or display: measured SoC power can be several times more), so x0.2-x5 is assumed'
+  high:
+    value: 5.0
+    provenance: estimate
+    source: 'no published energy per inference for this device was found (Qualcomm AI Hub''s perf.yaml and the ncnn benchmark
+      publish latency only): the power verdict is an estimate. It counts every byte a node moves as DRAM traffic (an upper
+      bound: caches and on-chip memory keep most activations, up to ~5x less) and only the model''s dynamic energy (no leakage,
+      clocks, sensors or display: measured SoC power can be several times more), so x0.2-x5 is assumed'
+power_reference:
+  energy_source: 'Horowitz ISSCC 2014 45 nm per-op and DRAM energies scaled by process node (the profile''s energy.scaling):
+    an estimate'
+  published: none found
+  summary: 'estimate (no published measured energy per inference for this device): error up to x5 either way (band x0.2-x5)'

@@ -1,0 +1,662 @@
+"""Fit a profile's compute unit to measured latencies: per-op-class efficiencies, per-node
+dispatch and per-call overhead, robustly in log space, judged on held-out whole models.
+
+The profiler's model of one graph call on a unit (profiler.py) is linear in its unknowns:
+
+    t = sum_k a_k X_k + d N + o
+
+X_k = sum over runtime nodes of key k = (precision, op class) of max(FLOPs / peak, bytes /
+bandwidth) (the roofline time at efficiency 1, s), a_k = 1 / efficiency_k, N the dispatched
+(non-fused) nodes, d the dispatch overhead per node, o the per-call overhead. The fit
+minimises sum_i huber(log t_i - log y_i) over the training measurements y_i plus a weak
+pull of every log-parameter towards the profile's prior value (so that a parameter the
+data cannot see stays where it was), by iteratively reweighted Gauss-Newton on the log
+parameters (which keeps them positive). A parameter whose terms carry under 2 % of the
+predicted time of every training model is not identified: it keeps its prior value and
+its provenance.
+
+Held-out models: whole models (every precision and runtime of a model together) are split
+off before the fit, by a seeded hash of the model name or by name, and never enter it;
+their prediction errors give the profile's error band.
+"""
+from __future__ import annotations
+
+import hashlib
+import math
+import statistics
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+import yaml
+
+from .costs import OP_CLASSES, PRECISIONS, GraphCost, NodeCost, graph_cost
+from .measured import Measurement
+from .profiler import unit_precision
+from .schema import PROFILE_DIR, DeviceProfile, parse_profile
+
+MIN_SHARE = 0.02         # a parameter whose terms stay under this share of every prediction is not fitted
+HUBER = 0.10             # log-residual where the loss turns linear (~10 %)
+PRIOR_WEIGHT = 1e-4      # pull of each log-parameter towards its prior (per training row)
+PRIOR_WEIGHTS = (1e-5, 1e-4, 1e-3, 1e-2)  # candidates of --tune (inner leave-one-model-out)
+MEMORY_PRIOR = 0.3       # prior 1 / memory efficiency (start compute-bound: the peak estimates are guesses)
+TIE_WEIGHT = 1.0         # pull of an efficiency towards (base precision's, same class) x the precisions' ratio
+DEFAULT_CALL_US = 100.0  # prior per-call overhead where a unit has none
+BAND_FLOOR = 0.10        # a band is at least +-10 % (run-to-run and release-to-release spread)
+BYTES = {"fp32": 4, "fp16": 2, "int8": 1}
+
+
+class FitError(ValueError):
+    """Measurements that cannot be fitted (none for the device, no graph for a model, ...)."""
+
+
+def as_precision(cost: GraphCost, precision: str) -> GraphCost:
+    """The cost of an fp32 graph compiled at `precision` (what a device compiler does with a
+    float graph given fp16 or w8a8 settings): every fp32 node becomes `precision`, its bytes
+    scaled by the element size. Nodes already at another precision stay as they are."""
+    if precision not in PRECISIONS:
+        raise ValueError(f"unknown precision '{precision}' (use {', '.join(PRECISIONS)})")
+    if precision == "fp32":
+        return cost
+    f = BYTES[precision] / 4
+    nodes = [NodeCost(n.name, n.op_type, n.op_class, precision if n.precision == "fp32" else n.precision, n.flops,
+                      n.macs, int(n.weight_bytes * f) if n.precision == "fp32" else n.weight_bytes,
+                      int(n.activation_bytes * f) if n.precision == "fp32" else n.activation_bytes, n.folded, n.fused)
+             for n in cost.nodes]
+    return GraphCost(cost.name, nodes, int(cost.weight_bytes * f), int(cost.peak_activation_bytes * f), cost.bindings)
+
+
+@dataclass
+class Sample:
+    """One measurement and its graph's nodes as the profiler sees them on the unit: per
+    runtime node its roofline compute and memory times at efficiency 1 (s) and the keys of
+    the unknowns that scale them, its dispatch key (None when fused), and the call key."""
+    m: Measurement
+    y_s: float
+    compute: np.ndarray
+    memory: np.ndarray          # activation bytes / bandwidth
+    weights: np.ndarray         # weight bytes / bandwidth
+    eff_keys: list
+    mem_keys: list
+    dispatch_keys: list
+    call_key: tuple
+
+
+def sample(m: Measurement, cost: GraphCost, unit, bandwidth_b_s: float) -> Sample:
+    comp, mem, wts, ek, mk, dk = [], [], [], [], [], []
+    for n in cost.nodes:
+        if not n.runtime:
+            continue
+        p = unit_precision(unit, n.precision)
+        comp.append(n.flops / unit.peak_ops_per_s[p].value)
+        w = n.weight_bytes if n.bytes else 0
+        mem.append((n.bytes - w) / bandwidth_b_s)
+        wts.append(w / bandwidth_b_s)
+        ek.append((p, n.op_class))
+        mk.append(("memory", p))
+        dk.append(None if n.fused else ("dispatch", p))
+    return Sample(m, m.latency_ms * 1e-3, np.array(comp), np.array(mem), np.array(wts), ek, mk, dk,
+                  ("call", unit_precision(unit, cost.precision)))
+
+
+def predict_terms(values: dict, s: Sample) -> dict:
+    """key -> its part of the predicted time (s) of one call, as profiler.node_time_s adds it up:
+    per node max(compute x a_class, memory x b_memory) (memory x a_class where the unit has no
+    memory efficiency for that precision), + dispatch per dispatched node, + the call."""
+    parts = {}
+    for c, mm, ww, ek, mk, dk in zip(s.compute, s.memory, s.weights, s.eff_keys, s.mem_keys, s.dispatch_keys):
+        tc = values[ek] * c
+        wk = ("weights", mk[1])
+        if mk in values:
+            ta, tw = values[mk] * mm, values.get(wk, values[mk]) * ww
+        else:
+            ta, tw = values[ek] * mm, values[ek] * ww
+        if tc >= ta + tw:
+            parts[ek] = parts.get(ek, 0.0) + tc
+        else:
+            ka = mk if mk in values else ek
+            kw = wk if wk in values else ka
+            parts[ka] = parts.get(ka, 0.0) + ta
+            parts[kw] = parts.get(kw, 0.0) + tw
+        if dk is not None:
+            parts[dk] = parts.get(dk, 0.0) + values[dk]
+    parts[s.call_key] = parts.get(s.call_key, 0.0) + values[s.call_key]
+    return parts
+
+
+def used_keys(s: Sample) -> set:
+    return (set(s.eff_keys) | set(s.mem_keys) | {("weights", k[1]) for k, w in zip(s.mem_keys, s.weights) if w > 0}
+            | {k for k in s.dispatch_keys if k is not None} | {s.call_key})
+
+
+def kind(key) -> str:
+    """'eff' for an efficiency (precision, class), else 'memory', 'dispatch', 'call' or 'ratio'
+    (the tie between two precisions' efficiencies, in no prediction)."""
+    return "eff" if key[0] in PRECISIONS else key[0]
+
+
+def key_name(key) -> str:
+    return f"{key[0]}/{key[1]}" if kind(key) == "eff" else f"{key[0]} {key[1]}"
+
+
+# --- graphs for measurements -----------------------------------------------------------------
+_COST_CACHE: dict = {}
+
+
+def measurement_cost(m: Measurement) -> GraphCost:
+    """The graph a measurement ran, costed at its precision: the row's ONNX file, else the
+    zoo model of its name (input size from the `input` column)."""
+    from . import zoo
+
+    key = (m.model, m.onnx, m.input, m.file if m.onnx else "", m.precision)
+    if key in _COST_CACHE:
+        return _COST_CACHE[key]
+    bindings, size = {}, None
+    for part in filter(None, (s.strip() for s in m.input.split(","))):
+        if "=" in part:
+            k, v = part.split("=", 1)
+            bindings[k.strip()] = int(v)
+        else:
+            size = int(part)
+    if m.onnx:
+        path = Path(m.onnx)
+        if not path.is_absolute() and m.file:
+            path = Path(m.file).parent / path
+        if not path.exists():
+            raise FitError(f"{m.file}:{m.row}: onnx: no such file {path}")
+        base = graph_cost(path, m.model, bindings=bindings)
+    elif m.model in zoo.MODELS:
+        base_key = (m.model, size)
+        if base_key not in _COST_CACHE:
+            _COST_CACHE[base_key] = graph_cost(zoo.build(m.model, input_size=size), m.model)
+        base = _COST_CACHE[base_key]
+    else:
+        raise FitError(f"{m.file}:{m.row}: model '{m.model}': not a zoo model and no onnx path given")
+    cost = as_precision(base, m.precision) if base.precision == "fp32" else base
+    _COST_CACHE[key] = cost
+    return cost
+
+
+def has_graph(m: Measurement) -> bool:
+    from . import zoo
+
+    return bool(m.onnx) or m.model in zoo.MODELS
+
+
+# --- held-out split --------------------------------------------------------------------------
+def split_models(models, fraction: float = 0.3, seed: int = 0, holdout=None) -> tuple[list, list]:
+    """(train, held-out) model names. holdout: names to hold out (overrides fraction); else
+    the first ceil(fraction x n) models in the order of sha256(f'{seed}:{name}')."""
+    models = sorted(set(models))
+    if holdout:
+        held = [m for m in models if m in set(holdout)]
+        missing = set(holdout) - set(models)
+        if missing:
+            raise FitError(f"--holdout: no measurements of {', '.join(sorted(missing))}")
+    else:
+        order = sorted(models, key=lambda m: hashlib.sha256(f"{seed}:{m}".encode()).hexdigest())
+        held = sorted(order[:max(1, math.ceil(fraction * len(models)))]) if fraction > 0 and len(models) > 2 else []
+    train = [m for m in models if m not in held]
+    if not train:
+        raise FitError("no model left to fit: hold out fewer")
+    return train, held
+
+
+# --- the fit ------------------------------------------------------------------------------------
+@dataclass
+class UnitFit:
+    unit: str
+    keys: list                  # (precision, class) of the efficiencies, ("dispatch"|"call", precision)
+    values: dict                # key -> fitted value (a_k = 1/eff, dispatch s per node, call s)
+    fitted: dict                # key -> True if identified by the data, False if kept at the prior
+    share: dict                 # key -> largest share of a training prediction its terms carry
+    train: list                 # model names
+    held_out: list              # model names
+    rows_train: list = field(default_factory=list)   # dicts: model, precision, predicted_ms, measured_ms, ratio
+    rows_held: list = field(default_factory=list)
+    iterations: int = 0
+    derived: dict = field(default_factory=dict)      # key -> how a value no training row saw was set
+    prior_weight: float = PRIOR_WEIGHT
+    base: str = "fp32"                              # the precision of the unit's base efficiency table
+    tuning: dict = field(default_factory=dict)       # prior weight -> inner leave-one-model-out score
+
+    def predict_s(self, s: Sample) -> float:
+        return sum(predict_terms(self.values, s).values())
+
+    def efficiency(self, key) -> float:
+        return 1.0 / self.values[key]
+
+
+def derive(fit: UnitFit, key, prior: float) -> tuple[float, str]:
+    """A value for a key no training measurement exercised: an efficiency another precision
+    fitted for the same class, scaled by the median ratio of the two precisions over the
+    classes both fitted; else the prior."""
+    if kind(key) == "eff":
+        p, c = key
+        for q in PRECISIONS:
+            if q == p or not fit.fitted.get((q, c)):
+                continue
+            common = [c2 for c2 in OP_CLASSES if fit.fitted.get((p, c2)) and fit.fitted.get((q, c2))]
+            if common:
+                r = statistics.median(fit.values[(p, c2)] / fit.values[(q, c2)] for c2 in common)
+                return fit.values[(q, c)] * r, (f"{q}/{c} x the median {p}/{q} ratio of {', '.join(common)} "
+                                                 f"({p} {c} not identified by the measurements)")
+    return prior, "the prior (no measurement exercised it)"
+
+
+def prior_values(unit, keys) -> dict:
+    v = {}
+    for k in keys:
+        if kind(k) == "dispatch":
+            v[k] = max(unit.dispatch_us(k[1]), 0.01) * 1e-6
+        elif kind(k) == "call":
+            v[k] = max(unit.call_us(k[1]) or DEFAULT_CALL_US, 1.0) * 1e-6
+        elif kind(k) == "ratio":
+            v[k] = 1.0
+        elif kind(k) == "memory":
+            e = (unit.memory_efficiency or {}).get(k[1])
+            v[k] = 1.0 / e.value if e else MEMORY_PRIOR
+        elif kind(k) == "weights":
+            e = (unit.weight_memory_efficiency or {}).get(k[1]) or (unit.memory_efficiency or {}).get(k[1])
+            v[k] = 1.0 / e.value if e else 1.0
+        else:
+            p, c = k
+            v[k] = 1.0 / unit.eff(c, p)
+    return v
+
+
+def robust_log_fit(samples: list[Sample], keys: list, prior: dict, free: set, iterations: int = 200,
+                   huber: float = HUBER, prior_weight: float = PRIOR_WEIGHT, ties=(),
+                   tie_weight: float = TIE_WEIGHT, start: dict | None = None) -> tuple[dict, int, float]:
+    """Huber-IRLS Gauss-Newton (Levenberg-damped) on log parameters; `free` keys move, the
+    others stay at their prior. ties: (a, b, r) key triples adding tie_weight/2 x (log a -
+    log b - log r)^2: an efficiency of one precision pulled towards the same class's at the
+    base precision times a shared ratio r (itself a parameter, in no prediction). Returns
+    (values, iterations, final loss); `start`: initial values (default the prior)."""
+    index = {k: i for i, k in enumerate(keys)}
+    sid = np.concatenate([np.full(len(s.compute), i) for i, s in enumerate(samples)]).astype(int)
+    C = np.concatenate([s.compute for s in samples])
+    M = np.concatenate([s.memory for s in samples])
+    W = np.concatenate([s.weights for s in samples])
+    ei = np.array([index[k] for s in samples for k in s.eff_keys], dtype=int)
+    mi = np.array([index.get(k, -1) for s in samples for k in s.mem_keys], dtype=int)
+    wi = np.array([index.get(("weights", k[1]), index.get(k, -1)) for s in samples for k in s.mem_keys], dtype=int)
+    dmask = np.array([k is not None for s in samples for k in s.dispatch_keys])
+    di = np.array([index[k] for s in samples for k in s.dispatch_keys if k is not None], dtype=int)
+    ci = np.array([index[s.call_key] for s in samples], dtype=int)
+    S, K = len(samples), len(keys)
+    y = np.log(np.array([s.y_s for s in samples]))
+
+    def predict(th):
+        p = np.exp(th)
+        tc = p[ei] * C
+        ka, kw = np.where(mi >= 0, mi, ei), np.where(wi >= 0, wi, ei)
+        ta, tw = p[ka] * M, p[kw] * W
+        comp = tc >= ta + tw
+        node = np.where(comp, tc, ta + tw)
+        t = np.bincount(sid, node, S) + np.bincount(sid[dmask], p[di], S) + p[ci]
+        J = np.zeros((S, K))
+        np.add.at(J, (sid[comp], ei[comp]), tc[comp])
+        np.add.at(J, (sid[~comp], ka[~comp]), ta[~comp])
+        np.add.at(J, (sid[~comp], kw[~comp]), tw[~comp])
+        np.add.at(J, (sid[dmask], di), p[di])
+        np.add.at(J, (np.arange(S), ci), p[ci])
+        return t, J / t[:, None]
+
+    th0 = np.log(np.array([prior[k] for k in keys]))
+    th = np.log(np.array([(start or prior)[k] for k in keys]))
+    mask_fixed = np.array([k not in free for k in keys])
+    th[mask_fixed] = th0[mask_fixed]
+    mask = np.array([k in free for k in keys])
+    lo, hi = np.log(0.1), np.log(1e6)   # efficiency at most 10 (the schema's bound), at least 1e-6
+    V = np.zeros((len(ties), len(keys)))
+    for row, (a, b, rk) in enumerate(ties):
+        V[row, index[a]], V[row, index[b]], V[row, index[rk]] = 1.0, -1.0, -1.0
+
+    def loss(th):
+        t, _ = predict(th)
+        r = np.log(t) - y
+        hub = np.where(np.abs(r) <= huber, 0.5 * r ** 2, huber * (np.abs(r) - 0.5 * huber))
+        return (hub.sum() + 0.5 * prior_weight * len(y) * np.sum(((th - th0) * mask) ** 2)
+                + 0.5 * tie_weight * np.sum((V @ th) ** 2))
+
+    lam, cur, it = 1e-2, loss(th), 0
+    for it in range(1, iterations + 1):
+        t, J = predict(th)                           # J: d log t / d theta
+        r = np.log(t) - y
+        w = np.where(np.abs(r) <= huber, 1.0, huber / np.maximum(np.abs(r), 1e-12))
+        J[:, ~mask] = 0.0
+        reg = prior_weight * len(y) * mask
+        H = J.T @ (w[:, None] * J) + np.diag(reg) + tie_weight * (V.T @ V) * np.outer(mask, mask)
+        g = J.T @ (w * r) + reg * (th - th0) + tie_weight * (V.T @ (V @ th)) * mask
+        improved = False
+        for _ in range(20):
+            step = -np.linalg.solve(H + lam * np.diag(np.diag(H) + 1e-9), g)
+            step[~mask] = 0.0
+            cand = th + step
+            eff_keys = np.array([kind(k) in ("eff", "memory", "weights") for k in keys])
+            cand[eff_keys] = np.clip(cand[eff_keys], lo, hi)
+            cand[~eff_keys] = np.clip(cand[~eff_keys], np.log(1e-9), np.log(10.0))
+            new = loss(cand)
+            if new < cur:
+                th, lam, improved = cand, max(lam / 3, 1e-9), True
+                break
+            lam *= 4
+        if not improved or abs(cur - new) < 1e-12 * max(1.0, cur):
+            cur = min(cur, new)
+            break
+        cur = new
+    return {k: float(v) for k, v in zip(keys, np.exp(th))}, it, float(cur)
+
+
+def samples_for(measurements: list[Measurement], profile: DeviceProfile, unit_name: str) -> list[Sample]:
+    unit = profile.units[unit_name]
+    bw = profile.fact("memory_bandwidth_gb_s") * 1e9
+    out = []
+    for m in measurements:
+        out.append(sample(m, measurement_cost(m), unit, bw))
+    return out
+
+
+def fit_unit(measurements: list[Measurement], profile: DeviceProfile, unit_name: str, *, fraction: float = 0.3,
+             seed: int = 0, holdout=None, prior_weight: float = PRIOR_WEIGHT, tune: bool = False,
+             log=lambda *_: None) -> UnitFit:
+    """Fit one compute unit of `profile` to `measurements` (already filtered to that unit,
+    modelled precisions, a graph each). tune: choose the prior weight among PRIOR_WEIGHTS by
+    leave-one-model-out over the training models only (the held-out ones stay unseen)."""
+    if tune:
+        train_m, held_m = split_models([m.key for m in measurements], fraction, seed, holdout)
+        inner = [m for m in measurements if m.key in set(train_m)]
+        scores = {}
+        for w in PRIOR_WEIGHTS:
+            errs = []
+            for model in train_m:
+                f = fit_unit(inner, profile, unit_name, holdout=[model], prior_weight=w)
+                errs += [abs(math.log(r["ratio"])) for r in f.rows_held]
+            scores[w] = statistics.fmean(errs)
+            log(f"  prior weight {w:g}: inner leave-one-model-out mean |log error| {scores[w]:.3f}")
+        best = min(scores, key=scores.get)
+        fit = fit_unit(measurements, profile, unit_name, fraction=fraction, seed=seed, holdout=holdout,
+                       prior_weight=best)
+        fit.tuning = {f"{w:g}": round(v, 4) for w, v in scores.items()}
+        return fit
+    if unit_name not in profile.units:
+        raise FitError(f"{profile.name}: no compute unit '{unit_name}' (has {', '.join(profile.units)})")
+    if not measurements:
+        raise FitError(f"{profile.name}/{unit_name}: no measurements to fit")
+    unit = profile.units[unit_name]
+    train_m, held_m = split_models([m.key for m in measurements], fraction, seed, holdout)
+    samples = samples_for(measurements, profile, unit_name)
+    train = [s for s in samples if s.m.key in set(train_m)]
+    held = [s for s in samples if s.m.key in set(held_m)]
+    keys = sorted(set().union(*(used_keys(s) for s in train)))
+    precs = sorted({k[0] for k in keys if kind(k) == "eff"})
+    counts = {p: sum(1 for s in train if measurement_cost(s.m).precision == p) for p in precs}
+    base = max(precs, key=lambda p: (counts[p], p)) if precs else None
+    ties = [((p, c), (base, c), ("ratio", p)) for p in precs if p != base for c in OP_CLASSES
+            if (p, c) in keys and (base, c) in keys]
+    ratio_keys = sorted({t[2] for t in ties})
+    keys += ratio_keys
+    prior = prior_values(unit, keys)
+    for rk in ratio_keys:  # the median prior ratio
+        prior[rk] = statistics.median(prior[a] / prior[b] for a, b, r in ties if r == rk)
+    free = set(keys)
+    derived = {}
+    for _ in range(len(keys)):  # drop parameters the data cannot see, refit
+        # two starts (the max() makes the loss non-convex): the prior, and a compute-bound one
+        # (memory 10 x faster, compute 4 x slower than the prior); the lower loss wins
+        slow = {k: (v * 4 if kind(k) == "eff" else v / 10 if kind(k) in ("memory", "weights") else v)
+                for k, v in prior.items()}
+        values, iters, _ = min((robust_log_fit(train, keys, prior, free, ties=ties, start=st, prior_weight=prior_weight)
+                                for st in (prior, slow)), key=lambda r: r[2])
+        fit = UnitFit(unit_name, keys, values, {k: k in free for k in keys}, {}, train_m, held_m, iterations=iters,
+                      derived=derived, prior_weight=prior_weight, base=base)
+        share = {}
+        parts = [predict_terms(values, s) for s in train]
+        for k in keys:
+            share[k] = max(p.get(k, 0.0) / sum(p.values()) for p in parts)
+        weak = {k for k in free if share[k] < MIN_SHARE and kind(k) != "ratio"
+                and not any(t[0] == k for t in ties)}  # a tied efficiency is held by its tie
+        if not weak:
+            break
+        free -= weak
+        fit.fitted = {k: k in free for k in keys}
+        for k in weak:  # not identified: the value another precision implies, else the prior
+            prior[k], fit.derived[k] = derive(fit, k, prior[k])
+    fit.share = share
+    fit.fitted = {k: k in free for k in keys}
+    fit.derived = {k: v for k, v in fit.derived.items() if k not in free}
+    needed = set().union(*(used_keys(s) for s in samples)) | {(p, c) for p in {k[0] for k in keys if kind(k) == "eff"}
+                                                   for c in OP_CLASSES}
+    for k in sorted(needed - set(keys)):
+        fit.values[k], fit.derived[k] = derive(fit, k, prior_values(unit, [k])[k])
+    for rows, group in ((fit.rows_train, train), (fit.rows_held, held)):
+        for s in group:
+            pred = fit.predict_s(s) * 1e3
+            rows.append({"model": s.m.model, "precision": s.m.precision, "runtime": s.m.runtime,
+                         "predicted_ms": float(pred), "measured_ms": s.m.latency_ms,
+                         "ratio": float(s.m.latency_ms / pred), "error_pct": float((pred / s.m.latency_ms - 1) * 100),
+                         "source": s.m.source()})
+    return fit
+
+
+def error_summary(rows: list[dict]) -> dict:
+    """Median and largest |error| (%, predicted against measured), worst factor, band of
+    measured / predicted ratios (at least +-BAND_FLOOR)."""
+    if not rows:
+        return {"n": 0}
+    errs = [abs(r["error_pct"]) for r in rows]
+    factors = [max(r["ratio"], 1 / r["ratio"]) for r in rows]
+    ratios = [r["ratio"] for r in rows]
+    return {"n": len(rows), "median_abs_error_pct": float(statistics.median(errs)), "max_abs_error_pct": float(max(errs)),
+            "worst_factor": float(max(factors)), "within_1_5x": int(sum(f <= 1.5 for f in factors)),
+            "within_25pct": int(sum(e <= 25 for e in errs)),
+            "band_low": float(min(min(ratios), 1 - BAND_FLOOR)), "band_high": float(max(max(ratios), 1 + BAND_FLOOR))}
+
+
+# --- writing the profile ----------------------------------------------------------------------
+def _fact(value, prov, src):
+    return {"value": float(value), "provenance": prov, "source": src}
+
+
+def _sig(v: float, digits: int = 4) -> float:
+    return float(f"{v:.{digits}g}")
+
+
+def apply_fit(data: dict, fit: UnitFit, files: list[str], where: str) -> dict:
+    """The profile mapping `data` with the unit's fitted numbers written in (provenance
+    measured, each with its source), the held-out band and the fit's record."""
+    unit = data["compute_units"][fit.unit]
+    when = time.strftime("%Y-%m-%d", time.gmtime())
+    held = error_summary(fit.rows_held)
+    trained = error_summary(fit.rows_train)
+    base = fit.base
+    src = (f"fitted {when} by `python -m device_profiles fit` to {len(fit.rows_train)} published measurements of "
+           f"{len(fit.train)} models ({where}; {', '.join(files)}); {len(fit.held_out)} held-out models never in the fit")
+    def fact_for(k, value):
+        share = fit.share.get(k)
+        if fit.fitted.get(k) and share is not None and share >= MIN_SHARE:
+            return _fact(value, "measured", f"{src}; share of a prediction up to {share:.0%}")
+        if fit.fitted.get(k):  # free, but held by its tie to the base precision rather than by the data
+            return _fact(value, "estimate", f"not identified by the measurements (share of a prediction up to "
+                                            f"{share:.0%}): set by its tie to {base}/{k[1]} x the fitted {k[0]}/{base} "
+                                            f"ratio; {src}")
+        how = fit.derived.get(k, "the prior (not identified by the measurements)")
+        return _fact(value, "estimate", f"{how}; as used by the fit {when} ({where})")
+
+    for k in sorted(fit.values, key=str):  # every number the fit used, so the profile predicts what it predicted
+        if kind(k) == "ratio":
+            continue
+        if kind(k) == "eff":
+            p, c = k
+            if p == base and not fit.fitted.get(k) and k not in fit.derived:
+                continue  # the base table's own fact, unchanged
+            f = fact_for(k, _sig(fit.efficiency(k)))
+            if p == base:
+                unit["efficiency"][c] = f
+            else:
+                unit.setdefault("precision_efficiency", {}).setdefault(p, {})[c] = f
+        elif kind(k) in ("memory", "weights"):
+            name = "memory_efficiency" if kind(k) == "memory" else "weight_memory_efficiency"
+            unit.setdefault(name, {})[k[1]] = fact_for(k, _sig(1.0 / fit.values[k]))
+        else:
+            field_name = {"dispatch": "dispatch_overhead_us", "call": "inference_overhead_us"}[kind(k)]
+            f = fact_for(k, _sig(fit.values[k] * 1e6))
+            if k[1] == base:
+                unit[field_name] = f
+            else:
+                unit.setdefault("precision_overheads", {}).setdefault(k[1], {})[field_name] = f
+    if held["n"]:
+        band_src = (f"measured / predicted latency of the {held['n']} held-out measurements "
+                    f"({', '.join(fit.held_out)}): median |error| {held['median_abs_error_pct']:.1f} %, worst "
+                    f"x{held['worst_factor']:.2f}; at least +-{BAND_FLOOR:.0%}")
+        unit["latency_error_band"] = {"low": _fact(_sig(held["band_low"], 3), "measured", band_src),
+                                      "high": _fact(_sig(held["band_high"], 3), "measured", band_src)}
+    unit["fit"] = {
+        "date": when, "files": list(files), "selection": where, "method": "Huber IRLS Gauss-Newton on log latency, "
+        f"huber {HUBER}, prior weight {fit.prior_weight:g}"
+        + (f" (chosen by leave-one-model-out over the training models: {fit.tuning})" if fit.tuning else "")
+        + f", tie weight {TIE_WEIGHT}; parameters under {MIN_SHARE:.0%} of every prediction kept at the prior",
+        "train_models": list(fit.train), "held_out_models": list(fit.held_out),
+        "not_identified": [key_name(k) for k in fit.keys if not fit.fitted[k]],
+        "train_error": {k: (v if isinstance(v, int) else _sig(v, 4)) for k, v in trained.items()},
+        "held_out_error": {k: (v if isinstance(v, int) else _sig(v, 4)) for k, v in held.items()},
+        "held_out": [{"model": r["model"], "precision": r["precision"], "runtime": r["runtime"],
+                      "predicted_ms": _sig(r["predicted_ms"], 4), "measured_ms": r["measured_ms"],
+                      "error_pct": round(r["error_pct"], 1)} for r in fit.rows_held],
+    }
+    return data
+
+
+def select(measurements: list[Measurement], device: str, unit: str | None = None, runtime: str | None = None,
+           log=print) -> dict[str, list[Measurement]]:
+    """unit -> the measurements of `device` to fit: rows of that profile (rows without a
+    profile when none names it), modelled precisions, with a graph; one runtime per unit (the
+    given one, else the one with the most rows)."""
+    rows = [m for m in measurements if m.profile == device] or [m for m in measurements if not m.profile]
+    if not rows:
+        raise FitError(f"no measurements for profile '{device}' (the files name: "
+                       f"{', '.join(sorted({m.profile for m in measurements if m.profile})) or 'none'})")
+    skipped = [m for m in rows if not m.precision]
+    nograph = sorted({m.model for m in rows if m.precision and not has_graph(m)})
+    if nograph:
+        log(f"no graph for {', '.join(nograph)}: left out (add an onnx column or a zoo model)")
+    if skipped:
+        log(f"{len(skipped)} rows at a precision the profiler does not model "
+            f"({', '.join(sorted({m.published_precision or '?' for m in skipped}))}): left out")
+    rows = [m for m in rows if m.precision and has_graph(m)]
+    out = {}
+    for u in sorted({m.unit for m in rows}):
+        if unit and u != unit:
+            continue
+        ur = [m for m in rows if m.unit == u]
+        rts = {}
+        for m in ur:
+            rts[m.runtime] = rts.get(m.runtime, 0) + 1
+        rt = runtime if runtime else max(rts, key=lambda r: (rts[r], r == "qnn_dlc", r))
+        chosen = [m for m in ur if m.runtime == rt]
+        if chosen:
+            out[u] = chosen
+    if not out:
+        raise FitError(f"no measurements of profile '{device}' left for unit {unit or 'any'} / runtime "
+                       f"{runtime or 'any'}")
+    return out
+
+
+def fit_profile(device: str, measurements: list[Measurement], files: list[str], *, unit: str | None = None,
+                runtime: str | None = None, fraction: float = 0.3, seed: int = 0, holdout=None,
+                profile_path: str | Path | None = None, tune: bool = False,
+                log=print) -> tuple[dict, dict[str, UnitFit]]:
+    """(profile mapping with every fitted unit written in, unit -> UnitFit)."""
+    path = Path(profile_path) if profile_path else PROFILE_DIR / f"{device}.yaml"
+    if not path.exists():
+        from .schema import ProfileError, profile_names
+        raise ProfileError(f"no device profile '{device}' (known: {', '.join(profile_names())})")
+    data = yaml.safe_load(path.read_text())
+    profile = parse_profile(data, str(path))
+    fits = {}
+    for u, rows in select(measurements, device, unit, runtime, log).items():
+        if u not in profile.units:
+            log(f"{device}: {len(rows)} measurements for unit '{u}', which the profile lacks: left out")
+            continue
+        f = fit_unit(rows, profile, u, fraction=fraction, seed=seed, holdout=holdout, tune=tune, log=log)
+        where = (f"{device}/{u}, runtime {rows[0].runtime}, precisions "
+                 f"{', '.join(sorted({m.precision for m in rows}))}, devices {', '.join(sorted({m.device for m in rows}))}")
+        apply_fit(data, f, files, where)
+        fits[u] = f
+    if not fits:
+        raise FitError(f"{device}: nothing fitted")
+    power = compare_power(measurements, device, parse_profile(data, str(path)))
+    if power:
+        apply_power(data, power, files)
+    parse_profile(data, str(path))  # never write a profile that would not load
+    return data, fits
+
+
+def format_fit(device: str, fits: dict[str, UnitFit]) -> str:
+    lines = []
+    for u, f in fits.items():
+        lines.append(f"{device}/{u}: {len(f.train)} models fitted, {len(f.held_out)} held out "
+                     f"({', '.join(f.held_out) or 'none'})")
+        for k in f.keys:
+            name = key_name(k)
+            val = (f"efficiency {f.efficiency(k):.3f}" if kind(k) in ("eff", "memory", "weights") else
+                   f"x{f.values[k]:.3f} of base time" if kind(k) == "ratio" else f"{f.values[k] * 1e6:.2f} us")
+            lines.append(f"    {name:<22}{val:<22}{'fitted' if f.fitted[k] else 'prior (not identified)':<24}"
+                         f"share up to {f.share[k]:.0%}")
+        lines.append(f"    {'model':<20}{'prec':<6}{'predicted ms':>13}{'measured ms':>13}{'error':>9}  split")
+        for rows, tag in ((f.rows_train, "train"), (f.rows_held, "HELD-OUT")):
+            for r in sorted(rows, key=lambda r: (r["model"], r["precision"])):
+                lines.append(f"    {r['model']:<20}{r['precision']:<6}{r['predicted_ms']:>13.3f}{r['measured_ms']:>13.3f}"
+                             f"{r['error_pct']:>+8.1f}%  {tag}")
+        for rows, tag in ((f.rows_train, "train"), (f.rows_held, "held-out")):
+            e = error_summary(rows)
+            if e["n"]:
+                lines.append(f"    {tag}: {e['n']} measurements, median |error| {e['median_abs_error_pct']:.1f} %, "
+                             f"worst x{e['worst_factor']:.2f}, {e['within_1_5x']}/{e['n']} within 1.5x, "
+                             f"{e['within_25pct']}/{e['n']} within 25 %; band x{e['band_low']:.2f}-x{e['band_high']:.2f}")
+    return "\n".join(lines)
+
+
+def cross_validate(measurements: list[Measurement], profile: DeviceProfile, unit_name: str,
+                   prior_weight: float = PRIOR_WEIGHT) -> list[dict]:
+    """Leave-one-model-out: for every model, fit on all the others and predict it. Returns
+    the prediction rows (as UnitFit.rows_held) of every model."""
+    rows = []
+    for model in sorted({m.key for m in measurements}):
+        f = fit_unit(measurements, profile, unit_name, holdout=[model], prior_weight=prior_weight)
+        rows += f.rows_held
+    return rows
+
+
+def compare_power(measurements: list[Measurement], device: str, profile: DeviceProfile) -> list[dict]:
+    """Rows with a published energy per inference (energy_mj, or power_w x latency_ms)
+    against the profile's energy estimate of the same graph on the same unit."""
+    from .profiler import estimate_graph
+
+    out = []
+    for m in measurements:
+        if m.profile != device or not m.precision or not has_graph(m) or m.unit not in profile.units:
+            continue
+        measured_mj = m.energy_mj or (m.power_w * m.latency_ms if m.power_w else None)
+        if not measured_mj:
+            continue
+        e = estimate_graph(measurement_cost(m), profile, m.unit, m.precision)
+        out.append({"model": m.model, "precision": m.precision, "unit": m.unit, "measured_mj": measured_mj,
+                    "predicted_mj": e.energy_j * 1e3, "ratio": measured_mj / (e.energy_j * 1e3), "source": m.source()})
+    return out
+
+
+def apply_power(data: dict, rows: list[dict], files: list[str]) -> dict:
+    """Record published energy figures against the estimate and the band they give."""
+    ratios = [r["ratio"] for r in rows]
+    src = (f"measured / predicted energy per inference of {len(rows)} published measurements "
+           f"({', '.join(sorted({r['model'] for r in rows}))}; {', '.join(files)})")
+    data["power_error_band"] = {"low": _fact(_sig(min(min(ratios), 1 - BAND_FLOOR), 3), "measured", src),
+                                "high": _fact(_sig(max(max(ratios), 1 + BAND_FLOOR), 3), "measured", src)}
+    ref = data.setdefault("power_reference", {})
+    ref["measured"] = [{k: (_sig(v, 4) if isinstance(v, float) else v) for k, v in r.items()} for r in rows]
+    ref["summary"] = (f"energy model compared with {len(rows)} published measurements: measured / predicted "
+                      f"x{min(ratios):.2f}-x{max(ratios):.2f} (median x{statistics.median(ratios):.2f})")
+    return data

@@ -1,0 +1,327 @@
+"""device_profiles: measurements database, zoo graphs, the fit and its held-out split, error
+bands and MARGINAL verdicts, `profile` on plain ONNX files, the host check. Tiny graphs only."""
+import csv
+import json
+
+import numpy as np
+import onnx
+import pytest
+import yaml
+from onnx import TensorProto, helper
+
+from device_profiles import measured, zoo
+from device_profiles.__main__ import main
+from device_profiles.fit import (
+    as_precision,
+    fit_profile,
+    fit_unit,
+    measurement_cost,
+    select,
+    split_models,
+)
+from device_profiles.profiler import (
+    cost_model,
+    estimate_graph,
+    profile_pipeline,
+    verdict,
+)
+from device_profiles.schema import PROFILE_DIR, load_profile, parse_profile
+
+# --- synthetic measurements with known efficiencies --------------------------------------------
+TRUTH = {"conv": 0.5, "matmul": 0.3, "memory": 0.8, "weights": 0.6, "dispatch_us": 5.0, "call_us": 40.0}
+
+
+def tiny_net(name, size, channels, layers, tokens_out):
+    """Convs (compute-bound for large size x channels) then a MatMul over the pixels."""
+    n = zoo.Net(name, (1, 3, size, size), weights=True, normalize=False)
+    x = n.x0
+    for _ in range(layers):
+        x = n.conv(x, channels, 3, act=None)
+    c, h, w = n.shapes[x]
+    x = n.transpose(n.reshape(x, (c, h * w)), (0, 2, 1))
+    x = n.linear(x, tokens_out, bias=False)
+    return n.model(x)
+
+
+def _fact(v, src="test"):
+    return {"value": float(v), "provenance": "estimate", "source": src}
+
+
+def npu_profile(truth: bool) -> dict:
+    """xr2_gen2 with its NPU unit replaced: the truth (memory measured apart) or a guess."""
+    d = yaml.safe_load((PROFILE_DIR / "xr2_gen2.yaml").read_text())
+    u = d["compute_units"]["npu"]
+    for k in ("memory_efficiency", "weight_memory_efficiency", "precision_overheads", "precision_efficiency",
+              "latency_error_band", "fit", "inference_overhead_us"):
+        u.pop(k, None)
+    for c in u["efficiency"]:
+        u["efficiency"][c] = _fact(0.25)
+    if truth:
+        u["efficiency"]["conv"] = _fact(TRUTH["conv"])
+        u["efficiency"]["matmul"] = _fact(TRUTH["matmul"])
+        u["memory_efficiency"] = {"fp16": _fact(TRUTH["memory"])}
+        u["weight_memory_efficiency"] = {"fp16": _fact(TRUTH["weights"])}
+        u["dispatch_overhead_us"] = _fact(TRUTH["dispatch_us"])
+        u["inference_overhead_us"] = _fact(TRUTH["call_us"])
+    else:
+        u["dispatch_overhead_us"] = _fact(1.0)
+    return d
+
+
+@pytest.fixture(scope="module")
+def synthetic(tmp_path_factory):
+    """(folder, csv path, guess-profile path): 10 tiny models 'measured' on the truth profile."""
+    root = tmp_path_factory.mktemp("synthetic")
+    truth = parse_profile(npu_profile(True), "truth.yaml")
+    guess = root / "guess.yaml"
+    guess.write_text(yaml.safe_dump(npu_profile(False), sort_keys=False))
+    rows = []
+    specs = [(16, 8, 1, 16), (96, 96, 2, 32), (128, 64, 3, 64), (48, 16, 8, 8), (112, 128, 1, 128), (32, 64, 4, 2048),
+             (16, 128, 2, 4096), (80, 24, 2, 48), (8, 256, 1, 8192), (20, 96, 12, 1024)]
+    for k, spec in enumerate(specs):
+        name = f"m{k}"
+        path = root / f"{name}.onnx"
+        onnx.save(tiny_net(name, *spec), str(path))
+        cost = as_precision(cost_model(path)["model"][0], "fp16")
+        ms = estimate_graph(cost, truth, "npu", "fp16").latency_s * 1e3
+        rows.append({"model": name, "onnx": path.name, "device": "synthetic NPU", "profile": "xr2_gen2", "unit": "npu",
+                     "runtime": "test", "published_precision": "float", "precision": "fp16", "latency_ms": f"{ms:.9g}",
+                     "statistic": "exact", "source_repo": "tests", "source_path": "synthetic"})
+    table = root / "m.csv"
+    with open(table, "w", newline="") as f:
+        w = csv.DictWriter(f, ["model", "onnx", "device", "profile", "unit", "runtime", "published_precision",
+                               "precision", "latency_ms", "statistic", "source_repo", "source_path"])
+        w.writeheader()
+        w.writerows(rows)
+    return root, table, guess
+
+
+def test_fit_recovers_known_efficiencies(synthetic):
+    _, table, guess = synthetic
+    data, fits = fit_profile("xr2_gen2", measured.read(table), [str(table)], fraction=0, profile_path=guess,
+                             log=lambda *_: None)
+    f = fits["npu"]
+    want = {("fp16", "conv"): 1 / TRUTH["conv"], ("fp16", "matmul"): 1 / TRUTH["matmul"],
+            ("memory", "fp16"): 1 / TRUTH["memory"], ("weights", "fp16"): 1 / TRUTH["weights"],
+            ("dispatch", "fp16"): TRUTH["dispatch_us"] * 1e-6, ("call", "fp16"): TRUTH["call_us"] * 1e-6}
+    for k, v in want.items():
+        if f.fitted.get(k):
+            assert f.values[k] == pytest.approx(v, rel=0.03), k
+    assert f.fitted[("fp16", "conv")] and f.fitted[("call", "fp16")]
+    assert max(abs(r["error_pct"]) for r in f.rows_train) < 1.0
+    # the written profile predicts what the fit predicted, with the measured provenance and a source
+    prof = parse_profile(data, "fitted.yaml")
+    unit = prof.units["npu"]
+    assert unit.efficiency["conv"].provenance == "measured" and "fitted" in unit.efficiency["conv"].source
+    for r, m in zip(f.rows_train, measured.read(table)):
+        assert estimate_graph(measurement_cost(m), prof, "npu", "fp16").latency_s * 1e3 == pytest.approx(
+            r["predicted_ms"], rel=1e-3)  # the profile keeps 4 significant digits
+
+
+def test_held_out_models_never_enter_the_fit(synthetic, tmp_path):
+    _, table, guess = synthetic
+    rows = measured.read(table)
+    for m in rows:
+        m.file = str(table)  # onnx paths stay relative to the original table
+    spoiled = [m for m in rows]
+    for m in spoiled:
+        if m.model == "m3":
+            m.latency_ms *= 100  # a wildly wrong figure: must not move the fit when held out
+    prof = parse_profile(yaml.safe_load(guess.read_text()), str(guess))
+    held = fit_unit(spoiled, prof, "npu", holdout=["m3"])
+    without = fit_unit([m for m in rows if m.model != "m3"], prof, "npu", fraction=0)
+    assert held.held_out == ["m3"] and "m3" not in held.train
+    for k in without.keys:
+        assert held.values[k] == pytest.approx(without.values[k], rel=1e-9), k
+    assert held.rows_held[0]["model"] == "m3" and held.rows_held[0]["ratio"] == pytest.approx(100, rel=0.05)
+    train, out = split_models([f"m{k}" for k in range(10)], 0.3, seed=0)
+    assert len(out) == 3 and not set(train) & set(out)
+    assert split_models([f"m{k}" for k in range(10)], 0.3, seed=0) == (train, out)  # deterministic
+
+
+def test_marginal_when_the_budget_lies_in_the_band():
+    assert verdict("latency", 10.0, 12.0, "ms", band=(8.0, 14.0))["status"] == "MARGINAL"
+    assert verdict("latency", 10.0, 15.0, "ms", band=(8.0, 14.0))["status"] == "PASS"
+    assert verdict("latency", 10.0, 7.0, "ms", band=(8.0, 14.0))["status"] == "FAIL"
+    assert verdict("fps", 100.0, 90.0, "Hz", True, band=(80.0, 120.0))["status"] == "MARGINAL"
+    assert verdict("fps", 100.0, 70.0, "Hz", True, band=(80.0, 120.0))["status"] == "PASS"
+    v = verdict("latency", 10.0, 12.0, "ms")
+    assert v["status"] == "PASS" and v["band"] == [10.0, 10.0]
+
+
+def test_pipeline_band_comes_from_the_measured_unit():
+    prof = load_profile("xr2_gen2")
+    band = prof.band("npu")
+    assert band.high.provenance == "measured" and band.low.value < 1 < band.high.value
+    costs = cost_model_of("squeezenet1_1", "int8")
+    rep = profile_pipeline(costs, prof, precision="int8")
+    lat = rep["verdicts"][0]
+    assert lat["band"] == pytest.approx([lat["value"] * band.low.value, lat["value"] * band.high.value])
+    budget = lat["value"] * (band.low.value + 1) / 2 + lat["value"] * 0  # inside the band, below the estimate
+    rep = profile_pipeline(costs, prof, precision="int8", overrides={"latency_budget_ms": budget})
+    assert rep["verdicts"][0]["status"] == "MARGINAL"
+    assert rep["power_band"]["provenance"] == "estimate" and "estimate" in rep["power_reference"]["summary"]
+
+
+def cost_model_of(name, precision):
+    cost = zoo_cost(name)
+    return {"model": (as_precision(cost, precision), f"{name}.onnx")}
+
+
+_ZC = {}
+
+
+def zoo_cost(name):
+    from device_profiles import graph_cost
+
+    if name not in _ZC:
+        _ZC[name] = graph_cost(zoo.build(name), name)
+    return _ZC[name]
+
+
+# --- profile on a plain ONNX file and its errors -----------------------------------------------
+def small_onnx(path, symbolic=False):
+    x = helper.make_tensor_value_info("x", TensorProto.FLOAT, ["batch" if symbolic else 1, 8])
+    w = onnx.numpy_helper.from_array(np.ones((8, 4), np.float32), "w")
+    g = helper.make_graph([helper.make_node("MatMul", ["x", "w"], ["y"]), helper.make_node("Relu", ["y"], ["z"])], "g",
+                          [x], [helper.make_tensor_value_info("z", TensorProto.FLOAT, None)], [w])
+    onnx.save(helper.make_model(g, opset_imports=[helper.make_opsetid("", 17)]), str(path))
+    return path
+
+
+def test_profile_plain_onnx_report_json_charts(tmp_path, capsys):
+    model = small_onnx(tmp_path / "tiny.onnx")
+    out = tmp_path / "r.json"
+    rc = main(["profile", str(model), "--device", "xr2_gen2", "--precision", "int8", "--json", str(out), "--charts",
+               str(tmp_path / "charts")])
+    assert rc == 0
+    rep = json.loads(out.read_text())
+    assert list(rep["graphs"]) == ["model"] and rep["graphs"]["model"]["unit"] == "npu"
+    assert rep["graphs"]["model"]["precision"] == "int8" and rep["model"] == str(model)
+    assert {v["status"] for v in rep["verdicts"]} <= {"PASS", "FAIL", "MARGINAL"}
+    assert all(len(v["band"]) == 2 for v in rep["verdicts"])
+    for png in ("latency_by_op.png", "budgets.png"):
+        assert (tmp_path / "charts" / png).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    text = capsys.readouterr().out
+    assert "latency band" in text and "power band" in text
+    sym = small_onnx(tmp_path / "sym.onnx", symbolic=True)
+    assert main(["profile", str(sym), "--device", "raspberry_pi_5", "--dims", "batch=4"]) == 0
+    assert "fp32" in capsys.readouterr().out
+
+
+def test_profile_errors_are_one_line_naming_the_file(tmp_path, capsys):
+    bad = tmp_path / "notes.onnx"
+    bad.write_text("this is not a model\n")
+    assert main(["profile", str(bad), "--device", "xr2_gen2"]) == 2
+    err = capsys.readouterr().err
+    assert err.startswith("error: ") and str(bad) in err and "not an ONNX model" in err and err.count("\n") == 1
+    sym = small_onnx(tmp_path / "sym.onnx", symbolic=True)
+    assert main(["profile", str(sym), "--device", "xr2_gen2"]) == 2
+    err = capsys.readouterr().err
+    assert str(sym) in err and "batch" in err and "--dims" in err and err.count("\n") == 1
+    assert main(["profile", str(tmp_path / "missing.onnx"), "--device", "xr2_gen2"]) == 2
+    assert "missing.onnx" in capsys.readouterr().err
+    assert main(["profile", str(sym), "--device", "no_such_device"]) == 2
+    assert "no device profile 'no_such_device'" in capsys.readouterr().err
+    table = tmp_path / "m.csv"
+    table.write_text("model,latency_ms,colour\nx,1,red\n")
+    assert main(["fit", "--device", "xr2_gen2", "--measurements", str(table), "--dry-run"]) == 2
+    assert "m.csv" in capsys.readouterr().err
+
+
+# --- measurements database ----------------------------------------------------------------------
+def test_database_rows_carry_their_provenance():
+    rows = measured.database()
+    assert len(rows) > 300
+    for m in rows:
+        assert m.source_repo and m.source_path and m.device and m.runtime and m.unit and m.latency_ms > 0
+        assert m.source_commit and m.source_date
+    xr2 = [m for m in rows if m.profile == "xr2_gen2" and m.precision]
+    assert {m.precision for m in xr2} == {"fp16", "int8"} and {m.device for m in xr2} == {"QCS8450 (Proxy)"}
+    assert {m.model for m in xr2 if m.model in zoo.MODELS} >= {"resnet18", "resnet50", "mobilenet_v2"}
+    r18 = [m for m in xr2 if m.model == "resnet18" and m.runtime == "qnn_dlc" and m.source_commit.startswith("52c080d2")]
+    assert sorted(m.latency_ms for m in r18) == [0.743, 2.432]  # DESIGN.md section 9
+    assert {m.profile for m in rows} >= {"xr2_gen2", "raspberry_pi_5", "jetson_orin_nano_8gb"}
+
+
+def test_ort_profile_is_a_measurement(tmp_path):
+    import onnxruntime as ort
+
+    model = small_onnx(tmp_path / "tiny.onnx")
+    so = ort.SessionOptions()
+    so.enable_profiling = True
+    so.profile_file_prefix = str(tmp_path / "prof")
+    sess = ort.InferenceSession(str(model), so, providers=["CPUExecutionProvider"])
+    for _ in range(5):
+        sess.run(None, {"x": np.ones((1, 8), np.float32)})
+    trace = sess.end_profiling()
+    rows = measured.read_ort_profile(trace, model, "my board", "cpu", "fp32", profile="raspberry_pi_5")
+    assert len(rows) == 1 and rows[0].latency_ms > 0 and rows[0].onnx == str(model.resolve())
+    assert measurement_cost(rows[0]).total("macs") == 8 * 4
+    with pytest.raises(measured.MeasurementError, match="--ort-onnx"):
+        measured.read(trace)
+
+
+# --- zoo -----------------------------------------------------------------------------------------
+def test_zoo_graphs_match_published_parameter_counts():
+    for name, spec in zoo.MODELS.items():
+        m = zoo.build(name)
+        assert zoo.parameters(m) == pytest.approx(spec["params"], rel=0.005), name
+    cost = zoo_cost("resnet50")
+    assert cost.macs / 1e9 == pytest.approx(4.09, rel=0.01)  # torchvision's published 4.09 GMACs
+
+
+def test_zoo_graph_with_weights_runs():
+    import onnxruntime as ort
+
+    m = zoo.build("mobilenet_v3_small", weights=True, input_size=64)
+    sess = ort.InferenceSession(m.SerializeToString(), providers=["CPUExecutionProvider"])
+    (y,) = sess.run(None, {"image": np.random.default_rng(0).random((1, 3, 64, 64), np.float32)})
+    assert y.shape == (1, 1000) and np.isfinite(y).all()
+
+
+# --- the committed fits --------------------------------------------------------------------------
+def test_fitted_profiles_reproduce_their_held_out_record():
+    for name, unit in (("xr2_gen2", "npu"), ("raspberry_pi_5", "cpu"), ("jetson_orin_nano_8gb", "cpu")):
+        prof = load_profile(name)
+        u = prof.units[unit]
+        assert u.fit and u.latency_error_band and u.latency_error_band.high.provenance == "measured"
+        rec = u.fit["held_out"]
+        assert rec and not set(u.fit["held_out_models"]) & set(u.fit["train_models"])
+        for r in rec:
+            cost = as_precision(zoo_cost(r["model"]), r["precision"])
+            got = estimate_graph(cost, prof, unit, r["precision"]).latency_s * 1e3
+            assert got == pytest.approx(r["predicted_ms"], rel=2e-3), (name, r)
+    xr2 = load_profile("xr2_gen2").units["npu"].fit
+    assert xr2["held_out_error"]["median_abs_error_pct"] < 25
+
+
+def test_select_picks_one_runtime_and_modelled_rows():
+    rows = measured.database()
+    sel = select(rows, "xr2_gen2", runtime="qnn_dlc", log=lambda *_: None)
+    assert list(sel) == ["npu"]
+    assert {m.runtime for m in sel["npu"]} == {"qnn_dlc"} and all(m.precision in ("fp16", "int8") for m in sel["npu"])
+
+
+# --- host --------------------------------------------------------------------------------------------
+def test_host_check_warns_and_refits(tmp_path):
+    from device_profiles.host import check_host, format_check, refit_host
+
+    src = PROFILE_DIR / "host.yaml"
+    d = yaml.safe_load(src.read_text())
+    cpu = d["compute_units"]["cpu"]
+    same = {"cpu_model": d.get("host", {}).get("cpu_model") or d["display_name"], "seconds": 0.1,
+            "fp32_ops_s": cpu["peak_ops_per_s"]["fp32"]["value"], "int8_ops_s": cpu["peak_ops_per_s"]["int8"]["value"],
+            "bandwidth_b_s": d["memory_bandwidth_gb_s"]["value"] * 1e9, "load_average": "0 -> 0", "onnxruntime": "x",
+            "when": "now"}
+    assert check_host(src, same)["differs"] == []
+    slow = dict(same, cpu_model="Some Other CPU", fp32_ops_s=same["fp32_ops_s"] / 3)
+    check = check_host(src, slow)
+    assert len(check["differs"]) == 2 and "warning" in format_check(check)
+    out = tmp_path / "host.yaml"
+    data = refit_host(check, out)
+    prof = load_profile(out)
+    assert prof.units["cpu"].peak_ops_per_s["fp32"].value == pytest.approx(slow["fp32_ops_s"])
+    assert prof.units["cpu"].peak_ops_per_s["fp32"].provenance == "measured"
+    assert data["host"]["cpu_model"] == "Some Other CPU"
+    assert check_host(out, slow)["differs"] == []
