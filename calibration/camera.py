@@ -1,4 +1,4 @@
-"""One camera: pinhole intrinsics plus radtan or equidistant distortion (numpy).
+"""One camera: pinhole intrinsics plus radtan, rational or equidistant distortion (numpy).
 
 Conventions (the same as ``model/geometry.py``, which is the torch twin):
 
@@ -8,6 +8,12 @@ Conventions (the same as ``model/geometry.py``, which is the torch twin):
 * Normalized coordinates are ``(X / Z, Y / Z)`` in the camera frame; lengths are mm.
 * ``radtan`` (OpenCV ``plumb_bob``, Kalibr ``radtan``): ``dist = [k1, k2, p1, p2, k3]``,
   4 coefficients are accepted and padded with ``k3 = 0``.
+* ``rational`` (OpenCV's 8-coefficient model, ROS ``rational_polynomial``):
+  ``dist = [k1, k2, p1, p2, k3, k4, k5, k6]`` in OpenCV's order; with ``r^2 = x^2 + y^2``
+  the radial factor is ``(1 + k1 r^2 + k2 r^4 + k3 r^6) / (1 + k4 r^2 + k5 r^4 + k6 r^6)``,
+  the tangential terms are radtan's:
+  ``x_d = x f + 2 p1 x y + p2 (r^2 + 2 x^2)``, ``y_d = y f + p1 (r^2 + 2 y^2) + 2 p2 x y``.
+  With k4 = k5 = k6 = 0 it is radtan.
 * ``equidistant`` (OpenCV ``fisheye``, Kalibr ``equidistant``, Kannala-Brandt):
   ``dist = [k1, k2, k3, k4]``, ``theta_d = theta (1 + k1 theta^2 + ... + k4 theta^8)``.
 
@@ -22,10 +28,12 @@ import numpy as np
 
 from .errors import CalibrationError, as_matrix, as_resolution, check_focal
 
-__all__ = ["Camera", "MODELS", "distort", "undistort", "triangulate"]
+__all__ = ["Camera", "MODELS", "CV_PINHOLE_MODELS", "distort", "undistort", "triangulate"]
 
-MODELS = ("radtan", "equidistant")
-_N_COEFFS = {"radtan": 5, "equidistant": 4}
+MODELS = ("radtan", "rational", "equidistant")
+_N_COEFFS = {"radtan": 5, "rational": 8, "equidistant": 4}
+#: Models OpenCV's ``cv2.*`` functions take (as opposed to ``cv2.fisheye.*``).
+CV_PINHOLE_MODELS = ("radtan", "rational")
 _NEWTON_ITERS = 30
 _NEWTON_TOL = 1e-15
 _RESID_TOL = 1e-14  # radtan Newton stops when |distort(xy) - xy_d| is below this
@@ -34,12 +42,19 @@ _RESID_TOL = 1e-14  # radtan Newton stops when |distort(xy) - xy_d| is below thi
 # --------------------------------------------------------------------------- distortion
 
 def _radtan(xy: np.ndarray, d: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Distorted coords (N, 2) and the Jacobian (N, 2, 2) of radtan at undistorted ``xy``."""
-    k1, k2, p1, p2, k3 = d
+    """Distorted coords (N, 2) and the Jacobian (N, 2, 2) of radtan (``d``: 5
+    coefficients) or rational (8) at undistorted normalized ``xy`` (N, 2)."""
+    k1, k2, p1, p2, k3 = d[:5]
     x, y = xy[:, 0], xy[:, 1]
     r2 = x * x + y * y
     rad = 1.0 + r2 * (k1 + r2 * (k2 + r2 * k3))
     drad = k1 + r2 * (2.0 * k2 + 3.0 * k3 * r2)  # d rad / d r2
+    if len(d) == 8:
+        k4, k5, k6 = d[5:]
+        den = 1.0 + r2 * (k4 + r2 * (k5 + r2 * k6))
+        dden = k4 + r2 * (2.0 * k5 + 3.0 * k6 * r2)
+        drad = (drad * den - rad * dden) / (den * den)  # quotient rule
+        rad = rad / den
     xd = x * rad + 2.0 * p1 * x * y + p2 * (r2 + 2.0 * x * x)
     yd = y * rad + p1 * (r2 + 2.0 * y * y) + 2.0 * p2 * x * y
     J = np.empty((len(x), 2, 2))
@@ -78,7 +93,7 @@ def distort(xy: np.ndarray, dist: np.ndarray, model: str) -> np.ndarray:
     For ``equidistant`` the input is ``(X / Z, Y / Z)`` of a point in front of the camera.
     """
     xy = np.asarray(xy, dtype=np.float64).reshape(-1, 2)
-    if model == "radtan":
+    if model in CV_PINHOLE_MODELS:
         return _radtan(xy, dist)[0]
     r = np.hypot(xy[:, 0], xy[:, 1])
     td, _ = _theta_d(np.arctan(r), dist)
@@ -89,14 +104,15 @@ def distort(xy: np.ndarray, dist: np.ndarray, model: str) -> np.ndarray:
 def undistort(xy_d: np.ndarray, dist: np.ndarray, model: str) -> np.ndarray:
     """Distorted normalized coords (N, 2) -> undistorted normalized coords (N, 2).
 
-    radtan: Newton on the 2x2 system from ``xy_d`` (quadratic convergence; it lands on the
-    root OpenCV's fixed-point iteration converges to, to ~1e-15). equidistant: Newton on
+    radtan / rational: Newton on the 2x2 system from ``xy_d`` (quadratic convergence; it
+    lands on the root OpenCV's fixed-point iteration converges to, to ~1e-15). equidistant:
+    Newton on
     ``theta_d(theta) = |xy_d|``, then ``tan(theta) / theta_d`` scaling (valid for
     theta < 90 deg). Points where the iteration diverges (outside the lens model's
     invertible region) come back as NaN.
     """
     xy_d = np.asarray(xy_d, dtype=np.float64).reshape(-1, 2)
-    if model == "radtan":
+    if model in CV_PINHOLE_MODELS:
         xy = _radtan_seed(xy_d, dist)
         active = np.arange(len(xy))
         for _ in range(_NEWTON_ITERS):
@@ -144,16 +160,17 @@ def _normalize_dist(dist, model: str, field: str = "dist") -> np.ndarray:
     if d.size == 0:
         d = np.zeros(n)
     if d.size != n:
-        want = "4 or 5" if model == "radtan" else "4"
+        want = {"radtan": "4 or 5", "rational": "8", "equidistant": "4"}[model]
         raise CalibrationError(f"{model} takes {want} coefficients, got {d.size}", field=field)
     return as_matrix(d, (n,), field)
 
 
 class Camera:
-    """Pinhole camera with radtan or equidistant distortion.
+    """Pinhole camera with radtan, rational or equidistant distortion.
 
-    K: (3, 3); dist: (n,) (radtan 4 or 5 -> stored as 5, equidistant 4); model: ``"radtan"``
-    or ``"equidistant"``; resolution: (width, height) px. Arrays are copied and read-only.
+    K: (3, 3); dist: (n,) (radtan 4 or 5 -> stored as 5, rational 8, equidistant 4); model:
+    ``"radtan"``, ``"rational"`` or ``"equidistant"``; resolution: (width, height) px.
+    Arrays are copied and read-only.
     Invalid values raise :class:`CalibrationError` naming the field.
     """
 
@@ -202,8 +219,8 @@ class Camera:
 
     @property
     def cv_dist(self) -> np.ndarray:
-        """Coefficients as OpenCV takes them: radtan (5,) for ``cv2.*``, equidistant (4,)
-        for ``cv2.fisheye.*``."""
+        """Coefficients as OpenCV takes them: radtan (5,) and rational (8,) for ``cv2.*``,
+        equidistant (4,) for ``cv2.fisheye.*``."""
         return np.array(self.dist)
 
     # -- pixels <-> normalized ----------------------------------------------------------
@@ -227,7 +244,8 @@ class Camera:
         """(N, 3) mm in this camera's frame -> (N, 2) px.
 
         Points with ``Z <= 0`` (on or behind the camera centre) project to NaN.
-        Equal to ``cv2.projectPoints`` (radtan) / ``cv2.fisheye.projectPoints`` (equidistant).
+        Equal to ``cv2.projectPoints`` (radtan, rational) / ``cv2.fisheye.projectPoints``
+        (equidistant).
         """
         P = np.asarray(points, dtype=np.float64).reshape(-1, 3)
         z = P[:, 2]
@@ -240,8 +258,9 @@ class Camera:
     def undistort_points(self, uv: np.ndarray) -> np.ndarray:
         """(N, 2) px -> (N, 2) undistorted normalized coords ``(X / Z, Y / Z)``.
 
-        Iterated to convergence; equals ``cv2.undistortPoints`` with a converged criteria
-        (radtan) and ``cv2.fisheye.undistortPoints`` (equidistant). NaN where it diverges.
+        Iterated to convergence; equals ``cv2.undistortPointsIter`` with a converged criteria
+        (radtan, rational) and ``cv2.fisheye.undistortPoints`` (equidistant). NaN where it
+        diverges.
         """
         return undistort(self.pixel_to_normalized(uv), self.dist, self.model)
 
@@ -277,7 +296,7 @@ class Camera:
         size = tuple(size or self.resolution)
         P = self.K if new_K is None else np.asarray(new_K, dtype=np.float64)
         Rm = np.eye(3) if R is None else np.asarray(R, dtype=np.float64)
-        if self.model == "radtan":
+        if self.model in CV_PINHOLE_MODELS:
             return cv2.initUndistortRectifyMap(self.K, self.cv_dist, Rm, P, size, cv2.CV_32FC1)
         return cv2.fisheye.initUndistortRectifyMap(self.K, self.cv_dist, Rm, P, size,
                                                    cv2.CV_32FC1)

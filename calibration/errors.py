@@ -21,26 +21,43 @@ ROTATION_TOL = 1e-4
 
 
 class CalibrationError(ValueError):
-    """A calibration that cannot be used; ``file`` and ``field`` say where.
+    """A calibration that cannot be used; ``file`` and ``field`` say where, ``format``
+    which file format the reader took the file for (None where no reader was involved).
 
-    ``str(err)`` reads ``"<file>: <field>: <reason>"`` (parts that are unknown
-    are left out). :meth:`located` returns a copy with the file filled in and
-    the field prefixed, for readers that validate a sub-structure.
+    ``str(err)`` reads ``"<file>: <field>: <reason> (read as <format>)"`` (parts that are
+    unknown are left out). :meth:`located` returns a copy with the file filled in and
+    the field prefixed, for readers that validate a sub-structure; :meth:`read_as` a copy
+    naming the format tried.
     """
 
     def __init__(self, reason: str, *, file: str | PathLike | None = None,
-                 field: str | None = None):
+                 field: str | None = None, format: str | None = None):
         self.reason = reason
         self.file = None if file is None else str(file)
         self.field = field
-        super().__init__(": ".join(p for p in (self.file, self.field, reason) if p))
+        self.format = format
+        text = ": ".join(p for p in (self.file, self.field, reason) if p)
+        super().__init__(f"{text} (read as {format})" if format else text)
+
+    def __reduce__(self):  # picklable despite the keyword-only __init__
+        return (_rebuild, (self.reason, self.file, self.field, self.format))
 
     def located(self, file=None, prefix: str | None = None) -> "CalibrationError":
         """A copy with ``file`` set (unless already set) and ``prefix.`` before the field."""
         field = self.field
         if prefix:
             field = prefix if not field else f"{prefix}.{field}"
-        return CalibrationError(self.reason, file=self.file or file, field=field)
+        return CalibrationError(self.reason, file=self.file or file, field=field,
+                                format=self.format)
+
+    def read_as(self, format: str) -> "CalibrationError":
+        """A copy naming ``format`` (unless one is named already)."""
+        return CalibrationError(self.reason, file=self.file, field=self.field,
+                                format=self.format or format)
+
+
+def _rebuild(reason, file, field, format):
+    return CalibrationError(reason, file=file, field=field, format=format)
 
 
 def as_matrix(value, shape: tuple[int, ...] | None, field: str, file=None) -> np.ndarray:

@@ -15,7 +15,7 @@ import dataclasses
 
 import numpy as np
 
-from .camera import Camera, ideal_pixels, triangulate
+from .camera import CV_PINHOLE_MODELS, Camera, ideal_pixels, triangulate
 from .errors import CalibrationError, as_matrix, as_rotation
 
 __all__ = ["StereoRig", "Rectification", "rotation_angle_deg", "remap_events",
@@ -199,7 +199,7 @@ class StereoRig:
         R, T = np.array(self.R), np.array(self.T).reshape(3, 1)
         K0, K1 = np.array(self.cam0.K), np.array(self.cam1.K)
         d0, d1 = self.cam0.cv_dist, self.cam1.cv_dist
-        if self.cam0.model == "radtan":
+        if self.cam0.model in CV_PINHOLE_MODELS:
             R0, R1, P0, P1, Q, roi0, roi1 = cv2.stereoRectify(K0, d0, K1, d1, img, R, T,
                                                               flags=flags, alpha=alpha,
                                                               newImageSize=new)

@@ -1,14 +1,56 @@
 """What ``python -m calibration check`` prints: per-camera intrinsics and field of view,
 and for the pair the baseline, the rotation between the cameras and the vertical
-disparity left after rectification."""
+disparity left after rectification; and what it refuses or warns about first
+(:func:`rig_problems`)."""
 
 from __future__ import annotations
 
 import numpy as np
 
+from .errors import CalibrationError
 from .rig import Rectification, StereoRig, vertical_disparity
 
-__all__ = ["describe", "format_description"]
+__all__ = ["describe", "format_description", "rig_problems", "ZERO_BASELINE_MM",
+           "OFF_CENTRE_FRACTION"]
+
+#: A baseline at or below this (mm) is no stereo pair: nothing can be triangulated.
+ZERO_BASELINE_MM = 1e-6
+#: A principal point farther than this share of the image size from the centre is worth a
+#: warning (real lenses sit within a few per cent; 20 % suggests a crop or a wrong size).
+OFF_CENTRE_FRACTION = 0.2
+
+
+def rig_problems(rig: StereoRig, file=None) -> list[CalibrationError]:
+    """Check a rig before describing it. Raises CalibrationError (naming the field) for
+    what makes the description meaningless: a zero baseline, a principal point outside the
+    image (a K for another resolution). Returns warnings, each a CalibrationError naming
+    its field: cameras of different resolutions, a principal point far from the centre."""
+    if rig.baseline_mm <= ZERO_BASELINE_MM:
+        raise CalibrationError(f"zero baseline (T = {rig.T.tolist()} mm): both cameras have "
+                               "one optical centre, so nothing can be triangulated or "
+                               "rectified", file=file, field="T")
+    warnings = []
+    for name, cam in (("cam0", rig.cam0), ("cam1", rig.cam1)):
+        w, h = cam.resolution
+        if not (-0.5 <= cam.cx <= w - 0.5 and -0.5 <= cam.cy <= h - 0.5):
+            fits = f"{round(2 * (cam.cx + 0.5))}x{round(2 * (cam.cy + 0.5))}"
+            raise CalibrationError(f"principal point ({cam.cx:.1f}, {cam.cy:.1f}) px is outside "
+                                   f"the {w}x{h} image (x -0.5..{w - 0.5}, y -0.5..{h - 0.5}): "
+                                   f"a K for another resolution (this one fits about {fits})?",
+                                   file=file, field=f"{name}.K")
+        dx, dy = abs(cam.cx - (w - 1) / 2) / w, abs(cam.cy - (h - 1) / 2) / h
+        if max(dx, dy) > OFF_CENTRE_FRACTION:
+            warnings.append(CalibrationError(
+                f"principal point ({cam.cx:.1f}, {cam.cy:.1f}) px is {100 * max(dx, dy):.0f} % "
+                f"of the image size from the centre of the {w}x{h} image", file=file,
+                field=f"{name}.K"))
+    if rig.cam0.resolution != rig.cam1.resolution:
+        (w0, h0), (w1, h1) = rig.cam0.resolution, rig.cam1.resolution
+        warnings.append(CalibrationError(
+            f"{w1}x{h1} differs from cam0's {w0}x{h0}: the model and runtime take one sensor "
+            "size for both views, and the rectification here uses cam0's", file=file,
+            field="cam1.resolution"))
+    return warnings
 
 
 def describe(rig: StereoRig, file_rect: Rectification | None = None) -> dict:
@@ -37,8 +79,9 @@ def describe(rig: StereoRig, file_rect: Rectification | None = None) -> dict:
 
 
 def _dist_text(cam: dict) -> str:
-    names = ("k1", "k2", "p1", "p2", "k3") if cam["model"] == "radtan" else (
-        "k1", "k2", "k3", "k4")
+    names = {"radtan": ("k1", "k2", "p1", "p2", "k3"),
+             "rational": ("k1", "k2", "p1", "p2", "k3", "k4", "k5", "k6"),
+             "equidistant": ("k1", "k2", "k3", "k4")}[cam["model"]]
     return " ".join(f"{n}={v:+.6g}" for n, v in zip(names, cam["dist"]))
 
 

@@ -65,3 +65,11 @@ def run_cli(parser: argparse.ArgumentParser, argv=None, errors: tuple = (ValueEr
         print(f"error: {one_line(err)}", file=sys.stderr)
         return EXIT_USAGE
     return EXIT_OK if code is None else int(code)
+
+
+def resolution_arg(text: str) -> tuple[int, int]:
+    """An argparse type for `--resolution WxH` (both > 0)."""
+    w, sep, h = str(text).lower().partition("x")
+    if not sep or not w.isdigit() or not h.isdigit() or int(w) <= 0 or int(h) <= 0:
+        raise argparse.ArgumentTypeError(f"resolution must be WxH, e.g. 640x480, got {text!r}")
+    return int(w), int(h)

@@ -6,7 +6,8 @@ parsed args and returns an exit code). Add a verb by writing such a function
 and adding it to the dict; imports heavy for a verb belong inside it.
 
 Verbs: ``bench`` (LNES and EVT 3.0 decode throughput), ``info FILE``
-(format, resolution, events, duration, mean / peak rate, anomalies),
+(format, resolution and where it came from, events, pixel extent, duration,
+mean / peak rate, anomalies),
 ``convert IN OUT`` (any readable format to any writable one; the output
 format from the extension or ``--to``). Errors in a file print
 ``error: <file>: byte <offset>: ...`` and exit 2.
@@ -20,7 +21,7 @@ import sys
 
 import numpy as np
 
-from common.cli import add_verb, make_parser, run_cli
+from common.cli import add_verb, make_parser, resolution_arg, run_cli
 
 
 def _bench(args) -> int:
@@ -53,15 +54,6 @@ def _register_bench(sub) -> None:
     p.add_argument("--json", action="store_true", help="print the result as JSON")
 
 
-def _resolution(text):
-    if text is None:
-        return None
-    w, sep, h = text.lower().partition("x")
-    if not sep or not w.isdigit() or not h.isdigit():
-        raise argparse.ArgumentTypeError(f"resolution must be WxH, e.g. 1280x720, got {text!r}")
-    return int(w), int(h)
-
-
 def _info(args) -> int:
     from .formats import DESCRIPTIONS
     from .io import EventReader
@@ -69,7 +61,8 @@ def _info(args) -> int:
     with EventReader(args.file, format=args.format, resolution=args.resolution) as r:
         summary = _summarise(r, args.peak_bin_us)
         summary.update(file=args.file, format=r.format, description=DESCRIPTIONS[r.format],
-                       width=r.width, height=r.height, triggers=len(r.triggers),
+                       width=r.width, height=r.height,
+                       resolution_source=r.resolution_source.as_dict(), triggers=len(r.triggers),
                        header=r.header, stats=r.stats.as_dict(),
                        anomalies=r.stats.anomalies)
     if args.json:
@@ -80,7 +73,7 @@ def _info(args) -> int:
 
 
 def _summarise(reader, peak_bin_us: int) -> dict:
-    """Count, time span, mean and peak rate of a stream, chunk by chunk.
+    """Count, time span, pixel extent, mean and peak rate of a stream, chunk by chunk.
 
     The peak rate is the largest count in a ``peak_bin_us`` bin (bins start
     at the first event) scaled to events per second, as EventArray.stats.
@@ -89,11 +82,14 @@ def _summarise(reader, peak_bin_us: int) -> dict:
     n = n_on = 0
     t0 = t1 = None
     peak = cur_bin = cur_count = 0
+    lo, hi = [1 << 16] * 2, [-1] * 2  # x, y
     for ev in reader:
         if t0 is None:
             t0 = int(ev.t[0])
         t1 = int(ev.t[-1])
         n += len(ev)
+        for i, c in enumerate((ev.x, ev.y)):
+            lo[i], hi[i] = min(lo[i], int(c.min())), max(hi[i], int(c.max()))
         n_on += int(np.count_nonzero(ev.p))
         bins = (ev.t - t0) // peak_bin_us
         first, last = int(bins[0]), int(bins[-1])
@@ -106,7 +102,8 @@ def _summarise(reader, peak_bin_us: int) -> dict:
         cur_bin, cur_count = last, int(counts[-1])
     peak = max(peak, cur_count)
     duration = (t1 - t0) * 1e-6 if n > 1 else 0.0
-    return {"events": n, "on_fraction": n_on / n if n else 0.0, "t_first_us": t0,
+    extent = ({"x_min": lo[0], "x_max": hi[0], "y_min": lo[1], "y_max": hi[1]} if n else None)
+    return {"events": n, "extent": extent, "on_fraction": n_on / n if n else 0.0, "t_first_us": t0,
             "t_last_us": t1, "duration_s": duration,
             "mean_rate_ev_s": n / duration if duration > 0 else 0.0,
             "peak_rate_ev_s": peak * 1e6 / peak_bin_us if n else 0.0, "peak_bin_us": peak_bin_us}
@@ -115,9 +112,14 @@ def _summarise(reader, peak_bin_us: int) -> dict:
 def _format_info(s: dict) -> str:
     lines = [f"file:        {s['file']}",
              f"format:      {s['format']} ({s['description']})",
-             f"resolution:  {s['width']}x{s['height']}",
+             f"resolution:  {s['width']} x {s['height']} {s['resolution_source']['text']}",
              f"events:      {s['events']:,}" + (f" ({100 * s['on_fraction']:.1f} % ON)"
                                                  if s['events'] else "")]
+    e = s["extent"]
+    if e is not None:
+        # What the data covers: the check on a resolution that came by default.
+        lines.append(f"extent:      x {e['x_min']}..{e['x_max']}, y {e['y_min']}..{e['y_max']} "
+                     f"({e['x_max'] - e['x_min'] + 1} x {e['y_max'] - e['y_min'] + 1} px)")
     if s["events"]:
         lines += [f"duration:    {s['duration_s']:.6f} s "
                   f"(t {s['t_first_us']} .. {s['t_last_us']} us)",
@@ -147,8 +149,9 @@ def _register_info(sub) -> None:
     p.add_argument("file")
     p.add_argument("--format", default=None, help="override the format (default: from the "
                                                   "extension and header)")
-    p.add_argument("--resolution", type=_resolution, default=None,
-                   help="WxH, for files that do not say (npz / CSV without metadata)")
+    p.add_argument("--resolution", type=resolution_arg, default=None,
+                   help="sensor WxH, e.g. 640x480: overrides what the file says or implies "
+                        "(events info says where the resolution came from)")
     p.add_argument("--peak-bin-us", type=int, default=1000,
                    help="bin of the peak rate, microseconds (default 1000)")
     p.add_argument("--json", action="store_true", help="print the summary as JSON")
@@ -182,11 +185,13 @@ def _register_convert(sub) -> None:
     p.add_argument("input")
     p.add_argument("output")
     p.add_argument("--to", default=None, help="output format: evt3, evt2, evt21, "
-                   "evt21_legacy, dat, npz, csv (default: from the extension; .raw = evt3)")
+                   "evt21_legacy, dat, h5 (DSEC layout), npz, csv (default: from the "
+                   "extension; .raw = evt3)")
     p.add_argument("--from", dest="from_format", default=None,
                    help="input format (default: from the extension and header)")
-    p.add_argument("--resolution", type=_resolution, default=None,
-                   help="WxH of the input, for files that do not say")
+    p.add_argument("--resolution", type=resolution_arg, default=None,
+                   help="sensor WxH of the input, e.g. 640x480: overrides what the file says "
+                        "or implies")
 
 
 COMMANDS = {"bench": _register_bench, "info": _register_info, "convert": _register_convert}

@@ -8,16 +8,24 @@ format           files                      read    write   triggers
 ``evt21``        ``.raw``                   stream  yes     yes
 ``evt21_legacy`` ``.raw`` (IMX636 EVT 2.1)  stream  yes     yes
 ``dat``          ``.dat``                   stream  yes     no
+``h5``           ``.h5``, ``.hdf5`` (DSEC)  chunked yes     no
 ``npz``          ``.npz``                   whole   yes     yes
 ``csv``          ``.csv``, ``.txt``         whole   yes     no
 ================ ========================== ======= ======= ========
 
 The format comes from ``format=``, else the extension (a ``.raw`` file's
-header then says which EVT), else a look at the first bytes.
+header then says which EVT), else a look at the first bytes. Naming the
+encoding (``format="evt2"`` ...) also says a header is optional: a headerless
+stream whose first byte is ``%`` is then data (:func:`~events.formats.header.read_header`).
 
 Resolution (``width`` x ``height``): ``resolution=(w, h)`` if given, else the
-file's header / metadata, else for RAW and DAT the EVK4's 1280 x 720 (what a
-headerless stream most likely is), for npz and CSV ``(max x + 1, max y + 1)``.
+file's header / metadata (RAW: ``% format ...;width=;height=``, ``% geometry``;
+DAT: ``% Width`` / ``% Height``), else for RAW and DAT the sensor that the header's
+camera lines name (``% plugin_name``, ``% system_ID``, ``% sensor_generation``: the
+table in :mod:`events.formats.sensors`), else the EVK4's 1280 x 720 (what a
+headerless stream most likely is); for DSEC's HDF5 its ``width`` / ``height``
+attributes, else DSEC's 640 x 480; for npz and CSV ``(max x + 1, max y + 1)``.
+Readers and :class:`Recording` say which rule applied in ``resolution_source``.
 
 Bad input: every problem either raises :class:`EventFormatError` (a
 ``ValueError`` with ``path`` and byte ``offset``) or is survived and counted
@@ -27,12 +35,14 @@ in the reader's :class:`DecodeStats`:
 case                                        outcome
 =========================================== =====================================
 missing header (RAW without ``format=``)    raise, offset 0
-garbage header line (not text)              raise, offset of the line
+first line ``%...`` not a header line       raise, offset 0 (with ``format=``: data)
+later line that is not a header line        the header ends, data starts there
 header naming no format (RAW)               raise, offset of the header's end
 unknown format tag (``% format EVT4``)      raise, offset of the line
 bad width / height / time base in a header  raise, offset of the line
 DAT type other than CD, event size not 8    raise, offset of the type byte
 npz that is not an npz / lacks columns      raise (offset 0 / None)
+HDF5 that is not HDF5 / not DSEC's layout   raise (offset 0 / None), naming the dataset
 CSV line that is not integers               raise, offset of the line
 truncated last word or record               counted ``truncated_bytes``, bytes ignored
 unknown word type                           counted ``unknown_words``, skipped
@@ -41,8 +51,8 @@ coordinates outside the sensor              counted ``out_of_bounds``, dropped
 TIME_HIGH backwards without a loop (a loop  counted ``time_backwards``; the events
 is "top of the counter, then near 0")       after it count as ``non_monotonic``
                                             (DAT: a record whose time goes back)
-events earlier than their predecessors      counted ``non_monotonic``: RAW / DAT
-                                            raise them to the running max (a stream
+events earlier than their predecessors      counted ``non_monotonic``: RAW / DAT /
+                                            HDF5 raise them to the running max (a stream
                                             cannot be reordered), npz / CSV sort
 =========================================== =====================================
 
@@ -72,15 +82,17 @@ from common.atomic import atomic_path
 from .array import EventArray, concatenate
 from .formats import (FORMATS, TRIGGER_FORMATS, format_from_extension, make_decoder,
                       normalize_format)
-from .formats.common import (TRIGGER_DTYPE, DecodeStats, EventFormatError, RowFilter,
-                             empty_triggers, expand_rows, make_triggers)
+from .formats.common import (TRIGGER_DTYPE, DecodeStats, EventFormatError, ResolutionSource,
+                             RowFilter, empty_triggers, expand_rows, make_triggers)
 from .formats.csvfile import read_csv, write_csv
 from .formats.dat import CD_TYPES, RECORD_BYTES, TRIGGER_TYPE, WRAP_TOLERANCE, encode_dat
 from .formats.evt2 import encode_evt2, encode_evt21
 from .formats.evt3 import encode_evt3
+from .formats.hdf5 import DSEC_RESOLUTION, EVENT_BYTES, H5_SIGNATURE, H5Events, write_h5
 from .formats.header import (dat_header_bytes, header_resolution, raw_format, raw_header_bytes,
                              read_full, read_header)
 from .formats.npz import read_npz, write_npz
+from .formats.sensors import sensor_from_header
 from .formats.table import DEFAULT_RESOLUTION
 
 __all__ = ["Recording", "EventReader", "read_events", "read_recording", "write_events",
@@ -99,13 +111,14 @@ _MAX_TRIGGER_ID = {"evt3": 15, "evt2": 31, "evt21": 31, "evt21_legacy": 31, "npz
 class Recording:
     """A whole decoded file: change events, external triggers
     (:data:`TRIGGER_DTYPE`: t us, id, p), the header as a dict, the format
-    name and the decode's anomaly counters."""
+    name, the decode's anomaly counters and where the resolution came from."""
 
     events: EventArray
     triggers: np.ndarray
     header: dict
     format: str
     stats: DecodeStats
+    resolution_source: ResolutionSource | None = None
 
     @property
     def width(self) -> int:
@@ -135,6 +148,8 @@ def _sniff(f, path) -> str:
     f.seek(0)
     if head.startswith(b"PK"):
         return "npz"
+    if head.startswith(H5_SIGNATURE):
+        return "h5"
     if head.startswith(b"%"):
         header = read_header(f, path)
         f.seek(0)
@@ -148,6 +163,25 @@ def _sniff(f, path) -> str:
         return "csv"
     raise EventFormatError(path, 0, "cannot tell the event format from the name or the first "
                            "bytes; pass format=")
+
+
+def _stream_resolution(header, path, options, resolution):
+    """(width, height, ResolutionSource) of a RAW / DAT file: the caller's ``resolution``,
+    else the header's geometry, else the sensor its camera lines name, else the EVK4's."""
+    if resolution is not None:
+        return (*resolution, ResolutionSource("option"))
+    meta = header_resolution(header, path, options)
+    if meta is not None:
+        return (*meta[0], ResolutionSource("header", meta[1]))
+    found = sensor_from_header(header)
+    if found is not None:
+        sensor, key, value = found
+        return (*sensor.resolution, ResolutionSource("sensor", f"{key} {value}", sensor.name))
+    w, h = DEFAULT_RESOLUTION
+    why = ("the header names no geometry and no camera of the sensor table"
+           if header.entries else "no header")
+    return w, h, ResolutionSource("default", f"the EVK4's {w} x {h}: {why}; pass "
+                                  "--resolution WxH if that is wrong")
 
 
 def _time_base(header, path) -> int:
@@ -174,7 +208,8 @@ class EventReader:
     pass). :meth:`windows` yields consecutive time windows instead.
     ``.triggers`` holds the external triggers decoded so far (kept apart
     from the change events), ``.header`` the header dict, ``.stats`` the
-    counters, ``.format``, ``.width``, ``.height`` what was found.
+    counters, ``.format``, ``.width``, ``.height`` what was found and
+    ``.resolution_source`` (:class:`~events.formats.common.ResolutionSource`) why.
     npz and CSV files are read whole when the reader opens.
     """
 
@@ -194,6 +229,7 @@ class EventReader:
             self._f = path
         self._triggers: list[np.ndarray] = []
         self._table = None
+        self._h5 = None
         self._alloc = None  # where decoded chunks go (read_recording: one growing buffer)
         self._consumed = False
         try:
@@ -213,14 +249,19 @@ class EventReader:
             f.seek(0)
             reader = read_npz if fmt == "npz" else read_csv
             extra = {} if fmt == "npz" else {"columns": columns}
-            t, x, y, p, w, h, trig, header, stats = reader(f, path, resolution, **extra)
+            t, x, y, p, w, h, trig, header, stats, source = reader(f, path, resolution, **extra)
             self._table = EventArray._trusted(*(_ro(a) for a in (t, x, y, p)), w, h)
             self._triggers = [trig]
             self.format, self.header, self.stats = fmt, header, stats
-            self.width, self.height = w, h
+            self.width, self.height, self.resolution_source = w, h, source
             self._check_strict()
             return
-        header = read_header(f, path)
+        # A caller who names the encoding may hand over a headerless stream (whose first
+        # byte can be '%'); only then is a first line that is not a header line data.
+        if fmt == "h5":
+            self._open_h5(resolution)
+            return
+        header = read_header(f, path, optional=format is not None and fmt != "raw")
         named = None
         if fmt != "dat":
             try:
@@ -239,8 +280,8 @@ class EventReader:
                 raise EventFormatError(path, header.end, "RAW header names no format (no "
                                        "'% format' or '% evt' line); pass format=")
             fmt = named[0]
-        meta = header_resolution(header, path, named[1] if named else None)
-        self.width, self.height = resolution or meta or DEFAULT_RESOLUTION
+        self.width, self.height, self.resolution_source = _stream_resolution(
+            header, path, named[1] if named else None, resolution)
         self.format, self.header = fmt, header.as_dict()
         self.stats = DecodeStats(bytes_read=header.end)
         self._base = _time_base(header, path)
@@ -250,6 +291,50 @@ class EventReader:
         self._decoder = make_decoder(fmt)
         self._filter = RowFilter(self.width, self.height, self.stats)
         self._check_strict()
+
+    def _open_h5(self, resolution) -> None:
+        # A named file goes to HDF5's own driver (much faster than through a Python file).
+        self._h5 = h5 = H5Events(self.path if self._own else self._f, self.path)
+        if resolution is not None:
+            w, h, source = *resolution, ResolutionSource("option")
+        elif h5.meta is not None:
+            w, h, where = h5.meta
+            source = ResolutionSource("metadata", f"width / height attributes of {where}")
+        else:
+            w, h = DSEC_RESOLUTION
+            source = ResolutionSource("layout", f"DSEC events.h5: its Prophesee Gen3.1 VGA "
+                                      f"cameras, {w} x {h}; pass --resolution WxH for another "
+                                      "camera")
+        self.width, self.height, self.resolution_source = w, h, source
+        self.format, self.header, self.stats = "h5", h5.header(), DecodeStats()
+        self._last_t = None
+
+    def _stream_h5(self) -> Iterator[EventArray]:
+        """Chunks of a DSEC file, with the stream readers' repairs: events outside the
+        sensor dropped, late ones raised to the running maximum (both counted; HDF5 has
+        no byte offsets, so none is recorded)."""
+        step = max(1, self.chunk_bytes // EVENT_BYTES)
+        stats, w, h = self.stats, self.width, self.height
+        for t, x, y, p in self._h5.chunks(step, stats):
+            bad = (x >= w) | (y >= h)
+            if bad.any():
+                stats.note("out_of_bounds", int(bad.sum()), None)
+                keep = ~bad
+                t, x, y, p = t[keep], x[keep], y[keep], p[keep]
+            if len(t) and ((self._last_t is not None and t[0] < self._last_t)
+                           or (t[1:] < t[:-1]).any()):
+                run = np.maximum.accumulate(t)
+                if self._last_t is not None:
+                    np.maximum(run, self._last_t, out=run)
+                stats.note("non_monotonic", int((run != t).sum()), None)
+                t = run
+            self._check_strict()
+            if not len(t):
+                continue
+            self._last_t = int(t[-1])
+            stats.events += len(t)
+            yield EventArray._trusted(_ro(t), _ro(x.astype(np.uint16)), _ro(y.astype(np.uint16)),
+                                      _ro((p > 0).astype(np.int8)), w, h)
 
     def _read_dat_type(self, at: int) -> None:
         """The two bytes after a DAT header: event type and size."""
@@ -273,6 +358,8 @@ class EventReader:
     # -- context manager ---------------------------------------------------------------
 
     def close(self) -> None:
+        if self._h5 is not None:
+            self._h5.close()
         if self._own and not self._f.closed:
             self._f.close()
 
@@ -301,7 +388,7 @@ class EventReader:
             for i in range(0, len(self._table), step):
                 yield self._table[i:i + step]
             return
-        yield from self._stream()
+        yield from self._stream_h5() if self._h5 is not None else self._stream()
 
     def _stream(self) -> Iterator[EventArray]:
         wb = self._decoder.word_bytes
@@ -447,6 +534,9 @@ def read_recording(path, format: str | None = None, *, resolution=None, strict: 
         if r._table is not None:
             events = r._table
             list(r)  # marks the reader consumed
+        elif r._h5 is not None:
+            parts = list(r)
+            events = concatenate(parts) if parts else EventArray.empty(r.width, r.height)
         else:
             # Capped so that a huge file cannot ask for more address space
             # than a small device allows up front; past the cap it grows.
@@ -456,7 +546,7 @@ def read_recording(path, format: str | None = None, *, resolution=None, strict: 
             for _ in r:  # each chunk is a view of out's buffers
                 pass
             events = out.events(r.width, r.height)
-        return Recording(events, r.triggers, r.header, r.format, r.stats)
+        return Recording(events, r.triggers, r.header, r.format, r.stats, r.resolution_source)
 
 
 def read_events(path, format: str | None = None, *, resolution=None, strict: bool = False,
@@ -558,6 +648,9 @@ def write_events(path, events: EventArray, format: str | None = None, triggers=N
 
     if fmt == "npz":
         _atomic_write(path, lambda f: write_npz(f, *ev, w, h, trig, header))
+    elif fmt == "h5":
+        with atomic_path(path) as tmp:
+            write_h5(tmp, *ev, w, h)
     elif fmt == "csv":
         _atomic_write(path, lambda f: write_csv(f, *ev, w, h))
     else:

@@ -22,7 +22,7 @@ import json
 import logging
 import sys
 
-from common.cli import UsageError, add_verb, make_parser, run_cli
+from common.cli import UsageError, add_verb, make_parser, resolution_arg, run_cli
 
 
 def _providers(args) -> tuple[str, ...]:
@@ -61,7 +61,8 @@ def _run(args) -> int:
     pipe = Pipeline(bundle, cfg, args.mode)
     targets = [(k, t) for k, t in (("jsonl", args.out), ("csv", args.csv), ("can", args.can)) if t]
     source = FileSource(args.left, args.right, bundle.width, bundle.height, pipe.dt_us,
-                        resolution=tuple(bundle.rig.cam0.resolution), rate_hz=cfg.rate_hz,
+                        resolution=tuple(bundle.rig.cam0.resolution), file_resolution=args.resolution,
+                        rescale=args.rescale_events, rate_hz=cfg.rate_hz,
                         time_offset_us=bundle.rig.time_offset_us, max_events_per_view=cfg.load["max_events_per_view"],
                         silent_us=cfg.load["silent_us"], realtime=args.realtime)
     with source:
@@ -150,6 +151,10 @@ def main(argv=None) -> int:
     p.add_argument("--rate", type=float, help="output rate, Hz (overrides the config)")
     p.add_argument("--threads", type=int, help="ONNX Runtime threads (overrides the config)")
     p.add_argument("--realtime", action="store_true", help="replay at recording speed")
+    p.add_argument("--resolution", type=resolution_arg, metavar="WxH",
+                   help="the event files' sensor size, overriding what they state")
+    p.add_argument("--rescale-events", action="store_true",
+                   help="map events of another sensor size onto the calibrated one instead of refusing them")
     p.add_argument("--quiet", action="store_true", help="no status line")
 
     p = add_verb(verbs, "replay", _replay, "the bundle's recording in ALWAYS-FULL mode against its expected poses")

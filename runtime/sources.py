@@ -174,18 +174,50 @@ class Source(Closing, ABC):
                 self.stats["events"][v] = streams[v].events_in
 
 
+class SourceError(ValueError):
+    """An input that does not fit the bundle (names the file)."""
+
+
 class FileSource(Source):
     """Two event files in any `events` format, read `chunk_bytes` at a time.
 
-    resolution: the sensor (w, h) of both files (the rig's); the events are rescaled to
-    the model's width x height.
+    resolution: the sensor (w, h) the bundle's calibration describes. A file that states
+    its own size (header geometry, the sensor its header names, metadata) must match it,
+    or SourceError names both; `rescale=True` maps such a file onto the calibrated sensor
+    instead. A file that states nothing is read at `resolution`. file_resolution: the
+    files' (w, h) given by the user, overriding what they state. The events are then
+    rescaled to the model's width x height.
     """
 
     def __init__(self, left, right, width: int, height: int, dt_us: int, *, resolution=None,
-                 chunk_bytes: int = 1 << 18, **kw):
+                 file_resolution=None, rescale: bool = False, chunk_bytes: int = 1 << 18, **kw):
         super().__init__(width, height, dt_us, **kw)
         self.paths = (Path(left), Path(right))
-        self.readers = [events.EventReader(p, chunk_bytes=chunk_bytes, resolution=resolution) for p in self.paths]
+        self.readers = []
+        try:
+            for p in self.paths:
+                self.readers.append(self._open(p, chunk_bytes, resolution, file_resolution, rescale))
+        except BaseException:
+            self.close()
+            raise
+
+    @staticmethod
+    def _open(path: Path, chunk_bytes: int, expected, given, rescale: bool):
+        reader = events.EventReader(path, chunk_bytes=chunk_bytes, resolution=given)
+        if expected is None:
+            return reader
+        source = reader.resolution_source
+        stated = given is not None or (source is not None and source.kind not in ("default", "extent"))
+        if not stated:  # the file says nothing about its sensor: it is the calibrated one
+            reader.close()
+            return events.EventReader(path, chunk_bytes=chunk_bytes, resolution=tuple(expected))
+        if (reader.width, reader.height) != tuple(expected) and not rescale:
+            reader.close()
+            why = source.describe() if source is not None else ""
+            raise SourceError(f"{path}: events are {reader.width}x{reader.height} ({why}) but the bundle's "
+                              f"calibration is {expected[0]}x{expected[1]}; use this sensor's calibration, or "
+                              "--rescale-events to map the events onto the calibrated sensor")
+        return reader
 
     def _chunks(self, view: int):
         return iter(self.readers[view])

@@ -100,6 +100,77 @@ def test_check_events_resolution(tmp_path, capsys):
         capsys.readouterr().err
 
 
+def write_json_rig(path, rig):
+    save_rig(rig, path, "json")
+    return str(path)
+
+
+def test_check_refuses_a_zero_baseline(tmp_path, capsys):
+    rig = small_rig().replace(T=[0.0, 0.0, 0.0])
+    path = write_json_rig(tmp_path / "zero.json", rig)
+    assert main(["check", path]) == 2
+    err = capsys.readouterr().err
+    assert err.startswith(f"error: {path}: T: zero baseline") and len(err.splitlines()) == 1
+    assert "Assertion" not in err and "cv::" not in err
+
+
+def test_check_refuses_a_principal_point_outside_the_image(tmp_path, capsys):
+    # K of a 640x480 calibration with a 320x240 resolution: cx = 322 lies beyond 319.5.
+    rig = small_rig()
+    wide = Camera.from_intrinsics(560, 562, 322.6, 237.4, rig.cam1.dist, "radtan", (320, 240))
+    path = write_json_rig(tmp_path / "pp.json", rig.replace(cam1=wide))
+    assert main(["check", path]) == 2
+    err = capsys.readouterr().err
+    assert (f"error: {path}: cam1.K: principal point (322.6, 237.4) px is outside the 320x240 "
+            "image") in err and "fits about 646x476" in err
+
+
+def test_check_warns_about_mixed_resolutions_and_off_centre_points(tmp_path, capsys):
+    rig = small_rig()
+    big = Camera.from_intrinsics(560, 562, 322.6, 237.4, rig.cam1.dist, "radtan", (640, 480))
+    off = Camera.from_intrinsics(280, 281, 260.0, 118.7, rig.cam0.dist, "radtan", (320, 240))
+    path = write_json_rig(tmp_path / "mixed.json", rig.replace(cam0=off, cam1=big))
+    assert main(["check", path]) == 0
+    cap = capsys.readouterr()
+    assert (f"warning: {path}: cam1.resolution: 640x480 differs from cam0's 320x240") in cap.err
+    assert f"warning: {path}: cam0.K: principal point (260.0, 118.7) px is 31 % " in cap.err
+    assert "baseline" in cap.out
+    assert main(["check", path, "--json"]) == 0
+    d = json.loads(capsys.readouterr().out)
+    assert len(d["warnings"]) == 2 and d["notes"] == []
+
+
+def test_check_takes_resolution_cameras_and_a_pair(tmp_path, capsys):
+    rig = small_rig()
+    fs = cv2.FileStorage(str(tmp_path / "intr.yml"), cv2.FILE_STORAGE_WRITE)
+    for k, v in (("K1", np.array(rig.cam0.K)), ("D1", rig.cam0.cv_dist.reshape(1, 5)),
+                 ("K2", np.array(rig.cam1.K)), ("D2", rig.cam1.cv_dist.reshape(1, 5))):
+        fs.write(k, v)
+    fs.release()
+    fs = cv2.FileStorage(str(tmp_path / "extr.yml"), cv2.FILE_STORAGE_WRITE)
+    fs.write("R", np.array(rig.R))
+    fs.write("T", np.array(rig.T / 1000).reshape(3, 1))
+    fs.release()
+    files = [str(tmp_path / "intr.yml"), str(tmp_path / "extr.yml")]
+    assert main(["check", *files]) == 2
+    assert "pass --resolution WxH" in capsys.readouterr().err
+    assert main(["check", *files, "--resolution", "320x240"]) == 0
+    out = capsys.readouterr().out
+    assert f"baseline       {rig.baseline_mm:.3f} mm" in out
+    assert "note: image size 320x240 from --resolution" in out
+    assert "note: T in m (no T_units; by plausibility" in out
+    out_file = tmp_path / "rig.json"
+    assert main(["convert", *files, str(out_file), "--resolution", "320x240"]) == 0
+    assert "note: T in m" in capsys.readouterr().err
+    np.testing.assert_allclose(load_rig(out_file).T, rig.T, atol=1e-9)
+    assert main(["check", *files, files[0]]) == 2
+    assert "at most two calibration files" in capsys.readouterr().err
+    with pytest.raises(SystemExit) as stop:  # argparse's own usage error
+        main(["check", files[0], "--cameras", "2"])
+    assert stop.value.code == 2
+    assert "cameras must be two indices I,J" in capsys.readouterr().err
+
+
 def test_module_entry_point(tmp_path):
     save_rig(small_rig(), tmp_path / "r.yaml", "kalibr")
     res = subprocess.run([sys.executable, "-m", "calibration", "check", str(tmp_path / "r.yaml")],

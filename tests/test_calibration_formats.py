@@ -170,13 +170,46 @@ def cv_entries(rig, T_scale=1.0):
             "R": np.array(rig.R), "T": np.array(rig.T * T_scale).reshape(3, 1)}
 
 
-def test_opencv_without_units_warns_when_it_looks_like_metres(tmp_path):
+def test_opencv_unit_of_T_and_the_rule_that_decided(tmp_path):
     rig = make_rig()
     write_cv(tmp_path / "mm.yaml", cv_entries(rig))
-    assert_same(load_rig(tmp_path / "mm.yaml"), rig, offset=False)  # no T_units: mm
+    got = F.read_rig(tmp_path / "mm.yaml")
+    assert_same(got.rig, rig, offset=False)  # |T| = 64 mm: mm by plausibility
+    assert any(n.startswith("T in mm (no T_units; by plausibility") for n in got.notes)
     write_cv(tmp_path / "m.yaml", cv_entries(rig, 1e-3))
-    with pytest.warns(UserWarning, match="T_units"):
-        load_rig(tmp_path / "m.yaml")
+    got = F.read_rig(tmp_path / "m.yaml")
+    assert_same(got.rig, rig, offset=False, atol_T=1e-9)  # |T| = 0.064: metres
+    assert any(n.startswith("T in m (no T_units; by plausibility") for n in got.notes)
+    # The board's square size shares T's unit and wins over plausibility.
+    write_cv(tmp_path / "sq.yaml", {**cv_entries(rig, 1e-3), "square_size": 25.0})
+    got = F.read_rig(tmp_path / "sq.yaml")
+    np.testing.assert_allclose(got.rig.T, rig.T * 1e-3)  # 0.064 in mm: what the board says
+    assert any("square_size 25 " in n and "is in mm" in n for n in got.notes)
+    # T_units wins over everything and needs no note when it says mm.
+    write_cv(tmp_path / "u.yaml", {**cv_entries(rig, 1e-3), "square_size": 25.0, "T_units": "m"})
+    got = F.read_rig(tmp_path / "u.yaml")
+    assert_same(got.rig, rig, offset=False)
+    assert got.notes == ["T in m (T_units)"]
+
+
+def test_opencv_P2_and_Q_are_compared_with_T(tmp_path):
+    rig = make_rig()
+    rect = rig.rectify()  # in mm; the file below has T in metres
+    P2, Q = np.array(rect.P1), np.array(rect.Q)
+    P2[:, 3] /= 1000.0
+    Q[3] *= 1000.0  # Q[3, 2] = -1 / Tx
+    entries = {**cv_entries(rig, 1e-3), "P2": P2, "Q": Q}
+    write_cv(tmp_path / "p.yaml", entries)
+    notes = F.read_rig(tmp_path / "p.yaml").notes
+    assert any("P2[0,3] / P2[0,0] states the same baseline" in n for n in notes), notes
+    entries["P2"] = np.array(rect.P1)  # still in mm while T is in metres: inconsistent
+    write_cv(tmp_path / "bad.yaml", entries)
+    notes = F.read_rig(tmp_path / "bad.yaml").notes
+    assert any("does not belong to this T" in n for n in notes), notes
+    del entries["P2"]
+    write_cv(tmp_path / "q.yaml", entries)
+    notes = F.read_rig(tmp_path / "q.yaml").notes
+    assert any("1 / Q[3,2] states the same baseline" in n for n in notes), notes
 
 
 def test_json_is_plain(tmp_path):
@@ -386,14 +419,21 @@ def test_ros_bad_input(tmp_path):
     right = tmp_path / "r_right.yaml"
     d = yaml.safe_load(right.read_text())
     d["distortion_model"] = "rational_polynomial"
-    d["distortion_coefficients"]["data"] = [0.1, 0.01, 0, 0, 0, 0.2, 0, 0]
+    d["distortion_coefficients"]["data"] = [0.1, 0.01, 0, 0, 0, 0.2, 0, 0, 0, 0.003, 0, 0]
     right.write_text(yaml.safe_dump(d))
     with pytest.raises(CalibrationError, match=r"r_right.yaml: distortion_coefficients.data: "
-                                               r"unsupported distortion"):
+                                               r"unsupported distortion: 12 coefficients with "
+                                               r"non-zero thin-prism / tilt terms \(s2=0.003\)"
+                                               r".*\(read as ROS camera_info pair\)"):
         load_rig(tmp_path / "r_left.yaml")
+    d["distortion_coefficients"]["data"] = [0.1, 0.01, 0, 0, 0, 0.2, 0, 0]
+    right.write_text(yaml.safe_dump(d))
+    cam1 = load_rig(right).cam1
+    assert cam1.model == "rational" and cam1.dist.tolist() == [0.1, 0.01, 0, 0, 0, 0.2, 0, 0]
     d["distortion_coefficients"]["data"] = [0.1, 0.01, 0, 0, 0, 0, 0, 0]  # = plumb_bob
     right.write_text(yaml.safe_dump(d))
-    assert load_rig(right).cam1.dist[0] == 0.1
+    cam1 = load_rig(right).cam1
+    assert cam1.model == "radtan" and cam1.dist[0] == 0.1
     right.unlink()
     with pytest.raises(CalibrationError, match="ROS pair needs both"):
         load_rig(tmp_path / "r_left.yaml", "ros")

@@ -34,7 +34,8 @@ def test_info_text(recording, capsys):
     assert main(["info", str(path)]) == 0
     out = capsys.readouterr().out
     assert "format:      evt3 (Prophesee RAW, EVT 3.0)" in out
-    assert "resolution:  320x240" in out
+    assert "resolution:  320 x 240 from the header (% format ...;width=;height=)" in out
+    assert "extent:      x " in out
     assert f"events:      {len(ev):,}" in out
     assert "triggers:    2" in out
     assert "anomalies:   none" in out

@@ -47,7 +47,7 @@ def same(a: EventArray, b: EventArray) -> bool:
 
 
 EXT = {"evt3": ".raw", "evt2": ".raw", "evt21": ".raw", "evt21_legacy": ".raw", "dat": ".dat",
-       "npz": ".npz", "csv": ".csv"}
+       "h5": ".h5", "npz": ".npz", "csv": ".csv"}
 
 
 # -- round trips -----------------------------------------------------------------------

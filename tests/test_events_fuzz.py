@@ -14,9 +14,13 @@ import events
 from events import EventArray, EventFormatError, EventReader, decode_bytes, write_events
 from events.formats.common import make_triggers
 
-# EVENTS_FUZZ_EXAMPLES=2000 for a long run; the default keeps the suite at a few seconds.
+# The suite runs the same derandomized examples every time (a test run must not pass or
+# fail by luck). A long randomised search (make fuzz): EVENTS_FUZZ_RANDOM=1 draws fresh
+# examples, EVENTS_FUZZ_EXAMPLES=2000 sets how many; a failure prints the blob that
+# reproduces it (@reproduce_failure).
+RANDOM = os.environ.get("EVENTS_FUZZ_RANDOM", "") not in ("", "0")
 FUZZ = settings(max_examples=int(os.environ.get("EVENTS_FUZZ_EXAMPLES", 40)), deadline=None,
-                database=None,
+                database=None, derandomize=not RANDOM, print_blob=RANDOM,
                 suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large])
 W, H = 64, 48
 
@@ -107,6 +111,18 @@ def test_random_bytes(fmt, name, data):
     check_decode(data, fmt, name)
 
 
+@FUZZ
+@given(data=st.binary(max_size=2000), signed=st.booleans())
+def test_random_bytes_as_hdf5(data, signed):
+    """HDF5 (h5py's C library) gets no mutated real files here, only garbage: a broken
+    superblock must come back as EventFormatError."""
+    pytest.importorskip("h5py")
+    if signed:
+        data = b"\x89HDF\r\n\x1a\n" + data
+    for fmt, name in (("h5", None), (None, "x.h5")):
+        check_decode(data, fmt, name)
+
+
 # Positions as fractions of the file; no subnormals: ONNX Runtime sessions that flush
 # denormals (as the runtime runs) leave that CPU state behind for later tests.
 MUTATION = st.tuples(st.sampled_from(["flip", "set", "insert", "delete", "truncate"]),
@@ -166,8 +182,9 @@ def test_truncated_last_word_is_counted_with_its_offset():
 
 
 @pytest.mark.parametrize("head, offset, match", [
-    (b"%\xff\xfe\x00garbage\n", 0, "header line is not text"),
-    (b"% evt 3.0\n%\x01\x02\x03 x\n", 10, "control characters"),
+    (b"%\xff\xfe\x00garbage\n", 0, "not a '% key value' header line"),
+    (b"% evt \xff\xfe\n", 0, "header line is not text"),
+    (b"% evt 3.0\x01\x02\x03 x\n", 0, "control characters"),
     (b"% camera Prophesee\n% end\n", 25, "names no format"),
     (b"% format EVT4;height=720;width=1280\n", 0, "unknown RAW format 'EVT4'"),
     (b"% serial 1\n% evt 4.0\n", 11, "unknown RAW format 'evt 4.0'"),
@@ -183,6 +200,38 @@ def test_bad_headers_raise_at_the_line(head, offset, match):
     assert f"h.raw: byte {offset}:" in str(info.value)
 
 
+def test_a_line_that_is_not_a_header_line_ends_the_header():
+    """Older files have no '% end': their data may begin with the byte '%'. A line that
+    does not read as '% key value' is data, not a garbage header."""
+    data = b"% evt 3.0\n% geometry 64x48\n" + w3(0x0025, TH(0), TL(1), X(2))
+    rec = decode_bytes(data, name="old.raw")
+    assert rec.header == {"evt": "3.0", "geometry": "64x48"}
+    assert rec.events.y.tolist() == [0x25] and rec.events.x.tolist() == [2]
+    assert rec.stats.anomalies == 0
+
+
+@pytest.mark.parametrize("fmt, words", [
+    # EVT 2.0: a TIME_HIGH that spells "% A" (t >> 6 = 0x412025), then an event.
+    ("evt2", np.array([0x8 << 28 | 0x412025, 1 << 28 | 7 << 11 | 3], "<u4")),
+    # EVT 3.0: an ADDR_Y of y = 0x25 first, then TIME_HIGH, TIME_LOW, ADDR_X.
+    ("evt3", np.array([0x0025, 0x8001, 0x6002, 0x2005], "<u2")),
+    # A stray CD word that spells "% A\n" (y 0x25, x 36, t low 41): its event is an
+    # orphan (no TIME_HIGH yet) and the bytes carry no known header key.
+    ("evt2", np.array([0x0A412025, 0x8 << 28 | 5, 1 << 28 | 9 << 11 | 4], "<u4")),
+])
+def test_headerless_stream_starting_with_percent_is_data(fmt, words):
+    """The case that failed on a clean clone: a headerless stream whose first byte is '%'
+    taken for a header when the caller named the encoding."""
+    data = words.tobytes()
+    assert data[:1] == b"%"
+    rec = decode_bytes(data, fmt, resolution=(2048, 2048))
+    assert rec.header == {}
+    assert len(rec.events) == 1
+    # Without format= there is nothing to say what the bytes are: an error, not a guess.
+    with pytest.raises(EventFormatError, match=r"headerless\.raw: byte \d+: "):
+        decode_bytes(data, name="headerless.raw")
+
+
 def test_missing_header_raises_unless_the_format_is_given():
     data = w3(TH(0), TL(1), Y(2), X(3))
     with pytest.raises(EventFormatError, match="no '% key value' header") as info:
@@ -192,7 +241,7 @@ def test_missing_header_raises_unless_the_format_is_given():
 
 
 def test_header_without_end_of_line_runs_out():
-    data = b"% evt 3.0\n%" + b"x" * (1 << 20)  # no newline for a MiB
+    data = b"% evt 3.0\n% x" + b"x" * (1 << 20)  # no newline for a MiB
     with pytest.raises(EventFormatError, match="header runs past"):
         decode_bytes(data, name="long.raw")
 

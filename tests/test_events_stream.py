@@ -2,6 +2,7 @@
 loop, arbitrary chunk splits, time windows, triggers kept apart."""
 
 import io
+import os
 
 import numpy as np
 import pytest
@@ -17,7 +18,11 @@ from events.formats.evt3 import encode_evt3
 
 LOOP = 1 << 24
 W, H = 640, 480
-FAST = settings(max_examples=15, deadline=None, database=None,
+# Derandomized: the same examples every run. EVENTS_FUZZ_RANDOM=1 (make fuzz) draws fresh
+# ones, EVENTS_FUZZ_EXAMPLES of them (see test_events_fuzz.py).
+RANDOM = os.environ.get("EVENTS_FUZZ_RANDOM", "") not in ("", "0")
+FAST = settings(max_examples=int(os.environ.get("EVENTS_FUZZ_EXAMPLES", 15)) if RANDOM else 15,
+                deadline=None, database=None, derandomize=not RANDOM, print_blob=RANDOM,
                 suppress_health_check=[HealthCheck.too_slow])
 
 

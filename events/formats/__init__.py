@@ -1,14 +1,15 @@
 """Event file formats: Prophesee RAW (EVT 3.0, EVT 2.0, EVT 2.1 standard and
-IMX636 legacy), Prophesee DAT, NumPy npz and CSV.
+IMX636 legacy), Prophesee DAT, DSEC's HDF5 ``events.h5``, NumPy npz and CSV.
 
 One module per encoding, each with the bit layout in its docstring:
-:mod:`.evt3`, :mod:`.evt2` (2.0 and 2.1), :mod:`.dat`, :mod:`.npz`,
-:mod:`.csvfile`; :mod:`.header` parses ``% key value`` headers and
+:mod:`.evt3`, :mod:`.evt2` (2.0 and 2.1), :mod:`.dat`, :mod:`.hdf5`, :mod:`.npz`,
+:mod:`.csvfile`; :mod:`.header` parses ``% key value`` headers, :mod:`.sensors`
+knows the sensors those headers name, and
 :mod:`.common` holds the error type, the anomaly counters and the shared
 vectorised steps. The public entry points are in :mod:`events.io`.
 
 Format names (``format=`` everywhere): ``evt3``, ``evt2``, ``evt21``,
-``evt21_legacy``, ``dat``, ``npz``, ``csv``; ``raw`` means "a RAW file, the
+``evt21_legacy``, ``dat``, ``h5``, ``npz``, ``csv``; ``raw`` means "a RAW file, the
 header says which EVT". Aliases such as ``EVT3.0`` or ``evt2.1`` work.
 """
 
@@ -27,17 +28,20 @@ __all__ = ["FORMATS", "RAW_FORMATS", "STREAM_FORMATS", "TRIGGER_FORMATS", "EXTEN
 
 RAW_FORMATS = ("evt3", "evt2", "evt21", "evt21_legacy")
 STREAM_FORMATS = RAW_FORMATS + ("dat",)           # decoded chunk by chunk
-FORMATS = STREAM_FORMATS + ("npz", "csv")         # every one is also writable
+FORMATS = STREAM_FORMATS + ("h5", "npz", "csv")   # every one is also writable
 TRIGGER_FORMATS = RAW_FORMATS + ("npz",)          # can store external triggers
-EXTENSIONS = {".raw": "raw", ".dat": "dat", ".npz": "npz", ".csv": "csv", ".txt": "csv"}
+EXTENSIONS = {".raw": "raw", ".dat": "dat", ".h5": "h5", ".hdf5": "h5", ".npz": "npz",
+              ".csv": "csv", ".txt": "csv"}
 DESCRIPTIONS = {
     "evt3": "Prophesee RAW, EVT 3.0", "evt2": "Prophesee RAW, EVT 2.0",
     "evt21": "Prophesee RAW, EVT 2.1", "evt21_legacy": "Prophesee RAW, EVT 2.1 (IMX636 legacy)",
-    "dat": "Prophesee DAT (CD events)", "npz": "NumPy npz archive", "csv": "CSV text",
+    "dat": "Prophesee DAT (CD events)", "h5": "DSEC events.h5, HDF5",
+    "npz": "NumPy npz archive", "csv": "CSV text",
 }
 
 _ALIASES = {"evt3": "evt3", "evt30": "evt3", "evt2": "evt2", "evt20": "evt2", "evt21": "evt21",
-            "evt21legacy": "evt21_legacy", "dat": "dat", "npz": "npz", "csv": "csv",
+            "evt21legacy": "evt21_legacy", "dat": "dat", "h5": "h5", "hdf5": "h5",
+            "dsec": "h5", "npz": "npz", "csv": "csv",
             "txt": "csv", "raw": "raw"}
 
 

@@ -23,7 +23,7 @@ import numpy as np
 __all__ = [
     "EventFormatError", "DecodeStats", "TRIGGER_DTYPE", "empty_triggers", "make_triggers",
     "UNKNOWN", "UNSET", "arange", "unwrap_time_high", "time_high_schedule", "RowFilter",
-    "expand_rows",
+    "expand_rows", "ResolutionSource",
 ]
 
 #: Sentinel for "time / base x not known yet" in int64 state; large enough
@@ -67,6 +67,40 @@ class EventFormatError(ValueError):
 
     def __reduce__(self):  # keep it picklable (multiprocessing) despite the custom __init__
         return (type(self), (self.path, self.offset, self.reason))
+
+
+@dataclasses.dataclass(frozen=True)
+class ResolutionSource:
+    """Where a reader's width x height came from.
+
+    ``kind``: ``option`` (the caller's ``resolution=``), ``header`` (a RAW / DAT header
+    line), ``sensor`` (the sensor table, :mod:`.sensors`, from the camera the header
+    names), ``metadata`` (npz / CSV / HDF5 keys), ``layout`` (what a known file layout
+    implies), ``extent`` (the smallest sensor holding every event) or ``default``.
+    ``detail``: the line, key or reason; ``sensor``: the sensor's name for ``sensor``.
+    """
+
+    kind: str
+    detail: str = ""
+    sensor: str | None = None
+
+    def describe(self) -> str:
+        """One phrase for ``events info``: "from the sensor table (Gen3 VGA), by ..."."""
+        if self.kind == "option":
+            return "from the option (--resolution / resolution=)"
+        if self.kind == "sensor":
+            return f"from the sensor table ({self.sensor}), by {self.detail}"
+        if self.kind == "extent":
+            return "from the data's extent (max x + 1, max y + 1)"
+        if self.kind == "default":
+            return f"by default ({self.detail})"
+        where = {"header": "the header", "metadata": "the file's metadata",
+                 "layout": "the file's layout"}[self.kind]
+        return f"from {where} ({self.detail})" if self.detail else f"from {where}"
+
+    def as_dict(self) -> dict:
+        return {"kind": self.kind, "detail": self.detail, "sensor": self.sensor,
+                "text": self.describe()}
 
 
 # Anomaly counters: each is a case of bad input that the readers survive.

@@ -60,7 +60,7 @@ def _parse_columns(spec, path, offset) -> tuple[str, ...] | None:
 
 def read_csv(f, path, resolution=None, columns=None):
     """Read a whole CSV from binary file ``f``. Returns
-    ``(t, x, y, p, width, height, triggers, header, stats)``."""
+    ``(t, x, y, p, width, height, triggers, header, stats, resolution source)``."""
     stats = DecodeStats()
     buf = f.read()
     stats.bytes_read = len(buf)
@@ -111,7 +111,8 @@ def read_csv(f, path, resolution=None, columns=None):
     table = _parse_body(body, data_start or 0, len(order), delimiter, path)
     col = {name: table[:, i] for i, name in enumerate(order) if not name.startswith("_")}
     x, y = col["x"], col["y"]
-    width, height = resolve_resolution(x, y, resolution, meta)
+    width, height, source = resolve_resolution(x, y, resolution, meta,
+                                               "'# width=W height=H' comment")
     if len(table) and _needs_offsets(col, width, height):
         offsets = [off for off, line in _lines(body) if not _is_comment(line)]
         offset_of = lambda i: (data_start or 0) + offsets[i]  # noqa: E731
@@ -119,7 +120,7 @@ def read_csv(f, path, resolution=None, columns=None):
         offset_of = lambda i: None  # noqa: E731 - never called: nothing to report
     t, x, y, p = clean_table(col["t"], x, y, col["p"], width, height, stats, offset_of)
     header = {"width": str(width), "height": str(height)} if meta else {}
-    return t, x, y, p, width, height, empty_triggers(), header, stats
+    return t, x, y, p, width, height, empty_triggers(), header, stats, source
 
 
 def _needs_offsets(col, width, height) -> bool:

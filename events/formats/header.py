@@ -2,7 +2,8 @@
 
 Layout: zero or more lines ``% key value\\n`` at the very start of the file
 (``\\r\\n`` tolerated), ended by a line ``% end`` (newer RAW files) or by the
-first byte that is not ``%`` (older RAW files, DAT files). Examples::
+first line that is not one (older RAW files, DAT files: the data may begin with
+the byte ``%``; see :func:`read_header` for what makes a line). Examples::
 
     % evt 3.0
     % format EVT3;height=720;width=1280        <- name;option=value;...
@@ -14,9 +15,10 @@ first byte that is not ``%`` (older RAW files, DAT files). Examples::
     % Width 640
     % Height 480
 
-Keys are kept as written; lookups ignore case. A header line that is not
-printable text, or a header that never ends within :data:`HEADER_LIMIT`
-bytes, raises :class:`EventFormatError` at that line's offset.
+Keys are kept as written; lookups ignore case. A first line that starts with
+``%`` but is not a header line (unless the caller named the encoding), or a
+header that never ends within :data:`HEADER_LIMIT` bytes, raises
+:class:`EventFormatError` at that line's offset.
 """
 
 from __future__ import annotations
@@ -72,49 +74,115 @@ def read_full(f, n: int) -> bytes:
     return b"".join(parts)
 
 
-def read_header(f, path) -> Header:
+#: Keys that real RAW / DAT headers carry (lower case). A header that an explicit
+#: ``format=`` makes optional must name one of them or close with ``% end``.
+KNOWN_KEYS = frozenset({
+    "date", "evt", "format", "geometry", "width", "height", "version", "data", "plugin_name",
+    "system_id", "serial_number", "integrator_name", "camera_integrator_name",
+    "plugin_integrator_name", "firmware_version", "sensor_generation", "generation",
+    "sensor_name", "egoev_time_base_us"})
+_LINE_START = re.compile(rb"% [A-Za-z0-9_]")
+_LINE_STOP = re.compile(rb"[\x00-\x08\x0a-\x1f\x7f]")  # control bytes, newline included
+
+
+class _NotALine(Exception):
+    """The bytes at a line start do not read as ``% key value``; ``reason`` says why."""
+
+    def __init__(self, reason: str):
+        super().__init__(reason)
+        self.reason = reason
+
+
+def _grow(f, buf: bytearray) -> bool:
+    """Append the next block of ``f`` to ``buf``; False at the end of the file."""
+    more = read_full(f, _BLOCK)
+    buf += more
+    return len(more) == _BLOCK
+
+
+def _line_at(f, buf: bytearray, pos: int, eof: bool, path):
+    """(text, start of the next line, eof) of the header line at ``pos``.
+
+    A header line is ``%``, a space, a key starting with a letter, digit or underscore,
+    then printable UTF-8 up to ``\\n`` (``\\r\\n`` tolerated) or the end of the file.
+    Raises :class:`_NotALine` when the bytes there are not one: the first line of
+    headerless binary data, or data after a header with no ``% end``. Why so strict:
+    "starts with %" alone is true of one data word in 256, whereas binary data passes
+    for a line only when its first bytes spell ``% ``, a key character and valid text up
+    to a newline byte. Data that begins with a TIME_HIGH word, as recordings do, never
+    does: that word's top byte (0x8X) is not ASCII.
+    """
+    while len(buf) - pos < 3 and not eof:
+        eof = not _grow(f, buf)
+    if not _LINE_START.match(bytes(buf[pos:pos + 3])):
+        raise _NotALine("not a '% key value' header line")
+    scan = pos + 3
+    while True:
+        stop = _LINE_STOP.search(buf, scan)
+        if stop is not None or eof:
+            break
+        if len(buf) >= HEADER_LIMIT:
+            raise EventFormatError(path, pos, f"header runs past {HEADER_LIMIT} bytes "
+                                   "without ending (no data found)")
+        scan = len(buf)
+        eof = not _grow(f, buf)
+    if stop is None:
+        nl = nxt = len(buf)  # a file that is all header: last line without newline
+    else:
+        nl = stop.start()
+        if buf[nl] == 0x0D and nl + 1 < len(buf) and buf[nl + 1] == 0x0A:
+            nxt = nl + 2
+        elif buf[nl] == 0x0A:
+            nxt = nl + 1
+        else:
+            raise _NotALine("header line holds control characters")
+    try:
+        text = bytes(buf[pos:nl]).decode("utf-8")
+    except UnicodeDecodeError:
+        raise _NotALine("header line is not text (bad UTF-8)") from None
+    return text, nxt, eof
+
+
+def read_header(f, path, optional: bool = False) -> Header:
     """Parse the header at the start of binary file ``f`` and leave ``f``
-    positioned at the first data byte. A file that does not start with ``%``
-    has an empty header (``end == 0``)."""
+    positioned at the first data byte.
+
+    The header is the run of ``% key value`` lines at the start (see
+    :func:`_line_at`); it ends at ``% end`` or at the first line that is not one
+    (older files have no ``% end``, and their data may begin with the byte ``%``).
+    A file whose first line is not a header line raises, unless ``optional``
+    (the caller named the encoding, so a headerless stream is expected): then that
+    file has an empty header (``end == 0``), and so has one whose "header" neither
+    names a key real headers carry (:data:`KNOWN_KEYS`) nor ends with ``% end``.
+    """
     f.seek(0)
     buf = bytearray(read_full(f, _BLOCK))
     eof = len(buf) < _BLOCK
     entries, pos, ended = [], 0, False
-    while pos < len(buf) and buf[pos] == 0x25:  # '%'
-        nl = buf.find(b"\n", pos)
-        while nl < 0 and not eof:  # the line continues past what was read
-            if len(buf) >= HEADER_LIMIT:
-                raise EventFormatError(path, pos, f"header runs past {HEADER_LIMIT} bytes "
-                                       "without ending (no data found)")
-            more = read_full(f, _BLOCK)
-            eof = len(more) < _BLOCK
-            buf += more
-            nl = buf.find(b"\n", pos)
-        if nl < 0:
-            nl = len(buf)  # a file that is all header: last line without newline
-        line = bytes(buf[pos:nl]).rstrip(b"\r")
+    while True:
+        if pos >= len(buf) and not eof:
+            eof = not _grow(f, buf)
+        if pos >= len(buf) or buf[pos] != 0x25:  # '%'
+            break
         try:
-            text = line.decode("utf-8")
-        except UnicodeDecodeError:
-            raise EventFormatError(path, pos, "header line is not text (bad UTF-8); "
-                                   "garbage header or data where a header was expected") from None
-        if _CONTROL.search(text):
-            raise EventFormatError(path, pos, "header line holds control characters; "
-                                   "garbage header or data where a header was expected")
+            text, nxt, eof = _line_at(f, buf, pos, eof, path)
+        except _NotALine as bad:
+            if pos == 0 and not optional:
+                raise EventFormatError(path, pos, f"{bad.reason}; garbage header, or data "
+                                       "where a header was expected (a headerless stream "
+                                       "needs format=)") from None
+            break
         body = text[1:].strip()
-        nxt = nl + 1
         if body.lower() == "end":
             pos, ended = nxt, True
             break
         key, _, value = body.partition(" ")
         entries.append((key, value.strip(), pos))
         pos = nxt
-        if pos >= len(buf) and not eof:
-            more = read_full(f, _BLOCK)
-            eof = len(more) < _BLOCK
-            buf += more
         if pos > HEADER_LIMIT:
             raise EventFormatError(path, pos, f"header longer than {HEADER_LIMIT} bytes")
+    if optional and not ended and not any(k.lower() in KNOWN_KEYS for k, _, _ in entries):
+        entries, pos = [], 0
     pos = min(pos, len(buf))
     f.seek(pos)
     return Header(entries, pos, ended)
@@ -168,7 +236,8 @@ def raw_format(header: Header, path):
 
 
 def header_resolution(header: Header, path, options: dict | None = None):
-    """(width, height) from a header, or None when it names neither.
+    """``((width, height), line)`` from a header, or None when it names neither;
+    ``line`` says which header line gave it (for ``events info``).
 
     Looked up in order: ``width=`` / ``height=`` options of ``% format``,
     ``% geometry WxH``, ``% width`` / ``% height`` lines (DAT spells them
@@ -176,18 +245,21 @@ def header_resolution(header: Header, path, options: dict | None = None):
     """
     if options and "width" in options and "height" in options:
         off = header.find("format")[1]
-        return (_parse_side(options["width"], "width", path, off),
-                _parse_side(options["height"], "height", path, off))
+        return ((_parse_side(options["width"], "width", path, off),
+                 _parse_side(options["height"], "height", path, off)),
+                "% format ...;width=;height=")
     geometry = header.find("geometry")
     if geometry is not None:
         value, off = geometry
         w, sep, h = value.lower().partition("x")
         if not sep:
             raise EventFormatError(path, off, f"header geometry {value!r} is not WxH")
-        return _parse_side(w, "width", path, off), _parse_side(h, "height", path, off)
+        return (_parse_side(w, "width", path, off), _parse_side(h, "height", path, off)), \
+            f"% geometry {value}"
     w, h = header.find("width"), header.find("height")
     if w is not None and h is not None:
-        return _parse_side(w[0], "width", path, w[1]), _parse_side(h[0], "height", path, h[1])
+        return ((_parse_side(w[0], "width", path, w[1]), _parse_side(h[0], "height", path, h[1])),
+                "% Width / % Height")
     return None
 
 

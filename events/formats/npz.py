@@ -112,7 +112,7 @@ def _triggers(members, path) -> np.ndarray:
 
 def read_npz(f, path, resolution=None):
     """Read a whole archive from binary file ``f``. Returns
-    ``(t, x, y, p, width, height, triggers, header, stats)``."""
+    ``(t, x, y, p, width, height, triggers, header, stats, resolution source)``."""
     stats = DecodeStats()
     data = f.read()
     stats.bytes_read = len(data)
@@ -139,12 +139,13 @@ def read_npz(f, path, resolution=None):
                 from None
     x = cols["x"].astype(np.int64)
     y = cols["y"].astype(np.int64)
-    width, height = resolve_resolution(x, y, resolution, _meta_resolution(members, path))
+    width, height, source = resolve_resolution(x, y, resolution, _meta_resolution(members, path),
+                                               "npz members width / height")
     t, x, y, p = clean_table(cols["t"], x, y, cols["p"].astype(np.int64), width, height, stats,
                              lambda i: None)
     triggers = _triggers(members, path)
     stats.triggers = len(triggers)
-    return t, x, y, p, width, height, triggers, header, stats
+    return t, x, y, p, width, height, triggers, header, stats, source
 
 
 def write_npz(f, t, x, y, p, width, height, triggers, header) -> None:

@@ -13,25 +13,29 @@ from collections.abc import Callable
 
 import numpy as np
 
-from .common import DecodeStats
+from .common import DecodeStats, ResolutionSource
 
 __all__ = ["DEFAULT_RESOLUTION", "resolve_resolution", "clean_table"]
 
 DEFAULT_RESOLUTION = (1280, 720)
 
 
-def resolve_resolution(x: np.ndarray, y: np.ndarray, resolution, meta) -> tuple[int, int]:
-    """See the module docstring; ``meta`` is the file's (w, h) or None."""
+def resolve_resolution(x: np.ndarray, y: np.ndarray, resolution, meta,
+                       meta_keys: str = "width / height"):
+    """``(width, height, ResolutionSource)``, see the module docstring; ``meta`` is the
+    file's (w, h) or None, ``meta_keys`` names where the file keeps it."""
     if resolution is not None:
-        return int(resolution[0]), int(resolution[1])
+        return int(resolution[0]), int(resolution[1]), ResolutionSource("option")
     if meta is not None:
-        return int(meta[0]), int(meta[1])
+        return int(meta[0]), int(meta[1]), ResolutionSource("metadata", meta_keys)
     if not len(x):
-        return DEFAULT_RESOLUTION
+        w, h = DEFAULT_RESOLUTION
+        return w, h, ResolutionSource("default", f"no events and no {meta_keys}: the EVK4's "
+                                      f"{w} x {h}")
     # Clip so that a negative or absurd coordinate (counted as out of bounds
     # later) cannot make an invalid sensor size.
     return (int(np.clip(x.max(), 0, (1 << 16) - 1)) + 1,
-            int(np.clip(y.max(), 0, (1 << 16) - 1)) + 1)
+            int(np.clip(y.max(), 0, (1 << 16) - 1)) + 1, ResolutionSource("extent"))
 
 
 def clean_table(t, x, y, p, width: int, height: int, stats: DecodeStats,
