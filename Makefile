@@ -4,7 +4,7 @@ PY := $(VENV)/bin/python
 DATA ?= data/synth
 BUNDLES ?= out/bundles
 
-.PHONY: setup test bench complexity data train evaluate quantize demo clean
+.PHONY: setup test fuzz bench complexity data train evaluate quantize demo clean
 
 TRAIN_OUT ?= out/train
 DEMO_CHECKPOINT := checkpoints/demo_small.pt
@@ -19,6 +19,14 @@ $(VENV)/.installed: requirements.txt
 
 test: setup
 	$(PY) -m pytest -q
+
+# A longer, randomised search for new failing inputs (the suite itself is derandomised, so a
+# green `make test` stays green): decoders under corrupted bytes, and the corrupted
+# recordings through `runtime run`. A failure prints the input that reproduces it.
+fuzz: setup
+	EVENTS_FUZZ_RANDOM=1 EVENTS_FUZZ_EXAMPLES=2000 $(PY) -m pytest -q tests/test_events_fuzz.py
+	EVENTS_FUZZ_RANDOM=1 EVENTS_FUZZ_EXAMPLES=300 $(PY) -m pytest -q tests/test_events_stream.py -k "property or random"
+	$(PY) -m pytest -q tests/test_runtime_errors.py
 
 # Speed targets, each printed as a ratio measured in the same run. The runtime and
 # host-latency parts need the demo bundle and `make data`.
