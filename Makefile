@@ -17,8 +17,9 @@ $(VENV)/.installed: requirements.txt
 	$(PY) -m pip install --quiet -r requirements.txt
 	touch $@
 
+# One worker per core, whole files per worker (module fixtures build once per file).
 test: setup
-	$(PY) -m pytest -q
+	$(PY) -m pytest -q -n auto --dist loadfile
 
 # A longer, randomised search for new failing inputs (the suite itself is derandomised, so a
 # green `make test` stays green): decoders under corrupted bytes, and the corrupted
