@@ -83,3 +83,19 @@ def test_a_step_that_fails_names_itself_and_shows_its_output(tmp_path):
     with pytest.raises(StepError, match=r"(?s)step .bad. failed with exit code 3.*boom"):
         run_step(Step("bad", [sys.executable, "-c", "import sys; print('boom'); sys.exit(3)"]), tmp_path,
                  echo=lambda *_: None)
+
+
+def test_the_variant_run_beside_fp32_is_the_npu_choice_else_the_cpu_choice_else_none():
+    from demo.__main__ import bench_rows, chosen_precision
+
+    variants = {"fp32": {"precision": "fp32"}, "int8_static": {"precision": "int8"}, "fp16": {"precision": "fp16"}}
+    assert chosen_precision({"variants": variants, "choice": {"cpu": "fp32", "npu": "int8_static"}}) == \
+        ("int8", "int8_static")
+    assert chosen_precision({"variants": variants, "choice": {"cpu": "fp16", "npu": None}}) == ("fp16", "fp16")
+    assert chosen_precision({"variants": {"fp32": {}}, "choice": {"cpu": "fp32"}}) == ("fp32", None)
+    mode = {"mpjpe_mm": 60.0, "top1": 0.8, "fps": 30.0}
+    bench = {"sequences": 8, "rates": {"60": {"variants": {v: {"full": mode, "keyframe": mode}
+                                                          for v in ("fp32", "int8_static")}}}}
+    rows = bench_rows(bench)
+    assert sum("| int8_static |" in r for r in rows) == 2 and sum("| fp32 |" in r for r in rows) == 2
+    assert "FP32 only" in bench_rows(None)[0]
