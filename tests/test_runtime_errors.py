@@ -137,3 +137,16 @@ def test_ctrl_c_stops_at_a_frame_flushes_and_prints_the_summary(tiny_bundle, tmp
     assert summary["ended_by"] == "interrupted"
     lines = _jsonl_lines(out)
     assert summary["frames"] == len(lines) and 3 <= len(lines) < 4 * 60
+
+
+def test_a_recording_of_another_sensor_size_is_refused_unless_asked(rec, tmp_path):
+    """The header states 192 x 128 while the bundle's rig is 96 x 64: refused naming both;
+    --rescale-events maps it onto the calibrated sensor, --resolution overrides the file."""
+    b, left, right = rec
+    ev = events.read_events(left)
+    big = events.EventArray.from_arrays(ev.t, ev.x * 2, ev.y * 2, ev.p, 192, 128)
+    events.write_events(tmp_path / "L.raw", big)
+    refused = _run("--bundle", b, "--left", tmp_path / "L.raw", "--right", right, "--quiet")
+    assert refused.returncode == 2 and "192x128" in refused.stderr and "calibration is 96x64" in refused.stderr
+    rescaled = _run("--bundle", b, "--left", tmp_path / "L.raw", "--right", right, "--quiet", "--rescale-events")
+    assert rescaled.returncode == 0 and json.loads(rescaled.stdout)["frames"] > 0
