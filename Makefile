@@ -17,9 +17,11 @@ $(VENV)/.installed: requirements.txt
 	$(PY) -m pip install --quiet -r requirements.txt
 	touch $@
 
-# One worker per core, whole files per worker (module fixtures build once per file).
+# One worker per core, whole files per worker (module fixtures build once per file), one
+# OpenMP thread per worker: two workers each spinning two torch threads on two cores wait
+# on each other.
 test: setup
-	$(PY) -m pytest -q -n auto --dist loadfile
+	OMP_NUM_THREADS=1 $(PY) -m pytest -q -n auto --dist loadfile
 
 # A longer, randomised search for new failing inputs (the suite itself is derandomised, so a
 # green `make test` stays green): decoders under corrupted bytes, and the corrupted
