@@ -22,6 +22,7 @@ import bundle as fmt
 from dataset import load_dataset, load_labels
 from hands import metrics as M
 from hands import stats
+
 from .config import load_config
 from .pipeline import REFINE, TIERS, TRACK, Pipeline
 from .runner import run_stream
@@ -129,7 +130,8 @@ def judge(full: dict, key: dict, rate_hz: float) -> dict:
     lost, gained = stats.flips(f["correct"], k["correct"])
     n = len(f["correct"])
     drop = 100.0 * (lost - gained) / max(n, 1)
-    p_worse = stats.mcnemar_worse_p(lost, gained)
+    p_worse = stats.mcnemar_exact(lost, gained)["p_worse"]
+    drop_upper = 100.0 * stats.paired_drop_bounds(lost, gained, n, ALPHA)[1]
     fps_ratio, mpjpe_ratio = key["fps"] / full["fps"], key["mpjpe_mm"] / full["mpjpe_mm"]
     fps_goal = FPS_GOALS.get(float(rate_hz))
     verdict = lambda ok: "PASS" if ok else "FAIL"  # noqa: E731
@@ -139,7 +141,7 @@ def judge(full: dict, key: dict, rate_hz: float) -> dict:
         "mpjpe_ratio": mpjpe_ratio, "mpjpe_ratio_interval": [lo, hi], "mpjpe_goal": MPJPE_RATIO_GOAL,
         "mpjpe": verdict(mpjpe_ratio <= MPJPE_RATIO_GOAL),
         "top1_drop_points": drop, "top1_lost": lost, "top1_gained": gained, "sequences": n,
-        "top1_p_worse": p_worse, "top1_goal_points": TOP1_DROP_GOAL_POINTS,
+        "top1_p_worse": p_worse, "top1_drop_upper_points": drop_upper, "top1_goal_points": TOP1_DROP_GOAL_POINTS,
         "top1": verdict(drop <= TOP1_DROP_GOAL_POINTS or p_worse >= ALPHA),
     }
 
@@ -214,7 +216,8 @@ def format_bench(report: dict) -> str:
             lines.append(f"{v} KEYFRAME / FULL: fps x{vr['fps_ratio']:.2f} ({fps_goal}); "
                          f"MPJPE x{vr['mpjpe_ratio']:.3f} [{lo:.3f}, {hi:.3f}] (goal <= {vr['mpjpe_goal']}: "
                          f"{vr['mpjpe']}); Top-1 {-vr['top1_drop_points']:+.1f} points, {vr['top1_lost']} lost / "
-                         f"{vr['top1_gained']} gained of {vr['sequences']}, McNemar p(worse) {vr['top1_p_worse']:.3f} "
+                         f"{vr['top1_gained']} gained of {vr['sequences']} (drop at most {vr['top1_drop_upper_points']:.1f} points, "
+                         f"{100 * (1 - ALPHA):.0f} %), McNemar p(worse) {vr['top1_p_worse']:.3f} "
                          f"(goal: within {vr['top1_goal_points']:g} point or not worse at p < {ALPHA}: {vr['top1']})")
         lines.append("REFINE per segment of ground-truth hand speed (keyframe mode; estimate = the runtime's "
                      "event-based speed, median):")

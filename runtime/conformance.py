@@ -23,18 +23,14 @@ from .util import atomic_write_text, pass_fail_summary
 
 
 @dataclass(frozen=True)
-class ConformanceRow:
-    graph: str
-    output: str
-    samples: int
-    max_abs: float
-    tolerance: float  # at the element nearest its tolerance
-    variant: str = fmt.FP32
-    ratio: float = 0.0  # worst |error| / tolerance
+class ConformanceRow(fmt.Agreement):
+    """One graph output of one variant over its samples (Agreement's worst error, tolerance
+    and ratio)."""
 
-    @property
-    def passed(self) -> bool:
-        return bool(self.ratio <= 1.0)
+    graph: str = ""
+    output: str = ""
+    samples: int = 0
+    variant: str = fmt.FP32
 
 
 def check_graph(root: Path, name: str, spec: dict, entry: dict, threads: int = 1,
@@ -64,7 +60,7 @@ def check_graph(root: Path, name: str, spec: dict, entry: dict, threads: int = 1
     for k, n in enumerate(out_names):
         tol = vectors[f"tol.{n}"] if f"tol.{n}" in vectors else float(vec["tolerances"][n])
         a = fmt.agreement(np.stack([g[k] for g in got]), vectors[f"out.{n}"], tol)
-        rows.append(ConformanceRow(label, n, len(feeds), a.max_abs, a.tolerance, variant, a.ratio))
+        rows.append(ConformanceRow(a.max_abs, a.tolerance, a.ratio, label, n, len(feeds), variant))
     return rows
 
 

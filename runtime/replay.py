@@ -28,25 +28,18 @@ OUTPUTS = ("keypoints_2d", "confidence", "joints_3d_init", "joints_3d", "keypoin
 
 
 @dataclass(frozen=True)
-class ReplayRow:
-    """max_abs: the worst |runtime - expected|; tolerance: the tolerance of the element
-    closest to failing; ratio: max over elements of |err| / tolerance (pass: <= 1)."""
+class ReplayRow(fmt.Agreement):
+    """One recorded output over all frames: the worst |runtime - expected|, the tolerance of
+    the element closest to failing, their ratio (pass: <= 1)."""
 
-    output: str
-    frames: int
-    max_abs: float
-    tolerance: float
-    ratio: float
-
-    @property
-    def passed(self) -> bool:
-        return bool(self.ratio <= 1.0)
+    output: str = ""
+    frames: int = 0
 
 
 def compare_output(name: str, got: np.ndarray, expected: np.ndarray, tolerance) -> ReplayRow:
     """got, expected (F, ...) in the output's unit; tolerance a scalar or an array of their shape."""
     a = fmt.agreement(got, expected, tolerance)
-    return ReplayRow(name, len(got), a.max_abs, a.tolerance, a.ratio)
+    return ReplayRow(a.max_abs, a.tolerance, a.ratio, name, len(got))
 
 
 def replay_recording(bundle_dir: str | Path, threads: int = 1, variant: str = fmt.FP32,

@@ -7,12 +7,9 @@ from hands import stats
 from runtime.bench import format_bench, judge, run_bench
 
 
-def test_binomial_tail_and_mcnemar_by_hand():
-    assert stats.binomial_half_tail(0, 5) == 1.0 and stats.binomial_half_tail(6, 5) == 0.0
-    assert stats.binomial_half_tail(3, 4) == pytest.approx(5 / 16)  # C(4,3) + C(4,4) over 16
-    assert stats.mcnemar_worse_p(0, 0) == 1.0
-    assert stats.mcnemar_worse_p(5, 0) == pytest.approx(1 / 32)
+def test_flips_by_hand():
     assert stats.flips([True, True, False, False], [True, False, True, False]) == (1, 1)
+    assert stats.mcnemar_exact(5, 0)["p_worse"] == pytest.approx(1 / 32)
 
 
 def test_bootstrap_ratio_bounds_contain_the_ratio_and_shrink_with_data():
@@ -41,6 +38,7 @@ def test_judge_counts_flips_and_gives_verdicts():
     assert worse["fps"] == "FAIL" and worse["mpjpe"] == "FAIL"
     assert worse["top1_lost"] == 8 and worse["top1_drop_points"] == pytest.approx(16.0)
     assert worse["top1"] == "FAIL" and worse["top1_p_worse"] == pytest.approx(1 / 256)
+    assert worse["top1_drop_upper_points"] > worse["top1_drop_points"]
     # one flip of 50 is 2 points but no evidence of harm: not significantly worse
     one = judge(full, _mode(100.0, [600.0] * 50, [False] + [True] * 39 + [False] * 10), 30)
     assert one["top1_drop_points"] == pytest.approx(2.0) and one["top1"] == "PASS"
