@@ -2,8 +2,17 @@
 
 numpy, onnx, onnxruntime, events, hands and calibration only: never torch.
 """
-from .core import GRAPHS, PRECISIONS, RECIPES, Gate, Options, format_table, quantize_bundle, task_metrics
+from .core import (
+           GRAPHS,
+           PRECISIONS,
+           RECIPES,
+           Options,
+           format_table,
+           quantize_bundle,
+           task_metrics,
+)
 from .errors import CalibrationDataError, GateError, QuantizeError
+from .gate import Gate
 
 __all__ = ["GRAPHS", "PRECISIONS", "RECIPES", "CalibrationDataError", "Gate", "GateError", "Options",
            "QuantizeError", "format_table", "quantize_bundle", "task_metrics"]

@@ -82,6 +82,7 @@ def test_manifest_records_variants_gate_kept_float_and_latency(quantized):
     out, manifest = quantized
     q = manifest["quantization"]
     assert q["gate"]["sequences"] == 2 and q["gate"]["of_sequences"] == 6 and q["calibration"]["sequences"] == 2
+    assert q["gate"]["looks"] == [2, 4, 6] and q["gate"]["confidence"] == 0.95 and len(q["gate"]["sequence_names"]) == 2
     assert q["calibration"]["samples"]["backbone"] > 0
     fp32_p50 = q["fp32"]["latency_ms"]["frame"]["p50"]
     for name in ("int8_static", "int8_dynamic"):
@@ -96,7 +97,15 @@ def test_manifest_records_variants_gate_kept_float_and_latency(quantized):
         assert all(g["sha256"] == manifest["files"][g["file"]] for g in v["graphs"].values())
         for key in ("mpjpe_mm", "pa_mpjpe_mm", "top1", "mpjpe_increase_mm", "top1_drop_points"):
             assert np.isfinite(v["gate"][key]), key
-        assert v["gate"]["passed"] and v["gate"]["sequences"] == 2
+        g = v["gate"]
+        assert g["passed"] and g["verdict"] == "PASS" and g["sequences"] == 2 and g["look"] == 1
+        assert g["looks"] == [2, 4, 6] and g["alpha"] == pytest.approx(0.05 / 3, abs=1e-6)
+        for metric in ("mpjpe", "pa_mpjpe"):
+            m = g["metrics"][metric]
+            assert m["lower"] <= m["increase_mm"] <= m["upper"] <= m["allowance"], m
+        t = g["metrics"]["top1"]
+        assert {"lost", "gained", "p_two_sided", "p_worse", "lower", "upper"} <= set(t) and t["verdict"] == "PASS"
+        assert g["fp32"]["mpjpe_mm"] == pytest.approx(q["fp32"]["gate"]["mpjpe_mm"])
         for part in ("backbone", "refiner", "classifier", "frame"):
             lat = v["latency_ms"][part]
             assert 0 < lat["p50"] <= lat["p90"] <= lat["p99"] and lat["runs"] >= 50
@@ -105,29 +114,78 @@ def test_manifest_records_variants_gate_kept_float_and_latency(quantized):
             assert manifest["choice"]["cpu"] != name
     assert manifest["choice"]["cpu"] in manifest["variants"]
     # Every graph of int8_static is static INT8 and it passed: the NPU runs it.
-    assert manifest["choice"]["npu"] == "int8_static" and "static INT8" in manifest["choice_reasons"]["npu"]
+    assert manifest["choice"]["npu"] == "int8_static" and "static integer QDQ" in manifest["choice_reasons"]["npu"]
     on_disk = json.loads((out / "manifest.json").read_text())
     assert on_disk["variants"].keys() == manifest["variants"].keys()
 
 
 def test_impossible_gate_fails_with_figures(tiny_bundle, tiny_dataset, tmp_path):
+    """An allowance below zero: even FP32 itself (cost exactly 0) fails it, so the repair
+    gates each graph alone, tries a layer, keeps graphs FP32 and ends with no variant."""
     b = tmp_path / "b"
     shutil.copytree(tiny_bundle[0], b)
-    cli = subprocess.run([sys.executable, "-m", "quantize", str(b), "--precision", "int8", "--data", str(tiny_dataset),
+    cli = subprocess.run([sys.executable, "-m", "quantize", str(b), "--precision", "static", "--data", str(tiny_dataset),
                           "--calibration-sequences", "1", "--gate-sequences", "1", "--max-mpjpe-increase-mm", "-1",
-                          "--max-float-layers", "1", "--no-progress"], capture_output=True, text=True)
+                          "--max-top1-drop", "100", "--max-float-layers", "1", "--quantize-ops", "conv",
+                          "--no-progress"],
+                         capture_output=True, text=True)
     assert cli.returncode == 1, cli.stderr[-2000:]
-    assert "gate failed" in cli.stderr and "int8_static: MPJPE" in cli.stderr and "int8_dynamic: MPJPE" in cli.stderr
+    assert "gate not passed" in cli.stderr and "int8_static: FAIL" in cli.stderr
+    # a static INT8 graph gets 16-bit activations before any layer goes to float
+    assert "every activation to 16 bits (W8A16) before any layer goes to float" in cli.stdout
     # the diagnosis gated each graph alone, tried a layer, then fell back to FP32 graphs
     assert "backbone alone" in cli.stderr and "graphs kept FP32: backbone" in cli.stderr
-    assert "below one sequence's worth (100.00 points)" in cli.stderr  # 1 gate sequence: Top-1 is 0 or 100 %
+    assert "lower bound" in cli.stderr and "allowance -1.00" in cli.stderr
     manifest = json.loads((b / "manifest.json").read_text())
-    assert set(manifest["quantization"]["rejected"]) == {"int8_static", "int8_dynamic"}
+    assert set(manifest["quantization"]["rejected"]) == {"int8_static"}
     rej = manifest["quantization"]["rejected"]["int8_static"]
     assert set(rej["attribution"]) == {"backbone", "refiner", "classifier"}
-    assert rej["gate"]["note"].startswith("every graph had to stay FP32")
+    assert all(a["verdict"] == "FAIL" and "lower bound" in a["reason"] for a in rej["attribution"].values())
+    assert rej["gate"]["note"].startswith("every graph had to stay FP32") and rej["files"].startswith("not written")
     assert set(manifest["variants"]) == {"fp32"} and not (b / "int8_static").exists()
     assert manifest["choice"]["npu"] is None
+
+
+def test_unattainable_top1_allowance_is_said_and_not_repaired(tmp_path):
+    """76 held-out sequences cannot show a 1-point Top-1 drop: nothing is mended (no layer can
+    help), and the failure message says how many sequences it would take."""
+    from quantize.core import _gate_and_fix, _gate_message
+
+    w2 = np.eye(4, dtype=np.float32)
+    fp32 = {g: _chain(tmp_path / f"{g}.onnx", w2) for g in ("backbone", "refiner", "classifier")}
+    builder = _FakeBuilder({**fp32, "refiner": _chain(tmp_path / "rq.onnx", w2 + 0.5)}, fp32)
+    evaluator = _FakeEvaluator(fp32, Gate(1.0, 1.0))
+    evaluator.N, evaluator.top1_attainable = 76, lambda: False
+    evaluator.fp32 = evaluator._figures(0.0)
+    logs = []
+    result, blamed, attribution = _gate_and_fix(builder, evaluator, {}, 4, logs.append)
+    assert result["verdict"] == "FAIL" and (blamed, attribution, builder.extra["refiner"]) == ([], {}, [])
+    assert any("no layer can make the Top-1 allowance attainable" in line for line in logs)
+    msg = _gate_message({"int8_static": {"gate": result, "blamed": [], "builder": builder, "attribution": {}}},
+                        Gate(1.0, 1.0), {"mpjpe_mm": 10.0, "top1": 0.5, "sequences": 76}, 76, 1)
+    assert "cannot be shown on 76 held-out sequences" in msg and ">= 368 held-out sequences" in msg
+    assert "upper bound is still 4.74 points" in msg and "int8_static: FAIL" in msg
+
+
+def test_inconclusive_without_harm_is_not_mended(tmp_path):
+    """Top-1 inconclusive with its mean drop inside the allowance (the flips of a fragile
+    classifier), MPJPE within its allowance: not mended, more sequences would decide."""
+    from quantize.core import _gate_and_fix
+
+    w2 = np.eye(4, dtype=np.float32)
+    fp32 = {g: _chain(tmp_path / f"{g}.onnx", w2) for g in ("backbone", "refiner", "classifier")}
+    builder = _FakeBuilder({**fp32, "backbone": _chain(tmp_path / "bq.onnx", w2 * 1.001)}, fp32)
+    evaluator = _FakeEvaluator(fp32, Gate(1.0, 5.0))
+    evaluator.N = 76
+    evaluator.fp32 = evaluator._figures(0.0)
+    flipped = evaluator._figures
+    evaluator._figures = lambda err: {**flipped(err), "correct": np.arange(76) % 2 == (np.arange(76) % 19 == 0)}
+    logs = []
+    result, blamed, attribution = _gate_and_fix(builder, evaluator, {}, 4, logs.append)
+    t = result["metrics"]["top1"]
+    assert result["verdict"] == "INCONCLUSIVE" and t["lost"] == t["gained"] == 2 and t["upper"] > 5.0
+    assert (blamed, attribution, builder.fp32_graphs) == ([], {}, {})
+    assert any("more held-out sequences would decide" in line for line in logs)
 
 
 def test_calibration_with_no_samples_fails_clearly(tiny_bundle, tiny_dataset, tmp_path):
@@ -175,7 +233,8 @@ def test_quantize_and_runtime_never_import_torch():
 def test_fp16_refiner_stays_finite_and_close(tiny_bundle, tiny_dataset, tmp_path):
     """The FP16 refiner (kept-float mm arithmetic, no float16 round trips inside it) gives
     finite poses within a few mm of FP32 on recorded inputs."""
-    from bundle import Engine, make_session as session, open_bundle, run_full
+    from bundle import Engine, open_bundle, run_full
+    from bundle import make_session as session
     from dataset import load_dataset
     from quantize import variants as V
     from quantize.pipeline import load_recording
@@ -247,29 +306,42 @@ class _FakeBuilder:
     def build(self, g):  # returning a layer to float: here the only bad layer is repaired
         pass
 
+    def widen(self, g):  # no 16-bit activations to give
+        return False
+
     def keep_fp32(self, g, reason):
         self.fp32_graphs[g] = reason
         self.paths[g] = self.fp32_paths[g]
 
 
 class _FakeEvaluator:
-    """MPJPE grows with the output error of each graph's file on a fixed input (no dataset needed)."""
+    """400 sequences whose MPJPE grows, on every sequence alike, with the output error of
+    each graph's file on a fixed input (no dataset needed); Top-1 never flips, so with 400
+    sequences the 1-point Top-1 allowance can pass."""
 
-    def __init__(self, fp32_paths):
+    N = 400
+
+    def __init__(self, fp32_paths, gate):
         import onnxruntime as ort
-        self.ort, self.fp32_paths = ort, fp32_paths
-        self.fp32_metrics = self._metrics(fp32_paths)
+        self.ort, self.fp32_paths, self.gate = ort, fp32_paths, gate
+        self.fp32 = self._figures(0.0)
 
     def _out(self, path):
         return self.ort.InferenceSession(str(path), providers=["CPUExecutionProvider"]).run(
             None, {"x": np.ones((1, 4), np.float32)})[0]
 
-    def _metrics(self, paths):
-        err = sum(float(np.abs(self._out(paths[g]) - self._out(self.fp32_paths[g])).sum()) for g in paths)
-        return {"mpjpe_mm": 10.0 + err, "pa_mpjpe_mm": 5.0 + err, "top1": 0.5, "sequences": 100, "frames": 100}
+    def _figures(self, err):
+        n, base = self.N, 10.0 + np.arange(self.N) % 5
+        return {"mpjpe_sum": (base + err) * 10, "mpjpe_count": np.full(n, 10), "pa_sum": (base / 2 + err) * 10,
+                "pa_count": np.full(n, 10), "correct": np.arange(n) % 2 == 0, "frames": np.full(n, 30)}
 
-    def metrics(self, paths):
-        return self._metrics({**self.fp32_paths, **paths})
+    def top1_attainable(self):
+        return True
+
+    def check(self, paths):
+        paths = {**self.fp32_paths, **paths}
+        err = sum(float(np.abs(self._out(paths[g]) - self._out(self.fp32_paths[g])).sum()) for g in paths)
+        return self.gate.check(self.fp32, self._figures(err))
 
 
 def test_attribution_blames_only_the_graph_that_breaks_the_gate(tmp_path):
@@ -283,40 +355,15 @@ def test_attribution_blames_only_the_graph_that_breaks_the_gate(tmp_path):
     builder = _FakeBuilder(quant, fp32)
     feeds = {g: [{"x": np.ones((1, 4), np.float32)}] for g in fp32}
     logs = []
-    result, blamed, attribution = _gate_and_fix(builder, Gate(1.0, 1.0), _FakeEvaluator(fp32), feeds, 1, logs.append)
+    result, blamed, attribution = _gate_and_fix(builder, _FakeEvaluator(fp32, Gate(1.0, 1.0)), feeds, 1, logs.append)
     assert attribution["backbone"]["passed"] and attribution["classifier"]["passed"]
     assert not attribution["refiner"]["passed"] and attribution["refiner"]["mpjpe_increase_mm"] > 1.0
+    assert attribution["refiner"]["verdict"] == "FAIL" and attribution["refiner"]["mpjpe_increase_bounds_mm"][0] > 1.0
     # the layer search looked only inside the refiner, then kept it FP32 (its fake rebuild repairs nothing)
     assert builder.extra == {"backbone": [], "refiner": ["mm2"], "classifier": []}
-    assert list(builder.fp32_graphs) == ["refiner"] and "alone fails the gate" in builder.fp32_graphs["refiner"]
+    assert list(builder.fp32_graphs) == ["refiner"] and "alone does not pass the gate (FAIL: MPJPE increase lower bound" in builder.fp32_graphs["refiner"]
     assert result["passed"] and blamed == []  # the mixed variant: backbone and classifier INT8, refiner FP32
     assert any("refiner stays FP32" in line for line in logs)
-
-
-def test_gate_message_says_when_the_allowed_drop_is_below_one_sequence():
-    from quantize.core import _gate_message
-
-    fp32 = {"mpjpe_mm": 10.0, "top1": 0.5, "sequences": 16}
-
-    class B:
-        fp32_graphs = {}
-
-    gate = {"mpjpe_mm": 10.0, "mpjpe_increase_mm": 0.0, "pa_mpjpe_mm": 5.0, "pa_mpjpe_increase_mm": 0.0,
-            "top1": 0.4375, "top1_drop_points": 6.25}
-    msg = _gate_message({"v": {"gate": gate, "blamed": [], "builder": B(), "attribution": {}}}, Gate(), fp32)
-    assert "below one sequence's worth (6.25 points)" in msg and "--gate-sequences >= 100" in msg
-    msg = _gate_message({"v": {"gate": gate, "blamed": [], "builder": B(), "attribution": {}}}, Gate(),
-                        {**fp32, "sequences": 100})
-    assert "below one sequence" not in msg
-
-
-def test_gate_allows_exactly_the_configured_drop():
-    """One sequence of 100 changing is a 1-point drop and passes the default gate; two do not."""
-    fp32 = {"mpjpe_mm": 80.0, "pa_mpjpe_mm": 30.0, "top1": 0.40}
-    assert Gate().check(fp32, {**fp32, "top1": 0.39, "mpjpe_mm": 81.0})["passed"]
-    assert not Gate().check(fp32, {**fp32, "top1": 0.38})["passed"]
-    assert not Gate().check(fp32, {**fp32, "mpjpe_mm": 81.01})["passed"]
-    assert not Gate().check(fp32, {**fp32, "mpjpe_mm": float("inf")})["passed"]
 
 
 def test_attribution_mends_graphs_that_only_fail_together(tmp_path):
@@ -331,7 +378,56 @@ def test_attribution_mends_graphs_that_only_fail_together(tmp_path):
              "classifier": _chain(tmp_path / "cq.onnx", w2)}
     builder = _FakeBuilder(quant, fp32)
     feeds = {g: [{"x": np.ones((1, 4), np.float32)}] for g in fp32}
-    result, _, attribution = _gate_and_fix(builder, Gate(1.0, 1.0), _FakeEvaluator(fp32), feeds, 1, lambda *_: None)
+    result, _, attribution = _gate_and_fix(builder, _FakeEvaluator(fp32, Gate(1.0, 1.0)), feeds, 1, lambda *_: None)
     assert all(r["passed"] for r in attribution.values())
     assert len(builder.fp32_graphs) == 1 and set(builder.fp32_graphs) <= {"backbone", "refiner"}
     assert result["passed"] and 0.5 < result["mpjpe_increase_mm"] < 0.7
+
+
+@pytest.fixture(scope="module")
+def tiny_evaluator(tiny_bundle, tiny_dataset):
+    """The real evaluator on the tiny bundle's 6 held-out sequences, first look 2 (looks 2, 4, 6);
+    Top-1 may drop 60 points (6 sequences with no flip bound the drop at 55 points)."""
+    from bundle import open_bundle
+    from dataset import load_dataset
+    from quantize.core import Evaluator, gate_order
+    from quantize.pipeline import load_recording
+
+    fp32 = open_bundle(tiny_bundle[0])
+    ds = load_dataset(tiny_dataset)
+    names = gate_order(ds.names("heter", "test"))
+    return Evaluator(fp32, names, lambda n: load_recording(ds, n, fp32.preprocessing), 2, Gate(1.0, 60.0))
+
+
+def test_gate_fails_a_graph_with_a_corrupted_weight_by_the_bound_that_failed(tiny_bundle, tiny_evaluator, tmp_path):
+    """The refiner's output-head bias set to 10 along depth (each of its steps moves every
+    joint ~0.5 m back): the first look (2 sequences) already fails, on MPJPE's lower bound."""
+    model = onnx.load(str(tiny_bundle[0] / "refiner.onnx"))
+    init = next(i for i in model.graph.initializer if i.name == "refiner.head.1.bias")
+    init.CopyFrom(numpy_helper.from_array(np.array([0.0, 0.0, 10.0], np.float32), init.name))
+    onnx.save(model, str(tmp_path / "refiner.onnx"))
+    r = tiny_evaluator.check({"refiner": tmp_path / "refiner.onnx"})
+    m = r["metrics"]["mpjpe"]
+    assert r["verdict"] == "FAIL" and not r["passed"] and r["look"] == 1 and r["sequences"] == 2
+    assert m["verdict"] == "FAIL" and m["lower"] > 1.0 and r["reason"].startswith("MPJPE increase lower bound +")
+    assert r["fp32"]["mpjpe_mm"] + m["increase_mm"] == pytest.approx(r["mpjpe_mm"], rel=1e-9)
+
+
+def test_gate_passes_the_fp32_graphs_copied_as_a_variant(tiny_bundle, tiny_evaluator, tmp_path):
+    paths = {}
+    for g in ("backbone", "refiner", "classifier"):
+        model = onnx.load(str(tiny_bundle[0] / f"{g}.onnx"))
+        model.producer_name += " (copy)"  # other bytes, the same graph: the evaluator runs it
+        onnx.save(model, str(tmp_path / f"{g}.onnx"))
+        paths[g] = tmp_path / f"{g}.onnx"
+    before = tiny_evaluator.runs_made
+    r = tiny_evaluator.check(paths)
+    assert tiny_evaluator.runs_made - before == 6  # the variant really ran, on every look's new sequences
+    assert r["verdict"] == "PASS" and r["passed"]
+    # looks 2 and 4 cannot bound the Top-1 drop inside 60 points (91 and 70 with no flip): the third decides
+    assert (r["look"], r["sequences"], r["looks"]) == (3, 6, [2, 4, 6])
+    for metric in ("mpjpe", "pa_mpjpe"):
+        assert r["metrics"][metric]["lower"] == r["metrics"][metric]["upper"] == 0.0
+    t = r["metrics"]["top1"]
+    assert (t["lost"], t["gained"], t["p_two_sided"]) == (0, 0, 1.0)
+    assert t["upper"] == pytest.approx(100 * (1 - (0.05 / 3 / 2) ** (1 / 6)))
