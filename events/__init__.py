@@ -1,5 +1,5 @@
 """Event-camera data: event arrays, time slicing, LNES and event files
-(numpy only, never torch)."""
+(NumPy, with numba-compiled loops where they pay, :mod:`events.jit`; never torch)."""
 
 from .array import EventArray, EventStats, concatenate
 from .formats import FORMATS

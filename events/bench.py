@@ -5,21 +5,23 @@ most events come from a hand-sized Gaussian blob drifting across the image,
 the rest are uniform background noise, timestamps uniform over the window.
 The figure of merit is million events per second turned into LNES, measured
 on the events of one window (``events_in_window``) after warm-up, p50 of the
-repeats. NumPy runs these operations single-threaded; the process is also
-pinned to one core where the OS allows, so the figure is per core.
+repeats, for the compiled loops and, in the same run, for their NumPy twins
+(:mod:`events.jit`). Both are single-threaded; the process is also pinned to
+one core where the OS allows, so the figure is per core.
 
 Decode (:func:`run_decode`): an EVT 3.0 stream shaped like sensor output
 (:func:`sensor_stream`: rows read out in order within each microsecond, runs
 of neighbouring pixels along a moving contour plus isolated noise, about
 2.8 bytes per event as real EVK4 recordings average) is encoded in memory,
 then decoded by this package (bytes -> one EventArray, the whole
-:func:`events.read_recording` path) and by the ``evt3`` package (Rust) in the
-same run, on the same core, p50 of the repeats each. Both outputs are
-checked against the source events.
+:func:`events.read_recording` path; compiled, and NumPy alone) and by the
+``evt3`` package (Rust) in the same run, on the same core, p50 of the
+repeats each. Every output is checked against the source events.
 """
 
 from __future__ import annotations
 
+import contextlib
 import os
 import platform
 import statistics
@@ -27,11 +29,12 @@ import time
 
 import numpy as np
 
+from . import jit
 from .array import EventArray
 from .lnes import DEFAULT_DT_US, LNES_MODES, lnes
 
-TARGET_MEV_S = 50.0
-DECODE_TARGET_MEV_S = 30.0
+TARGET_MEV_S = 100.0       # LNES, per core, 1280 x 720
+DECODE_TARGET_RATIO = 1.0  # EVT 3.0 decode against the evt3 package, same run
 
 
 def cpu_model() -> str:
@@ -88,37 +91,38 @@ def run(n_events: int = 1_500_000, repeat: int = 20, warmup: int = 3,
     try:
         modes = {}
         for mode in LNES_MODES:
-            for _ in range(warmup):
-                lnes(ev, t_now, dt_us, mode, out=out)
-            times = []
-            for _ in range(max(1, repeat)):
-                start = time.perf_counter()
-                lnes(ev, t_now, dt_us, mode, out=out)
-                times.append(time.perf_counter() - start)
-            p50 = statistics.median(times)
-            modes[mode] = {"p50_ms": p50 * 1e3, "p90_ms": float(np.percentile(times, 90)) * 1e3,
+            modes[mode] = m = {}
+            for path, context in (("compiled", contextlib.nullcontext), ("numpy", jit.disabled)):
+                with context():
+                    p50, p90 = _timed_p50_p90(lambda: lnes(ev, t_now, dt_us, mode, out=out),
+                                              repeat, warmup)
+                m[path] = {"p50_ms": p50 * 1e3, "p90_ms": p90 * 1e3,
                            "mev_s": in_window / p50 / 1e6}
+            m["ratio_compiled_to_numpy"] = m["compiled"]["mev_s"] / m["numpy"]["mev_s"]
     finally:
         if before is not None:
             os.sched_setaffinity(0, before)
-    return {"cpu": cpu_model(), "numpy": np.__version__, "cores_used": 1,
+    return {"cpu": cpu_model(), "numpy": np.__version__, "compiled": jit.enabled(), "cores_used": 1,
             "resolution": [width, height], "dt_us": dt_us, "events": n_events,
             "events_in_window": in_window, "repeat": repeat, "warmup": warmup,
             "target_mev_s": TARGET_MEV_S, "modes": modes}
 
 
 def format_report(r: dict) -> str:
+    compiled = "compiled loops" if r["compiled"] else "numba missing: NumPy paths only"
     lines = [
-        f"CPU: {r['cpu']} (1 core, numpy {r['numpy']})",
+        f"CPU: {r['cpu']} (1 core, numpy {r['numpy']}, {compiled})",
         f"stream: {r['events']} events, {r['resolution'][0]}x{r['resolution'][1]}, "
         f"window {r['dt_us']} us holds {r['events_in_window']} events "
         f"({r['events_in_window'] / r['dt_us']:.1f} Mev/s stream rate)",
-        f"p50 of {r['repeat']} runs after {r['warmup']} warm-up, target {r['target_mev_s']:.0f} Mev/s:",
+        f"LNES, p50 of {r['repeat']} runs after {r['warmup']} warm-up, target {r['target_mev_s']:.0f} Mev/s:",
     ]
     for mode, m in r["modes"].items():
-        verdict = "PASS" if m["mev_s"] >= r["target_mev_s"] else "FAIL"
-        lines.append(f"  {mode:<11} {m['p50_ms']:7.2f} ms p50 ({m['p90_ms']:.2f} ms p90)"
-                     f"  {m['mev_s']:7.1f} Mev/s  {verdict}")
+        c, n = m["compiled"], m["numpy"]
+        verdict = "PASS" if c["mev_s"] >= r["target_mev_s"] else "FAIL"
+        lines.append(f"  {mode:<11} {c['p50_ms']:7.2f} ms p50 ({c['p90_ms']:.2f} ms p90) "
+                     f"{c['mev_s']:7.1f} Mev/s  {verdict}   (NumPy {n['mev_s']:.1f} Mev/s, "
+                     f"x{m['ratio_compiled_to_numpy']:.2f})")
     return "\n".join(lines)
 
 
@@ -162,8 +166,8 @@ def sensor_stream(n_events: int, rate_mev_s: float = 10.0, width: int = 1280, he
     return EventArray.from_arrays(t[group], x, y0[group], p[group], width, height)
 
 
-def _timed(f, repeat: int, warmup: int) -> tuple[float, float]:
-    """(p50, best) seconds of ``repeat`` calls after ``warmup`` untimed ones."""
+def _times(f, repeat: int, warmup: int) -> list[float]:
+    """Seconds of ``repeat`` calls of ``f`` after ``warmup`` untimed ones."""
     for _ in range(warmup):
         f()
     times = []
@@ -171,7 +175,18 @@ def _timed(f, repeat: int, warmup: int) -> tuple[float, float]:
         start = time.perf_counter()
         f()
         times.append(time.perf_counter() - start)
+    return times
+
+
+def _timed(f, repeat: int, warmup: int) -> tuple[float, float]:
+    """(p50, best) seconds of ``repeat`` calls after ``warmup`` untimed ones."""
+    times = _times(f, repeat, warmup)
     return statistics.median(times), min(times)
+
+
+def _timed_p50_p90(f, repeat: int, warmup: int) -> tuple[float, float]:
+    times = _times(f, repeat, warmup)
+    return statistics.median(times), float(np.percentile(times, 90))
 
 
 def run_decode(n_events: int = 2_000_000, repeat: int = 5, warmup: int = 1,
@@ -208,10 +223,15 @@ def run_decode(n_events: int = 2_000_000, repeat: int = 5, warmup: int = 1,
         result = {"events": len(ev), "bytes": len(payload),
                   "bytes_per_event": len(payload) / max(1, len(ev)),
                   "duration_s": ev.duration_us * 1e-6, "repeat": repeat, "warmup": warmup,
-                  "target_mev_s": DECODE_TARGET_MEV_S,
+                  "compiled": jit.enabled(), "target_ratio": DECODE_TARGET_RATIO,
                   "ours_identical": bool(same(got.t, got.x, got.y, got.p))}
         p50, best = _timed(ours, repeat, warmup)
         result["ours_mev_s"], result["ours_best_mev_s"] = len(ev) / p50 / 1e6, len(ev) / best / 1e6
+        with jit.disabled():
+            got = ours()
+            result["numpy_identical"] = bool(same(got.t, got.x, got.y, got.p))
+            p50, _ = _timed(ours, repeat, warmup)
+        result["numpy_mev_s"] = len(ev) / p50 / 1e6
         if evt3_pkg is not None:
             e = theirs()
             result["evt3_version"] = getattr(evt3_pkg, "__version__", "?")
@@ -229,16 +249,18 @@ def run_decode(n_events: int = 2_000_000, repeat: int = 5, warmup: int = 1,
 
 
 def format_decode_report(d: dict) -> str:
-    verdict = "PASS" if d["ours_mev_s"] >= d["target_mev_s"] else "FAIL"
+    differs = lambda ok: "" if ok else "  OUTPUT DIFFERS"  # noqa: E731
     lines = [f"EVT 3.0 decode: {d['events']} events, {d['bytes_per_event']:.2f} bytes/event, "
-             f"p50 of {d['repeat']} runs, target {d['target_mev_s']:.0f} Mev/s:",
-             f"  events (numpy)  {d['ours_mev_s']:7.1f} Mev/s (best {d['ours_best_mev_s']:.1f})"
-             f"  {verdict}" + ("" if d["ours_identical"] else "  OUTPUT DIFFERS")]
+             f"p50 of {d['repeat']} runs, target x{d['target_ratio']:.1f} the evt3 package:",
+             f"  events ({'compiled' if d['compiled'] else 'NumPy'})"
+             f"  {d['ours_mev_s']:7.1f} Mev/s (best {d['ours_best_mev_s']:.1f})"
+             + differs(d["ours_identical"]),
+             f"  events (NumPy)     {d['numpy_mev_s']:7.1f} Mev/s" + differs(d["numpy_identical"])]
     if d.get("evt3_version"):
-        lines.append(f"  evt3 {d['evt3_version']:<10} {d['evt3_mev_s']:7.1f} Mev/s "
-                     f"(best {d['evt3_best_mev_s']:.1f})"
-                     + ("" if d["evt3_identical"] else "  OUTPUT DIFFERS"))
-        lines.append(f"  ratio ours / evt3: {d['ratio_ours_to_evt3']:.2f}")
+        verdict = "PASS" if d["ratio_ours_to_evt3"] >= d["target_ratio"] else "FAIL"
+        lines.append(f"  evt3 {d['evt3_version']:<10}    {d['evt3_mev_s']:7.1f} Mev/s "
+                     f"(best {d['evt3_best_mev_s']:.1f})" + differs(d["evt3_identical"]))
+        lines.append(f"  ratio ours / evt3: x{d['ratio_ours_to_evt3']:.2f}  {verdict}")
     else:
-        lines.append("  evt3 package not installed: no reference figure")
+        lines.append("  evt3 package not installed: no reference figure, no verdict")
     return "\n".join(lines)

@@ -230,7 +230,10 @@ class EventReader:
         self._triggers: list[np.ndarray] = []
         self._table = None
         self._h5 = None
-        self._alloc = None  # where decoded chunks go (read_recording: one growing buffer)
+        # Where decoded chunks go: read_recording's one growing buffer, else None (each
+        # chunk gets its own arrays).
+        self._columns: _Columns | None = None
+        self._scratch: _Columns | None = None
         self._consumed = False
         try:
             self._open(format, _check_resolution(resolution), columns)
@@ -418,12 +421,28 @@ class EventReader:
             self._check_strict()
 
     def _decode(self, data, offset: int) -> EventArray:
-        dec = self._decoder
-        rows, trig = dec.decode(data, offset, self.stats)
-        t, y, x, p, mask = self._filter.apply(offset, dec.word_bytes, *rows,
-                                              mask_bits=dec.mask_bits,
-                                              t_sorted=getattr(dec, "t_sorted", False))
-        t, x, y, p = expand_rows(t, y, x, p, mask, dec.mask_bits, self._alloc)
+        dec, cols = self._decoder, self._columns
+        clean = None
+        if hasattr(dec, "decode_clean"):
+            if cols is None:  # the reader's scratch buffer, copied out below
+                if self._scratch is None or len(self._scratch.cols[0]) < 6 * len(data):
+                    self._scratch = _Columns(6 * len(data))  # up to 12 events per word
+                cols = self._scratch
+                cols.n = 0
+            start = cols.n
+            clean = dec.decode_clean(data, self._filter, self.stats, cols)
+        if clean is not None:
+            trig = clean if len(clean[0]) else None
+            t, x, y, p = (a[start:cols.n] for a in cols.cols)
+            if cols is not self._columns:
+                t, x, y, p = (a.copy() for a in (t, x, y, p))
+        else:
+            rows, trig = dec.decode(data, offset, self.stats)
+            t, y, x, p, mask = self._filter.apply(offset, dec.word_bytes, *rows,
+                                                  mask_bits=dec.mask_bits,
+                                                  t_sorted=getattr(dec, "t_sorted", False))
+            alloc = self._columns.alloc if self._columns is not None else None
+            t, x, y, p = expand_rows(t, y, x, p, mask, dec.mask_bits, alloc)
         if self._base:
             t += self._base
         self.stats.events += len(t)
@@ -505,15 +524,27 @@ class _Columns:
                      for d in (np.int64, np.uint16, np.uint16, np.int8)]
 
     def alloc(self, m: int):
-        if self.n + m > len(self.cols[0]):
-            size = max(2 * len(self.cols[0]), self.n + m)
-            grown = [np.empty(size, a.dtype) for a in self.cols]
-            for g, a in zip(grown, self.cols):
-                g[:self.n] = a[:self.n]
-            self.cols = grown
+        """Views of the next ``m`` slots of each buffer, committed."""
+        while self.n + m > len(self.cols[0]):
+            self.grow()
         views = tuple(a[self.n:self.n + m] for a in self.cols)
         self.n += m
         return views
+
+    def tail(self):
+        """Views of the free slots of each buffer, for a writer that then commits
+        how many it filled."""
+        return tuple(a[self.n:] for a in self.cols)
+
+    def commit(self, m: int) -> None:
+        self.n += m
+
+    def grow(self) -> None:
+        """Double the capacity, keeping the events so far."""
+        grown = [np.empty(2 * len(a), a.dtype) for a in self.cols]
+        for g, a in zip(grown, self.cols):
+            g[:self.n] = a[:self.n]
+        self.cols = grown
 
     def events(self, width: int, height: int) -> EventArray:
         return EventArray._trusted(*(_ro(a[:self.n]) for a in self.cols), width, height)
@@ -542,7 +573,7 @@ def read_recording(path, format: str | None = None, *, resolution=None, strict: 
             # than a small device allows up front; past the cap it grows.
             guess = int(_remaining_bytes(r._f) * r._decoder.events_per_byte)
             out = _Columns(min(guess, 1 << 26))
-            r._alloc = out.alloc
+            r._columns = out
             for _ in r:  # each chunk is a view of out's buffers
                 pass
             events = out.events(r.width, r.height)

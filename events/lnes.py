@@ -24,13 +24,14 @@ Two modes:
     both), keeps ``S`` recoverable, and also keeps the activity magnitude
     where ON and OFF events cancel, which a single signed channel would lose.
 
-Speed: "newest" uses ``np.maximum.at`` on a flat (polarity, y, x) index.
-Since the weight grows with t, the newest event of a cell is its largest
-weight, so a scatter-max is exactly "newest wins" whatever the event order.
-Plain fancy assignment ``img[idx] = v`` is not used: NumPy does not define
-which of several writes to one cell survives. "signed_sum" uses
-``np.bincount`` with float64 weights (float64 accumulation, one rounding to
-float32). ``python -m events bench`` measures both.
+How: a scatter over a flat (polarity, y, x) index, one event at a time in
+a compiled loop (:mod:`events.jit`), or where numba is missing the same
+float32 operations in the same order through ``np.maximum.at`` /
+``np.add.at`` (the two agree bit for bit). Since the weight grows with t,
+the newest event of a cell is its largest weight, so a scatter-max is
+exactly "newest wins" whatever the event order. Plain fancy assignment
+``img[idx] = v`` is not used: NumPy does not define which of several writes
+to one cell survives. ``python -m events bench`` measures both modes.
 """
 
 from __future__ import annotations
@@ -41,6 +42,8 @@ from collections.abc import Mapping, Sequence
 import numpy as np
 
 from .array import EventArray
+from .jit import enabled as jit_enabled
+from .jit import njit
 
 __all__ = ["LNES_MODES", "DEFAULT_DT_US", "LnesConfig", "lnes", "lnes_sequence", "signed_surface"]
 
@@ -126,6 +129,24 @@ def _resolve_out(shape: tuple[int, int, int], out) -> np.ndarray:
     return out
 
 
+def _lnes_compiled(t, x, y, p, start, dt_us, summed, height, width, flat):
+    """LNES of the window's events (``start = t_now - dt_us``) into ``flat`` (float32,
+    2 * height * width, zeros), the NumPy path's numbers bit for bit: the float32
+    weight of ``_weights``, then a max ("newest") or a float32 add in event order
+    ("signed_sum", ``summed``), as ``np.maximum.at`` / ``np.add.at`` apply them."""
+    inv = np.float32(1.0 / dt_us)
+    for i in range(len(t)):
+        w = np.float32(t[i] - start) * inv
+        k = (np.intp(p[i]) * height + y[i]) * width + x[i]
+        if summed:
+            flat[k] += w
+        elif w > flat[k]:
+            flat[k] = w
+
+
+_lnes_loop = njit(_lnes_compiled)
+
+
 def lnes(events: EventArray, t_now_us: int, dt_us: int = DEFAULT_DT_US, mode: str = "newest",
          out: np.ndarray | None = None, resolution: tuple[int, int] | None = None) -> np.ndarray:
     """LNES of the events in ``[t_now_us - dt_us, t_now_us)``.
@@ -145,14 +166,15 @@ def lnes(events: EventArray, t_now_us: int, dt_us: int = DEFAULT_DT_US, mode: st
     if not len(win):
         return img
     _, height, width = img.shape
-    idx = _flat_index(win, width, height)
     flat = img.reshape(-1)  # a view: img is C-contiguous
-    if cfg.mode == "newest":
-        np.maximum.at(flat, idx, _weights(win.t, t_now_us, cfg.dt_us, np.float32))
-    else:
-        sums = np.bincount(idx, weights=_weights(win.t, t_now_us, cfg.dt_us, np.float64),
-                           minlength=flat.size)
-        np.copyto(flat, sums, casting="same_kind")
+    start = t_now_us - cfg.dt_us
+    if _lnes_loop is not None and jit_enabled():
+        _lnes_loop(win.t, win.x, win.y, win.p, start, cfg.dt_us, cfg.mode == "signed_sum",
+                   height, width, flat)
+        return img
+    idx = _flat_index(win, width, height)
+    weights = _weights(win.t, t_now_us, cfg.dt_us, np.float32)
+    (np.maximum if cfg.mode == "newest" else np.add).at(flat, idx, weights)
     return img
 
 

@@ -153,7 +153,7 @@ def test_bench_prints_lnes_and_decode_figures():
                           "--repeat", "1", "--warmup", "0", "--decode-events", "20000"],
                          cwd=REPO, check=True, capture_output=True, text=True).stdout
     assert "newest" in out and "signed_sum" in out
-    assert "EVT 3.0 decode" in out and "events (numpy)" in out
+    assert "EVT 3.0 decode" in out and "events (compiled)" in out and "events (NumPy)" in out
     try:
         import evt3  # noqa: F401
         assert "ratio ours / evt3" in out
@@ -167,7 +167,8 @@ def test_bench_json_has_both_measured_in_one_run(capsys):
     r = json.loads(capsys.readouterr().out)
     d = r["decode"]
     assert r["events"] == 2000  # the LNES part is unchanged
-    assert d["ours_identical"] and d["ours_mev_s"] > 0
+    assert d["ours_identical"] and d["ours_mev_s"] > 0 and d["compiled"]
+    assert d["numpy_identical"] and d["numpy_mev_s"] > 0
     assert 2.0 < d["bytes_per_event"] < 4.0  # sensor-like: vectors and shared rows
     if d["evt3_version"]:
         assert d["evt3_identical"] and d["evt3_mev_s"] > 0

@@ -150,7 +150,7 @@ def test_bench_smoke(capsys):
     r = bench.run(n_events=20_000, repeat=2, warmup=1, width=320, height=240)
     assert r["events_in_window"] == 20_000
     assert set(r["modes"]) == {"newest", "signed_sum"}
-    assert all(m["mev_s"] > 0 for m in r["modes"].values())
+    assert all(m[path]["mev_s"] > 0 for m in r["modes"].values() for path in ("compiled", "numpy"))
     assert "Mev/s" in bench.format_report(r)
     assert events_main(["bench", "--events", "5000", "--repeat", "1", "--json"]) == 0
     assert json.loads(capsys.readouterr().out)["events"] == 5000

@@ -38,6 +38,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..jit import enabled as jit_enabled
+from ..jit import njit
 from .common import UNKNOWN, UNSET, DecodeStats, arange, time_high_schedule, unwrap_time_high
 
 __all__ = ["Evt3Decoder", "encode_evt3", "LOOP_TOLERANCE", "MIN_VECTOR"]
@@ -72,6 +74,45 @@ class Evt3Decoder:
         self.base = UNKNOWN   # vector base x, advanced past the vectors seen
         self.pol = 0          # polarity of the last VECT_BASE_X
         self.t_sorted = False  # whether the last decode's row times are non-decreasing
+        self._triggers_scratch = (np.empty(0, np.intp),)  # decode_clean's, grown on use
+
+    def decode_clean(self, data, row_filter, stats: DecodeStats, columns):
+        """The events of ``data`` in one compiled pass, or None.
+
+        The fast path for a clean stream: it decodes and filters at once, appends
+        the events to ``columns`` (``tail()``: the four free t, x, y, p arrays,
+        ``commit(n)``, ``grow()``) and returns the triggers as in :meth:`decode`
+        (empty arrays when none), when the words need nothing that
+        :class:`~events.formats.common.RowFilter` would drop, repair or count (no
+        unknown word, no event without state or outside the sensor, no time going
+        back). Otherwise, or without numba, it returns None having changed
+        nothing, and the caller decodes the words with :meth:`decode`, which
+        handles every case.
+        """
+        if _decode_clean is None or not jit_enabled():
+            return None
+        w = np.frombuffer(data, "<u2")
+        if len(self._triggers_scratch[0]) < len(w):
+            self._triggers_scratch = (np.empty(len(w), np.intp), np.empty(len(w), np.int64),
+                                      np.empty(len(w), np.uint8), np.empty(len(w), np.int8))
+        while True:
+            state = np.array([self.th_raw, self.loops, self.high, self.t, self.y, self.base,
+                              self.pol, row_filter.last_t, row_filter.width,
+                              row_filter.height, 0, 0, 0], np.int64)
+            status = _decode_clean(w, state, *columns.tail(), *self._triggers_scratch)
+            if status != _FULL:
+                break
+            columns.grow()  # then decode the piece again from the same state
+        if status == _FAILED:
+            return None
+        loops_before = self.loops
+        (self.th_raw, self.loops, self.high, self.t, self.y, self.base, self.pol,
+         row_filter.last_t, _, _, n, n_trig, other) = (int(v) for v in state)
+        columns.commit(n)
+        stats.words += len(w)
+        stats.time_loops += self.loops - loops_before
+        stats.other_words += other
+        return tuple(a[:n_trig] for a in self._triggers_scratch)
 
     def decode(self, data, offset: int, stats: DecodeStats):
         """Decode the words of ``data`` (a multiple of 2 bytes) that start at
@@ -218,6 +259,105 @@ class Evt3Decoder:
         p[v] = np.take(pol, k)
         mask[v] = vw & np.take(_VALID, vt)
         return x, p, mask
+
+
+_FAILED, _DONE, _FULL = 0, 1, 2  # what _clean_loop returns
+
+
+def _clean_loop(w, state, t_out, x_out, y_out, p_out, trig_pos, trig_t, trig_id, trig_p):
+    """The words ``w`` (uint16) decoded and filtered in one pass, for
+    :meth:`Evt3Decoder.decode_clean`.
+
+    state (int64, in and out): th_raw, loops, high, t, y, base, pol (the decoder's
+    fields), last_t, width, height (the filter's), then out: events, triggers, other
+    words. Events go to the four ``*_out`` arrays, triggers to the ``trig_*``
+    arrays (one slot per word). Returns _DONE, or _FAILED at the first word the
+    clean path cannot take, or _FULL when the ``*_out`` arrays may not hold the
+    next word's events; after either, ``state`` is partly updated and must be
+    dropped.
+    """
+    th_raw, loops, high, t, y = state[0], state[1], state[2], state[3], state[4]
+    base, pol, last_t, width, height = state[5], state[6], state[7], state[8], state[9]
+    n = 0
+    n_trig = 0
+    other = 0
+    room = len(t_out) - 12
+    for i in range(len(w)):
+        word = np.int64(w[i])
+        typ = word >> 12
+        if n > room:
+            return _FULL
+        if typ == 0x2:  # ADDR_X: one event
+            x0 = word & 0x7FF
+            if t < last_t or y >= height or x0 >= width:  # t < 0 fails the first test
+                return _FAILED
+            last_t = t
+            t_out[n] = t
+            x_out[n] = x0
+            y_out[n] = y
+            p_out[n] = (word >> 11) & 1
+            n += 1
+        elif 0x3 <= typ <= 0x5:  # VECT_BASE_X, VECT_12, VECT_8: a row at the vector base
+            if typ == 0x3:
+                base, pol = word & 0x7FF, (word >> 11) & 1
+                mask = np.int64(0)
+            else:
+                mask = word & (0xFFF if typ == 0x4 else 0xFF)
+            x0 = base
+            if typ != 0x3:
+                base += 12 if typ == 0x4 else 8
+            # RowFilter drops a row without state or outside the sensor, and raises a
+            # row earlier than the running maximum: either is an anomaly to count
+            # when the row holds events, and changes nothing when it holds none.
+            if t < last_t or y >= height or x0 < 0 or x0 >= width:
+                if mask != 0:
+                    return _FAILED
+                continue
+            last_t = t
+            if x0 + 12 > width and mask >> (width - x0) != 0:  # runs past the right edge
+                return _FAILED
+            b = 0
+            while mask:
+                if mask & 1:
+                    t_out[n] = t
+                    x_out[n] = x0 + b
+                    y_out[n] = y
+                    p_out[n] = pol
+                    n += 1
+                mask >>= 1
+                b += 1
+        elif typ == 0x0:  # ADDR_Y
+            y = word & 0x7FF
+        elif typ == 0x6:  # TIME_LOW
+            t = (high << 12) + (word & 0xFFF)
+        elif typ == 0x8:  # TIME_HIGH (unwrap_time_high's rule, one word at a time)
+            raw = word & 0xFFF
+            if th_raw >= 0 and raw < th_raw:
+                if ((raw - th_raw) & 0xFFF) > LOOP_TOLERANCE:
+                    return _FAILED
+                loops += 1
+            th_raw = raw
+            high = raw + (loops << 12)
+            t = high << 12
+        elif typ == 0xA:  # EXT_TRIGGER
+            if t < 0:
+                return _FAILED
+            trig_pos[n_trig] = i
+            trig_t[n_trig] = t
+            trig_id[n_trig] = (word >> 8) & 0xF
+            trig_p[n_trig] = word & 1
+            n_trig += 1
+        elif typ == 0x7 or typ >= 0xE:  # CONTINUED_4, OTHERS, CONTINUED_12
+            other += 1
+        else:  # a type EVT 3.0 does not define
+            return _FAILED
+    state[0], state[1], state[2], state[3], state[4] = th_raw, loops, high, t, y
+    state[5], state[6], state[7] = base, pol, last_t
+    state[10], state[11], state[12] = n, n_trig, other
+    return _DONE
+
+
+_decode_clean = njit(_clean_loop)
 
 
 # -- encoder --------------------------------------------------------------------------
