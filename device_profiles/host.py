@@ -47,11 +47,15 @@ def session(model, threads: int = 1, profile_prefix: str | None = None) -> ort.I
     return make_session(src, threads, profile_prefix=profile_prefix)
 
 
-def median_run_s(sess, feeds, runs: int, warmup: int = 2) -> float:
+def median_run_s(sess, feeds, runs: int, warmup: int = 2, min_seconds: float = 0.0) -> float:
+    """Median seconds of one `sess.run` over at least `runs` runs and `min_seconds` of
+    running (a sub-millisecond graph timed over a few milliseconds measures whatever the
+    machine did in them), after `warmup` runs."""
     for _ in range(warmup):
         sess.run(None, feeds)
     times = []
-    for _ in range(runs):
+    start = time.perf_counter()
+    while len(times) < runs or time.perf_counter() - start < min_seconds:
         t = time.perf_counter()
         sess.run(None, feeds)
         times.append(time.perf_counter() - t)
@@ -126,7 +130,7 @@ def profile_graph(path: str | Path, feeds: dict, cost: GraphCost, runs: int, war
     sub-us kernels on small tensors), so each event is charged its share of the excess
     (kernel sum - wall) / kernels: the corrected per-key times sum to the wall time."""
     path = Path(path)
-    wall = median_run_s(session(path), feeds, runs, warmup) * 1e6
+    wall = median_run_s(session(path), feeds, runs, warmup, MIN_SECONDS) * 1e6
     with tempfile.TemporaryDirectory() as tmp:
         sess = session(path, profile_prefix=os.path.join(tmp, "p"))
         for _ in range(warmup + runs):
@@ -237,6 +241,9 @@ def cpu_model() -> str:
     return platform.processor() or platform.machine()
 
 
+MIN_SECONDS = 0.25  # the least time each graph is run for per measurement
+
+
 def runs_for(cost: GraphCost) -> int:
     """Enough repeats for a stable median without minutes of profiling on the big graphs."""
     flops = cost.total("flops")
@@ -345,26 +352,44 @@ def predict_us(cost: GraphCost, profile, unit: str = "cpu") -> float:
     return estimate_graph(cost, profile, unit).latency_s * 1e6
 
 
-def host_report(bundles: list[str | Path], profile: str | Path = "host", log=print) -> list[dict]:
-    """Fresh measurements of every graph against the host profile's prediction."""
+def host_report(bundles: list[str | Path], profile: str | Path = "host", rounds: int = 3, log=print) -> list[dict]:
+    """Fresh wall times of every graph against the host profile's prediction.
+
+    Each graph is timed in `rounds` rounds, the graphs interleaved within a round, so that
+    a slow spell of a shared machine lands on every graph rather than on one: measured is
+    the median over rounds, spread the (max - min) / median of the round medians."""
     prof = load_profile(profile)
     load0 = load_average()
-    samples = measure_bundles(bundles, log=lambda *_: None)
+    items = []
+    for b in bundles:
+        manifest = load_manifest(b)
+        for p in MEASURED_PRECISIONS:
+            if p not in manifest["variants"]:
+                continue
+            for g, (cost, rel) in cost_bundle(b, p).items():
+                items.append({"bundle": str(b), "graph": g, "precision": p, "cost": cost,
+                              "session": session(Path(b) / rel), "feeds": conformance_feeds(b, manifest, g), "walls": []})
+    for _ in range(rounds):
+        for it in items:
+            it["walls"].append(median_run_s(it["session"], it["feeds"], runs_for(it["cost"]), 3, MIN_SECONDS) * 1e6)
     rows = []
-    for s in samples:
-        pred = predict_us(s["cost"], prof)
-        rows.append({"bundle": s["bundle"], "graph": s["graph"], "precision": s["precision"],
-                     "predicted_ms": pred / 1e3, "measured_ms": s["wall_us"] / 1e3,
-                     "kernel_sum_ms": s["kernel_us"] / 1e3,
-                     "error_pct": (pred - s["wall_us"]) / s["wall_us"] * 100})
+    for it in items:
+        pred, wall = predict_us(it["cost"], prof), statistics.median(it["walls"])
+        rows.append({"bundle": it["bundle"], "graph": it["graph"], "precision": it["precision"],
+                     "predicted_ms": pred / 1e3, "measured_ms": wall / 1e3,
+                     "measured_rounds_ms": [w / 1e3 for w in it["walls"]],
+                     "spread_pct": (max(it["walls"]) - min(it["walls"])) / wall * 100,
+                     "error_pct": (pred - wall) / wall * 100})
     load1 = load_average()
-    log(f"host: {cpu_model()}, ONNX Runtime {ort.__version__}, 1 thread, load average {load0} -> {load1}")
-    log(f"{'bundle':<28}{'prec':<6}{'graph':<11}{'predicted ms':>13}{'measured ms':>13}{'error':>9}")
+    log(f"host: {cpu_model()}, ONNX Runtime {ort.__version__}, 1 thread, load average {load0} -> {load1}; "
+        f"profile {prof.name}; measured: median of {rounds} interleaved rounds")
+    log(f"{'bundle':<28}{'prec':<6}{'graph':<11}{'predicted ms':>13}{'measured ms':>13}{'spread':>8}{'error':>9}")
     for r in rows:
         log(f"{Path(r['bundle']).name:<28}{r['precision']:<6}{r['graph']:<11}{r['predicted_ms']:>13.3f}"
-            f"{r['measured_ms']:>13.3f}{r['error_pct']:>+8.1f}%")
+            f"{r['measured_ms']:>13.3f}{r['spread_pct']:>7.0f}%{r['error_pct']:>+8.1f}%")
     within = sum(abs(r["error_pct"]) <= 15 for r in rows)
-    log(f"{within} of {len(rows)} graphs within 15 %, {sum(abs(r['error_pct']) <= 10 for r in rows)} within 10 %")
+    log(f"{within} of {len(rows)} graphs within 15 %, {sum(abs(r['error_pct']) <= 10 for r in rows)} within 10 %; "
+        f"median spread between rounds {statistics.median(r['spread_pct'] for r in rows):.0f} %")
     return rows
 
 

@@ -1,6 +1,6 @@
 # The development host, from `python -m device_profiles calibrate-host` (measured).
 name: host
-display_name: development host (Intel(R) Xeon(R) Processor, ONNX Runtime CPU)
+display_name: development host (AMD EPYC, ONNX Runtime CPU)
 kind: host
 process_node_nm:
   value: 10.0
@@ -10,217 +10,191 @@ compute_units:
   cpu:
     peak_ops_per_s:
       fp32:
-        value: 160287420170.63065
+        value: 94421785195.52821
         provenance: measured
-        source: MatMul fp32 768^3, median of 7 (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-14 07:28 UTC, load average 1.24
-          1.11 1.42 -> 1.13 1.10 1.40)
+        source: MatMul fp32 768^3, median of 7 (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-17 18:35 UTC, load average 0.67
+          0.87 0.96 -> 0.83 0.89 0.97)
       int8:
-        value: 1918378650105.0056
+        value: 182701254648.65067
         provenance: measured
-        source: MatMulInteger u8 x s8 768^3, median of 7 (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-14 07:28 UTC, load average
-          1.24 1.11 1.42 -> 1.13 1.10 1.40)
+        source: MatMulInteger u8 x s8 768^3, median of 7 (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-17 18:35 UTC, load average
+          0.67 0.87 0.96 -> 0.83 0.89 0.97)
     efficiency:
       conv:
-        value: 0.6199
+        value: 0.7984
         provenance: measured
-        source: fitted to per-node ORT profiles of paper_int8/fp32, paper_int8/int8, small_int8/fp32, small_int8/int8, tiny_int8/fp32,
-          tiny_int8/int8 (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-14 07:28 UTC, load average 1.24 1.11 1.42 -> 1.13 1.10
-          1.40)
+        source: fitted to per-node ORT profiles of paper_int8/fp32, paper_int8/int8, tiny_int8/fp32, tiny_int8/int8 (ONNX
+          Runtime 1.32.0 CPU, 1 thread, 2026-12-17 18:35 UTC, load average 0.67 0.87 0.96 -> 0.83 0.89 0.97)
       depthwise_conv:
-        value: 1.2246
+        value: 1.0304
         provenance: measured
-        source: fitted to per-node ORT profiles of paper_int8/fp32, paper_int8/int8, small_int8/fp32, small_int8/int8, tiny_int8/fp32,
-          tiny_int8/int8 (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-14 07:28 UTC, load average 1.24 1.11 1.42 -> 1.13 1.10
-          1.40)
+        source: fitted to per-node ORT profiles of paper_int8/fp32, paper_int8/int8, tiny_int8/fp32, tiny_int8/int8 (ONNX
+          Runtime 1.32.0 CPU, 1 thread, 2026-12-17 18:35 UTC, load average 0.67 0.87 0.96 -> 0.83 0.89 0.97)
       matmul:
-        value: 0.9592
+        value: 0.6763
         provenance: measured
-        source: fitted to per-node ORT profiles of paper_int8/fp32, paper_int8/int8, small_int8/fp32, small_int8/int8, tiny_int8/fp32,
-          tiny_int8/int8 (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-14 07:28 UTC, load average 1.24 1.11 1.42 -> 1.13 1.10
-          1.40)
+        source: fitted to per-node ORT profiles of paper_int8/fp32, paper_int8/int8, tiny_int8/fp32, tiny_int8/int8 (ONNX
+          Runtime 1.32.0 CPU, 1 thread, 2026-12-17 18:35 UTC, load average 0.67 0.87 0.96 -> 0.83 0.89 0.97)
       grid_sample:
         value: 10.0
         provenance: measured
-        source: fitted to per-node ORT profiles of paper_int8/fp32, paper_int8/int8, small_int8/fp32, small_int8/int8, tiny_int8/fp32,
-          tiny_int8/int8 (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-14 07:28 UTC, load average 1.24 1.11 1.42 -> 1.13 1.10
-          1.40)
+        source: fitted to per-node ORT profiles of paper_int8/fp32, paper_int8/int8, tiny_int8/fp32, tiny_int8/int8 (ONNX
+          Runtime 1.32.0 CPU, 1 thread, 2026-12-17 18:35 UTC, load average 0.67 0.87 0.96 -> 0.83 0.89 0.97)
       elementwise:
-        value: 3.1827
+        value: 1.6582
         provenance: measured
-        source: fitted to per-node ORT profiles of paper_int8/fp32, paper_int8/int8, small_int8/fp32, small_int8/int8, tiny_int8/fp32,
-          tiny_int8/int8 (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-14 07:28 UTC, load average 1.24 1.11 1.42 -> 1.13 1.10
-          1.40)
+        source: fitted to per-node ORT profiles of paper_int8/fp32, paper_int8/int8, tiny_int8/fp32, tiny_int8/int8 (ONNX
+          Runtime 1.32.0 CPU, 1 thread, 2026-12-17 18:35 UTC, load average 0.67 0.87 0.96 -> 0.83 0.89 0.97)
       reduction:
-        value: 1.0442
+        value: 0.7281
         provenance: measured
-        source: fitted to per-node ORT profiles of paper_int8/fp32, paper_int8/int8, small_int8/fp32, small_int8/int8, tiny_int8/fp32,
-          tiny_int8/int8 (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-14 07:28 UTC, load average 1.24 1.11 1.42 -> 1.13 1.10
-          1.40)
+        source: fitted to per-node ORT profiles of paper_int8/fp32, paper_int8/int8, tiny_int8/fp32, tiny_int8/int8 (ONNX
+          Runtime 1.32.0 CPU, 1 thread, 2026-12-17 18:35 UTC, load average 0.67 0.87 0.96 -> 0.83 0.89 0.97)
       data_movement:
-        value: 1.0363
+        value: 0.4593
         provenance: measured
-        source: fitted to per-node ORT profiles of paper_int8/fp32, paper_int8/int8, small_int8/fp32, small_int8/int8, tiny_int8/fp32,
-          tiny_int8/int8 (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-14 07:28 UTC, load average 1.24 1.11 1.42 -> 1.13 1.10
-          1.40)
+        source: fitted to per-node ORT profiles of paper_int8/fp32, paper_int8/int8, tiny_int8/fp32, tiny_int8/int8 (ONNX
+          Runtime 1.32.0 CPU, 1 thread, 2026-12-17 18:35 UTC, load average 0.67 0.87 0.96 -> 0.83 0.89 0.97)
     precision_efficiency:
       int8:
         conv:
-          value: 0.2198
+          value: 0.4599
           provenance: measured
-          source: fitted to per-node ORT profiles of paper_int8/fp32, paper_int8/int8, small_int8/fp32, small_int8/int8, tiny_int8/fp32,
-            tiny_int8/int8 (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-14 07:28 UTC, load average 1.24 1.11 1.42 -> 1.13 1.10
-            1.40)
+          source: fitted to per-node ORT profiles of paper_int8/fp32, paper_int8/int8, tiny_int8/fp32, tiny_int8/int8 (ONNX
+            Runtime 1.32.0 CPU, 1 thread, 2026-12-17 18:35 UTC, load average 0.67 0.87 0.96 -> 0.83 0.89 0.97)
         depthwise_conv:
-          value: 0.9621
+          value: 0.2389
           provenance: measured
-          source: fitted to per-node ORT profiles of paper_int8/fp32, paper_int8/int8, small_int8/fp32, small_int8/int8, tiny_int8/fp32,
-            tiny_int8/int8 (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-14 07:28 UTC, load average 1.24 1.11 1.42 -> 1.13 1.10
-            1.40)
+          source: fitted to per-node ORT profiles of paper_int8/fp32, paper_int8/int8, tiny_int8/fp32, tiny_int8/int8 (ONNX
+            Runtime 1.32.0 CPU, 1 thread, 2026-12-17 18:35 UTC, load average 0.67 0.87 0.96 -> 0.83 0.89 0.97)
         matmul:
-          value: 2.7507
+          value: 1.1111
           provenance: measured
-          source: fitted to per-node ORT profiles of paper_int8/fp32, paper_int8/int8, small_int8/fp32, small_int8/int8, tiny_int8/fp32,
-            tiny_int8/int8 (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-14 07:28 UTC, load average 1.24 1.11 1.42 -> 1.13 1.10
-            1.40)
+          source: fitted to per-node ORT profiles of paper_int8/fp32, paper_int8/int8, tiny_int8/fp32, tiny_int8/int8 (ONNX
+            Runtime 1.32.0 CPU, 1 thread, 2026-12-17 18:35 UTC, load average 0.67 0.87 0.96 -> 0.83 0.89 0.97)
         elementwise:
-          value: 0.4688
+          value: 0.4231
           provenance: measured
-          source: fitted to per-node ORT profiles of paper_int8/fp32, paper_int8/int8, small_int8/fp32, small_int8/int8, tiny_int8/fp32,
-            tiny_int8/int8 (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-14 07:28 UTC, load average 1.24 1.11 1.42 -> 1.13 1.10
-            1.40)
+          source: fitted to per-node ORT profiles of paper_int8/fp32, paper_int8/int8, tiny_int8/fp32, tiny_int8/int8 (ONNX
+            Runtime 1.32.0 CPU, 1 thread, 2026-12-17 18:35 UTC, load average 0.67 0.87 0.96 -> 0.83 0.89 0.97)
         reduction:
-          value: 0.235
+          value: 0.0959
           provenance: measured
-          source: fitted to per-node ORT profiles of paper_int8/fp32, paper_int8/int8, small_int8/fp32, small_int8/int8, tiny_int8/fp32,
-            tiny_int8/int8 (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-14 07:28 UTC, load average 1.24 1.11 1.42 -> 1.13 1.10
-            1.40)
+          source: fitted to per-node ORT profiles of paper_int8/fp32, paper_int8/int8, tiny_int8/fp32, tiny_int8/int8 (ONNX
+            Runtime 1.32.0 CPU, 1 thread, 2026-12-17 18:35 UTC, load average 0.67 0.87 0.96 -> 0.83 0.89 0.97)
         data_movement:
-          value: 0.4354
+          value: 0.3142
           provenance: measured
-          source: fitted to per-node ORT profiles of paper_int8/fp32, paper_int8/int8, small_int8/fp32, small_int8/int8, tiny_int8/fp32,
-            tiny_int8/int8 (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-14 07:28 UTC, load average 1.24 1.11 1.42 -> 1.13 1.10
-            1.40)
+          source: fitted to per-node ORT profiles of paper_int8/fp32, paper_int8/int8, tiny_int8/fp32, tiny_int8/int8 (ONNX
+            Runtime 1.32.0 CPU, 1 thread, 2026-12-17 18:35 UTC, load average 0.67 0.87 0.96 -> 0.83 0.89 0.97)
     dispatch_overhead_us:
-      value: 0.565
+      value: 0.689
       provenance: measured
-      source: fitted with the efficiencies; a chain of 400 tiny Adds gave 0.25 us per node (ONNX Runtime 1.32.0 CPU, 1 thread,
-        2026-12-14 07:28 UTC, load average 1.24 1.11 1.42 -> 1.13 1.10 1.40)
+      source: fitted with the efficiencies; a chain of 400 tiny Adds gave 0.39 us per node (ONNX Runtime 1.32.0 CPU, 1 thread,
+        2026-12-17 18:35 UTC, load average 0.67 0.87 0.96 -> 0.83 0.89 0.97)
     inference_overhead_us:
-      value: 6.34
+      value: 10.45
       provenance: measured
-      source: session.run of a one-Add graph, median of 15 (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-14 07:28 UTC, load
-        average 1.24 1.11 1.42 -> 1.13 1.10 1.40)
+      source: session.run of a one-Add graph, median of 15 (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-17 18:35 UTC, load
+        average 0.67 0.87 0.96 -> 0.83 0.89 0.97)
   cpu_2t:
     peak_ops_per_s:
       fp32:
-        value: 332346165173.74945
+        value: 165514904521.76178
         provenance: measured
-        source: same micro-benchmark on 2 threads (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-14 07:28 UTC, load average 1.24
-          1.11 1.42 -> 1.13 1.10 1.40)
+        source: same micro-benchmark on 2 threads (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-17 18:35 UTC, load average 0.67
+          0.87 0.96 -> 0.83 0.89 0.97)
       int8:
-        value: 3853812519192.4404
+        value: 286443546447.7151
         provenance: measured
-        source: same micro-benchmark on 2 threads (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-14 07:28 UTC, load average 1.24
-          1.11 1.42 -> 1.13 1.10 1.40)
+        source: same micro-benchmark on 2 threads (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-17 18:35 UTC, load average 0.67
+          0.87 0.96 -> 0.83 0.89 0.97)
     efficiency:
       conv:
-        value: 0.6199
+        value: 0.7984
         provenance: measured
-        source: fitted to per-node ORT profiles of paper_int8/fp32, paper_int8/int8, small_int8/fp32, small_int8/int8, tiny_int8/fp32,
-          tiny_int8/int8 (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-14 07:28 UTC, load average 1.24 1.11 1.42 -> 1.13 1.10
-          1.40)
+        source: fitted to per-node ORT profiles of paper_int8/fp32, paper_int8/int8, tiny_int8/fp32, tiny_int8/int8 (ONNX
+          Runtime 1.32.0 CPU, 1 thread, 2026-12-17 18:35 UTC, load average 0.67 0.87 0.96 -> 0.83 0.89 0.97)
       depthwise_conv:
-        value: 1.2246
+        value: 1.0304
         provenance: measured
-        source: fitted to per-node ORT profiles of paper_int8/fp32, paper_int8/int8, small_int8/fp32, small_int8/int8, tiny_int8/fp32,
-          tiny_int8/int8 (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-14 07:28 UTC, load average 1.24 1.11 1.42 -> 1.13 1.10
-          1.40)
+        source: fitted to per-node ORT profiles of paper_int8/fp32, paper_int8/int8, tiny_int8/fp32, tiny_int8/int8 (ONNX
+          Runtime 1.32.0 CPU, 1 thread, 2026-12-17 18:35 UTC, load average 0.67 0.87 0.96 -> 0.83 0.89 0.97)
       matmul:
-        value: 0.9592
+        value: 0.6763
         provenance: measured
-        source: fitted to per-node ORT profiles of paper_int8/fp32, paper_int8/int8, small_int8/fp32, small_int8/int8, tiny_int8/fp32,
-          tiny_int8/int8 (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-14 07:28 UTC, load average 1.24 1.11 1.42 -> 1.13 1.10
-          1.40)
+        source: fitted to per-node ORT profiles of paper_int8/fp32, paper_int8/int8, tiny_int8/fp32, tiny_int8/int8 (ONNX
+          Runtime 1.32.0 CPU, 1 thread, 2026-12-17 18:35 UTC, load average 0.67 0.87 0.96 -> 0.83 0.89 0.97)
       grid_sample:
         value: 10.0
         provenance: measured
-        source: fitted to per-node ORT profiles of paper_int8/fp32, paper_int8/int8, small_int8/fp32, small_int8/int8, tiny_int8/fp32,
-          tiny_int8/int8 (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-14 07:28 UTC, load average 1.24 1.11 1.42 -> 1.13 1.10
-          1.40)
+        source: fitted to per-node ORT profiles of paper_int8/fp32, paper_int8/int8, tiny_int8/fp32, tiny_int8/int8 (ONNX
+          Runtime 1.32.0 CPU, 1 thread, 2026-12-17 18:35 UTC, load average 0.67 0.87 0.96 -> 0.83 0.89 0.97)
       elementwise:
-        value: 3.1827
+        value: 1.6582
         provenance: measured
-        source: fitted to per-node ORT profiles of paper_int8/fp32, paper_int8/int8, small_int8/fp32, small_int8/int8, tiny_int8/fp32,
-          tiny_int8/int8 (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-14 07:28 UTC, load average 1.24 1.11 1.42 -> 1.13 1.10
-          1.40)
+        source: fitted to per-node ORT profiles of paper_int8/fp32, paper_int8/int8, tiny_int8/fp32, tiny_int8/int8 (ONNX
+          Runtime 1.32.0 CPU, 1 thread, 2026-12-17 18:35 UTC, load average 0.67 0.87 0.96 -> 0.83 0.89 0.97)
       reduction:
-        value: 1.0442
+        value: 0.7281
         provenance: measured
-        source: fitted to per-node ORT profiles of paper_int8/fp32, paper_int8/int8, small_int8/fp32, small_int8/int8, tiny_int8/fp32,
-          tiny_int8/int8 (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-14 07:28 UTC, load average 1.24 1.11 1.42 -> 1.13 1.10
-          1.40)
+        source: fitted to per-node ORT profiles of paper_int8/fp32, paper_int8/int8, tiny_int8/fp32, tiny_int8/int8 (ONNX
+          Runtime 1.32.0 CPU, 1 thread, 2026-12-17 18:35 UTC, load average 0.67 0.87 0.96 -> 0.83 0.89 0.97)
       data_movement:
-        value: 1.0363
+        value: 0.4593
         provenance: measured
-        source: fitted to per-node ORT profiles of paper_int8/fp32, paper_int8/int8, small_int8/fp32, small_int8/int8, tiny_int8/fp32,
-          tiny_int8/int8 (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-14 07:28 UTC, load average 1.24 1.11 1.42 -> 1.13 1.10
-          1.40)
+        source: fitted to per-node ORT profiles of paper_int8/fp32, paper_int8/int8, tiny_int8/fp32, tiny_int8/int8 (ONNX
+          Runtime 1.32.0 CPU, 1 thread, 2026-12-17 18:35 UTC, load average 0.67 0.87 0.96 -> 0.83 0.89 0.97)
     precision_efficiency:
       int8:
         conv:
-          value: 0.2198
+          value: 0.4599
           provenance: measured
-          source: fitted to per-node ORT profiles of paper_int8/fp32, paper_int8/int8, small_int8/fp32, small_int8/int8, tiny_int8/fp32,
-            tiny_int8/int8 (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-14 07:28 UTC, load average 1.24 1.11 1.42 -> 1.13 1.10
-            1.40)
+          source: fitted to per-node ORT profiles of paper_int8/fp32, paper_int8/int8, tiny_int8/fp32, tiny_int8/int8 (ONNX
+            Runtime 1.32.0 CPU, 1 thread, 2026-12-17 18:35 UTC, load average 0.67 0.87 0.96 -> 0.83 0.89 0.97)
         depthwise_conv:
-          value: 0.9621
+          value: 0.2389
           provenance: measured
-          source: fitted to per-node ORT profiles of paper_int8/fp32, paper_int8/int8, small_int8/fp32, small_int8/int8, tiny_int8/fp32,
-            tiny_int8/int8 (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-14 07:28 UTC, load average 1.24 1.11 1.42 -> 1.13 1.10
-            1.40)
+          source: fitted to per-node ORT profiles of paper_int8/fp32, paper_int8/int8, tiny_int8/fp32, tiny_int8/int8 (ONNX
+            Runtime 1.32.0 CPU, 1 thread, 2026-12-17 18:35 UTC, load average 0.67 0.87 0.96 -> 0.83 0.89 0.97)
         matmul:
-          value: 2.7507
+          value: 1.1111
           provenance: measured
-          source: fitted to per-node ORT profiles of paper_int8/fp32, paper_int8/int8, small_int8/fp32, small_int8/int8, tiny_int8/fp32,
-            tiny_int8/int8 (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-14 07:28 UTC, load average 1.24 1.11 1.42 -> 1.13 1.10
-            1.40)
+          source: fitted to per-node ORT profiles of paper_int8/fp32, paper_int8/int8, tiny_int8/fp32, tiny_int8/int8 (ONNX
+            Runtime 1.32.0 CPU, 1 thread, 2026-12-17 18:35 UTC, load average 0.67 0.87 0.96 -> 0.83 0.89 0.97)
         elementwise:
-          value: 0.4688
+          value: 0.4231
           provenance: measured
-          source: fitted to per-node ORT profiles of paper_int8/fp32, paper_int8/int8, small_int8/fp32, small_int8/int8, tiny_int8/fp32,
-            tiny_int8/int8 (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-14 07:28 UTC, load average 1.24 1.11 1.42 -> 1.13 1.10
-            1.40)
+          source: fitted to per-node ORT profiles of paper_int8/fp32, paper_int8/int8, tiny_int8/fp32, tiny_int8/int8 (ONNX
+            Runtime 1.32.0 CPU, 1 thread, 2026-12-17 18:35 UTC, load average 0.67 0.87 0.96 -> 0.83 0.89 0.97)
         reduction:
-          value: 0.235
+          value: 0.0959
           provenance: measured
-          source: fitted to per-node ORT profiles of paper_int8/fp32, paper_int8/int8, small_int8/fp32, small_int8/int8, tiny_int8/fp32,
-            tiny_int8/int8 (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-14 07:28 UTC, load average 1.24 1.11 1.42 -> 1.13 1.10
-            1.40)
+          source: fitted to per-node ORT profiles of paper_int8/fp32, paper_int8/int8, tiny_int8/fp32, tiny_int8/int8 (ONNX
+            Runtime 1.32.0 CPU, 1 thread, 2026-12-17 18:35 UTC, load average 0.67 0.87 0.96 -> 0.83 0.89 0.97)
         data_movement:
-          value: 0.4354
+          value: 0.3142
           provenance: measured
-          source: fitted to per-node ORT profiles of paper_int8/fp32, paper_int8/int8, small_int8/fp32, small_int8/int8, tiny_int8/fp32,
-            tiny_int8/int8 (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-14 07:28 UTC, load average 1.24 1.11 1.42 -> 1.13 1.10
-            1.40)
+          source: fitted to per-node ORT profiles of paper_int8/fp32, paper_int8/int8, tiny_int8/fp32, tiny_int8/int8 (ONNX
+            Runtime 1.32.0 CPU, 1 thread, 2026-12-17 18:35 UTC, load average 0.67 0.87 0.96 -> 0.83 0.89 0.97)
     dispatch_overhead_us:
-      value: 0.565
+      value: 0.689
       provenance: measured
-      source: fitted with the efficiencies; a chain of 400 tiny Adds gave 0.25 us per node (ONNX Runtime 1.32.0 CPU, 1 thread,
-        2026-12-14 07:28 UTC, load average 1.24 1.11 1.42 -> 1.13 1.10 1.40)
+      source: fitted with the efficiencies; a chain of 400 tiny Adds gave 0.39 us per node (ONNX Runtime 1.32.0 CPU, 1 thread,
+        2026-12-17 18:35 UTC, load average 0.67 0.87 0.96 -> 0.83 0.89 0.97)
     inference_overhead_us:
-      value: 6.34
+      value: 10.45
       provenance: measured
-      source: session.run of a one-Add graph, median of 15 (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-14 07:28 UTC, load
-        average 1.24 1.11 1.42 -> 1.13 1.10 1.40)
+      source: session.run of a one-Add graph, median of 15 (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-17 18:35 UTC, load
+        average 0.67 0.87 0.96 -> 0.83 0.89 0.97)
 default_unit:
   fp32: cpu
   int8: cpu
 memory_bandwidth_gb_s:
-  value: 14.058
+  value: 18.633
   provenance: measured
-  source: 64 MiB fp32 Add, 3 x 4 B per element (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-14 07:28 UTC, load average 1.24
-    1.11 1.42 -> 1.13 1.10 1.40)
+  source: 64 MiB fp32 Add, 3 x 4 B per element (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-17 18:35 UTC, load average 0.67
+    0.87 0.96 -> 0.83 0.89 0.97)
 ram_for_model_mb:
   value: 1024.0
   provenance: estimate
@@ -260,34 +234,3 @@ energy:
     value: 54.166666666666664
     provenance: estimate
     source: Horowitz 45 nm DRAM 244 pJ/B x 0.222
-latency_error_band:
-  low:
-    value: 0.333
-    provenance: estimate
-    source: 'no published latency measurement of this device in device_profiles/measurements/: the unfitted profiles were
-      off by 1.6x-4.7x on public models (DESIGN.md section 9), so x1/3-x3 is assumed'
-  high:
-    value: 3.0
-    provenance: estimate
-    source: 'no published latency measurement of this device in device_profiles/measurements/: the unfitted profiles were
-      off by 1.6x-4.7x on public models (DESIGN.md section 9), so x1/3-x3 is assumed'
-power_error_band:
-  low:
-    value: 0.2
-    provenance: estimate
-    source: 'no published energy per inference for this device was found (Qualcomm AI Hub''s perf.yaml and the ncnn benchmark
-      publish latency only): the power verdict is an estimate. It counts every byte a node moves as DRAM traffic (an upper
-      bound: caches and on-chip memory keep most activations, up to ~5x less) and only the model''s dynamic energy (no leakage,
-      clocks, sensors or display: measured SoC power can be several times more), so x0.2-x5 is assumed'
-  high:
-    value: 5.0
-    provenance: estimate
-    source: 'no published energy per inference for this device was found (Qualcomm AI Hub''s perf.yaml and the ncnn benchmark
-      publish latency only): the power verdict is an estimate. It counts every byte a node moves as DRAM traffic (an upper
-      bound: caches and on-chip memory keep most activations, up to ~5x less) and only the model''s dynamic energy (no leakage,
-      clocks, sensors or display: measured SoC power can be several times more), so x0.2-x5 is assumed'
-power_reference:
-  energy_source: 'Horowitz ISSCC 2014 45 nm per-op and DRAM energies scaled by process node (the profile''s energy.scaling):
-    an estimate'
-  published: none found
-  summary: 'estimate (no published measured energy per inference for this device): error up to x5 either way (band x0.2-x5)'
