@@ -44,7 +44,7 @@ from . import gate as G
 from . import variants as V
 from .calib import FeedReader, subsample
 from .errors import CalibrationDataError, GateError, QuantizeError
-from .pipeline import classify, load_recording, run_sequence
+from .pipeline import classify, load_recording, run_sequence, run_sequences
 
 GRAPHS = ("backbone", "refiner", "classifier")
 RECIPES = {
@@ -86,7 +86,7 @@ class Options:
 
 def task_metrics(engine: Engine, recordings: list) -> dict:
     """MPJPE, PA-MPJPE (mm) and Top-1 (fraction) of one set of graphs over recordings."""
-    return G.pooled(G.sequence_figures([run_sequence(engine, rec) for rec in recordings], recordings))
+    return G.pooled(G.sequence_figures(run_sequences(engine.bundle, engine.sessions, recordings), recordings))
 
 
 def gate_order(names: list[str], seed: int = 0) -> list[str]:
@@ -125,9 +125,8 @@ class Evaluator:
     def _ensure(self, n: int) -> None:
         if len(self.recordings) >= n:
             return
-        engine = Engine(self.fp32)
         recs = [self.load(name) for name in self.names[len(self.recordings):n]]
-        runs = [run_sequence(engine, rec, keep_feeds=not self.fp32_runs and i == 0) for i, rec in enumerate(recs)]
+        runs = run_sequences(self.fp32, None, recs, keep_first_feeds=not self.fp32_runs)
         part = G.sequence_figures(runs, recs)
         self.recordings += recs
         self.fp32_runs += runs
@@ -156,12 +155,13 @@ class Evaluator:
         done = 0 if have is None else len(have["correct"])
         if done < n:
             recs, base = self.recordings[done:n], self.fp32_runs[done:n]
-            engine = Engine(self.fp32, {g: session(p) for g, p in paths.items()})
+            sessions = {g: session(p) for g, p in paths.items()}
+            engine = Engine(self.fp32, sessions)
             if set(paths) <= {"classifier"}:
                 runs = [SequenceRun(r.joints_3d, r.keypoints_2d_refined, r.confidence,
                                     classify(engine, r.keypoints_2d_refined, r.confidence)) for r in base]
             else:
-                runs = [run_sequence(engine, rec) for rec in recs]
+                runs = run_sequences(self.fp32, sessions, recs)
                 self.runs_made += len(recs)
             part = G.sequence_figures(runs, recs)
             have = part if have is None else G.concat([have, part])

@@ -4,6 +4,9 @@ gate state carried; the classifier over the sequence's windows, logits averaged)
 """
 from __future__ import annotations
 
+import os
+import threading
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 
 import numpy as np
@@ -40,6 +43,28 @@ def run_sequence(engine: Engine, rec: Recording, keep_feeds: bool = False) -> Se
     """ALWAYS-FULL over one recording, classifier windows of the bundle's exported T."""
     return run_full(engine, (rec.left, rec.right), rec.t_us, window=engine.bundle.classifier_window,
                     stride=CLIP_STRIDE, keep_feeds=keep_feeds)
+
+
+def run_sequences(bundle, sessions: dict | None, recs: list[Recording], keep_first_feeds: bool = False,
+                  workers: int | None = None) -> list[SequenceRun]:
+    """`run_sequence` over `recs` (results in their order) on `workers` threads (default: one
+    per core), each with an Engine of its own over the shared sessions (an engine carries a
+    gate state). The work is ONNX Runtime runs and compiled LNES, which release the GIL, so
+    two threads on two cores take half the time, with results identical to one thread."""
+    local = threading.local()
+
+    def one(item):
+        i, rec = item
+        engine = getattr(local, "engine", None)
+        if engine is None:
+            engine = local.engine = Engine(bundle, sessions)
+        return run_sequence(engine, rec, keep_feeds=keep_first_feeds and i == 0)
+
+    workers = max(1, min(workers or os.cpu_count() or 1, len(recs)))
+    if workers == 1:
+        return [one(item) for item in enumerate(recs)]
+    with ThreadPoolExecutor(workers) as pool:
+        return list(pool.map(one, enumerate(recs)))
 
 
 def classify(engine: Engine, keypoints: np.ndarray, confidence: np.ndarray) -> np.ndarray:
