@@ -169,15 +169,29 @@ def variant_rows(manifest: dict) -> list[str]:
             f"-{q['gate']['max_top1_drop_points']} points, on {q['gate']['sequences']} of {q['gate']['of_sequences']} "
             f"held-out sequences. Choice per unit: "
             + ", ".join(f"{u} **{manifest['choice'].get(u) or 'none'}**" for u in ("cpu", "npu", "gpu")) + ".", "",
-            "| variant | result | MPJPE mm | PA-MPJPE mm | Top-1 % | size vs FP32 | frame p50 ms |",
-            "|---|---|---|---|---|---|---|",
-            f"| fp32 | reference | {fp32['mpjpe_mm']:.2f} | {fp32['pa_mpjpe_mm']:.2f} | {100 * fp32['top1']:.1f} | 1.00 | "
+            "| variant | result | MPJPE mm | MPJPE change, bounds | Top-1 % | Top-1 drop points, bounds (lost / gained) "
+            "| size vs FP32 | frame p50 ms |",
+            "|---|---|---|---|---|---|---|---|",
+            f"| fp32 | reference | {fp32['mpjpe_mm']:.2f} | | {100 * fp32['top1']:.1f} | | 1.00 | "
             f"{q['fp32']['latency_ms']['frame']['p50']:.2f} |"]
     entries = [(n, v, "passed") for n, v in manifest["variants"].items() if n != "fp32"]
     entries += [(n, v, "rejected") for n, v in q.get("rejected", {}).items()]
     for name, v, result in entries:
         g = v["gate"]
         size = v.get("size_vs_fp32", v.get("size_bytes", 0) / max(q["fp32"]["size_bytes"], 1))
-        rows.append(f"| {name} | {result} | {g['mpjpe_mm']:.2f} | {g['pa_mpjpe_mm']:.2f} | {100 * g['top1']:.1f} | "
-                    f"{size:.2f} | {v['latency_ms']['frame']['p50']:.2f} |")
+        mp, t1 = g.get("metrics", {}).get("mpjpe"), g.get("metrics", {}).get("top1")
+        mp_cell = f"{mp['increase_mm']:+.2f} [{mp['lower']:+.2f}, {mp['upper']:+.2f}] {mp['verdict']}" if mp else ""
+        t1_cell = (f"{t1['drop_points']:+.1f} [{t1['lower']:+.1f}, {t1['upper']:+.1f}] ({t1['lost']} / {t1['gained']}) "
+                   f"{t1['verdict']}") if t1 else ""
+        rows.append(f"| {name} | {result} ({g.get('verdict', '')}) | {g['mpjpe_mm']:.2f} | {mp_cell} | "
+                    f"{100 * g['top1']:.1f} | {t1_cell} | {size:.2f} | {v['latency_ms']['frame']['p50']:.2f} |")
+    mobile = [(n, v["ort"]) for n, v in manifest["variants"].items() if "ort" in v]
+    if mobile:
+        rows += ["", "ONNX Runtime Mobile (`export mobile`): " + "; ".join(
+            f"{n}: {o['operator_count']} operators in `{o['required_operators']}`, " + ", ".join(
+                f"{g} NNAPI {e['mobile']['nnapi']['supported_nodes']}/{e['mobile']['nnapi']['nodes']} nodes in "
+                f"{e['mobile']['nnapi']['partitions']} partitions, CoreML {e['mobile']['coreml_mlprogram']['supported_nodes']}"
+                f"/{e['mobile']['coreml_mlprogram']['nodes']} in {e['mobile']['coreml_mlprogram']['partitions']}"
+                for g, e in manifest["variants"][n]["graphs"].items() if "mobile" in e)
+            for n, o in mobile) + "."]
     return rows

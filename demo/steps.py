@@ -78,6 +78,9 @@ def build_plan(out: Path, checkpoint: Path, device_names: list[str], gate_sequen
                           "--calibration-sequences", "4", "--max-float-layers", "2", "--runs", "50",
                           "--no-progress"],
              allowed_codes=(0, 1), why="INT8 / FP16 variants; exit 1 means a variant failed the gate and was left out"))
+    add(Step("mobile", [py, "-m", "export", "mobile", str(bundle)],
+             why="every variant as ONNX Runtime Mobile .ort files, the operator list of a minimal build, "
+                 "and what NNAPI / CoreML would run"))
     add(Step("conformance", [py, "-m", "runtime", "conformance", str(bundle), "--json", str(out / "conformance.json")],
              why="every conformance vector, FP32 and variants, on ONNX Runtime CPU"))
     add(Step("replay", [py, "-m", "runtime", "replay", str(bundle)],

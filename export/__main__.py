@@ -2,6 +2,7 @@
 
     python -m export bundle --checkpoint C --calibration rig.yaml --out B   # graphs, parity, vectors, manifest
     python -m export verify B                                              # schema and sha256 of every file
+    python -m export mobile B [--variant NAME ...]                        # .ort files, operator list, NNAPI / CoreML
     python -m export bench                                                 # ONNX Runtime against PyTorch
 
 Exit codes: 0 done; 1 parity or verification failed; 2 bad input (one `error:` line).
@@ -53,6 +54,13 @@ def _verify(args) -> int:
     return 0
 
 
+def _mobile(args) -> int:
+    from .mobile import package_mobile
+
+    package_mobile(args.bundle, args.variant)
+    return 0
+
+
 def _bench(args) -> int:
     from .bench import run_bench
 
@@ -74,6 +82,10 @@ def main(argv=None) -> int:
     p.add_argument("--frames", type=int, default=16, help="classifier window length T (default 16)")
     p = add_verb(verbs, "verify", _verify, "check a bundle's schema and file hashes")
     p.add_argument("bundle")
+    p = add_verb(verbs, "mobile", _mobile, "package variants for ONNX Runtime Mobile: .ort files, the operator "
+                                           "list of a minimal build, what NNAPI and CoreML would run")
+    p.add_argument("bundle")
+    p.add_argument("--variant", action="append", help="a variant to package (repeatable; default: every variant)")
     p = add_verb(verbs, "bench", _bench, "ONNX Runtime CPU against PyTorch eager, per graph")
     p.add_argument("--configs", nargs="+", default=["tiny", "paper"])
     p.add_argument("--repeat", type=int, default=20)

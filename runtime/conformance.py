@@ -1,7 +1,8 @@
 """CPU conformance of a bundle: every variant's stored vectors through ONNX Runtime, against
 their tolerances (the rule and the vector format are `bundle.vectors`').
 
-Each graph of each variant (`variants.<name>.graphs.<graph>.conformance`) must reproduce
+Each graph of each variant (`variants.<name>.graphs.<graph>.conformance`), and its `.ort`
+file where the bundle was packaged for ONNX Runtime Mobile (`variants.<name>.ort`), must reproduce
 its recorded outputs (`out.<name>`) on the inputs of its own file or of the file its
 entry's "inputs" names (a quantized variant's vectors reference the FP32 inputs), within
 its per-element `tol.<name>` arrays or the entry's scalar tolerances. The bundle's files
@@ -73,8 +74,13 @@ def run_conformance(bundle: str | Path, threads: int = 1, variants: bool = True,
     names = list(manifest["variants"]) if variants else [fmt.FP32]
     rows = []
     for vname in names:
+        ort = manifest["variants"][vname].get("ort", {}).get("graphs", {})
         for g in fmt.GRAPHS:
-            rows += check_graph(root, g, manifest["graphs"][g], fmt.graph_entry(manifest, vname, g), threads, vname)
+            entry = fmt.graph_entry(manifest, vname, g)
+            rows += check_graph(root, g, manifest["graphs"][g], entry, threads, vname)
+            if g in ort:  # the ONNX Runtime Mobile (.ort) file, against the same vectors
+                rows += check_graph(root, g, manifest["graphs"][g], {**entry, "file": ort[g]["file"]},
+                                    threads, f"{vname}.ort")
     return rows
 
 

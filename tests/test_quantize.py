@@ -431,3 +431,35 @@ def test_gate_passes_the_fp32_graphs_copied_as_a_variant(tiny_bundle, tiny_evalu
     t = r["metrics"]["top1"]
     assert (t["lost"], t["gained"], t["p_two_sided"]) == (0, 0, 1.0)
     assert t["upper"] == pytest.approx(100 * (1 - (0.05 / 3 / 2) ** (1 / 6)))
+
+
+def test_mobile_package_ort_files_reproduce_the_vectors(quantized, tmp_path):
+    """`.ort` files per variant (FP32, static INT8 QDQ, dynamic INT8) load in ONNX Runtime,
+    reproduce the conformance vectors, are hashed in the manifest with their operator list
+    and NNAPI / CoreML partitions, and `runtime conformance` checks them; a tampered one is
+    refused."""
+    from bundle import BundleError
+    from export.mobile import package_mobile, read_operator_config
+
+    b = tmp_path / "bundle"
+    shutil.copytree(quantized[0], b)
+    m = package_mobile(b, log=lambda *_: None)
+    for name in ("fp32", "int8_static", "int8_dynamic"):
+        ort = m["variants"][name]["ort"]
+        ops = read_operator_config(b / ort["required_operators"])
+        assert ort["operators"] == ops and ort["operator_count"] == sum(map(len, ops.values())) > 0
+        for g in ("backbone", "refiner", "classifier"):
+            assert ort["graphs"][g]["file"] in m["files"] and ort["graphs"][g]["conformance_ratio"] <= 1.0
+            mobile = m["variants"][name]["graphs"][g]["mobile"]
+            for ep in ("nnapi", "coreml_mlprogram"):
+                assert 0 <= mobile[ep]["supported_nodes"] <= mobile[ep]["nodes"]
+                assert mobile[ep]["suitability"] in ("YES", "MAYBE", "NO")
+    assert any("QLinear" in op or "Integer" in op
+               for o in m["variants"]["int8_static"]["ort"]["operators"].values() for op in o)
+    rows = run_conformance(b)
+    assert {r.variant for r in rows} == {v + s for v in ("fp32", "int8_static", "int8_dynamic") for s in ("", ".ort")}
+    assert all(r.passed for r in rows), [r for r in rows if not r.passed]
+    ort_file = b / m["variants"]["int8_static"]["ort"]["graphs"]["refiner"]["file"]
+    ort_file.write_bytes(ort_file.read_bytes()[:-8] + b"\0" * 8)
+    with pytest.raises(BundleError, match="refiner.ort"):
+        run_conformance(b)
