@@ -224,4 +224,3 @@ def test_export_refuses_to_replace_a_folder_that_is_not_a_bundle(tmp_path, tiny_
     with pytest.raises(fmt.BundleError, match="not a bundle"):
         write_bundle(create_model("tiny", seed=0).eval(), tiny_rig, target, samples=2, log=lambda *_: None)
     assert (target / "thesis.tex").read_text() == "years of work"
-
