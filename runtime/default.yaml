@@ -1,24 +1,28 @@
 # Runtime settings (python -m runtime run --config FILE overrides any of these keys).
 #
 # Output rate and model cadence. The backbone's gate (its memory of the previous frame)
-# was trained on frames 33 ms apart: fed every 16.7 ms it sees half the motion it expects
-# and ALWAYS-FULL at 60 Hz is worse than at 30 Hz (bench, 24 HETER test sequences, demo
-# checkpoint: 102.5 mm against 77.2 mm). So the default keeps a 60 Hz output but lets the
+# was trained on frames 33 ms apart: fed every 16.7 ms it sees half the motion it expects,
+# and ALWAYS-FULL at 60 Hz is worse than at 30 Hz (48 HETER train sequences, demo
+# checkpoint: 58.2 mm against 54.7 mm). So the default keeps a 60 Hz output but lets the
 # model tiers run at most every `model_interval_ms` (the trained 30 Hz cadence); the frames
-# in between are TRACK frames (KEYFRAME mode at 60 Hz: 81.3 mm). `python -m runtime bench`
+# in between are TRACK frames (KEYFRAME mode at 60 Hz: 57.8 mm). `python -m runtime bench`
 # prints both 30 and 60 Hz.
 rate_hz: 60.0              # output frames per second
 dt_us: null                # LNES window; null = the bundle's manifest (input.lnes.dt_us): windows overlap at 60 Hz
 threads: 1                 # ONNX Runtime intra-op threads per session
 mode: keyframe             # keyframe | full (every tier every frame, for comparison)
 scheduler:
-  # Thresholds tuned on 24 HETER *train* sequences at the default 60 Hz (bench --split
-  # train --rates 60), demo checkpoint: speed/travel/intervals 600/35/400 -> fps x6.1 but
-  # MPJPE x1.15 of ALWAYS-FULL; 300/15/200 -> x3.94, MPJPE x0.97; 200/10/150 -> x3.32,
-  # x0.97; 250/12/100 -> x3.15, x0.95. KEYFRAME alone is rarely worth it with this model:
-  # the triangulated backbone 2D is several times worse than the refiner, so with `hold`
-  # (no tracking confidence) every scheduled model frame is a REFINE; KEYFRAME runs with
-  # `tracker.method: lk` when tracking confidence drops.
+  # Measured on 48 HETER train sequences (bench --split train --sequences 48, demo
+  # checkpoint), KEYFRAME against ALWAYS-FULL. These thresholds: 30 Hz fps x2.27, MPJPE
+  # x1.03, Top-1 -16.7 points (8 sequences lost, none gained); 60 Hz x3.86, x0.99, -8.3
+  # (5 lost, 1 gained). Looser, 450 mm/s / 25 mm / 300 ms intervals: 30 Hz x3.00, MPJPE
+  # x1.11, Top-1 -31.2 (15 lost); 60 Hz x4.97, x1.05, -12.5 (8 lost, 2 gained). Every frame
+  # the hold tracker adds costs gestures, so no setting measured reaches the frame-rate
+  # goals (x3 at 30 Hz, x5 at 60 Hz) without failing MPJPE or Top-1; these cost the least.
+  # KEYFRAME alone is rarely worth it with this model: the triangulated backbone 2D is
+  # several times worse than the refiner, so with `hold` (no tracking confidence) every
+  # scheduled model frame is a REFINE; KEYFRAME runs with `tracker.method: lk` when
+  # tracking confidence drops.
   model_interval_ms: 33.0      # no KEYFRAME / REFINE sooner than this after the last (the gate's trained cadence)
   min_history_ms: 25.0         # no model tier until events span this long (the first 60 Hz frame has 17 ms: empty frame)
   track_confidence_min: 0.35   # mean tracking confidence below this -> KEYFRAME
