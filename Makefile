@@ -2,9 +2,13 @@ PYTHON ?= python3
 VENV := .venv
 PY := $(VENV)/bin/python
 DATA ?= data/synth
+# Evaluation data: the HETER test participants (1, 2, 9) drawn with another seed, so another
+# simulated sensor (contrast thresholds, hot pixels) than any training sequence saw.
+TEST_SEED ?= 3
+TEST_DATA ?= data/heter_test_seed$(TEST_SEED)
 BUNDLES ?= out/bundles
 
-.PHONY: setup test fuzz bench complexity data train evaluate quantize demo clean
+.PHONY: setup test fuzz bench complexity data test-data train evaluate quantize demo clean
 
 TRAIN_OUT ?= out/train
 DEMO_CHECKPOINT := checkpoints/demo_small.pt
@@ -33,11 +37,11 @@ fuzz: setup
 
 # Speed targets, each printed as a ratio measured in the same run. The runtime and
 # host-latency parts need the demo bundle and `make data`.
-bench: setup $(BUNDLES)/small/manifest.json $(BUNDLES)/tiny/manifest.json $(BUNDLES)/paper/manifest.json
+bench: setup $(BUNDLES)/small/manifest.json $(BUNDLES)/tiny/manifest.json $(BUNDLES)/paper/manifest.json $(TEST_DATA)/dataset.json
 	$(PY) -m events bench
 	$(PY) -m model bench
 	$(PY) -m export bench
-	$(PY) -m runtime bench --bundle $(BUNDLES)/small --data $(DATA) --sequences 48
+	$(PY) -m runtime bench --bundle $(BUNDLES)/small --data $(TEST_DATA) --sequences 48
 	$(PY) -m device_profiles make-int8 $(BUNDLES)/tiny --out $(BUNDLES)/tiny_int8
 	$(PY) -m device_profiles make-int8 $(BUNDLES)/paper --out $(BUNDLES)/paper_int8
 	$(PY) -m device_profiles host-report --bundles $(BUNDLES)/tiny_int8 $(BUNDLES)/paper_int8
@@ -68,13 +72,22 @@ data: setup
 $(DATA)/dataset.json:
 	$(MAKE) data
 
+# The HETER test split again with seed $(TEST_SEED): 456 sequences, about 5 minutes on 2 cores.
+test-data: setup
+	$(PY) -m sim generate --out $(TEST_DATA) --preset default --participants 1,2,9 --reps 0-3 \
+		--seed $(TEST_SEED) --workers 2
+
+$(TEST_DATA)/dataset.json:
+	$(MAKE) test-data
+
 # The demo model (config small) in five resumable stages; the weights-only final
 # checkpoint lands in $(DEMO_CHECKPOINT). About 40 minutes on 2 cores.
 train: setup $(DATA)/dataset.json
 	$(PY) -m model train --config demo --data $(DATA) --out $(TRAIN_OUT) --export $(DEMO_CHECKPOINT)
 
-evaluate: setup $(DATA)/dataset.json
-	$(PY) -m model evaluate --checkpoint $(DEMO_CHECKPOINT) --data $(DATA) --split heter \
+# On the unseen seed; `make evaluate TEST_DATA=$(DATA)` gives the figures on the training seed.
+evaluate: setup $(TEST_DATA)/dataset.json
+	$(PY) -m model evaluate --checkpoint $(DEMO_CHECKPOINT) --data $(TEST_DATA) --split heter \
 		--json $(TRAIN_OUT)/eval_heter.json --plots docs/eval
 
 clean:
