@@ -10,30 +10,39 @@ has a NumPy twin, the reference it is tested against, used when numba is missing
 from __future__ import annotations
 
 import contextlib
+import importlib.util
 import os
-
-try:
-    import numba
-except ImportError:  # no wheel for this platform: the NumPy paths run
-    numba = None
 
 __all__ = ["njit", "enabled", "disabled"]
 
 _DISABLED = [False]  # set by disabled()
+_HAVE_NUMBA = importlib.util.find_spec("numba") is not None
+
+
+class _Compiled:
+    """`function` compiled by numba (nopython, no GIL, cached on disk) at its first call:
+    importing numba costs most of a second, which a command that never decodes EVT 3.0
+    nor builds an LNES should not pay."""
+
+    def __init__(self, function):
+        self.function, self._compiled = function, None
+
+    def __call__(self, *args):
+        if self._compiled is None:
+            import numba
+            self._compiled = numba.njit(cache=True, nogil=True)(self.function)
+        return self._compiled(*args)
 
 
 def njit(function):
-    """The compiled version of ``function`` (numba nopython, no GIL, cached on disk), or
-    None without numba."""
-    if numba is None:
-        return None
-    return numba.njit(cache=True, nogil=True)(function)
+    """The compiled version of ``function``, or None without numba."""
+    return _Compiled(function) if _HAVE_NUMBA else None
 
 
 def enabled() -> bool:
-    """Whether the compiled loops run: numba importable, ``EGOEV_NO_JIT`` not 1 and not
+    """Whether the compiled loops run: numba installed, ``EGOEV_NO_JIT`` not 1 and not
     inside :func:`disabled`."""
-    return numba is not None and not _DISABLED[0] and os.environ.get("EGOEV_NO_JIT", "") != "1"
+    return _HAVE_NUMBA and not _DISABLED[0] and os.environ.get("EGOEV_NO_JIT", "") != "1"
 
 
 @contextlib.contextmanager

@@ -26,7 +26,7 @@ def _quantize(a) -> int:
                       max_float_layers=a.max_float_layers, repair=not a.no_repair, activations=a.activations,
                       weights=a.weights, weight_bits=a.weight_bits, quantize_ops=a.quantize_ops,
                       graphs=tuple(g.strip() for g in a.graphs.split(",") if g.strip()),
-                      runs=a.runs, progress=not a.no_progress)
+                      runs=a.runs, workers=a.workers, progress=not a.no_progress)
     try:
         quantize_bundle(a.bundle, options)
     except GateError as err:
@@ -51,6 +51,8 @@ def main(argv=None) -> int:
     p.add_argument("--gate-sequences", type=int, default=100,
                    help="held-out sequences of the gate's first look (default 100); an INCONCLUSIVE verdict "
                         "doubles them, up to the whole held-out split")
+    p.add_argument("--workers", type=int, default=None,
+                   help="threads running the gate's sequences (default: one per core)")
     p.add_argument("--max-gate-sequences", type=int, default=None,
                    help="at most this many held-out sequences in all (default: the whole split)")
     p.add_argument("--max-mpjpe-increase-mm", type=float, default=1.0)

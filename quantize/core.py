@@ -79,14 +79,16 @@ class Options:
     runs: int = 50
     warmup: int = 5
     diagnose_frames: int = 4
+    workers: int | None = None     # threads running the gate's sequences (None: one per core)
     progress: bool = True
 
 
 # ------------------------------------------------------------------ metrics
 
-def task_metrics(engine: Engine, recordings: list) -> dict:
+def task_metrics(engine: Engine, recordings: list, workers: int | None = None) -> dict:
     """MPJPE, PA-MPJPE (mm) and Top-1 (fraction) of one set of graphs over recordings."""
-    return G.pooled(G.sequence_figures(run_sequences(engine.bundle, engine.sessions, recordings), recordings))
+    runs = run_sequences(engine.bundle, engine.sessions, recordings, workers=workers)
+    return G.pooled(G.sequence_figures(runs, recordings))
 
 
 def gate_order(names: list[str], seed: int = 0) -> list[str]:
@@ -109,10 +111,12 @@ class Evaluator:
     keeps its graph feeds (`fp32_runs[0].feeds`), the inputs the layer diagnosis replays.
     """
 
-    def __init__(self, fp32: fmt.Bundle, names: list[str], load, first: int, gate: G.Gate):
+    def __init__(self, fp32: fmt.Bundle, names: list[str], load, first: int, gate: G.Gate,
+                 workers: int | None = None):
         if not names:
             raise QuantizeError("gate: no held-out sequences")
         self.fp32, self.names, self.load, self.gate = fp32, list(names), load, gate
+        self.workers = workers
         self.looks = stats.looks(first, len(self.names))
         self.alpha = (1.0 - gate.confidence) / len(self.looks)
         self.fp32_sha = {g: file_sha256(fp32.root / fmt.graph_entry(fp32.manifest, fmt.FP32, g)["file"])
@@ -126,7 +130,7 @@ class Evaluator:
         if len(self.recordings) >= n:
             return
         recs = [self.load(name) for name in self.names[len(self.recordings):n]]
-        runs = run_sequences(self.fp32, None, recs, keep_first_feeds=not self.fp32_runs)
+        runs = run_sequences(self.fp32, None, recs, keep_first_feeds=not self.fp32_runs, workers=self.workers)
         part = G.sequence_figures(runs, recs)
         self.recordings += recs
         self.fp32_runs += runs
@@ -161,7 +165,7 @@ class Evaluator:
                 runs = [SequenceRun(r.joints_3d, r.keypoints_2d_refined, r.confidence,
                                     classify(engine, r.keypoints_2d_refined, r.confidence)) for r in base]
             else:
-                runs = run_sequences(self.fp32, sessions, recs)
+                runs = run_sequences(self.fp32, sessions, recs, workers=self.workers)
                 self.runs_made += len(recs)
             part = G.sequence_figures(runs, recs)
             have = part if have is None else G.concat([have, part])
@@ -534,7 +538,7 @@ def quantize_bundle(bundle: str | Path, options: Options = Options(), log=print)
     readers = {g: FeedReader(g, feeds[g], in_names[g], options.progress) for g in GRAPHS}
 
     evaluator = Evaluator(fp32, gate_names, lambda n: load_recording(dataset, n, fp32.preprocessing),
-                          options.gate_sequences, options.gate)
+                          options.gate_sequences, options.gate, options.workers)
     fp32_metrics = evaluator.fp32_metrics
     log(f"fp32: MPJPE {fp32_metrics['mpjpe_mm']:.2f} mm, PA-MPJPE {fp32_metrics['pa_mpjpe_mm']:.2f} mm, "
         f"Top-1 {100 * fp32_metrics['top1']:.1f} % over {fp32_metrics['sequences']} sequences, "

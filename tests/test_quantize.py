@@ -26,7 +26,7 @@ def quantized(tiny_bundle, tiny_dataset, tmp_path_factory):
     out = tmp_path_factory.mktemp("q") / "bundle"
     shutil.copytree(src, out)
     options = Options(precision="int8", data=str(tiny_dataset), calibration_sequences=2, gate_sequences=2,
-                      gate=LOOSE, runs=50, warmup=2, progress=False)
+                      gate=LOOSE, runs=50, warmup=2, workers=1, progress=False)
     manifest = quantize_bundle(out, options, log=lambda *_: None)
     return out, manifest
 
@@ -119,6 +119,20 @@ def test_manifest_records_variants_gate_kept_float_and_latency(quantized):
     assert on_disk["variants"].keys() == manifest["variants"].keys()
 
 
+def test_sequences_on_two_threads_give_what_one_thread_gives(tiny_bundle, tiny_dataset):
+    import bundle as fmt
+    from dataset import load_dataset
+    from quantize.pipeline import load_recording, run_sequences
+
+    b = fmt.open_bundle(tiny_bundle[0])
+    ds = load_dataset(tiny_dataset)
+    recs = [load_recording(ds, n, b.preprocessing) for n in ds.list("heter", "test")[:3]]
+    one, two = run_sequences(b, None, recs, workers=1), run_sequences(b, None, recs, workers=2)
+    for a, c in zip(one, two):
+        np.testing.assert_array_equal(a.joints_3d, c.joints_3d)
+        np.testing.assert_array_equal(a.logits, c.logits)
+
+
 def test_impossible_gate_fails_with_figures(tiny_bundle, tiny_dataset, tmp_path):
     """An allowance below zero: even FP32 itself (cost exactly 0) fails it, so the repair
     gates each graph alone, tries a layer, keeps graphs FP32 and ends with no variant."""
@@ -127,7 +141,7 @@ def test_impossible_gate_fails_with_figures(tiny_bundle, tiny_dataset, tmp_path)
     cli = subprocess.run([sys.executable, "-m", "quantize", str(b), "--precision", "static", "--data", str(tiny_dataset),
                           "--calibration-sequences", "1", "--gate-sequences", "1", "--max-mpjpe-increase-mm", "-1",
                           "--max-top1-drop", "100", "--max-float-layers", "1", "--quantize-ops", "conv",
-                          "--no-progress"],
+                          "--workers", "1", "--no-progress"],
                          capture_output=True, text=True)
     assert cli.returncode == 1, cli.stderr[-2000:]
     assert "gate not passed" in cli.stderr and "int8_static: FAIL" in cli.stderr
