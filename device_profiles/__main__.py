@@ -174,6 +174,13 @@ def _host_report(args) -> int:
     from .host import host_report
 
     rows = host_report(args.bundles, args.profile)
+    if args.write_band:
+        from .host import write_host_band
+
+        data = write_host_band(rows, args.profile if args.profile.endswith((".yaml", ".yml")) else None)
+        band = data["compute_units"]["cpu"]["latency_error_band"]
+        print(f"wrote the cpu unit's latency band x{band['low']['value']:.2f}-x{band['high']['value']:.2f} "
+              "into the host profile")
     if args.json:
         atomic_write_text(args.json, json.dumps(rows, indent=2) + "\n")
     return 0
@@ -245,6 +252,8 @@ def main(argv=None) -> int:
     p = add_verb(sub, "host-report", _host_report, "predicted against measured latency per bundle graph on this host")
     p.add_argument("--bundles", nargs="+", required=True)
     p.add_argument("--profile", default="host")
+    p.add_argument("--write-band", action="store_true",
+                   help="record the measured / predicted range as host.yaml's cpu latency band")
     p.add_argument("--json")
     p = add_verb(sub, "make-int8", _make_int8, "copy a bundle and add scratch int8/ graphs (static QDQ / dynamic)")
     p.add_argument("bundle")

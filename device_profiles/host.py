@@ -393,6 +393,33 @@ def host_report(bundles: list[str | Path], profile: str | Path = "host", rounds:
     return rows
 
 
+def write_host_band(rows: list[dict], profile_path: str | Path | None = None) -> dict:
+    """Record the host-report's measured / predicted range as the `cpu` unit's latency band
+    (provenance measured), so that host verdicts carry the error seen on this machine. A
+    band measured before is widened, not replaced: the same graph runs up to 2x slower in
+    a busy spell of a shared host, and the band is meant to cover every spell seen."""
+    path = Path(profile_path or PROFILE_DIR / "host.yaml")
+    data = yaml.safe_load(path.read_text())
+    ratios = [r["measured_ms"] / r["predicted_ms"] for r in rows]
+    names = sorted({Path(r["bundle"]).name for r in rows})
+    how = (f"measured / predicted latency of {len(rows)} graphs ({', '.join(names)}) by `host-report`, "
+           f"{time.strftime('%Y-%m-%d %H:%M UTC', time.gmtime())}, {cpu_model()}, load average {load_average()}")
+    old = data["compute_units"]["cpu"].get("latency_error_band") or {}
+    low, high = min(ratios), max(ratios)
+    band = {}
+    for key, value, wider in (("low", low, min), ("high", high, max)):
+        prev = old.get(key)
+        if prev and prev.get("provenance") == "measured" and wider(prev["value"], value) == prev["value"]:
+            band[key] = prev
+        else:
+            band[key] = _fact(round(value, 3), "measured", how)
+    data["compute_units"]["cpu"]["latency_error_band"] = band
+    from .schema import parse_profile
+    parse_profile(data, str(path))
+    atomic_write_text(path, path.read_text().splitlines()[0] + "\n" + yaml.safe_dump(data, sort_keys=False, width=120))
+    return data
+
+
 # --- `profile --device host`: does the host profile describe this machine? ----------------------
 HOST_TOLERANCE = 0.25   # a measured peak more than 25 % off the profile's: the profile describes another machine
 

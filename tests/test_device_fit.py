@@ -325,3 +325,20 @@ def test_host_check_warns_and_refits(tmp_path):
     assert prof.units["cpu"].peak_ops_per_s["fp32"].provenance == "measured"
     assert data["host"]["cpu_model"] == "Some Other CPU"
     assert check_host(out, slow)["differs"] == []
+
+
+def test_host_band_is_written_and_only_widened(tmp_path):
+    from device_profiles.host import write_host_band
+
+    out = tmp_path / "host.yaml"
+    d = yaml.safe_load((PROFILE_DIR / "host.yaml").read_text())
+    d["compute_units"]["cpu"].pop("latency_error_band", None)
+    out.write_text("# test\n" + yaml.safe_dump(d))
+    row = lambda measured, predicted: {"bundle": "b/x", "measured_ms": measured, "predicted_ms": predicted}  # noqa: E731
+    write_host_band([row(1.0, 1.25), row(1.5, 1.0)], out)
+    band = load_profile(out).band("cpu")
+    assert (band.low.value, band.high.value) == (0.8, 1.5) and band.low.provenance == "measured"
+    write_host_band([row(1.0, 1.0), row(3.0, 1.0)], out)  # a slower spell widens the top only
+    band = load_profile(out).band("cpu")
+    assert (band.low.value, band.high.value) == (0.8, 3.0)
+    assert out.read_text().startswith("# test\n")

@@ -97,6 +97,18 @@ compute_units:
       provenance: measured
       source: session.run of a one-Add graph, median of 15 (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-17 18:35 UTC, load
         average 0.67 0.87 0.96 -> 0.83 0.89 0.97)
+    latency_error_band:
+      low:
+        value: 0.789
+        provenance: measured
+        source: measured / predicted latency of 18 graphs (paper_int8, small_i8, tiny_int8) by `host-report`, 2026-12-17 18:40
+          UTC, AMD EPYC, load average 0.83 -> 0.93, right after calibrate-host
+      high:
+        value: 3.445
+        provenance: measured
+        source: measured / predicted latency of 18 graphs (paper_int8, small_i8, tiny_int8) by `host-report`, 2026-12-17 19:39
+          UTC, AMD EPYC, load average 1.10 -> 1.03, a slow spell of the shared host (the same graphs 1.3-3x slower than an hour
+          before)
   cpu_2t:
     peak_ops_per_s:
       fp32:
