@@ -11,11 +11,11 @@ from .manifest import (FP32, GRAPHS, MANIFEST, SCHEMA_VERSION, UNITS, BundleErro
                        read_manifest, resolve_variant, validate, verify, verify_unless, write_manifest)
 from .session import PROVIDERS, make_session, provider_unit, resolve_providers
 from .vectors import (MM_TOLERANCE, NORMALIZED_TOLERANCE, PERTURB_CONF, PERTURB_PX, SENSITIVITY_SAFETY,
-                      TOLERANCE_RULE, Agreement, agreement, feeds, output_tolerance, read_vectors, write_vectors)
+                      TOLERANCE_RULE, Agreement, agreement, check_graph_vectors, feeds, output_tolerance, read_vectors, write_vectors)
 
 __all__ = ["BACKBONE_OUTPUTS", "REFINER_OUTPUTS", "Bundle", "Engine", "Preprocessing", "SequenceRun", "clip_windows",
            "open_bundle", "run_full", "sequence_logits", "FP32", "GRAPHS", "MANIFEST", "SCHEMA_VERSION", "UNITS",
            "BundleError", "bundle_files", "graph_entry", "read_manifest", "resolve_variant", "validate", "verify",
            "verify_unless", "write_manifest", "PROVIDERS", "make_session", "provider_unit", "resolve_providers", "MM_TOLERANCE",
            "NORMALIZED_TOLERANCE", "PERTURB_CONF", "PERTURB_PX", "SENSITIVITY_SAFETY", "TOLERANCE_RULE", "Agreement",
-           "agreement", "feeds", "output_tolerance", "read_vectors", "write_vectors"]
+           "agreement", "check_graph_vectors", "feeds", "output_tolerance", "read_vectors", "write_vectors"]

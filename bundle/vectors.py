@@ -21,7 +21,8 @@ import numpy as np
 
 from common.atomic import atomic_path
 
-from .manifest import BundleError
+from .manifest import MANIFEST, BundleError
+from .session import make_session
 
 MM_TOLERANCE = 0.05
 NORMALIZED_TOLERANCE = 1e-4
@@ -96,3 +97,35 @@ def feeds(arrays: dict[str, np.ndarray], names: list[str]) -> list[dict[str, np.
     """Per sample, the graph feed {input name: array} from `in.<name>` arrays."""
     samples = len(arrays[f"in.{names[0]}"])
     return [{n: arrays[f"in.{n}"][i] for n in names} for i in range(samples)]
+
+
+def check_graph_vectors(root: str | Path, graph: str, spec: dict, entry: dict, threads: int = 1,
+                        variant: str = "fp32") -> list[tuple[str, int, Agreement]]:
+    """Run one graph's conformance vectors through ONNX Runtime: per output (name, samples,
+    Agreement). `spec` is the graph's interface (manifest `graphs.<graph>`), `entry` its
+    variant entry: the file to run and its `conformance` (vectors, the file of the inputs
+    when they are another variant's, scalar tolerances where no `tol.<output>` array)."""
+    root = Path(root)
+    vec = entry.get("conformance")
+    if not vec:
+        raise BundleError(f"{root / MANIFEST}: variants.{variant}.graphs.{graph}.conformance: missing")
+    in_names = [i["name"] for i in spec["inputs"]]
+    out_names = [o["name"] for o in spec["outputs"]]
+    vectors_path = root / vec["file"]
+    inputs_path = root / vec.get("inputs", vec["file"])
+    vectors = read_vectors(vectors_path, [f"out.{n}" for n in out_names])
+    inputs = vectors if inputs_path == vectors_path else read_vectors(inputs_path)
+    for n in in_names:
+        if f"in.{n}" not in inputs:
+            raise BundleError(f"{inputs_path}: missing array 'in.{n}'")
+    samples = feeds(inputs, in_names)
+    if len(vectors[f"out.{out_names[0]}"]) != len(samples):
+        raise BundleError(f"{vectors_path}: {len(vectors[f'out.{out_names[0]}'])} output samples for "
+                          f"{len(samples)} input samples in {inputs_path}")
+    session = make_session(root / entry["file"], threads)
+    got = [session.run(out_names, f) for f in samples]
+    out = []
+    for k, n in enumerate(out_names):
+        tol = vectors[f"tol.{n}"] if f"tol.{n}" in vectors else float(vec["tolerances"][n])
+        out.append((n, len(samples), agreement(np.stack([g[k] for g in got]), vectors[f"out.{n}"], tol)))
+    return out

@@ -89,8 +89,6 @@ def package_mobile(root: str | Path, variants: list[str] | None = None, log=prin
     """Write the `.ort` files, operator config and usability of each variant (default: all)
     into the bundle and its manifest; a `.ort` file that does not reproduce its variant's
     conformance vectors raises BundleError and nothing is recorded. Returns the manifest."""
-    from runtime.conformance import check_graph
-
     root = Path(root)
     manifest = fmt.read_manifest(root)
     fmt.verify(root, manifest)
@@ -106,12 +104,12 @@ def package_mobile(root: str | Path, variants: list[str] | None = None, log=prin
         graphs = {}
         for g in fmt.GRAPHS:
             entry = {**v["graphs"][g], "file": f"{rel_dir}/{g}.ort"}
-            rows = check_graph(root, g, manifest["graphs"][g], entry, variant=name)
-            bad = [r for r in rows if not r.passed]
+            checks = fmt.check_graph_vectors(root, g, manifest["graphs"][g], entry, variant=name)
+            bad = [(output, a) for output, _, a in checks if not a.passed]
             if bad:
-                raise fmt.BundleError(f"{root / entry['file']}: output {bad[0].output} differs from the "
-                                      f"conformance vectors ({bad[0].ratio:.2f} x tolerance)")
-            graphs[g] = {"file": entry["file"], "conformance_ratio": max(r.ratio for r in rows)}
+                raise fmt.BundleError(f"{root / entry['file']}: output {bad[0][0]} differs from the "
+                                      f"conformance vectors ({bad[0][1].ratio:.2f} x tolerance)")
+            graphs[g] = {"file": entry["file"], "conformance_ratio": max(a.ratio for _, _, a in checks)}
             v["graphs"][g]["mobile"] = mobile_usability(root / v["graphs"][g]["file"])
             m = v["graphs"][g]["mobile"]
             log(f"{name}/{g}: {g}.ort reproduces the vectors ({graphs[g]['conformance_ratio']:.2f} x tolerance); "

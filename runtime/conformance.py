@@ -16,8 +16,6 @@ import json
 from dataclasses import asdict, dataclass
 from pathlib import Path
 
-import numpy as np
-
 import bundle as fmt
 
 from .util import atomic_write_text, pass_fail_summary
@@ -38,31 +36,9 @@ def check_graph(root: Path, name: str, spec: dict, entry: dict, threads: int = 1
                 variant: str = fmt.FP32) -> list[ConformanceRow]:
     """Run one graph's vectors; one row per output. `spec` is the graph's interface
     (manifest `graphs.<name>`), `entry` its variant entry (file, conformance)."""
-    vec = entry.get("conformance")
-    if not vec:
-        raise fmt.BundleError(f"{root / fmt.MANIFEST}: variants.{variant}.graphs.{name}.conformance: missing")
-    in_names = [i["name"] for i in spec["inputs"]]
-    out_names = [o["name"] for o in spec["outputs"]]
-    vectors_path = root / vec["file"]
-    inputs_path = root / vec.get("inputs", vec["file"])
-    vectors = fmt.read_vectors(vectors_path, [f"out.{n}" for n in out_names])
-    inputs = vectors if inputs_path == vectors_path else fmt.read_vectors(inputs_path)
-    for n in in_names:
-        if f"in.{n}" not in inputs:
-            raise fmt.BundleError(f"{inputs_path}: missing array 'in.{n}'")
-    feeds = fmt.feeds(inputs, in_names)
-    if len(vectors[f"out.{out_names[0]}"]) != len(feeds):
-        raise fmt.BundleError(f"{vectors_path}: {len(vectors[f'out.{out_names[0]}'])} output samples for "
-                              f"{len(feeds)} input samples in {inputs_path}")
-    session = fmt.make_session(root / entry["file"], threads)
-    got = [session.run(out_names, f) for f in feeds]
     label = name if variant == fmt.FP32 else f"{variant}/{name}"
-    rows = []
-    for k, n in enumerate(out_names):
-        tol = vectors[f"tol.{n}"] if f"tol.{n}" in vectors else float(vec["tolerances"][n])
-        a = fmt.agreement(np.stack([g[k] for g in got]), vectors[f"out.{n}"], tol)
-        rows.append(ConformanceRow(a.max_abs, a.tolerance, a.ratio, label, n, len(feeds), variant))
-    return rows
+    return [ConformanceRow(a.max_abs, a.tolerance, a.ratio, label, output, samples, variant)
+            for output, samples, a in fmt.check_graph_vectors(root, name, spec, entry, threads, variant)]
 
 
 def run_conformance(bundle: str | Path, threads: int = 1, variants: bool = True,
