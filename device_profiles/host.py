@@ -250,27 +250,34 @@ def runs_for(cost: GraphCost) -> int:
     return 5 if flops > 5e9 else 10 if flops > 5e8 else 20
 
 
-def measure_bundles(bundles: list[str | Path], precisions=MEASURED_PRECISIONS, peaks=None, bandwidth=None,
-                    log=print) -> list[dict]:
-    """Costs and measurements of every graph of every bundle at every precision present."""
-    out = []
+def bundle_graphs(bundles: list[str | Path], precisions=MEASURED_PRECISIONS, log=print):
+    """Every graph of every bundle at every precision present: yields dicts with bundle,
+    graph, precision, file (relative), cost and feeds (the first FP32 conformance inputs)."""
     for b in bundles:
         manifest = load_manifest(b)
         for p in precisions:
             if p not in manifest["variants"]:
                 log(f"{b}: no {p} variant, skipped")
                 continue
-            costs = cost_bundle(b, p)
-            for g, (cost, rel) in costs.items():
-                feeds = conformance_feeds(b, manifest, g)
-                m = profile_graph(Path(b) / rel, feeds, cost, runs_for(cost))
-                s = {"bundle": str(b), "graph": g, "precision": p, "file": rel, "cost": cost, **m}
-                if peaks is not None:
-                    s["ideal"], s["count"] = ideal_terms(cost, peaks, bandwidth)
-                    s["measured"] = m["raw_by_key_us"]
-                log(f"  {b} {p:<5} {g:<10} wall {m['wall_us'] / 1e3:9.3f} ms  profiled kernels {m['kernel_us'] / 1e3:9.3f} ms "
-                    f"({m['kernels']} kernels, {m['profiler_excess_us_per_kernel']:.2f} us/kernel profiling excess)")
-                out.append(s)
+            for g, (cost, rel) in cost_bundle(b, p).items():
+                yield {"bundle": str(b), "graph": g, "precision": p, "file": rel, "cost": cost,
+                       "feeds": conformance_feeds(b, manifest, g)}
+
+
+def measure_bundles(bundles: list[str | Path], precisions=MEASURED_PRECISIONS, peaks=None, bandwidth=None,
+                    log=print) -> list[dict]:
+    """Costs and measurements of every graph of every bundle at every precision present."""
+    out = []
+    for item in bundle_graphs(bundles, precisions, log):
+        b, g, p, cost = item["bundle"], item["graph"], item["precision"], item["cost"]
+        m = profile_graph(Path(b) / item["file"], item.pop("feeds"), cost, runs_for(cost))
+        s = {**item, **m}
+        if peaks is not None:
+            s["ideal"], s["count"] = ideal_terms(cost, peaks, bandwidth)
+            s["measured"] = m["raw_by_key_us"]
+        log(f"  {b} {p:<5} {g:<10} wall {m['wall_us'] / 1e3:9.3f} ms  profiled kernels {m['kernel_us'] / 1e3:9.3f} ms "
+            f"({m['kernels']} kernels, {m['profiler_excess_us_per_kernel']:.2f} us/kernel profiling excess)")
+        out.append(s)
     return out
 
 
@@ -360,15 +367,8 @@ def host_report(bundles: list[str | Path], profile: str | Path = "host", rounds:
     the median over rounds, spread the (max - min) / median of the round medians."""
     prof = load_profile(profile)
     load0 = load_average()
-    items = []
-    for b in bundles:
-        manifest = load_manifest(b)
-        for p in MEASURED_PRECISIONS:
-            if p not in manifest["variants"]:
-                continue
-            for g, (cost, rel) in cost_bundle(b, p).items():
-                items.append({"bundle": str(b), "graph": g, "precision": p, "cost": cost,
-                              "session": session(Path(b) / rel), "feeds": conformance_feeds(b, manifest, g), "walls": []})
+    items = [{**it, "session": session(Path(it["bundle"]) / it["file"]), "walls": []}
+             for it in bundle_graphs(bundles, log=lambda *_: None)]
     for _ in range(rounds):
         for it in items:
             it["walls"].append(median_run_s(it["session"], it["feeds"], runs_for(it["cost"]), 3, MIN_SECONDS) * 1e6)
@@ -399,7 +399,8 @@ def write_host_band(rows: list[dict], profile_path: str | Path | None = None) ->
     band measured before is widened, not replaced: the same graph runs up to 2x slower in
     a busy spell of a shared host, and the band is meant to cover every spell seen."""
     path = Path(profile_path or PROFILE_DIR / "host.yaml")
-    data = yaml.safe_load(path.read_text())
+    text = path.read_text()
+    data = yaml.safe_load(text)
     ratios = [r["measured_ms"] / r["predicted_ms"] for r in rows]
     names = sorted({Path(r["bundle"]).name for r in rows})
     how = (f"measured / predicted latency of {len(rows)} graphs ({', '.join(names)}) by `host-report`, "
@@ -416,7 +417,7 @@ def write_host_band(rows: list[dict], profile_path: str | Path | None = None) ->
     data["compute_units"]["cpu"]["latency_error_band"] = band
     from .schema import parse_profile
     parse_profile(data, str(path))
-    atomic_write_text(path, path.read_text().splitlines()[0] + "\n" + yaml.safe_dump(data, sort_keys=False, width=120))
+    atomic_write_text(path, text.splitlines()[0] + "\n" + yaml.safe_dump(data, sort_keys=False, width=120))
     return data
 
 
