@@ -185,13 +185,18 @@ def variant_rows(manifest: dict) -> list[str]:
                    f"{t1['verdict']}") if t1 else ""
         rows.append(f"| {name} | {result} ({g.get('verdict', '')}) | {g['mpjpe_mm']:.2f} | {mp_cell} | "
                     f"{100 * g['top1']:.1f} | {t1_cell} | {size:.2f} | {v['latency_ms']['frame']['p50']:.2f} |")
-    mobile = [(n, v["ort"]) for n, v in manifest["variants"].items() if "ort" in v]
+    mobile = [_mobile_summary(n, v) for n, v in manifest["variants"].items() if "ort" in v]
     if mobile:
-        rows += ["", "ONNX Runtime Mobile (`export mobile`): " + "; ".join(
-            f"{n}: {o['operator_count']} operators in `{o['required_operators']}`, " + ", ".join(
-                f"{g} NNAPI {e['mobile']['nnapi']['supported_nodes']}/{e['mobile']['nnapi']['nodes']} nodes in "
-                f"{e['mobile']['nnapi']['partitions']} partitions, CoreML {e['mobile']['coreml_mlprogram']['supported_nodes']}"
-                f"/{e['mobile']['coreml_mlprogram']['nodes']} in {e['mobile']['coreml_mlprogram']['partitions']}"
-                for g, e in manifest["variants"][n]["graphs"].items() if "mobile" in e)
-            for n, o in mobile) + "."]
+        rows += ["", "ONNX Runtime Mobile (`export mobile`): " + "; ".join(mobile) + "."]
     return rows
+
+
+def _mobile_summary(name: str, variant: dict) -> str:
+    """One variant's `.ort` operator count and, per graph, what NNAPI / CoreML would take."""
+    def takes(m: dict) -> str:
+        return f"{m['supported_nodes']}/{m['nodes']} nodes in {m['partitions']} partitions"
+
+    graphs = ", ".join(f"{g} NNAPI {takes(e['mobile']['nnapi'])}, CoreML {takes(e['mobile']['coreml_mlprogram'])}"
+                       for g, e in variant["graphs"].items() if "mobile" in e)
+    ort = variant["ort"]
+    return f"{name}: {ort['operator_count']} operators in `{ort['required_operators']}`, {graphs}"
