@@ -93,7 +93,7 @@ from .formats.header import (dat_header_bytes, header_resolution, raw_format, ra
                              read_full, read_header)
 from .formats.npz import read_npz, write_npz
 from .formats.sensors import sensor_from_header
-from .formats.table import DEFAULT_RESOLUTION
+from .formats.table import DEFAULT_RESOLUTION, outside_sensor
 
 __all__ = ["Recording", "EventReader", "read_events", "read_recording", "write_events",
            "decode_bytes", "EventFormatError", "DecodeStats", "TRIGGER_DTYPE", "FORMATS",
@@ -310,7 +310,6 @@ class EventReader:
                                       "camera")
         self.width, self.height, self.resolution_source = w, h, source
         self.format, self.header, self.stats = "h5", h5.header(), DecodeStats()
-        self._last_t = None
 
     def _stream_h5(self) -> Iterator[EventArray]:
         """Chunks of a DSEC file, with the stream readers' repairs: events outside the
@@ -318,23 +317,23 @@ class EventReader:
         no byte offsets, so none is recorded)."""
         step = max(1, self.chunk_bytes // EVENT_BYTES)
         stats, w, h = self.stats, self.width, self.height
+        last_t = None  # the running maximum of the times output so far
         for t, x, y, p in self._h5.chunks(step, stats):
-            bad = (x >= w) | (y >= h)
+            bad = outside_sensor(x, y, w, h)
             if bad.any():
                 stats.note("out_of_bounds", int(bad.sum()), None)
                 keep = ~bad
                 t, x, y, p = t[keep], x[keep], y[keep], p[keep]
-            if len(t) and ((self._last_t is not None and t[0] < self._last_t)
-                           or (t[1:] < t[:-1]).any()):
+            if len(t) and ((last_t is not None and t[0] < last_t) or (t[1:] < t[:-1]).any()):
                 run = np.maximum.accumulate(t)
-                if self._last_t is not None:
-                    np.maximum(run, self._last_t, out=run)
+                if last_t is not None:
+                    np.maximum(run, last_t, out=run)
                 stats.note("non_monotonic", int((run != t).sum()), None)
                 t = run
             self._check_strict()
             if not len(t):
                 continue
-            self._last_t = int(t[-1])
+            last_t = int(t[-1])
             stats.events += len(t)
             yield EventArray._trusted(_ro(t), _ro(x.astype(np.uint16)), _ro(y.astype(np.uint16)),
                                       _ro((p > 0).astype(np.int8)), w, h)

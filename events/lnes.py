@@ -88,7 +88,7 @@ class LnesConfig:
 def _flat_index(events: EventArray, width: int, height: int) -> np.ndarray:
     """Flat index into a C-ordered (2, height, width) image, intp, shape (n,).
 
-    intp because ``ufunc.at`` / ``bincount`` would convert a narrower index.
+    intp because ``ufunc.at`` would convert a narrower index.
     """
     idx = np.multiply(events.p, height, dtype=np.intp)
     idx += events.y
@@ -97,13 +97,13 @@ def _flat_index(events: EventArray, width: int, height: int) -> np.ndarray:
     return idx
 
 
-def _weights(t: np.ndarray, t_now_us: int, dt_us: int, dtype) -> np.ndarray:
-    """``1 - (t_now - t) / dT`` for t in the window, shape (n,).
+def _weights(t: np.ndarray, t_now_us: int, dt_us: int) -> np.ndarray:
+    """``1 - (t_now - t) / dT`` for t in the window, float32 (n,).
 
     The subtraction stays in int64: microsecond timestamps exceed float32's
     24-bit mantissa after 17 s.
     """
-    return np.multiply(t - (t_now_us - dt_us), dtype(1.0 / dt_us), dtype=dtype)
+    return np.multiply(t - (t_now_us - dt_us), np.float32(1.0 / dt_us), dtype=np.float32)
 
 
 def _image_shape(events: EventArray, resolution) -> tuple[int, int, int]:
@@ -168,12 +168,12 @@ def lnes(events: EventArray, t_now_us: int, dt_us: int = DEFAULT_DT_US, mode: st
     _, height, width = img.shape
     flat = img.reshape(-1)  # a view: img is C-contiguous
     start = t_now_us - cfg.dt_us
-    if _lnes_loop is not None and jit_enabled():
+    if jit_enabled():
         _lnes_loop(win.t, win.x, win.y, win.p, start, cfg.dt_us, cfg.mode == "signed_sum",
                    height, width, flat)
         return img
     idx = _flat_index(win, width, height)
-    weights = _weights(win.t, t_now_us, cfg.dt_us, np.float32)
+    weights = _weights(win.t, t_now_us, cfg.dt_us)
     (np.maximum if cfg.mode == "newest" else np.add).at(flat, idx, weights)
     return img
 

@@ -110,6 +110,16 @@ def test_resolution_from_attributes_or_the_option(tmp_path, capsys):
     assert d["t_first_us"] == T_OFFSET + int(cols[0][0])
 
 
+def test_negative_coordinates_of_signed_columns_are_dropped_and_counted(tmp_path):
+    t, x, y, p = dsec_events(1000)
+    x, y = x.astype(np.int16), y.astype(np.int16)
+    x[10], y[20] = -1, -3
+    write_dsec(tmp_path / "signed.h5", t, x, y, p)
+    rec = read_recording(tmp_path / "signed.h5", resolution=(640, 480))
+    assert rec.stats.out_of_bounds == 2 and len(rec.events) == 998
+    assert int(rec.events.x.max()) < 640 and int(rec.events.y.max()) < 480
+
+
 def test_late_events_are_raised_and_counted(tmp_path):
     t, x, y, p = dsec_events(1000)
     t = t.copy()

@@ -74,7 +74,7 @@ class Evt3Decoder:
         self.base = UNKNOWN   # vector base x, advanced past the vectors seen
         self.pol = 0          # polarity of the last VECT_BASE_X
         self.t_sorted = False  # whether the last decode's row times are non-decreasing
-        self._triggers_scratch = (np.empty(0, np.intp),)  # decode_clean's, grown on use
+        self._triggers_scratch = _trigger_columns(0)  # decode_clean's, grown on use
 
     def decode_clean(self, data, row_filter, stats: DecodeStats, columns):
         """The events of ``data`` in one compiled pass, or None.
@@ -89,12 +89,11 @@ class Evt3Decoder:
         nothing, and the caller decodes the words with :meth:`decode`, which
         handles every case.
         """
-        if _decode_clean is None or not jit_enabled():
+        if not jit_enabled():
             return None
         w = np.frombuffer(data, "<u2")
         if len(self._triggers_scratch[0]) < len(w):
-            self._triggers_scratch = (np.empty(len(w), np.intp), np.empty(len(w), np.int64),
-                                      np.empty(len(w), np.uint8), np.empty(len(w), np.int8))
+            self._triggers_scratch = _trigger_columns(len(w))
         while True:
             state = np.array([self.th_raw, self.loops, self.high, self.t, self.y, self.base,
                               self.pol, row_filter.last_t, row_filter.width,
@@ -259,6 +258,11 @@ class Evt3Decoder:
         p[v] = np.take(pol, k)
         mask[v] = vw & np.take(_VALID, vt)
         return x, p, mask
+
+
+def _trigger_columns(n: int):
+    """Room for n triggers: word index, t, channel id, edge."""
+    return np.empty(n, np.intp), np.empty(n, np.int64), np.empty(n, np.uint8), np.empty(n, np.int8)
 
 
 _FAILED, _DONE, _FULL = 0, 1, 2  # what _clean_loop returns

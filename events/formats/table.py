@@ -38,13 +38,19 @@ def resolve_resolution(x: np.ndarray, y: np.ndarray, resolution, meta,
             int(np.clip(y.max(), 0, (1 << 16) - 1)) + 1, ResolutionSource("extent"))
 
 
+def outside_sensor(x: np.ndarray, y: np.ndarray, width: int, height: int) -> np.ndarray:
+    """(n,) bool: coordinates off a width x height sensor, negative ones included (signed
+    columns in npz, CSV and HDF5 files)."""
+    return (x < 0) | (x >= width) | (y < 0) | (y >= height)
+
+
 def clean_table(t, x, y, p, width: int, height: int, stats: DecodeStats,
                 offset_of: Callable[[int], int | None]):
     """Drop events outside the sensor and stable-sort by t, counting both
     (``out_of_bounds``, ``non_monotonic``); ``offset_of(i)`` gives the byte
     offset of input row i for the stats. Returns t int64, x, y uint16, p int8."""
     n = len(t)
-    bad = (x < 0) | (x >= width) | (y < 0) | (y >= height)
+    bad = outside_sensor(x, y, width, height)
     if bad.any():
         first = int(np.argmax(bad))
         stats.note("out_of_bounds", int(bad.sum()), offset_of(first))
