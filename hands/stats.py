@@ -25,6 +25,7 @@ McNemar case; log-space floats otherwise) and tested against hand-computed cases
 from __future__ import annotations
 
 import math
+import statistics
 from fractions import Fraction
 
 import numpy as np
@@ -127,9 +128,8 @@ def paired_drop_bounds(lost: int, gained: int, n: int, alpha: float) -> tuple[fl
 
 
 def normal_quantile(p: float) -> float:
-    """z with Phi(z) = p (0 < p < 1), by bisection on the normal CDF (math.erfc)."""
-    cdf = lambda z: 0.5 * math.erfc(-z / math.sqrt(2.0))
-    return _bisect(lambda z: cdf(z) - p, -40.0, 40.0, 200)
+    """z with Phi(z) = p (0 < p < 1)."""
+    return statistics.NormalDist().inv_cdf(p)
 
 
 def tango_z(lost: int, gained: int, n: int, delta: float) -> float:

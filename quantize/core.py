@@ -119,8 +119,8 @@ class Evaluator:
         self.workers = workers
         self.looks = stats.looks(first, len(self.names))
         self.alpha = (1.0 - gate.confidence) / len(self.looks)
-        self.fp32_sha = {g: file_sha256(fp32.root / fmt.graph_entry(fp32.manifest, fmt.FP32, g)["file"])
-                         for g in GRAPHS}
+        # open_bundle checked the files against these
+        self.fp32_sha = {g: fmt.graph_entry(fp32.manifest, fmt.FP32, g)["sha256"] for g in GRAPHS}
         self.recordings, self.fp32_runs, self._fp32 = [], [], None
         self._cache: dict = {}
         self.runs_made = 0  # sequences run through a variant (for the log)
@@ -137,24 +137,18 @@ class Evaluator:
         self._fp32 = part if self._fp32 is None else G.concat([self._fp32, part])
 
     @property
-    def fp32_figures(self) -> dict:
-        return self._fp32
-
-    @property
     def fp32_metrics(self) -> dict:
         """Pooled FP32 figures over every sequence run so far."""
         return G.pooled(self._fp32)
 
-    def _changed(self, paths: dict) -> dict:
-        return {g: Path(p) for g, p in paths.items() if file_sha256(p) != self.fp32_sha[g]}
-
     def figures(self, paths: dict, n: int) -> dict:
         """Per-sequence gate figures of a mix over the first n sequences."""
         self._ensure(n)
-        paths = self._changed(paths)
+        digests = {g: file_sha256(p) for g, p in paths.items()}
+        paths = {g: Path(p) for g, p in paths.items() if digests[g] != self.fp32_sha[g]}
         if not paths:
             return G.take(self._fp32, n)
-        key = tuple(sorted((g, file_sha256(p)) for g, p in paths.items()))
+        key = tuple(sorted((g, digests[g]) for g in paths))
         have = self._cache.get(key)
         done = 0 if have is None else len(have["correct"])
         if done < n:
@@ -341,10 +335,6 @@ class _Builder:
         return {n.name for n in model.graph.node if n.op_type not in diagnose.SHAPE_OPS and n.name not in skip}
 
 
-def _verdict(result: dict) -> str:
-    return result["verdict"]
-
-
 def attribute(builder: _Builder, evaluator: Evaluator, log) -> dict:
     """Per graph, the gate result with only that graph taken from the variant (others FP32)."""
     out = {}
@@ -400,10 +390,11 @@ def _gate_and_fix(builder: _Builder, evaluator: Evaluator, diag_feeds: dict, max
     paths = lambda: {g: builder.path(g) for g in GRAPHS}
     result = evaluator.check(paths())
     log(f"{builder.name}: {G.describe(result)}")
-    if not G.repairable(result) or not evaluator.top1_attainable():
+    attainable = evaluator.top1_attainable()
+    if not G.repairable(result) or not attainable:
         if not result["passed"]:
             log(f"{builder.name}: not mended: " + ("no layer can make the Top-1 allowance attainable"
-                                                   if not evaluator.top1_attainable() else
+                                                   if not attainable else
                                                    "no metric fails or is estimated beyond its allowance; "
                                                    "more held-out sequences would decide"))
         return result, [], {}

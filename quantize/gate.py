@@ -159,8 +159,7 @@ class Gate:
             mean, lo, hi = stats.paired_mean_bounds(fp32[s], variant[s], fp32[c], alpha, self.resamples, self.seed)
             per[metric] = {"fp32": ref[f"{metric}_mm"], "variant": var[f"{metric}_mm"], "increase_mm": mean,
                            "lower": lo, "upper": hi, "method": "paired bootstrap over sequences"}
-        f, v = np.asarray(fp32["correct"], bool), np.asarray(variant["correct"], bool)
-        lost, gained = int(np.sum(f & ~v)), int(np.sum(~f & v))
+        lost, gained = stats.flips(fp32["correct"], variant["correct"])
         lo, hi = self.drop_bounds(lost, gained, n, alpha)
         per["top1"] = {"fp32": ref["top1"], "variant": var["top1"], "drop_points": 100.0 * (lost - gained) / n,
                        "lower": 100.0 * lo, "upper": 100.0 * hi, "lost": lost, "gained": gained,
