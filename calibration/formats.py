@@ -252,11 +252,15 @@ def _read_yaml(path: Path):
     return _parse_yaml(_read_text(path), path)
 
 
-def _read_json(path: Path):
+def _parse_json(text: str, path):
     try:
-        return json.loads(_read_text(path))
+        return json.loads(text)
     except json.JSONDecodeError as e:
         raise CalibrationError(f"not valid JSON: {e}", file=path, field="<file>") from None
+
+
+def _read_json(path: Path):
+    return _parse_json(_read_text(path), path)
 
 
 # --------------------------------------------------------------------------- detection
@@ -300,7 +304,7 @@ def detect_format(path) -> str:
         raise CalibrationError("no such file", file=path, field="<file>")
     text = _read_text(path)
     if path.suffix.lower() == ".json" or text.lstrip().startswith("{"):
-        kind = _kind_of(_read_json(path))
+        kind = _kind_of(_parse_json(text, path))
         if kind in ("json", "basalt"):
             return kind
     else:
@@ -613,7 +617,9 @@ def _same_value(a, b, key, path) -> bool:
     return x.shape == y.shape and bool(np.allclose(x, y, rtol=1e-12, atol=0.0))
 
 
-def _first(data: _Merged, keys, field: str):
+def _first(data: _Merged, keys):
+    """The first of ``keys`` the file has, and its value; else an error naming ``keys[0]``."""
+    field = keys[0]
     for k in keys:
         if k in data:
             return k, data.get(k)
@@ -738,14 +744,14 @@ def _load_opencv(paths, resolution, notes) -> StereoRig:
     for i, res in ((1, res0), (2, res1)):
         mk = f"distortion_model{i}" if f"distortion_model{i}" in data else "distortion_model"
         model = _model(data.get(mk, "radtan"), _OPENCV_MODELS, mk, data.file(mk))
-        kk, K = _first(data, (f"K{i}", f"M{i}", f"cameraMatrix{i}"), f"K{i}")
+        kk, K = _first(data, (f"K{i}", f"M{i}", f"cameraMatrix{i}"))
         K = check_focal(_cv_matrix(K, kk, data.file(kk), (3, 3)), kk, data.file(kk))
-        dk, D = _first(data, (f"D{i}", f"distCoeffs{i}"), f"D{i}")
+        dk, D = _first(data, (f"D{i}", f"distCoeffs{i}"))
         model, D = _dist(_cv_matrix(D, dk, data.file(dk)).ravel(), model, dk, data.file(dk))
         cams.append(_camera(K, D, model, res, data.file(kk), kk))
-    _, R = _first(data, ("R",), "R")
+    _, R = _first(data, ("R",))
     R = as_rotation(_cv_matrix(R, "R", data.file("R"), (3, 3)), "R", data.file("R"))
-    _, T = _first(data, ("T",), "T")
+    _, T = _first(data, ("T",))
     T = _cv_matrix(T, "T", data.file("T"), (3,))
     scale = _opencv_units(data, T, notes)
     off = float(as_matrix(data.get("time_offset_us", 0.0), (), "time_offset_us",

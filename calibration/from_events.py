@@ -462,10 +462,11 @@ def calibrate_from_events(left, right, board=(9, 6), square_mm: float = 25.0, *,
                                "equidistant)", field="model")
     board = tuple(int(b) for b in board)
     if initial is not None:
-        if any(c.model not in ("radtan", "equidistant") for c in initial.cameras):
+        # The solver starts from the initial cameras' coefficients: they must be the model's.
+        if any(c.model != model for c in initial.cameras):
             raise CalibrationError(f"an initial rig of {initial.cam0.model} / "
                                    f"{initial.cam1.model} cameras cannot seed a {model} "
-                                   "calibration (radtan or equidistant)", field="initial")
+                                   "calibration", field="initial")
         initial.check_events(left, right)
     bl = find_bursts(left, bin_us)
     br = find_bursts(right, bin_us)
