@@ -16,6 +16,9 @@ from hands.gestures import GESTURES
 # Participant 1 is in the HETER test split, participant 0 in its train split (sim/dataset.py):
 # the gate is measured on unseen people, calibration uses seen ones.
 TEST_PARTICIPANT, TRAIN_PARTICIPANT = 1, 0
+# The demo checkpoint was trained on data of seed 0; seed 3 draws another simulated sensor,
+# so the gate, the runtime and the evaluation judge the model on a camera it never saw.
+DATA_SEED = 3
 
 
 @dataclass
@@ -67,8 +70,9 @@ def build_plan(out: Path, checkpoint: Path, device_names: list[str], gate_sequen
     add = plan.steps.append
     add(Step("data", [py, "-m", "sim", "generate", "--out", str(data), "--preset", "default",
                       "--participants", f"{TRAIN_PARTICIPANT},{TEST_PARTICIPANT}", "--reps", "0-1",
-                      "--lighting", "normal", "--seed", "0", "--workers", "2", "--no-progress"],
-             why="two repetitions of all 38 gestures for a seen and an unseen participant, 320x180"))
+                      "--lighting", "normal", "--seed", str(DATA_SEED), "--workers", "2", "--no-progress"],
+             why="two repetitions of all 38 gestures for a HETER train and a HETER test participant, 320x180, "
+                 "drawn with a seed (a sensor) no training sequence used"))
     add(Step("bundle", [py, "-m", "export", "bundle", "--checkpoint", str(checkpoint),
                         "--calibration", str(data / "calibration.yaml"), "--out", str(bundle),
                         "--recording", str(plan.recording())],
