@@ -8,7 +8,7 @@ TEST_SEED ?= 3
 TEST_DATA ?= data/heter_test_seed$(TEST_SEED)
 BUNDLES ?= out/bundles
 
-.PHONY: setup test fuzz bench complexity data test-data train evaluate quantize demo clean
+.PHONY: setup test fuzz bench complexity data test-data train evaluate quantize study demo clean
 
 TRAIN_OUT ?= out/train
 DEMO_CHECKPOINT := checkpoints/demo_small.pt
@@ -53,9 +53,10 @@ $(BUNDLES)/small/manifest.json: $(DEMO_CHECKPOINT) $(DATA)/dataset.json
 $(BUNDLES)/%/manifest.json: $(DATA)/dataset.json
 	$(PY) -m export bundle --config $* --calibration $(DATA)/calibration.yaml --out $(BUNDLES)/$* --samples 2 --recording-frames 2
 
-# INT8 / FP16 variants of the demo bundle behind the task-accuracy gate (HETER test split).
-quantize: setup $(BUNDLES)/small/manifest.json
-	$(PY) -m quantize $(BUNDLES)/small --precision all --data $(DATA) --split heter
+# INT8 / FP16 variants of the demo bundle behind the task-accuracy gate (HETER test split
+# of the unseen seed).
+quantize: setup $(BUNDLES)/small/manifest.json $(TEST_DATA)/dataset.json
+	$(PY) -m quantize $(BUNDLES)/small --precision all --data $(TEST_DATA) --split heter
 
 # The whole toolchain on the embedded default, ending in out/demo/report.md.
 demo: setup
@@ -89,6 +90,12 @@ train: setup $(DATA)/dataset.json
 evaluate: setup $(TEST_DATA)/dataset.json
 	$(PY) -m model evaluate --checkpoint $(DEMO_CHECKPOINT) --data $(TEST_DATA) --split heter \
 		--json $(TRAIN_OUT)/eval_heter.json --plots docs/eval
+
+# Where the 2D error comes from: short 2D-stage runs, one setting changed each, scored on the
+# same frames of the unseen seed (model/configs/study_2d.yaml; README "Where the 2D error
+# comes from"). Resumable; rows already measured are kept.
+study: setup $(DATA)/dataset.json $(TEST_DATA)/dataset.json
+	$(PY) -m model study --spec 2d --data $(DATA) --heldout $(TEST_DATA) --out out/study
 
 clean:
 	rm -rf $(VENV) .pytest_cache

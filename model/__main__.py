@@ -61,6 +61,15 @@ def _evaluate(args) -> int:
     return 0
 
 
+def _study(args) -> int:
+    from .study import run_study
+
+    results = run_study(args.spec, args.data, args.heldout, args.out, every=args.every, only=args.rows)
+    print((Path(args.out) / "table.md").read_text())
+    print(f"{len(results)} rows in {Path(args.out) / 'results.json'}")
+    return 0
+
+
 def main(argv=None) -> int:
     import torch
 
@@ -89,6 +98,13 @@ def main(argv=None) -> int:
     p.add_argument("--json", help="write the report as JSON here")
     p.add_argument("--plots", help="write PNG plots (PCK curve, MPJPE per stage, confusion) into this folder")
     p.add_argument("--predictions", help="save the predictions here (.npz); alone, re-score a saved file")
+    p = add_verb(verbs, "study", _study, "short 2D-stage runs, one setting changed each, on the same held-out frames")
+    p.add_argument("--spec", default="2d", help="study file (model/configs/study_<name>.yaml) or path (default: 2d)")
+    p.add_argument("--data", default="data/synth", help="training dataset (its HETER train split)")
+    p.add_argument("--heldout", required=True, help="dataset whose HETER test split is scored (another seed)")
+    p.add_argument("--every", type=int, default=12, help="score every N-th held-out sequence (default 12)")
+    p.add_argument("--rows", nargs="+", help="measure only these rows (names or slugs); others measured before stay")
+    p.add_argument("--out", default="out/study", help="folder for the runs, results.json and table.md")
     # Decaying recurrent state and saturated sigmoids reach denormal floats, which slow
     # CPU convolutions by an order of magnitude; flushing them changes nothing visible.
     torch.set_flush_denormal(True)

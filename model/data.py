@@ -30,9 +30,71 @@ VISIBILITY_OUT_OF_VIEW = 2
 @dataclass(frozen=True)
 class Augment:
     """polarity_swap: probability of exchanging ON and OFF; window_jitter: the LNES window
-    length dT is drawn from dT * [1 - j, 1 + j]."""
+    length dT is drawn from dT * [1 - j, 1 + j].
+
+    The rest makes each training item's views look like another sensor's, so that a model
+    does not learn one camera's fixed pattern (each draw holds for both windows of an item,
+    and differs between the views):
+    event_drop: each view loses a fraction U(0, event_drop) of its events (higher
+    contrast thresholds); drop_pattern: the standard deviation of that fraction across
+    pixels (threshold mismatch); noise_hz: background activity added at U(0, noise_hz)
+    events per pixel and second; hot_pixels: U(0, hot_pixels) of the pixels made hot,
+    firing at 20-300 Hz.
+    """
     polarity_swap: float = 0.0
     window_jitter: float = 0.0
+    event_drop: float = 0.0
+    drop_pattern: float = 0.0
+    noise_hz: float = 0.0
+    hot_pixels: float = 0.0
+
+    @property
+    def changes_sensor(self) -> bool:
+        return bool(self.event_drop or self.drop_pattern or self.noise_hz or self.hot_pixels)
+
+
+@dataclass(frozen=True)
+class SensorDraw:
+    """One view's drawn sensor: keep (H*W,) probability that an event survives at each
+    pixel, or None; noise_hz per pixel; hot_idx (K,) flat pixels, hot_hz (K,) their rates."""
+    keep: np.ndarray | None
+    noise_hz: float
+    hot_idx: np.ndarray
+    hot_hz: np.ndarray
+
+
+def draw_sensor(augment: Augment, width: int, height: int, rng: np.random.Generator) -> SensorDraw:
+    """A SensorDraw within the ranges of `augment`."""
+    npx = width * height
+    keep = None
+    if augment.event_drop or augment.drop_pattern:
+        drop = rng.uniform(0, augment.event_drop) + augment.drop_pattern * rng.standard_normal(npx)
+        keep = (1.0 - drop.clip(0.0, 1.0)).astype(np.float32)
+    n_hot = rng.binomial(npx, rng.uniform(0, augment.hot_pixels)) if augment.hot_pixels else 0
+    return SensorDraw(keep, float(rng.uniform(0, augment.noise_hz)) if augment.noise_hz else 0.0,
+                      rng.choice(npx, n_hot, replace=False), rng.uniform(20.0, 300.0, n_hot))
+
+
+def resensed_window(ev: events.EventArray, t_end_us: int, dt_us: int, sensor: SensorDraw,
+                    rng: np.random.Generator) -> events.EventArray:
+    """The events of [t_end - dt, t_end) as `sensor` would have seen them: events dropped
+    per pixel, background and hot-pixel events (random polarity) added. Time-sorted."""
+    win = ev.window(t_end_us - dt_us, t_end_us)
+    w, h = ev.width, ev.height
+    t, x, y, p = win.t, win.x, win.y, win.p
+    if sensor.keep is not None and len(win):
+        kept = rng.random(len(win)) < sensor.keep[y.astype(np.int64) * w + x]
+        t, x, y, p = t[kept], x[kept], y[kept], p[kept]
+    seconds = dt_us * 1e-6
+    n_noise = rng.poisson(sensor.noise_hz * w * h * seconds)
+    hot = np.repeat(sensor.hot_idx, rng.poisson(sensor.hot_hz * seconds))
+    pix = np.concatenate([rng.integers(0, w * h, n_noise), hot])
+    if not pix.size:
+        return win if sensor.keep is None else events.EventArray.from_arrays(t, x, y, p, w, h)
+    return events.EventArray.from_arrays(
+        np.concatenate([t, rng.integers(t_end_us - dt_us, t_end_us, pix.size)]),
+        np.concatenate([x, (pix % w).astype(np.uint16)]), np.concatenate([y, (pix // w).astype(np.uint16)]),
+        np.concatenate([p, rng.integers(0, 2, pix.size).astype(p.dtype)]), w, h, sort=True)
 
 
 def split_hash(names: list[str]) -> str:
@@ -106,11 +168,15 @@ class StereoFrames(Dataset):
         """Sequence s's items in time order (no augmentation), for frame-by-frame inference."""
         return _SequenceFrames(self, s)
 
-    def _lnes(self, seq: SequenceCache, t_us: int, dt_us: int, swap: bool) -> np.ndarray:
+    def _lnes(self, seq: SequenceCache, t_us: int, dt_us: int, swap: bool,
+              sensors: tuple[SensorDraw, SensorDraw] | None = None,
+              rng: np.random.Generator | None = None) -> np.ndarray:
         h, w = self.cfg.input.height, self.cfg.input.width
         out = np.zeros((2, 2, h, w), dtype=np.float32)
         if t_us > 0:
             for v, ev in enumerate(seq.views):
+                if sensors is not None:
+                    ev = resensed_window(ev, t_us, dt_us, sensors[v], rng)
                 events.lnes(ev, t_us, dt_us, mode=self.mode, out=out[v])
         return out[:, ::-1].copy() if swap else out
 
@@ -126,11 +192,14 @@ class StereoFrames(Dataset):
         dt = self.dt_us
         if rng is not None and self.augment.window_jitter:
             dt = int(dt * rng.uniform(1 - self.augment.window_jitter, 1 + self.augment.window_jitter))
+        sensors = None
+        if rng is not None and self.augment.changes_sensor:
+            sensors = tuple(draw_sensor(self.augment, ev.width, ev.height, rng) for ev in seq.views)
         prev_t = int(seq.t_us[f - 1]) if f > 0 else 0
         prev_mask = seq.masks[f - 1] if f > 0 else np.zeros_like(seq.masks[0])
         return {
-            "lnes": torch.from_numpy(self._lnes(seq, int(seq.t_us[f]), dt, swap)),
-            "gate_buffer": torch.from_numpy(self._lnes(seq, prev_t, dt, swap)),
+            "lnes": torch.from_numpy(self._lnes(seq, int(seq.t_us[f]), dt, swap, sensors, rng)),
+            "gate_buffer": torch.from_numpy(self._lnes(seq, prev_t, dt, swap, sensors, rng)),
             "gate_mask": torch.from_numpy(prev_mask[:, None].copy()),
             "joints_3d": torch.from_numpy(seq.joints_3d[f]),
             "joints_2d": torch.from_numpy(seq.joints_2d[f]),

@@ -27,16 +27,18 @@ def detect_2d(backbone: EgoBlaze, lnes: torch.Tensor, gate_buffer: torch.Tensor 
     return {**out, "keypoints_2d": heatmap_to_image_coords(uv, HEATMAP_STRIDE), "confidence": conf}
 
 
-def lift_3d(refiner: KeypointBEV, features: torch.Tensor, keypoints: torch.Tensor, confidence: torch.Tensor,
+def lift_3d(refiner: KeypointBEV | None, features: torch.Tensor, keypoints: torch.Tensor, confidence: torch.Tensor,
             K: torch.Tensor, dist: torch.Tensor, R: torch.Tensor, T: torch.Tensor,
             image_size: tuple[int, int], undistort_iterations: int,
             workspace_mm: tuple[tuple[float, ...], tuple[float, ...]]) -> dict[str, torch.Tensor]:
     """features (B, 2, F, h, w), keypoints (B, 2, 42, 2) px, confidence (B, 2, 42) ->
     joints_3d_init (B, 42, 3) mm by weighted triangulation clipped into the workspace box
-    (min, max), plus the refiner's outputs."""
+    (min, max), plus the refiner's outputs (none when `refiner` is None)."""
     init = triangulate_pixels(keypoints, confidence, K, dist, R, T, iterations=undistort_iterations)
     low, high = (init.new_tensor(b) for b in workspace_mm)
     init = torch.maximum(torch.minimum(init, high), low)
+    if refiner is None:
+        return {"joints_3d_init": init}
     return {"joints_3d_init": init, **refiner(features, init, K, dist, R, T, image_size)}
 
 
@@ -57,8 +59,9 @@ class EgoEVHandPose(nn.Module):
         return self.cfg.workspace_min_mm, self.cfg.workspace_max_mm
 
     def forward(self, lnes: torch.Tensor, K: torch.Tensor, dist: torch.Tensor, R: torch.Tensor, T: torch.Tensor,
-                gate_buffer: torch.Tensor | None = None, gate_mask: torch.Tensor | None = None) -> dict[str, torch.Tensor]:
-        """One stereo frame.
+                gate_buffer: torch.Tensor | None = None, gate_mask: torch.Tensor | None = None,
+                refine: bool = True) -> dict[str, torch.Tensor]:
+        """One stereo frame; refine=False stops at the triangulation (joints_3d_init).
 
         lnes: (B, 2 views, 2, H, W); K (B, 2, 3, 3) and dist (B, 2, 5) for the H x W images;
         R (B, 3, 3), T (B, 3) mm map camera 0 into camera 1; gate state as returned by the
@@ -72,7 +75,8 @@ class EgoEVHandPose(nn.Module):
                           self.cfg.softargmax_temperature)
         per_view = {k: views[k].reshape(b, v, *views[k].shape[1:])
                     for k in ("heatmaps", "mask_logits", "features", "keypoints_2d", "confidence")}
-        lifted = lift_3d(self.refiner, per_view["features"], per_view["keypoints_2d"], per_view["confidence"],
+        lifted = lift_3d(self.refiner if refine else None, per_view["features"], per_view["keypoints_2d"],
+                         per_view["confidence"],
                          K, dist, R, T, self.image_size, self.cfg.undistort_iterations, self.workspace_mm)
         return {**per_view, **lifted, "gate_buffer": views["gate_buffer"], "gate_mask": views["gate_mask"]}
 

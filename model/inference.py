@@ -13,13 +13,16 @@ import torch
 from .egoev import EgoEVHandPose
 
 KEEP = ("keypoints_2d", "confidence", "joints_3d_init", "joints_3d_iters", "joints_3d", "keypoints_2d_refined")
+KEEP_2D = ("keypoints_2d", "confidence", "joints_3d_init")
 
 
 @torch.no_grad()
-def infer_sequences(model: EgoEVHandPose, sequences: list, batch: int = 16, progress=None) -> list[dict[str, np.ndarray]]:
+def infer_sequences(model: EgoEVHandPose, sequences: list, batch: int = 16, progress=None,
+                    refine: bool = True) -> list[dict[str, np.ndarray]]:
     """sequences: indexable frame lists (e.g. StereoFrames.sequence_frames(s)), each item a dict
     with lnes (2 views, 2, H, W) and the rig at H x W: K (2, 3, 3) px, dist (2, 5), R (3, 3),
-    T (3,) mm. Returns per sequence (F, ...) arrays of KEEP (px, [0, 1] and mm, camera-0 frame).
+    T (3,) mm. Returns per sequence (F, ...) arrays of KEEP (px, [0, 1] and mm, camera-0 frame),
+    or with refine=False of KEEP_2D alone (the refiner not run).
 
     Side effects: puts `model` in eval mode with channels-last weights, and turns on
     torch's flush-denormal mode for the process."""
@@ -30,16 +33,18 @@ def infer_sequences(model: EgoEVHandPose, sequences: list, batch: int = 16, prog
         group = list(range(first, min(first + batch, len(sequences))))
         length = max(len(sequences[s]) for s in group)
         buffer = mask = None
-        out = {s: {k: [] for k in KEEP} for s in group}
+        keep = KEEP if refine else KEEP_2D
+        out = {s: {k: [] for k in keep} for s in group}
         for f in range(length):
             # A sequence that has ended repeats its last frame; its extra outputs are dropped.
             items = [sequences[s][min(f, len(sequences[s]) - 1)] for s in group]
             stacked = {k: torch.stack([it[k] for it in items]) for k in ("lnes", "K", "dist", "R", "T")}
-            res = model(stacked["lnes"], stacked["K"], stacked["dist"], stacked["R"], stacked["T"], buffer, mask)
+            res = model(stacked["lnes"], stacked["K"], stacked["dist"], stacked["R"], stacked["T"], buffer, mask,
+                        refine=refine)
             buffer, mask = res["gate_buffer"], res["gate_mask"]
             for i, s in enumerate(group):
                 if f < len(sequences[s]):
-                    for k in KEEP:
+                    for k in keep:
                         out[s][k].append(res[k][i].numpy())
         for s in group:
             results[s] = {k: np.stack(v) for k, v in out[s].items()}

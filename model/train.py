@@ -13,6 +13,7 @@ share of every batch and gradients are averaged by DistributedDataParallel (gloo
 """
 from __future__ import annotations
 
+import dataclasses
 import hashlib
 import os
 from dataclasses import dataclass, field
@@ -33,7 +34,7 @@ from dataset import load_dataset
 from . import create_model
 from .checkpoint import load_checkpoint, read_checkpoint, save_checkpoint
 from .config import CONFIG_DIR, ConfigError, build_dataclass
-from .data import Augment, KeypointClips, StereoFrames, split_hash
+from .data import Augment, KeypointClips, SequenceCache, StereoFrames, split_hash
 from .egoev import EgoEVHandPose, detect_2d, lift_3d
 from .inference import infer_sequences
 from .losses import (LossWeights, gaussian_heatmaps, heatmap_loss, refinement_loss, reprojection_loss,
@@ -75,11 +76,17 @@ class TrainConfig:
     # Weight of a soft-argmax keypoint term (Smooth-L1, heatmap px) added to the 2D stages.
     # 0 is the paper's loss; it supervises the coordinates triangulation consumes directly.
     coord_2d: float = 0.0
+    heatmap_weight: float = 0.05  # lambda_hms of the heatmap MSE (the paper's); 0 trains on coord_2d alone
     grad_clip: float = 5.0
     label_smoothing: float = 0.0  # of the gesture cross-entropy; 0 is the paper's L_Act
     save_every: int = 200
     polarity_swap: float = 0.5
     window_jitter: float = 0.25
+    # Sensor augmentation (model.data.Augment); 0 leaves the recorded camera as it is.
+    event_drop: float = 0.0
+    drop_pattern: float = 0.0
+    noise_hz: float = 0.0
+    hot_pixels: float = 0.0
     stages: StagesConfig = field(default_factory=StagesConfig)
 
 
@@ -181,7 +188,8 @@ class StageLoss(nn.Module):
 
     def __init__(self, model: EgoEVHandPose, stage: str, tcfg: TrainConfig):
         super().__init__()
-        self.model, self.stage, self.tcfg, self.weights = model, stage, tcfg, LossWeights()
+        self.model, self.stage, self.tcfg = model, stage, tcfg
+        self.weights = LossWeights(hms=tcfg.heatmap_weight)
 
     def forward(self, batch, clips=None) -> tuple[torch.Tensor, dict]:
         if self.stage in CLASSIFIER_STAGES:
@@ -204,7 +212,12 @@ def trainable(model: EgoEVHandPose, stage: str) -> list[torch.nn.Parameter]:
 
 
 class Trainer:
-    def __init__(self, tcfg: TrainConfig, data_root: str | Path, out_dir: str | Path, log=print):
+    """Runs the stages of `tcfg` on the split's training sequences of `data_root`, or on
+    `sequences` (SequenceCache of that dataset at the model's input size) when given, so that
+    several short runs can share one load of the data."""
+
+    def __init__(self, tcfg: TrainConfig, data_root: str | Path, out_dir: str | Path, log=print,
+                 sequences: list[SequenceCache] | None = None):
         self.tcfg, self.out, self.log = tcfg, Path(out_dir), log
         self.world = int(os.environ.get("WORLD_SIZE", "1"))
         self.rank = int(os.environ.get("RANK", "0"))
@@ -212,12 +225,12 @@ class Trainer:
             dist.init_process_group("gloo")
         torch.manual_seed(tcfg.seed)
         np.random.seed(tcfg.seed)
-        dataset = load_dataset(data_root)
-        self.train_names = dataset.list(tcfg.split, "train")
+        self.train_names = ([c.name for c in sequences] if sequences is not None
+                            else load_dataset(data_root).list(tcfg.split, "train"))
         self.split_hash = split_hash(self.train_names)
         self.model = create_model(tcfg.model, seed=tcfg.seed).to(memory_format=torch.channels_last)
-        augment = Augment(tcfg.polarity_swap, tcfg.window_jitter)
-        self.frames = StereoFrames(data_root, self.train_names, self.model.cfg, augment=augment)
+        augment = Augment(**{f.name: getattr(tcfg, f.name) for f in dataclasses.fields(Augment)})
+        self.frames = StereoFrames(data_root, self.train_names, self.model.cfg, augment=augment, caches=sequences)
         self.plain_frames = StereoFrames(data_root, self.train_names, self.model.cfg, caches=self.frames.sequences)
         self.out.mkdir(parents=True, exist_ok=True)
 

@@ -69,6 +69,8 @@ def _cmd_generate(args) -> int:
         changes["fps"] = args.fps
     if args.no_noise:
         changes["noise"] = False
+    if args.sensors:
+        changes["sensors"] = args.sensors
     if args.max_step_us is not None:
         if args.max_step_us < 1:
             raise UsageError("--max-step-us must be >= 1")
@@ -179,6 +181,9 @@ def main(argv=None) -> int:
                    "scaled to --resolution")
     g.add_argument("--workers", type=int, default=2, help="processes (default 2)")
     g.add_argument("--no-noise", action="store_true", help="no noise events or hot pixels")
+    g.add_argument("--sensors", choices=("per_sequence", "per_dataset"),
+                   help="per_sequence (default): every sequence a camera of its own, drawn from "
+                        "the seed; per_dataset: one camera for the whole dataset")
     g.add_argument("--max-step-us", type=int,
                    help="longest render step when nothing moves (default 2000; steps are "
                         "always short enough that nothing moves more than 0.5 px)")

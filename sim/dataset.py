@@ -40,14 +40,14 @@ from hands.gestures import GESTURES, NUM_GESTURES
 from .esim import LIGHTING, make_sensor
 from .hand import NUM_PARTICIPANTS, PARTICIPANTS
 from .rig import rig_for_resolution
-from .sequence import SequenceSpec, SimSettings, simulate_sequence
+from .sequence import SENSOR_MODES, SequenceSpec, SimSettings, sensor_parameters, sequence_sensors, simulate_sequence
 
 __all__ = ["SIM_VERSION", "PRESETS", "HETER_TEST_PARTICIPANTS", "HOMO_TRAIN_REPS",
            "generate_dataset", "sequence_specs", "load_labels", "load_sequence",
            "load_dataset", "list_sequences", "Dataset", "Sequence", "save_npz",
            "EVENT_EXTENSIONS"]
 
-SIM_VERSION = "1.0"
+SIM_VERSION = "1.1"  # 1.1: a camera per sequence (SimSettings.sensors)
 HETER_TEST_PARTICIPANTS = (1, 2, 9)
 HOMO_TRAIN_REPS = (0, 1, 2)
 LOW_LIGHT_FRACTION = 0.3  # share of sequences in low light with lighting="mixed"
@@ -142,22 +142,26 @@ def _init_worker(root: str, settings: dict, seed: int, fmt: str) -> None:
     st = SimSettings.from_dict(settings)
     rig = load_rig(Path(root) / "calibration.yaml")
     w, h = st.resolution
-    sensors = tuple(make_sensor(w, h, [seed, 1_000_003, v], st.c_mean, st.c_sigma,
-                                st.hot_fraction, st.refractory_us) for v in range(2))
+    sensors = None
+    if st.sensors == "per_dataset":
+        sensors = tuple(make_sensor(w, h, [seed, 1_000_003, v], **sensor_parameters(st)) for v in range(2))
     _WORKER.update(root=Path(root), settings=st, rig=rig, sensors=sensors, fmt=fmt)
 
 
 def _run_one(spec: SequenceSpec) -> dict:
     t0 = time.perf_counter()
     W = _WORKER
-    res = simulate_sequence(spec, W["settings"], W["rig"], W["sensors"])
+    sensors, params = W["sensors"], sensor_parameters(W["settings"])
+    if sensors is None:
+        sensors, params = sequence_sensors(spec, W["settings"])
+    res = simulate_sequence(spec, W["settings"], W["rig"], sensors)
     seq_dir = W["root"] / "sequences" / spec.name
     seq_dir.mkdir(parents=True, exist_ok=True)
     ext = EVENT_EXTENSIONS[W["fmt"]]
     for view, ev in zip(("left", "right"), res.events):
         _write_events(seq_dir / f"{view}{ext}", ev, W["fmt"])
     save_npz(seq_dir / "labels.npz", res.labels)
-    meta = dict(res.meta, event_format=W["fmt"], files={"left": f"left{ext}",
+    meta = dict(res.meta, sensor=params, event_format=W["fmt"], files={"left": f"left{ext}",
                                                        "right": f"right{ext}",
                                                        "labels": "labels.npz"})
     _write_json(seq_dir / "meta.json", meta)
@@ -190,6 +194,8 @@ def generate_dataset(out, participants: Iterable[int] = range(NUM_PARTICIPANTS),
     if event_format not in EVENT_EXTENSIONS:
         raise ValueError(f"event format must be one of {sorted(EVENT_EXTENSIONS)}, "
                          f"got {event_format!r}")
+    if settings.sensors not in SENSOR_MODES:
+        raise ValueError(f"sensors must be one of {SENSOR_MODES}, got {settings.sensors!r}")
     specs = sequence_specs(participants, gestures, reps, seed, lighting)
     if not specs:
         raise ValueError("nothing to generate: empty participants, gestures or repetitions")

@@ -69,7 +69,8 @@ class Sensor:
 
     c_on, c_off (H, W) float32 log-intensity thresholds; hot_idx (K,) flat pixel indices of
     hot pixels, hot_hz (K,) their rates, hot_on (K,) the probability that a hot event is
-    ON; refractory_us.
+    ON; refractory_us; noise_scale: multiplier of the lighting's background-activity rate
+    (leakage differs between sensors as much as thresholds do).
     """
 
     width: int
@@ -80,10 +81,11 @@ class Sensor:
     hot_hz: np.ndarray
     hot_on: np.ndarray
     refractory_us: int
+    noise_scale: float = 1.0
 
 
 def make_sensor(width: int, height: int, seed, c_mean: float = 0.35, c_sigma: float = 0.04,
-                hot_fraction: float = 2e-4, refractory_us: int = 100) -> Sensor:
+                hot_fraction: float = 2e-4, refractory_us: int = 100, noise_scale: float = 1.0) -> Sensor:
     """Draw a sensor: per-pixel thresholds ~ N(c_mean, c_sigma) clipped to
     [0.4, 2] c_mean, and ``hot_fraction`` of the pixels hot (at least one when > 0)."""
     rng = np.random.default_rng(seed)
@@ -94,7 +96,7 @@ def make_sensor(width: int, height: int, seed, c_mean: float = 0.35, c_sigma: fl
     hot_idx = np.sort(rng.choice(width * height, n_hot, replace=False)).astype(np.int64)
     hot_hz = rng.uniform(20.0, 300.0, n_hot)
     hot_on = rng.choice([0.1, 0.5, 0.9], n_hot)
-    return Sensor(width, height, c_on, c_off, hot_idx, hot_hz, hot_on, int(refractory_us))
+    return Sensor(width, height, c_on, c_off, hot_idx, hot_hz, hot_on, int(refractory_us), float(noise_scale))
 
 
 class EventSimulator:
@@ -262,7 +264,8 @@ def noise_events(sensor: Sensor, lighting: Lighting, t0_us: int, t1_us: int,
     span = max(0, int(t1_us) - int(t0_us))
     npx = sensor.width * sensor.height
     parts_t, parts_i, parts_p = [], [], []
-    n_ba = rng.poisson(lighting.noise_hz * npx * span * 1e-6) if lighting.noise_hz > 0 else 0
+    rate_hz = lighting.noise_hz * sensor.noise_scale
+    n_ba = rng.poisson(rate_hz * npx * span * 1e-6) if rate_hz > 0 else 0
     if n_ba:
         parts_t.append(rng.integers(t0_us, t1_us, n_ba))
         parts_i.append(rng.integers(0, npx, n_ba))

@@ -37,7 +37,8 @@ from .motion import HeadMotion, MotionStyle, draw_style, gesture_trajectory, hea
     head_pose, program_for
 from .render import draw_mask, draw_view, view_geometry
 
-__all__ = ["SimSettings", "SequenceSpec", "SequenceResult", "simulate_sequence", "make_scene",
+__all__ = ["SimSettings", "SENSOR_MODES", "sensor_parameters", "sequence_sensors", "SequenceSpec",
+           "SequenceResult", "simulate_sequence", "make_scene",
            "STATUS_ORIGINAL", "STATUS_INTERPOLATED", "STATUS_INVALID", "frame_times_us",
            "Scene", "simulate_recording"]
 
@@ -53,7 +54,11 @@ class SimSettings:
 
     resolution (w, h) px; fps: label frame rate; duration_s per sequence; px_per_step /
     max_step_us: render step control; sensor: threshold mean / spread, refractory period,
-    hot pixel fraction; noise / head_motion / background: switches (off for tests);
+    hot pixel fraction; sensors: "per_sequence" draws each sequence's two sensors, and
+    their parameters around the ones above (see SENSOR_SPREAD), from the sequence's
+    entropy, so a dataset holds as many cameras as sequences; "per_dataset" draws one pair
+    from the dataset seed with the parameters as given; noise / head_motion / background:
+    switches (off for tests);
     interp_rate / invalid_rate: expected fraction of frames per hand whose annotation is
     interpolated / invalid.
     """
@@ -67,6 +72,7 @@ class SimSettings:
     c_sigma: float = 0.04
     refractory_us: int = 100
     hot_fraction: float = 2e-4
+    sensors: str = "per_sequence"
     noise: bool = True
     head_motion: bool = True
     background: bool = True
@@ -84,6 +90,36 @@ class SimSettings:
         if "resolution" in d:
             d["resolution"] = tuple(d["resolution"])
         return cls(**d)
+
+
+SENSOR_MODES = ("per_sequence", "per_dataset")
+
+# How far one camera's parameters stray from the settings' (multiplicative, log-uniform):
+# published DVS / Prophesee thresholds span about 0.15-0.5 log units, mismatch 2-8 %,
+# background activity and hot pixel counts an order of magnitude between sensors and
+# bias settings.
+SENSOR_SPREAD = {"c_mean": (0.7, 1.45), "c_sigma": (0.5, 2.0), "hot_fraction": (0.25, 4.0),
+                 "refractory_us": (0.5, 4.0), "noise_scale": (0.33, 3.0)}
+
+
+def sensor_parameters(settings: SimSettings, rng: np.random.Generator | None = None) -> dict:
+    """make_sensor's keyword arguments: the settings' values, or with `rng` each scaled by a
+    log-uniform draw within SENSOR_SPREAD."""
+    base = {"c_mean": settings.c_mean, "c_sigma": settings.c_sigma, "hot_fraction": settings.hot_fraction,
+            "refractory_us": settings.refractory_us, "noise_scale": 1.0}
+    if rng is None:
+        return base
+    out = {k: v * float(np.exp(rng.uniform(*np.log(SENSOR_SPREAD[k])))) for k, v in base.items()}
+    out["refractory_us"] = int(round(out["refractory_us"]))
+    return out
+
+
+def sequence_sensors(spec: "SequenceSpec", settings: SimSettings) -> tuple[tuple[Sensor, Sensor], dict]:
+    """The two sensors of a sequence under settings.sensors == "per_sequence", and their
+    shared parameters: one camera model per sequence, each view its own pixels."""
+    w, h = settings.resolution
+    params = sensor_parameters(settings, np.random.default_rng([*spec.entropy, 1_000_003]))
+    return tuple(make_sensor(w, h, [*spec.entropy, 1_000_003, v], **params) for v in range(2)), params
 
 
 @dataclasses.dataclass(frozen=True)
@@ -371,8 +407,7 @@ def simulate_recording(rig: StereoRig, frames: int = 10, seed: int = 0):
     gesture = next(g.index for g in GESTURES if g.hands == "both")
     settings = SimSettings(resolution=(w, h), duration_s=frames / 30.0)
     spec = SequenceSpec(0, gesture, 0, "normal", (seed, 0, gesture, 0, 0))
-    sensors = tuple(make_sensor(w, h, [seed, view], settings.c_mean, settings.c_sigma, settings.hot_fraction,
-                                settings.refractory_us) for view in range(2))
+    sensors = tuple(make_sensor(w, h, [seed, view], **sensor_parameters(settings)) for view in range(2))
     left, right = simulate_sequence(spec, settings, rig, sensors).events
     return left, right, frame_times_us(settings.duration_s, settings.fps)[:frames]
 

@@ -216,6 +216,42 @@ def test_another_seed_gives_other_data(tiny, tmp_path):
     assert len(a) != len(b) or not np.array_equal(a.t, b.t)
 
 
+def _meta(root, name):
+    return json.loads((Path(root) / "sequences" / name / "meta.json").read_text())
+
+
+def test_every_sequence_has_a_camera_of_its_own(tiny):
+    """per_sequence (the default): parameters and pixels differ between sequences, stay within
+    the spread around the settings, and follow from the sequence's entropy alone."""
+    from sim.sequence import SENSOR_SPREAD, sequence_sensors
+
+    names = sim.list_sequences(tiny)
+    params = [_meta(tiny, n)["sensor"] for n in names]
+    assert len({p["c_mean"] for p in params}) == len(names)
+    settings = TINY["settings"]
+    for p in params:
+        low, high = SENSOR_SPREAD["c_mean"]
+        assert low * settings.c_mean <= p["c_mean"] <= high * settings.c_mean
+        low, high = SENSOR_SPREAD["noise_scale"]
+        assert low <= p["noise_scale"] <= high
+    spec = next(s for s in sequence_specs(TINY["participants"], TINY["gestures"], TINY["reps"], 0)
+                if s.name == names[0])
+    (left, right), again = sequence_sensors(spec, settings)
+    assert again == params[0]
+    assert not np.array_equal(left.c_on, right.c_on)  # one camera model, each view its own pixels
+    other_seed = dataclasses.replace(spec, entropy=(1,) + spec.entropy[1:])
+    assert sequence_sensors(other_seed, settings)[1] != params[0]
+
+
+def test_one_camera_per_dataset_on_request(tmp_path):
+    settings = dataclasses.replace(TINY["settings"], sensors="per_dataset")
+    _generate(tmp_path / "one", participants=(0,), gestures=(0, 1), settings=settings)
+    params = [_meta(tmp_path / "one", n)["sensor"] for n in sim.list_sequences(tmp_path / "one")]
+    assert params[0] == params[1] and params[0]["c_mean"] == settings.c_mean
+    with pytest.raises(ValueError, match="sensors must be one of"):
+        _generate(tmp_path / "bad", settings=dataclasses.replace(settings, sensors="per_frame"))
+
+
 def test_annotation_status_mimics_the_paper():
     rng = np.random.default_rng(0)
     st = dataclasses.replace(TINY["settings"], interp_rate=0.3, invalid_rate=0.2)
