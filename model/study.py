@@ -33,7 +33,8 @@ from common.atomic import atomic_write_text
 from dataset import load_dataset, load_sequence
 from hands.stats import paired_mean_bounds
 
-from .config import CONFIG_DIR, ConfigError, build_dataclass
+from . import create_model
+from .config import CONFIG_DIR, ConfigError, build_dataclass, load_config
 from .data import SequenceCache, StereoFrames
 from .inference import infer_sequences
 from .train import STAGES, StageConfig, TrainConfig, Trainer, load_train_config
@@ -169,14 +170,21 @@ def run_study(spec: str | Path, data: str | Path, heldout: str | Path, out: str 
     held_caches = _Caches(heldout, held_names)
     context = {"spec": str(spec), "base_train": base_train, "data": str(data), "heldout": str(heldout),
                "every": every, "heldout_sequences": held_names}
+    params = {}
+    for row in rows:  # every row's model built once before the first hour of training
+        try:
+            backbone = create_model(row_configs(base_train, row, out / row.slug).model).backbone
+        except ValueError as err:
+            raise ConfigError(f"row {row.name!r}: {err}") from None
+        params[row.name] = sum(p.numel() for p in backbone.parameters())
     results = []
     for row in rows:
         key = row.key(base_train)
         if key in done:
-            results.append(done[key])
+            results.append({**done[key], "backbone_params": params[row.name]})
         elif not only or row.name in only or row.slug in only:
-            results.append(_measure(row, key, out / row.slug, base_train, train_caches, held_caches,
-                                    held_set.rig.cam0.resolution, log))
+            results.append({**_measure(row, key, out / row.slug, base_train, train_caches, held_caches,
+                                       held_set.rig.cam0.resolution, log), "backbone_params": params[row.name]})
         else:
             continue
         _write(out, results, context)
@@ -186,9 +194,7 @@ def run_study(spec: str | Path, data: str | Path, heldout: str | Path, out: str 
 def _measure(row: Row, key: str, row_dir: Path, base_train: str, train_caches: _Caches, held_caches: _Caches,
              sensor_size: tuple[int, int], log) -> dict:
     tcfg = row_configs(base_train, row, row_dir)
-    from . import create_model
-
-    cfg = create_model(tcfg.model).cfg
+    cfg = load_config(tcfg.model)
     w, h = cfg.input.width, cfg.input.height
     caches = train_caches.get(w, h)
     stride = max(1, round(1 / row.data))
@@ -225,14 +231,14 @@ def format_table(results: list[dict], context: dict) -> str:
     lines = [f"Held-out frames: {len(context['heldout_sequences'])} sequences, every {context['every']}th of the "
              f"HETER test split of `{context['heldout']}`; differences paired on those frames against the first "
              "row, with 95 % bootstrap intervals over sequences.", "",
-             "| row | steps | train seqs | input | M-2D px | vs first | triangulated MPJPE mm | vs first | train s |",
-             "|---|---|---|---|---|---|---|---|---|"]
+             "| row | steps | train seqs | backbone params | M-2D px | vs first | triangulated MPJPE mm | vs first "
+             "| train s |", "|---|---|---|---|---|---|---|---|---|"]
     for r in results:
         cmp = _paired(first, r) if r is not first else None
 
         def diff(k):
             return f"{cmp[k]['mean']:+.2f} [{cmp[k]['low']:+.2f}, {cmp[k]['high']:+.2f}]" if cmp else ""
-        lines.append(f"| {r['name']} | {r['steps']} | {r['train_sequences']} | {r['input'][0]}x{r['input'][1]} "
+        lines.append(f"| {r['name']} | {r['steps']} | {r['train_sequences']} | {r['backbone_params'] / 1e3:.0f} k "
                      f"| {r['m2d_px']:.2f} | {diff('2d')} | {r['init_mpjpe_mm']:.1f} | {diff('3d')} "
                      f"| {r['train_seconds']:.0f} |")
     lines += ["", f"Command: `python -m model study --spec {context['spec']} --data {context['data']} "

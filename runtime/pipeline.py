@@ -58,6 +58,7 @@ class FrameResult:
     gestures: list = field(default_factory=list)   # GestureEvent
     probs: np.ndarray | None = None
     model: dict = field(default_factory=dict)      # raw graph outputs of this frame (model tiers)
+    reason: str = ""                               # why the scheduler chose `tier`, with the figures it compared
 
 
 def to_sensor_px(uv: np.ndarray, model_wh: tuple[int, int], sensor_wh: tuple[int, int]) -> np.ndarray:
@@ -212,17 +213,26 @@ class Pipeline:
             self._bias = np.where(np.isfinite(tri), pose - tri, 0.0)
         return self._bias
 
-    def _schedule(self, t: int, low_track: bool) -> tuple[bool, bool]:
-        """(run the backbone, run the refiner) for a healthy frame with a pose."""
+    def _schedule(self, t: int, track_confidence: float | None) -> tuple[bool, bool, str]:
+        """(run the backbone, run the refiner, why) for a healthy frame with a pose;
+        track_confidence: the tracker's mean confidence, None for a tracker without one."""
         s = self.sched
         ms = lambda t0: (t - t0) / 1e3 if t0 is not None else np.inf  # noqa: E731
         # Half a millisecond of slack: frame times are rounded to whole us at 60 Hz.
-        if ms(self._model_t) + 0.5 < s["model_interval_ms"]:
-            return False, False
-        refine = (self._speed > s["refine_speed_mm_s"] or self._travel > s["refine_displacement_mm"]
-                  or ms(self._refine_t) + 0.5 >= s["max_refine_interval_ms"])
-        key = refine or low_track or ms(self._key_t) + 0.5 >= s["max_keyframe_interval_ms"]
-        return key, refine
+        since_model = ms(self._model_t)
+        if since_model + 0.5 < s["model_interval_ms"]:
+            return False, False, f"model tier {since_model:.1f} ms ago < {s['model_interval_ms']:g}"
+        if self._speed > s["refine_speed_mm_s"]:
+            return True, True, f"speed {self._speed:.0f} mm/s > {s['refine_speed_mm_s']:g}"
+        if self._travel > s["refine_displacement_mm"]:
+            return True, True, f"travel {self._travel:.1f} mm > {s['refine_displacement_mm']:g}"
+        if ms(self._refine_t) + 0.5 >= s["max_refine_interval_ms"]:
+            return True, True, f"no REFINE for {s['max_refine_interval_ms']:g} ms"
+        if track_confidence is not None and track_confidence < s["track_confidence_min"]:
+            return True, False, f"track confidence {track_confidence:.2f} < {s['track_confidence_min']:g}"
+        if ms(self._key_t) + 0.5 >= s["max_keyframe_interval_ms"]:
+            return True, False, f"no KEYFRAME for {s['max_keyframe_interval_ms']:g} ms"
+        return False, False, f"below thresholds: speed {self._speed:.0f} mm/s, travel {self._travel:.1f} mm"
 
     def process(self, window) -> FrameResult:
         """One StereoWindow -> FrameResult (and the scheduler's state carried on)."""
@@ -241,11 +251,18 @@ class Pipeline:
         # A model pose from a window the stream has barely begun to fill is a poor one (and
         # a held pose lives on): no model tier before `min_history_ms` of events.
         warm = self._t_first is not None and (t - self._t_first) / 1e3 >= self.sched["min_history_ms"]
+        reason = "full mode"
+        if not warm:
+            reason = "warm-up: events span less than " + f"{self.sched['min_history_ms']:g} ms"
+        elif degraded:
+            reason = "view " + " and ".join(str(v) for v in range(2) if not live[v]) + " silent"
         if full and not degraded and warm:
             run_backbone = run_refine = True
         elif self._pose is None or self._was_degraded:
             # First frame, or stereo back after a silent view: the tracked state is stale.
             run_backbone = run_refine = not degraded and warm
+            if run_backbone:
+                reason = "first pose" if self._pose is None else "stereo back"
         speed = self._motion(window, dt_s)  # ALWAYS-FULL pays for it too: every tier, every frame
         images = np.stack([tracking_image(lnes[v]) for v in range(2)]) if self._lk else None
         tracked = None
@@ -268,8 +285,7 @@ class Pipeline:
             tracked = (uv, conf, tri, pose, quality)
             if not degraded:
                 # Hold has no measurement of its own: its staleness is bounded by the intervals.
-                low_track = self._lk and float(quality.mean()) < self.sched["track_confidence_min"]
-                run_backbone, run_refine = self._schedule(t, low_track)
+                run_backbone, run_refine, reason = self._schedule(t, float(quality.mean()) if self._lk else None)
         if run_backbone:
             # The gate state is the last backbone run's, however old: resetting stale state
             # was measured worse on train sequences.
@@ -277,7 +293,10 @@ class Pipeline:
             model_out.update(keypoints_2d=bb["keypoints_2d"], confidence=bb["confidence"])
             conf = bb["confidence"].astype(np.float64)
             if not run_refine and self._pose is not None:
-                run_refine = hand_confidence(conf) < self.sched["refine_confidence_min"]
+                mean_conf = hand_confidence(conf)
+                run_refine = mean_conf < self.sched["refine_confidence_min"]
+                if run_refine:
+                    reason = f"2D confidence {mean_conf:.2f} < {self.sched['refine_confidence_min']:g}"
             if run_refine:
                 ref = self.engine.refine(bb)
                 model_out.update(ref)
@@ -302,7 +321,7 @@ class Pipeline:
             uv, conf, tri, pose, self._quality = tracked
             self._tri_prev = tri
             tier = TRACK
-        else:  # degraded before any pose: nothing to report but an empty frame
+        else:  # degraded or warming up before any pose: nothing to report but an empty frame
             pose = np.full((42, 3), np.nan)
             uv = np.full((2, 42, 2), np.nan)
             conf = np.zeros((2, 42))
@@ -322,4 +341,4 @@ class Pipeline:
             probs, gest = self.gestures.update(t, uv, conf)
         latency = (time.perf_counter() - start) * 1e3
         return FrameResult(t, pose, uv, conf, tier, latency, degraded, live, tuple(window.dropped), speed,
-                           gest, probs, model_out)
+                           gest, probs, model_out, reason)

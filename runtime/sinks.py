@@ -30,7 +30,8 @@ def frame_record(result, model_wh, sensor_wh) -> dict:
         a = np.round(np.asarray(a, np.float64), nd)
         return np.where(np.isfinite(a), a, None).tolist()
 
-    rec = {"t_us": int(result.t_us), "tier": result.tier, "latency_ms": round(float(result.latency_ms), 3),
+    rec = {"t_us": int(result.t_us), "tier": result.tier, "reason": result.reason,
+           "latency_ms": round(float(result.latency_ms), 3),
            "degraded": bool(result.degraded), "live": [bool(v) for v in result.live],
            "dropped": [int(d) for d in result.dropped], "speed_mm_s": round(float(result.speed_mm_s), 1),
            "joints_3d": arr(result.joints_3d), "keypoints_2d": arr(to_sensor_px(result.keypoints_2d, model_wh, sensor_wh)),

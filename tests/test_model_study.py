@@ -153,6 +153,17 @@ def test_a_bad_training_key_in_a_row_names_the_row(tmp_path):
         row_configs("tiny", Row("x", {"coord_2e": 1.0}, {}, 2, 1.0), tmp_path)
 
 
+def test_a_bad_model_row_stops_the_study_before_anything_trains(tiny_dataset, tmp_path):
+    from model.study import run_study
+
+    spec = tmp_path / "study.yaml"
+    spec.write_text(STUDY + "  - name: odd input\n    model: {input: {width: 90, height: 62}}\n")
+    logs = []
+    with pytest.raises(ConfigError, match="multiples of 4"):
+        run_study(spec, tiny_dataset, tiny_dataset, tmp_path / "out", every=1, log=logs.append)
+    assert logs == [] and not (tmp_path / "out" / "results.json").exists()
+
+
 def test_the_committed_study_file_loads():
     from model.study import load_study
 

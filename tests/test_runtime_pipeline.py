@@ -221,15 +221,34 @@ def test_scheduler_refines_on_speed_and_travel(bundle):
     pipe._model_t = pipe._key_t = pipe._refine_t = 1_000_000
     t = 1_000_000 + 50_000
     pipe._speed, pipe._travel = 100.0, 5.0
-    assert pipe._schedule(t, False) == (False, False)       # slow, little travel: hold
+    # Each decision says why, with the figures it compared.
+    assert pipe._schedule(t, None) == (False, False, "below thresholds: speed 100 mm/s, travel 5.0 mm")
     pipe._speed = 301.0
-    assert pipe._schedule(t, False) == (True, True)         # fast: REFINE
-    assert pipe._schedule(1_000_000 + 20_000, False) == (False, False)  # but not before the model cadence
+    assert pipe._schedule(t, None) == (True, True, "speed 301 mm/s > 300")
+    assert pipe._schedule(1_000_000 + 20_000, None) == (False, False, "model tier 20.0 ms ago < 33")
     pipe._speed, pipe._travel = 100.0, 26.0
-    assert pipe._schedule(t, False) == (True, True)         # travelled far: REFINE
+    assert pipe._schedule(t, None) == (True, True, "travel 26.0 mm > 25")
     pipe._travel = 0.0
-    assert pipe._schedule(1_000_000 + 400_000, False) == (True, True)   # the interval
-    assert pipe._schedule(t, True) == (True, False)         # tracking lost: KEYFRAME
+    assert pipe._schedule(1_000_000 + 400_000, None) == (True, True, "no REFINE for 400 ms")
+    assert pipe._schedule(t, 0.2) == (True, False, "track confidence 0.20 < 0.35")  # tracking lost: KEYFRAME
+    assert pipe._schedule(t, 0.9)[:2] == (False, False)
+
+
+def test_every_frame_says_why_its_tier_was_chosen(bundle):
+    ev = blob_events(500_000)
+    src = ArraySource(ev, ev, bundle.width, bundle.height, bundle.lnes_dt_us, rate_hz=60)
+    _, res, _ = _run(bundle, src, scheduler={"max_refine_interval_ms": 60.0, "max_keyframe_interval_ms": 60.0,
+                                             "refine_speed_mm_s": 1e9, "refine_displacement_mm": 1e9})
+    reasons = [(r.tier, r.reason) for r in res]
+    assert reasons[0] == ("TRACK", "warm-up: events span less than 25 ms")
+    assert reasons[1] == ("REFINE", "first pose")
+    assert {reason for tier, reason in reasons[2:] if tier == "REFINE"} == {"no REFINE for 60 ms"}
+    track = [reason for tier, reason in reasons[2:] if tier == "TRACK"]
+    assert all(reason.startswith(("model tier ", "below thresholds: ")) for reason in track)
+    assert any(reason.startswith("below thresholds: ") for reason in track)
+    from runtime.sinks import frame_record
+
+    assert frame_record(res[1], (bundle.width, bundle.height), (bundle.width, bundle.height))["reason"] == "first pose"
 
 
 def test_event_burst_keeps_work_bounded(bundle):

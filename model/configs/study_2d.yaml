@@ -22,10 +22,8 @@ rows:
     model: {input: {lnes_dt_us: 16500}}
   - name: LNES window 66 ms
     model: {input: {lnes_dt_us: 66000}}
-  - name: input 160x90
-    model: {input: {width: 160, height: 90}}
   - name: backbone x0.5 wide
-    model: {backbone: {stage_channels: [12, 24, 32, 48], decoder_channels: [32, 24, 16]}}
+    model: {backbone: {stem_channels: 8, stage_channels: [12, 24, 32, 48], decoder_channels: [32, 24, 16]}}
   - name: backbone x1.5 wide
     model: {backbone: {stage_channels: [36, 72, 96, 144], decoder_channels: [96, 72, 48]}}
   - name: a quarter of the data
