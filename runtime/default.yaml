@@ -12,8 +12,8 @@ dt_us: null                # LNES window; null = the bundle's manifest (input.ln
 threads: 1                 # ONNX Runtime intra-op threads per session
 mode: keyframe             # keyframe | full (every tier every frame, for comparison)
 scheduler:
-  # Measured on 48 HETER train sequences (bench --split train --sequences 48, demo
-  # checkpoint), KEYFRAME against ALWAYS-FULL. These thresholds: 30 Hz fps x2.27, MPJPE
+  # Measured on 48 HETER train sequences (bench --split train --sequences 48, the previous
+  # demo checkpoint, trained on generator 1.0's one camera; not yet retuned for the current one), KEYFRAME against ALWAYS-FULL. These thresholds: 30 Hz fps x2.27, MPJPE
   # x1.03, Top-1 -16.7 points (8 sequences lost, none gained); 60 Hz x3.86, x0.99, -8.3
   # (5 lost, 1 gained). Looser, 450 mm/s / 25 mm / 300 ms intervals: 30 Hz x3.00, MPJPE
   # x1.11, Top-1 -31.2 (15 lost); 60 Hz x4.97, x1.05, -12.5 (8 lost, 2 gained). Every frame
