@@ -170,10 +170,11 @@ def run_study(spec: str | Path, data: str | Path, heldout: str | Path, out: str 
     held_caches = _Caches(heldout, held_names)
     context = {"spec": str(spec), "base_train": base_train, "data": str(data), "heldout": str(heldout),
                "every": every, "heldout_sequences": held_names}
-    params = {}
+    configs, params = {}, {}
     for row in rows:  # every row's model built once before the first hour of training
+        configs[row.name] = row_configs(base_train, row, out / row.slug)
         try:
-            backbone = create_model(row_configs(base_train, row, out / row.slug).model).backbone
+            backbone = create_model(configs[row.name].model).backbone
         except ValueError as err:
             raise ConfigError(f"row {row.name!r}: {err}") from None
         params[row.name] = sum(p.numel() for p in backbone.parameters())
@@ -183,7 +184,7 @@ def run_study(spec: str | Path, data: str | Path, heldout: str | Path, out: str 
         if key in done:
             results.append({**done[key], "backbone_params": params[row.name]})
         elif not only or row.name in only or row.slug in only:
-            results.append({**_measure(row, key, out / row.slug, base_train, train_caches, held_caches,
+            results.append({**_measure(row, key, out / row.slug, configs[row.name], train_caches, held_caches,
                                        held_set.rig.cam0.resolution, log), "backbone_params": params[row.name]})
         else:
             continue
@@ -191,9 +192,8 @@ def run_study(spec: str | Path, data: str | Path, heldout: str | Path, out: str 
     return results
 
 
-def _measure(row: Row, key: str, row_dir: Path, base_train: str, train_caches: _Caches, held_caches: _Caches,
+def _measure(row: Row, key: str, row_dir: Path, tcfg: TrainConfig, train_caches: _Caches, held_caches: _Caches,
              sensor_size: tuple[int, int], log) -> dict:
-    tcfg = row_configs(base_train, row, row_dir)
     cfg = load_config(tcfg.model)
     w, h = cfg.input.width, cfg.input.height
     caches = train_caches.get(w, h)

@@ -145,13 +145,14 @@ def _init_worker(root: str, settings: dict, seed: int, fmt: str) -> None:
     sensors = None
     if st.sensors == "per_dataset":
         sensors = tuple(make_sensor(w, h, [seed, 1_000_003, v], **sensor_parameters(st)) for v in range(2))
-    _WORKER.update(root=Path(root), settings=st, rig=rig, sensors=sensors, fmt=fmt)
+    _WORKER.update(root=Path(root), settings=st, rig=rig, sensors=sensors, sensor_params=sensor_parameters(st),
+                   fmt=fmt)
 
 
 def _run_one(spec: SequenceSpec) -> dict:
     t0 = time.perf_counter()
     W = _WORKER
-    sensors, params = W["sensors"], sensor_parameters(W["settings"])
+    sensors, params = W["sensors"], W["sensor_params"]
     if sensors is None:
         sensors, params = sequence_sensors(spec, W["settings"])
     res = simulate_sequence(spec, W["settings"], W["rig"], sensors)
