@@ -152,14 +152,16 @@ class Engine:
     def lnes(self, views, t_end_us: int, dt_us: int | None = None) -> np.ndarray:
         return self.bundle.preprocessing.lnes(views, t_end_us, dt_us)
 
-    def backbone_feed(self, lnes: np.ndarray) -> dict:
-        return {"lnes": lnes, "gate_buffer": self.gate_buffer, "gate_mask": self.gate_mask}
+    def backbone_feed(self, lnes: np.ndarray, gate_buffer: np.ndarray | None = None) -> dict:
+        return {"lnes": lnes, "gate_buffer": self.gate_buffer if gate_buffer is None else gate_buffer,
+                "gate_mask": self.gate_mask}
 
-    def backbone(self, lnes: np.ndarray) -> dict:
+    def backbone(self, lnes: np.ndarray, gate_buffer: np.ndarray | None = None) -> dict:
         """lnes (2, C, H, W) -> heatmaps, mask, features, keypoints_2d (2, 42, 2) px,
-        confidence (2, 42), gate_buffer_out; the gate state moves on."""
+        confidence (2, 42), gate_buffer_out; the gate state moves on. gate_buffer: the
+        previous frame's LNES in place of the last call's (a caller that skipped frames)."""
         out = dict(zip(BACKBONE_OUTPUTS, self.sessions["backbone"].run(list(BACKBONE_OUTPUTS),
-                                                                       self.backbone_feed(lnes))))
+                                                                       self.backbone_feed(lnes, gate_buffer))))
         self.gate_buffer, self.gate_mask = out["gate_buffer_out"], out["mask"]
         return out
 

@@ -19,6 +19,11 @@ TEST_PARTICIPANT, TRAIN_PARTICIPANT = 1, 0
 # The demo checkpoint was trained on data of seed 0; seed 3 draws another simulated sensor,
 # so the gate, the runtime and the evaluation judge the model on a camera it never saw.
 DATA_SEED = 3
+# The demo gates on 76 sequences, where one flipped gesture is 1.3 points and the Top-1 drop of
+# a variant with no flip at all is only bounded at 4.7 points: a 1-point allowance could never
+# pass there. The demo allows what its sequences can decide; `make quantize` gates the full
+# split at the default 1 point.
+DEMO_TOP1_ALLOWANCE_POINTS = 10.0
 
 
 @dataclass
@@ -79,6 +84,7 @@ def build_plan(out: Path, checkpoint: Path, device_names: list[str], gate_sequen
              why="FP32 graphs, parity with PyTorch, conformance vectors and the recording"))
     add(Step("quantize", [py, "-m", "quantize", str(bundle), "--precision", "all", "--data", str(data),
                           "--split", "heter", "--gate-sequences", str(gate_sequences),
+                          "--max-top1-drop", f"{DEMO_TOP1_ALLOWANCE_POINTS:g}",
                           "--calibration-sequences", "4", "--max-float-layers", "2", "--runs", "50",
                           "--no-progress"],
              allowed_codes=(0, 1), why="INT8 / FP16 variants; exit 1 means a variant failed the gate and was left out"))

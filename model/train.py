@@ -304,6 +304,9 @@ class Trainer:
         if state is not None:
             optimizer.load_state_dict(state["optimizer"])
             scheduler.load_state_dict(state["scheduler"])
+            # The config, not the checkpoint, holds the schedule: a stage lengthened with a new
+            # decay resumes into the learning rates a straight run of the new config takes.
+            scheduler.step_size, scheduler.gamma = scfg.decay_every or 10**9, scfg.decay
             torch.set_rng_state(state["extra"]["torch_rng"])
             step = state["step"]
             self.log(f"[{stage}] resuming at step {step} from {path}")

@@ -52,13 +52,16 @@ _SCHEMA = {
         "refine_confidence_min": ("f", 0, 1, False),
         "max_refine_interval_ms": ("f", 0, None, True),
         "speed_smoothing_ms": ("f", 0, None, True),
+        "refresh_gate": ("bool",),
     },
     "motion": {
         "margin_px": ("i", 0, 100, False),
         "gain": ("f", 0, None, True),
     },
     "tracker": {
-        "method": ("choice", ("hold", "lk")),
+        "method": ("choice", ("hold", "extrapolate", "lk")),
+        "velocity_smoothing_ms": ("f", 0, None, True),
+        "max_extrapolate_ms": ("f", 0, None, False),
         "window_px": ("i", 3, 101, False),
         "levels": ("i", 0, 8, False),
         "max_error": ("f", 0, None, True),
@@ -74,6 +77,7 @@ _SCHEMA = {
         "enter": ("f", 0, 1, False),
         "exit": ("f", 0, 1, False),
         "hold": ("i", 1, None, False),
+        "frames": ("choice", ("model", "all")),
     },
     "load": {
         "max_events_per_view": ("i", 1, None, False),
@@ -100,6 +104,10 @@ def _validate(data: Any, schema: dict, prefix: str, src) -> dict:
             choices = MODES if rule[0] == "mode" else rule[1]
             if v not in choices:
                 raise ConfigError(dotted, f"expected one of {choices}, got {v!r}", src)
+            out[key] = v
+        elif rule[0] == "bool":
+            if not isinstance(v, bool):
+                raise ConfigError(dotted, f"expected true or false, got {v!r}", src)
             out[key] = v
         elif rule[0] == "i?":
             out[key] = None if v is None else _num(v, dotted, rule[1], rule[2], True, rule[3], src)

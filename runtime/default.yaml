@@ -32,6 +32,10 @@ scheduler:
   refine_confidence_min: 0.25  # mean 2D confidence of a KEYFRAME below this -> REFINE
   max_refine_interval_ms: 200.0    # a REFINE at least this often (while still, the pose is refreshed this often)
   speed_smoothing_ms: 50.0     # time constant of the speed estimate's exponential smoothing
+  # The backbone's gate was trained with the previous frame's LNES (one LNES window, 33 ms,
+  # earlier). true: after TRACK frames, feed it the LNES of the window before this one
+  # (one more LNES); false: the last backbone call's, however old.
+  refresh_gate: false
 motion:
   # Hand speed from the events alone (no model, no LK): a moving edge sweeps pixels, a
   # still hand makes almost none. Per hand and view, the event pixels in the box around
@@ -40,9 +44,12 @@ motion:
   margin_px: 10            # box around the hand's keypoints, model px
   gain: 2.85               # swept px -> hand travel: median GT speed / estimate over moving frames of 48 HETER train sequences (label boxes)
 tracker:
-  # hold: TRACK keeps the last model pose (measured: LK on LNES images is no better than
-  # holding the points and costs ~10 ms a frame); lk: pyramidal LK + delta triangulation.
+  # extrapolate: each hand moves on from the last model frame at its centroid's smoothed
+  # velocity; hold: TRACK keeps the last model pose; lk: pyramidal LK + delta
+  # triangulation (measured no better than holding, and ~10 ms a frame).
   method: hold
+  velocity_smoothing_ms: 50.0   # time constant of the hand velocity over model frames (extrapolate)
+  max_extrapolate_ms: 100.0     # no extrapolation further than this past a model frame (then held)
   window_px: 15            # LK search window side, model px
   levels: 2                # pyramid levels above the base image
   max_error: 1.0           # forward-backward LK error (px) at which a point's fit reaches 0
@@ -57,6 +64,7 @@ classifier:
   enter: 0.6               # probability to start a gesture event (hysteresis high)
   exit: 0.4                # probability below which it ends (hysteresis low)
   hold: 2                  # consecutive runs above `enter` before a gesture starts
+  frames: all              # model: only model-tier frames, resampled to sample_hz; all: every output frame
 load:
   max_events_per_view: 200000   # per window; beyond it the oldest events of the window are dropped
   silent_us: 100000              # no events in a view for this long -> degraded (monocular)

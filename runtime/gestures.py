@@ -1,7 +1,8 @@
 """Gesture recognition on the device: the classifier graph over the last T frames every S
 frames, with hysteresis so gesture events do not flicker.
 
-The classifier's input is `hands.frame_features` (the model's frame vectors, numpy).
+The classifier's input is `hands.frame_features` (the model's frame vectors, numpy) of
+keypoints resampled at the classifier's clip rate.
 """
 from __future__ import annotations
 
@@ -59,10 +60,27 @@ class Hysteresis:
         return out
 
 
+def resample(times_us: np.ndarray, values: np.ndarray, want_us: np.ndarray) -> np.ndarray:
+    """values (N, ...) at increasing times_us (N,) linearly interpolated at want_us (M,),
+    held beyond the ends -> (M, ...)."""
+    if len(times_us) == 1:
+        return np.repeat(values, len(want_us), axis=0)
+    i = np.clip(np.searchsorted(times_us, want_us, side="right") - 1, 0, len(times_us) - 2)
+    w = np.clip((want_us - times_us[i]) / (times_us[i + 1] - times_us[i]), 0.0, 1.0)
+    w = w.reshape((-1,) + (1,) * (values.ndim - 1))
+    return values[i] * (1 - w) + values[i + 1] * w
+
+
 class GestureRunner:
-    """Keeps the frame features of recent frames; every `every` frames samples `window`
-    of them at `sample_hz` back from now and runs the classifier session. Keypoints are px
-    in the model's `image_size` (width, height)."""
+    """Keeps the keypoints of recent frames; every `every` frames samples `window` of them
+    at `sample_hz` back from now and runs the classifier session.
+
+    `frames: model` keeps only frames a model tier produced: the classifier then sees
+    keypoints as it saw them in training, linearly resampled between model frames (the
+    newest held up to now), not the held or extrapolated points of TRACK frames. `all`
+    keeps every frame. Keypoints
+    are px in the model's `image_size` (width, height).
+    """
 
     def __init__(self, session, cfg: dict, max_frames: int, image_size: tuple[int, int]):
         # A graph built for shorter windows (the tiny config) caps T at its max_frames.
@@ -75,22 +93,27 @@ class GestureRunner:
         self.logits: list[np.ndarray] = []
 
     def _window(self, t_now: int) -> np.ndarray | None:
-        times = np.array([t for t, _ in self.history])
+        """(T, 188) frame features sampled back from t_now (the newest kept frame held up to
+        t_now), or None before T samples of history."""
+        times = np.array([t for t, _, _ in self.history], np.float64)
         want = t_now - self.step_us * np.arange(self.cfg["window"] - 1, -1, -1)
         if want[0] < times[0] - self.step_us / 2:
-            return None  # not yet T samples of history
-        idx = np.clip(np.searchsorted(times, want - self.step_us / 2), 0, len(times) - 1)
-        return np.stack([self.history[i][1] for i in idx])
+            return None
+        uv = resample(times, np.stack([h[1] for h in self.history]), want)
+        conf = resample(times, np.stack([h[2] for h in self.history]), want)
+        return frame_features(uv, conf, *self.image_size)
 
-    def update(self, t_us: int, keypoints_2d: np.ndarray, confidence: np.ndarray
+    def update(self, t_us: int, keypoints_2d: np.ndarray, confidence: np.ndarray, model_frame: bool = True
                ) -> tuple[np.ndarray | None, list[GestureEvent]]:
-        """Add a frame's (2, 42, 2) px and (2, 42) confidence; returns (probabilities or None, events)."""
-        self.history.append((int(t_us), frame_features(keypoints_2d, confidence, *self.image_size)))
+        """Add a frame's (2, 42, 2) px and (2, 42) confidence (`model_frame`: a model tier
+        made them); returns (probabilities or None, events)."""
+        if model_frame or self.cfg["frames"] == "all":
+            self.history.append((int(t_us), np.asarray(keypoints_2d, np.float64), np.asarray(confidence, np.float64)))
         horizon = self.step_us * (self.cfg["window"] + 1)
-        while self.history and self.history[0][0] < t_us - horizon:
+        while len(self.history) > 1 and self.history[1][0] < t_us - horizon:
             self.history.popleft()
         self.frames += 1
-        if self.frames % self.cfg["every"]:
+        if self.frames % self.cfg["every"] or not self.history:
             return None, []
         window = self._window(int(t_us))
         if window is None:

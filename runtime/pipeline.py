@@ -1,9 +1,10 @@
 """The per-frame pipeline: LNES, the three tiers, the scheduler, gestures.
 
 Tiers, cheapest first (each frame reports the highest that ran):
-    TRACK     no model. `tracker.method: hold` keeps the last model pose and 2D points
-              (confidence decaying per frame); `lk` moves every keypoint by LK in both
-              views and the pose by the change of the triangulated tracked points.
+    TRACK     no model. `tracker.method: extrapolate` moves each hand on from the last
+              model frame at its smoothed velocity; `hold` keeps the last model pose and
+              2D points; `lk` moves every keypoint by LK in both views and the pose by the
+              change of the triangulated tracked points. Confidence decays per frame.
     KEYFRAME  the backbone on both views: 2D keypoints, confidences, features, gate state;
               3D = DLT triangulation plus the per-joint correction of the last REFINE.
     REFINE    the backbone and the refiner graph (KeypointBEV): 3D from the model.
@@ -35,7 +36,7 @@ from bundle import Bundle, Engine
 
 from .config import RuntimeConfig
 from .gestures import GestureRunner
-from .tracker import KeypointTracker, tracking_image
+from .tracker import ConstantVelocity, KeypointTracker, tracking_image
 
 TRACK, KEYFRAME, REFINE = "TRACK", "KEYFRAME", "REFINE"
 TIERS = (TRACK, KEYFRAME, REFINE)
@@ -168,6 +169,8 @@ class Pipeline:
         self._travel = 0.0         # estimated hand travel since the last REFINE, mm
         self._was_degraded = False
         self._lk = cfg.tracker["method"] == "lk"
+        self._velocity = (ConstantVelocity(cfg.tracker["velocity_smoothing_ms"], cfg.tracker["max_extrapolate_ms"])
+                          if cfg.tracker["method"] == "extrapolate" else None)
 
     def _triangulate(self, uv: np.ndarray, conf: np.ndarray) -> np.ndarray:
         return self.rig.triangulate(uv, np.maximum(conf, 1e-3))
@@ -203,6 +206,16 @@ class Pipeline:
     def _lnes(self, window) -> np.ndarray:
         """(2 views, 2, H, W) float32 LNES of the window."""
         return self.engine.lnes(window.views, int(window.t_end_us), self.dt_us)
+
+    def _gate_buffer(self, window, t: int) -> np.ndarray | None:
+        """(2 views, 2, H, W) LNES of the window one LNES length before t, when the last
+        backbone call is older than that; None keeps the last call's LNES.
+
+        The gate was trained with the previous frame's LNES, one frame (33 ms) before;
+        after a run of TRACK frames the last call's LNES is older than anything it saw."""
+        if not self.sched["refresh_gate"] or window.before is None or self._model_t is None or t - self._model_t <= self.dt_us + 500:
+            return None
+        return self.engine.lnes(window.before, t - self.dt_us, self.dt_us)
 
     def _keyframe_bias(self) -> np.ndarray:
         """(42, 3) mm: the last REFINE's pose minus the triangulation of its backbone 2D
@@ -271,6 +284,8 @@ class Pipeline:
                 uv, quality = self.tracker.track(images, lnes, live)
             else:
                 uv, quality = self._uv, self._quality * np.float32(self.cfg.tracker["decay"])
+                if self._velocity is not None and not degraded:
+                    pose, uv = self._velocity.predict(t)
             conf = self._conf2d * quality
             if degraded:
                 view = 0 if live[0] else 1
@@ -281,7 +296,9 @@ class Pipeline:
                 delta = tri - self._tri_prev
                 pose = self._pose + np.where(np.isfinite(delta), delta, 0.0)
             else:
-                tri, pose = None, self._pose
+                tri = None
+                if self._velocity is None:
+                    pose = self._pose
             tracked = (uv, conf, tri, pose, quality)
             if not degraded:
                 # Hold has no measurement of its own: its staleness is bounded by the intervals.
@@ -289,7 +306,7 @@ class Pipeline:
         if run_backbone:
             # The gate state is the last backbone run's, however old: resetting stale state
             # was measured worse on train sequences.
-            bb = self.engine.backbone(lnes if lnes is not None else self._lnes(window))
+            bb = self.engine.backbone(lnes if lnes is not None else self._lnes(window), self._gate_buffer(window, t))
             model_out.update(keypoints_2d=bb["keypoints_2d"], confidence=bb["confidence"])
             conf = bb["confidence"].astype(np.float64)
             if not run_refine and self._pose is not None:
@@ -312,6 +329,8 @@ class Pipeline:
                 uv = self.rig.project(pose).reshape(2, 42, 2)
                 tier = KEYFRAME
             self._model_t = self._key_t = t
+            if self._velocity is not None:
+                self._velocity.measure(t, pose, uv)
             self._conf2d = conf
             self._quality = np.ones((2, 42), np.float32)
             if self._lk:
@@ -338,7 +357,7 @@ class Pipeline:
             conf = conf * np.array(live, np.float64)[:, None]
         probs, gest = (None, [])
         if np.isfinite(uv).all():
-            probs, gest = self.gestures.update(t, uv, conf)
+            probs, gest = self.gestures.update(t, uv, conf, model_frame=tier != TRACK)
         latency = (time.perf_counter() - start) * 1e3
         return FrameResult(t, pose, uv, conf, tier, latency, degraded, live, tuple(window.dropped), speed,
                            gest, probs, model_out, reason)

@@ -31,12 +31,15 @@ from .util import Closing
 @dataclass(frozen=True)
 class StereoWindow:
     """One output frame's input: t_end_us (camera-0 clock), events of [t_end - dT, t_end)
-    of each view at model resolution, events dropped by the load policy, silent views."""
+    of each view at model resolution, events dropped by the load policy, silent views;
+    `before`: each view's events of the window one dT earlier, [t_end - 2 dT, t_end - dT)
+    (what the backbone's gate saw as its previous frame in training)."""
 
     t_end_us: int
     views: tuple[EventArray, EventArray]
     dropped: tuple[int, int]
     silent: tuple[bool, bool]
+    before: tuple[EventArray, EventArray] | None = None
 
 
 class _ViewStream:
@@ -127,19 +130,22 @@ class Source(Closing, ABC):
             yield start + int(round(k * 1e6 / self.rate_hz))
             k += 1
 
-    def _cut(self, stream: _ViewStream, t_end: int) -> tuple[EventArray, int, bool]:
+    def _cut(self, stream: _ViewStream, t_end: int) -> tuple[EventArray, int, bool, EventArray]:
+        """(window, events dropped from it, silent, the window one dT earlier)."""
         win = stream.buffer.window(t_end - self.dt_us, t_end)
         dropped = max(0, len(win) - self.cap)
         if dropped:
             win = win[dropped:]
+        before = stream.buffer.window(t_end - 2 * self.dt_us, t_end - self.dt_us)
+        before = before[max(0, len(before) - self.cap):]
         silent = not len(stream.buffer.window(t_end - self.silent_us, t_end))
-        return win, dropped, silent
+        return win, dropped, silent, before
 
     def windows(self) -> Iterator[StereoWindow]:
         streams = [_ViewStream(self._chunks(v), self.width, self.height, 0 if v == 0 else self.offset_us,
                                ("left", "right")[v]) for v in (0, 1)]
         wall0 = first_t = None
-        keep = max(self.dt_us, self.silent_us)
+        keep = max(2 * self.dt_us, self.silent_us)
         if self.frame_times is not None and len(self.frame_times) > 1:
             grace = int(np.max(np.diff(self.frame_times)))
         else:
@@ -165,7 +171,8 @@ class Source(Closing, ABC):
                     self.stats["dropped"][v] += cut[v][1]
                     self.stats["events"][v] = streams[v].events_in
                 self.stats["frames"] += 1
-                yield StereoWindow(t_end, (cut[0][0], cut[1][0]), (cut[0][1], cut[1][1]), (cut[0][2], cut[1][2]))
+                yield StereoWindow(t_end, (cut[0][0], cut[1][0]), (cut[0][1], cut[1][1]), (cut[0][2], cut[1][2]),
+                                   (cut[0][3], cut[1][3]))
                 for s in streams:
                     s.trim(t_end - keep)
             self.stats["ended_by"] = "frame_times"

@@ -1,4 +1,8 @@
-"""The TRACK tier: pyramidal Lucas-Kanade of every keypoint between successive LNES images.
+"""The TRACK tier: the hands moved between model frames without the network.
+
+`ConstantVelocity` (`tracker.method: extrapolate`) carries each hand on at the smoothed
+velocity of its centroid over the last model frames. `KeypointTracker` (`lk`) runs
+pyramidal Lucas-Kanade of every keypoint between successive LNES images:
 
 Each view's LNES (2, H, W) becomes one uint8 image (both polarity channels summed, scaled
 to 0-255, lightly blurred so LK sees gradients rather than isolated dots). A point moves
@@ -11,6 +15,53 @@ from __future__ import annotations
 
 import cv2
 import numpy as np
+
+JOINTS_PER_HAND = 21
+
+
+def hand_centroids(points: np.ndarray) -> np.ndarray:
+    """(..., 42, D) -> (..., 2, D): each hand's mean over its finite joints (NaN if none)."""
+    hands = np.asarray(points, np.float64).reshape(points.shape[:-2] + (2, JOINTS_PER_HAND, points.shape[-1]))
+    ok = np.isfinite(hands).all(-1, keepdims=True)
+    n = ok.sum(-2)
+    total = np.where(ok, hands, 0.0).sum(-2)
+    return np.where(n > 0, total / np.maximum(n, 1), np.nan)
+
+
+class ConstantVelocity:
+    """Each hand translated on from the last model frame at the velocity of its centroid.
+
+    A hand's rigid translation is what moves between model frames that are at most a few
+    tens of ms apart; per-joint velocities would extrapolate the model's frame-to-frame
+    jitter too, which the centroid averages out over 21 joints. The velocity of each new
+    model frame is blended in with a time constant (`smoothing_ms`), and a prediction goes
+    at most `horizon_ms` past its model frame: beyond that the hand is held.
+    Poses (42, 3) mm, camera 0; keypoints (2 views, 42, 2) px; velocities per second.
+    """
+
+    def __init__(self, smoothing_ms: float, horizon_ms: float):
+        self.smoothing_ms, self.horizon_ms = float(smoothing_ms), float(horizon_ms)
+        self._t = self._pose = self._uv = None
+        self._v3 = np.zeros((2, 3))       # mm/s per hand
+        self._v2 = np.zeros((2, 2, 2))    # px/s per view and hand
+
+    def measure(self, t_us: int, pose: np.ndarray, uv: np.ndarray) -> None:
+        """A model frame's pose and keypoints at t_us."""
+        if self._t is not None and t_us > self._t:
+            dt_s = (t_us - self._t) / 1e6
+            a = 1.0 - np.exp(-dt_s * 1e3 / self.smoothing_ms)
+            for v, now, before in ((self._v3, pose, self._pose), (self._v2, uv, self._uv)):
+                step = (hand_centroids(now) - hand_centroids(before)) / dt_s
+                v *= 1.0 - a
+                v += a * np.where(np.isfinite(step), step, 0.0)
+        self._t, self._pose, self._uv = int(t_us), np.array(pose, np.float64), np.array(uv, np.float64)
+
+    def predict(self, t_us: int) -> tuple[np.ndarray, np.ndarray]:
+        """(pose (42, 3) mm, keypoints (2, 42, 2) px) extrapolated to t_us."""
+        el = min(max((t_us - self._t) / 1e6, 0.0), self.horizon_ms / 1e3)
+        pose = self._pose + np.repeat(self._v3 * el, JOINTS_PER_HAND, axis=0)
+        uv = self._uv + np.repeat(self._v2 * el, JOINTS_PER_HAND, axis=1)
+        return pose, uv
 
 
 def tracking_image(lnes_view: np.ndarray) -> np.ndarray:

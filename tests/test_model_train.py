@@ -41,15 +41,19 @@ def test_training_steps_lower_the_loss_on_a_fixed_batch(tiny_dataset, tmp_path):
 
 
 def test_resumed_run_equals_a_straight_run(tiny_dataset, tmp_path):
-    straight = Trainer(tiny_config(pose_2d=StageConfig(4, 1e-3)), tiny_dataset, tmp_path / "a")
+    # The first run ends at step 2 with a constant rate; the resumed one lengthens the stage
+    # and adds a decay at step 3, as a straight run of the longer config has it.
+    longer = StageConfig(4, 1e-3, decay_every=3, decay=0.1)
+    straight = Trainer(tiny_config(pose_2d=longer), tiny_dataset, tmp_path / "a")
     straight.run_stage("pose_2d", None)
     first_half = Trainer(tiny_config(pose_2d=StageConfig(2, 1e-3)), tiny_dataset, tmp_path / "b")
     first_half.run_stage("pose_2d", None)
     assert read_checkpoint(tmp_path / "b" / "pose_2d.pt")["step"] == 2
-    resumed = Trainer(tiny_config(pose_2d=StageConfig(4, 1e-3)), tiny_dataset, tmp_path / "b")
+    resumed = Trainer(tiny_config(pose_2d=longer), tiny_dataset, tmp_path / "b")
     resumed.run_stage("pose_2d", None)
     a, b = read_checkpoint(tmp_path / "a" / "pose_2d.pt"), read_checkpoint(tmp_path / "b" / "pose_2d.pt")
     assert a["step"] == b["step"] == 4
+    assert a["scheduler"]["_last_lr"] == b["scheduler"]["_last_lr"] == pytest.approx([1e-4])
     for k in a["model"]:
         assert torch.equal(a["model"][k], b["model"][k]), k
     assert a["split_hash"] == b["split_hash"] and len(a["split_hash"]) == 64

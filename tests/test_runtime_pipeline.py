@@ -184,6 +184,46 @@ def test_lk_tracker_moves_the_pose(bundle):
     assert any(not np.array_equal(res[i].keypoints_2d, res[i - 1].keypoints_2d) for i in track)
 
 
+def test_extrapolating_tracker_translates_each_hand(bundle):
+    ev = blob_events(500_000)
+    src = ArraySource(ev, ev, bundle.width, bundle.height, bundle.lnes_dt_us, rate_hz=60)
+    _, res, _ = _run(bundle, src, tracker={"method": "extrapolate", "max_extrapolate_ms": 1000.0},
+                     scheduler={"max_refine_interval_ms": 60.0, "max_keyframe_interval_ms": 60.0,
+                                "refine_speed_mm_s": 1e9, "refine_displacement_mm": 1e9})
+    moved = 0
+    for i in range(3, len(res)):
+        if res[i].tier != "TRACK" or res[i - 1].tier == "TRACK":
+            continue
+        shift = (res[i].joints_3d - res[i - 1].joints_3d).reshape(2, 21, 3)
+        # one rigid translation per hand: the skeleton's shape is the model's
+        np.testing.assert_allclose(shift, np.broadcast_to(shift[:, :1], shift.shape), atol=1e-9)
+        moved += bool(np.abs(shift).max() > 0)
+    assert moved  # the random-weight model's hands move between model frames, so TRACK moves them on
+
+
+@pytest.mark.parametrize("refresh", [True, False])
+def test_gate_gets_the_previous_window_after_track_frames(bundle, refresh):
+    ev = blob_events(400_000)
+    src = ArraySource(ev, ev, bundle.width, bundle.height, bundle.lnes_dt_us, rate_hz=60)
+    pipe = Pipeline(bundle, load_config(scheduler={"max_refine_interval_ms": 60.0, "max_keyframe_interval_ms": 60.0,
+                                                   "refine_speed_mm_s": 1e9, "refine_displacement_mm": 1e9,
+                                                   "refresh_gate": refresh}), "keyframe")
+    fed, real = [], pipe.engine.backbone
+    pipe.engine.backbone = lambda lnes, gate_buffer=None: fed.append(gate_buffer) or real(lnes, gate_buffer)
+    with src, SinkSet([]) as sinks:
+        res = []
+        run_stream(pipe, src, sinks, on_frame=res.append)
+    model = [r for r in res if r.tier != "TRACK"]
+    assert len(model) == len(fed) > 3
+    dt = bundle.lnes_dt_us
+    for r, buf in zip(model[1:], fed[1:]):  # every later model frame follows TRACK frames here
+        if not refresh:
+            assert buf is None
+            continue
+        w = ev.window(r.t_us - 2 * dt, r.t_us - dt)
+        np.testing.assert_array_equal(buf, pipe.engine.lnes((w, w), r.t_us - dt, dt))
+
+
 def test_swept_speed_follows_the_events(bundle):
     """A band of events d px deep along a hand's outline reads as d px swept per window."""
     import cv2
