@@ -5,6 +5,7 @@
                           [--out poses.jsonl] [--csv poses.csv] [--can INTERFACE:CHANNEL] [--config YAML]
     python -m runtime replay DIR          # the bundle's recording in ALWAYS-FULL mode against expected.npz
     python -m runtime bench --bundle DIR --data DIR [--sequences N] [--rates 30,60] [--variant NAME|auto]
+    python -m runtime sweep --bundle DIR --data DIR --grid YAML [--split train] [--sequences N] [--rates 30,60]
     python -m runtime dbc [--out FILE]    # write the CAN description (runtime/egoev_hands.dbc)
 
 Every verb that opens a bundle checks each file's sha256 against the manifest first and
@@ -112,6 +113,18 @@ def _bench(args) -> int:
     return 0
 
 
+def _sweep(args) -> int:
+    from .bench import format_sweep, load_grid, run_sweep
+    from .util import atomic_write_text
+
+    report = run_sweep(args.bundle, args.data, load_grid(args.grid), args.sequences,
+                       tuple(float(r) for r in args.rates.split(",")), args.threads, args.split)
+    print(format_sweep(report))
+    if args.json:
+        atomic_write_text(args.json, json.dumps(report, indent=2, default=float) + "\n")
+    return 0
+
+
 def _dbc(args) -> int:
     from .can_codec import DBC_PATH, dbc_text
     from .util import atomic_write_text
@@ -173,6 +186,16 @@ def main(argv=None) -> int:
                    help="HETER split (tune on train, report test; default test)")
     p.add_argument("--json", help="also write the report as JSON here")
     _bundle_options(p, "a variant measured beside FP32, interleaved (auto: the CPU choice; default fp32 alone)")
+
+    p = add_verb(verbs, "sweep", _sweep, "KEYFRAME under several scheduler settings against one ALWAYS-FULL run")
+    p.add_argument("--bundle", required=True)
+    p.add_argument("--data", required=True)
+    p.add_argument("--grid", required=True, help="YAML: setting name -> runtime-config overrides (runtime/sweep.yaml)")
+    p.add_argument("--sequences", type=int, default=48, help="HETER sequences, spread over the split (0: all)")
+    p.add_argument("--rates", default="30,60", help="output rates, Hz, comma-separated")
+    p.add_argument("--threads", type=int, default=1)
+    p.add_argument("--split", choices=("test", "train"), default="train", help="HETER split (default train: tune there)")
+    p.add_argument("--json", help="also write the results as JSON here")
 
     p = add_verb(verbs, "dbc", _dbc, "write the DBC describing the CAN output")
     p.add_argument("--out")

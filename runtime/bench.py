@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import os
 import time
+from pathlib import Path
 
 import numpy as np
 
@@ -166,16 +167,95 @@ def bench_rate(bundles: dict, dataset, names, rate_hz: float, threads: int, conf
     return out
 
 
+def _spread(names: list[str], count: int | None) -> list[str]:
+    """`count` names spread over the split (participants, gestures, lighting), not its first ones."""
+    if not count:
+        return names
+    return [names[i] for i in np.linspace(0, len(names) - 1, min(count, len(names))).round().astype(int)]
+
+
+def load_grid(path) -> dict:
+    """A sweep grid: YAML mapping each setting's name to runtime-config overrides (nested
+    like runtime/default.yaml), each validated; errors name the setting and the key."""
+    import yaml
+
+    from .config import ConfigError
+
+    try:
+        grid = yaml.safe_load(Path(path).read_text())
+    except (OSError, yaml.YAMLError) as err:
+        raise ConfigError("<file>", f"cannot read a sweep grid ({err})", str(path)) from None
+    if not isinstance(grid, dict) or not grid:
+        raise ConfigError("<root>", "expected a mapping of setting name -> overrides", str(path))
+    for name, over in grid.items():
+        if not isinstance(over, dict):
+            raise ConfigError(str(name), f"expected a mapping of overrides, got {type(over).__name__}", str(path))
+        try:
+            load_config(**over)
+        except ConfigError as err:
+            raise ConfigError(f"{name}.{err.key}", str(err).split(": ", 1)[1], str(path)) from None
+    return {str(k): v for k, v in grid.items()}
+
+
+def run_sweep(bundle_dir, data_root, grid: dict, sequences: int | None = 48, rates=(30.0, 60.0), threads: int = 1,
+              split: str = "train") -> dict:
+    """KEYFRAME under each setting of `grid` (name -> config overrides) against one ALWAYS-FULL
+    run of the defaults, on the same sequences, interleaved per sequence with the order
+    rotating: how the scheduler's settings are chosen (tune on train, report on test)."""
+    dataset = load_dataset(data_root)
+    names = _spread(dataset.list("heter", split), sequences)
+    b = fmt.open_bundle(bundle_dir, fmt.FP32, threads=threads)
+    out = {"bundle": str(bundle_dir), "split": split, "sequences": len(names), "threads": threads,
+           "grid": grid, "load_average_before": list(os.getloadavg()), "rates": {}}
+    t0 = time.perf_counter()
+    for rate in rates:
+        cfgs = {"full": load_config(threads=threads, rate_hz=rate)}
+        cfgs |= {k: load_config(threads=threads, rate_hz=rate, **over) for k, over in grid.items()}
+        keys = list(cfgs)
+        runs = {k: [] for k in keys}
+        loads = []
+        for i, name in enumerate(names):
+            for k in keys[i % len(keys):] + keys[:i % len(keys)]:
+                runs[k].append(_run_sequence(b, dataset.path(name), "full" if k == "full" else "keyframe", cfgs[k]))
+            loads.append(os.getloadavg()[0])
+        full = _aggregate("full", runs["full"])
+        rows = {}
+        for k in grid:
+            key = _aggregate("keyframe", runs[k])
+            rows[k] = {"keyframe": {m: key[m] for m in ("mpjpe_mm", "top1", "fps", "tiers")}, **judge(full, key, rate)}
+        out["rates"][f"{rate:g}"] = {"full": {k: full[k] for k in ("mpjpe_mm", "top1", "fps")}, "settings": rows,
+                                     "load_average_1min": {"min": min(loads), "max": max(loads)}}
+    out["load_average_after"] = list(os.getloadavg())
+    out["wall_s"] = time.perf_counter() - t0
+    return out
+
+
+def format_sweep(report: dict) -> str:
+    lines = [f"{report['sequences']} HETER {report['split']} sequences, bundle {report['bundle']}, "
+             f"{report['threads']} thread(s), KEYFRAME per setting against one ALWAYS-FULL run"]
+    for rate, r in report["rates"].items():
+        f, la = r["full"], r["load_average_1min"]
+        lines.append(f"\n{rate} Hz (1-min load {la['min']:.2f}-{la['max']:.2f}): ALWAYS-FULL {f['mpjpe_mm']:.2f} mm, "
+                     f"Top-1 {100 * f['top1']:.1f} %, {f['fps']:.1f} frames/s")
+        lines.append(f"{'setting':<24}{'MPJPE':>8}{'ratio':>7}{'Top-1':>7}{'lost/gained':>12}{'fps x':>7}"
+                     f"{'TRACK/KEYFR/REFINE %':>22}  verdicts fps / MPJPE / Top-1")
+        for k, row in r["settings"].items():
+            m = row["keyframe"]
+            t = m["tiers"]
+            lines.append(f"{k:<24}{m['mpjpe_mm']:>8.2f}{row['mpjpe_ratio']:>7.3f}{100 * m['top1']:>6.1f}%"
+                         f"{row['top1_lost']:>6}/{row['top1_gained']:<5}{row['fps_ratio']:>7.2f}"
+                         f"{t['TRACK'] * 100:>10.0f}/{t['KEYFRAME'] * 100:.0f}/{t['REFINE'] * 100:.0f}"
+                         f"  {row['fps']} / {row['mpjpe']} / {row['top1']}")
+    return "\n".join(lines)
+
+
 def run_bench(bundle_dir, data_root, sequences: int | None = 24, rates=(30.0, 60.0), threads: int = 1,
               config=None, split: str = "test", variant: str = fmt.FP32, verify_files: bool = True) -> dict:
     """Both modes at each output rate, for FP32 and (when `variant` names another, or
     "auto" picks one for the CPU) that variant beside it; config: a runtime YAML overriding
     runtime/default.yaml; split: the HETER split (tune the scheduler on "train", report "test")."""
     dataset = load_dataset(data_root)
-    names = dataset.list("heter", split)
-    if sequences:
-        # Spread over the split (participants, gestures, lighting), not its first names.
-        names = [names[i] for i in np.linspace(0, len(names) - 1, min(sequences, len(names))).round().astype(int)]
+    names = _spread(dataset.list("heter", split), sequences)
     bundles = {fmt.FP32: fmt.open_bundle(bundle_dir, fmt.FP32, threads=threads, verify_files=verify_files)}
     chosen = fmt.resolve_variant(bundles[fmt.FP32].manifest, variant, "cpu", str(bundle_dir))
     if chosen != fmt.FP32:

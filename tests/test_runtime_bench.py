@@ -53,3 +53,24 @@ def test_bench_runs_both_modes_on_the_same_sequences(tiny_bundle, tiny_dataset):
     assert r["sequences"] == 2 and r["mpjpe"] in ("PASS", "FAIL") and r["fps"] in ("PASS", "FAIL")
     text = format_bench(report)
     assert "McNemar" in text and "fp32 KEYFRAME / FULL" in text
+
+
+def test_sweep_judges_each_setting_against_one_full_run(tiny_bundle, tiny_dataset, tmp_path):
+    from runtime import ConfigError
+    from runtime.bench import format_sweep, load_grid, run_sweep
+
+    grid_file = tmp_path / "grid.yaml"
+    grid_file.write_text("defaults: {}\nevery_frame:\n  scheduler: {max_refine_interval_ms: 1.0, model_interval_ms: 0.0}\n")
+    grid = load_grid(grid_file)
+    report = run_sweep(tiny_bundle[0], tiny_dataset, grid, sequences=2, rates=(30.0,), split="test")
+    r = report["rates"]["30"]
+    assert list(r["settings"]) == ["defaults", "every_frame"]
+    # A REFINE every frame is ALWAYS-FULL: the same poses, so the same MPJPE and no flip.
+    every = r["settings"]["every_frame"]
+    assert every["keyframe"]["tiers"]["REFINE"] > 0.9
+    assert every["keyframe"]["mpjpe_mm"] == pytest.approx(r["full"]["mpjpe_mm"])
+    assert every["top1_lost"] == every["top1_gained"] == 0
+    assert "every_frame" in format_sweep(report)
+    grid_file.write_text("bad:\n  scheduler: {refine_speed_mm_s: -1}\n")
+    with pytest.raises(ConfigError, match=r"grid.yaml: bad\.scheduler\.refine_speed_mm_s: expected a value > 0"):
+        load_grid(grid_file)
