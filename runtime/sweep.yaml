@@ -18,4 +18,4 @@ keyframes_15hz:
   scheduler: {max_keyframe_interval_ms: 66.0}
 model_10hz:
   scheduler: {model_interval_ms: 100.0, max_refine_interval_ms: 100.0, max_keyframe_interval_ms: 1000.0,
-              refine_speed_mm_s: 1.0e9, refine_displacement_mm: 1.0e9, refresh_gate: true}
+              refine_speed_mm_s: 1.0e+9, refine_displacement_mm: 1.0e+9, refresh_gate: true}

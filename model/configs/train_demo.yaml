@@ -16,8 +16,8 @@ clip_stride: 2
 save_every: 250
 label_smoothing: 0.1
 stages:
-  pose_2d: {steps: 3000, lr: 1.0e-3}
-  bev: {steps: 1500, lr: 5.0e-4}
+  pose_2d: {steps: 9000, lr: 1.0e-3, decay_every: 6000, decay: 0.2}
+  bev: {steps: 3000, lr: 5.0e-4, decay_every: 2000, decay: 0.2}
   classifier: {steps: 6000, lr: 5.0e-4, batch_size: 32, weight_decay: 0.05, decay_every: 4000}
   joint: {steps: 500, lr: 5.0e-5, decay_every: 200, decay: 0.1}
   # The classifier again, on keypoints of the jointly fine-tuned model (what it sees deployed).
