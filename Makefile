@@ -82,7 +82,7 @@ $(TEST_DATA)/dataset.json:
 	$(MAKE) test-data
 
 # The demo model (config small) in five resumable stages; the weights-only final
-# checkpoint lands in $(DEMO_CHECKPOINT). About 40 minutes on 2 cores.
+# checkpoint lands in $(DEMO_CHECKPOINT). About 75 minutes on 2 cores.
 train: setup $(DATA)/dataset.json
 	$(PY) -m model train --config demo --data $(DATA) --out $(TRAIN_OUT) --export $(DEMO_CHECKPOINT)
 

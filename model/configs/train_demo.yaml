@@ -1,5 +1,5 @@
 # The demo model: config `small` on the default synthetic dataset (`make data`), on a
-# 2-core CPU in about 40 minutes. Steps replace the paper's epochs (a CPU budget); the
+# 2-core CPU in about 75 minutes. Steps replace the paper's epochs (a CPU budget); the
 # losses, loss weights, Adam, the joint stage's step decay and gradient clipping 5.0
 # are the paper's. Two departures, both for the budget: learning rates of the
 # from-scratch stages are raised, and a soft-argmax keypoint term (coord_2d) joins the
