@@ -166,7 +166,10 @@ def _shapes_by_running(model, names, types, feeds) -> dict[str, tuple]:
     have = {o.name for o in probe.graph.output}
     for n in names:
         if n not in have:
-            probe.graph.output.append(helper.make_tensor_value_info(n, types.get(n, (0, None))[0] or 0, None))
+            et = types.get(n, (0, None))[0]
+            # ONNX's inference knows no com.microsoft Q/DQ types (16-bit QDQ): an output left
+            # untyped is typed by ONNX Runtime itself, which knows those operators.
+            probe.graph.output.append(helper.make_tensor_value_info(n, et, None) if et else onnx.ValueInfoProto(name=n))
     so = ort.SessionOptions()
     so.graph_optimization_level = ort.GraphOptimizationLevel.ORT_DISABLE_ALL
     so.intra_op_num_threads = 1

@@ -3,39 +3,38 @@
 # Output rate and model cadence. The backbone's gate (its memory of the previous frame)
 # was trained on frames 33 ms apart: fed every 16.7 ms it sees half the motion it expects,
 # and ALWAYS-FULL at 60 Hz is worse than at 30 Hz (48 HETER train sequences, demo
-# checkpoint: 58.2 mm against 54.7 mm). So the default keeps a 60 Hz output but lets the
+# checkpoint: 51.59 mm against 47.80 mm). So the default keeps a 60 Hz output but lets the
 # model tiers run at most every `model_interval_ms` (the trained 30 Hz cadence); the frames
-# in between are TRACK frames (KEYFRAME mode at 60 Hz: 57.8 mm). `python -m runtime bench`
-# prints both 30 and 60 Hz.
+# in between are TRACK frames. `python -m runtime bench` prints both 30 and 60 Hz.
 rate_hz: 60.0              # output frames per second
 dt_us: null                # LNES window; null = the bundle's manifest (input.lnes.dt_us): windows overlap at 60 Hz
 threads: 1                 # ONNX Runtime intra-op threads per session
 mode: keyframe             # keyframe | full (every tier every frame, for comparison)
 scheduler:
-  # Measured on 48 HETER train sequences (bench --split train --sequences 48, the previous
-  # demo checkpoint, trained on generator 1.0's one camera; not yet retuned for the current one), KEYFRAME against ALWAYS-FULL. These thresholds: 30 Hz fps x2.27, MPJPE
-  # x1.03, Top-1 -16.7 points (8 sequences lost, none gained); 60 Hz x3.86, x0.99, -8.3
-  # (5 lost, 1 gained). Looser, 450 mm/s / 25 mm / 300 ms intervals: 30 Hz x3.00, MPJPE
-  # x1.11, Top-1 -31.2 (15 lost); 60 Hz x4.97, x1.05, -12.5 (8 lost, 2 gained). Every frame
-  # the hold tracker adds costs gestures, so no setting measured reaches the frame-rate
-  # goals (x3 at 30 Hz, x5 at 60 Hz) without failing MPJPE or Top-1; these cost the least.
-  # KEYFRAME alone is rarely worth it with this model: the triangulated backbone 2D is
-  # several times worse than the refiner, so with `hold` (no tracking confidence) every
-  # scheduled model frame is a REFINE; KEYFRAME runs with `tracker.method: lk` when
-  # tracking confidence drops.
+  # Chosen with `python -m runtime sweep --grid runtime/sweep.yaml --split train --sequences
+  # 48` (the demo checkpoint, 48 HETER train sequences, KEYFRAME against ALWAYS-FULL; 4 to 6
+  # flips of 48 are within chance): a REFINE every 100 ms, and every 33 ms while the hands
+  # move faster than 600 mm/s, the gate fed the previous window after TRACK frames. 30 Hz:
+  # fps x2.11, MPJPE x1.047, Top-1 5 lost / 0 gained; 60 Hz: x3.66, x0.974, 3 / 1. The
+  # previous thresholds (300 mm/s, 15 mm, 200 ms, gate not refreshed): 30 Hz x2.22, x1.048,
+  # 7 / 0; 60 Hz x3.68, x0.993, 6 / 1. A fixed 100 ms cadence: 30 Hz x2.68, x1.119, 4 / 0;
+  # 60 Hz x4.57, x1.036, 3 / 1; 120 ms: 30 Hz x3.26, x1.241, 10 / 0; 60 Hz x5.35, x1.150,
+  # 6 / 1. No setting measured reaches the frame-rate goals (x3 at 30 Hz, x5 at 60 Hz) with
+  # MPJPE within x1.05. KEYFRAME (backbone, triangulation plus the last REFINE's
+  # correction) does not pay with this model: 18 % KEYFRAME frames took MPJPE to x2.6.
   model_interval_ms: 33.0      # no KEYFRAME / REFINE sooner than this after the last (the gate's trained cadence)
   min_history_ms: 25.0         # no model tier until events span this long (the first 60 Hz frame has 17 ms: empty frame)
   track_confidence_min: 0.35   # mean tracking confidence below this -> KEYFRAME
-  max_keyframe_interval_ms: 200.0  # a KEYFRAME at least this often
-  refine_speed_mm_s: 300.0     # smoothed hand-speed estimate (see `motion`) above this -> REFINE
-  refine_displacement_mm: 15.0 # estimated hand travel since the last REFINE above this -> REFINE
+  max_keyframe_interval_ms: 1000.0 # a KEYFRAME at least this often
+  refine_speed_mm_s: 600.0     # smoothed hand-speed estimate (see `motion`) above this -> REFINE
+  refine_displacement_mm: 1.0e+9 # estimated hand travel since the last REFINE above this -> REFINE (off: the interval bounds it)
   refine_confidence_min: 0.25  # mean 2D confidence of a KEYFRAME below this -> REFINE
-  max_refine_interval_ms: 200.0    # a REFINE at least this often (while still, the pose is refreshed this often)
+  max_refine_interval_ms: 100.0    # a REFINE at least this often (while still, the pose is refreshed this often)
   speed_smoothing_ms: 50.0     # time constant of the speed estimate's exponential smoothing
   # The backbone's gate was trained with the previous frame's LNES (one LNES window, 33 ms,
   # earlier). true: after TRACK frames, feed it the LNES of the window before this one
   # (one more LNES); false: the last backbone call's, however old.
-  refresh_gate: false
+  refresh_gate: true
 motion:
   # Hand speed from the events alone (no model, no LK): a moving edge sweeps pixels, a
   # still hand makes almost none. Per hand and view, the event pixels in the box around

@@ -1,21 +1,30 @@
 # Scheduler settings compared by `python -m runtime sweep --grid runtime/sweep.yaml` (KEYFRAME
 # under each, against one ALWAYS-FULL run of runtime/default.yaml on the same sequences).
-# Each entry overrides default.yaml's keys; `defaults` is default.yaml itself.
+# Each entry overrides default.yaml's keys; `defaults` is default.yaml itself. The
+# `previous_*` rows start from the thresholds default.yaml had before the current checkpoint.
 defaults: {}
-refresh_gate:
-  scheduler: {refresh_gate: true}
-model_frames:
+previous: &previous
+  scheduler: {refine_speed_mm_s: 300.0, refine_displacement_mm: 15.0, max_refine_interval_ms: 200.0,
+              max_keyframe_interval_ms: 200.0, refresh_gate: false}
+previous_refresh_gate:
+  scheduler: {refine_speed_mm_s: 300.0, refine_displacement_mm: 15.0, max_refine_interval_ms: 200.0,
+              max_keyframe_interval_ms: 200.0, refresh_gate: true}
+previous_model_frames:
+  <<: *previous
   classifier: {frames: model}
-extrapolate:
+previous_extrapolate:
+  <<: *previous
   tracker: {method: extrapolate}
-loose:
+previous_keyframes_15hz:
+  scheduler: {refine_speed_mm_s: 300.0, refine_displacement_mm: 15.0, max_refine_interval_ms: 200.0,
+              max_keyframe_interval_ms: 66.0, refresh_gate: false}
+previous_loose:
   scheduler: {refine_speed_mm_s: 450.0, refine_displacement_mm: 25.0, max_refine_interval_ms: 300.0,
-              max_keyframe_interval_ms: 300.0}
-loose_refresh:
-  scheduler: {refine_speed_mm_s: 450.0, refine_displacement_mm: 25.0, max_refine_interval_ms: 300.0,
-              max_keyframe_interval_ms: 300.0, refresh_gate: true}
-keyframes_15hz:
-  scheduler: {max_keyframe_interval_ms: 66.0}
+              max_keyframe_interval_ms: 300.0, refresh_gate: false}
 model_10hz:
-  scheduler: {model_interval_ms: 100.0, max_refine_interval_ms: 100.0, max_keyframe_interval_ms: 1000.0,
-              refine_speed_mm_s: 1.0e+9, refine_displacement_mm: 1.0e+9, refresh_gate: true}
+  scheduler: {model_interval_ms: 100.0, max_refine_interval_ms: 100.0, refine_speed_mm_s: 1.0e+9}
+model_10hz_no_refresh:
+  scheduler: {model_interval_ms: 100.0, max_refine_interval_ms: 100.0, refine_speed_mm_s: 1.0e+9,
+              refresh_gate: false}
+model_8hz:
+  scheduler: {model_interval_ms: 120.0, max_refine_interval_ms: 120.0, refine_speed_mm_s: 1.0e+9}

@@ -119,6 +119,23 @@ def test_qdq_precision_and_int8_weight_bytes():
     assert cost.nodes[2].folded  # weight DQ: constant in, folded into the int8 kernel
 
 
+def test_16bit_qdq_of_the_microsoft_domain_is_costed():
+    """QNN's w8a16 QDQ uses com.microsoft Q/DQ, whose outputs ONNX's own inference leaves
+    untyped: ONNX Runtime shapes and types them."""
+    s = numpy_helper.from_array(np.array(0.01, np.float32), "s")
+    zp = numpy_helper.from_array(np.array(32768, np.uint16), "zp")
+    ms = "com.microsoft"
+    nodes = [helper.make_node("QuantizeLinear", ["x", "s", "zp"], ["xq"], domain=ms),
+             helper.make_node("DequantizeLinear", ["xq", "s", "zp"], ["xd"], domain=ms),
+             helper.make_node("Relu", ["xd"], ["y"])]
+    g = helper.make_graph(nodes, "t", [helper.make_tensor_value_info("x", TensorProto.FLOAT, (1, 3, 6, 6))],
+                          [helper.make_tensor_value_info("y", TensorProto.FLOAT, None)], [s, zp])
+    model = helper.make_model(g, opset_imports=[helper.make_opsetid("", 17), helper.make_opsetid(ms, 1)])
+    cost = graph_cost(model)
+    assert cost.nodes[0].activation_bytes == 3 * 36 * (4 + 2)  # fp32 in, u16 out
+    assert cost.nodes[2].activation_bytes == 3 * 36 * 4 * 2
+
+
 def test_peak_activation_from_lifetimes():
     # x (100 floats) -> a (200) -> b (50) -> y (10); x dies after a, a after b
     nodes = [helper.make_node("Tile", ["x", "r"], ["a"]), helper.make_node("Slice", ["a", "st", "en"], ["b"]),
