@@ -78,8 +78,7 @@ class GestureRunner:
     `frames: model` keeps only frames a model tier produced: the classifier then sees
     keypoints as it saw them in training, linearly resampled between model frames (the
     newest held up to now), not the held or extrapolated points of TRACK frames. `all`
-    keeps every frame. Keypoints
-    are px in the model's `image_size` (width, height).
+    keeps every frame. Keypoints are px in the model's `image_size` (width, height).
     """
 
     def __init__(self, session, cfg: dict, max_frames: int, image_size: tuple[int, int]):

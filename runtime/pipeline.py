@@ -213,7 +213,8 @@ class Pipeline:
 
         The gate was trained with the previous frame's LNES, one frame (33 ms) before;
         after a run of TRACK frames the last call's LNES is older than anything it saw."""
-        if not self.sched["refresh_gate"] or window.before is None or self._model_t is None or t - self._model_t <= self.dt_us + 500:
+        fresh = self._model_t is not None and t - self._model_t <= self.dt_us + 500
+        if not self.sched["refresh_gate"] or window.before is None or self._model_t is None or fresh:
             return None
         return self.engine.lnes(window.before, t - self.dt_us, self.dt_us)
 
@@ -304,8 +305,8 @@ class Pipeline:
                 # Hold has no measurement of its own: its staleness is bounded by the intervals.
                 run_backbone, run_refine, reason = self._schedule(t, float(quality.mean()) if self._lk else None)
         if run_backbone:
-            # The gate state is the last backbone run's, however old: resetting stale state
-            # was measured worse on train sequences.
+            # The gate's mask is the last backbone run's, however old (resetting stale state
+            # was measured worse on train sequences); its buffer see `_gate_buffer`.
             bb = self.engine.backbone(lnes if lnes is not None else self._lnes(window), self._gate_buffer(window, t))
             model_out.update(keypoints_2d=bb["keypoints_2d"], confidence=bb["confidence"])
             conf = bb["confidence"].astype(np.float64)

@@ -16,7 +16,7 @@ from __future__ import annotations
 import cv2
 import numpy as np
 
-JOINTS_PER_HAND = 21
+from hands import JOINTS_PER_HAND
 
 
 def hand_centroids(points: np.ndarray) -> np.ndarray:
