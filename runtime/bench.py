@@ -147,19 +147,26 @@ def judge(full: dict, key: dict, rate_hz: float) -> dict:
     }
 
 
-def bench_rate(bundles: dict, dataset, names, rate_hz: float, threads: int, config=None) -> dict:
-    """Both modes of every opened bundle variant (name -> Bundle, FP32 first) on every
-    sequence, interleaved sequence by sequence with the order rotating, so that load from
-    other processes on a shared host hits every run alike."""
-    cfg = load_config(config, threads=threads, rate_hz=rate_hz)
-    keys = [(v, mode) for v in bundles for mode in ("full", "keyframe")]
+def _interleaved(names: list[str], keys: list, run) -> tuple[dict, dict]:
+    """run(key, name) for every key on every sequence name, sequence by sequence with the
+    order of the keys rotating, so that load from other processes on a shared host hits
+    every key alike. Returns ({key: [results in name order]}, 1-min load average summary)."""
     runs = {k: [] for k in keys}
     loads = []
     for i, name in enumerate(names):
-        for v, mode in keys[i % len(keys):] + keys[:i % len(keys)]:
-            runs[(v, mode)].append(_run_sequence(bundles[v], dataset.path(name), mode, cfg))
+        for k in keys[i % len(keys):] + keys[:i % len(keys)]:
+            runs[k].append(run(k, name))
         loads.append(os.getloadavg()[0])
-    out = {"variants": {}, "load_average_1min": {"min": min(loads), "max": max(loads), "mean": float(np.mean(loads))}}
+    return runs, {"min": min(loads), "max": max(loads), "mean": float(np.mean(loads))}
+
+
+def bench_rate(bundles: dict, dataset, names, rate_hz: float, threads: int, config=None) -> dict:
+    """Both modes of every opened bundle variant (name -> Bundle, FP32 first) on every
+    sequence, interleaved (`_interleaved`)."""
+    cfg = load_config(config, threads=threads, rate_hz=rate_hz)
+    keys = [(v, mode) for v in bundles for mode in ("full", "keyframe")]
+    runs, load = _interleaved(names, keys, lambda k, name: _run_sequence(bundles[k[0]], dataset.path(name), k[1], cfg))
+    out = {"variants": {}, "load_average_1min": load}
     for v in bundles:
         full, key = _aggregate("full", runs[(v, "full")]), _aggregate("keyframe", runs[(v, "keyframe")])
         out["variants"][v] = {"full": full, "keyframe": key, **judge(full, key, rate_hz)}
@@ -193,7 +200,7 @@ def load_grid(path) -> dict:
         try:
             load_config(**over)
         except ConfigError as err:
-            raise ConfigError(f"{name}.{err.key}", str(err).split(": ", 1)[1], str(path)) from None
+            raise ConfigError(f"{name}.{err.key}", err.detail, str(path)) from None
     return {str(k): v for k, v in grid.items()}
 
 
@@ -211,20 +218,15 @@ def run_sweep(bundle_dir, data_root, grid: dict, sequences: int | None = 48, rat
     for rate in rates:
         cfgs = {"full": load_config(threads=threads, rate_hz=rate)}
         cfgs |= {k: load_config(threads=threads, rate_hz=rate, **over) for k, over in grid.items()}
-        keys = list(cfgs)
-        runs = {k: [] for k in keys}
-        loads = []
-        for i, name in enumerate(names):
-            for k in keys[i % len(keys):] + keys[:i % len(keys)]:
-                runs[k].append(_run_sequence(b, dataset.path(name), "full" if k == "full" else "keyframe", cfgs[k]))
-            loads.append(os.getloadavg()[0])
+        runs, load = _interleaved(names, list(cfgs), lambda k, name: _run_sequence(
+            b, dataset.path(name), "full" if k == "full" else "keyframe", cfgs[k]))
         full = _aggregate("full", runs["full"])
         rows = {}
         for k in grid:
             key = _aggregate("keyframe", runs[k])
             rows[k] = {"keyframe": {m: key[m] for m in ("mpjpe_mm", "top1", "fps", "tiers")}, **judge(full, key, rate)}
         out["rates"][f"{rate:g}"] = {"full": {k: full[k] for k in ("mpjpe_mm", "top1", "fps")}, "settings": rows,
-                                     "load_average_1min": {"min": min(loads), "max": max(loads)}}
+                                     "load_average_1min": load}
     out["load_average_after"] = list(os.getloadavg())
     out["wall_s"] = time.perf_counter() - t0
     return out

@@ -20,7 +20,7 @@ class ConfigError(ValueError):
     """A bad runtime setting; the message starts with the dotted key."""
 
     def __init__(self, key: str, message: str, source: str | None = None):
-        self.key = key
+        self.key, self.detail = key, message
         where = f"{source}: " if source else ""
         super().__init__(f"{where}{key}: {message}")
 

@@ -213,8 +213,9 @@ class Pipeline:
 
         The gate was trained with the previous frame's LNES, one frame (33 ms) before;
         after a run of TRACK frames the last call's LNES is older than anything it saw."""
-        fresh = self._model_t is not None and t - self._model_t <= self.dt_us + 500
-        if not self.sched["refresh_gate"] or window.before is None or self._model_t is None or fresh:
+        if not self.sched["refresh_gate"] or window.before is None or self._model_t is None:
+            return None
+        if t - self._model_t <= self.dt_us + 500:  # the last call was the previous frame
             return None
         return self.engine.lnes(window.before, t - self.dt_us, self.dt_us)
 
@@ -285,6 +286,7 @@ class Pipeline:
                 uv, quality = self.tracker.track(images, lnes, live)
             else:
                 uv, quality = self._uv, self._quality * np.float32(self.cfg.tracker["decay"])
+                pose = self._pose
                 if self._velocity is not None and not degraded:
                     pose, uv = self._velocity.predict(t)
             conf = self._conf2d * quality
@@ -298,8 +300,6 @@ class Pipeline:
                 pose = self._pose + np.where(np.isfinite(delta), delta, 0.0)
             else:
                 tri = None
-                if self._velocity is None:
-                    pose = self._pose
             tracked = (uv, conf, tri, pose, quality)
             if not degraded:
                 # Hold has no measurement of its own: its staleness is bounded by the intervals.

@@ -142,11 +142,10 @@ def _init_worker(root: str, settings: dict, seed: int, fmt: str) -> None:
     st = SimSettings.from_dict(settings)
     rig = load_rig(Path(root) / "calibration.yaml")
     w, h = st.resolution
-    sensors = None
+    sensors, params = None, sensor_parameters(st)
     if st.sensors == "per_dataset":
-        sensors = tuple(make_sensor(w, h, [seed, 1_000_003, v], **sensor_parameters(st)) for v in range(2))
-    _WORKER.update(root=Path(root), settings=st, rig=rig, sensors=sensors, sensor_params=sensor_parameters(st),
-                   fmt=fmt)
+        sensors = tuple(make_sensor(w, h, [seed, 1_000_003, v], **params) for v in range(2))
+    _WORKER.update(root=Path(root), settings=st, rig=rig, sensors=sensors, sensor_params=params, fmt=fmt)
 
 
 def _run_one(spec: SequenceSpec) -> dict:
