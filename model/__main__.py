@@ -61,6 +61,22 @@ def _evaluate(args) -> int:
     return 0
 
 
+def _compare(args) -> int:
+    import numpy as np
+
+    from .evaluate import compare, format_comparison, save_json
+
+    preds = []
+    for path in args.predictions:
+        with np.load(path) as z:
+            preds.append({k: z[k] for k in z.files})
+    result = compare(*preds)
+    print(format_comparison(result))
+    if args.json:
+        save_json(result, args.json)
+    return 0
+
+
 def _study(args) -> int:
     from .study import run_study
 
@@ -98,6 +114,10 @@ def main(argv=None) -> int:
     p.add_argument("--json", help="write the report as JSON here")
     p.add_argument("--plots", help="write PNG plots (PCK curve, MPJPE per stage, confusion) into this folder")
     p.add_argument("--predictions", help="save the predictions here (.npz); alone, re-score a saved file")
+    p = add_verb(verbs, "compare", _compare, "two evaluations of the same split, paired by sequence (MPJPE and Top-1)")
+    p.add_argument("predictions", nargs=2, metavar="NPZ",
+                   help="reference then candidate, each from `evaluate --predictions`")
+    p.add_argument("--json", help="write the comparison as JSON here")
     p = add_verb(verbs, "study", _study, "short 2D-stage runs, one setting changed each, on the same held-out frames")
     p.add_argument("--spec", default="2d", help="study file (model/configs/study_<name>.yaml) or path (default: 2d)")
     p.add_argument("--data", default="data/synth", help="training dataset (its HETER train split)")

@@ -20,6 +20,7 @@ from torch.utils.data import default_collate
 
 from dataset import load_dataset
 from hands import metrics as M
+from hands import stats
 from hands.gestures import GESTURES, GROUPS, NUM_GESTURES
 
 from .checkpoint import atomic_write, load_checkpoint
@@ -142,6 +143,50 @@ def metrics(p: dict) -> dict:
     report["pck_curve"] = {"thresholds_mm": thresholds.tolist(), "refined": refined.tolist(), "initial": initial.tolist()}
     report["confusion"] = M.confusion_matrix(pred_labels, p["seq_gesture"], NUM_GESTURES).tolist()
     return report
+
+
+def _per_sequence(p: dict) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Per sequence: the sum of refined joint errors (mm) over its valid 3D joints, their
+    count, and whether its gesture is classified right."""
+    err = np.linalg.norm(p["joints_3d"] - p["gt_joints_3d"], axis=-1)
+    valid = p["valid_3d"].astype(bool)
+    n = len(p["seq_gesture"])
+    sums = np.bincount(p["sequence"], np.where(valid, err, 0.0).sum(1), minlength=n)
+    counts = np.bincount(p["sequence"], valid.sum(1), minlength=n)
+    return sums, counts, p["seq_logits"].argmax(-1) == p["seq_gesture"]
+
+
+def compare(reference: dict, candidate: dict, alpha: float = 0.05) -> dict:
+    """Two predictions (see `predict`) of the same split, paired by sequence: the MPJPE
+    difference (candidate - reference, mm) with a two-sided 1 - alpha bootstrap interval
+    over sequences, and Top-1 flips both ways with an exact McNemar test and exact bounds
+    on the paired drop. Predictions of other sequences or frames are refused."""
+    for key in ("seq_names", "gt_joints_3d"):
+        if reference[key].shape != candidate[key].shape or not np.array_equal(reference[key], candidate[key]):
+            raise ValueError(f"predictions: '{key}' differs: not the same sequences and frames")
+    (rs, rc, rok), (cs, _, cok) = _per_sequence(reference), _per_sequence(candidate)
+    mean, low, high = stats.paired_mean_bounds(rs, cs, rc, alpha / 2)
+    lost, gained = stats.flips(rok, cok)
+    n = len(rok)
+    drop_low, drop_high = stats.paired_drop_bounds(lost, gained, n, alpha / 2)
+    return {"sequences": n, "confidence": 1 - alpha,
+            "mpjpe_mm": {"reference": float(rs.sum() / rc.sum()), "candidate": float(cs.sum() / rc.sum()),
+                         "difference": mean, "interval": [low, high]},
+            "top1": {"reference": float(rok.mean()), "candidate": float(cok.mean()), "lost": lost, "gained": gained,
+                     "drop_points": 100.0 * (lost - gained) / n,
+                     "drop_interval_points": [100.0 * drop_low, 100.0 * drop_high],
+                     "p_two_sided": stats.mcnemar_exact(lost, gained)["p_two_sided"]}}
+
+
+def format_comparison(c: dict) -> str:
+    m, t = c["mpjpe_mm"], c["top1"]
+    pct = f"{100 * c['confidence']:.0f} %"
+    return (f"{c['sequences']} sequences, paired; {pct} intervals\n"
+            f"MPJPE {m['reference']:.2f} -> {m['candidate']:.2f} mm: {m['difference']:+.2f} "
+            f"[{m['interval'][0]:+.2f}, {m['interval'][1]:+.2f}] mm\n"
+            f"Top-1 {100 * t['reference']:.1f} -> {100 * t['candidate']:.1f} %: {t['lost']} lost / {t['gained']} gained, "
+            f"drop {t['drop_points']:+.1f} [{t['drop_interval_points'][0]:+.1f}, {t['drop_interval_points'][1]:+.1f}] "
+            f"points, McNemar p {t['p_two_sided']:.3g}")
 
 
 def format_report(report: dict) -> str:

@@ -1,5 +1,6 @@
 """Training: the loss falls, a resumed run equals a straight one, DDP runs, evaluation is exact."""
 import dataclasses
+import json
 import os
 import subprocess
 import sys
@@ -132,6 +133,51 @@ def test_metrics_of_a_hand_made_prediction_file():
     assert o["pa_mpjpe_mm"] == pytest.approx(0.0, abs=1e-6)
     assert set(report["scenarios"]) == {"low_light", "bimanual_all", "self_occlusion"}
     assert report["confusion"][5][5] == 1
+
+
+def _predictions(errors_mm, correct):
+    """One 2-frame sequence per entry: every joint `errors_mm[s]` off in depth; gesture 5,
+    classified right where `correct[s]`."""
+    n = len(errors_mm)
+    base = hand_made_predictions()
+    gt = np.tile(base["gt_joints_3d"], (n, 1, 1))
+    pred = gt.copy()
+    pred[:, :, 2] += np.repeat(errors_mm, 2)[:, None]
+    logits = np.zeros((n, 38))
+    logits[np.arange(n), np.where(correct, 5, 6)] = 1.0
+    return {**base, "joints_3d": pred, "gt_joints_3d": gt, "valid_3d": np.ones((2 * n, 42), bool),
+            "sequence": np.repeat(np.arange(n), 2), "seq_logits": logits, "seq_gesture": np.full(n, 5),
+            "seq_names": np.array([f"s{k}" for k in range(n)])}
+
+
+def test_compare_pairs_two_evaluations_by_sequence(tmp_path):
+    from model.evaluate import compare, format_comparison
+
+    ref = _predictions([10.0, 20.0, 30.0, 40.0], [True, True, False, True])
+    cand = _predictions([12.0, 22.0, 32.0, 42.0], [True, False, True, False])
+    c = compare(ref, cand)
+    assert c["sequences"] == 4
+    assert c["mpjpe_mm"]["reference"] == pytest.approx(25.0) and c["mpjpe_mm"]["candidate"] == pytest.approx(27.0)
+    # every sequence is 2 mm worse: the paired difference has no spread at all
+    assert c["mpjpe_mm"]["difference"] == pytest.approx(2.0) and c["mpjpe_mm"]["interval"] == pytest.approx([2.0, 2.0])
+    t = c["top1"]
+    assert (t["lost"], t["gained"]) == (2, 1) and t["drop_points"] == pytest.approx(25.0)
+    assert t["drop_interval_points"][0] < 25.0 < t["drop_interval_points"][1]
+    assert 0 < t["p_two_sided"] <= 1
+    assert "2 lost / 1 gained" in format_comparison(c)
+    other = _predictions([10.0, 20.0, 30.0], [True, True, True])
+    with pytest.raises(ValueError, match="seq_names"):
+        compare(ref, other)
+    for name, p in (("a", ref), ("b", cand), ("c", other)):
+        np.savez(tmp_path / f"{name}.npz", **p)
+    cli = [sys.executable, "-m", "model", "compare"]
+    ok = subprocess.run(cli + [str(tmp_path / "a.npz"), str(tmp_path / "b.npz"), "--json", str(tmp_path / "c.json")],
+                        cwd=ROOT, capture_output=True, text=True)
+    assert ok.returncode == 0 and "2 lost / 1 gained" in ok.stdout, ok.stderr[-2000:]
+    assert json.loads((tmp_path / "c.json").read_text())["top1"]["lost"] == 2
+    bad = subprocess.run(cli + [str(tmp_path / "a.npz"), str(tmp_path / "c.npz")], cwd=ROOT, capture_output=True,
+                         text=True)
+    assert bad.returncode == 2 and bad.stderr.startswith("error: predictions: 'seq_names' differs")
 
 
 def test_loader_items_match_the_labels(tiny_dataset):
