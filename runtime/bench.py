@@ -111,7 +111,8 @@ def _aggregate(mode: str, runs: list[dict]) -> dict:
         segments.append({"speed_mm_s": [lo, None if np.isinf(hi) else hi], "frames": int(m.sum()),
                          "refine_fraction": float((tiers_at[m] == REFINE).mean()) if m.any() else None,
                          "model_fraction": float((tiers_at[m] != TRACK).mean()) if m.any() else None,
-                         "estimated_speed_median": float(np.median(est_at[m])) if m.any() else None})
+                         "estimated_speed_median": (float(np.median(est_at[m]))
+                                                    if m.any() and np.isfinite(est_at[m]).all() else None)})
     return {"mode": mode, "sequences": len(runs), "frames": frames, "fps": frames / max(elapsed, 1e-9),
             "mpjpe_mm": M.mpjpe(pred, gt, valid), "label_frames": int(len(pred)),
             "top1": M.top1_accuracy(np.argmax(logits, -1), labels_g) if logits else float("nan"),

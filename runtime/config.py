@@ -47,8 +47,8 @@ _SCHEMA = {
         "min_history_ms": ("f", 0, None, False),
         "track_confidence_min": ("f", 0, 1, False),
         "max_keyframe_interval_ms": ("f", 0, None, True),
-        "refine_speed_mm_s": ("f", 0, None, True),
-        "refine_displacement_mm": ("f", 0, None, True),
+        "refine_speed_mm_s": ("f?", 0, None, True),
+        "refine_displacement_mm": ("f?", 0, None, True),
         "refine_confidence_min": ("f", 0, 1, False),
         "max_refine_interval_ms": ("f", 0, None, True),
         "speed_smoothing_ms": ("f", 0, None, True),
@@ -109,8 +109,8 @@ def _validate(data: Any, schema: dict, prefix: str, src) -> dict:
             if not isinstance(v, bool):
                 raise ConfigError(dotted, f"expected true or false, got {v!r}", src)
             out[key] = v
-        elif rule[0] == "i?":
-            out[key] = None if v is None else _num(v, dotted, rule[1], rule[2], True, rule[3], src)
+        elif rule[0] in ("i?", "f?"):  # null: unset (the key's comment in default.yaml says what that means)
+            out[key] = None if v is None else _num(v, dotted, rule[1], rule[2], rule[0] == "i?", rule[3], src)
         else:
             out[key] = _num(v, dotted, rule[1], rule[2], rule[0] == "i", rule[3], src)
     return out

@@ -13,21 +13,24 @@ mode: keyframe             # keyframe | full (every tier every frame, for compar
 scheduler:
   # Chosen with `python -m runtime sweep --grid runtime/sweep.yaml --split train --sequences
   # 48` (the demo checkpoint, 48 HETER train sequences, KEYFRAME against ALWAYS-FULL; 4 to 6
-  # flips of 48 are within chance): a REFINE every 100 ms, and every 33 ms while the hands
-  # move faster than 600 mm/s, the gate fed the previous window after TRACK frames. 30 Hz:
-  # fps x2.11, MPJPE x1.047, Top-1 5 lost / 0 gained; 60 Hz: x3.66, x0.974, 3 / 1. The
-  # previous thresholds (300 mm/s, 15 mm, 200 ms, gate not refreshed): 30 Hz x2.22, x1.048,
-  # 7 / 0; 60 Hz x3.68, x0.993, 6 / 1. A fixed 100 ms cadence: 30 Hz x2.68, x1.119, 4 / 0;
-  # 60 Hz x4.57, x1.036, 3 / 1; 120 ms: 30 Hz x3.26, x1.241, 10 / 0; 60 Hz x5.35, x1.150,
-  # 6 / 1. No setting measured reaches the frame-rate goals (x3 at 30 Hz, x5 at 60 Hz) with
-  # MPJPE within x1.05. KEYFRAME (backbone, triangulation plus the last REFINE's
-  # correction) does not pay with this model: 18 % KEYFRAME frames took MPJPE to x2.6.
+  # flips of 48 are within chance). Between model frames the hands' centroids move under a
+  # pixel: what a held pose misses is the fingers, which only the network sees, so the
+  # cadence of REFINE sets both cost and accuracy. Default: a REFINE every 100 ms and no
+  # speed estimate (it costs as much as a TRACK frame, and a threshold on it only buys
+  # accuracy at 30 Hz): 60 Hz fps x5.56, MPJPE x1.036, Top-1 3 lost / 1 gained; 30 Hz
+  # x2.93, x1.119, 4 / 0. At 30 Hz runtime/refine_on_speed.yaml (REFINE also every 33 ms
+  # while the hands move faster than 600 mm/s) keeps MPJPE within x1.05: 30 Hz x2.14,
+  # x1.047, 5 / 0; 60 Hz x3.87, x0.974, 3 / 1. Fewer than one model frame in three at 30 Hz
+  # (the x3 goal) took MPJPE to x1.24 (REFINE every 133 ms, held in between). KEYFRAME
+  # (backbone, triangulation plus the last REFINE's correction) does not pay with this
+  # model: 18 % KEYFRAME frames took MPJPE to x2.6.
   model_interval_ms: 33.0      # no KEYFRAME / REFINE sooner than this after the last (the gate's trained cadence)
   min_history_ms: 25.0         # no model tier until events span this long (the first 60 Hz frame has 17 ms: empty frame)
   track_confidence_min: 0.35   # mean tracking confidence below this -> KEYFRAME
   max_keyframe_interval_ms: 1000.0 # a KEYFRAME at least this often
-  refine_speed_mm_s: 600.0     # smoothed hand-speed estimate (see `motion`) above this -> REFINE
-  refine_displacement_mm: 1.0e+9 # estimated hand travel since the last REFINE above this -> REFINE (off: the interval bounds it)
+  refine_speed_mm_s: null      # smoothed hand-speed estimate (see `motion`) above this -> REFINE (null: off)
+  refine_displacement_mm: null # estimated hand travel since the last REFINE above this -> REFINE (null: off)
+  # With both null the speed is not estimated (reported as null); the interval bounds staleness.
   refine_confidence_min: 0.25  # mean 2D confidence of a KEYFRAME below this -> REFINE
   max_refine_interval_ms: 100.0    # a REFINE at least this often (while still, the pose is refreshed this often)
   speed_smoothing_ms: 50.0     # time constant of the speed estimate's exponential smoothing

@@ -12,7 +12,8 @@ The ALWAYS-FULL mode runs backbone + refiner every frame (the reference behaviou
 
 Scheduler (keyframe mode). Every frame the hand speed is estimated from the events
 alone (:func:`swept_speed`, smoothed over frames) and integrated into the travel since
-the last REFINE. No model tier runs before `min_history_ms` of events (a half-filled
+the last REFINE, unless neither speed nor travel triggers a REFINE (both null: the
+estimate is skipped and reported as NaN). No model tier runs before `min_history_ms` of events (a half-filled
 LNES window gives a poor first pose, and a held pose lives on). Once
 `model_interval_ms` has passed since the last model tier (the backbone's trained
 cadence), REFINE runs when the smoothed speed exceeds `refine_speed_mm_s`, the travel
@@ -26,6 +27,7 @@ live camera's new ray), and no model tier runs until both views speak again.
 """
 from __future__ import annotations
 
+import math
 import time
 from dataclasses import dataclass, field
 
@@ -71,16 +73,20 @@ def to_sensor_px(uv: np.ndarray, model_wh: tuple[int, int], sensor_wh: tuple[int
     return out
 
 
-def presence_integrals(views, t_end_us: int, dt_us: int, width: int, height: int) -> np.ndarray:
-    """(2, H+1, W+1) cv2.integral of each view's event-presence image (1 where an event of
-    [t_end - dt, t_end) lies): what the LNES would mark, without building it."""
-    out = []
-    for ev in views:
+def presence_integrals(views, t_end_us: int, dt_us: int, image: np.ndarray, integral: np.ndarray) -> np.ndarray:
+    """cv2.integral of each view's event-presence image (1 where an event of
+    [t_end - dt, t_end) lies): what the LNES would mark, without building it.
+
+    image (2, H, W) uint8 and integral (2, H+1, W+1) int32 are filled in place and the
+    integral returned: they are reused frame after frame, as allocating them anew costs
+    more than filling them."""
+    height, width = image.shape[1:]
+    for v, ev in enumerate(views):
         win = ev.window(t_end_us - dt_us, t_end_us)
-        img = np.zeros((height, width), np.uint8)
-        img[win.y, win.x] = 1
-        out.append(cv2.integral(img))
-    return np.stack(out)
+        image[v].fill(0)
+        image[v].reshape(-1)[win.y.astype(np.intp) * width + win.x] = 1  # flat: ~4x faster than [y, x]
+        cv2.integral(image[v], integral[v], cv2.CV_32S)
+    return integral
 
 
 def swept_speed(present_integral: np.ndarray, uv: np.ndarray, pose: np.ndarray, rig, window_s: float,
@@ -94,37 +100,37 @@ def swept_speed(present_integral: np.ndarray, uv: np.ndarray, pose: np.ndarray, 
     the hand's outline during the window; x gain x depth / focal length / window = mm/s.
     The two views are averaged; (2,) with NaN for a hand not in view."""
     h, w = present_integral.shape[1] - 1, present_integral.shape[2] - 1
-    out = np.full(2, np.nan)
-    cams = (rig.cam0, rig.cam1)
+    # Python scalars and few numpy calls: this runs every frame, and numpy's per-call
+    # overhead, not arithmetic, is what it costs.
     pose = np.asarray(pose, np.float64)
-    depth = (pose[:, 2], (pose @ rig.R.T + rig.T)[:, 2])
+    depth = np.stack([pose[:, 2], rig.to_cam1(pose)[:, 2]]).tolist()   # (view, 42) mm
+    pts = np.asarray(uv, np.float64).reshape(2, 2, 21, 2)
+    ok = np.isfinite(pts).all(-1, keepdims=True)
+    lo, hi = np.where(ok, pts, np.inf).min(2).tolist(), np.where(ok, pts, -np.inf).max(2).tolist()
+    focal = (float(rig.cam0.K[0, 0]), float(rig.cam1.K[0, 0]))
+    total = [float(present_integral[v, h, w]) for v in range(2)]
+    out = np.full(2, np.nan)
     for hand in range(2):
-        sl = slice(21 * hand, 21 * hand + 21)
         vals = []
         for v in range(2):
-            pts = uv[v, sl]
-            pts = pts[np.isfinite(pts).all(1)]
-            z = depth[v][sl]
-            z = z[np.isfinite(z)]
-            z = float(np.median(z)) if len(z) else np.nan  # np.nanmedian is ~10x slower
-            if not len(pts) or not np.isfinite(z) or z <= 0:
+            (ux0, uy0), (ux1, uy1) = lo[v][hand], hi[v][hand]
+            z = sorted(d for d in depth[v][21 * hand:21 * hand + 21] if math.isfinite(d) and d > 0)
+            if not z or not math.isfinite(ux0):
                 continue
-            (ux0, uy0), (ux1, uy1) = pts.min(0).tolist(), pts.max(0).tolist()
-            # python scalars: this runs every frame and numpy's per-call overhead dominates
-            x0, y0 = min(max(int(np.floor(ux0 - margin_px)), 0), w), min(max(int(np.floor(uy0 - margin_px)), 0), h)
-            x1 = min(max(int(np.ceil(ux1 + margin_px)) + 1, 0), w)
-            y1 = min(max(int(np.ceil(uy1 + margin_px)) + 1, 0), h)
+            zv = 0.5 * (z[(len(z) - 1) // 2] + z[len(z) // 2])
+            x0, y0 = min(max(math.floor(ux0 - margin_px), 0), w), min(max(math.floor(uy0 - margin_px), 0), h)
+            x1, y1 = min(max(math.ceil(ux1 + margin_px) + 1, 0), w), min(max(math.ceil(uy1 + margin_px) + 1, 0), h)
             if x1 <= x0 or y1 <= y0:
                 continue
             ii = present_integral[v]
             inside = float(ii[y1, x1] - ii[y0, x1] - ii[y1, x0] + ii[y0, x0])
             area = (x1 - x0) * (y1 - y0)
-            noise = (float(ii[h, w]) - inside) / max(h * w - area, 1) * area
+            noise = (total[v] - inside) / max(h * w - area, 1) * area
             perimeter = max(2.0 * ((ux1 - ux0) + (uy1 - uy0)), 1.0)
             swept_px = max(inside - noise, 0.0) / perimeter * gain
-            vals.append(swept_px * z / cams[v].K[0, 0] / window_s)
+            vals.append(swept_px * zv / focal[v] / window_s)
         if vals:
-            out[hand] = float(np.mean(vals))
+            out[hand] = sum(vals) / len(vals)
     return out
 
 
@@ -168,6 +174,8 @@ class Pipeline:
         self._speed = 0.0          # smoothed speed estimate, mm/s
         self._travel = 0.0         # estimated hand travel since the last REFINE, mm
         self._was_degraded = False
+        self._presence = (np.zeros((2, self.h, self.w), np.uint8), np.zeros((2, self.h + 1, self.w + 1), np.int32))
+        self._estimate_speed = self.sched["refine_speed_mm_s"] is not None or self.sched["refine_displacement_mm"] is not None
         self._lk = cfg.tracker["method"] == "lk"
         self._velocity = (ConstantVelocity(cfg.tracker["velocity_smoothing_ms"], cfg.tracker["max_extrapolate_ms"])
                           if cfg.tracker["method"] == "extrapolate" else None)
@@ -190,7 +198,7 @@ class Pipeline:
         """Update the smoothed speed estimate and the travel since the last REFINE (mm/s)."""
         if self._pose is None or self._uv is None:
             return self._speed
-        integral = presence_integrals(window.views, int(window.t_end_us), self.dt_us, self.w, self.h)
+        integral = presence_integrals(window.views, int(window.t_end_us), self.dt_us, *self._presence)
         m = self.cfg.motion
         per_hand = swept_speed(integral, self._uv, self._pose, self.rig, self.dt_us / 1e6, m["margin_px"], m["gain"])
         if self._conf2d is not None:  # a hand seen far less confidently than the other is not in view
@@ -237,9 +245,9 @@ class Pipeline:
         since_model = ms(self._model_t)
         if since_model + 0.5 < s["model_interval_ms"]:
             return False, False, f"model tier {since_model:.1f} ms ago < {s['model_interval_ms']:g}"
-        if self._speed > s["refine_speed_mm_s"]:
+        if s["refine_speed_mm_s"] is not None and self._speed > s["refine_speed_mm_s"]:
             return True, True, f"speed {self._speed:.0f} mm/s > {s['refine_speed_mm_s']:g}"
-        if self._travel > s["refine_displacement_mm"]:
+        if s["refine_displacement_mm"] is not None and self._travel > s["refine_displacement_mm"]:
             return True, True, f"travel {self._travel:.1f} mm > {s['refine_displacement_mm']:g}"
         if ms(self._refine_t) + 0.5 >= s["max_refine_interval_ms"]:
             return True, True, f"no REFINE for {s['max_refine_interval_ms']:g} ms"
@@ -247,6 +255,8 @@ class Pipeline:
             return True, False, f"track confidence {track_confidence:.2f} < {s['track_confidence_min']:g}"
         if ms(self._key_t) + 0.5 >= s["max_keyframe_interval_ms"]:
             return True, False, f"no KEYFRAME for {s['max_keyframe_interval_ms']:g} ms"
+        if not self._estimate_speed:
+            return False, False, "below thresholds (no speed estimate)"
         return False, False, f"below thresholds: speed {self._speed:.0f} mm/s, travel {self._travel:.1f} mm"
 
     def process(self, window) -> FrameResult:
@@ -278,7 +288,8 @@ class Pipeline:
             run_backbone = run_refine = not degraded and warm
             if run_backbone:
                 reason = "first pose" if self._pose is None else "stereo back"
-        speed = self._motion(window, dt_s)  # ALWAYS-FULL pays for it too: every tier, every frame
+        # ALWAYS-FULL pays for the estimate too: every tier, every frame
+        speed = self._motion(window, dt_s) if self._estimate_speed else float("nan")
         images = np.stack([tracking_image(lnes[v]) for v in range(2)]) if self._lk else None
         tracked = None
         if not run_backbone and self._pose is not None and (self.tracker.ready or not self._lk):

@@ -40,7 +40,8 @@ def run_stream(pipeline: Pipeline, source, sinks: SinkSet, *, status=None, statu
         result = pipeline.process(window)
         latencies.append(result.latency_ms)
         frames += 1
-        sinks.write(frame_record(result, model_wh, sensor_wh))
+        if sinks.sinks:  # a record nobody reads is not built (the bench runs without sinks)
+            sinks.write(frame_record(result, model_wh, sensor_wh))
         if on_frame is not None:
             on_frame(result)
         now = time.perf_counter()

@@ -33,7 +33,7 @@ def frame_record(result, model_wh, sensor_wh) -> dict:
     rec = {"t_us": int(result.t_us), "tier": result.tier, "reason": result.reason,
            "latency_ms": round(float(result.latency_ms), 3),
            "degraded": bool(result.degraded), "live": [bool(v) for v in result.live],
-           "dropped": [int(d) for d in result.dropped], "speed_mm_s": round(float(result.speed_mm_s), 1),
+           "dropped": [int(d) for d in result.dropped], "speed_mm_s": arr(result.speed_mm_s, 1),
            "joints_3d": arr(result.joints_3d), "keypoints_2d": arr(to_sensor_px(result.keypoints_2d, model_wh, sensor_wh)),
            "confidence": arr(result.confidence, 4), "gestures": [g.as_dict() for g in result.gestures]}
     return rec

@@ -21,10 +21,13 @@ previous_keyframes_15hz:
 previous_loose:
   scheduler: {refine_speed_mm_s: 450.0, refine_displacement_mm: 25.0, max_refine_interval_ms: 300.0,
               max_keyframe_interval_ms: 300.0, refresh_gate: false}
-model_10hz:
-  scheduler: {model_interval_ms: 100.0, max_refine_interval_ms: 100.0, refine_speed_mm_s: 1.0e+9}
-model_10hz_no_refresh:
-  scheduler: {model_interval_ms: 100.0, max_refine_interval_ms: 100.0, refine_speed_mm_s: 1.0e+9,
-              refresh_gate: false}
-model_8hz:
-  scheduler: {model_interval_ms: 120.0, max_refine_interval_ms: 120.0, refine_speed_mm_s: 1.0e+9}
+refine_on_speed:          # runtime/refine_on_speed.yaml
+  scheduler: {refine_speed_mm_s: 600.0}
+refine_on_speed_900:
+  scheduler: {refine_speed_mm_s: 900.0}
+no_refresh_gate:
+  scheduler: {refresh_gate: false}
+refine_every_133ms:
+  scheduler: {max_refine_interval_ms: 133.0}
+refine_every_67ms:
+  scheduler: {max_refine_interval_ms: 67.0}

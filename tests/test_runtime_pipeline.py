@@ -253,6 +253,49 @@ def test_swept_speed_follows_the_events(bundle):
     assert 0.5 * expect < fast[0] < 1.5 * expect
 
 
+def test_presence_integrals_fill_their_buffers_afresh():
+    import cv2
+
+    from runtime.pipeline import presence_integrals
+
+    ev = blob_events(200_000)
+    image = np.zeros((2, ev.height, ev.width), np.uint8)
+    integral = np.zeros((2, ev.height + 1, ev.width + 1), np.int32)
+    for t_end, dt in ((100_000, 33_000), (150_000, 5_000)):  # the second, sparser window must not keep the first's
+        out = presence_integrals((ev, ev.window(0, 120_000)), t_end, dt, image, integral)
+        assert out is integral
+        for v, src in enumerate((ev, ev.window(0, 120_000))):
+            w = src.window(t_end - dt, t_end)
+            naive = np.zeros((ev.height, ev.width), np.uint8)
+            naive[w.y, w.x] = 1
+            np.testing.assert_array_equal(image[v], naive)
+            np.testing.assert_array_equal(integral[v], cv2.integral(naive))
+    assert integral[1, -1, -1] == 0  # view 1 has no event after 120 ms
+
+
+@pytest.mark.parametrize("speed", [None, 1e9])
+def test_speed_is_estimated_only_when_a_threshold_uses_it(bundle, monkeypatch, speed):
+    import runtime.pipeline as P
+    from runtime.sinks import frame_record
+
+    calls = []
+    real = P.presence_integrals
+    monkeypatch.setattr(P, "presence_integrals", lambda *a: calls.append(1) or real(*a))
+    ev = blob_events(300_000)
+    src = ArraySource(ev, ev, bundle.width, bundle.height, bundle.lnes_dt_us, rate_hz=60)
+    _, res, _ = _run(bundle, src, scheduler={"refine_speed_mm_s": speed, "refine_displacement_mm": None})
+    posed = [r for r in res if np.isfinite(r.joints_3d).any()]
+    records = [frame_record(r, (bundle.width, bundle.height), (bundle.width, bundle.height)) for r in posed]
+    if speed is None:
+        assert not calls and all(np.isnan(r.speed_mm_s) for r in posed)
+        assert all(rec["speed_mm_s"] is None for rec in records)  # null in JSON, not NaN
+        assert all("mm/s" not in r.reason for r in posed)  # no speed figure is quoted
+    else:
+        assert len(calls) == len(posed) - 1  # every frame after the first pose
+        assert all(np.isfinite(r.speed_mm_s) for r in posed)
+        assert all(isinstance(rec["speed_mm_s"], float) for rec in records)
+
+
 def test_scheduler_refines_on_speed_and_travel(bundle):
     cfg = load_config(scheduler={"refine_speed_mm_s": 300.0, "refine_displacement_mm": 25.0,
                                  "max_refine_interval_ms": 400.0, "max_keyframe_interval_ms": 400.0,
