@@ -12,9 +12,10 @@ The ALWAYS-FULL mode runs backbone + refiner every frame (the reference behaviou
 
 Scheduler (keyframe mode). Every frame the hand speed is estimated from the events
 alone (:func:`swept_speed`, smoothed over frames) and integrated into the travel since
-the last REFINE, unless neither speed nor travel triggers a REFINE (both null: the
-estimate is skipped and reported as NaN). No model tier runs before `min_history_ms` of events (a half-filled
-LNES window gives a poor first pose, and a held pose lives on). Once
+the last REFINE; when neither `refine_speed_mm_s` nor `refine_displacement_mm` is set,
+nothing uses it and it is not estimated (NaN). No model tier runs before
+`min_history_ms` of events (a half-filled LNES window gives a poor first pose, and a
+held pose lives on). Once
 `model_interval_ms` has passed since the last model tier (the backbone's trained
 cadence), REFINE runs when the smoothed speed exceeds `refine_speed_mm_s`, the travel
 exceeds `refine_displacement_mm`, or `max_refine_interval_ms` passed; KEYFRAME runs

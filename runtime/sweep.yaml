@@ -6,9 +6,6 @@ defaults: {}
 previous: &previous
   scheduler: {refine_speed_mm_s: 300.0, refine_displacement_mm: 15.0, max_refine_interval_ms: 200.0,
               max_keyframe_interval_ms: 200.0, refresh_gate: false}
-previous_refresh_gate:
-  scheduler: {refine_speed_mm_s: 300.0, refine_displacement_mm: 15.0, max_refine_interval_ms: 200.0,
-              max_keyframe_interval_ms: 200.0, refresh_gate: true}
 previous_model_frames:
   <<: *previous
   classifier: {frames: model}
@@ -18,9 +15,6 @@ previous_extrapolate:
 previous_keyframes_15hz:
   scheduler: {refine_speed_mm_s: 300.0, refine_displacement_mm: 15.0, max_refine_interval_ms: 200.0,
               max_keyframe_interval_ms: 66.0, refresh_gate: false}
-previous_loose:
-  scheduler: {refine_speed_mm_s: 450.0, refine_displacement_mm: 25.0, max_refine_interval_ms: 300.0,
-              max_keyframe_interval_ms: 300.0, refresh_gate: false}
 refine_on_speed:          # runtime/refine_on_speed.yaml
   scheduler: {refine_speed_mm_s: 600.0}
 refine_on_speed_900:

@@ -38,20 +38,22 @@ def sequence(tiny_dataset):
     return ds.sequence(ds.list("heter", "test")[0])
 
 
-def _records(labels, rng):
-    """Runtime-like records at twice the label rate: ground truth plus 2 px noise."""
+def _records(labels, rng, speed=100.0):
+    """Runtime-like records at twice the label rate: ground truth plus 2 px noise; `speed`
+    None: the scheduler did not estimate it."""
     out = []
     for k, t in enumerate(labels["t_us"]):
         for dt, tier in ((-16_000, "TRACK"), (0, "REFINE" if k % 3 == 0 else "TRACK")):
             uv = labels["joints_2d"][k] + rng.normal(0, 2, (2, 42, 2))
-            out.append({"t_us": int(t + dt), "tier": tier, "speed_mm_s": 100.0 * k,
+            out.append({"t_us": int(t + dt), "tier": tier, "speed_mm_s": None if speed is None else speed * k,
                         "keypoints_2d": uv.tolist(), "joints_3d": labels["joints_3d"][k].tolist()})
     return out
 
 
-def test_figures_are_written_as_png(sequence, tmp_path):
+@pytest.mark.parametrize("speed", [100.0, None])
+def test_figures_are_written_as_png(sequence, tmp_path, speed):
     labels = sequence.labels
-    records = _records(labels, np.random.default_rng(0))
+    records = _records(labels, np.random.default_rng(0), speed)
     timeline = timeline_figure(records, labels, tmp_path / "timeline.png")
     skeletons = skeleton_figure(records, labels, sequence.left, sequence.right, tmp_path / "sk.png", frames=2)
     for path in (timeline, skeletons):
