@@ -135,11 +135,21 @@ def _lnes_compiled(t, x, y, p, start, dt_us, summed, height, width, flat):
     weight of ``_weights``, then a max ("newest") or a float32 add in event order
     ("signed_sum", ``summed``), as ``np.maximum.at`` / ``np.add.at`` apply them."""
     inv = np.float32(1.0 / dt_us)
+    plane = height * width
+    if summed:
+        for i in range(len(t)):
+            flat[np.intp(p[i]) * plane + np.intp(y[i]) * width + x[i]] += np.float32(t[i] - start) * inv
+        return
+    # An event no older than every event before it carries the largest weight yet, so it
+    # is stored without reading the pixel: in time-sorted windows that is every event, and
+    # a load that misses the cache stalls the loop where a store does not (~4x here).
+    newest = start
     for i in range(len(t)):
+        k = np.intp(p[i]) * plane + np.intp(y[i]) * width + x[i]
         w = np.float32(t[i] - start) * inv
-        k = (np.intp(p[i]) * height + y[i]) * width + x[i]
-        if summed:
-            flat[k] += w
+        if t[i] >= newest:
+            newest = t[i]
+            flat[k] = w
         elif w > flat[k]:
             flat[k] = w
 

@@ -132,3 +132,23 @@ def test_compiled_lnes_equals_numpy_bit_for_bit(mode, resolution):
     got = lnes(ev, t_now, 20_000, mode, resolution=resolution)
     assert got.dtype == np.float32 and np.count_nonzero(got) > 1000
     np.testing.assert_array_equal(got, ref)
+
+
+def test_compiled_newest_keeps_the_max_where_time_goes_back():
+    """The compiled "newest" stores without reading while time moves on, and takes the max
+    for an event older than one before it: out of order, it still equals np.maximum.at."""
+    from events.lnes import _lnes_loop
+
+    rng = np.random.default_rng(5)
+    n, start, dt = 20_000, 1_000_000, 20_000
+    t = np.sort(rng.integers(start, start + dt, n)).astype(np.int64)
+    t[rng.choice(n, 500, replace=False)] -= rng.integers(0, dt // 2, 500)  # some events late
+    t = np.maximum(t, start)
+    x, y = rng.integers(0, 8, n).astype(np.uint16), rng.integers(0, 6, n).astype(np.uint16)
+    p = rng.integers(0, 2, n).astype(np.int8)
+    got = np.zeros(2 * 6 * 8, np.float32)
+    _lnes_loop(t, x, y, p, start, dt, False, 6, 8, got)
+    ref = np.zeros_like(got)
+    flat = (p.astype(np.intp) * 6 + y) * 8 + x
+    np.maximum.at(ref, flat, np.multiply(t - start, np.float32(1.0 / dt), dtype=np.float32))
+    np.testing.assert_array_equal(got, ref)
