@@ -68,7 +68,7 @@ def timeline_figure(records: list[dict], labels: dict, path: Path) -> Path:
     fig, (ax, strip) = plt.subplots(2, 1, figsize=(9, 4), sharex=True, gridspec_kw={"height_ratios": [3, 1]})
     ax.plot((labels["t_us"] - t0) / 1e6, hand_speed_mm_s(labels["t_us"], labels["joints_3d"]), "k-", lw=1.5,
             label="labelled hand speed")
-    estimate = np.array([np.nan if r.get("speed_mm_s") is None else r["speed_mm_s"] for r in records], np.float64)
+    estimate = as_array([r.get("speed_mm_s") for r in records], (len(records),))
     if np.isfinite(estimate).any():  # a scheduler without a speed threshold does not estimate it
         ax.plot((t - t0) / 1e6, estimate, "-", color="#2e86de", lw=1, label="runtime's event-based estimate")
     ax.set_ylabel("mm/s")

@@ -19,9 +19,10 @@ scheduler:
   # speed estimate (it costs as much as a TRACK frame, and a threshold on it only buys
   # accuracy at 30 Hz): 60 Hz fps x5.51, MPJPE x1.037, Top-1 3 lost / 1 gained; 30 Hz
   # x2.90, x1.118, 4 / 0. On all 456 HETER test sequences at 60 Hz: x5.48, x1.036, but
-  # Top-1 86.0 -> 78.7 % (52 lost / 19 gained, significant): holding costs gestures. At 30 Hz runtime/refine_on_speed.yaml (REFINE also every 33 ms
-  # while the hands move faster than 600 mm/s) keeps MPJPE within x1.05: 30 Hz x2.12,
-  # x1.047, 5 / 0; 60 Hz x3.88, x0.974, 3 / 1. Fewer than one model frame in three at 30 Hz
+  # Top-1 86.0 -> 78.7 % (52 lost / 19 gained, significant): holding costs gestures. At
+  # 30 Hz runtime/refine_on_speed.yaml (REFINE also every 33 ms while the hands move
+  # faster than 600 mm/s) keeps MPJPE within x1.05: 30 Hz x2.12, x1.047, 5 / 0; 60 Hz
+  # x3.88, x0.974, 3 / 1. Fewer than one model frame in three at 30 Hz
   # (the x3 goal) took MPJPE to x1.24 (REFINE every 133 ms, held in between). KEYFRAME
   # (backbone, triangulation plus the last REFINE's correction) does not pay with this
   # model: 18 % KEYFRAME frames took MPJPE to x2.6.

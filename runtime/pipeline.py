@@ -15,12 +15,12 @@ alone (:func:`swept_speed`, smoothed over frames) and integrated into the travel
 the last REFINE; when neither `refine_speed_mm_s` nor `refine_displacement_mm` is set,
 nothing uses it and it is not estimated (NaN). No model tier runs before
 `min_history_ms` of events (a half-filled LNES window gives a poor first pose, and a
-held pose lives on). Once
-`model_interval_ms` has passed since the last model tier (the backbone's trained
-cadence), REFINE runs when the smoothed speed exceeds `refine_speed_mm_s`, the travel
-exceeds `refine_displacement_mm`, or `max_refine_interval_ms` passed; KEYFRAME runs
-when tracking confidence is low (LK) or `max_keyframe_interval_ms` passed, and is
-promoted to REFINE when its 2D confidence is below `refine_confidence_min`.
+held pose lives on). Once `model_interval_ms` has passed since the last model tier (the
+backbone's trained cadence), REFINE runs when the smoothed speed exceeds
+`refine_speed_mm_s`, the travel exceeds `refine_displacement_mm`, or
+`max_refine_interval_ms` passed; KEYFRAME runs when tracking confidence is low (LK) or
+`max_keyframe_interval_ms` passed, and is promoted to REFINE when its 2D confidence is
+below `refine_confidence_min`.
 
 A view that has been silent for `load.silent_us` is degraded: the tracker and the 3D
 update use the live view only (monocular: each joint keeps its previous depth along the

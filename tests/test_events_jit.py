@@ -137,7 +137,7 @@ def test_compiled_lnes_equals_numpy_bit_for_bit(mode, resolution):
 def test_compiled_newest_keeps_the_max_where_time_goes_back():
     """The compiled "newest" stores without reading while time moves on, and takes the max
     for an event older than one before it: out of order, it still equals np.maximum.at."""
-    from events.lnes import _lnes_loop
+    from events.lnes import _lnes_loop, _weights
 
     rng = np.random.default_rng(5)
     n, start, dt = 20_000, 1_000_000, 20_000
@@ -150,5 +150,5 @@ def test_compiled_newest_keeps_the_max_where_time_goes_back():
     _lnes_loop(t, x, y, p, start, dt, False, 6, 8, got)
     ref = np.zeros_like(got)
     flat = (p.astype(np.intp) * 6 + y) * 8 + x
-    np.maximum.at(ref, flat, np.multiply(t - start, np.float32(1.0 / dt), dtype=np.float32))
+    np.maximum.at(ref, flat, _weights(t, start + dt, dt))
     np.testing.assert_array_equal(got, ref)
