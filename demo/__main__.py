@@ -23,7 +23,7 @@ from common.atomic import atomic_write_text
 from common.cli import EXIT_FAILED, make_parser, run_cli
 
 from .report import budget_figure, device_rows, read_jsonl, skeleton_figure, timeline_figure, variant_rows
-from .steps import Plan, StepError, bench_step, build_plan, profile_steps, run_step
+from .steps import Plan, StepError, bench_step, build_plan, profile_steps, run_step, run_steps
 
 
 def device_names() -> list[str]:
@@ -144,14 +144,14 @@ def _demo(args) -> int:
             done.append(run_step(step, out / "logs"))
         summary = json.loads(next(s for s in done if s.name == "runtime").stdout.read_text())
         duty = duty_cycle(summary)
-        for step in profile_steps(plan, *duty):
-            done.append(run_step(step, out / "logs"))
+        workers = os.cpu_count() or 1  # the profiles are independent and single-threaded
+        done += run_steps(profile_steps(plan, *duty), out / "logs", workers)
         manifest = read_manifest(plan.bundle)
         precision, variant = chosen_precision(manifest)
         bench = None
         if variant is not None:
-            for step in [bench_step(plan, variant)] + profile_steps(plan, *duty, variant=variant, precision=precision):
-                done.append(run_step(step, out / "logs"))
+            done.append(run_step(bench_step(plan, variant), out / "logs"))
+            done += run_steps(profile_steps(plan, *duty, variant=variant, precision=precision), out / "logs", workers)
             bench = json.loads((out / "bench.json").read_text())
     except StepError as err:  # a stage ran and failed: the demo's check failed, not its input
         print(f"error: {err}", file=sys.stderr)

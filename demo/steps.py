@@ -36,6 +36,7 @@ class Step:
     code: int | None = None
     log: Path | None = None  # the step's stderr (set by run_step)
     stdout: Path | None = None  # the step's stdout (set by run_step)
+    exclusive: bool = False  # it measures this machine: run_steps runs it with nothing beside it
 
     @property
     def command(self) -> str:
@@ -130,23 +131,53 @@ def profile_steps(plan: Plan, keyframe_fraction: float, refine_fraction: float, 
                 "--json", str(out / "profiles" / f"{tag}.json"), "--charts", str(out / "profiles" / tag)]
         if variant:
             argv += ["--variant", variant]
-        steps.append(Step(f"profile:{tag}", argv, why="latency, FPS, power and memory verdicts"))
+        # The host profile probes this CPU's speed, which a profile beside it would slow.
+        steps.append(Step(f"profile:{tag}", argv, why="latency, FPS, power and memory verdicts",
+                          exclusive=name == "host"))
     return steps
 
 
 def run_step(step: Step, logs: Path, echo=print) -> Step:
     """Run one step: stdout to logs/<name>.out, stderr to logs/<name>.log; raise StepError on
     an exit code the step may not return."""
+    return run_steps([step], logs, 1, echo)[0]
+
+
+def run_steps(steps: list[Step], logs: Path, workers: int = 1, echo=print) -> list[Step]:
+    """Run independent steps, up to `workers` at once and an `exclusive` one alone, each
+    logged as run_step logs it. After a step fails no other starts, and StepError names the
+    first failed one once the running ones have ended."""
     logs.mkdir(parents=True, exist_ok=True)
+    pending, running, failed = list(steps), [], None
+    while running or (pending and failed is None):
+        while pending and failed is None and len(running) < max(1, workers) and not (
+                running and (pending[0].exclusive or any(r[0].exclusive for r in running))):
+            running.append(_start(pending.pop(0), logs, echo))
+        time.sleep(0.02)
+        for item in [r for r in running if r[1].poll() is not None]:
+            running.remove(item)
+            step = _finish(*item, echo)
+            if step.code not in step.allowed_codes and failed is None:
+                failed = step
+    if failed is not None:
+        tail = (failed.stdout.read_text(errors="replace") + failed.log.read_text(errors="replace"))[-2000:]
+        raise StepError(f"step '{failed.name}' failed with exit code {failed.code} (log {failed.log}):\n{tail}")
+    return steps
+
+
+def _start(step: Step, logs: Path, echo):
     stem = step.name.replace(":", "_")
     step.log, step.stdout = logs / f"{stem}.log", logs / f"{stem}.out"
     echo(f"[{step.name}] {step.command}")
-    start = time.perf_counter()
-    with open(step.stdout, "w") as out, open(step.log, "w") as err:
-        step.code = subprocess.call(step.argv, stdout=out, stderr=err, stdin=subprocess.DEVNULL)
-    step.seconds = time.perf_counter() - start
+    out, err = open(step.stdout, "w"), open(step.log, "w")
+    proc = subprocess.Popen(step.argv, stdout=out, stderr=err, stdin=subprocess.DEVNULL)
+    return step, proc, (out, err), time.perf_counter()
+
+
+def _finish(step: Step, proc, files, started: float, echo) -> Step:
+    step.code = proc.wait()
+    step.seconds = time.perf_counter() - started
+    for f in files:
+        f.close()
     echo(f"[{step.name}] exit {step.code} in {step.seconds:.1f} s")
-    if step.code not in step.allowed_codes:
-        tail = (step.stdout.read_text(errors="replace") + step.log.read_text(errors="replace"))[-2000:]
-        raise StepError(f"step '{step.name}' failed with exit code {step.code} (log {step.log}):\n{tail}")
     return step

@@ -6,7 +6,7 @@ import pytest
 
 from demo.report import (as_array, budget_figure, device_rows, hand_speed_mm_s, read_jsonl, skeleton_figure,
                          timeline_figure)
-from demo.steps import Step, StepError, run_step
+from demo.steps import Step, StepError, run_step, run_steps
 from sim.dataset import load_dataset
 
 PNG = b"\x89PNG\r\n\x1a\n"
@@ -85,6 +85,33 @@ def test_a_step_that_fails_names_itself_and_shows_its_output(tmp_path):
     with pytest.raises(StepError, match=r"(?s)step .bad. failed with exit code 3.*boom"):
         run_step(Step("bad", [sys.executable, "-c", "import sys; print('boom'); sys.exit(3)"]), tmp_path,
                  echo=lambda *_: None)
+
+
+def _wait_for(name: str, mine: str) -> list[str]:
+    """A step that marks itself started, then waits (up to 20 s) for the step `name`."""
+    code = (f"import pathlib, sys, time; pathlib.Path('{mine}').touch(); end = time.time() + 20\n"
+            f"while not pathlib.Path('{name}').exists():\n"
+            f"    time.sleep(0.01)\n    if time.time() > end: sys.exit(4)")
+    return [sys.executable, "-c", code]
+
+
+def test_run_steps_runs_steps_side_by_side_but_an_exclusive_one_alone(tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    quiet = dict(echo=lambda *_: None)
+    # Each waits for the other: they pass only if both run at once.
+    steps = run_steps([Step("a", _wait_for("b", "a")), Step("b", _wait_for("a", "b"))], tmp_path / "logs", 2, **quiet)
+    assert [s.code for s in steps] == [0, 0]
+    # The exclusive step holds a marker while it runs; the step after it fails if it sees it.
+    hold = "import pathlib, time; m = pathlib.Path('busy'); m.touch(); time.sleep(0.5); m.unlink()"
+    check = "import pathlib, sys; sys.exit(5 if pathlib.Path('busy').exists() else 0)"
+    steps = run_steps([Step("host", [sys.executable, "-c", hold], exclusive=True),
+                       Step("after", [sys.executable, "-c", check])], tmp_path / "logs", 2, **quiet)
+    assert [s.code for s in steps] == [0, 0]
+    # After a failure nothing more starts, and the error names the failed step.
+    never = Step("never", [sys.executable, "-c", "open('ran', 'w')"])
+    with pytest.raises(StepError, match=r"step .bad. failed with exit code 3"):
+        run_steps([Step("bad", [sys.executable, "-c", "raise SystemExit(3)"]), never], tmp_path / "logs", 1, **quiet)
+    assert not (tmp_path / "ran").exists() and never.code is None
 
 
 def test_the_variant_run_beside_fp32_is_the_npu_choice_else_the_cpu_choice_else_none():
