@@ -30,3 +30,9 @@ rows:
     data: 0.25
   - name: twice the steps
     steps: 1200
+  # Whether the short rows' ranking holds four times longer (measured against each other).
+  - name: demo recipe, 2400 steps
+    steps: 2400
+  - name: soft-argmax alone, 2400 steps
+    steps: 2400
+    train: {heatmap_weight: 0.0}
