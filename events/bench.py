@@ -178,6 +178,21 @@ def _times(f, repeat: int, warmup: int) -> list[float]:
     return times
 
 
+def _times_interleaved(fs, repeat: int, warmup: int) -> list[list[float]]:
+    """Seconds of ``repeat`` rounds that call each of ``fs`` once in turn, after ``warmup``
+    untimed rounds: one list per function."""
+    for _ in range(warmup):
+        for f in fs:
+            f()
+    times = [[] for _ in fs]
+    for _ in range(max(1, repeat)):
+        for f, out in zip(fs, times):
+            start = time.perf_counter()
+            f()
+            out.append(time.perf_counter() - start)
+    return times
+
+
 def _timed(f, repeat: int, warmup: int) -> tuple[float, float]:
     """(p50, best) seconds of ``repeat`` calls after ``warmup`` untimed ones."""
     times = _times(f, repeat, warmup)
@@ -225,8 +240,6 @@ def run_decode(n_events: int = 2_000_000, repeat: int = 5, warmup: int = 1,
                   "duration_s": ev.duration_us * 1e-6, "repeat": repeat, "warmup": warmup,
                   "compiled": jit.enabled(), "target_ratio": DECODE_TARGET_RATIO,
                   "ours_identical": bool(same(got.t, got.x, got.y, got.p))}
-        p50, best = _timed(ours, repeat, warmup)
-        result["ours_mev_s"], result["ours_best_mev_s"] = len(ev) / p50 / 1e6, len(ev) / best / 1e6
         with jit.disabled():
             got = ours()
             result["numpy_identical"] = bool(same(got.t, got.x, got.y, got.p))
@@ -236,12 +249,17 @@ def run_decode(n_events: int = 2_000_000, repeat: int = 5, warmup: int = 1,
             e = theirs()
             result["evt3_version"] = getattr(evt3_pkg, "__version__", "?")
             result["evt3_identical"] = bool(same(e.timestamp, e.x, e.y, e.polarity))
-            p50, best = _timed(theirs, repeat, warmup)
-            result["evt3_mev_s"] = len(ev) / p50 / 1e6
-            result["evt3_best_mev_s"] = len(ev) / best / 1e6
-            result["ratio_ours_to_evt3"] = result["ours_mev_s"] / result["evt3_mev_s"]
+            # Alternated call by call, so that a slow spell of this shared host hits both alike.
+            mine, other = _times_interleaved([ours, theirs], repeat, warmup)
+            result["evt3_mev_s"] = len(ev) / statistics.median(other) / 1e6
+            result["evt3_best_mev_s"] = len(ev) / min(other) / 1e6
         else:
             result["evt3_version"] = None
+            mine = _times(ours, repeat, warmup)
+        result["ours_mev_s"], result["ours_best_mev_s"] = (len(ev) / statistics.median(mine) / 1e6,
+                                                           len(ev) / min(mine) / 1e6)
+        if evt3_pkg is not None:
+            result["ratio_ours_to_evt3"] = result["ours_mev_s"] / result["evt3_mev_s"]
     finally:
         if before is not None:
             os.sched_setaffinity(0, before)
