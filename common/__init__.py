@@ -1,9 +1,11 @@
-"""What every stage shares and nothing else owns: the atomic file writer, file hashes and
-the command-line helper. Standard library only, so any package may import it."""
+"""What every stage shares and nothing else owns: the atomic file writer, file hashes, the
+command-line helper and the CPU's description. Standard library only, so any package may
+import it."""
 from .atomic import atomic_path, atomic_write_bytes, atomic_write_text, file_sha256
 from .cli import UsageError, add_verb, make_parser, run_cli
+from .machine import cpu_model
 
 __version__ = "0.1.0"
 
 __all__ = ["__version__", "UsageError", "add_verb", "atomic_path", "atomic_write_bytes", "atomic_write_text",
-           "file_sha256", "make_parser", "run_cli"]
+           "cpu_model", "file_sha256", "make_parser", "run_cli"]

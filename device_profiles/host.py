@@ -11,7 +11,6 @@ import copy
 import json
 import math
 import os
-import platform
 import statistics
 import tempfile
 import time
@@ -25,6 +24,7 @@ from onnx import TensorProto, helper
 
 from bundle import make_session
 from common.atomic import atomic_write_text
+from common.machine import cpu_model
 
 from .costs import DATA_OPS, OP_CLASSES, REDUCTION_OPS, GraphCost
 from .profiler import conformance_feeds, cost_bundle, estimate_graph, load_manifest
@@ -231,16 +231,6 @@ def load_average() -> str:
         return "n/a"
 
 
-def cpu_model() -> str:
-    try:
-        for line in Path("/proc/cpuinfo").read_text().splitlines():
-            if line.startswith("model name"):
-                return line.split(":", 1)[1].strip()
-    except OSError:
-        pass
-    return platform.processor() or platform.machine()
-
-
 MIN_SECONDS = 0.25  # the least time each graph is run for per measurement
 
 
@@ -330,6 +320,7 @@ def calibrate_host(bundles: list[str | Path], out: str | Path | None = None, log
     s = node / 45.0
     data = {
         "name": "host", "display_name": f"development host ({cpu}, ONNX Runtime CPU)", "kind": "host",
+        "host": {"cpu_model": cpu},
         "process_node_nm": _fact(node, "estimate", "Intel 7 (10 nm class) assumed for this Xeon"),
         "compute_units": {"cpu": cpu_unit, "cpu_2t": cpu2},
         "default_unit": {"fp32": "cpu", "int8": "cpu"},
@@ -453,7 +444,11 @@ def check_host(profile_path: str | Path | None = None, probe: dict | None = None
              "bandwidth_b_s": ("bandwidth", "GB/s")}
     differs = [f"{label[k][0]} measured {probe[k] / 1e9:.3g} {label[k][1]} against the profile's {have[k] / 1e9:.3g} "
                f"(x{r:.2f})" for k, r in ratios.items() if abs(math.log(r)) > math.log(1 + HOST_TOLERANCE)]
-    if probe["cpu_model"] and probe["cpu_model"] not in prof_cpu:
+    # A profile written before CPUs were described by family, model and features names
+    # the model alone: compare what it names.
+    known = (data.get("host") or {}).get("cpu_model")
+    seen = probe["cpu_model"] if known and "(" in known else probe["cpu_model"].split(" (")[0]
+    if seen and seen not in prof_cpu:
         differs.insert(0, f"CPU '{probe['cpu_model']}' is not the profile's ({prof_cpu})")
     return {"probe": probe, "profile": have, "ratios": ratios, "differs": differs, "cpu_model_profile": prof_cpu,
             "path": str(path)}

@@ -23,11 +23,12 @@ from __future__ import annotations
 
 import contextlib
 import os
-import platform
 import statistics
 import time
 
 import numpy as np
+
+from common.machine import cpu_model
 
 from . import jit
 from .array import EventArray
@@ -35,18 +36,6 @@ from .lnes import DEFAULT_DT_US, LNES_MODES, lnes
 
 TARGET_MEV_S = 100.0       # LNES, per core, 1280 x 720
 DECODE_TARGET_RATIO = 1.0  # EVT 3.0 decode against the evt3 package, same run
-
-
-def cpu_model() -> str:
-    """CPU model name from /proc/cpuinfo, else platform's best guess."""
-    try:
-        with open("/proc/cpuinfo") as f:
-            for line in f:
-                if line.lower().startswith(("model name", "hardware", "cpu model")):
-                    return line.split(":", 1)[1].strip()
-    except OSError:
-        pass
-    return platform.processor() or platform.machine() or "unknown"
 
 
 def synthetic_stream(n_events: int, width: int = 1280, height: int = 720,

@@ -11,8 +11,9 @@ from pathlib import Path
 import numpy as np
 import torch
 
+from common.machine import cpu_model
 from model import create_model
-from model.bench import cpu_model, time_ms
+from model.bench import time_ms
 from model.geometry import example_rig
 
 from .graphs import export_graph, graph_specs

@@ -5,25 +5,15 @@ Prints warm-up count, p50 / p90 over the repeats, threads and CPU model.
 """
 from __future__ import annotations
 
-import platform
 import time
 
 import numpy as np
 import torch
 
+from common.machine import cpu_model
+
 from . import create_model
 from .geometry import example_rig
-
-
-def cpu_model() -> str:
-    try:
-        with open("/proc/cpuinfo") as f:
-            for line in f:
-                if line.startswith("model name"):
-                    return line.split(":", 1)[1].strip()
-    except OSError:
-        pass
-    return platform.processor() or "unknown"
 
 
 def stereo_batch(cfg, batch: int = 2):

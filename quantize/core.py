@@ -36,6 +36,7 @@ import bundle as fmt
 from bundle import Engine, SequenceRun
 from bundle import make_session as session
 from common.atomic import atomic_path, file_sha256
+from common.machine import cpu_model
 from dataset import load_dataset
 from hands import stats
 
@@ -743,7 +744,7 @@ def _record(root, manifest, results, rejected, pre_models, conf_inputs, fp32_met
                  "top1_attainable": evaluator.top1_attainable(),
                  "max_float_layers": options.max_float_layers},
         "fp32": {"gate": G.for_manifest(fp32_metrics), "latency_ms": fp32_latency, "size_bytes": fp32_size},
-        "host": {"machine": platform.machine(), "processor": platform.processor() or None,
+        "host": {"machine": platform.machine(), "cpu": cpu_model(),
                  "cpu_count": os.cpu_count(), "intra_op_threads": 1, "onnxruntime": onnxruntime.__version__,
                  "load_average": [round(x, 2) for x in os.getloadavg()], "warmup": options.warmup, "runs": options.runs},
         "rejected": {n: {"gate": G.for_manifest(e["gate"]),

@@ -327,6 +327,30 @@ def test_host_check_warns_and_refits(tmp_path):
     assert check_host(out, slow)["differs"] == []
 
 
+def test_host_check_tells_cpus_of_one_model_name_apart_where_the_profile_records_them(tmp_path):
+    from device_profiles.host import check_host
+
+    d = yaml.safe_load((PROFILE_DIR / "host.yaml").read_text())
+    d.pop("host", None)
+    d["display_name"] = "development host (AMD EPYC, ONNX Runtime CPU)"
+    cpu = d["compute_units"]["cpu"]
+    probe = {"cpu_model": "AMD EPYC (family 25 model 17; features avx2 avx512_vnni)", "seconds": 0.1,
+             "fp32_ops_s": cpu["peak_ops_per_s"]["fp32"]["value"], "int8_ops_s": cpu["peak_ops_per_s"]["int8"]["value"],
+             "bandwidth_b_s": d["memory_bandwidth_gb_s"]["value"] * 1e9, "load_average": "0 -> 0", "onnxruntime": "x",
+             "when": "now"}
+    old = tmp_path / "old.yaml"
+    old.write_text(yaml.safe_dump(d))
+    assert check_host(old, probe)["differs"] == []  # a profile that names the model alone
+    d["host"] = {"cpu_model": "AMD EPYC (family 25 model 1; features avx2)"}
+    new = tmp_path / "new.yaml"
+    new.write_text(yaml.safe_dump(d))
+    differs = check_host(new, probe)["differs"]
+    assert len(differs) == 1 and "family 25 model 17" in differs[0]
+    d["host"] = {"cpu_model": probe["cpu_model"]}
+    new.write_text(yaml.safe_dump(d))
+    assert check_host(new, probe)["differs"] == []
+
+
 def test_host_band_is_written_and_only_widened(tmp_path):
     from device_profiles.host import write_host_band
 
