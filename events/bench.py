@@ -155,18 +155,6 @@ def sensor_stream(n_events: int, rate_mev_s: float = 10.0, width: int = 1280, he
     return EventArray.from_arrays(t[group], x, y0[group], p[group], width, height)
 
 
-def _times(f, repeat: int, warmup: int) -> list[float]:
-    """Seconds of ``repeat`` calls of ``f`` after ``warmup`` untimed ones."""
-    for _ in range(warmup):
-        f()
-    times = []
-    for _ in range(max(1, repeat)):
-        start = time.perf_counter()
-        f()
-        times.append(time.perf_counter() - start)
-    return times
-
-
 def _times_interleaved(fs, repeat: int, warmup: int) -> list[list[float]]:
     """Seconds of ``repeat`` rounds that call each of ``fs`` once in turn, after ``warmup``
     untimed rounds: one list per function."""
@@ -180,6 +168,11 @@ def _times_interleaved(fs, repeat: int, warmup: int) -> list[list[float]]:
             f()
             out.append(time.perf_counter() - start)
     return times
+
+
+def _times(f, repeat: int, warmup: int) -> list[float]:
+    """Seconds of ``repeat`` calls of ``f`` after ``warmup`` untimed ones."""
+    return _times_interleaved([f], repeat, warmup)[0]
 
 
 def _timed(f, repeat: int, warmup: int) -> tuple[float, float]:
