@@ -10,7 +10,7 @@ from __future__ import annotations
 import platform
 from pathlib import Path
 
-# x86 flags / ARM features that change which kernels run (widest first within each group).
+# x86 flags and ARM features that change which kernels run (the description lists them in this order).
 KERNEL_FEATURES = ("avx2", "fma", "avx512f", "avx512_vnni", "avx_vnni", "avx512_bf16", "amx_int8", "amx_bf16",
                    "asimd", "asimddp", "i8mm", "sve", "sve2", "bf16")
 

@@ -10,6 +10,7 @@ import sys
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import NamedTuple
 
 from hands.gestures import GESTURES
 
@@ -151,12 +152,12 @@ def run_steps(steps: list[Step], logs: Path, workers: int = 1, echo=print) -> li
     pending, running, failed = list(steps), [], None
     while running or (pending and failed is None):
         while pending and failed is None and len(running) < max(1, workers) and not (
-                running and (pending[0].exclusive or any(r[0].exclusive for r in running))):
+                running and (pending[0].exclusive or any(r.step.exclusive for r in running))):
             running.append(_start(pending.pop(0), logs, echo))
         time.sleep(0.02)
-        for item in [r for r in running if r[1].poll() is not None]:
-            running.remove(item)
-            step = _finish(*item, echo)
+        for run in [r for r in running if r.proc.poll() is not None]:
+            running.remove(run)
+            step = _finish(run, echo)
             if step.code not in step.allowed_codes and failed is None:
                 failed = step
     if failed is not None:
@@ -165,19 +166,27 @@ def run_steps(steps: list[Step], logs: Path, workers: int = 1, echo=print) -> li
     return steps
 
 
-def _start(step: Step, logs: Path, echo):
+class _Running(NamedTuple):
+    step: Step
+    proc: subprocess.Popen
+    files: tuple  # the step's open stdout and stderr logs
+    started: float
+
+
+def _start(step: Step, logs: Path, echo) -> _Running:
     stem = step.name.replace(":", "_")
     step.log, step.stdout = logs / f"{stem}.log", logs / f"{stem}.out"
     echo(f"[{step.name}] {step.command}")
     out, err = open(step.stdout, "w"), open(step.log, "w")
     proc = subprocess.Popen(step.argv, stdout=out, stderr=err, stdin=subprocess.DEVNULL)
-    return step, proc, (out, err), time.perf_counter()
+    return _Running(step, proc, (out, err), time.perf_counter())
 
 
-def _finish(step: Step, proc, files, started: float, echo) -> Step:
-    step.code = proc.wait()
-    step.seconds = time.perf_counter() - started
-    for f in files:
+def _finish(run: _Running, echo) -> Step:
+    step = run.step
+    step.code = run.proc.wait()
+    step.seconds = time.perf_counter() - run.started
+    for f in run.files:
         f.close()
     echo(f"[{step.name}] exit {step.code} in {step.seconds:.1f} s")
     return step

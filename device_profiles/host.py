@@ -444,10 +444,9 @@ def check_host(profile_path: str | Path | None = None, probe: dict | None = None
              "bandwidth_b_s": ("bandwidth", "GB/s")}
     differs = [f"{label[k][0]} measured {probe[k] / 1e9:.3g} {label[k][1]} against the profile's {have[k] / 1e9:.3g} "
                f"(x{r:.2f})" for k, r in ratios.items() if abs(math.log(r)) > math.log(1 + HOST_TOLERANCE)]
-    # A profile written before CPUs were described by family, model and features names
-    # the model alone: compare what it names.
-    known = (data.get("host") or {}).get("cpu_model")
-    seen = probe["cpu_model"] if known and "(" in known else probe["cpu_model"].split(" (")[0]
+    # Profiles written before CPUs carried family, model and features record the name alone.
+    recorded = (data.get("host") or {}).get("cpu_model") or ""
+    seen = probe["cpu_model"] if "(" in recorded else probe["cpu_model"].split(" (")[0]
     if seen and seen not in prof_cpu:
         differs.insert(0, f"CPU '{probe['cpu_model']}' is not the profile's ({prof_cpu})")
     return {"probe": probe, "profile": have, "ratios": ratios, "differs": differs, "cpu_model_profile": prof_cpu,
