@@ -129,10 +129,10 @@ def _fit(args) -> int:
     if args.cv:
         sel = select(rows, args.device, args.unit, args.runtime, log=lambda *_: None)
         for u in fits:
-            cv = cross_validate(sel[u], prof0, u, fits[u].prior_weight)
+            cv = cross_validate(sel[u], prof0, u, fits[u].prior_weight, fits[u].schedule)
             e = error_summary(cv)
             report["units"][u]["leave_one_model_out"] = {"rows": cv, "error": e}
-            print(f"{args.device}/{u} leave-one-model-out: {e['n']} measurements, median |error| "
+            print(f"{args.device}/{u} leave-one-model-out ({fits[u].schedule}): {e['n']} measurements, median |error| "
                   f"{e['median_abs_error_pct']:.1f} %, worst x{e['worst_factor']:.2f}, {e['within_1_5x']}/{e['n']} within "
                   f"1.5x, {e['within_25pct']}/{e['n']} within 25 %")
     if not args.dry_run:
@@ -231,8 +231,9 @@ def main(argv=None) -> int:
     p.add_argument("--seed", type=int, default=0, help="seed of the hash split (default 0)")
     p.add_argument("--cv", action="store_true", help="also report leave-one-model-out cross-validation over every "
                                                         "model (held-out ones included), at the chosen prior weight")
-    p.add_argument("--no-tune", action="store_true", help="skip choosing the prior weight by leave-one-model-out over "
-                                                           "the training models (faster)")
+    p.add_argument("--no-tune", action="store_true", help="skip choosing the prior weight and the schedule by "
+                                                           "leave-one-model-out over the training models (faster; the "
+                                                           "unit's schedule is kept)")
     p.add_argument("--out", help="profile to write (default: the device's profile under device_profiles/profiles)")
     p.add_argument("--json", help="write the fit report (held-out table, errors) as JSON")
     p.add_argument("--dry-run", action="store_true", help="fit and report, write no profile")

@@ -75,6 +75,7 @@ class NodeCost:
     activation_bytes: int
     folded: bool = False
     fused: bool = False
+    after: tuple = ()   # indices (in GraphCost.nodes) of the nodes whose outputs this one reads
 
     @property
     def bytes(self) -> int:
@@ -338,7 +339,7 @@ def graph_cost(model: onnx.ModelProto | str | Path, name: str = "graph", *, bind
             return nbytes.get(src, 0)
         return nbytes.get(t, 0)
 
-    nodes = []
+    nodes, index = [], {}
     for n in graph.node:
         folded = (n.name or id(n)) in folded_nodes
         cls = op_class(n, shapes)
@@ -359,11 +360,34 @@ def graph_cost(model: onnx.ModelProto | str | Path, name: str = "graph", *, bind
                 else:
                     a_bytes += eff_bytes(i, n)
             a_bytes += sum(nbytes.get(o, 0) for o in n.output if o)
+        after = tuple(sorted({index[i] for i in n.input if i in index}))
+        for o in n.output:
+            index[o] = len(nodes)
         nodes.append(NodeCost(n.name or f"{n.op_type}_{len(nodes)}", n.op_type, cls, precision[id(n)], int(flops),
-                              int(macs), int(w_bytes), int(a_bytes), folded=folded, fused=id(n) in fused))
+                              int(macs), int(w_bytes), int(a_bytes), folded=folded, fused=id(n) in fused, after=after))
     weight_bytes = sum(nbytes.get(i.name, 0) for i in graph.initializer) + sum(
         nbytes.get(n.output[0], 0) for n in graph.node if n.op_type == "Constant")
     return GraphCost(name, nodes, int(weight_bytes), peak_activation_bytes(model, nbytes, constant), bindings)
+
+
+def critical_path(after, times) -> np.ndarray:
+    """(N,) bool: the nodes of the longest chain of data dependencies when node i takes
+    times[i] s and independent branches run side by side. after[i]: the indices of the
+    nodes whose outputs node i reads, all below i (graph order is topological). Ties go
+    to the earlier producer."""
+    finish = np.zeros(len(after))
+    before = np.full(len(after), -1)
+    for i, deps in enumerate(after):
+        if deps:
+            j = max(deps, key=lambda k: finish[k])
+            finish[i], before[i] = finish[j], j
+        finish[i] += times[i]
+    on = np.zeros(len(after), dtype=bool)
+    i = int(np.argmax(finish)) if len(after) else -1
+    while i >= 0:
+        on[i] = True
+        i = before[i]
+    return on
 
 
 def peak_activation_bytes(model: onnx.ModelProto, nbytes: dict[str, int], constant: set[str]) -> int:

@@ -31,11 +31,12 @@ from pathlib import Path
 import numpy as np
 import yaml
 
-from .costs import OP_CLASSES, PRECISIONS, GraphCost, NodeCost, graph_cost
+from .costs import OP_CLASSES, PRECISIONS, GraphCost, NodeCost, critical_path, graph_cost
 from .measured import Measurement
 from .profiler import unit_precision
-from .schema import PROFILE_DIR, DeviceProfile, parse_profile
+from .schema import PROFILE_DIR, SCHEDULES, DeviceProfile, parse_profile
 
+PATH_ROUNDS = 4          # refits at most, until the critical paths of a critical_path schedule stay put
 MIN_SHARE = 0.02         # a parameter whose terms stay under this share of every prediction is not fitted
 HUBER = 0.10             # log-residual where the loss turns linear (~10 %)
 PRIOR_WEIGHT = 1e-4      # pull of each log-parameter towards its prior (per training row)
@@ -62,7 +63,8 @@ def as_precision(cost: GraphCost, precision: str) -> GraphCost:
     f = BYTES[precision] / 4
     nodes = [NodeCost(n.name, n.op_type, n.op_class, precision if n.precision == "fp32" else n.precision, n.flops,
                       n.macs, int(n.weight_bytes * f) if n.precision == "fp32" else n.weight_bytes,
-                      int(n.activation_bytes * f) if n.precision == "fp32" else n.activation_bytes, n.folded, n.fused)
+                      int(n.activation_bytes * f) if n.precision == "fp32" else n.activation_bytes, n.folded, n.fused,
+                      n.after)
              for n in cost.nodes]
     return GraphCost(cost.name, nodes, int(cost.weight_bytes * f), int(cost.peak_activation_bytes * f), cost.bindings)
 
@@ -81,13 +83,17 @@ class Sample:
     mem_keys: list
     dispatch_keys: list
     call_key: tuple
+    after: list = field(default_factory=list)   # per node, the indices of the nodes it reads from
 
 
 def sample(m: Measurement, cost: GraphCost, unit, bandwidth_b_s: float) -> Sample:
-    comp, mem, wts, ek, mk, dk = [], [], [], [], [], []
-    for n in cost.nodes:
+    comp, mem, wts, ek, mk, dk, after = [], [], [], [], [], [], []
+    runtime_index = {}
+    for i, n in enumerate(cost.nodes):
         if not n.runtime:
             continue
+        runtime_index[i] = len(comp)
+        after.append(tuple(runtime_index[j] for j in n.after if j in runtime_index))
         p = unit_precision(unit, n.precision)
         comp.append(n.flops / unit.peak_ops_per_s[p].value)
         w = n.weight_bytes if n.bytes else 0
@@ -97,7 +103,38 @@ def sample(m: Measurement, cost: GraphCost, unit, bandwidth_b_s: float) -> Sampl
         mk.append(("memory", p))
         dk.append(None if n.fused else ("dispatch", p))
     return Sample(m, m.latency_ms * 1e-3, np.array(comp), np.array(mem), np.array(wts), ek, mk, dk,
-                  ("call", unit_precision(unit, cost.precision)))
+                  ("call", unit_precision(unit, cost.precision)), after)
+
+
+def node_times(values: dict, s: Sample) -> np.ndarray:
+    """(N,) s: each node's predicted time (as predict_terms adds it up), the call left out."""
+    out = np.zeros(len(s.compute))
+    for i, (c, mm, ww, ek, mk, dk) in enumerate(zip(s.compute, s.memory, s.weights, s.eff_keys, s.mem_keys,
+                                                   s.dispatch_keys)):
+        if mk in values:
+            mem = values[mk] * mm + values.get(("weights", mk[1]), values[mk]) * ww
+        else:
+            mem = values[ek] * (mm + ww)
+        out[i] = max(values[ek] * c, mem) + (values[dk] if dk is not None else 0.0)
+    return out
+
+
+def waits_for(values: dict, s: Sample, schedule: str) -> np.ndarray:
+    """(N,) bool: the nodes of `s` a call waits for under `schedule`: all of them
+    (sequential), or those of its longest chain with node times from `values` (critical_path)."""
+    if schedule == "sequential":
+        return np.ones(len(s.compute), dtype=bool)
+    return critical_path(s.after, node_times(values, s))
+
+
+def on_schedule(values: dict, s: Sample, schedule: str) -> Sample:
+    """`s` with only the nodes a call waits for (waits_for)."""
+    if schedule == "sequential":
+        return s
+    keep = waits_for(values, s, schedule)
+    pick = np.flatnonzero(keep)
+    return Sample(s.m, s.y_s, s.compute[keep], s.memory[keep], s.weights[keep], [s.eff_keys[i] for i in pick],
+                  [s.mem_keys[i] for i in pick], [s.dispatch_keys[i] for i in pick], s.call_key)
 
 
 def predict_terms(values: dict, s: Sample) -> dict:
@@ -219,6 +256,7 @@ class UnitFit:
     derived: dict = field(default_factory=dict)      # key -> how a value no training row saw was set
     prior_weight: float = PRIOR_WEIGHT
     base: str = "fp32"                              # the precision of the unit's base efficiency table
+    schedule: str = "sequential"                    # how a call adds up its nodes (schema.SCHEDULES)
     tuning: dict = field(default_factory=dict)       # prior weight -> inner leave-one-model-out score
 
     def predict_s(self, s: Sample) -> float:
@@ -360,36 +398,65 @@ def samples_for(measurements: list[Measurement], profile: DeviceProfile, unit_na
 
 
 def fit_unit(measurements: list[Measurement], profile: DeviceProfile, unit_name: str, *, fraction: float = 0.3,
-             seed: int = 0, holdout=None, prior_weight: float = PRIOR_WEIGHT, tune: bool = False,
-             log=lambda *_: None) -> UnitFit:
+             seed: int = 0, holdout=None, prior_weight: float = PRIOR_WEIGHT, schedule: str | None = None,
+             tune: bool = False, log=lambda *_: None) -> UnitFit:
     """Fit one compute unit of `profile` to `measurements` (already filtered to that unit,
-    modelled precisions, a graph each). tune: choose the prior weight among PRIOR_WEIGHTS by
-    leave-one-model-out over the training models only (the held-out ones stay unseen)."""
-    if tune:
-        train_m, held_m = split_models([m.key for m in measurements], fraction, seed, holdout)
-        inner = [m for m in measurements if m.key in set(train_m)]
-        scores = {}
-        for w in PRIOR_WEIGHTS:
-            errs = []
-            for model in train_m:
-                f = fit_unit(inner, profile, unit_name, holdout=[model], prior_weight=w)
-                errs += [abs(math.log(r["ratio"])) for r in f.rows_held]
-            scores[w] = statistics.fmean(errs)
-            log(f"  prior weight {w:g}: inner leave-one-model-out mean |log error| {scores[w]:.3f}")
-        best = min(scores, key=scores.get)
-        fit = fit_unit(measurements, profile, unit_name, fraction=fraction, seed=seed, holdout=holdout,
-                       prior_weight=best)
-        fit.tuning = {f"{w:g}": round(v, 4) for w, v in scores.items()}
-        return fit
+    modelled precisions, a graph each). schedule: how a call adds up its nodes (default: the
+    unit's). tune: choose the prior weight among PRIOR_WEIGHTS and the schedule among
+    SCHEDULES by leave-one-model-out over the training models only (the held-out ones stay
+    unseen)."""
     if unit_name not in profile.units:
         raise FitError(f"{profile.name}: no compute unit '{unit_name}' (has {', '.join(profile.units)})")
     if not measurements:
         raise FitError(f"{profile.name}/{unit_name}: no measurements to fit")
+    if tune:
+        train_m, held_m = split_models([m.key for m in measurements], fraction, seed, holdout)
+        inner = [m for m in measurements if m.key in set(train_m)]
+        scores = {}
+        for sch in SCHEDULES:
+            for w in PRIOR_WEIGHTS:
+                errs = []
+                for model in train_m:
+                    f = fit_unit(inner, profile, unit_name, holdout=[model], prior_weight=w, schedule=sch)
+                    errs += [abs(math.log(r["ratio"])) for r in f.rows_held]
+                scores[(sch, w)] = statistics.fmean(errs)
+                log(f"  {sch}, prior weight {w:g}: inner leave-one-model-out mean |log error| {scores[(sch, w)]:.3f}")
+        best_sch, best_w = min(scores, key=scores.get)
+        fit = fit_unit(measurements, profile, unit_name, fraction=fraction, seed=seed, holdout=holdout,
+                       prior_weight=best_w, schedule=best_sch)
+        fit.tuning = {f"{sch} {w:g}": round(v, 4) for (sch, w), v in scores.items()}
+        return fit
     unit = profile.units[unit_name]
+    schedule = schedule or unit.schedule
     train_m, held_m = split_models([m.key for m in measurements], fraction, seed, holdout)
-    samples = samples_for(measurements, profile, unit_name)
+    full = samples_for(measurements, profile, unit_name)
+    values = prior_values(unit, sorted(set().union(*(used_keys(s) for s in full))))
+    paths = None
+    for _ in range(PATH_ROUNDS if schedule == "critical_path" else 1):
+        # the chain a call waits for depends on the node times, which the fit moves: refit
+        # until the chains stay put
+        now = [waits_for(values, s, schedule) for s in full]
+        if paths is not None and all(np.array_equal(a, b) for a, b in zip(now, paths)):
+            break
+        paths = now
+        fit = _fit_samples([on_schedule(values, s, schedule) for s in full], full, unit, train_m, held_m,
+                           prior_weight)
+        values = fit.values
+    fit.schedule = schedule
+    for rows, names in ((fit.rows_train, train_m), (fit.rows_held, held_m)):
+        for s in (on_schedule(fit.values, s, schedule) for s in full if s.m.key in set(names)):
+            pred = fit.predict_s(s) * 1e3
+            rows.append({"model": s.m.model, "precision": s.m.precision, "runtime": s.m.runtime,
+                         "predicted_ms": float(pred), "measured_ms": s.m.latency_ms,
+                         "ratio": float(s.m.latency_ms / pred), "error_pct": float((pred / s.m.latency_ms - 1) * 100),
+                         "source": s.m.source()})
+    return fit
+
+
+def _fit_samples(samples: list[Sample], full: list[Sample], unit, train_m, held_m, prior_weight) -> UnitFit:
+    """The fit proper on the training models' samples (nodes a call waits for); `full`: every
+    node of every sample, so that each key any node uses gets a value."""
     train = [s for s in samples if s.m.key in set(train_m)]
-    held = [s for s in samples if s.m.key in set(held_m)]
     keys = sorted(set().union(*(used_keys(s) for s in train)))
     precs = sorted({k[0] for k in keys if kind(k) == "eff"})
     counts = {p: sum(1 for s in train if measurement_cost(s.m).precision == p) for p in precs}
@@ -410,7 +477,7 @@ def fit_unit(measurements: list[Measurement], profile: DeviceProfile, unit_name:
                 for k, v in prior.items()}
         values, iters, _ = min((robust_log_fit(train, keys, prior, free, ties=ties, start=st, prior_weight=prior_weight)
                                 for st in (prior, slow)), key=lambda r: r[2])
-        fit = UnitFit(unit_name, keys, values, {k: k in free for k in keys}, {}, train_m, held_m, iterations=iters,
+        fit = UnitFit(unit.name, keys, values, {k: k in free for k in keys}, {}, train_m, held_m, iterations=iters,
                       derived=derived, prior_weight=prior_weight, base=base)
         share = {}
         parts = [predict_terms(values, s) for s in train]
@@ -427,17 +494,10 @@ def fit_unit(measurements: list[Measurement], profile: DeviceProfile, unit_name:
     fit.share = share
     fit.fitted = {k: k in free for k in keys}
     fit.derived = {k: v for k, v in fit.derived.items() if k not in free}
-    needed = set().union(*(used_keys(s) for s in samples)) | {(p, c) for p in {k[0] for k in keys if kind(k) == "eff"}
-                                                   for c in OP_CLASSES}
+    needed = set().union(*(used_keys(s) for s in full)) | {(p, c) for p in {k[0] for k in keys if kind(k) == "eff"}
+                                                           for c in OP_CLASSES}
     for k in sorted(needed - set(keys)):
         fit.values[k], fit.derived[k] = derive(fit, k, prior_values(unit, [k])[k])
-    for rows, group in ((fit.rows_train, train), (fit.rows_held, held)):
-        for s in group:
-            pred = fit.predict_s(s) * 1e3
-            rows.append({"model": s.m.model, "precision": s.m.precision, "runtime": s.m.runtime,
-                         "predicted_ms": float(pred), "measured_ms": s.m.latency_ms,
-                         "ratio": float(s.m.latency_ms / pred), "error_pct": float((pred / s.m.latency_ms - 1) * 100),
-                         "source": s.m.source()})
     return fit
 
 
@@ -462,6 +522,15 @@ def _fact(value, prov, src):
 
 def _sig(v: float, digits: int = 4) -> float:
     return float(f"{v:.{digits}g}")
+
+
+def _schedule_record(fit: UnitFit, src: str) -> dict:
+    if fit.tuning:
+        by = {sch: min(v for k, v in fit.tuning.items() if k.split()[0] == sch) for sch in SCHEDULES}
+        how = ("chosen by leave-one-model-out over the training models (best mean |log error|: "
+               + ", ".join(f"{sch} {v:.3f}" for sch, v in by.items()) + ")")
+        return {"value": fit.schedule, "provenance": "measured", "source": f"{how}; {src}"}
+    return {"value": fit.schedule, "provenance": "estimate", "source": f"set, not chosen by the fit; {src}"}
 
 
 def apply_fit(data: dict, fit: UnitFit, files: list[str], where: str) -> dict:
@@ -507,6 +576,7 @@ def apply_fit(data: dict, fit: UnitFit, files: list[str], where: str) -> dict:
                 unit[field_name] = f
             else:
                 unit.setdefault("precision_overheads", {}).setdefault(k[1], {})[field_name] = f
+    unit["schedule"] = _schedule_record(fit, src)
     if held["n"]:
         band_src = (f"measured / predicted latency of the {held['n']} held-out measurements "
                     f"({', '.join(fit.held_out)}): median |error| {held['median_abs_error_pct']:.1f} %, worst "
@@ -515,7 +585,7 @@ def apply_fit(data: dict, fit: UnitFit, files: list[str], where: str) -> dict:
                                       "high": _fact(_sig(held["band_high"], 3), "measured", band_src)}
     unit["fit"] = {
         "date": when, "files": list(files), "selection": where, "method": "Huber IRLS Gauss-Newton on log latency, "
-        f"huber {HUBER}, prior weight {fit.prior_weight:g}"
+        f"schedule {fit.schedule}, huber {HUBER}, prior weight {fit.prior_weight:g}"
         + (f" (chosen by leave-one-model-out over the training models: {fit.tuning})" if fit.tuning else "")
         + f", tie weight {TIE_WEIGHT}; parameters under {MIN_SHARE:.0%} of every prediction kept at the prior",
         "train_models": list(fit.train), "held_out_models": list(fit.held_out),
@@ -597,7 +667,7 @@ def fit_profile(device: str, measurements: list[Measurement], files: list[str], 
 def format_fit(device: str, fits: dict[str, UnitFit]) -> str:
     lines = []
     for u, f in fits.items():
-        lines.append(f"{device}/{u}: {len(f.train)} models fitted, {len(f.held_out)} held out "
+        lines.append(f"{device}/{u} ({f.schedule}): {len(f.train)} models fitted, {len(f.held_out)} held out "
                      f"({', '.join(f.held_out) or 'none'})")
         for k in f.keys:
             name = key_name(k)
@@ -620,12 +690,12 @@ def format_fit(device: str, fits: dict[str, UnitFit]) -> str:
 
 
 def cross_validate(measurements: list[Measurement], profile: DeviceProfile, unit_name: str,
-                   prior_weight: float = PRIOR_WEIGHT) -> list[dict]:
+                   prior_weight: float = PRIOR_WEIGHT, schedule: str | None = None) -> list[dict]:
     """Leave-one-model-out: for every model, fit on all the others and predict it. Returns
     the prediction rows (as UnitFit.rows_held) of every model."""
     rows = []
     for model in sorted({m.key for m in measurements}):
-        f = fit_unit(measurements, profile, unit_name, holdout=[model], prior_weight=prior_weight)
+        f = fit_unit(measurements, profile, unit_name, holdout=[model], prior_weight=prior_weight, schedule=schedule)
         rows += f.rows_held
     return rows
 

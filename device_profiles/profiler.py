@@ -6,8 +6,10 @@ or, on a unit whose memory efficiency was measured apart (`fit`):
     t = max(FLOPs / peak[p] / efficiency[class, p],
             activation bytes / bandwidth / memory_efficiency[p] + weight bytes / bandwidth / weight_memory_efficiency[p])
         + dispatch[p]
-(fused nodes: compute only, no dispatch; folded nodes: nothing). A graph adds its unit's
-per-call overhead. Nodes at a precision the unit lacks run at the nearest one it has
+(fused nodes: compute only, no dispatch; folded nodes: nothing). A graph call takes the sum
+of its nodes' times, or on a unit with `schedule: critical_path` (independent branches run
+side by side) the sum along its longest chain of dependent nodes, plus the unit's per-call
+overhead. Nodes at a precision the unit lacks run at the nearest one it has
 (fp32 -> fp16 -> int8 on an NPU without fp32, int8 -> fp16 -> fp32 on a float-only unit).
 
 Pipeline, per output frame (the runtime's scheduler):
@@ -33,7 +35,7 @@ import numpy as np
 import bundle as fmt
 from bundle import BundleError
 
-from .costs import OP_CLASSES, GraphCost, graph_cost
+from .costs import OP_CLASSES, GraphCost, critical_path, graph_cost
 from .schema import DeviceProfile
 
 GRAPHS = ("backbone", "refiner", "classifier")
@@ -95,15 +97,20 @@ def estimate_graph(cost: GraphCost, profile: DeviceProfile, unit_name: str | Non
     by_op: dict[str, float] = {}
     bound = {"compute": 0, "memory": 0}
     energy = 0.0
-    for n in cost.nodes:
+    times = np.zeros(len(cost.nodes))
+    for i, n in enumerate(cost.nodes):
         if not n.runtime:
             continue
-        t, b = node_time_s(n, unit, bw)
-        by_class[n.op_class] += t
-        by_op[n.op_type] = by_op.get(n.op_type, 0.0) + t
+        times[i], b = node_time_s(n, unit, bw)
         bound[b] += 1
         p = unit_precision(unit, n.precision)
         energy += n.flops * profile.energy_per_op_pj[p].value * 1e-12 + n.bytes * profile.energy_per_byte_pj.value * 1e-12
+    # every node runs (and spends energy); the call waits only for its longest chain where branches overlap
+    timed = critical_path([n.after for n in cost.nodes], times) if unit.schedule == "critical_path" else times > 0
+    for n, t, on in zip(cost.nodes, times, timed):
+        if on:
+            by_class[n.op_class] += t
+            by_op[n.op_type] = by_op.get(n.op_type, 0.0) + t
     call = unit.call_us(unit_precision(unit, cost.precision)) * 1e-6
     return GraphEstimate(cost.name, file, precision, unit.name, sum(by_class.values()) + call, energy, cost.total("flops"),
                          cost.macs, cost.total("bytes"), cost.weight_bytes, cost.peak_activation_bytes, by_class, by_op,

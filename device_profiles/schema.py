@@ -19,6 +19,11 @@ source: "..."}`. Layout (units in the key names):
                                                  max(compute, memory) / efficiency
         weight_memory_efficiency: {fp16: fact}   optional: the same for weight bytes, which add to
                                                  the activations' memory time
+        schedule: {value: sequential|critical_path, provenance, source}   optional (default
+                                                 sequential): a graph call takes the sum of its
+                                                 nodes' times, or, where independent branches
+                                                 run side by side, that of its longest chain of
+                                                 dependent nodes (costs.critical_path)
         latency_error_band: {low: fact, high: fact}   optional: measured / predicted latency of
                                                  held-out models (written by `fit`)
         fit: {...}                               optional: the record `fit` writes (free form)
@@ -46,6 +51,7 @@ from .costs import OP_CLASSES, PRECISIONS
 PROFILE_DIR = Path(__file__).with_name("profiles")
 PROVENANCES = ("official", "press", "estimate", "measured")
 UNIT_KINDS = ("cpu", "gpu", "npu")
+SCHEDULES = ("sequential", "critical_path")
 FACT_KEYS = ("process_node_nm", "memory_bandwidth_gb_s", "ram_for_model_mb", "power_budget_w",
              "target_pose_rate_hz", "latency_budget_ms", "sustained_thermal_factor")
 
@@ -91,6 +97,7 @@ class ComputeUnit:
     weight_memory_efficiency: dict = None  # precision -> Fact: the same for weight bytes (default: memory_efficiency)
     latency_error_band: Band | None = None
     fit: dict | None = None
+    schedule: str = "sequential"   # one of SCHEDULES
 
     def eff(self, op_class: str, precision: str) -> float:
         over = self.precision_efficiency.get(precision, {})
@@ -217,7 +224,17 @@ def _parse_unit(name, d, where) -> ComputeUnit:
         if p not in PRECISIONS:
             raise ProfileError(f"{where}.weight_memory_efficiency.{p}: unknown precision")
         wmemeff[p] = parse_fact(f, f"{where}.weight_memory_efficiency.{p}", at_most=10.0)
-    return ComputeUnit(name, peak, eff, over, dispatch, inference, povers, memeff, wmemeff, band, fit)
+    schedule = "sequential"
+    if d.get("schedule") is not None:
+        rec = d["schedule"]
+        if not isinstance(rec, dict) or not {"value", "provenance", "source"} <= set(rec):
+            raise ProfileError(f"{where}.schedule: expected {{value, provenance, source}}")
+        if rec["value"] not in SCHEDULES:
+            raise ProfileError(f"{where}.schedule.value: '{rec['value']}' is not one of {', '.join(SCHEDULES)}")
+        if rec["provenance"] not in PROVENANCES:
+            raise ProfileError(f"{where}.schedule.provenance: '{rec['provenance']}' is not one of {', '.join(PROVENANCES)}")
+        schedule = rec["value"]
+    return ComputeUnit(name, peak, eff, over, dispatch, inference, povers, memeff, wmemeff, band, fit, schedule)
 
 
 def parse_band(d, where: str) -> Band | None:

@@ -306,6 +306,30 @@ def efficientnet(n: Net, width: float, depth: float) -> str:
     return n.classifier(x)
 
 
+# (fused, expand, kernel, stride, in, out, layers) of torchvision's efficientnet_v2_s
+EFFNET_V2_S = [(True, 1, 3, 1, 24, 24, 2), (True, 4, 3, 2, 24, 48, 4), (True, 4, 3, 2, 48, 64, 4),
+               (False, 4, 3, 2, 64, 128, 6), (False, 6, 3, 1, 128, 160, 9), (False, 6, 3, 2, 160, 256, 15)]
+
+
+def efficientnet_v2(n: Net, stages, last: int = 1280) -> str:
+    """torchvision EfficientNetV2: Fused-MBConv (one full k x k conv instead of 1x1 +
+    depthwise) in the early stages, MBConv with squeeze-excitation after."""
+    x = n.conv(n.x0, stages[0][4], 3, 2, act="silu")
+    for fused, e, k, s, _, cout, reps in stages:
+        for i in range(reps):
+            cin, stride = n.shapes[x][0], (s if i == 0 else 1)
+            if fused:
+                y = n.conv(x, cin * e, k, stride, act="silu")
+                y = n.conv(y, cout, 1, 1, 0, act=None) if e != 1 else y
+            else:
+                y = n.conv(x, cin * e, 1, 1, 0, act="silu")
+                y = n.conv(y, cin * e, k, stride, groups=cin * e, act="silu")
+                y = n.se(y, max(1, cin // 4), act="silu", gate="sigmoid")
+                y = n.conv(y, cout, 1, 1, 0, act=None)
+            x = n.add(y, x) if stride == 1 and cin == cout else y
+    return n.classifier(n.conv(x, last, 1, 1, 0, act="silu"))
+
+
 # --- others ----------------------------------------------------------------------------------
 def squeezenet1_1(n: Net) -> str:
     n.bn = False
@@ -356,6 +380,76 @@ def googlenet(n: Net, caffe: bool = False) -> str:
     x = inception(x, 256, 160, 320, 32, 128, 128)
     x = inception(x, 384, 192, 384, 48, 128, 128)
     return n.classifier(x)
+
+
+def inception_v3(n: Net) -> str:
+    """torchvision Inception-v3 (no aux head at inference; AI Hub exports it at 224x224)."""
+    def conv(x, c, k, s=1, p=None):
+        return n.conv(x, c, k, s, 0 if p is None and k == 3 and s == 2 else p)
+
+    def avg(x):
+        return n.pool(x, "avg", 3, 1, 1)
+
+    def block_a(x, pool):
+        b5 = conv(conv(x, 48, 1), 64, 5)
+        b3 = conv(conv(conv(x, 64, 1), 96, 3), 96, 3)
+        return n.concat([conv(x, 64, 1), b5, b3, conv(avg(x), pool, 1)])
+
+    def block_b(x):
+        b3 = conv(conv(conv(x, 64, 1), 96, 3), 96, 3, 2)
+        return n.concat([conv(x, 384, 3, 2), b3, n.pool(x, "max", 3, 2)])
+
+    def block_c(x, c7):
+        b7 = conv(conv(conv(x, c7, 1), c7, (1, 7)), 192, (7, 1))
+        d = conv(x, c7, 1)
+        for k, c in (((7, 1), c7), ((1, 7), c7), ((7, 1), c7), ((1, 7), 192)):
+            d = conv(d, c, k)
+        return n.concat([conv(x, 192, 1), b7, d, conv(avg(x), 192, 1)])
+
+    def block_d(x):
+        b3 = conv(conv(x, 192, 1), 320, 3, 2)
+        b7 = conv(conv(conv(conv(x, 192, 1), 192, (1, 7)), 192, (7, 1)), 192, 3, 2)
+        return n.concat([b3, b7, n.pool(x, "max", 3, 2)])
+
+    def block_e(x):
+        b3 = conv(x, 384, 1)
+        d = conv(conv(x, 448, 1), 384, 3)
+        return n.concat([conv(x, 320, 1), conv(b3, 384, (1, 3)), conv(b3, 384, (3, 1)),
+                         conv(d, 384, (1, 3)), conv(d, 384, (3, 1)), conv(avg(x), 192, 1)])
+
+    x = conv(conv(n.x0, 32, 3, 2), 32, 3, p=0)
+    x = n.pool(conv(x, 64, 3), "max", 3, 2)
+    x = n.pool(conv(conv(x, 80, 1), 192, 3, p=0), "max", 3, 2)
+    for pool in (32, 64, 64):
+        x = block_a(x, pool)
+    x = block_b(x)
+    for c7 in (128, 160, 160, 192):
+        x = block_c(x, c7)
+    x = block_e(block_e(block_d(x)))
+    return n.classifier(x)
+
+
+def densenet(n: Net, blocks, growth: int = 32, init: int = 64, bn_size: int = 4) -> str:
+    """torchvision DenseNet. Each layer's BatchNorm acts on the concatenation before its ReLU,
+    so it cannot fold into a convolution: it stays a BatchNormalization node; the BatchNorm
+    between a layer's two convolutions folds into the first."""
+    def norm_relu(x):
+        c = n.shapes[x][0]
+        y = n.op("BatchNormalization", [x, n.const((c,), count=True), n.const((c,), count=True),
+                                        n.const((c,)), n.const((c,))], n.shapes[x], epsilon=1e-5)
+        return n.act(y, "relu")
+
+    x = n.pool(n.conv(n.x0, init, 7, 2, 3, bias=True), "max", 3, 2, 1)
+    for i, layers in enumerate(blocks):
+        feats = [x]
+        for _ in range(layers):
+            y = n.conv(norm_relu(n.concat(feats) if len(feats) > 1 else feats[0]), bn_size * growth, 1, 1, 0)
+            feats.append(n.conv(y, growth, 3, 1, 1, act=None, bias=False))
+        x = n.concat(feats)
+        if i < len(blocks) - 1:
+            y = n.conv(norm_relu(x), n.shapes[x][0] // 2, 1, 1, 0, act=None, bias=False)
+            x = n.pool(y, "avg", 2, 2)
+    return n.classifier(norm_relu(x))
 
 
 def shufflenet_v2(n: Net, stage_out) -> str:
@@ -565,6 +659,11 @@ MODELS = {
     "convnext_tiny": _spec(lambda n: convnext(n, (3, 3, 9, 3), (96, 192, 384, 768)), params=28589128,
                           reference=TV),
     "vit": _spec(vit, params=86567656, reference=TV + ": vit_b_16"),
+    "inception_v3": _spec(inception_v3, params=23834568, reference=TV + " (aux head off at inference)"),
+    "densenet121": _spec(lambda n: densenet(n, (6, 12, 24, 16)), params=7978856, reference=TV),
+    "efficientnet_v2_s": _spec(lambda n: efficientnet_v2(n, EFFNET_V2_S), params=21458488, reference=TV),
+    "convnext_base": _spec(lambda n: convnext(n, (3, 3, 27, 3), (128, 256, 512, 1024)), params=88591464,
+                          reference=TV),
     # the ncnn benchmark's networks (Tencent/ncnn benchmark/models/*.param layer lists)
     "ncnn_squeezenet": _spec(squeezenet1_1, params=1.235e6, input=227, normalize=False,
                             reference="SqueezeNet v1.1 (the ncnn benchmark's squeezenet), 227x227"),

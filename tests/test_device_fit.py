@@ -52,7 +52,7 @@ def npu_profile(truth: bool) -> dict:
     d = yaml.safe_load((PROFILE_DIR / "xr2_gen2.yaml").read_text())
     u = d["compute_units"]["npu"]
     for k in ("memory_efficiency", "weight_memory_efficiency", "precision_overheads", "precision_efficiency",
-              "latency_error_band", "fit", "inference_overhead_us"):
+              "latency_error_band", "fit", "inference_overhead_us", "schedule"):
         u.pop(k, None)
     for c in u["efficiency"]:
         u["efficiency"][c] = _fact(0.25)
@@ -366,3 +366,75 @@ def test_host_band_is_written_and_only_widened(tmp_path):
     band = load_profile(out).band("cpu")
     assert (band.low.value, band.high.value) == (0.8, 3.0)
     assert out.read_text().startswith("# test\n")
+
+
+# --- branches that run side by side ---------------------------------------------------------------
+def two_branch_net(wide: int, narrow: int, size: int = 32):
+    """A stem conv, then two convs of the stem's output (one `wide`, one `narrow` channels)
+    joined by a Concat: the narrow branch is off the longest chain."""
+    n = zoo.Net(f"branches_{wide}_{narrow}_{size}", (1, 3, size, size), weights=True, normalize=False)
+    x = n.conv(n.x0, 16, 3, act=None)
+    return n.model(n.concat([n.conv(x, wide, 3, act=None), n.conv(x, narrow, 3, act=None)]))
+
+
+def test_critical_path_follows_the_slowest_branch():
+    from device_profiles.costs import critical_path
+
+    # 0 -> {1, 2} -> 3: the chain through the slower of 1 and 2
+    after = [(), (0,), (0,), (1, 2)]
+    assert critical_path(after, [1.0, 5.0, 2.0, 1.0]).tolist() == [True, True, False, True]
+    assert critical_path(after, [1.0, 2.0, 5.0, 1.0]).tolist() == [True, False, True, True]
+    assert critical_path([(), ()], [1.0, 3.0]).tolist() == [False, True]  # two graphs apart: the longer
+    cost = zoo_cost_of(two_branch_net(64, 4))
+    ops = [(n.op_type, n.after) for n in cost.nodes]
+    assert ops == [("Conv", ()), ("Conv", (0,)), ("Conv", (0,)), ("Concat", (1, 2))]
+
+
+def zoo_cost_of(model):
+    from device_profiles import graph_cost
+
+    return graph_cost(model, model.graph.name)
+
+
+def test_a_critical_path_unit_waits_only_for_the_longest_branch():
+    from device_profiles.profiler import node_time_s
+
+    seq = parse_profile(npu_profile(True), "truth.yaml")
+    d = npu_profile(True)
+    d["compute_units"]["npu"]["schedule"] = {"value": "critical_path", "provenance": "estimate", "source": "test"}
+    par = parse_profile(d, "truth.yaml")
+    cost = as_precision(zoo_cost_of(two_branch_net(64, 4)), "fp16")
+    bw = seq.fact("memory_bandwidth_gb_s") * 1e9
+    t = [node_time_s(n, seq.units["npu"], bw)[0] for n in cost.nodes]
+    call = seq.units["npu"].call_us("fp16") * 1e-6
+    assert estimate_graph(cost, seq, "npu", "fp16").latency_s == pytest.approx(sum(t) + call)
+    e = estimate_graph(cost, par, "npu", "fp16")
+    assert t[1] > t[2] and e.latency_s == pytest.approx(t[0] + t[1] + t[3] + call)
+    assert sum(e.by_class_s.values()) + call == pytest.approx(e.latency_s)
+
+
+@pytest.mark.parametrize("truth", ["sequential", "critical_path"])
+def test_fit_chooses_the_schedule_the_measurements_follow(truth, tmp_path, monkeypatch):
+    from device_profiles import fit
+
+    monkeypatch.setattr(fit, "PRIOR_WEIGHTS", (1e-3,))  # one prior weight: the choice is the schedule's
+    d = npu_profile(True)
+    d["compute_units"]["npu"]["schedule"] = {"value": truth, "provenance": "estimate", "source": "test"}
+    prof = parse_profile(d, "truth.yaml")
+    guess = parse_profile(npu_profile(False), "guess.yaml")
+    rows = []
+    for k, (wide, narrow, size) in enumerate([(64, 64, 96), (128, 16, 96), (32, 96, 128), (96, 96, 64),
+                                              (160, 32, 80), (48, 48, 160)]):
+        path = tmp_path / f"b{k}.onnx"
+        onnx.save(two_branch_net(wide, narrow, size), str(path))
+        cost = as_precision(cost_model(path)["model"][0], "fp16")
+        ms = estimate_graph(cost, prof, "npu", "fp16").latency_s * 1e3
+        rows.append(measured.from_row({"model": f"b{k}", "onnx": str(path), "device": "synthetic NPU", "unit": "npu",
+                                       "runtime": "test", "precision": "fp16", "latency_ms": f"{ms:.9g}",
+                                       "source_repo": "tests", "source_path": "synthetic"}))
+    f = fit_unit(rows, guess, "npu", fraction=0, tune=True)
+    assert f.schedule == truth and set(f.tuning) == {"sequential 0.001", "critical_path 0.001"}
+    assert max(abs(r["error_pct"]) for r in f.rows_train) < 5.0
+    data = fit.apply_fit(npu_profile(False), f, ["synthetic"], "test")
+    assert data["compute_units"]["npu"]["schedule"]["value"] == truth
+    assert "leave-one-model-out" in data["compute_units"]["npu"]["schedule"]["source"]

@@ -196,6 +196,11 @@ def test_mistyped_fields_are_named():
     d["default_unit"]["int8"] = "dsp"
     with pytest.raises(ProfileError, match=r"default_unit\.int8"):
         parse_profile(d, "bad.yaml")
+    d = _profile_dict()
+    unit = next(iter(d["compute_units"]))
+    d["compute_units"][unit]["schedule"] = {"value": "parallel", "provenance": "estimate", "source": "test"}
+    with pytest.raises(ProfileError, match=rf"compute_units\.{unit}\.schedule\.value: 'parallel'"):
+        parse_profile(d, "bad.yaml")
 
 
 def test_roofline_compute_and_memory_bound():

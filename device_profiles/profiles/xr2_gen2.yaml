@@ -122,165 +122,169 @@ compute_units:
         source: int8 / 2 (Hexagon fp16 at half the int8 MAC rate)
     efficiency:
       conv:
-        value: 0.6438
+        value: 0.6311
         provenance: measured
-        source: fitted 2026-12-17 by `python -m device_profiles fit` to 21 published measurements of 13 models (xr2_gen2/npu,
+        source: fitted 2026-12-21 by `python -m device_profiles fit` to 26 published measurements of 16 models (xr2_gen2/npu,
           runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
-          6 held-out models never in the fit; share of a prediction up to 4%
+          7 held-out models never in the fit; share of a prediction up to 8%
       depthwise_conv:
-        value: 0.1369
+        value: 0.1358
         provenance: estimate
         source: int8/depthwise_conv x the median fp16/int8 ratio of conv, matmul (fp16 depthwise_conv not identified by the
-          measurements); as used by the fit 2026-12-17 (xr2_gen2/npu, runtime qnn_dlc, precisions fp16, int8, devices QCS8450
+          measurements); as used by the fit 2026-12-21 (xr2_gen2/npu, runtime qnn_dlc, precisions fp16, int8, devices QCS8450
           (Proxy))
       matmul:
-        value: 0.219
+        value: 0.2055
         provenance: measured
-        source: fitted 2026-12-17 by `python -m device_profiles fit` to 21 published measurements of 13 models (xr2_gen2/npu,
+        source: fitted 2026-12-21 by `python -m device_profiles fit` to 26 published measurements of 16 models (xr2_gen2/npu,
           runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
-          6 held-out models never in the fit; share of a prediction up to 56%
+          7 held-out models never in the fit; share of a prediction up to 61%
       grid_sample:
         value: 0.02
         provenance: estimate
-        source: the prior (no measurement exercised it); as used by the fit 2026-12-17 (xr2_gen2/npu, runtime qnn_dlc, precisions
+        source: the prior (no measurement exercised it); as used by the fit 2026-12-21 (xr2_gen2/npu, runtime qnn_dlc, precisions
           fp16, int8, devices QCS8450 (Proxy))
       elementwise:
-        value: 0.2718
+        value: 0.2695
         provenance: estimate
         source: int8/elementwise x the median fp16/int8 ratio of conv, matmul (fp16 elementwise not identified by the measurements);
-          as used by the fit 2026-12-17 (xr2_gen2/npu, runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy))
+          as used by the fit 2026-12-21 (xr2_gen2/npu, runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy))
       reduction:
-        value: 0.1825
+        value: 0.1811
         provenance: estimate
         source: int8/reduction x the median fp16/int8 ratio of conv, matmul (fp16 reduction not identified by the measurements);
-          as used by the fit 2026-12-17 (xr2_gen2/npu, runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy))
+          as used by the fit 2026-12-21 (xr2_gen2/npu, runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy))
       data_movement:
-        value: 0.2738
+        value: 0.2716
         provenance: estimate
         source: int8/data_movement x the median fp16/int8 ratio of conv, matmul (fp16 data_movement not identified by the
-          measurements); as used by the fit 2026-12-17 (xr2_gen2/npu, runtime qnn_dlc, precisions fp16, int8, devices QCS8450
+          measurements); as used by the fit 2026-12-21 (xr2_gen2/npu, runtime qnn_dlc, precisions fp16, int8, devices QCS8450
           (Proxy))
     dispatch_overhead_us:
-      value: 2.178
+      value: 2.115
       provenance: measured
-      source: fitted 2026-12-17 by `python -m device_profiles fit` to 21 published measurements of 13 models (xr2_gen2/npu,
+      source: fitted 2026-12-21 by `python -m device_profiles fit` to 26 published measurements of 16 models (xr2_gen2/npu,
         runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
-        6 held-out models never in the fit; share of a prediction up to 21%
+        7 held-out models never in the fit; share of a prediction up to 19%
     inference_overhead_us:
-      value: 926.2
+      value: 986.8
       provenance: measured
-      source: fitted 2026-12-17 by `python -m device_profiles fit` to 21 published measurements of 13 models (xr2_gen2/npu,
+      source: fitted 2026-12-21 by `python -m device_profiles fit` to 26 published measurements of 16 models (xr2_gen2/npu,
         runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
-        6 held-out models never in the fit; share of a prediction up to 67%
+        7 held-out models never in the fit; share of a prediction up to 70%
     precision_overheads:
       int8:
         inference_overhead_us:
-          value: 260.4
+          value: 271.3
           provenance: measured
-          source: fitted 2026-12-17 by `python -m device_profiles fit` to 21 published measurements of 13 models (xr2_gen2/npu,
+          source: fitted 2026-12-21 by `python -m device_profiles fit` to 26 published measurements of 16 models (xr2_gen2/npu,
             runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
-            6 held-out models never in the fit; share of a prediction up to 59%
+            7 held-out models never in the fit; share of a prediction up to 61%
         dispatch_overhead_us:
-          value: 1.762
+          value: 1.886
           provenance: measured
-          source: fitted 2026-12-17 by `python -m device_profiles fit` to 21 published measurements of 13 models (xr2_gen2/npu,
+          source: fitted 2026-12-21 by `python -m device_profiles fit` to 26 published measurements of 16 models (xr2_gen2/npu,
             runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
-            6 held-out models never in the fit; share of a prediction up to 43%
+            7 held-out models never in the fit; share of a prediction up to 42%
     precision_efficiency:
       int8:
         conv:
-          value: 0.7646
+          value: 0.7487
           provenance: measured
-          source: fitted 2026-12-17 by `python -m device_profiles fit` to 21 published measurements of 13 models (xr2_gen2/npu,
+          source: fitted 2026-12-21 by `python -m device_profiles fit` to 26 published measurements of 16 models (xr2_gen2/npu,
             runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
-            6 held-out models never in the fit; share of a prediction up to 15%
+            7 held-out models never in the fit; share of a prediction up to 11%
         data_movement:
-          value: 0.3235
+          value: 0.3243
           provenance: estimate
           source: 'not identified by the measurements (share of a prediction up to 0%): set by its tie to fp16/data_movement
-            x the fitted int8/fp16 ratio; fitted 2026-12-17 by `python -m device_profiles fit` to 21 published measurements
-            of 13 models (xr2_gen2/npu, runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
-            6 held-out models never in the fit'
+            x the fitted int8/fp16 ratio; fitted 2026-12-21 by `python -m device_profiles fit` to 26 published measurements
+            of 16 models (xr2_gen2/npu, runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
+            7 held-out models never in the fit'
         depthwise_conv:
-          value: 0.1618
+          value: 0.1622
           provenance: estimate
           source: 'not identified by the measurements (share of a prediction up to 0%): set by its tie to fp16/depthwise_conv
-            x the fitted int8/fp16 ratio; fitted 2026-12-17 by `python -m device_profiles fit` to 21 published measurements
-            of 13 models (xr2_gen2/npu, runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
-            6 held-out models never in the fit'
+            x the fitted int8/fp16 ratio; fitted 2026-12-21 by `python -m device_profiles fit` to 26 published measurements
+            of 16 models (xr2_gen2/npu, runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
+            7 held-out models never in the fit'
         elementwise:
-          value: 0.3211
+          value: 0.3218
           provenance: estimate
           source: 'not identified by the measurements (share of a prediction up to 0%): set by its tie to fp16/elementwise
-            x the fitted int8/fp16 ratio; fitted 2026-12-17 by `python -m device_profiles fit` to 21 published measurements
-            of 13 models (xr2_gen2/npu, runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
-            6 held-out models never in the fit'
+            x the fitted int8/fp16 ratio; fitted 2026-12-21 by `python -m device_profiles fit` to 26 published measurements
+            of 16 models (xr2_gen2/npu, runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
+            7 held-out models never in the fit'
         grid_sample:
           value: 0.02
           provenance: estimate
-          source: the prior (no measurement exercised it); as used by the fit 2026-12-17 (xr2_gen2/npu, runtime qnn_dlc, precisions
+          source: the prior (no measurement exercised it); as used by the fit 2026-12-21 (xr2_gen2/npu, runtime qnn_dlc, precisions
             fp16, int8, devices QCS8450 (Proxy))
         matmul:
-          value: 0.2614
+          value: 0.2488
           provenance: estimate
           source: 'not identified by the measurements (share of a prediction up to 0%): set by its tie to fp16/matmul x the
-            fitted int8/fp16 ratio; fitted 2026-12-17 by `python -m device_profiles fit` to 21 published measurements of 13
+            fitted int8/fp16 ratio; fitted 2026-12-21 by `python -m device_profiles fit` to 26 published measurements of 16
             models (xr2_gen2/npu, runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
-            6 held-out models never in the fit'
+            7 held-out models never in the fit'
         reduction:
-          value: 0.2157
+          value: 0.2162
           provenance: estimate
           source: 'not identified by the measurements (share of a prediction up to 0%): set by its tie to fp16/reduction x
-            the fitted int8/fp16 ratio; fitted 2026-12-17 by `python -m device_profiles fit` to 21 published measurements
-            of 13 models (xr2_gen2/npu, runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
-            6 held-out models never in the fit'
+            the fitted int8/fp16 ratio; fitted 2026-12-21 by `python -m device_profiles fit` to 26 published measurements
+            of 16 models (xr2_gen2/npu, runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
+            7 held-out models never in the fit'
     memory_efficiency:
       fp16:
-        value: 1.108
+        value: 1.181
         provenance: measured
-        source: fitted 2026-12-17 by `python -m device_profiles fit` to 21 published measurements of 13 models (xr2_gen2/npu,
+        source: fitted 2026-12-21 by `python -m device_profiles fit` to 26 published measurements of 16 models (xr2_gen2/npu,
           runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
-          6 held-out models never in the fit; share of a prediction up to 64%
+          7 held-out models never in the fit; share of a prediction up to 61%
       int8:
-        value: 2.096
+        value: 1.867
         provenance: measured
-        source: fitted 2026-12-17 by `python -m device_profiles fit` to 21 published measurements of 13 models (xr2_gen2/npu,
+        source: fitted 2026-12-21 by `python -m device_profiles fit` to 26 published measurements of 16 models (xr2_gen2/npu,
           runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
-          6 held-out models never in the fit; share of a prediction up to 34%
+          7 held-out models never in the fit; share of a prediction up to 44%
     weight_memory_efficiency:
       fp16:
-        value: 0.9473
+        value: 0.8519
         provenance: measured
-        source: fitted 2026-12-17 by `python -m device_profiles fit` to 21 published measurements of 13 models (xr2_gen2/npu,
+        source: fitted 2026-12-21 by `python -m device_profiles fit` to 26 published measurements of 16 models (xr2_gen2/npu,
           runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
-          6 held-out models never in the fit; share of a prediction up to 30%
+          7 held-out models never in the fit; share of a prediction up to 32%
       int8:
-        value: 1.242
+        value: 1.21
         provenance: measured
-        source: fitted 2026-12-17 by `python -m device_profiles fit` to 21 published measurements of 13 models (xr2_gen2/npu,
+        source: fitted 2026-12-21 by `python -m device_profiles fit` to 26 published measurements of 16 models (xr2_gen2/npu,
           runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
-          6 held-out models never in the fit; share of a prediction up to 27%
+          7 held-out models never in the fit; share of a prediction up to 31%
     latency_error_band:
       low:
-        value: 0.599
+        value: 0.74
         provenance: measured
-        source: 'measured / predicted latency of the 10 held-out measurements (convnext_tiny, efficientnet_b0, googlenet,
-          resnet18, resnext101, wideresnet50): median |error| 12.1 %, worst x1.67; at least +-10%'
+        source: 'measured / predicted latency of the 11 held-out measurements (convnext_base, convnext_tiny, efficientnet_b0,
+          googlenet, resnet18, resnext101, wideresnet50): median |error| 9.6 %, worst x1.43; at least +-10%'
       high:
-        value: 1.44
+        value: 1.43
         provenance: measured
-        source: 'measured / predicted latency of the 10 held-out measurements (convnext_tiny, efficientnet_b0, googlenet,
-          resnet18, resnext101, wideresnet50): median |error| 12.1 %, worst x1.67; at least +-10%'
+        source: 'measured / predicted latency of the 11 held-out measurements (convnext_base, convnext_tiny, efficientnet_b0,
+          googlenet, resnet18, resnext101, wideresnet50): median |error| 9.6 %, worst x1.43; at least +-10%'
     fit:
-      date: '2026-12-17'
+      date: '2026-12-21'
       files:
       - device_profiles/measurements/aihub_v0.46.1.csv
       selection: xr2_gen2/npu, runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy)
-      method: 'Huber IRLS Gauss-Newton on log latency, huber 0.1, prior weight 0.001 (chosen by leave-one-model-out over the
-        training models: {''1e-05'': 0.1401, ''0.0001'': 0.1383, ''0.001'': 0.1377, ''0.01'': 0.3154}), tie weight 1.0; parameters
-        under 2% of every prediction kept at the prior'
+      method: 'Huber IRLS Gauss-Newton on log latency, schedule critical_path, huber 0.1, prior weight 0.01 (chosen by leave-one-model-out
+        over the training models: {''sequential 1e-05'': 0.1261, ''sequential 0.0001'': 0.1402, ''sequential 0.001'': 0.1263,
+        ''sequential 0.01'': 0.1259, ''critical_path 1e-05'': 0.1683, ''critical_path 0.0001'': 0.1501, ''critical_path 0.001'':
+        0.1288, ''critical_path 0.01'': 0.1132}), tie weight 1.0; parameters under 2% of every prediction kept at the prior'
       train_models:
+      - densenet121
       - efficientnet_b4
+      - efficientnet_v2_s
+      - inception_v3
       - mnasnet05
       - mobilenet_v2
       - mobilenet_v3_large
@@ -294,6 +298,7 @@ compute_units:
       - squeezenet1_1
       - vit
       held_out_models:
+      - convnext_base
       - convnext_tiny
       - efficientnet_b0
       - googlenet
@@ -306,36 +311,36 @@ compute_units:
       - fp16/elementwise
       - fp16/reduction
       train_error:
-        n: 21
-        median_abs_error_pct: 6.238
-        max_abs_error_pct: 14.38
-        worst_factor: 1.168
-        within_1_5x: 21
-        within_25pct: 21
-        band_low: 0.8774
-        band_high: 1.168
+        n: 26
+        median_abs_error_pct: 6.65
+        max_abs_error_pct: 50.41
+        worst_factor: 1.52
+        within_1_5x: 24
+        within_25pct: 24
+        band_low: 0.6649
+        band_high: 1.52
       held_out_error:
-        n: 10
-        median_abs_error_pct: 12.12
-        max_abs_error_pct: 66.93
-        worst_factor: 1.669
-        within_1_5x: 9
-        within_25pct: 8
-        band_low: 0.599
-        band_high: 1.435
+        n: 11
+        median_abs_error_pct: 9.617
+        max_abs_error_pct: 35.17
+        worst_factor: 1.431
+        within_1_5x: 11
+        within_25pct: 9
+        band_low: 0.7398
+        band_high: 1.431
       held_out:
       - model: resnet18
         precision: fp16
         runtime: qnn_dlc
-        predicted_ms: 1.922
+        predicted_ms: 1.986
         measured_ms: 2.432
-        error_pct: -21.0
+        error_pct: -18.3
       - model: resnet18
         precision: int8
         runtime: qnn_dlc
-        predicted_ms: 0.6565
+        predicted_ms: 0.6725
         measured_ms: 0.743
-        error_pct: -11.6
+        error_pct: -9.5
       - model: resnext101
         precision: fp16
         runtime: qnn_dlc
@@ -345,45 +350,58 @@ compute_units:
       - model: resnext101
         precision: int8
         runtime: qnn_dlc
-        predicted_ms: 3.065
+        predicted_ms: 3.157
         measured_ms: 3.877
-        error_pct: -21.0
+        error_pct: -18.6
       - model: wideresnet50
         precision: fp16
         runtime: qnn_dlc
-        predicted_ms: 6.403
+        predicted_ms: 6.424
         measured_ms: 9.191
-        error_pct: -30.3
+        error_pct: -30.1
       - model: wideresnet50
         precision: int8
         runtime: qnn_dlc
-        predicted_ms: 2.27
+        predicted_ms: 2.293
         measured_ms: 2.537
-        error_pct: -10.5
+        error_pct: -9.6
       - model: efficientnet_b0
         precision: fp16
         runtime: qnn_dlc
-        predicted_ms: 3.488
+        predicted_ms: 3.444
         measured_ms: 3.601
-        error_pct: -3.2
+        error_pct: -4.4
       - model: googlenet
         precision: fp16
         runtime: qnn_dlc
-        predicted_ms: 1.988
+        predicted_ms: 1.685
         measured_ms: 1.766
-        error_pct: 12.6
+        error_pct: -4.6
       - model: googlenet
         precision: int8
         runtime: qnn_dlc
-        predicted_ms: 0.6928
+        predicted_ms: 0.5609
         measured_ms: 0.415
-        error_pct: 66.9
+        error_pct: 35.2
       - model: convnext_tiny
         precision: fp16
         runtime: qnn_dlc
-        predicted_ms: 8.916
+        predicted_ms: 8.896
         measured_ms: 9.628
-        error_pct: -7.4
+        error_pct: -7.6
+      - model: convnext_base
+        precision: fp16
+        runtime: qnn_dlc
+        predicted_ms: 21.47
+        measured_ms: 20.603
+        error_pct: 4.2
+    schedule:
+      value: critical_path
+      provenance: measured
+      source: 'chosen by leave-one-model-out over the training models (best mean |log error|: sequential 0.126, critical_path
+        0.113); fitted 2026-12-21 by `python -m device_profiles fit` to 26 published measurements of 16 models (xr2_gen2/npu,
+        runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
+        7 held-out models never in the fit'
 default_unit:
   fp32: gpu
   fp16: npu
