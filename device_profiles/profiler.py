@@ -59,6 +59,7 @@ class GraphEstimate:
     by_class_s: dict
     by_op_s: dict
     bound: dict = field(default_factory=dict)  # "compute" / "memory" -> node count
+    serial_latency_s: float = 0.0  # the call if no branches overlap (= latency_s on a sequential unit)
 
 
 def unit_precision(unit, precision: str) -> str:
@@ -114,7 +115,7 @@ def estimate_graph(cost: GraphCost, profile: DeviceProfile, unit_name: str | Non
     call = unit.call_us(unit_precision(unit, cost.precision)) * 1e-6
     return GraphEstimate(cost.name, file, precision, unit.name, sum(by_class.values()) + call, energy, cost.total("flops"),
                          cost.macs, cost.total("bytes"), cost.weight_bytes, cost.peak_activation_bytes, by_class, by_op,
-                         bound)
+                         bound, float(times.sum()) + call)
 
 
 def load_manifest(bundle: str | Path) -> dict:
@@ -275,13 +276,20 @@ def profile_pipeline(costs: dict[str, tuple], profile: DeviceProfile, *, unit: s
     power = energy * budgets["target_pose_rate_hz"]
     ram_mb = (sum(e.weight_bytes for e in est.values()) + max(e.peak_activation_bytes for e in est.values())) / 2**20
     lo, hi, prov, src = widest_band(profile, sorted({e.unit for e in est.values()}))
-    pb = profile.power_band()
     band_src = f"{prov}: {src}"
+    # A unit that overlaps independent branches was fitted on CNNs with a few short ones; a
+    # graph of many long ones may overlap less: the band reaches up to no overlap at all.
+    serial = {"latency": sum(est[g].serial_latency_s for g in pose) / sustained * 1e3 / latency_ms if latency_ms else 1.0,
+              "fps": sum(est[g].serial_latency_s * w for g, w in weights.items()) / frame_s if frame_s else 1.0}
+    highs = {k: max(hi, r) for k, r in serial.items()}
+    srcs = {k: band_src + (f"; up to x{r:.2f} if none of the graphs' independent branches overlap (the unit's "
+                           f"schedule is critical_path)" if r > hi else "") for k, r in serial.items()}
+    pb = profile.power_band()
     power_src = f"{pb.high.provenance}: {pb.high.source}"
-    verdicts = [verdict("latency", latency_ms, budgets["latency_budget_ms"], "ms", band=(latency_ms * lo, latency_ms * hi),
-                        band_source=band_src),
+    verdicts = [verdict("latency", latency_ms, budgets["latency_budget_ms"], "ms",
+                        band=(latency_ms * lo, latency_ms * highs["latency"]), band_source=srcs["latency"]),
                 verdict("fps", fps, budgets["target_pose_rate_hz"], "Hz", higher_is_better=True,
-                        band=(fps / hi, fps / lo), band_source=band_src),
+                        band=(fps / highs["fps"], fps / lo), band_source=srcs["fps"]),
                 verdict("power", power, budgets["power_budget_w"], "W", band=(power * pb.low.value, power * pb.high.value),
                         band_source=power_src),
                 verdict("memory", ram_mb, budgets["ram_for_model_mb"], "MiB", band_source="counted from the graphs")]
@@ -289,11 +297,12 @@ def profile_pipeline(costs: dict[str, tuple], profile: DeviceProfile, *, unit: s
         "device": profile.name, "display_name": profile.display_name, "precision": precision,
         "duty_cycle": {"keyframe": kf, "refine": rf}, "classifier_stride": classifier_stride,
         "sustained_thermal_factor": sustained,
-        "latency_band": {"low": lo, "high": hi, "provenance": prov, "source": src},
+        "latency_band": {"low": lo, "high": hi, "provenance": prov, "source": src, "no_overlap": serial},
         "power_band": {"low": pb.low.value, "high": pb.high.value, "provenance": pb.high.provenance,
                        "source": pb.high.source},
         "power_reference": profile.power_reference or {},
         "graphs": {g: {"file": e.file, "unit": e.unit, "precision": e.precision, "latency_ms": e.latency_s * 1e3,
+                       "serial_latency_ms": e.serial_latency_s * 1e3,
                        "energy_mj": e.energy_j * 1e3, "gflops": e.flops / 1e9, "gmacs": e.macs / 1e9,
                        "mbytes_moved": e.bytes / 1e6, "weights_mib": e.weight_bytes / 2**20,
                        "peak_activation_mib": e.peak_activation_bytes / 2**20,
@@ -329,8 +338,13 @@ def format_report(report: dict) -> str:
         band = f"{v['band'][0]:.3g}-{v['band'][1]:.3g}" if v["band"][0] != v["band"][1] else "exact (counted)"
         lines.append(f"{v['metric']:<9}{v['value']:>12.3f}  {band:<21}{v['budget']:>10.3f}{v['unit']:>6}"
                      f"{v['headroom_pct']:>+10.1f}%  {v['status']}")
-    lines += ["", f"latency band x{lb['low']:.2f}-x{lb['high']:.2f} ({lb['provenance']}): {lb['source']}",
-              f"power band x{pb['low']:.2f}-x{pb['high']:.2f} ({pb['provenance']}): {pb['source']}"]
+    lines += ["", f"latency band x{lb['low']:.2f}-x{lb['high']:.2f} ({lb['provenance']}): {lb['source']}"]
+    worst = max((lb.get("no_overlap") or {"": 1.0}).values())
+    if worst > lb["high"]:
+        lines.append(f"branches: the unit overlaps independent branches (schedule critical_path); with none "
+                     f"overlapping the pose path takes x{lb['no_overlap']['latency']:.2f} and a frame "
+                     f"x{lb['no_overlap']['fps']:.2f}, and the latency and FPS bands reach that far")
+    lines += [f"power band x{pb['low']:.2f}-x{pb['high']:.2f} ({pb['provenance']}): {pb['source']}"]
     ref = report.get("power_reference") or {}
     if ref.get("summary"):
         lines.append(f"power: {ref['summary']}")

@@ -411,6 +411,17 @@ def test_a_critical_path_unit_waits_only_for_the_longest_branch():
     e = estimate_graph(cost, par, "npu", "fp16")
     assert t[1] > t[2] and e.latency_s == pytest.approx(t[0] + t[1] + t[3] + call)
     assert sum(e.by_class_s.values()) + call == pytest.approx(e.latency_s)
+    assert e.serial_latency_s == pytest.approx(sum(t) + call)
+    # the verdict band reaches up to no overlap where that lies beyond the unit's measured band
+    d["compute_units"]["npu"]["latency_error_band"] = {"low": _fact(0.95), "high": _fact(1.02)}
+    par = parse_profile(d, "truth.yaml")
+    rep = profile_pipeline({"model": (cost, "branches.onnx")}, par, unit="npu", precision="fp16")
+    lat, fps = rep["verdicts"][0], rep["verdicts"][1]
+    r = e.serial_latency_s / e.latency_s
+    assert r > 1.02 and lat["band"][1] == pytest.approx(lat["value"] * r) and fps["band"][0] == pytest.approx(fps["value"] / r)
+    assert "overlap" in lat["band_source"]
+    assert profile_pipeline({"model": (cost, "b.onnx")}, seq, unit="npu", precision="fp16")["verdicts"][0]["band"][1] == \
+        pytest.approx(estimate_graph(cost, seq, "npu", "fp16").latency_s * 1e3 / seq.fact("sustained_thermal_factor") * 3.0)
 
 
 @pytest.mark.parametrize("truth", ["sequential", "critical_path"])
