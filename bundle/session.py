@@ -48,12 +48,13 @@ def provider_unit(providers: list[str]) -> str:
 
 
 def make_session(graph, threads: int = 1, providers=("cpu",), optimize: bool = True,
-                 profile_prefix: str | None = None) -> ort.InferenceSession:
+                 profile_prefix: str | None = None, optimized_path: str | None = None) -> ort.InferenceSession:
     """A session on a graph (path, or serialized ModelProto bytes): `threads` intra-op
     threads, one inter-op thread, denormals flushed (saturated sigmoids reach denormal
     floats, which are slow on CPUs and differ between flush settings). optimize=False keeps
     every tensor of the graph (for per-layer diagnosis); profile_prefix turns on ONNX
-    Runtime's profiler, writing its JSON under that prefix."""
+    Runtime's profiler, writing its JSON under that prefix; optimized_path: where to save the
+    graph as ONNX Runtime runs it after its optimisations (for this machine's CPU)."""
     options = ort.SessionOptions()
     options.intra_op_num_threads = threads
     options.inter_op_num_threads = 1
@@ -61,6 +62,8 @@ def make_session(graph, threads: int = 1, providers=("cpu",), optimize: bool = T
     options.add_session_config_entry("session.set_denormal_as_zero", "1")
     if not optimize:
         options.graph_optimization_level = ort.GraphOptimizationLevel.ORT_DISABLE_ALL
+    if optimized_path:
+        options.optimized_model_filepath = str(optimized_path)
     if profile_prefix:
         options.enable_profiling = True
         options.profile_file_prefix = profile_prefix

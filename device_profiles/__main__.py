@@ -69,7 +69,11 @@ def _profile(args) -> int:
     if target.is_dir():
         frames = args.frames or dims.get("frames")
         precision = args.precision or "fp32"
-        costs = cost_bundle(target, precision, frames, args.variant)
+        if args.device == "host":  # the host profile is fitted to the graphs ONNX Runtime runs here
+            from .host import cost_bundle_on_host
+            costs = cost_bundle_on_host(target, precision, frames, args.variant)
+        else:
+            costs = cost_bundle(target, precision, frames, args.variant)
         kind = "bundle"
     else:
         if args.variant:
@@ -166,7 +170,7 @@ def _zoo(args) -> int:
 def _calibrate(args) -> int:
     from .host import calibrate_host
 
-    calibrate_host(args.bundles, args.out)
+    calibrate_host(args.bundles, args.out, held_out=args.held_out or ())
     return 0
 
 
@@ -250,6 +254,9 @@ def main(argv=None) -> int:
     p = add_verb(sub, "calibrate-host", _calibrate, "measure this machine and write the host profile")
     p.add_argument("--bundles", nargs="+", required=True, help="bundles (with int8/ variants where present)")
     p.add_argument("--out", help="profile path (default device_profiles/profiles/host.yaml)")
+    p.add_argument("--held-out", nargs="+", metavar="BUNDLE",
+                   help="bundles timed in the same rounds but left out of the fit: their errors are the cpu unit's "
+                        "latency band")
     p = add_verb(sub, "host-report", _host_report, "predicted against measured latency per bundle graph on this host")
     p.add_argument("--bundles", nargs="+", required=True)
     p.add_argument("--profile", default="host")

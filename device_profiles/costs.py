@@ -35,17 +35,23 @@ PRECISIONS = ("fp32", "fp16", "int8")
 
 CONV_OPS = {"Conv", "ConvInteger", "QLinearConv", "ConvTranspose"}
 MATMUL_OPS = {"MatMul", "Gemm", "MatMulInteger", "QLinearMatMul", "DynamicQuantizeMatMul", "MatMulIntegerToFloat",
-              "FusedMatMul", "Einsum"}
+              "FusedMatMul", "Einsum", "QGemm", "FusedGemm"}
 INTEGER_OPS = {"ConvInteger", "QLinearConv", "MatMulInteger", "QLinearMatMul", "DynamicQuantizeMatMul",
-               "MatMulIntegerToFloat"}
+               "MatMulIntegerToFloat",
+               # ONNX Runtime's own integer kernels (com.microsoft), in the graphs it runs
+               "QGemm", "QLinearAdd", "QLinearMul", "QLinearSigmoid", "QLinearLeakyRelu", "QLinearConcat",
+               "QLinearSoftmax", "QLinearAveragePool", "QLinearGlobalAveragePool", "QLinearReduceMean",
+               "QLinearWhere"}
 VIEW_OPS = {"Reshape", "Squeeze", "Unsqueeze", "Flatten", "Identity", "Dropout"}
 DATA_OPS = VIEW_OPS | {"Transpose", "Concat", "Slice", "Gather", "GatherElements", "GatherND", "Pad", "Split",
                        "Expand", "Tile", "Cast", "Shape", "Size", "ConstantOfShape", "Range", "ScatterND",
-                       "ScatterElements", "DepthToSpace", "SpaceToDepth", "NonZero", "Constant", "Where"}
+                       "ScatterElements", "DepthToSpace", "SpaceToDepth", "NonZero", "Constant", "Where",
+                       "QLinearConcat", "QLinearWhere", "ReorderInput", "ReorderOutput"}
 REDUCTION_OPS = {"Softmax", "LogSoftmax", "LayerNormalization", "BatchNormalization", "InstanceNormalization",
                  "ReduceSum", "ReduceMean", "ReduceMax", "ReduceMin", "ReduceProd", "ReduceL2", "ReduceSumSquare",
                  "ArgMax", "ArgMin", "MaxPool", "AveragePool", "GlobalAveragePool", "GlobalMaxPool", "TopK",
-                 "CumSum", "Resize", "Upsample", "LRN"}
+                 "CumSum", "Resize", "Upsample", "LRN", "QLinearSoftmax", "QLinearAveragePool",
+                 "QLinearGlobalAveragePool", "QLinearReduceMean", "NhwcMaxPool"}
 # FLOPs per output element; anything elementwise not listed costs 1.
 ELEMENTWISE_FLOPS = {"Sigmoid": 4, "Tanh": 6, "Erf": 8, "Exp": 4, "Log": 4, "Sin": 6, "Cos": 6, "Softplus": 6,
                      "Gelu": 10, "Sqrt": 2, "Reciprocal": 2, "Div": 2, "Pow": 4, "HardSigmoid": 3,

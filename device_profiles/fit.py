@@ -388,23 +388,23 @@ def robust_log_fit(samples: list[Sample], keys: list, prior: dict, free: set, it
     return {k: float(v) for k, v in zip(keys, np.exp(th))}, it, float(cur)
 
 
-def samples_for(measurements: list[Measurement], profile: DeviceProfile, unit_name: str) -> list[Sample]:
+def samples_for(measurements: list[Measurement], profile: DeviceProfile, unit_name: str,
+                costs: dict | None = None) -> list[Sample]:
+    """costs: model label -> GraphCost for measurements whose graph the caller has costed
+    already (e.g. a bundle's, with its conformance feeds); the rest are costed here."""
     unit = profile.units[unit_name]
     bw = profile.fact("memory_bandwidth_gb_s") * 1e9
-    out = []
-    for m in measurements:
-        out.append(sample(m, measurement_cost(m), unit, bw))
-    return out
+    return [sample(m, (costs or {}).get(m.model) or measurement_cost(m), unit, bw) for m in measurements]
 
 
 def fit_unit(measurements: list[Measurement], profile: DeviceProfile, unit_name: str, *, fraction: float = 0.3,
              seed: int = 0, holdout=None, prior_weight: float = PRIOR_WEIGHT, schedule: str | None = None,
-             tune: bool = False, log=lambda *_: None) -> UnitFit:
+             tune: bool = False, schedules=SCHEDULES, costs: dict | None = None, log=lambda *_: None) -> UnitFit:
     """Fit one compute unit of `profile` to `measurements` (already filtered to that unit,
     modelled precisions, a graph each). schedule: how a call adds up its nodes (default: the
     unit's). tune: choose the prior weight among PRIOR_WEIGHTS and the schedule among
-    SCHEDULES by leave-one-model-out over the training models only (the held-out ones stay
-    unseen)."""
+    `schedules` by leave-one-model-out over the training models only (the held-out ones stay
+    unseen). costs: as samples_for."""
     if unit_name not in profile.units:
         raise FitError(f"{profile.name}: no compute unit '{unit_name}' (has {', '.join(profile.units)})")
     if not measurements:
@@ -413,23 +413,23 @@ def fit_unit(measurements: list[Measurement], profile: DeviceProfile, unit_name:
         train_m, held_m = split_models([m.key for m in measurements], fraction, seed, holdout)
         inner = [m for m in measurements if m.key in set(train_m)]
         scores = {}
-        for sch in SCHEDULES:
+        for sch in schedules:
             for w in PRIOR_WEIGHTS:
                 errs = []
                 for model in train_m:
-                    f = fit_unit(inner, profile, unit_name, holdout=[model], prior_weight=w, schedule=sch)
+                    f = fit_unit(inner, profile, unit_name, holdout=[model], prior_weight=w, schedule=sch, costs=costs)
                     errs += [abs(math.log(r["ratio"])) for r in f.rows_held]
                 scores[(sch, w)] = statistics.fmean(errs)
                 log(f"  {sch}, prior weight {w:g}: inner leave-one-model-out mean |log error| {scores[(sch, w)]:.3f}")
         best_sch, best_w = min(scores, key=scores.get)
         fit = fit_unit(measurements, profile, unit_name, fraction=fraction, seed=seed, holdout=holdout,
-                       prior_weight=best_w, schedule=best_sch)
+                       prior_weight=best_w, schedule=best_sch, costs=costs)
         fit.tuning = {f"{sch} {w:g}": round(v, 4) for (sch, w), v in scores.items()}
         return fit
     unit = profile.units[unit_name]
     schedule = schedule or unit.schedule
     train_m, held_m = split_models([m.key for m in measurements], fraction, seed, holdout)
-    full = samples_for(measurements, profile, unit_name)
+    full = samples_for(measurements, profile, unit_name, costs)
     values = prior_values(unit, sorted(set().union(*(used_keys(s) for s in full))))
     paths = None
     for _ in range(PATH_ROUNDS if schedule == "critical_path" else 1):
@@ -459,7 +459,7 @@ def _fit_samples(samples: list[Sample], full: list[Sample], unit, train_m, held_
     train = [s for s in samples if s.m.key in set(train_m)]
     keys = sorted(set().union(*(used_keys(s) for s in train)))
     precs = sorted({k[0] for k in keys if kind(k) == "eff"})
-    counts = {p: sum(1 for s in train if measurement_cost(s.m).precision == p) for p in precs}
+    counts = {p: sum(1 for s in train if s.call_key[1] == p) for p in precs}
     base = max(precs, key=lambda p: (counts[p], p)) if precs else None
     ties = [((p, c), (base, c), ("ratio", p)) for p in precs if p != base for c in OP_CLASSES
             if (p, c) in keys and (base, c) in keys]
@@ -526,14 +526,18 @@ def _sig(v: float, digits: int = 4) -> float:
 
 def _schedule_record(fit: UnitFit, src: str) -> dict:
     if fit.tuning:
-        by = {sch: min(v for k, v in fit.tuning.items() if k.split()[0] == sch) for sch in SCHEDULES}
+        tried = [sch for sch in SCHEDULES if any(k.split()[0] == sch for k in fit.tuning)]
+        if len(tried) < 2:
+            return {"value": fit.schedule, "provenance": "estimate", "source": f"the only schedule tried; {src}"}
+        by = {sch: min(v for k, v in fit.tuning.items() if k.split()[0] == sch) for sch in tried}
         how = ("chosen by leave-one-model-out over the training models (best mean |log error|: "
                + ", ".join(f"{sch} {v:.3f}" for sch, v in by.items()) + ")")
         return {"value": fit.schedule, "provenance": "measured", "source": f"{how}; {src}"}
     return {"value": fit.schedule, "provenance": "estimate", "source": f"set, not chosen by the fit; {src}"}
 
 
-def apply_fit(data: dict, fit: UnitFit, files: list[str], where: str) -> dict:
+def apply_fit(data: dict, fit: UnitFit, files: list[str], where: str, *,
+              by: str = "`python -m device_profiles fit`", what: str = "published measurements") -> dict:
     """The profile mapping `data` with the unit's fitted numbers written in (provenance
     measured, each with its source), the held-out band and the fit's record."""
     unit = data["compute_units"][fit.unit]
@@ -541,8 +545,8 @@ def apply_fit(data: dict, fit: UnitFit, files: list[str], where: str) -> dict:
     held = error_summary(fit.rows_held)
     trained = error_summary(fit.rows_train)
     base = fit.base
-    src = (f"fitted {when} by `python -m device_profiles fit` to {len(fit.rows_train)} published measurements of "
-           f"{len(fit.train)} models ({where}; {', '.join(files)}); {len(fit.held_out)} held-out models never in the fit")
+    src = (f"fitted {when} by {by} to {len(fit.rows_train)} {what} of {len(fit.train)} models ({where}; "
+           f"{', '.join(files)}); {len(fit.held_out)} held-out models never in the fit")
     def fact_for(k, value):
         share = fit.share.get(k)
         if fit.fitted.get(k) and share is not None and share >= MIN_SHARE:

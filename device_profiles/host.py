@@ -1,6 +1,6 @@
-"""The `host` profile from measurement: micro-benchmarks for peaks and bandwidth, per-node
-ONNX Runtime profiles of bundle graphs for the efficiency factors, and the report of
-predicted against measured latency.
+"""The `host` profile from measurement: micro-benchmarks for peaks, bandwidth and dispatch,
+wall times of bundle graphs fitted as `fit` fits a device to published latencies, and the
+report of predicted against measured latency.
 
 All measurements: ONNX Runtime CPU, intra_op_num_threads=1 (unless named), all graph
 optimisations on, medians over repeated runs after warm-up runs.
@@ -8,7 +8,6 @@ optimisations on, medians over repeated runs after warm-up runs.
 from __future__ import annotations
 
 import copy
-import json
 import math
 import os
 import statistics
@@ -26,25 +25,18 @@ from bundle import make_session
 from common.atomic import atomic_write_text
 from common.machine import cpu_model
 
-from .costs import DATA_OPS, OP_CLASSES, REDUCTION_OPS, GraphCost
+from .costs import GraphCost, graph_cost
+from .fit import UnitFit, apply_fit, fit_unit, format_fit
+from .measured import Measurement
 from .profiler import conformance_feeds, cost_bundle, estimate_graph, load_manifest
-from .schema import PROFILE_DIR, load_profile
+from .schema import PROFILE_DIR, load_profile, parse_profile
 
 MEASURED_PRECISIONS = ("fp32", "int8")
-INTEGER_KERNELS = {"QLinearConv", "QLinearMatMul", "MatMulInteger", "ConvInteger", "DynamicQuantizeMatMul",
-                   "MatMulIntegerToFloat", "QuantizeLinear", "DequantizeLinear", "DynamicQuantizeLinear",
-                   "QLinearAdd", "QLinearMul", "QLinearSigmoid", "QLinearConcat", "QLinearAveragePool",
-                   "QLinearGlobalAveragePool", "QLinearLeakyRelu"}
-KERNEL_CLASS = {"ReorderInput": "conv", "ReorderOutput": "conv", "FusedConv": "conv", "QLinearConv": "conv",
-                "FusedMatMul": "matmul", "Gemm": "matmul", "FusedGemm": "matmul", "MatMulIntegerToFloat": "matmul",
-                "DynamicQuantizeMatMul": "matmul", "QLinearMatMul": "matmul", "MatMulInteger": "matmul",
-                "MatMul": "matmul", "Conv": "conv", "GridSample": "grid_sample", "SkipLayerNormalization": "reduction",
-                "NhwcMaxPool": "reduction", "QLinearAveragePool": "reduction", "QLinearGlobalAveragePool": "reduction"}
 
 
-def session(model, threads: int = 1, profile_prefix: str | None = None) -> ort.InferenceSession:
+def session(model, threads: int = 1) -> ort.InferenceSession:
     src = model.SerializeToString() if isinstance(model, onnx.ModelProto) else model
-    return make_session(src, threads, profile_prefix=profile_prefix)
+    return make_session(src, threads)
 
 
 def median_run_s(sess, feeds, runs: int, warmup: int = 2, min_seconds: float = 0.0) -> float:
@@ -113,117 +105,6 @@ def measure_dispatch_us(chain: int = 400, runs: int = 15) -> tuple[float, float]
     return (t_chain - t_one) / (chain - 1) * 1e6, t_one * 1e6
 
 
-def _kernel_class(op_name: str) -> str:
-    if op_name in KERNEL_CLASS:
-        return KERNEL_CLASS[op_name]
-    if op_name in REDUCTION_OPS:
-        return "reduction"
-    if op_name in DATA_OPS or op_name in ("Squeeze", "Unsqueeze"):
-        return "data_movement"
-    return "elementwise"
-
-
-def profile_graph(path: str | Path, feeds: dict, cost: GraphCost, runs: int, warmup: int = 3) -> dict:
-    """Measured times of one graph (us): wall median (no profiling), kernel-sum median, and
-    per (precision, class) kernel medians from ONNX Runtime's profiling trace (node events'
-    `dur`). Profiling adds a fixed cost to every kernel event (about 4 us here, against
-    sub-us kernels on small tensors), so each event is charged its share of the excess
-    (kernel sum - wall) / kernels: the corrected per-key times sum to the wall time."""
-    path = Path(path)
-    wall = median_run_s(session(path), feeds, runs, warmup, MIN_SECONDS) * 1e6
-    with tempfile.TemporaryDirectory() as tmp:
-        sess = session(path, profile_prefix=os.path.join(tmp, "p"))
-        for _ in range(warmup + runs):
-            sess.run(None, feeds)
-        trace = json.loads(Path(sess.end_profiling()).read_text())
-    by_name = {n.name: n for n in cost.nodes}
-    by_output = {}
-    model = onnx.load(str(path), load_external_data=False)
-    for node, nc in zip(model.graph.node, cost.nodes):
-        for o in node.output:
-            by_output[o] = nc
-    run_spans = [(e["ts"], e["ts"] + e["dur"]) for e in trace if e.get("name") == "model_run"][-runs:]
-    per_run = [dict() for _ in run_spans]
-    counts = [dict() for _ in run_spans]
-    totals = [0.0 for _ in run_spans]
-    for e in trace:
-        if e.get("cat") != "Node" or not e.get("name", "").endswith("_kernel_time"):
-            continue
-        k = next((i for i, (a, b) in enumerate(run_spans) if a <= e["ts"] <= b), None)
-        if k is None:
-            continue
-        name, op = e["name"][: -len("_kernel_time")], e["args"].get("op_name", "")
-        node = by_name.get(name) or by_output.get(name.removesuffix("_nchwc"))
-        if node is not None:
-            key = (node.precision if node.precision in MEASURED_PRECISIONS else "fp32", node.op_class)
-        else:
-            key = ("int8" if op in INTEGER_KERNELS else "fp32", _kernel_class(op))
-        per_run[k][key] = per_run[k].get(key, 0.0) + e["dur"]
-        counts[k][key] = counts[k].get(key, 0) + 1
-        totals[k] += e["dur"]
-    keys = {key for r in per_run for key in r}
-    kernel_us = statistics.median(totals)
-    kernels = {key: statistics.median([c.get(key, 0) for c in counts]) for key in keys}
-    excess = max(kernel_us - wall, 0.0) / max(sum(kernels.values()), 1)
-    by_key = {key: max(statistics.median([r.get(key, 0.0) for r in per_run]) - excess * kernels[key], 0.0)
-              for key in keys}
-    raw = {key: statistics.median([r.get(key, 0.0) for r in per_run]) for key in keys}
-    return {"wall_us": wall, "kernel_us": kernel_us, "profiler_excess_us_per_kernel": excess,
-            "kernels": int(sum(kernels.values())), "by_key_us": by_key, "raw_by_key_us": raw, "kernels_by_key": kernels}
-
-
-def ideal_terms(cost: GraphCost, peaks: dict, bandwidth_b_s: float) -> tuple[dict, dict]:
-    """Per (precision, class): summed roofline time at efficiency 1 (s) and dispatched nodes."""
-    ideal, count = {}, {}
-    for n in cost.nodes:
-        if not n.runtime:
-            continue
-        p = n.precision if n.precision in peaks else "fp32"
-        key = (p, n.op_class)
-        ideal[key] = ideal.get(key, 0.0) + max(n.flops / peaks[p], n.bytes / bandwidth_b_s)
-        count[key] = count.get(key, 0) + (0 if n.fused else 1)
-    return ideal, count
-
-
-def fit_efficiency(samples: list[dict], graph_weight: float = 3.0, min_kernel_us: float = 50.0) -> tuple[dict, float]:
-    """Least squares for t = sum_k a_k ideal_k + o nodes; returns ({key: 1/a_k}, o in us).
-
-    Rows, each relative to its measurement: every graph's wall time (weight graph_weight),
-    and each (graph, key) cell whose profiled kernels average at least min_kernel_us (where
-    the profiler's own few us per event do not matter) from graphs whose profiled sum stays
-    within 1.5 x the wall time (a trace taken while the CPU was contended is not used).
-    Unknowns that come out negative are dropped and the rest refitted; a_k >= 0.1.
-
-    samples: [{"ideal": {key: s}, "count": {key: n}, "wall_us": us, optional "measured":
-    {key: us}, "kernels_by_key": {key: n}, "kernel_us": us}]"""
-    keys = sorted({k for s in samples for k in s["ideal"] if s["ideal"][k] > 0})
-    rows, rhs = [], []
-    for s in samples:
-        measured, kernels = s.get("measured", {}), s.get("kernels_by_key", {})
-        consistent = s.get("kernel_us", s["wall_us"]) <= 1.5 * s["wall_us"]
-        for k, m in measured.items():
-            if not consistent or k not in keys or m < min_kernel_us * max(kernels.get(k, 1), 1):
-                continue
-            scale = 1.0 / m
-            rows.append([s["ideal"].get(j, 0.0) * 1e6 * scale if j == k else 0.0 for j in keys] +
-                        [s["count"].get(k, 0) * scale])
-            rhs.append(1.0)
-        scale = graph_weight / s["wall_us"]
-        rows.append([s["ideal"].get(j, 0.0) * 1e6 * scale for j in keys] + [sum(s["count"].values()) * scale])
-        rhs.append(graph_weight)
-    A, b = np.array(rows), np.array(rhs)
-    active = list(range(A.shape[1]))
-    while True:  # non-negative least squares by dropping negative unknowns
-        x = np.zeros(A.shape[1])
-        x[active] = np.linalg.lstsq(A[:, active], b, rcond=None)[0]
-        neg = [i for i in active if x[i] < 0]
-        if not neg:
-            break
-        active = [i for i in active if i not in neg]
-    a = np.maximum(x[:-1], 0.1)  # efficiency at most 10 x the roofline (cache-resident data)
-    return {k: float(1.0 / a[i]) for i, k in enumerate(keys)}, float(x[-1])
-
-
 def load_average() -> str:
     try:
         return " ".join(f"{v:.2f}" for v in os.getloadavg())
@@ -240,89 +121,142 @@ def runs_for(cost: GraphCost) -> int:
     return 5 if flops > 5e9 else 10 if flops > 5e8 else 20
 
 
+def ort_cost(path: str | Path, name: str, bindings: dict | None = None, feeds: dict | None = None) -> GraphCost:
+    """The cost of the graph ONNX Runtime's CPU provider runs for `path` on this machine:
+    the graph after all its optimisations (QLinear kernels, fused activations, the NCHWc
+    blocked layout and its reorders, the Transposes around NHWC int8 kernels), which is
+    what a session on this CPU executes and what the host profile is fitted to."""
+    with tempfile.TemporaryDirectory() as tmp:
+        opt = Path(tmp) / "optimized.onnx"
+        make_session(str(path), 1, optimized_path=str(opt))
+        model = onnx.load(str(opt))
+    return graph_cost(model, name, bindings=bindings, feeds=feeds)
+
+
+def cost_bundle_on_host(bundle: str | Path, precision: str = "fp32", frames: int | None = None,
+                        variant: str | None = None) -> dict[str, tuple]:
+    """cost_bundle, every graph costed as ONNX Runtime runs it here (ort_cost)."""
+    manifest = load_manifest(bundle)
+    out = {}
+    for g, (cost, rel) in cost_bundle(bundle, precision, frames, variant).items():
+        feeds = conformance_feeds(bundle, manifest, g)
+        if "window" in feeds and feeds["window"].shape[1] != cost.bindings.get("frames"):
+            feeds = None  # the vectors' window is not the length asked for: zeros of the bound shape
+        out[g] = (ort_cost(Path(bundle) / rel, g, cost.bindings, feeds), rel)
+    return out
+
+
 def bundle_graphs(bundles: list[str | Path], precisions=MEASURED_PRECISIONS, log=print):
     """Every graph of every bundle at every precision present: yields dicts with bundle,
-    graph, precision, file (relative), cost and feeds (the first FP32 conformance inputs)."""
+    graph, precision, file (relative), cost (as ONNX Runtime runs it here) and feeds (the
+    first FP32 conformance inputs)."""
     for b in bundles:
         manifest = load_manifest(b)
         for p in precisions:
             if p not in manifest["variants"]:
                 log(f"{b}: no {p} variant, skipped")
                 continue
-            for g, (cost, rel) in cost_bundle(b, p).items():
+            for g, (cost, rel) in cost_bundle_on_host(b, p).items():
                 yield {"bundle": str(b), "graph": g, "precision": p, "file": rel, "cost": cost,
                        "feeds": conformance_feeds(b, manifest, g)}
 
 
-def measure_bundles(bundles: list[str | Path], precisions=MEASURED_PRECISIONS, peaks=None, bandwidth=None,
-                    log=print) -> list[dict]:
-    """Costs and measurements of every graph of every bundle at every precision present."""
-    out = []
-    for item in bundle_graphs(bundles, precisions, log):
-        b, g, p, cost = item["bundle"], item["graph"], item["precision"], item["cost"]
-        m = profile_graph(Path(b) / item["file"], item.pop("feeds"), cost, runs_for(cost))
-        s = {**item, **m}
-        if peaks is not None:
-            s["ideal"], s["count"] = ideal_terms(cost, peaks, bandwidth)
-            s["measured"] = m["raw_by_key_us"]
-        log(f"  {b} {p:<5} {g:<10} wall {m['wall_us'] / 1e3:9.3f} ms  profiled kernels {m['kernel_us'] / 1e3:9.3f} ms "
-            f"({m['kernels']} kernels, {m['profiler_excess_us_per_kernel']:.2f} us/kernel profiling excess)")
-        out.append(s)
-    return out
+ROUNDS = 3  # interleaved timing rounds per graph
+
+
+def time_graphs(items: list[dict], rounds: int = ROUNDS) -> None:
+    """Time every item's graph (bundle_graphs' dicts) in `rounds` rounds, the graphs
+    interleaved within a round, so that a slow spell of a shared machine lands on every graph
+    rather than on one. Sets item["walls"] to the round medians (s)."""
+    for it in items:
+        it["session"], it["walls"] = session(Path(it["bundle"]) / it["file"]), []
+    for _ in range(rounds):
+        for it in items:
+            it["walls"].append(median_run_s(it["session"], it["feeds"], runs_for(it["cost"]), 3, MIN_SECONDS))
+
+
+def measured_s(walls: list[float]) -> float:
+    """A graph's time on this machine: its least disturbed round. On a shared host a busy
+    neighbour only ever slows a round down, so the fastest round median is what the CPU does
+    undisturbed, the figure that calibration and report compare alike."""
+    return min(walls)
+
+
+def graph_label(item: dict) -> str:
+    return f"{Path(item['bundle']).name}/{item['precision']}/{item['graph']}"
+
+
+def host_measurements(items: list[dict], cpu: str, how: str) -> tuple[list[Measurement], dict]:
+    """(rows, label -> GraphCost): timed bundle graphs as measurement rows for `fit`."""
+    rows, costs = [], {}
+    for it in items:
+        label = graph_label(it)
+        costs[label] = it["cost"]
+        rows.append(Measurement(model=label, device=cpu, unit="cpu", runtime=f"onnxruntime {ort.__version__}",
+                                latency_ms=measured_s(it["walls"]) * 1e3, source_repo="this machine",
+                                source_path="calibrate-host", precision=it["precision"],
+                                onnx=str(Path(it["bundle"]) / it["file"]), threads="1",
+                                statistic=f"least of {len(it['walls'])} interleaved rounds' medians ({how})"))
+    return rows, costs
+
+
+def fit_host(data: dict, rows: list[Measurement], costs: dict, where: str, held_out=(), log=print) -> UnitFit:
+    """Fit the `cpu` unit of the host profile mapping `data` (its peaks measured, its other
+    numbers the priors) to wall times of whole graphs, in place, as `fit` fits a device to
+    published ones; `held_out` labels stay out and give the unit's band. ONNX Runtime's
+    sequential executor runs one node at a time, so the schedule is sequential."""
+    fit = fit_unit(rows, parse_profile(data, "host.yaml"), "cpu", fraction=0, holdout=list(held_out) or None,
+                   tune=True, schedules=("sequential",), costs=costs, log=log)
+    apply_fit(data, fit, ["calibrate-host"], where, by="`python -m device_profiles calibrate-host`",
+              what="wall times on this machine")
+    return fit
 
 
 def _fact(v, prov, src):
     return {"value": float(v), "provenance": prov, "source": src}
 
 
-def calibrate_host(bundles: list[str | Path], out: str | Path | None = None, log=print) -> dict:
-    """Measure, fit and write the host profile (atomically); returns the profile mapping."""
+def calibrate_host(bundles: list[str | Path], out: str | Path | None = None, held_out=(), log=print) -> dict:
+    """Measure this CPU (peaks, bandwidth, dispatch) and the bundles' graphs, fit the host
+    profile to the graphs' wall times and write it (atomically); returns the mapping. The
+    `held_out` bundles' graphs are timed in the same rounds (a shared host's speed drifts
+    by tens of per cent over minutes, so a check at another moment measures the drift) and
+    predicted, not fitted."""
     out = Path(out or PROFILE_DIR / "host.yaml")
+    prior = yaml.safe_load((PROFILE_DIR / "host.yaml").read_text())["compute_units"]["cpu"]
     cpu, load0 = cpu_model(), load_average()
     log(f"host: {cpu}, load average {load0}")
     peaks = {p: measure_matmul_ops_s(precision=p) for p in MEASURED_PRECISIONS}
     peaks2 = {p: measure_matmul_ops_s(precision=p, threads=2) for p in MEASURED_PRECISIONS}
     bandwidth = measure_bandwidth_b_s()
-    dispatch_micro, call = measure_dispatch_us()
+    dispatch, call = measure_dispatch_us()
     log(f"peaks 1 thread: fp32 {peaks['fp32'] / 1e9:.1f} GFLOP/s, int8 {peaks['int8'] / 1e9:.1f} GOP/s; 2 threads: "
         f"fp32 {peaks2['fp32'] / 1e9:.1f}, int8 {peaks2['int8'] / 1e9:.1f}; bandwidth {bandwidth / 1e9:.1f} GB/s; "
-        f"dispatch (Add chain) {dispatch_micro:.2f} us/node, one-node call {call:.1f} us")
-    samples = measure_bundles(bundles, peaks=peaks, bandwidth=bandwidth, log=log)
-    eff, dispatch = fit_efficiency(samples)
-    load1 = load_average()
+        f"dispatch (Add chain) {dispatch:.2f} us/node, one-node call {call:.1f} us")
+    items = list(bundle_graphs(list(bundles) + list(held_out), log=log))
+    time_graphs(items)
     when = time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime())
-    how = (f"ONNX Runtime {ort.__version__} CPU, 1 thread, {when}, load average {load0} -> {load1}")
-    fitted_on = ", ".join(sorted({Path(s['bundle']).name + '/' + s['precision'] for s in samples}))
-
-    def eff_table(p):
-        table = {}
-        for c in OP_CLASSES:
-            if (p, c) in eff:
-                table[c] = _fact(round(eff[(p, c)], 4), "measured",
-                                 f"fitted to per-node ORT profiles of {fitted_on} ({how})")
-            elif p == "fp32":
-                table[c] = _fact(0.5, "estimate", "no node of this class in the fitted graphs")
-        return table
+    how = f"ONNX Runtime {ort.__version__} CPU, 1 thread, {when}, load average {load0} -> {load_average()}"
+    for it in items:
+        log(f"  {graph_label(it):<28} {measured_s(it['walls']) * 1e3:10.3f} ms (rounds "
+            + ", ".join(f"{w * 1e3:.3f}" for w in it["walls"]) + ")")
 
     cpu_unit = {
         "peak_ops_per_s": {p: _fact(peaks[p], "measured", f"{'MatMul fp32' if p == 'fp32' else 'MatMulInteger u8 x s8'} "
                                                           f"768^3, median of 7 ({how})") for p in MEASURED_PRECISIONS},
-        "efficiency": eff_table("fp32"),
-        "precision_efficiency": {"int8": eff_table("int8")},
-        "dispatch_overhead_us": _fact(round(dispatch, 3), "measured",
-                                      f"fitted with the efficiencies; a chain of 400 tiny Adds gave {dispatch_micro:.2f} "
-                                      f"us per node ({how})"),
+        # the priors of the fit: the last calibration's efficiencies, this run's micro-benchmarks
+        "efficiency": copy.deepcopy(prior["efficiency"]),
+        "precision_efficiency": copy.deepcopy(prior.get("precision_efficiency") or {}),
+        "dispatch_overhead_us": _fact(round(dispatch, 3), "measured", f"a chain of 400 tiny Adds ({how})"),
         "inference_overhead_us": _fact(round(call, 2), "measured", f"session.run of a one-Add graph, median of 15 ({how})"),
     }
-    cpu2 = dict(copy.deepcopy(cpu_unit), peak_ops_per_s={p: _fact(peaks2[p], "measured", f"same micro-benchmark on 2 threads ({how})")
-                                          for p in MEASURED_PRECISIONS})
     node = 10
     s = node / 45.0
     data = {
         "name": "host", "display_name": f"development host ({cpu}, ONNX Runtime CPU)", "kind": "host",
         "host": {"cpu_model": cpu},
-        "process_node_nm": _fact(node, "estimate", "Intel 7 (10 nm class) assumed for this Xeon"),
-        "compute_units": {"cpu": cpu_unit, "cpu_2t": cpu2},
+        "process_node_nm": _fact(node, "estimate", "a 7-10 nm class server CPU assumed"),
+        "compute_units": {"cpu": cpu_unit},
         "default_unit": {"fp32": "cpu", "int8": "cpu"},
         "memory_bandwidth_gb_s": _fact(round(bandwidth / 1e9, 3), "measured", f"64 MiB fp32 Add, 3 x 4 B per element ({how})"),
         "ram_for_model_mb": _fact(1024, "estimate", "what a tracking service may take on a workstation"),
@@ -336,12 +270,21 @@ def calibrate_host(bundles: list[str | Path], out: str | Path | None = None, log
                                  "int8": _fact(0.115 * s, "estimate", f"Horowitz 45 nm int8 0.115 pJ/op x {s:.3f}")},
                    "per_byte_pj": _fact(243.75 * s, "estimate", f"Horowitz 45 nm DRAM 244 pJ/B x {s:.3f}")},
     }
-    from .schema import parse_profile
+    rows, costs = host_measurements(items, cpu, how)
+    fitted_on = ", ".join(sorted({Path(b).name for b in bundles}))
+    held = [graph_label(it) for it in items if it["bundle"] in {str(b) for b in held_out}]
+    fit = fit_host(data, rows, costs, f"host/cpu, graphs of {fitted_on}, {how}", held, log=log)
+    log(format_fit("host", {"cpu": fit}))
+    # two threads: the same fitted shares of the 2-thread peaks
+    data["compute_units"]["cpu_2t"] = dict(
+        copy.deepcopy(data["compute_units"]["cpu"]),
+        peak_ops_per_s={p: _fact(peaks2[p], "measured", f"same micro-benchmark on 2 threads ({how})")
+                        for p in MEASURED_PRECISIONS})
+    data["compute_units"]["cpu_2t"].pop("fit", None)
     parse_profile(data, str(out))  # never write a profile that would not load
     atomic_write_text(out, "# The development host, from `python -m device_profiles calibrate-host` (measured).\n"
                       + yaml.safe_dump(data, sort_keys=False, width=120))
-    log(f"wrote {out}: dispatch {dispatch:.2f} us/node, call {call:.1f} us, efficiencies " +
-        ", ".join(f"{p}/{c} {v:.3f}" for (p, c), v in sorted(eff.items())))
+    log(f"wrote {out}")
     return data
 
 
@@ -350,30 +293,24 @@ def predict_us(cost: GraphCost, profile, unit: str = "cpu") -> float:
     return estimate_graph(cost, profile, unit).latency_s * 1e6
 
 
-def host_report(bundles: list[str | Path], profile: str | Path = "host", rounds: int = 3, log=print) -> list[dict]:
-    """Fresh wall times of every graph against the host profile's prediction.
-
-    Each graph is timed in `rounds` rounds, the graphs interleaved within a round, so that
-    a slow spell of a shared machine lands on every graph rather than on one: measured is
-    the median over rounds, spread the (max - min) / median of the round medians."""
+def host_report(bundles: list[str | Path], profile: str | Path = "host", rounds: int = ROUNDS, log=print) -> list[dict]:
+    """Fresh wall times of every graph against the host profile's prediction: time_graphs,
+    measured_s of its rounds, spread the (max - min) / min of the round medians."""
     prof = load_profile(profile)
     load0 = load_average()
-    items = [{**it, "session": session(Path(it["bundle"]) / it["file"]), "walls": []}
-             for it in bundle_graphs(bundles, log=lambda *_: None)]
-    for _ in range(rounds):
-        for it in items:
-            it["walls"].append(median_run_s(it["session"], it["feeds"], runs_for(it["cost"]), 3, MIN_SECONDS) * 1e6)
+    items = list(bundle_graphs(bundles, log=lambda *_: None))
+    time_graphs(items, rounds)
     rows = []
     for it in items:
-        pred, wall = predict_us(it["cost"], prof), statistics.median(it["walls"])
+        pred, wall = predict_us(it["cost"], prof), measured_s(it["walls"]) * 1e6
         rows.append({"bundle": it["bundle"], "graph": it["graph"], "precision": it["precision"],
                      "predicted_ms": pred / 1e3, "measured_ms": wall / 1e3,
-                     "measured_rounds_ms": [w / 1e3 for w in it["walls"]],
-                     "spread_pct": (max(it["walls"]) - min(it["walls"])) / wall * 100,
+                     "measured_rounds_ms": [w * 1e3 for w in it["walls"]],
+                     "spread_pct": (max(it["walls"]) - min(it["walls"])) / min(it["walls"]) * 100,
                      "error_pct": (pred - wall) / wall * 100})
     load1 = load_average()
     log(f"host: {cpu_model()}, ONNX Runtime {ort.__version__}, 1 thread, load average {load0} -> {load1}; "
-        f"profile {prof.name}; measured: median of {rounds} interleaved rounds")
+        f"profile {prof.name}; measured: the least of {rounds} interleaved rounds' medians")
     log(f"{'bundle':<28}{'prec':<6}{'graph':<11}{'predicted ms':>13}{'measured ms':>13}{'spread':>8}{'error':>9}")
     for r in rows:
         log(f"{Path(r['bundle']).name:<28}{r['precision']:<6}{r['graph']:<11}{r['predicted_ms']:>13.3f}"
@@ -406,7 +343,6 @@ def write_host_band(rows: list[dict], profile_path: str | Path | None = None) ->
         else:
             band[key] = _fact(round(value, 3), "measured", how)
     data["compute_units"]["cpu"]["latency_error_band"] = band
-    from .schema import parse_profile
     parse_profile(data, str(path))
     atomic_write_text(path, text.splitlines()[0] + "\n" + yaml.safe_dump(data, sort_keys=False, width=120))
     return data
@@ -475,7 +411,6 @@ def refit_host(check: dict, out: str | Path | None = None) -> dict:
     data["host"] = {"cpu_model": p["cpu_model"], "probe": {k: (float(v) if isinstance(v, float) else v)
                                                             for k, v in p.items()},
                     "refit": "peaks and bandwidth from the probe; efficiencies kept from the last calibrate-host"}
-    from .schema import parse_profile
     parse_profile(data, str(path))
     atomic_write_text(path, "# The development host: peaks refitted by `profile --device host --refit-host`.\n"
                       + yaml.safe_dump(data, sort_keys=False, width=120))

@@ -1,5 +1,6 @@
 """device_profiles: measurements database, zoo graphs, the fit and its held-out split, error
 bands and MARGINAL verdicts, `profile` on plain ONNX files, the host check. Tiny graphs only."""
+import copy
 import csv
 import json
 
@@ -368,6 +369,46 @@ def test_host_band_is_written_and_only_widened(tmp_path):
     assert out.read_text().startswith("# test\n")
 
 
+def test_host_fit_to_wall_times_recovers_the_machine(tmp_path):
+    """calibrate-host's fit: graph wall times 'measured' on a known host are fitted back."""
+    from device_profiles.host import fit_host, host_measurements
+
+    truth = yaml.safe_load((PROFILE_DIR / "host.yaml").read_text())
+    cpu = truth["compute_units"]["cpu"]
+    for k in ("fit", "latency_error_band", "schedule", "memory_efficiency", "weight_memory_efficiency",
+              "precision_overheads"):
+        cpu.pop(k, None)
+    cpu["efficiency"]["conv"] = _fact(0.4)
+    cpu["efficiency"]["matmul"] = _fact(0.7)
+    cpu["dispatch_overhead_us"], cpu["inference_overhead_us"] = _fact(3.0), _fact(20.0)
+    truth["compute_units"] = {"cpu": cpu}
+    prof = parse_profile(truth, "truth.yaml")
+    items = []
+    for k, spec in enumerate([(16, 8, 1, 16), (96, 96, 2, 32), (48, 16, 8, 8), (112, 128, 1, 128), (32, 64, 4, 2048),
+                              (8, 256, 1, 8192)]):
+        cost = graph_cost_of(tiny_net(f"h{k}", *spec))
+        wall = estimate_graph(cost, prof, "cpu", "fp32").latency_s
+        items.append({"bundle": f"b{k}", "graph": "model", "precision": "fp32", "file": "model.onnx", "cost": cost,
+                      "walls": [wall * 1.3, wall, wall * 1.1]})  # busy rounds only ever slow a graph down
+    rows, costs = host_measurements(items, "test CPU", "synthetic")
+    assert [r.latency_ms for r in rows] == pytest.approx([it["walls"][1] * 1e3 for it in items])
+    guess = copy.deepcopy(truth)
+    guess["compute_units"]["cpu"]["efficiency"]["conv"] = _fact(0.1)
+    guess["compute_units"]["cpu"]["dispatch_overhead_us"] = _fact(1.0)
+    fit = fit_host(guess, rows, costs, "host/cpu, synthetic", log=lambda *_: None)
+    assert fit.schedule == "sequential" and max(abs(r["error_pct"]) for r in fit.rows_train) < 3.0
+    unit = parse_profile(guess, "fitted.yaml").units["cpu"]
+    assert unit.efficiency["conv"].provenance == "measured" and "calibrate-host" in unit.efficiency["conv"].source
+    assert unit.efficiency["conv"].value == pytest.approx(0.4, rel=0.1)
+    assert guess["compute_units"]["cpu"]["schedule"]["source"].startswith("the only schedule tried")
+
+
+def graph_cost_of(model):
+    from device_profiles import graph_cost
+
+    return graph_cost(model, model.graph.name)
+
+
 # --- branches that run side by side ---------------------------------------------------------------
 def two_branch_net(wide: int, narrow: int, size: int = 32):
     """A stem conv, then two convs of the stem's output (one `wide`, one `narrow` channels)
@@ -385,15 +426,9 @@ def test_critical_path_follows_the_slowest_branch():
     assert critical_path(after, [1.0, 5.0, 2.0, 1.0]).tolist() == [True, True, False, True]
     assert critical_path(after, [1.0, 2.0, 5.0, 1.0]).tolist() == [True, False, True, True]
     assert critical_path([(), ()], [1.0, 3.0]).tolist() == [False, True]  # two graphs apart: the longer
-    cost = zoo_cost_of(two_branch_net(64, 4))
+    cost = graph_cost_of(two_branch_net(64, 4))
     ops = [(n.op_type, n.after) for n in cost.nodes]
     assert ops == [("Conv", ()), ("Conv", (0,)), ("Conv", (0,)), ("Concat", (1, 2))]
-
-
-def zoo_cost_of(model):
-    from device_profiles import graph_cost
-
-    return graph_cost(model, model.graph.name)
 
 
 def test_a_critical_path_unit_waits_only_for_the_longest_branch():
@@ -403,7 +438,7 @@ def test_a_critical_path_unit_waits_only_for_the_longest_branch():
     d = npu_profile(True)
     d["compute_units"]["npu"]["schedule"] = {"value": "critical_path", "provenance": "estimate", "source": "test"}
     par = parse_profile(d, "truth.yaml")
-    cost = as_precision(zoo_cost_of(two_branch_net(64, 4)), "fp16")
+    cost = as_precision(graph_cost_of(two_branch_net(64, 4)), "fp16")
     bw = seq.fact("memory_bandwidth_gb_s") * 1e9
     t = [node_time_s(n, seq.units["npu"], bw)[0] for n in cost.nodes]
     call = seq.units["npu"].call_us("fp16") * 1e-6

@@ -13,7 +13,6 @@ from bundle import BundleError
 from device_profiles import (ProfileError, cost_bundle, graph_cost, load_all, load_profile, parse_profile,
                              profile_pipeline)
 from device_profiles.__main__ import main
-from device_profiles.host import fit_efficiency
 from device_profiles.profiler import node_time_s
 from device_profiles.schema import PROFILE_DIR
 
@@ -275,22 +274,6 @@ def test_duty_cycle_and_power_definition(tiny_costs):
     assert half["pipeline"]["power_w"] == pytest.approx(e * 1e-3 * prof.fact("target_pose_rate_hz"))
     assert half["pipeline"]["latency_ms"] == pytest.approx(full["pipeline"]["latency_ms"])  # a keyframe is a keyframe
     assert half["pipeline"]["fps"] > full["pipeline"]["fps"]
-
-
-def test_fit_recovers_known_factors():
-    rng = np.random.default_rng(0)
-    a_true, o_true = {("fp32", "conv"): 2.0, ("fp32", "matmul"): 4.0}, 1.5
-    samples = []
-    for _ in range(6):
-        ideal = {k: float(rng.uniform(1e-4, 1e-2)) for k in a_true}
-        count = {k: int(rng.integers(5, 500)) for k in a_true}
-        meas = {k: a_true[k] * ideal[k] * 1e6 + o_true * count[k] for k in a_true}
-        samples.append({"ideal": ideal, "count": count, "measured": meas, "kernels_by_key": {k: 1 for k in a_true},
-                        "wall_us": sum(meas.values())})
-    eff, o = fit_efficiency(samples)
-    assert o == pytest.approx(o_true, rel=1e-6)
-    for k, a in a_true.items():
-        assert eff[k] == pytest.approx(1 / a, rel=1e-6)
 
 
 def test_cli_profile_json_charts_and_errors(tiny_bundle, tmp_path, capsys):
