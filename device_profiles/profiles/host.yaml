@@ -182,17 +182,15 @@ compute_units:
         17:20 UTC, load average 0.79 0.85 0.90 -> 0.92 0.88 0.91; calibrate-host); 6 held-out models never in the fit
     latency_error_band:
       low:
-        value: 0.802
+        value: 0.791
         provenance: measured
-        source: 'measured / predicted latency of the 6 held-out measurements (small_i8/fp32/backbone, small_i8/fp32/classifier,
-          small_i8/fp32/refiner, small_i8/int8/backbone, small_i8/int8/classifier, small_i8/int8/refiner): median |error|
-          8.4 %, worst x1.25; at least +-10%'
+        source: measured / predicted latency of 18 graphs (paper_int8, small_i8, tiny_int8) by `host-report`, 2026-12-21 17:23
+          UTC, AMD EPYC (family 25 model 17; features avx2 fma avx512f avx512_vnni avx512_bf16), load average 1.02 0.96 0.94
       high:
-        value: 1.1
+        value: 1.17
         provenance: measured
-        source: 'measured / predicted latency of the 6 held-out measurements (small_i8/fp32/backbone, small_i8/fp32/classifier,
-          small_i8/fp32/refiner, small_i8/int8/backbone, small_i8/int8/classifier, small_i8/int8/refiner): median |error|
-          8.4 %, worst x1.25; at least +-10%'
+        source: measured / predicted latency of 18 graphs (paper_int8, small_i8, tiny_int8) by `host-report`, 2026-12-21 17:23
+          UTC, AMD EPYC (family 25 model 17; features avx2 fma avx512f avx512_vnni avx512_bf16), load average 1.02 0.96 0.94
     fit:
       date: '2026-12-21'
       files:
