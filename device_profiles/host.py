@@ -112,7 +112,7 @@ def load_average() -> str:
         return "n/a"
 
 
-MIN_SECONDS = 0.25  # the least time each graph is run for per measurement
+MIN_SECONDS = 0.15  # the least time each graph is run for per round
 
 
 def runs_for(cost: GraphCost) -> int:
@@ -161,7 +161,27 @@ def bundle_graphs(bundles: list[str | Path], precisions=MEASURED_PRECISIONS, log
                        "feeds": conformance_feeds(b, manifest, g)}
 
 
-ROUNDS = 3  # interleaved timing rounds per graph
+# Public CNNs at small inputs (random weights), timed beside the bundles' graphs so that the
+# fit sees more than two bundles' worth of shapes: (zoo model, input size).
+ZOO_GRAPHS = (("resnet18", 96), ("mobilenet_v2", 128), ("squeezenet1_1", 128), ("shufflenet_v2", 128),
+              ("efficientnet_b0", 96), ("googlenet", 96), ("regnet_y_800mf", 96), ("mnasnet05", 128),
+              ("mobilenet_v3_small", 160), ("densenet121", 64))
+
+
+def zoo_graphs(folder: str | Path, models=ZOO_GRAPHS):
+    """ZOO_GRAPHS written under `folder` as runnable FP32 graphs, as bundle_graphs' dicts."""
+    from . import zoo
+
+    folder = Path(folder)
+    for name, size in models:
+        path = folder / f"{name}_{size}.onnx"
+        onnx.save(zoo.build(name, weights=True, input_size=size), str(path))
+        feeds = {"image": np.random.default_rng(0).random((1, 3, size, size), np.float32)}
+        yield {"bundle": str(folder), "graph": f"{name}_{size}", "precision": "fp32", "file": path.name,
+               "cost": ort_cost(path, name, feeds=feeds), "feeds": feeds}
+
+
+ROUNDS = 5  # interleaved timing rounds per graph (more rounds: more chances to catch an undisturbed one)
 
 
 def time_graphs(items: list[dict], rounds: int = ROUNDS) -> None:
@@ -216,12 +236,13 @@ def _fact(v, prov, src):
     return {"value": float(v), "provenance": prov, "source": src}
 
 
-def calibrate_host(bundles: list[str | Path], out: str | Path | None = None, held_out=(), log=print) -> dict:
-    """Measure this CPU (peaks, bandwidth, dispatch) and the bundles' graphs, fit the host
-    profile to the graphs' wall times and write it (atomically); returns the mapping. The
-    `held_out` bundles' graphs are timed in the same rounds (a shared host's speed drifts
-    by tens of per cent over minutes, so a check at another moment measures the drift) and
-    predicted, not fitted."""
+def calibrate_host(bundles: list[str | Path], out: str | Path | None = None, held_out=(), zoo_models=ZOO_GRAPHS,
+                   log=print) -> dict:
+    """Measure this CPU (peaks, bandwidth, dispatch), the bundles' graphs and `zoo_models`,
+    fit the host profile to the graphs' wall times and write it (atomically); returns the
+    mapping. The `held_out` bundles' graphs are timed in the same rounds (a shared host's
+    speed drifts by tens of per cent over minutes, so a check at another moment measures
+    the drift) and predicted, not fitted."""
     out = Path(out or PROFILE_DIR / "host.yaml")
     prior = yaml.safe_load((PROFILE_DIR / "host.yaml").read_text())["compute_units"]["cpu"]
     cpu, load0 = cpu_model(), load_average()
@@ -233,8 +254,11 @@ def calibrate_host(bundles: list[str | Path], out: str | Path | None = None, hel
     log(f"peaks 1 thread: fp32 {peaks['fp32'] / 1e9:.1f} GFLOP/s, int8 {peaks['int8'] / 1e9:.1f} GOP/s; 2 threads: "
         f"fp32 {peaks2['fp32'] / 1e9:.1f}, int8 {peaks2['int8'] / 1e9:.1f}; bandwidth {bandwidth / 1e9:.1f} GB/s; "
         f"dispatch (Add chain) {dispatch:.2f} us/node, one-node call {call:.1f} us")
-    items = list(bundle_graphs(list(bundles) + list(held_out), log=log))
-    time_graphs(items)
+    with tempfile.TemporaryDirectory() as tmp:
+        zoo_dir = Path(tmp) / "zoo"
+        zoo_dir.mkdir()
+        items = list(bundle_graphs(list(bundles) + list(held_out), log=log)) + list(zoo_graphs(zoo_dir, zoo_models))
+        time_graphs(items)
     when = time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime())
     how = f"ONNX Runtime {ort.__version__} CPU, 1 thread, {when}, load average {load0} -> {load_average()}"
     for it in items:
@@ -271,7 +295,7 @@ def calibrate_host(bundles: list[str | Path], out: str | Path | None = None, hel
                    "per_byte_pj": _fact(243.75 * s, "estimate", f"Horowitz 45 nm DRAM 244 pJ/B x {s:.3f}")},
     }
     rows, costs = host_measurements(items, cpu, how)
-    fitted_on = ", ".join(sorted({Path(b).name for b in bundles}))
+    fitted_on = ", ".join(sorted({Path(b).name for b in bundles})) + (f" and {len(zoo_models)} zoo CNNs" if zoo_models else "")
     held = [graph_label(it) for it in items if it["bundle"] in {str(b) for b in held_out}]
     fit = fit_host(data, rows, costs, f"host/cpu, graphs of {fitted_on}, {how}", held, log=log)
     log(format_fit("host", {"cpu": fit}))

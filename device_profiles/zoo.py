@@ -436,7 +436,8 @@ def densenet(n: Net, blocks, growth: int = 32, init: int = 64, bn_size: int = 4)
     def norm_relu(x):
         c = n.shapes[x][0]
         y = n.op("BatchNormalization", [x, n.const((c,), count=True), n.const((c,), count=True),
-                                        n.const((c,)), n.const((c,))], n.shapes[x], epsilon=1e-5)
+                                        n.const((c,), value=np.zeros(c)), n.const((c,), value=np.ones(c))],
+                 n.shapes[x], epsilon=1e-5)  # running mean 0, variance 1: a runnable graph
         return n.act(y, "relu")
 
     x = n.pool(n.conv(n.x0, init, 7, 2, 3, bias=True), "max", 3, 2, 1)
@@ -485,7 +486,7 @@ def shufflenet_v2(n: Net, stage_out) -> str:
             x = shuffle(n.concat([b1, y]))
     x = n.conv(x, stage_out[4], 1, 1, 0)
     c = n.shapes[x][0]
-    y = n.op("ReduceMean", [x, n.const((2,), np.int64, value=[2, 3])], (c,), keepdims=0)
+    y = n.op("ReduceMean", [x], (c,), axes=[2, 3], keepdims=0)
     return n.linear(y, 1000)
 
 
@@ -508,7 +509,7 @@ def mnasnet(n: Net, alpha: float) -> str:
             x = n.add(y, x) if stride == 1 and ci == cout else y
     x = n.conv(x, 1280, 1, 1, 0)
     c = n.shapes[x][0]
-    y = n.op("ReduceMean", [x, n.const((2,), np.int64, value=[2, 3])], (c,), keepdims=0)
+    y = n.op("ReduceMean", [x], (c,), axes=[2, 3], keepdims=0)
     return n.linear(y, 1000)
 
 

@@ -13,193 +13,204 @@ compute_units:
   cpu:
     peak_ops_per_s:
       fp32:
-        value: 103188302288.61691
+        value: 108729476785.60945
         provenance: measured
-        source: MatMul fp32 768^3, median of 7 (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 17:20 UTC, load average 0.79
-          0.85 0.90 -> 0.92 0.88 0.91)
+        source: MatMul fp32 768^3, median of 7 (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 17:35 UTC, load average 0.68
+          0.87 0.95 -> 0.94 0.92 0.96)
       int8:
-        value: 426096241456.25946
+        value: 437648533269.8428
         provenance: measured
-        source: MatMulInteger u8 x s8 768^3, median of 7 (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 17:20 UTC, load average
-          0.79 0.85 0.90 -> 0.92 0.88 0.91)
+        source: MatMulInteger u8 x s8 768^3, median of 7 (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 17:35 UTC, load average
+          0.68 0.87 0.95 -> 0.94 0.92 0.96)
     efficiency:
       conv:
-        value: 1.032
+        value: 0.8267
         provenance: measured
-        source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 12 wall times on this machine of 12 models
-          (host/cpu, graphs of paper_int8, tiny_int8, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 17:20 UTC, load average
-          0.79 0.85 0.90 -> 0.92 0.88 0.91; calibrate-host); 6 held-out models never in the fit; share of a prediction up
-          to 53%
+        source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 22 wall times on this machine of 22 models
+          (host/cpu, graphs of paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 17:35
+          UTC, load average 0.68 0.87 0.95 -> 0.94 0.92 0.96; calibrate-host); 6 held-out models never in the fit; share of
+          a prediction up to 99%
       depthwise_conv:
-        value: 0.4271
-        provenance: estimate
-        source: int8/depthwise_conv x the median fp32/int8 ratio of conv, matmul, reduction (fp32 depthwise_conv not identified
-          by the measurements); as used by the fit 2026-12-21 (host/cpu, graphs of paper_int8, tiny_int8, ONNX Runtime 1.32.0
-          CPU, 1 thread, 2026-12-21 17:20 UTC, load average 0.79 0.85 0.90 -> 0.92 0.88 0.91)
-      matmul:
-        value: 0.7739
+        value: 0.5977
         provenance: measured
-        source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 12 wall times on this machine of 12 models
-          (host/cpu, graphs of paper_int8, tiny_int8, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 17:20 UTC, load average
-          0.79 0.85 0.90 -> 0.92 0.88 0.91; calibrate-host); 6 held-out models never in the fit; share of a prediction up
-          to 91%
+        source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 22 wall times on this machine of 22 models
+          (host/cpu, graphs of paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 17:35
+          UTC, load average 0.68 0.87 0.95 -> 0.94 0.92 0.96; calibrate-host); 6 held-out models never in the fit; share of
+          a prediction up to 15%
+      matmul:
+        value: 0.7873
+        provenance: measured
+        source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 22 wall times on this machine of 22 models
+          (host/cpu, graphs of paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 17:35
+          UTC, load average 0.68 0.87 0.95 -> 0.94 0.92 0.96; calibrate-host); 6 held-out models never in the fit; share of
+          a prediction up to 92%
       grid_sample:
         value: 10.0
         provenance: estimate
-        source: the prior (no measurement exercised it); as used by the fit 2026-12-21 (host/cpu, graphs of paper_int8, tiny_int8,
-          ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 17:20 UTC, load average 0.79 0.85 0.90 -> 0.92 0.88 0.91)
+        source: the prior (no measurement exercised it); as used by the fit 2026-12-21 (host/cpu, graphs of paper_int8, tiny_int8
+          and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 17:35 UTC, load average 0.68 0.87 0.95 -> 0.94 0.92
+          0.96)
       elementwise:
-        value: 0.782
+        value: 0.3477
         provenance: estimate
-        source: int8/elementwise x the median fp32/int8 ratio of conv, matmul, reduction (fp32 elementwise not identified
-          by the measurements); as used by the fit 2026-12-21 (host/cpu, graphs of paper_int8, tiny_int8, ONNX Runtime 1.32.0
-          CPU, 1 thread, 2026-12-21 17:20 UTC, load average 0.79 0.85 0.90 -> 0.92 0.88 0.91)
+        source: int8/elementwise x the median fp32/int8 ratio of conv, depthwise_conv, matmul, reduction (fp32 elementwise
+          not identified by the measurements); as used by the fit 2026-12-21 (host/cpu, graphs of paper_int8, tiny_int8 and
+          10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 17:35 UTC, load average 0.68 0.87 0.95 -> 0.94 0.92 0.96)
       reduction:
-        value: 0.2293
+        value: 0.1291
         provenance: measured
-        source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 12 wall times on this machine of 12 models
-          (host/cpu, graphs of paper_int8, tiny_int8, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 17:20 UTC, load average
-          0.79 0.85 0.90 -> 0.92 0.88 0.91; calibrate-host); 6 held-out models never in the fit; share of a prediction up
-          to 3%
+        source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 22 wall times on this machine of 22 models
+          (host/cpu, graphs of paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 17:35
+          UTC, load average 0.68 0.87 0.95 -> 0.94 0.92 0.96; calibrate-host); 6 held-out models never in the fit; share of
+          a prediction up to 7%
       data_movement:
-        value: 0.3275
+        value: 0.139
         provenance: estimate
-        source: int8/data_movement x the median fp32/int8 ratio of conv, matmul, reduction (fp32 data_movement not identified
-          by the measurements); as used by the fit 2026-12-21 (host/cpu, graphs of paper_int8, tiny_int8, ONNX Runtime 1.32.0
-          CPU, 1 thread, 2026-12-21 17:20 UTC, load average 0.79 0.85 0.90 -> 0.92 0.88 0.91)
+        source: int8/data_movement x the median fp32/int8 ratio of conv, depthwise_conv, matmul, reduction (fp32 data_movement
+          not identified by the measurements); as used by the fit 2026-12-21 (host/cpu, graphs of paper_int8, tiny_int8 and
+          10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 17:35 UTC, load average 0.68 0.87 0.95 -> 0.94 0.92 0.96)
     precision_efficiency:
       int8:
         conv:
-          value: 1.333
+          value: 1.323
           provenance: estimate
-          source: 'not identified by the measurements (share of a prediction up to 1%): set by its tie to fp32/conv x the
-            fitted int8/fp32 ratio; fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 12 wall times on this
-            machine of 12 models (host/cpu, graphs of paper_int8, tiny_int8, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
-            17:20 UTC, load average 0.79 0.85 0.90 -> 0.92 0.88 0.91; calibrate-host); 6 held-out models never in the fit'
+          source: 'not identified by the measurements (share of a prediction up to 2%): set by its tie to fp32/conv x the
+            fitted int8/fp32 ratio; fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 22 wall times on this
+            machine of 22 models (host/cpu, graphs of paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread,
+            2026-12-21 17:35 UTC, load average 0.68 0.87 0.95 -> 0.94 0.92 0.96; calibrate-host); 6 held-out models never
+            in the fit'
         depthwise_conv:
-          value: 0.5496
+          value: 0.9555
           provenance: estimate
           source: 'not identified by the measurements (share of a prediction up to 0%): set by its tie to fp32/depthwise_conv
-            x the fitted int8/fp32 ratio; fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 12 wall times
-            on this machine of 12 models (host/cpu, graphs of paper_int8, tiny_int8, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
-            17:20 UTC, load average 0.79 0.85 0.90 -> 0.92 0.88 0.91; calibrate-host); 6 held-out models never in the fit'
+            x the fitted int8/fp32 ratio; fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 22 wall times
+            on this machine of 22 models (host/cpu, graphs of paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU,
+            1 thread, 2026-12-21 17:35 UTC, load average 0.68 0.87 0.95 -> 0.94 0.92 0.96; calibrate-host); 6 held-out models
+            never in the fit'
         matmul:
-          value: 1.005
-          provenance: measured
-          source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 12 wall times on this machine of 12 models
-            (host/cpu, graphs of paper_int8, tiny_int8, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 17:20 UTC, load average
-            0.79 0.85 0.90 -> 0.92 0.88 0.91; calibrate-host); 6 held-out models never in the fit; share of a prediction up
-            to 27%
+          value: 1.268
+          provenance: estimate
+          source: 'not identified by the measurements (share of a prediction up to 0%): set by its tie to fp32/matmul x the
+            fitted int8/fp32 ratio; fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 22 wall times on this
+            machine of 22 models (host/cpu, graphs of paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread,
+            2026-12-21 17:35 UTC, load average 0.68 0.87 0.95 -> 0.94 0.92 0.96; calibrate-host); 6 held-out models never
+            in the fit'
         elementwise:
-          value: 1.006
+          value: 0.5599
           provenance: estimate
           source: 'not identified by the measurements (share of a prediction up to 0%): set by its tie to fp32/elementwise
-            x the fitted int8/fp32 ratio; fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 12 wall times
-            on this machine of 12 models (host/cpu, graphs of paper_int8, tiny_int8, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
-            17:20 UTC, load average 0.79 0.85 0.90 -> 0.92 0.88 0.91; calibrate-host); 6 held-out models never in the fit'
+            x the fitted int8/fp32 ratio; fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 22 wall times
+            on this machine of 22 models (host/cpu, graphs of paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU,
+            1 thread, 2026-12-21 17:35 UTC, load average 0.68 0.87 0.95 -> 0.94 0.92 0.96; calibrate-host); 6 held-out models
+            never in the fit'
         reduction:
-          value: 0.2951
+          value: 0.2079
           provenance: estimate
           source: 'not identified by the measurements (share of a prediction up to 0%): set by its tie to fp32/reduction x
-            the fitted int8/fp32 ratio; fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 12 wall times on
-            this machine of 12 models (host/cpu, graphs of paper_int8, tiny_int8, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
-            17:20 UTC, load average 0.79 0.85 0.90 -> 0.92 0.88 0.91; calibrate-host); 6 held-out models never in the fit'
+            the fitted int8/fp32 ratio; fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 22 wall times on
+            this machine of 22 models (host/cpu, graphs of paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU,
+            1 thread, 2026-12-21 17:35 UTC, load average 0.68 0.87 0.95 -> 0.94 0.92 0.96; calibrate-host); 6 held-out models
+            never in the fit'
         data_movement:
-          value: 0.4214
+          value: 0.2239
           provenance: estimate
           source: 'not identified by the measurements (share of a prediction up to 0%): set by its tie to fp32/data_movement
-            x the fitted int8/fp32 ratio; fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 12 wall times
-            on this machine of 12 models (host/cpu, graphs of paper_int8, tiny_int8, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
-            17:20 UTC, load average 0.79 0.85 0.90 -> 0.92 0.88 0.91; calibrate-host); 6 held-out models never in the fit'
+            x the fitted int8/fp32 ratio; fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 22 wall times
+            on this machine of 22 models (host/cpu, graphs of paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU,
+            1 thread, 2026-12-21 17:35 UTC, load average 0.68 0.87 0.95 -> 0.94 0.92 0.96; calibrate-host); 6 held-out models
+            never in the fit'
         grid_sample:
           value: 10.0
           provenance: estimate
           source: the prior (no measurement exercised it); as used by the fit 2026-12-21 (host/cpu, graphs of paper_int8,
-            tiny_int8, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 17:20 UTC, load average 0.79 0.85 0.90 -> 0.92 0.88 0.91)
+            tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 17:35 UTC, load average 0.68 0.87 0.95
+            -> 0.94 0.92 0.96)
     dispatch_overhead_us:
-      value: 0.48
+      value: 0.4489
       provenance: measured
-      source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 12 wall times on this machine of 12 models
-        (host/cpu, graphs of paper_int8, tiny_int8, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 17:20 UTC, load average
-        0.79 0.85 0.90 -> 0.92 0.88 0.91; calibrate-host); 6 held-out models never in the fit; share of a prediction up to
-        85%
+      source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 22 wall times on this machine of 22 models
+        (host/cpu, graphs of paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 17:35 UTC,
+        load average 0.68 0.87 0.95 -> 0.94 0.92 0.96; calibrate-host); 6 held-out models never in the fit; share of a prediction
+        up to 84%
     inference_overhead_us:
-      value: 17.11
+      value: 19.98
       provenance: measured
-      source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 12 wall times on this machine of 12 models
-        (host/cpu, graphs of paper_int8, tiny_int8, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 17:20 UTC, load average
-        0.79 0.85 0.90 -> 0.92 0.88 0.91; calibrate-host); 6 held-out models never in the fit; share of a prediction up to
-        41%
+      source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 22 wall times on this machine of 22 models
+        (host/cpu, graphs of paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 17:35 UTC,
+        load average 0.68 0.87 0.95 -> 0.94 0.92 0.96; calibrate-host); 6 held-out models never in the fit; share of a prediction
+        up to 47%
     precision_overheads:
       int8:
         inference_overhead_us:
-          value: 8.357
-          provenance: measured
-          source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 12 wall times on this machine of 12 models
-            (host/cpu, graphs of paper_int8, tiny_int8, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 17:20 UTC, load average
-            0.79 0.85 0.90 -> 0.92 0.88 0.91; calibrate-host); 6 held-out models never in the fit; share of a prediction up
-            to 20%
+          value: 5.9
+          provenance: estimate
+          source: the prior (no measurement exercised it); as used by the fit 2026-12-21 (host/cpu, graphs of paper_int8,
+            tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 17:35 UTC, load average 0.68 0.87 0.95
+            -> 0.94 0.92 0.96)
         dispatch_overhead_us:
-          value: 0.5828
+          value: 1.333
           provenance: measured
-          source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 12 wall times on this machine of 12 models
-            (host/cpu, graphs of paper_int8, tiny_int8, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 17:20 UTC, load average
-            0.79 0.85 0.90 -> 0.92 0.88 0.91; calibrate-host); 6 held-out models never in the fit; share of a prediction up
-            to 14%
+          source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 22 wall times on this machine of 22 models
+            (host/cpu, graphs of paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 17:35
+            UTC, load average 0.68 0.87 0.95 -> 0.94 0.92 0.96; calibrate-host); 6 held-out models never in the fit; share
+            of a prediction up to 29%
     memory_efficiency:
       fp32:
-        value: 1.07
+        value: 1.473
         provenance: measured
-        source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 12 wall times on this machine of 12 models
-          (host/cpu, graphs of paper_int8, tiny_int8, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 17:20 UTC, load average
-          0.79 0.85 0.90 -> 0.92 0.88 0.91; calibrate-host); 6 held-out models never in the fit; share of a prediction up
-          to 65%
+        source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 22 wall times on this machine of 22 models
+          (host/cpu, graphs of paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 17:35
+          UTC, load average 0.68 0.87 0.95 -> 0.94 0.92 0.96; calibrate-host); 6 held-out models never in the fit; share of
+          a prediction up to 58%
       int8:
-        value: 0.1346
+        value: 0.1693
         provenance: measured
-        source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 12 wall times on this machine of 12 models
-          (host/cpu, graphs of paper_int8, tiny_int8, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 17:20 UTC, load average
-          0.79 0.85 0.90 -> 0.92 0.88 0.91; calibrate-host); 6 held-out models never in the fit; share of a prediction up
-          to 94%
+        source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 22 wall times on this machine of 22 models
+          (host/cpu, graphs of paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 17:35
+          UTC, load average 0.68 0.87 0.95 -> 0.94 0.92 0.96; calibrate-host); 6 held-out models never in the fit; share of
+          a prediction up to 94%
     weight_memory_efficiency:
       fp32:
-        value: 1.0
-        provenance: estimate
-        source: the prior (no measurement exercised it); as used by the fit 2026-12-21 (host/cpu, graphs of paper_int8, tiny_int8,
-          ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 17:20 UTC, load average 0.79 0.85 0.90 -> 0.92 0.88 0.91)
-      int8:
-        value: 1.591
+        value: 8.988
         provenance: measured
-        source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 12 wall times on this machine of 12 models
-          (host/cpu, graphs of paper_int8, tiny_int8, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 17:20 UTC, load average
-          0.79 0.85 0.90 -> 0.92 0.88 0.91; calibrate-host); 6 held-out models never in the fit; share of a prediction up
-          to 10%
+        source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 22 wall times on this machine of 22 models
+          (host/cpu, graphs of paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 17:35
+          UTC, load average 0.68 0.87 0.95 -> 0.94 0.92 0.96; calibrate-host); 6 held-out models never in the fit; share of
+          a prediction up to 5%
+      int8:
+        value: 2.716
+        provenance: measured
+        source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 22 wall times on this machine of 22 models
+          (host/cpu, graphs of paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 17:35
+          UTC, load average 0.68 0.87 0.95 -> 0.94 0.92 0.96; calibrate-host); 6 held-out models never in the fit; share of
+          a prediction up to 15%
     schedule:
       value: sequential
       provenance: estimate
-      source: the only schedule tried; fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 12 wall times on
-        this machine of 12 models (host/cpu, graphs of paper_int8, tiny_int8, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
-        17:20 UTC, load average 0.79 0.85 0.90 -> 0.92 0.88 0.91; calibrate-host); 6 held-out models never in the fit
+      source: the only schedule tried; fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 22 wall times on
+        this machine of 22 models (host/cpu, graphs of paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread,
+        2026-12-21 17:35 UTC, load average 0.68 0.87 0.95 -> 0.94 0.92 0.96; calibrate-host); 6 held-out models never in the
+        fit
     latency_error_band:
       low:
-        value: 0.791
+        value: 0.785
         provenance: measured
-        source: measured / predicted latency of 18 graphs (paper_int8, small_i8, tiny_int8) by `host-report`, 2026-12-21 17:23
-          UTC, AMD EPYC (family 25 model 17; features avx2 fma avx512f avx512_vnni avx512_bf16), load average 1.02 0.96 0.94
+        source: measured / predicted latency of 18 graphs (paper_int8, small_i8, tiny_int8) by `host-report`, 2026-12-21 17:38
+          UTC, AMD EPYC (family 25 model 17; features avx2 fma avx512f avx512_vnni avx512_bf16), load average 0.97 0.94 0.97
       high:
-        value: 1.17
+        value: 1.428
         provenance: measured
-        source: measured / predicted latency of 18 graphs (paper_int8, small_i8, tiny_int8) by `host-report`, 2026-12-21 17:23
-          UTC, AMD EPYC (family 25 model 17; features avx2 fma avx512f avx512_vnni avx512_bf16), load average 1.02 0.96 0.94
+        source: measured / predicted latency of 18 graphs (paper_int8, small_i8, tiny_int8) by `host-report`, 2026-12-21 17:38
+          UTC, AMD EPYC (family 25 model 17; features avx2 fma avx512f avx512_vnni avx512_bf16), load average 0.97 0.94 0.97
     fit:
       date: '2026-12-21'
       files:
       - calibrate-host
-      selection: host/cpu, graphs of paper_int8, tiny_int8, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 17:20 UTC, load
-        average 0.79 0.85 0.90 -> 0.92 0.88 0.91
-      method: 'Huber IRLS Gauss-Newton on log latency, schedule sequential, huber 0.1, prior weight 0.001 (chosen by leave-one-model-out
-        over the training models: {''sequential 1e-05'': 0.2029, ''sequential 0.0001'': 0.161, ''sequential 0.001'': 0.1426,
-        ''sequential 0.01'': 0.4698}), tie weight 1.0; parameters under 2% of every prediction kept at the prior'
+      selection: host/cpu, graphs of paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
+        17:35 UTC, load average 0.68 0.87 0.95 -> 0.94 0.92 0.96
+      method: 'Huber IRLS Gauss-Newton on log latency, schedule sequential, huber 0.1, prior weight 1e-05 (chosen by leave-one-model-out
+        over the training models: {''sequential 1e-05'': 0.1155, ''sequential 0.0001'': 0.1372, ''sequential 0.001'': 0.2079,
+        ''sequential 0.01'': 0.3355}), tie weight 1.0; parameters under 2% of every prediction kept at the prior'
       train_models:
       - paper_int8/fp32/backbone
       - paper_int8/fp32/classifier
@@ -213,6 +224,16 @@ compute_units:
       - tiny_int8/int8/backbone
       - tiny_int8/int8/classifier
       - tiny_int8/int8/refiner
+      - zoo/fp32/densenet121_64
+      - zoo/fp32/efficientnet_b0_96
+      - zoo/fp32/googlenet_96
+      - zoo/fp32/mnasnet05_128
+      - zoo/fp32/mobilenet_v2_128
+      - zoo/fp32/mobilenet_v3_small_160
+      - zoo/fp32/regnet_y_800mf_96
+      - zoo/fp32/resnet18_96
+      - zoo/fp32/shufflenet_v2_128
+      - zoo/fp32/squeezenet1_1_128
       held_out_models:
       - small_i8/fp32/backbone
       - small_i8/fp32/classifier
@@ -221,257 +242,267 @@ compute_units:
       - small_i8/int8/classifier
       - small_i8/int8/refiner
       not_identified:
+      - call int8
       - fp32/data_movement
-      - fp32/depthwise_conv
       - fp32/elementwise
       - fp32/grid_sample
-      - weights fp32
       train_error:
-        n: 12
-        median_abs_error_pct: 4.436
-        max_abs_error_pct: 21.45
-        worst_factor: 1.273
-        within_1_5x: 12
-        within_25pct: 12
-        band_low: 0.9
-        band_high: 1.273
+        n: 22
+        median_abs_error_pct: 5.365
+        max_abs_error_pct: 29.73
+        worst_factor: 1.297
+        within_1_5x: 22
+        within_25pct: 21
+        band_low: 0.7709
+        band_high: 1.136
       held_out_error:
         n: 6
-        median_abs_error_pct: 8.427
-        max_abs_error_pct: 24.74
-        worst_factor: 1.247
+        median_abs_error_pct: 2.806
+        max_abs_error_pct: 27.21
+        worst_factor: 1.272
         within_1_5x: 6
-        within_25pct: 6
-        band_low: 0.8017
+        within_25pct: 4
+        band_low: 0.7861
         band_high: 1.1
       held_out:
       - model: small_i8/fp32/backbone
         precision: fp32
         runtime: onnxruntime 1.32.0
-        predicted_ms: 6.945
-        measured_ms: 5.62895500115701
-        error_pct: 23.4
+        predicted_ms: 6.761
+        measured_ms: 5.355801000405336
+        error_pct: 26.2
       - model: small_i8/fp32/refiner
         precision: fp32
         runtime: onnxruntime 1.32.0
-        predicted_ms: 4.038
-        measured_ms: 4.435348499100655
-        error_pct: -9.0
+        predicted_ms: 3.803
+        measured_ms: 3.683334001834737
+        error_pct: 3.2
       - model: small_i8/fp32/classifier
         precision: fp32
         runtime: onnxruntime 1.32.0
-        predicted_ms: 0.1937
-        measured_ms: 0.18167949929193128
-        error_pct: 6.6
+        predicted_ms: 0.1834
+        measured_ms: 0.18311099847778678
+        error_pct: 0.2
       - model: small_i8/int8/backbone
         precision: int8
         runtime: onnxruntime 1.32.0
-        predicted_ms: 10.07
-        measured_ms: 9.991795999667374
-        error_pct: 0.8
+        predicted_ms: 9.885
+        measured_ms: 9.748556500198902
+        error_pct: 1.4
       - model: small_i8/int8/refiner
         precision: int8
         runtime: onnxruntime 1.32.0
-        predicted_ms: 3.754
-        measured_ms: 3.4788515004038345
-        error_pct: 7.9
+        predicted_ms: 3.589
+        measured_ms: 3.506032000586856
+        error_pct: 2.4
       - model: small_i8/int8/classifier
         precision: int8
         runtime: onnxruntime 1.32.0
-        predicted_ms: 0.1465
-        measured_ms: 0.11746400195988826
-        error_pct: 24.7
+        predicted_ms: 0.1519
+        measured_ms: 0.11944700236199424
+        error_pct: 27.2
   cpu_2t:
     peak_ops_per_s:
       fp32:
-        value: 214588037350.1212
+        value: 205506223312.3175
         provenance: measured
-        source: same micro-benchmark on 2 threads (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 17:20 UTC, load average 0.79
-          0.85 0.90 -> 0.92 0.88 0.91)
+        source: same micro-benchmark on 2 threads (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 17:35 UTC, load average 0.68
+          0.87 0.95 -> 0.94 0.92 0.96)
       int8:
-        value: 895059782755.813
+        value: 835197531235.408
         provenance: measured
-        source: same micro-benchmark on 2 threads (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 17:20 UTC, load average 0.79
-          0.85 0.90 -> 0.92 0.88 0.91)
+        source: same micro-benchmark on 2 threads (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 17:35 UTC, load average 0.68
+          0.87 0.95 -> 0.94 0.92 0.96)
     efficiency:
       conv:
-        value: 1.032
+        value: 0.8267
         provenance: measured
-        source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 12 wall times on this machine of 12 models
-          (host/cpu, graphs of paper_int8, tiny_int8, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 17:20 UTC, load average
-          0.79 0.85 0.90 -> 0.92 0.88 0.91; calibrate-host); 6 held-out models never in the fit; share of a prediction up
-          to 53%
+        source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 22 wall times on this machine of 22 models
+          (host/cpu, graphs of paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 17:35
+          UTC, load average 0.68 0.87 0.95 -> 0.94 0.92 0.96; calibrate-host); 6 held-out models never in the fit; share of
+          a prediction up to 99%
       depthwise_conv:
-        value: 0.4271
-        provenance: estimate
-        source: int8/depthwise_conv x the median fp32/int8 ratio of conv, matmul, reduction (fp32 depthwise_conv not identified
-          by the measurements); as used by the fit 2026-12-21 (host/cpu, graphs of paper_int8, tiny_int8, ONNX Runtime 1.32.0
-          CPU, 1 thread, 2026-12-21 17:20 UTC, load average 0.79 0.85 0.90 -> 0.92 0.88 0.91)
-      matmul:
-        value: 0.7739
+        value: 0.5977
         provenance: measured
-        source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 12 wall times on this machine of 12 models
-          (host/cpu, graphs of paper_int8, tiny_int8, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 17:20 UTC, load average
-          0.79 0.85 0.90 -> 0.92 0.88 0.91; calibrate-host); 6 held-out models never in the fit; share of a prediction up
-          to 91%
+        source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 22 wall times on this machine of 22 models
+          (host/cpu, graphs of paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 17:35
+          UTC, load average 0.68 0.87 0.95 -> 0.94 0.92 0.96; calibrate-host); 6 held-out models never in the fit; share of
+          a prediction up to 15%
+      matmul:
+        value: 0.7873
+        provenance: measured
+        source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 22 wall times on this machine of 22 models
+          (host/cpu, graphs of paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 17:35
+          UTC, load average 0.68 0.87 0.95 -> 0.94 0.92 0.96; calibrate-host); 6 held-out models never in the fit; share of
+          a prediction up to 92%
       grid_sample:
         value: 10.0
         provenance: estimate
-        source: the prior (no measurement exercised it); as used by the fit 2026-12-21 (host/cpu, graphs of paper_int8, tiny_int8,
-          ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 17:20 UTC, load average 0.79 0.85 0.90 -> 0.92 0.88 0.91)
+        source: the prior (no measurement exercised it); as used by the fit 2026-12-21 (host/cpu, graphs of paper_int8, tiny_int8
+          and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 17:35 UTC, load average 0.68 0.87 0.95 -> 0.94 0.92
+          0.96)
       elementwise:
-        value: 0.782
+        value: 0.3477
         provenance: estimate
-        source: int8/elementwise x the median fp32/int8 ratio of conv, matmul, reduction (fp32 elementwise not identified
-          by the measurements); as used by the fit 2026-12-21 (host/cpu, graphs of paper_int8, tiny_int8, ONNX Runtime 1.32.0
-          CPU, 1 thread, 2026-12-21 17:20 UTC, load average 0.79 0.85 0.90 -> 0.92 0.88 0.91)
+        source: int8/elementwise x the median fp32/int8 ratio of conv, depthwise_conv, matmul, reduction (fp32 elementwise
+          not identified by the measurements); as used by the fit 2026-12-21 (host/cpu, graphs of paper_int8, tiny_int8 and
+          10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 17:35 UTC, load average 0.68 0.87 0.95 -> 0.94 0.92 0.96)
       reduction:
-        value: 0.2293
+        value: 0.1291
         provenance: measured
-        source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 12 wall times on this machine of 12 models
-          (host/cpu, graphs of paper_int8, tiny_int8, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 17:20 UTC, load average
-          0.79 0.85 0.90 -> 0.92 0.88 0.91; calibrate-host); 6 held-out models never in the fit; share of a prediction up
-          to 3%
+        source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 22 wall times on this machine of 22 models
+          (host/cpu, graphs of paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 17:35
+          UTC, load average 0.68 0.87 0.95 -> 0.94 0.92 0.96; calibrate-host); 6 held-out models never in the fit; share of
+          a prediction up to 7%
       data_movement:
-        value: 0.3275
+        value: 0.139
         provenance: estimate
-        source: int8/data_movement x the median fp32/int8 ratio of conv, matmul, reduction (fp32 data_movement not identified
-          by the measurements); as used by the fit 2026-12-21 (host/cpu, graphs of paper_int8, tiny_int8, ONNX Runtime 1.32.0
-          CPU, 1 thread, 2026-12-21 17:20 UTC, load average 0.79 0.85 0.90 -> 0.92 0.88 0.91)
+        source: int8/data_movement x the median fp32/int8 ratio of conv, depthwise_conv, matmul, reduction (fp32 data_movement
+          not identified by the measurements); as used by the fit 2026-12-21 (host/cpu, graphs of paper_int8, tiny_int8 and
+          10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 17:35 UTC, load average 0.68 0.87 0.95 -> 0.94 0.92 0.96)
     precision_efficiency:
       int8:
         conv:
-          value: 1.333
+          value: 1.323
           provenance: estimate
-          source: 'not identified by the measurements (share of a prediction up to 1%): set by its tie to fp32/conv x the
-            fitted int8/fp32 ratio; fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 12 wall times on this
-            machine of 12 models (host/cpu, graphs of paper_int8, tiny_int8, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
-            17:20 UTC, load average 0.79 0.85 0.90 -> 0.92 0.88 0.91; calibrate-host); 6 held-out models never in the fit'
+          source: 'not identified by the measurements (share of a prediction up to 2%): set by its tie to fp32/conv x the
+            fitted int8/fp32 ratio; fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 22 wall times on this
+            machine of 22 models (host/cpu, graphs of paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread,
+            2026-12-21 17:35 UTC, load average 0.68 0.87 0.95 -> 0.94 0.92 0.96; calibrate-host); 6 held-out models never
+            in the fit'
         depthwise_conv:
-          value: 0.5496
+          value: 0.9555
           provenance: estimate
           source: 'not identified by the measurements (share of a prediction up to 0%): set by its tie to fp32/depthwise_conv
-            x the fitted int8/fp32 ratio; fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 12 wall times
-            on this machine of 12 models (host/cpu, graphs of paper_int8, tiny_int8, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
-            17:20 UTC, load average 0.79 0.85 0.90 -> 0.92 0.88 0.91; calibrate-host); 6 held-out models never in the fit'
+            x the fitted int8/fp32 ratio; fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 22 wall times
+            on this machine of 22 models (host/cpu, graphs of paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU,
+            1 thread, 2026-12-21 17:35 UTC, load average 0.68 0.87 0.95 -> 0.94 0.92 0.96; calibrate-host); 6 held-out models
+            never in the fit'
         matmul:
-          value: 1.005
-          provenance: measured
-          source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 12 wall times on this machine of 12 models
-            (host/cpu, graphs of paper_int8, tiny_int8, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 17:20 UTC, load average
-            0.79 0.85 0.90 -> 0.92 0.88 0.91; calibrate-host); 6 held-out models never in the fit; share of a prediction up
-            to 27%
+          value: 1.268
+          provenance: estimate
+          source: 'not identified by the measurements (share of a prediction up to 0%): set by its tie to fp32/matmul x the
+            fitted int8/fp32 ratio; fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 22 wall times on this
+            machine of 22 models (host/cpu, graphs of paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread,
+            2026-12-21 17:35 UTC, load average 0.68 0.87 0.95 -> 0.94 0.92 0.96; calibrate-host); 6 held-out models never
+            in the fit'
         elementwise:
-          value: 1.006
+          value: 0.5599
           provenance: estimate
           source: 'not identified by the measurements (share of a prediction up to 0%): set by its tie to fp32/elementwise
-            x the fitted int8/fp32 ratio; fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 12 wall times
-            on this machine of 12 models (host/cpu, graphs of paper_int8, tiny_int8, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
-            17:20 UTC, load average 0.79 0.85 0.90 -> 0.92 0.88 0.91; calibrate-host); 6 held-out models never in the fit'
+            x the fitted int8/fp32 ratio; fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 22 wall times
+            on this machine of 22 models (host/cpu, graphs of paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU,
+            1 thread, 2026-12-21 17:35 UTC, load average 0.68 0.87 0.95 -> 0.94 0.92 0.96; calibrate-host); 6 held-out models
+            never in the fit'
         reduction:
-          value: 0.2951
+          value: 0.2079
           provenance: estimate
           source: 'not identified by the measurements (share of a prediction up to 0%): set by its tie to fp32/reduction x
-            the fitted int8/fp32 ratio; fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 12 wall times on
-            this machine of 12 models (host/cpu, graphs of paper_int8, tiny_int8, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
-            17:20 UTC, load average 0.79 0.85 0.90 -> 0.92 0.88 0.91; calibrate-host); 6 held-out models never in the fit'
+            the fitted int8/fp32 ratio; fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 22 wall times on
+            this machine of 22 models (host/cpu, graphs of paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU,
+            1 thread, 2026-12-21 17:35 UTC, load average 0.68 0.87 0.95 -> 0.94 0.92 0.96; calibrate-host); 6 held-out models
+            never in the fit'
         data_movement:
-          value: 0.4214
+          value: 0.2239
           provenance: estimate
           source: 'not identified by the measurements (share of a prediction up to 0%): set by its tie to fp32/data_movement
-            x the fitted int8/fp32 ratio; fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 12 wall times
-            on this machine of 12 models (host/cpu, graphs of paper_int8, tiny_int8, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
-            17:20 UTC, load average 0.79 0.85 0.90 -> 0.92 0.88 0.91; calibrate-host); 6 held-out models never in the fit'
+            x the fitted int8/fp32 ratio; fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 22 wall times
+            on this machine of 22 models (host/cpu, graphs of paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU,
+            1 thread, 2026-12-21 17:35 UTC, load average 0.68 0.87 0.95 -> 0.94 0.92 0.96; calibrate-host); 6 held-out models
+            never in the fit'
         grid_sample:
           value: 10.0
           provenance: estimate
           source: the prior (no measurement exercised it); as used by the fit 2026-12-21 (host/cpu, graphs of paper_int8,
-            tiny_int8, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 17:20 UTC, load average 0.79 0.85 0.90 -> 0.92 0.88 0.91)
+            tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 17:35 UTC, load average 0.68 0.87 0.95
+            -> 0.94 0.92 0.96)
     dispatch_overhead_us:
-      value: 0.48
+      value: 0.4489
       provenance: measured
-      source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 12 wall times on this machine of 12 models
-        (host/cpu, graphs of paper_int8, tiny_int8, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 17:20 UTC, load average
-        0.79 0.85 0.90 -> 0.92 0.88 0.91; calibrate-host); 6 held-out models never in the fit; share of a prediction up to
-        85%
+      source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 22 wall times on this machine of 22 models
+        (host/cpu, graphs of paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 17:35 UTC,
+        load average 0.68 0.87 0.95 -> 0.94 0.92 0.96; calibrate-host); 6 held-out models never in the fit; share of a prediction
+        up to 84%
     inference_overhead_us:
-      value: 17.11
+      value: 19.98
       provenance: measured
-      source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 12 wall times on this machine of 12 models
-        (host/cpu, graphs of paper_int8, tiny_int8, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 17:20 UTC, load average
-        0.79 0.85 0.90 -> 0.92 0.88 0.91; calibrate-host); 6 held-out models never in the fit; share of a prediction up to
-        41%
+      source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 22 wall times on this machine of 22 models
+        (host/cpu, graphs of paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 17:35 UTC,
+        load average 0.68 0.87 0.95 -> 0.94 0.92 0.96; calibrate-host); 6 held-out models never in the fit; share of a prediction
+        up to 47%
     precision_overheads:
       int8:
         inference_overhead_us:
-          value: 8.357
-          provenance: measured
-          source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 12 wall times on this machine of 12 models
-            (host/cpu, graphs of paper_int8, tiny_int8, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 17:20 UTC, load average
-            0.79 0.85 0.90 -> 0.92 0.88 0.91; calibrate-host); 6 held-out models never in the fit; share of a prediction up
-            to 20%
+          value: 5.9
+          provenance: estimate
+          source: the prior (no measurement exercised it); as used by the fit 2026-12-21 (host/cpu, graphs of paper_int8,
+            tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 17:35 UTC, load average 0.68 0.87 0.95
+            -> 0.94 0.92 0.96)
         dispatch_overhead_us:
-          value: 0.5828
+          value: 1.333
           provenance: measured
-          source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 12 wall times on this machine of 12 models
-            (host/cpu, graphs of paper_int8, tiny_int8, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 17:20 UTC, load average
-            0.79 0.85 0.90 -> 0.92 0.88 0.91; calibrate-host); 6 held-out models never in the fit; share of a prediction up
-            to 14%
+          source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 22 wall times on this machine of 22 models
+            (host/cpu, graphs of paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 17:35
+            UTC, load average 0.68 0.87 0.95 -> 0.94 0.92 0.96; calibrate-host); 6 held-out models never in the fit; share
+            of a prediction up to 29%
     memory_efficiency:
       fp32:
-        value: 1.07
+        value: 1.473
         provenance: measured
-        source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 12 wall times on this machine of 12 models
-          (host/cpu, graphs of paper_int8, tiny_int8, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 17:20 UTC, load average
-          0.79 0.85 0.90 -> 0.92 0.88 0.91; calibrate-host); 6 held-out models never in the fit; share of a prediction up
-          to 65%
+        source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 22 wall times on this machine of 22 models
+          (host/cpu, graphs of paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 17:35
+          UTC, load average 0.68 0.87 0.95 -> 0.94 0.92 0.96; calibrate-host); 6 held-out models never in the fit; share of
+          a prediction up to 58%
       int8:
-        value: 0.1346
+        value: 0.1693
         provenance: measured
-        source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 12 wall times on this machine of 12 models
-          (host/cpu, graphs of paper_int8, tiny_int8, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 17:20 UTC, load average
-          0.79 0.85 0.90 -> 0.92 0.88 0.91; calibrate-host); 6 held-out models never in the fit; share of a prediction up
-          to 94%
+        source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 22 wall times on this machine of 22 models
+          (host/cpu, graphs of paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 17:35
+          UTC, load average 0.68 0.87 0.95 -> 0.94 0.92 0.96; calibrate-host); 6 held-out models never in the fit; share of
+          a prediction up to 94%
     weight_memory_efficiency:
       fp32:
-        value: 1.0
-        provenance: estimate
-        source: the prior (no measurement exercised it); as used by the fit 2026-12-21 (host/cpu, graphs of paper_int8, tiny_int8,
-          ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 17:20 UTC, load average 0.79 0.85 0.90 -> 0.92 0.88 0.91)
-      int8:
-        value: 1.591
+        value: 8.988
         provenance: measured
-        source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 12 wall times on this machine of 12 models
-          (host/cpu, graphs of paper_int8, tiny_int8, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 17:20 UTC, load average
-          0.79 0.85 0.90 -> 0.92 0.88 0.91; calibrate-host); 6 held-out models never in the fit; share of a prediction up
-          to 10%
+        source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 22 wall times on this machine of 22 models
+          (host/cpu, graphs of paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 17:35
+          UTC, load average 0.68 0.87 0.95 -> 0.94 0.92 0.96; calibrate-host); 6 held-out models never in the fit; share of
+          a prediction up to 5%
+      int8:
+        value: 2.716
+        provenance: measured
+        source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 22 wall times on this machine of 22 models
+          (host/cpu, graphs of paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 17:35
+          UTC, load average 0.68 0.87 0.95 -> 0.94 0.92 0.96; calibrate-host); 6 held-out models never in the fit; share of
+          a prediction up to 15%
     schedule:
       value: sequential
       provenance: estimate
-      source: the only schedule tried; fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 12 wall times on
-        this machine of 12 models (host/cpu, graphs of paper_int8, tiny_int8, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
-        17:20 UTC, load average 0.79 0.85 0.90 -> 0.92 0.88 0.91; calibrate-host); 6 held-out models never in the fit
+      source: the only schedule tried; fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 22 wall times on
+        this machine of 22 models (host/cpu, graphs of paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread,
+        2026-12-21 17:35 UTC, load average 0.68 0.87 0.95 -> 0.94 0.92 0.96; calibrate-host); 6 held-out models never in the
+        fit
     latency_error_band:
       low:
-        value: 0.802
+        value: 0.786
         provenance: measured
         source: 'measured / predicted latency of the 6 held-out measurements (small_i8/fp32/backbone, small_i8/fp32/classifier,
           small_i8/fp32/refiner, small_i8/int8/backbone, small_i8/int8/classifier, small_i8/int8/refiner): median |error|
-          8.4 %, worst x1.25; at least +-10%'
+          2.8 %, worst x1.27; at least +-10%'
       high:
         value: 1.1
         provenance: measured
         source: 'measured / predicted latency of the 6 held-out measurements (small_i8/fp32/backbone, small_i8/fp32/classifier,
           small_i8/fp32/refiner, small_i8/int8/backbone, small_i8/int8/classifier, small_i8/int8/refiner): median |error|
-          8.4 %, worst x1.25; at least +-10%'
+          2.8 %, worst x1.27; at least +-10%'
 default_unit:
   fp32: cpu
   int8: cpu
 memory_bandwidth_gb_s:
-  value: 23.514
+  value: 19.285
   provenance: measured
-  source: 64 MiB fp32 Add, 3 x 4 B per element (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 17:20 UTC, load average 0.79
-    0.85 0.90 -> 0.92 0.88 0.91)
+  source: 64 MiB fp32 Add, 3 x 4 B per element (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 17:35 UTC, load average 0.68
+    0.87 0.95 -> 0.94 0.92 0.96)
 ram_for_model_mb:
   value: 1024.0
   provenance: estimate
