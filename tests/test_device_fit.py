@@ -275,10 +275,13 @@ def test_zoo_graphs_match_published_parameter_counts():
 def test_zoo_graph_with_weights_runs():
     import onnxruntime as ort
 
-    m = zoo.build("mobilenet_v3_small", weights=True, input_size=64)
-    sess = ort.InferenceSession(m.SerializeToString(), providers=["CPUExecutionProvider"])
-    (y,) = sess.run(None, {"image": np.random.default_rng(0).random((1, 3, 64, 64), np.float32)})
-    assert y.shape == (1, 1000) and np.isfinite(y).all()
+    # every builder's op forms run (calibrate-host times them), e.g. ReduceMean at opset 17
+    for name in ("mobilenet_v3_small", "shufflenet_v2", "mnasnet05", "densenet121", "inception_v3"):
+        size = 96 if name == "inception_v3" else 64
+        m = zoo.build(name, weights=True, input_size=size)
+        sess = ort.InferenceSession(m.SerializeToString(), providers=["CPUExecutionProvider"])
+        (y,) = sess.run(None, {"image": np.random.default_rng(0).random((1, 3, size, size), np.float32)})
+        assert y.shape == (1, 1000) and np.isfinite(y).all(), name
 
 
 # --- the committed fits --------------------------------------------------------------------------
