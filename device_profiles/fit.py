@@ -127,11 +127,10 @@ def waits_for(values: dict, s: Sample, schedule: str) -> np.ndarray:
     return critical_path(s.after, node_times(values, s))
 
 
-def on_schedule(values: dict, s: Sample, schedule: str) -> Sample:
-    """`s` with only the nodes a call waits for (waits_for)."""
-    if schedule == "sequential":
+def keep_nodes(s: Sample, keep: np.ndarray) -> Sample:
+    """`s` with only the nodes where `keep` (a waits_for mask) is set."""
+    if keep.all():
         return s
-    keep = waits_for(values, s, schedule)
     pick = np.flatnonzero(keep)
     return Sample(s.m, s.y_s, s.compute[keep], s.memory[keep], s.weights[keep], [s.eff_keys[i] for i in pick],
                   [s.mem_keys[i] for i in pick], [s.dispatch_keys[i] for i in pick], s.call_key)
@@ -257,7 +256,7 @@ class UnitFit:
     prior_weight: float = PRIOR_WEIGHT
     base: str = "fp32"                              # the precision of the unit's base efficiency table
     schedule: str = "sequential"                    # how a call adds up its nodes (schema.SCHEDULES)
-    tuning: dict = field(default_factory=dict)       # prior weight -> inner leave-one-model-out score
+    tuning: dict = field(default_factory=dict)       # "schedule prior-weight" -> inner leave-one-model-out score
 
     def predict_s(self, s: Sample) -> float:
         return sum(predict_terms(self.values, s).values())
@@ -439,12 +438,11 @@ def fit_unit(measurements: list[Measurement], profile: DeviceProfile, unit_name:
         if paths is not None and all(np.array_equal(a, b) for a, b in zip(now, paths)):
             break
         paths = now
-        fit = _fit_samples([on_schedule(values, s, schedule) for s in full], full, unit, train_m, held_m,
-                           prior_weight)
+        fit = _fit_samples([keep_nodes(s, k) for s, k in zip(full, now)], full, unit, train_m, held_m, prior_weight)
         values = fit.values
     fit.schedule = schedule
     for rows, names in ((fit.rows_train, train_m), (fit.rows_held, held_m)):
-        for s in (on_schedule(fit.values, s, schedule) for s in full if s.m.key in set(names)):
+        for s in (keep_nodes(s, waits_for(fit.values, s, schedule)) for s in full if s.m.key in set(names)):
             pred = fit.predict_s(s) * 1e3
             rows.append({"model": s.m.model, "precision": s.m.precision, "runtime": s.m.runtime,
                          "predicted_ms": float(pred), "measured_ms": s.m.latency_ms,

@@ -207,7 +207,7 @@ def graph_label(item: dict) -> str:
 
 
 def host_measurements(items: list[dict], cpu: str, how: str) -> tuple[list[Measurement], dict]:
-    """(rows, label -> GraphCost): timed bundle graphs as measurement rows for `fit`."""
+    """(rows, label -> GraphCost): timed graphs (time_graphs) as measurement rows for `fit`."""
     rows, costs = [], {}
     for it in items:
         label = graph_label(it)
