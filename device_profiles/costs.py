@@ -42,6 +42,9 @@ INTEGER_OPS = {"ConvInteger", "QLinearConv", "MatMulInteger", "QLinearMatMul", "
                "QGemm", "QLinearAdd", "QLinearMul", "QLinearSigmoid", "QLinearLeakyRelu", "QLinearConcat",
                "QLinearSoftmax", "QLinearAveragePool", "QLinearGlobalAveragePool", "QLinearReduceMean",
                "QLinearWhere"}
+# integer kernels that read and write float tensors (dynamic quantisation): their activation
+# traffic is float traffic
+FLOAT_IO_OPS = {"DynamicQuantizeMatMul", "MatMulIntegerToFloat"}
 VIEW_OPS = {"Reshape", "Squeeze", "Unsqueeze", "Flatten", "Identity", "Dropout"}
 DATA_OPS = VIEW_OPS | {"Transpose", "Concat", "Slice", "Gather", "GatherElements", "GatherND", "Pad", "Split",
                        "Expand", "Tile", "Cast", "Shape", "Size", "ConstantOfShape", "Range", "ScatterND",
@@ -90,6 +93,11 @@ class NodeCost:
     @property
     def runtime(self) -> bool:
         return not self.folded
+
+    @property
+    def traffic(self) -> str:
+        """The precision of the tensors it moves: its own, but fp32 for FLOAT_IO_OPS."""
+        return "fp32" if self.op_type in FLOAT_IO_OPS else self.precision
 
 
 @dataclass

@@ -100,7 +100,7 @@ def sample(m: Measurement, cost: GraphCost, unit, bandwidth_b_s: float) -> Sampl
         mem.append((n.bytes - w) / bandwidth_b_s)
         wts.append(w / bandwidth_b_s)
         ek.append((p, n.op_class))
-        mk.append(("memory", p))
+        mk.append(("memory", unit_precision(unit, n.traffic)))
         dk.append(None if n.fused else ("dispatch", p))
     return Sample(m, m.latency_ms * 1e-3, np.array(comp), np.array(mem), np.array(wts), ek, mk, dk,
                   ("call", unit_precision(unit, cost.precision)), after)

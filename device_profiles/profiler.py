@@ -6,7 +6,9 @@ or, on a unit whose memory efficiency was measured apart (`fit`):
     t = max(FLOPs / peak[p] / efficiency[class, p],
             activation bytes / bandwidth / memory_efficiency[p] + weight bytes / bandwidth / weight_memory_efficiency[p])
         + dispatch[p]
-(fused nodes: compute only, no dispatch; folded nodes: nothing). A graph call takes the sum
+(fused nodes: compute only, no dispatch; folded nodes: nothing; the memory efficiencies are
+those of the precision of the tensors a node moves, fp32 for integer kernels that take and
+give float tensors). A graph call takes the sum
 of its nodes' times, or on a unit with `schedule: critical_path` (independent branches run
 side by side) the sum along its longest chain of dependent nodes, plus the unit's per-call
 overhead. Nodes at a precision the unit lacks run at the nearest one it has
@@ -74,9 +76,10 @@ def node_time_s(node, unit, bandwidth_b_s: float) -> tuple[float, str]:
     p = unit_precision(unit, node.precision)
     compute = node.flops / unit.peak_ops_per_s[p].value
     memory = node.bytes / bandwidth_b_s
-    mem_eff = (unit.memory_efficiency or {}).get(p)
+    pm = unit_precision(unit, node.traffic)
+    mem_eff = (unit.memory_efficiency or {}).get(pm)
     if mem_eff is not None:  # measured apart: compute, activation and weight traffic scale separately
-        w_eff = (unit.weight_memory_efficiency or {}).get(p) or mem_eff
+        w_eff = (unit.weight_memory_efficiency or {}).get(pm) or mem_eff
         w = node.weight_bytes if node.bytes else 0
         compute = compute / unit.eff(node.op_class, p)
         memory = (node.bytes - w) / bandwidth_b_s / mem_eff.value + w / bandwidth_b_s / w_eff.value

@@ -220,6 +220,22 @@ def test_roofline_compute_and_memory_bound():
     assert t == pytest.approx(3 * 4 * (1 << 20) / bw / unit.eff("elementwise", "fp32") + unit.dispatch_overhead_us.value * 1e-6)
 
 
+def test_dynamic_quantisation_moves_float_tensors():
+    """An integer kernel that takes and gives float tensors is charged float traffic."""
+    from device_profiles.costs import NodeCost
+
+    prof = load_profile("host")
+    unit = prof.units["cpu"]
+    bw = prof.fact("memory_bandwidth_gb_s") * 1e9
+    args = dict(op_class="matmul", precision="int8", flops=0, macs=0, weight_bytes=0, activation_bytes=1 << 20)
+    dq, q = NodeCost("a", "DynamicQuantizeMatMul", **args), NodeCost("b", "QLinearMatMul", **args)
+    assert (dq.traffic, q.traffic) == ("fp32", "int8")
+    mem = {p: unit.memory_efficiency[p].value for p in ("fp32", "int8")}
+    assert mem["fp32"] != mem["int8"]
+    for node, p in ((dq, "fp32"), (q, "int8")):
+        assert node_time_s(node, unit, bw)[0] == pytest.approx((1 << 20) / bw / mem[p] + unit.dispatch_us("int8") * 1e-6)
+
+
 @pytest.fixture(scope="module")
 def tiny_costs(tiny_bundle):
     return cost_bundle(tiny_bundle[0])

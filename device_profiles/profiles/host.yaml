@@ -13,204 +13,203 @@ compute_units:
   cpu:
     peak_ops_per_s:
       fp32:
-        value: 108729476785.60945
+        value: 100269903719.69026
         provenance: measured
-        source: MatMul fp32 768^3, median of 7 (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 17:35 UTC, load average 0.68
-          0.87 0.95 -> 0.94 0.92 0.96)
+        source: MatMul fp32 768^3, median of 7 (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 18:12 UTC, load average 0.81
+          0.94 0.99 -> 0.96 0.96 1.00)
       int8:
-        value: 437648533269.8428
+        value: 417331185815.4857
         provenance: measured
-        source: MatMulInteger u8 x s8 768^3, median of 7 (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 17:35 UTC, load average
-          0.68 0.87 0.95 -> 0.94 0.92 0.96)
+        source: MatMulInteger u8 x s8 768^3, median of 7 (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 18:12 UTC, load average
+          0.81 0.94 0.99 -> 0.96 0.96 1.00)
     efficiency:
       conv:
-        value: 0.8267
+        value: 0.7686
         provenance: measured
         source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 22 wall times on this machine of 22 models
-          (host/cpu, graphs of paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 17:35
-          UTC, load average 0.68 0.87 0.95 -> 0.94 0.92 0.96; calibrate-host); 6 held-out models never in the fit; share of
-          a prediction up to 99%
+          (host/cpu, graphs of paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 18:12
+          UTC, load average 0.81 0.94 0.99 -> 0.96 0.96 1.00; calibrate-host); 6 held-out models never in the fit; share of
+          a prediction up to 98%
       depthwise_conv:
-        value: 0.5977
+        value: 0.8787
         provenance: measured
         source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 22 wall times on this machine of 22 models
-          (host/cpu, graphs of paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 17:35
-          UTC, load average 0.68 0.87 0.95 -> 0.94 0.92 0.96; calibrate-host); 6 held-out models never in the fit; share of
-          a prediction up to 15%
+          (host/cpu, graphs of paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 18:12
+          UTC, load average 0.81 0.94 0.99 -> 0.96 0.96 1.00; calibrate-host); 6 held-out models never in the fit; share of
+          a prediction up to 4%
       matmul:
-        value: 0.7873
+        value: 0.6848
         provenance: measured
         source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 22 wall times on this machine of 22 models
-          (host/cpu, graphs of paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 17:35
-          UTC, load average 0.68 0.87 0.95 -> 0.94 0.92 0.96; calibrate-host); 6 held-out models never in the fit; share of
+          (host/cpu, graphs of paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 18:12
+          UTC, load average 0.81 0.94 0.99 -> 0.96 0.96 1.00; calibrate-host); 6 held-out models never in the fit; share of
           a prediction up to 92%
       grid_sample:
         value: 10.0
         provenance: estimate
         source: the prior (no measurement exercised it); as used by the fit 2026-12-21 (host/cpu, graphs of paper_int8, tiny_int8
-          and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 17:35 UTC, load average 0.68 0.87 0.95 -> 0.94 0.92
-          0.96)
+          and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 18:12 UTC, load average 0.81 0.94 0.99 -> 0.96 0.96
+          1.00)
       elementwise:
-        value: 0.3477
+        value: 0.4061
         provenance: estimate
         source: int8/elementwise x the median fp32/int8 ratio of conv, depthwise_conv, matmul, reduction (fp32 elementwise
           not identified by the measurements); as used by the fit 2026-12-21 (host/cpu, graphs of paper_int8, tiny_int8 and
-          10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 17:35 UTC, load average 0.68 0.87 0.95 -> 0.94 0.92 0.96)
+          10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 18:12 UTC, load average 0.81 0.94 0.99 -> 0.96 0.96 1.00)
       reduction:
-        value: 0.1291
+        value: 0.2182
         provenance: measured
         source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 22 wall times on this machine of 22 models
-          (host/cpu, graphs of paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 17:35
-          UTC, load average 0.68 0.87 0.95 -> 0.94 0.92 0.96; calibrate-host); 6 held-out models never in the fit; share of
-          a prediction up to 7%
+          (host/cpu, graphs of paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 18:12
+          UTC, load average 0.81 0.94 0.99 -> 0.96 0.96 1.00; calibrate-host); 6 held-out models never in the fit; share of
+          a prediction up to 2%
       data_movement:
-        value: 0.139
+        value: 0.168
         provenance: estimate
         source: int8/data_movement x the median fp32/int8 ratio of conv, depthwise_conv, matmul, reduction (fp32 data_movement
           not identified by the measurements); as used by the fit 2026-12-21 (host/cpu, graphs of paper_int8, tiny_int8 and
-          10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 17:35 UTC, load average 0.68 0.87 0.95 -> 0.94 0.92 0.96)
+          10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 18:12 UTC, load average 0.81 0.94 0.99 -> 0.96 0.96 1.00)
     precision_efficiency:
       int8:
         conv:
-          value: 1.323
-          provenance: estimate
-          source: 'not identified by the measurements (share of a prediction up to 2%): set by its tie to fp32/conv x the
-            fitted int8/fp32 ratio; fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 22 wall times on this
-            machine of 22 models (host/cpu, graphs of paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread,
-            2026-12-21 17:35 UTC, load average 0.68 0.87 0.95 -> 0.94 0.92 0.96; calibrate-host); 6 held-out models never
-            in the fit'
+          value: 0.8482
+          provenance: measured
+          source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 22 wall times on this machine of 22 models
+            (host/cpu, graphs of paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 18:12
+            UTC, load average 0.81 0.94 0.99 -> 0.96 0.96 1.00; calibrate-host); 6 held-out models never in the fit; share
+            of a prediction up to 4%
         depthwise_conv:
-          value: 0.9555
+          value: 0.9701
           provenance: estimate
           source: 'not identified by the measurements (share of a prediction up to 0%): set by its tie to fp32/depthwise_conv
             x the fitted int8/fp32 ratio; fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 22 wall times
             on this machine of 22 models (host/cpu, graphs of paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU,
-            1 thread, 2026-12-21 17:35 UTC, load average 0.68 0.87 0.95 -> 0.94 0.92 0.96; calibrate-host); 6 held-out models
+            1 thread, 2026-12-21 18:12 UTC, load average 0.81 0.94 0.99 -> 0.96 0.96 1.00; calibrate-host); 6 held-out models
             never in the fit'
         matmul:
-          value: 1.268
-          provenance: estimate
-          source: 'not identified by the measurements (share of a prediction up to 0%): set by its tie to fp32/matmul x the
-            fitted int8/fp32 ratio; fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 22 wall times on this
-            machine of 22 models (host/cpu, graphs of paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread,
-            2026-12-21 17:35 UTC, load average 0.68 0.87 0.95 -> 0.94 0.92 0.96; calibrate-host); 6 held-out models never
-            in the fit'
+          value: 0.7554
+          provenance: measured
+          source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 22 wall times on this machine of 22 models
+            (host/cpu, graphs of paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 18:12
+            UTC, load average 0.81 0.94 0.99 -> 0.96 0.96 1.00; calibrate-host); 6 held-out models never in the fit; share
+            of a prediction up to 62%
         elementwise:
-          value: 0.5599
+          value: 0.4483
           provenance: estimate
           source: 'not identified by the measurements (share of a prediction up to 0%): set by its tie to fp32/elementwise
             x the fitted int8/fp32 ratio; fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 22 wall times
             on this machine of 22 models (host/cpu, graphs of paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU,
-            1 thread, 2026-12-21 17:35 UTC, load average 0.68 0.87 0.95 -> 0.94 0.92 0.96; calibrate-host); 6 held-out models
+            1 thread, 2026-12-21 18:12 UTC, load average 0.81 0.94 0.99 -> 0.96 0.96 1.00; calibrate-host); 6 held-out models
             never in the fit'
         reduction:
-          value: 0.2079
+          value: 0.2408
           provenance: estimate
           source: 'not identified by the measurements (share of a prediction up to 0%): set by its tie to fp32/reduction x
             the fitted int8/fp32 ratio; fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 22 wall times on
             this machine of 22 models (host/cpu, graphs of paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU,
-            1 thread, 2026-12-21 17:35 UTC, load average 0.68 0.87 0.95 -> 0.94 0.92 0.96; calibrate-host); 6 held-out models
+            1 thread, 2026-12-21 18:12 UTC, load average 0.81 0.94 0.99 -> 0.96 0.96 1.00; calibrate-host); 6 held-out models
             never in the fit'
         data_movement:
-          value: 0.2239
+          value: 0.1855
           provenance: estimate
           source: 'not identified by the measurements (share of a prediction up to 0%): set by its tie to fp32/data_movement
             x the fitted int8/fp32 ratio; fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 22 wall times
             on this machine of 22 models (host/cpu, graphs of paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU,
-            1 thread, 2026-12-21 17:35 UTC, load average 0.68 0.87 0.95 -> 0.94 0.92 0.96; calibrate-host); 6 held-out models
+            1 thread, 2026-12-21 18:12 UTC, load average 0.81 0.94 0.99 -> 0.96 0.96 1.00; calibrate-host); 6 held-out models
             never in the fit'
         grid_sample:
           value: 10.0
           provenance: estimate
           source: the prior (no measurement exercised it); as used by the fit 2026-12-21 (host/cpu, graphs of paper_int8,
-            tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 17:35 UTC, load average 0.68 0.87 0.95
-            -> 0.94 0.92 0.96)
+            tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 18:12 UTC, load average 0.81 0.94 0.99
+            -> 0.96 0.96 1.00)
     dispatch_overhead_us:
-      value: 0.4489
+      value: 0.6784
       provenance: measured
       source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 22 wall times on this machine of 22 models
-        (host/cpu, graphs of paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 17:35 UTC,
-        load average 0.68 0.87 0.95 -> 0.94 0.92 0.96; calibrate-host); 6 held-out models never in the fit; share of a prediction
-        up to 84%
+        (host/cpu, graphs of paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 18:12 UTC,
+        load average 0.81 0.94 0.99 -> 0.96 0.96 1.00; calibrate-host); 6 held-out models never in the fit; share of a prediction
+        up to 88%
     inference_overhead_us:
-      value: 19.98
+      value: 15.59
       provenance: measured
       source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 22 wall times on this machine of 22 models
-        (host/cpu, graphs of paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 17:35 UTC,
-        load average 0.68 0.87 0.95 -> 0.94 0.92 0.96; calibrate-host); 6 held-out models never in the fit; share of a prediction
-        up to 47%
+        (host/cpu, graphs of paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 18:12 UTC,
+        load average 0.81 0.94 0.99 -> 0.96 0.96 1.00; calibrate-host); 6 held-out models never in the fit; share of a prediction
+        up to 33%
     precision_overheads:
       int8:
         inference_overhead_us:
-          value: 5.9
-          provenance: estimate
-          source: the prior (no measurement exercised it); as used by the fit 2026-12-21 (host/cpu, graphs of paper_int8,
-            tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 17:35 UTC, load average 0.68 0.87 0.95
-            -> 0.94 0.92 0.96)
-        dispatch_overhead_us:
-          value: 1.333
+          value: 10.25
           provenance: measured
           source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 22 wall times on this machine of 22 models
-            (host/cpu, graphs of paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 17:35
-            UTC, load average 0.68 0.87 0.95 -> 0.94 0.92 0.96; calibrate-host); 6 held-out models never in the fit; share
-            of a prediction up to 29%
+            (host/cpu, graphs of paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 18:12
+            UTC, load average 0.81 0.94 0.99 -> 0.96 0.96 1.00; calibrate-host); 6 held-out models never in the fit; share
+            of a prediction up to 15%
+        dispatch_overhead_us:
+          value: 3.793
+          provenance: measured
+          source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 22 wall times on this machine of 22 models
+            (host/cpu, graphs of paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 18:12
+            UTC, load average 0.81 0.94 0.99 -> 0.96 0.96 1.00; calibrate-host); 6 held-out models never in the fit; share
+            of a prediction up to 55%
     memory_efficiency:
       fp32:
-        value: 1.473
+        value: 1.251
         provenance: measured
         source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 22 wall times on this machine of 22 models
-          (host/cpu, graphs of paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 17:35
-          UTC, load average 0.68 0.87 0.95 -> 0.94 0.92 0.96; calibrate-host); 6 held-out models never in the fit; share of
+          (host/cpu, graphs of paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 18:12
+          UTC, load average 0.81 0.94 0.99 -> 0.96 0.96 1.00; calibrate-host); 6 held-out models never in the fit; share of
           a prediction up to 58%
       int8:
-        value: 0.1693
+        value: 0.1566
         provenance: measured
         source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 22 wall times on this machine of 22 models
-          (host/cpu, graphs of paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 17:35
-          UTC, load average 0.68 0.87 0.95 -> 0.94 0.92 0.96; calibrate-host); 6 held-out models never in the fit; share of
-          a prediction up to 94%
+          (host/cpu, graphs of paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 18:12
+          UTC, load average 0.81 0.94 0.99 -> 0.96 0.96 1.00; calibrate-host); 6 held-out models never in the fit; share of
+          a prediction up to 91%
     weight_memory_efficiency:
       fp32:
-        value: 8.988
+        value: 1.53
         provenance: measured
         source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 22 wall times on this machine of 22 models
-          (host/cpu, graphs of paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 17:35
-          UTC, load average 0.68 0.87 0.95 -> 0.94 0.92 0.96; calibrate-host); 6 held-out models never in the fit; share of
-          a prediction up to 5%
+          (host/cpu, graphs of paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 18:12
+          UTC, load average 0.81 0.94 0.99 -> 0.96 0.96 1.00; calibrate-host); 6 held-out models never in the fit; share of
+          a prediction up to 20%
       int8:
-        value: 2.716
-        provenance: measured
-        source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 22 wall times on this machine of 22 models
-          (host/cpu, graphs of paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 17:35
-          UTC, load average 0.68 0.87 0.95 -> 0.94 0.92 0.96; calibrate-host); 6 held-out models never in the fit; share of
-          a prediction up to 15%
+        value: 1.0
+        provenance: estimate
+        source: the prior (no measurement exercised it); as used by the fit 2026-12-21 (host/cpu, graphs of paper_int8, tiny_int8
+          and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 18:12 UTC, load average 0.81 0.94 0.99 -> 0.96 0.96
+          1.00)
     schedule:
       value: sequential
       provenance: estimate
       source: the only schedule tried; fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 22 wall times on
         this machine of 22 models (host/cpu, graphs of paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread,
-        2026-12-21 17:35 UTC, load average 0.68 0.87 0.95 -> 0.94 0.92 0.96; calibrate-host); 6 held-out models never in the
+        2026-12-21 18:12 UTC, load average 0.81 0.94 0.99 -> 0.96 0.96 1.00; calibrate-host); 6 held-out models never in the
         fit
     latency_error_band:
       low:
-        value: 0.785
+        value: 0.797
         provenance: measured
-        source: measured / predicted latency of 18 graphs (paper_int8, small_i8, tiny_int8) by `host-report`, 2026-12-21 17:38
-          UTC, AMD EPYC (family 25 model 17; features avx2 fma avx512f avx512_vnni avx512_bf16), load average 0.97 0.94 0.97
+        source: 'measured / predicted latency of the 6 held-out measurements (small_i8/fp32/backbone, small_i8/fp32/classifier,
+          small_i8/fp32/refiner, small_i8/int8/backbone, small_i8/int8/classifier, small_i8/int8/refiner): median |error|
+          11.5 %, worst x1.25; at least +-10%'
       high:
-        value: 1.428
+        value: 1.366
         provenance: measured
-        source: measured / predicted latency of 18 graphs (paper_int8, small_i8, tiny_int8) by `host-report`, 2026-12-21 17:38
-          UTC, AMD EPYC (family 25 model 17; features avx2 fma avx512f avx512_vnni avx512_bf16), load average 0.97 0.94 0.97
+        source: measured / predicted latency of 18 graphs (paper_int8, small_i8, tiny_int8) by `host-report`, 2026-12-21 18:16
+          UTC, AMD EPYC (family 25 model 17; features avx2 fma avx512f avx512_vnni avx512_bf16), load average 1.06 1.01 1.00
     fit:
       date: '2026-12-21'
       files:
       - calibrate-host
       selection: host/cpu, graphs of paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
-        17:35 UTC, load average 0.68 0.87 0.95 -> 0.94 0.92 0.96
-      method: 'Huber IRLS Gauss-Newton on log latency, schedule sequential, huber 0.1, prior weight 1e-05 (chosen by leave-one-model-out
-        over the training models: {''sequential 1e-05'': 0.1155, ''sequential 0.0001'': 0.1372, ''sequential 0.001'': 0.2079,
-        ''sequential 0.01'': 0.3355}), tie weight 1.0; parameters under 2% of every prediction kept at the prior'
+        18:12 UTC, load average 0.81 0.94 0.99 -> 0.96 0.96 1.00
+      method: 'Huber IRLS Gauss-Newton on log latency, schedule sequential, huber 0.1, prior weight 0.0001 (chosen by leave-one-model-out
+        over the training models: {''sequential 1e-05'': 0.1745, ''sequential 0.0001'': 0.1369, ''sequential 0.001'': 0.2319,
+        ''sequential 0.01'': 0.3313}), tie weight 1.0; parameters under 2% of every prediction kept at the prior'
       train_models:
       - paper_int8/fp32/backbone
       - paper_int8/fp32/classifier
@@ -242,267 +241,265 @@ compute_units:
       - small_i8/int8/classifier
       - small_i8/int8/refiner
       not_identified:
-      - call int8
       - fp32/data_movement
       - fp32/elementwise
       - fp32/grid_sample
+      - weights int8
       train_error:
         n: 22
-        median_abs_error_pct: 5.365
-        max_abs_error_pct: 29.73
-        worst_factor: 1.297
+        median_abs_error_pct: 3.91
+        max_abs_error_pct: 49.95
+        worst_factor: 1.499
         within_1_5x: 22
-        within_25pct: 21
-        band_low: 0.7709
-        band_high: 1.136
+        within_25pct: 19
+        band_low: 0.6669
+        band_high: 1.161
       held_out_error:
         n: 6
-        median_abs_error_pct: 2.806
-        max_abs_error_pct: 27.21
-        worst_factor: 1.272
+        median_abs_error_pct: 11.54
+        max_abs_error_pct: 25.49
+        worst_factor: 1.255
         within_1_5x: 6
-        within_25pct: 4
-        band_low: 0.7861
-        band_high: 1.1
+        within_25pct: 5
+        band_low: 0.7969
+        band_high: 1.215
       held_out:
       - model: small_i8/fp32/backbone
         precision: fp32
         runtime: onnxruntime 1.32.0
-        predicted_ms: 6.761
-        measured_ms: 5.355801000405336
-        error_pct: 26.2
+        predicted_ms: 7.854
+        measured_ms: 7.146633000957081
+        error_pct: 9.9
       - model: small_i8/fp32/refiner
         precision: fp32
         runtime: onnxruntime 1.32.0
-        predicted_ms: 3.803
-        measured_ms: 3.683334001834737
-        error_pct: 3.2
+        predicted_ms: 4.86
+        measured_ms: 5.907058002776466
+        error_pct: -17.7
       - model: small_i8/fp32/classifier
         precision: fp32
         runtime: onnxruntime 1.32.0
-        predicted_ms: 0.1834
-        measured_ms: 0.18311099847778678
-        error_pct: 0.2
+        predicted_ms: 0.2234
+        measured_ms: 0.25733100119396113
+        error_pct: -13.2
       - model: small_i8/int8/backbone
         precision: int8
         runtime: onnxruntime 1.32.0
-        predicted_ms: 9.885
-        measured_ms: 9.748556500198902
-        error_pct: 1.4
+        predicted_ms: 10.86
+        measured_ms: 10.134486999959336
+        error_pct: 7.2
       - model: small_i8/int8/refiner
         precision: int8
         runtime: onnxruntime 1.32.0
-        predicted_ms: 3.589
-        measured_ms: 3.506032000586856
-        error_pct: 2.4
+        predicted_ms: 4.178
+        measured_ms: 4.179989999101963
+        error_pct: -0.1
       - model: small_i8/int8/classifier
         precision: int8
         runtime: onnxruntime 1.32.0
-        predicted_ms: 0.1519
-        measured_ms: 0.11944700236199424
-        error_pct: 27.2
+        predicted_ms: 0.1643
+        measured_ms: 0.13093400048092008
+        error_pct: 25.5
   cpu_2t:
     peak_ops_per_s:
       fp32:
-        value: 205506223312.3175
+        value: 196875670606.73074
         provenance: measured
-        source: same micro-benchmark on 2 threads (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 17:35 UTC, load average 0.68
-          0.87 0.95 -> 0.94 0.92 0.96)
+        source: same micro-benchmark on 2 threads (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 18:12 UTC, load average 0.81
+          0.94 0.99 -> 0.96 0.96 1.00)
       int8:
-        value: 835197531235.408
+        value: 782225499494.0353
         provenance: measured
-        source: same micro-benchmark on 2 threads (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 17:35 UTC, load average 0.68
-          0.87 0.95 -> 0.94 0.92 0.96)
+        source: same micro-benchmark on 2 threads (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 18:12 UTC, load average 0.81
+          0.94 0.99 -> 0.96 0.96 1.00)
     efficiency:
       conv:
-        value: 0.8267
+        value: 0.7686
         provenance: measured
         source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 22 wall times on this machine of 22 models
-          (host/cpu, graphs of paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 17:35
-          UTC, load average 0.68 0.87 0.95 -> 0.94 0.92 0.96; calibrate-host); 6 held-out models never in the fit; share of
-          a prediction up to 99%
+          (host/cpu, graphs of paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 18:12
+          UTC, load average 0.81 0.94 0.99 -> 0.96 0.96 1.00; calibrate-host); 6 held-out models never in the fit; share of
+          a prediction up to 98%
       depthwise_conv:
-        value: 0.5977
+        value: 0.8787
         provenance: measured
         source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 22 wall times on this machine of 22 models
-          (host/cpu, graphs of paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 17:35
-          UTC, load average 0.68 0.87 0.95 -> 0.94 0.92 0.96; calibrate-host); 6 held-out models never in the fit; share of
-          a prediction up to 15%
+          (host/cpu, graphs of paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 18:12
+          UTC, load average 0.81 0.94 0.99 -> 0.96 0.96 1.00; calibrate-host); 6 held-out models never in the fit; share of
+          a prediction up to 4%
       matmul:
-        value: 0.7873
+        value: 0.6848
         provenance: measured
         source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 22 wall times on this machine of 22 models
-          (host/cpu, graphs of paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 17:35
-          UTC, load average 0.68 0.87 0.95 -> 0.94 0.92 0.96; calibrate-host); 6 held-out models never in the fit; share of
+          (host/cpu, graphs of paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 18:12
+          UTC, load average 0.81 0.94 0.99 -> 0.96 0.96 1.00; calibrate-host); 6 held-out models never in the fit; share of
           a prediction up to 92%
       grid_sample:
         value: 10.0
         provenance: estimate
         source: the prior (no measurement exercised it); as used by the fit 2026-12-21 (host/cpu, graphs of paper_int8, tiny_int8
-          and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 17:35 UTC, load average 0.68 0.87 0.95 -> 0.94 0.92
-          0.96)
+          and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 18:12 UTC, load average 0.81 0.94 0.99 -> 0.96 0.96
+          1.00)
       elementwise:
-        value: 0.3477
+        value: 0.4061
         provenance: estimate
         source: int8/elementwise x the median fp32/int8 ratio of conv, depthwise_conv, matmul, reduction (fp32 elementwise
           not identified by the measurements); as used by the fit 2026-12-21 (host/cpu, graphs of paper_int8, tiny_int8 and
-          10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 17:35 UTC, load average 0.68 0.87 0.95 -> 0.94 0.92 0.96)
+          10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 18:12 UTC, load average 0.81 0.94 0.99 -> 0.96 0.96 1.00)
       reduction:
-        value: 0.1291
+        value: 0.2182
         provenance: measured
         source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 22 wall times on this machine of 22 models
-          (host/cpu, graphs of paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 17:35
-          UTC, load average 0.68 0.87 0.95 -> 0.94 0.92 0.96; calibrate-host); 6 held-out models never in the fit; share of
-          a prediction up to 7%
+          (host/cpu, graphs of paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 18:12
+          UTC, load average 0.81 0.94 0.99 -> 0.96 0.96 1.00; calibrate-host); 6 held-out models never in the fit; share of
+          a prediction up to 2%
       data_movement:
-        value: 0.139
+        value: 0.168
         provenance: estimate
         source: int8/data_movement x the median fp32/int8 ratio of conv, depthwise_conv, matmul, reduction (fp32 data_movement
           not identified by the measurements); as used by the fit 2026-12-21 (host/cpu, graphs of paper_int8, tiny_int8 and
-          10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 17:35 UTC, load average 0.68 0.87 0.95 -> 0.94 0.92 0.96)
+          10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 18:12 UTC, load average 0.81 0.94 0.99 -> 0.96 0.96 1.00)
     precision_efficiency:
       int8:
         conv:
-          value: 1.323
-          provenance: estimate
-          source: 'not identified by the measurements (share of a prediction up to 2%): set by its tie to fp32/conv x the
-            fitted int8/fp32 ratio; fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 22 wall times on this
-            machine of 22 models (host/cpu, graphs of paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread,
-            2026-12-21 17:35 UTC, load average 0.68 0.87 0.95 -> 0.94 0.92 0.96; calibrate-host); 6 held-out models never
-            in the fit'
+          value: 0.8482
+          provenance: measured
+          source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 22 wall times on this machine of 22 models
+            (host/cpu, graphs of paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 18:12
+            UTC, load average 0.81 0.94 0.99 -> 0.96 0.96 1.00; calibrate-host); 6 held-out models never in the fit; share
+            of a prediction up to 4%
         depthwise_conv:
-          value: 0.9555
+          value: 0.9701
           provenance: estimate
           source: 'not identified by the measurements (share of a prediction up to 0%): set by its tie to fp32/depthwise_conv
             x the fitted int8/fp32 ratio; fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 22 wall times
             on this machine of 22 models (host/cpu, graphs of paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU,
-            1 thread, 2026-12-21 17:35 UTC, load average 0.68 0.87 0.95 -> 0.94 0.92 0.96; calibrate-host); 6 held-out models
+            1 thread, 2026-12-21 18:12 UTC, load average 0.81 0.94 0.99 -> 0.96 0.96 1.00; calibrate-host); 6 held-out models
             never in the fit'
         matmul:
-          value: 1.268
-          provenance: estimate
-          source: 'not identified by the measurements (share of a prediction up to 0%): set by its tie to fp32/matmul x the
-            fitted int8/fp32 ratio; fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 22 wall times on this
-            machine of 22 models (host/cpu, graphs of paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread,
-            2026-12-21 17:35 UTC, load average 0.68 0.87 0.95 -> 0.94 0.92 0.96; calibrate-host); 6 held-out models never
-            in the fit'
+          value: 0.7554
+          provenance: measured
+          source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 22 wall times on this machine of 22 models
+            (host/cpu, graphs of paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 18:12
+            UTC, load average 0.81 0.94 0.99 -> 0.96 0.96 1.00; calibrate-host); 6 held-out models never in the fit; share
+            of a prediction up to 62%
         elementwise:
-          value: 0.5599
+          value: 0.4483
           provenance: estimate
           source: 'not identified by the measurements (share of a prediction up to 0%): set by its tie to fp32/elementwise
             x the fitted int8/fp32 ratio; fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 22 wall times
             on this machine of 22 models (host/cpu, graphs of paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU,
-            1 thread, 2026-12-21 17:35 UTC, load average 0.68 0.87 0.95 -> 0.94 0.92 0.96; calibrate-host); 6 held-out models
+            1 thread, 2026-12-21 18:12 UTC, load average 0.81 0.94 0.99 -> 0.96 0.96 1.00; calibrate-host); 6 held-out models
             never in the fit'
         reduction:
-          value: 0.2079
+          value: 0.2408
           provenance: estimate
           source: 'not identified by the measurements (share of a prediction up to 0%): set by its tie to fp32/reduction x
             the fitted int8/fp32 ratio; fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 22 wall times on
             this machine of 22 models (host/cpu, graphs of paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU,
-            1 thread, 2026-12-21 17:35 UTC, load average 0.68 0.87 0.95 -> 0.94 0.92 0.96; calibrate-host); 6 held-out models
+            1 thread, 2026-12-21 18:12 UTC, load average 0.81 0.94 0.99 -> 0.96 0.96 1.00; calibrate-host); 6 held-out models
             never in the fit'
         data_movement:
-          value: 0.2239
+          value: 0.1855
           provenance: estimate
           source: 'not identified by the measurements (share of a prediction up to 0%): set by its tie to fp32/data_movement
             x the fitted int8/fp32 ratio; fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 22 wall times
             on this machine of 22 models (host/cpu, graphs of paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU,
-            1 thread, 2026-12-21 17:35 UTC, load average 0.68 0.87 0.95 -> 0.94 0.92 0.96; calibrate-host); 6 held-out models
+            1 thread, 2026-12-21 18:12 UTC, load average 0.81 0.94 0.99 -> 0.96 0.96 1.00; calibrate-host); 6 held-out models
             never in the fit'
         grid_sample:
           value: 10.0
           provenance: estimate
           source: the prior (no measurement exercised it); as used by the fit 2026-12-21 (host/cpu, graphs of paper_int8,
-            tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 17:35 UTC, load average 0.68 0.87 0.95
-            -> 0.94 0.92 0.96)
+            tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 18:12 UTC, load average 0.81 0.94 0.99
+            -> 0.96 0.96 1.00)
     dispatch_overhead_us:
-      value: 0.4489
+      value: 0.6784
       provenance: measured
       source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 22 wall times on this machine of 22 models
-        (host/cpu, graphs of paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 17:35 UTC,
-        load average 0.68 0.87 0.95 -> 0.94 0.92 0.96; calibrate-host); 6 held-out models never in the fit; share of a prediction
-        up to 84%
+        (host/cpu, graphs of paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 18:12 UTC,
+        load average 0.81 0.94 0.99 -> 0.96 0.96 1.00; calibrate-host); 6 held-out models never in the fit; share of a prediction
+        up to 88%
     inference_overhead_us:
-      value: 19.98
+      value: 15.59
       provenance: measured
       source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 22 wall times on this machine of 22 models
-        (host/cpu, graphs of paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 17:35 UTC,
-        load average 0.68 0.87 0.95 -> 0.94 0.92 0.96; calibrate-host); 6 held-out models never in the fit; share of a prediction
-        up to 47%
+        (host/cpu, graphs of paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 18:12 UTC,
+        load average 0.81 0.94 0.99 -> 0.96 0.96 1.00; calibrate-host); 6 held-out models never in the fit; share of a prediction
+        up to 33%
     precision_overheads:
       int8:
         inference_overhead_us:
-          value: 5.9
-          provenance: estimate
-          source: the prior (no measurement exercised it); as used by the fit 2026-12-21 (host/cpu, graphs of paper_int8,
-            tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 17:35 UTC, load average 0.68 0.87 0.95
-            -> 0.94 0.92 0.96)
-        dispatch_overhead_us:
-          value: 1.333
+          value: 10.25
           provenance: measured
           source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 22 wall times on this machine of 22 models
-            (host/cpu, graphs of paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 17:35
-            UTC, load average 0.68 0.87 0.95 -> 0.94 0.92 0.96; calibrate-host); 6 held-out models never in the fit; share
-            of a prediction up to 29%
+            (host/cpu, graphs of paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 18:12
+            UTC, load average 0.81 0.94 0.99 -> 0.96 0.96 1.00; calibrate-host); 6 held-out models never in the fit; share
+            of a prediction up to 15%
+        dispatch_overhead_us:
+          value: 3.793
+          provenance: measured
+          source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 22 wall times on this machine of 22 models
+            (host/cpu, graphs of paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 18:12
+            UTC, load average 0.81 0.94 0.99 -> 0.96 0.96 1.00; calibrate-host); 6 held-out models never in the fit; share
+            of a prediction up to 55%
     memory_efficiency:
       fp32:
-        value: 1.473
+        value: 1.251
         provenance: measured
         source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 22 wall times on this machine of 22 models
-          (host/cpu, graphs of paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 17:35
-          UTC, load average 0.68 0.87 0.95 -> 0.94 0.92 0.96; calibrate-host); 6 held-out models never in the fit; share of
+          (host/cpu, graphs of paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 18:12
+          UTC, load average 0.81 0.94 0.99 -> 0.96 0.96 1.00; calibrate-host); 6 held-out models never in the fit; share of
           a prediction up to 58%
       int8:
-        value: 0.1693
+        value: 0.1566
         provenance: measured
         source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 22 wall times on this machine of 22 models
-          (host/cpu, graphs of paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 17:35
-          UTC, load average 0.68 0.87 0.95 -> 0.94 0.92 0.96; calibrate-host); 6 held-out models never in the fit; share of
-          a prediction up to 94%
+          (host/cpu, graphs of paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 18:12
+          UTC, load average 0.81 0.94 0.99 -> 0.96 0.96 1.00; calibrate-host); 6 held-out models never in the fit; share of
+          a prediction up to 91%
     weight_memory_efficiency:
       fp32:
-        value: 8.988
+        value: 1.53
         provenance: measured
         source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 22 wall times on this machine of 22 models
-          (host/cpu, graphs of paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 17:35
-          UTC, load average 0.68 0.87 0.95 -> 0.94 0.92 0.96; calibrate-host); 6 held-out models never in the fit; share of
-          a prediction up to 5%
+          (host/cpu, graphs of paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 18:12
+          UTC, load average 0.81 0.94 0.99 -> 0.96 0.96 1.00; calibrate-host); 6 held-out models never in the fit; share of
+          a prediction up to 20%
       int8:
-        value: 2.716
-        provenance: measured
-        source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 22 wall times on this machine of 22 models
-          (host/cpu, graphs of paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 17:35
-          UTC, load average 0.68 0.87 0.95 -> 0.94 0.92 0.96; calibrate-host); 6 held-out models never in the fit; share of
-          a prediction up to 15%
+        value: 1.0
+        provenance: estimate
+        source: the prior (no measurement exercised it); as used by the fit 2026-12-21 (host/cpu, graphs of paper_int8, tiny_int8
+          and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 18:12 UTC, load average 0.81 0.94 0.99 -> 0.96 0.96
+          1.00)
     schedule:
       value: sequential
       provenance: estimate
       source: the only schedule tried; fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 22 wall times on
         this machine of 22 models (host/cpu, graphs of paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread,
-        2026-12-21 17:35 UTC, load average 0.68 0.87 0.95 -> 0.94 0.92 0.96; calibrate-host); 6 held-out models never in the
+        2026-12-21 18:12 UTC, load average 0.81 0.94 0.99 -> 0.96 0.96 1.00; calibrate-host); 6 held-out models never in the
         fit
     latency_error_band:
       low:
-        value: 0.786
+        value: 0.797
         provenance: measured
         source: 'measured / predicted latency of the 6 held-out measurements (small_i8/fp32/backbone, small_i8/fp32/classifier,
           small_i8/fp32/refiner, small_i8/int8/backbone, small_i8/int8/classifier, small_i8/int8/refiner): median |error|
-          2.8 %, worst x1.27; at least +-10%'
+          11.5 %, worst x1.25; at least +-10%'
       high:
-        value: 1.1
+        value: 1.22
         provenance: measured
         source: 'measured / predicted latency of the 6 held-out measurements (small_i8/fp32/backbone, small_i8/fp32/classifier,
           small_i8/fp32/refiner, small_i8/int8/backbone, small_i8/int8/classifier, small_i8/int8/refiner): median |error|
-          2.8 %, worst x1.27; at least +-10%'
+          11.5 %, worst x1.25; at least +-10%'
 default_unit:
   fp32: cpu
   int8: cpu
 memory_bandwidth_gb_s:
-  value: 19.285
+  value: 19.722
   provenance: measured
-  source: 64 MiB fp32 Add, 3 x 4 B per element (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 17:35 UTC, load average 0.68
-    0.87 0.95 -> 0.94 0.92 0.96)
+  source: 64 MiB fp32 Add, 3 x 4 B per element (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 18:12 UTC, load average 0.81
+    0.94 0.99 -> 0.96 0.96 1.00)
 ram_for_model_mb:
   value: 1024.0
   provenance: estimate
