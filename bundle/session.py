@@ -48,12 +48,11 @@ def provider_unit(providers: list[str]) -> str:
 
 
 def make_session(graph, threads: int = 1, providers=("cpu",), optimize: bool = True,
-                 profile_prefix: str | None = None, optimized_path: str | None = None) -> ort.InferenceSession:
+                 optimized_path: str | None = None) -> ort.InferenceSession:
     """A session on a graph (path, or serialized ModelProto bytes): `threads` intra-op
     threads, one inter-op thread, denormals flushed (saturated sigmoids reach denormal
     floats, which are slow on CPUs and differ between flush settings). optimize=False keeps
-    every tensor of the graph (for per-layer diagnosis); profile_prefix turns on ONNX
-    Runtime's profiler, writing its JSON under that prefix; optimized_path: where to save the
+    every tensor of the graph (for per-layer diagnosis); optimized_path: where to save the
     graph as ONNX Runtime runs it after its optimisations (for this machine's CPU)."""
     options = ort.SessionOptions()
     options.intra_op_num_threads = threads
@@ -64,9 +63,6 @@ def make_session(graph, threads: int = 1, providers=("cpu",), optimize: bool = T
         options.graph_optimization_level = ort.GraphOptimizationLevel.ORT_DISABLE_ALL
     if optimized_path:
         options.optimized_model_filepath = str(optimized_path)
-    if profile_prefix:
-        options.enable_profiling = True
-        options.profile_file_prefix = profile_prefix
     source = graph if isinstance(graph, bytes) else str(graph)
     try:
         return ort.InferenceSession(source, options, providers=resolve_providers(providers))
