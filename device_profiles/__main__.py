@@ -78,7 +78,11 @@ def _profile(args) -> int:
     else:
         if args.variant:
             raise ValueError(f"{target}: --variant applies to bundles; this is a file")
-        costs = cost_model(target, args.precision, dims)
+        if args.device == "host":
+            from .host import ort_cost
+            costs = cost_model(target, args.precision, dims, cost_fn=ort_cost)
+        else:
+            costs = cost_model(target, args.precision, dims)
         precision = args.precision or next(iter(costs.values()))[0].precision
         kind = "model"
     report = profile_pipeline(costs, profile, unit=args.unit, precision=precision, duty_cycle=args.duty_cycle,

@@ -33,7 +33,7 @@ from onnx import helper
 OP_CLASSES = ("conv", "depthwise_conv", "matmul", "grid_sample", "elementwise", "reduction", "data_movement")
 PRECISIONS = ("fp32", "fp16", "int8")
 
-CONV_OPS = {"Conv", "ConvInteger", "QLinearConv", "ConvTranspose"}
+CONV_OPS = {"Conv", "ConvInteger", "QLinearConv", "ConvTranspose", "FusedConv"}
 MATMUL_OPS = {"MatMul", "Gemm", "MatMulInteger", "QLinearMatMul", "DynamicQuantizeMatMul", "MatMulIntegerToFloat",
               "FusedMatMul", "Einsum", "QGemm", "FusedGemm"}
 INTEGER_OPS = {"ConvInteger", "QLinearConv", "MatMulInteger", "QLinearMatMul", "DynamicQuantizeMatMul",
@@ -42,8 +42,8 @@ INTEGER_OPS = {"ConvInteger", "QLinearConv", "MatMulInteger", "QLinearMatMul", "
                "QGemm", "QLinearAdd", "QLinearMul", "QLinearSigmoid", "QLinearLeakyRelu", "QLinearConcat",
                "QLinearSoftmax", "QLinearAveragePool", "QLinearGlobalAveragePool", "QLinearReduceMean",
                "QLinearWhere"}
-# integer kernels that read and write float tensors (dynamic quantisation): their activation
-# traffic is float traffic
+# integer kernels that give float tensors (dynamic quantisation; DynamicQuantizeMatMul also
+# takes them): charged at the float memory efficiencies
 FLOAT_IO_OPS = {"DynamicQuantizeMatMul", "MatMulIntegerToFloat"}
 VIEW_OPS = {"Reshape", "Squeeze", "Unsqueeze", "Flatten", "Identity", "Dropout"}
 DATA_OPS = VIEW_OPS | {"Transpose", "Concat", "Slice", "Gather", "GatherElements", "GatherND", "Pad", "Split",
@@ -96,7 +96,7 @@ class NodeCost:
 
     @property
     def traffic(self) -> str:
-        """The precision of the tensors it moves: its own, but fp32 for FLOAT_IO_OPS."""
+        """The precision its bytes are charged at: its own, but fp32 for FLOAT_IO_OPS."""
         return "fp32" if self.op_type in FLOAT_IO_OPS else self.precision
 
 
@@ -217,7 +217,7 @@ def _numel(shape) -> int:
 def node_macs(node, shapes: dict[str, list[int]]) -> int:
     """Multiply-accumulates of a Conv / ConvTranspose / MatMul / Gemm-like node (0 otherwise)."""
     op = node.op_type
-    if op in ("Conv", "ConvInteger", "QLinearConv"):
+    if op in ("Conv", "ConvInteger", "QLinearConv", "FusedConv"):
         out = shapes[node.output[0]]
         wshape = shapes[node.input[3] if op == "QLinearConv" else node.input[1]]  # (Cout, Cin / groups, k...)
         return _numel(out) * int(math.prod(wshape[1:]))
@@ -241,7 +241,7 @@ def node_flops(node, shapes: dict[str, list[int]], macs: int) -> int:
     op = node.op_type
     out = _numel(shapes.get(node.output[0])) if node.output else 0
     if macs:
-        bias = out if (op == "Gemm" and len(node.input) > 2) or (op in ("Conv", "ConvTranspose") and len(node.input) > 2) else 0
+        bias = out if (op == "Gemm" and len(node.input) > 2) or (op in ("Conv", "ConvTranspose", "FusedConv") and len(node.input) > 2) else 0
         return 2 * macs + bias
     if op == "GridSample":
         ys = shapes[node.output[0]]  # (N, C, Ho, Wo)
@@ -268,7 +268,9 @@ def op_class(node, shapes: dict[str, list[int]]) -> str:
     op = node.op_type
     if op in CONV_OPS:
         group = _attr(node, "group", 1)
-        return "depthwise_conv" if group > 1 and group == shapes[node.input[0]][1] else "conv"
+        x = shapes[node.input[0]]
+        channels = x[-1] if _attr(node, "channels_last", 0) else x[1]  # ONNX Runtime's NHWC int8 convs
+        return "depthwise_conv" if group > 1 and group == channels else "conv"
     if op in MATMUL_OPS:
         return "matmul"
     if op == "GridSample":
@@ -374,9 +376,11 @@ def graph_cost(model: onnx.ModelProto | str | Path, name: str = "graph", *, bind
                 else:
                     a_bytes += eff_bytes(i, n)
             a_bytes += sum(nbytes.get(o, 0) for o in n.output if o)
-        after = tuple(sorted({index[i] for i in n.input if i in index}))
-        for o in n.output:
-            index[o] = len(nodes)
+        # a folded node's outputs are known before run time: nothing waits on its inputs' producers
+        after = () if folded else tuple(sorted({index[i] for i in n.input if i in index}))
+        if not folded:
+            for o in n.output:
+                index[o] = len(nodes)
         nodes.append(NodeCost(n.name or f"{n.op_type}_{len(nodes)}", n.op_type, cls, precision[id(n)], int(flops),
                               int(macs), int(w_bytes), int(a_bytes), folded=folded, fused=id(n) in fused, after=after))
     weight_bytes = sum(nbytes.get(i.name, 0) for i in graph.initializer) + sum(

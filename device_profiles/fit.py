@@ -128,7 +128,8 @@ def waits_for(values: dict, s: Sample, schedule: str) -> np.ndarray:
 
 
 def keep_nodes(s: Sample, keep: np.ndarray) -> Sample:
-    """`s` with only the nodes where `keep` (a waits_for mask) is set."""
+    """`s` with only the nodes where `keep` (a waits_for mask) is set, for predicting and
+    fitting (it keeps no `after`: take chains of the full sample)."""
     if keep.all():
         return s
     pick = np.flatnonzero(keep)
@@ -578,7 +579,8 @@ def apply_fit(data: dict, fit: UnitFit, files: list[str], where: str, *,
                 unit[field_name] = f
             else:
                 unit.setdefault("precision_overheads", {}).setdefault(k[1], {})[field_name] = f
-    unit["schedule"] = _schedule_record(fit, src)
+    if fit.tuning or (unit.get("schedule") or {}).get("value", "sequential") != fit.schedule:
+        unit["schedule"] = _schedule_record(fit, src)  # else the record of the fit that chose it stays
     if held["n"]:
         band_src = (f"measured / predicted latency of the {held['n']} held-out measurements "
                     f"({', '.join(fit.held_out)}): median |error| {held['median_abs_error_pct']:.1f} %, worst "

@@ -244,7 +244,8 @@ def calibrate_host(bundles: list[str | Path], out: str | Path | None = None, hel
     speed drifts by tens of per cent over minutes, so a check at another moment measures
     the drift) and predicted, not fitted."""
     out = Path(out or PROFILE_DIR / "host.yaml")
-    prior = yaml.safe_load((PROFILE_DIR / "host.yaml").read_text())["compute_units"]["cpu"]
+    # the priors: the profile being replaced, else the committed one
+    prior = yaml.safe_load((out if out.exists() else PROFILE_DIR / "host.yaml").read_text())["compute_units"]["cpu"]
     cpu, load0 = cpu_model(), load_average()
     log(f"host: {cpu}, load average {load0}")
     peaks = {p: measure_matmul_ops_s(precision=p) for p in MEASURED_PRECISIONS}

@@ -7,8 +7,8 @@ or, on a unit whose memory efficiency was measured apart (`fit`):
             activation bytes / bandwidth / memory_efficiency[p] + weight bytes / bandwidth / weight_memory_efficiency[p])
         + dispatch[p]
 (fused nodes: compute only, no dispatch; folded nodes: nothing; the memory efficiencies are
-those of the precision of the tensors a node moves, fp32 for integer kernels that take and
-give float tensors). A graph call takes the sum
+those of the precision a node's bytes are charged at, fp32 for integer kernels that give
+float tensors). A graph call takes the sum
 of its nodes' times, or on a unit with `schedule: critical_path` (independent branches run
 side by side) the sum along its longest chain of dependent nodes, plus the unit's per-call
 overhead. Nodes at a precision the unit lacks run at the nearest one it has
@@ -118,7 +118,7 @@ def estimate_graph(cost: GraphCost, profile: DeviceProfile, unit_name: str | Non
     call = unit.call_us(unit_precision(unit, cost.precision)) * 1e-6
     return GraphEstimate(cost.name, file, precision, unit.name, sum(by_class.values()) + call, energy, cost.total("flops"),
                          cost.macs, cost.total("bytes"), cost.weight_bytes, cost.peak_activation_bytes, by_class, by_op,
-                         bound, float(times.sum()) + call)
+                         bound, float(times.sum()) + call if unit.schedule == "critical_path" else sum(by_class.values()) + call)
 
 
 def load_manifest(bundle: str | Path) -> dict:
@@ -202,10 +202,12 @@ def verdict(name: str, value: float, budget: float, unit: str, higher_is_better:
 PLAIN = "model"  # the graph name of a plain ONNX file
 
 
-def cost_model(path: str | Path, precision: str | None = None, dims: dict | None = None) -> dict[str, tuple]:
+def cost_model(path: str | Path, precision: str | None = None, dims: dict | None = None,
+               cost_fn=None) -> dict[str, tuple]:
     """{"model": (GraphCost, file)} of any ONNX graph. dims binds symbolic input dims;
     precision: the precision to cost an fp32 graph at (what a device compiler makes of it:
-    fp16, or int8 as w8a8); a graph already at fp16 / int8 is costed as it is.
+    fp16, or int8 as w8a8); a graph already at fp16 / int8 is costed as it is. cost_fn(path,
+    name, bindings): the costing (default graph_cost of the graph as stored).
     Errors (GraphCostError) name the file."""
     import onnx
 
@@ -227,7 +229,7 @@ def cost_model(path: str | Path, precision: str | None = None, dims: dict | None
         raise GraphCostError(f"{path}: input dims {', '.join(unbound)} are symbolic: bind them with --dims "
                              + ",".join(f"{d}=N" for d in unbound))
     try:
-        cost = graph_cost(model, path.stem, bindings=dims or {})
+        cost = cost_fn(path, path.stem, dims or {}) if cost_fn else graph_cost(model, path.stem, bindings=dims or {})
     except GraphCostError as err:
         raise GraphCostError(f"{path}: {err}") from None
     if precision and precision != cost.precision and cost.precision == "fp32":

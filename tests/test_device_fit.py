@@ -208,6 +208,9 @@ def test_profile_plain_onnx_report_json_charts(tmp_path, capsys):
     sym = small_onnx(tmp_path / "sym.onnx", symbolic=True)
     assert main(["profile", str(sym), "--device", "raspberry_pi_5", "--dims", "batch=4"]) == 0
     assert "fp32" in capsys.readouterr().out
+    # on the host the file is costed as ONNX Runtime runs it (host.ort_cost)
+    assert main(["profile", str(model), "--device", "host", "--no-host-check", "--json", str(out)]) == 0
+    assert json.loads(out.read_text())["graphs"]["model"]["unit"] == "cpu"
 
 
 def test_profile_errors_are_one_line_naming_the_file(tmp_path, capsys):

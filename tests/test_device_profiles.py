@@ -220,6 +220,33 @@ def test_roofline_compute_and_memory_bound():
     assert t == pytest.approx(3 * 4 * (1 << 20) / bw / unit.eff("elementwise", "fp32") + unit.dispatch_overhead_us.value * 1e-6)
 
 
+def test_onnx_runtime_convolutions_are_costed_as_convolutions():
+    """The kernels ONNX Runtime puts in the graphs it runs: FusedConv (a conv with its
+    activation) and NHWC QLinearConv (channels last), classed and counted as convs."""
+    from device_profiles.costs import node_macs, op_class
+
+    fused = helper.make_node("FusedConv", ["x", "w", "b"], ["y"], domain="com.microsoft", group=8,
+                             activation="Relu")
+    shapes = {"x": [1, 8, 16, 16], "w": [8, 1, 3, 3], "b": [8], "y": [1, 8, 16, 16]}
+    assert op_class(fused, shapes) == "depthwise_conv" and node_macs(fused, shapes) == 8 * 16 * 16 * 9
+    nhwc = helper.make_node("QLinearConv", ["x", "xs", "xz", "w", "ws", "wz", "ys", "yz"], ["y"],
+                            domain="com.microsoft", group=32, channels_last=1)
+    shapes = {"x": [1, 16, 16, 32], "w": [32, 1, 3, 3], "y": [1, 16, 16, 32]}
+    assert op_class(nhwc, shapes) == "depthwise_conv" and node_macs(nhwc, shapes) == 32 * 16 * 16 * 9
+
+
+def test_a_folded_node_holds_up_no_chain():
+    """A Shape of a statically shaped tensor is known before run time: the Reshape that reads
+    it waits for its data input only."""
+    x = helper.make_tensor_value_info("x", TensorProto.FLOAT, (2, 8))
+    g = helper.make_graph([helper.make_node("Relu", ["x"], ["r"]), helper.make_node("Shape", ["r"], ["s"]),
+                           helper.make_node("Reshape", ["x", "s"], ["y"])], "g", [x],
+                          [helper.make_tensor_value_info("y", TensorProto.FLOAT, None)])
+    nodes = graph_cost(helper.make_model(g, opset_imports=[helper.make_opsetid("", 17)])).nodes
+    assert [(n.op_type, n.folded, n.after) for n in nodes] == [("Relu", False, ()), ("Shape", True, ()),
+                                                               ("Reshape", False, ())]
+
+
 def test_dynamic_quantisation_moves_float_tensors():
     """An integer kernel that takes and gives float tensors is charged float traffic."""
     from device_profiles.costs import NodeCost
