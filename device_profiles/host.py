@@ -255,6 +255,10 @@ def calibrate_host(bundles: list[str | Path], out: str | Path | None = None, hel
     log(f"peaks 1 thread: fp32 {peaks['fp32'] / 1e9:.1f} GFLOP/s, int8 {peaks['int8'] / 1e9:.1f} GOP/s; 2 threads: "
         f"fp32 {peaks2['fp32'] / 1e9:.1f}, int8 {peaks2['int8'] / 1e9:.1f}; bandwidth {bandwidth / 1e9:.1f} GB/s; "
         f"dispatch (Add chain) {dispatch:.2f} us/node, one-node call {call:.1f} us")
+    busy = [p for p in MEASURED_PRECISIONS if peaks2[p] < 1.3 * peaks[p]] if (os.cpu_count() or 1) > 1 else []
+    if busy:
+        log(f"warning: two threads gave under 1.3x one thread's {' and '.join(busy)} peak: another process "
+            "holds the second core, so cpu_2t and the timings below are not this machine's own; run it again")
     with tempfile.TemporaryDirectory() as tmp:
         zoo_dir = Path(tmp) / "zoo"
         zoo_dir.mkdir()
