@@ -106,17 +106,23 @@ def sample(m: Measurement, cost: GraphCost, unit, bandwidth_b_s: float) -> Sampl
                   ("call", unit_precision(unit, cost.precision)), after)
 
 
+def node_parts(values: dict, c, mm, ww, ek, mk, dk) -> list:
+    """[(key, s)] of one node's predicted time, as profiler.node_time_s adds it up: compute
+    (c x a_class) or activation plus weight traffic (mm x b_memory + ww x b_weights; x a_class
+    where the unit has no memory efficiency for that precision), whichever is longer, plus
+    its dispatch (dk None: fused, none)."""
+    tc = values[ek] * c
+    ka = mk if mk in values else ek
+    kw = ("weights", mk[1]) if ("weights", mk[1]) in values else ka
+    ta, tw = values[ka] * mm, values[kw] * ww
+    parts = [(ek, tc)] if tc >= ta + tw else [(ka, ta), (kw, tw)]
+    return parts + ([(dk, values[dk])] if dk is not None else [])
+
+
 def node_times(values: dict, s: Sample) -> np.ndarray:
-    """(N,) s: each node's predicted time (as predict_terms adds it up), the call left out."""
-    out = np.zeros(len(s.compute))
-    for i, (c, mm, ww, ek, mk, dk) in enumerate(zip(s.compute, s.memory, s.weights, s.eff_keys, s.mem_keys,
-                                                   s.dispatch_keys)):
-        if mk in values:
-            mem = values[mk] * mm + values.get(("weights", mk[1]), values[mk]) * ww
-        else:
-            mem = values[ek] * (mm + ww)
-        out[i] = max(values[ek] * c, mem) + (values[dk] if dk is not None else 0.0)
-    return out
+    """(N,) s: each node's predicted time, the call left out."""
+    return np.array([sum(t for _, t in node_parts(values, *n))
+                     for n in zip(s.compute, s.memory, s.weights, s.eff_keys, s.mem_keys, s.dispatch_keys)])
 
 
 def waits_for(values: dict, s: Sample, schedule: str) -> np.ndarray:
@@ -138,26 +144,12 @@ def keep_nodes(s: Sample, keep: np.ndarray) -> Sample:
 
 
 def predict_terms(values: dict, s: Sample) -> dict:
-    """key -> its part of the predicted time (s) of one call, as profiler.node_time_s adds it up:
-    per node max(compute x a_class, memory x b_memory) (memory x a_class where the unit has no
-    memory efficiency for that precision), + dispatch per dispatched node, + the call."""
+    """key -> its part of the predicted time (s) of one call: node_parts of every node, + the
+    call."""
     parts = {}
-    for c, mm, ww, ek, mk, dk in zip(s.compute, s.memory, s.weights, s.eff_keys, s.mem_keys, s.dispatch_keys):
-        tc = values[ek] * c
-        wk = ("weights", mk[1])
-        if mk in values:
-            ta, tw = values[mk] * mm, values.get(wk, values[mk]) * ww
-        else:
-            ta, tw = values[ek] * mm, values[ek] * ww
-        if tc >= ta + tw:
-            parts[ek] = parts.get(ek, 0.0) + tc
-        else:
-            ka = mk if mk in values else ek
-            kw = wk if wk in values else ka
-            parts[ka] = parts.get(ka, 0.0) + ta
-            parts[kw] = parts.get(kw, 0.0) + tw
-        if dk is not None:
-            parts[dk] = parts.get(dk, 0.0) + values[dk]
+    for n in zip(s.compute, s.memory, s.weights, s.eff_keys, s.mem_keys, s.dispatch_keys):
+        for k, t in node_parts(values, *n):
+            parts[k] = parts.get(k, 0.0) + t
     parts[s.call_key] = parts.get(s.call_key, 0.0) + values[s.call_key]
     return parts
 
