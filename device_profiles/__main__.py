@@ -49,6 +49,7 @@ def _profile(args) -> int:
     from pathlib import Path
 
     from .charts import write_charts
+    from .costs import graph_cost
     from .profiler import cost_bundle, cost_model, format_report, profile_pipeline
     from .schema import load_profile
 
@@ -66,23 +67,18 @@ def _profile(args) -> int:
             refit_host(check)
             print(f"refitted {profile.path} from the probe")
             profile = load_profile(args.device)
+    cost_fn = graph_cost
+    if profile.kind == "host":  # a host profile is fitted to the graphs ONNX Runtime runs here
+        from .host import ort_cost as cost_fn
     if target.is_dir():
         frames = args.frames or dims.get("frames")
         precision = args.precision or "fp32"
-        if args.device == "host":  # the host profile is fitted to the graphs ONNX Runtime runs here
-            from .host import cost_bundle_on_host
-            costs = cost_bundle_on_host(target, precision, frames, args.variant)
-        else:
-            costs = cost_bundle(target, precision, frames, args.variant)
+        costs = cost_bundle(target, precision, frames, args.variant, cost_fn)
         kind = "bundle"
     else:
         if args.variant:
             raise ValueError(f"{target}: --variant applies to bundles; this is a file")
-        if args.device == "host":
-            from .host import ort_cost
-            costs = cost_model(target, args.precision, dims, cost_fn=ort_cost)
-        else:
-            costs = cost_model(target, args.precision, dims)
+        costs = cost_model(target, args.precision, dims, cost_fn)
         precision = args.precision or next(iter(costs.values()))[0].precision
         kind = "model"
     report = profile_pipeline(costs, profile, unit=args.unit, precision=precision, duty_cycle=args.duty_cycle,

@@ -250,6 +250,7 @@ class UnitFit:
     base: str = "fp32"                              # the precision of the unit's base efficiency table
     schedule: str = "sequential"                    # how a call adds up its nodes (schema.SCHEDULES)
     tuning: dict = field(default_factory=dict)       # "schedule prior-weight" -> inner leave-one-model-out score
+    schedule_scores: dict = field(default_factory=dict)  # schedule tried -> its best inner score
 
     def predict_s(self, s: Sample) -> float:
         return sum(predict_terms(self.values, s).values())
@@ -417,6 +418,7 @@ def fit_unit(measurements: list[Measurement], profile: DeviceProfile, unit_name:
         fit = fit_unit(measurements, profile, unit_name, fraction=fraction, seed=seed, holdout=holdout,
                        prior_weight=best_w, schedule=best_sch, costs=costs)
         fit.tuning = {f"{sch} {w:g}": round(v, 4) for (sch, w), v in scores.items()}
+        fit.schedule_scores = {sch: min(v for (s, _), v in scores.items() if s == sch) for sch in schedules}
         return fit
     unit = profile.units[unit_name]
     schedule = schedule or unit.schedule
@@ -516,15 +518,12 @@ def _sig(v: float, digits: int = 4) -> float:
 
 
 def _schedule_record(fit: UnitFit, src: str) -> dict:
-    if fit.tuning:
-        tried = [sch for sch in SCHEDULES if any(k.split()[0] == sch for k in fit.tuning)]
-        if len(tried) < 2:
-            return {"value": fit.schedule, "provenance": "estimate", "source": f"the only schedule tried; {src}"}
-        by = {sch: min(v for k, v in fit.tuning.items() if k.split()[0] == sch) for sch in tried}
+    if len(fit.schedule_scores) > 1:
         how = ("chosen by leave-one-model-out over the training models (best mean |log error|: "
-               + ", ".join(f"{sch} {v:.3f}" for sch, v in by.items()) + ")")
+               + ", ".join(f"{sch} {v:.3f}" for sch, v in fit.schedule_scores.items()) + ")")
         return {"value": fit.schedule, "provenance": "measured", "source": f"{how}; {src}"}
-    return {"value": fit.schedule, "provenance": "estimate", "source": f"set, not chosen by the fit; {src}"}
+    how = "the only schedule tried" if fit.schedule_scores else "set, not chosen by the fit"
+    return {"value": fit.schedule, "provenance": "estimate", "source": f"{how}; {src}"}
 
 
 def apply_fit(data: dict, fit: UnitFit, files: list[str], where: str, *,

@@ -34,9 +34,10 @@ from .schema import PROFILE_DIR, load_profile, parse_profile
 MEASURED_PRECISIONS = ("fp32", "int8")
 
 
-def session(model, threads: int = 1) -> ort.InferenceSession:
+def session(model, threads: int = 1, optimized_path: str | None = None) -> ort.InferenceSession:
+    """make_session on a graph path or ModelProto."""
     src = model.SerializeToString() if isinstance(model, onnx.ModelProto) else model
-    return make_session(src, threads)
+    return make_session(src, threads, optimized_path=optimized_path)
 
 
 def median_run_s(sess, feeds, runs: int, warmup: int = 2, min_seconds: float = 0.0) -> float:
@@ -121,29 +122,18 @@ def runs_for(cost: GraphCost) -> int:
     return 5 if flops > 5e9 else 10 if flops > 5e8 else 20
 
 
-def ort_cost(path: str | Path, name: str, bindings: dict | None = None, feeds: dict | None = None) -> GraphCost:
-    """The cost of the graph ONNX Runtime's CPU provider runs for `path` on this machine:
+def ort_cost(graph: onnx.ModelProto | str | Path, name: str, bindings: dict | None = None,
+             feeds: dict | None = None) -> GraphCost:
+    """The cost of the graph ONNX Runtime's CPU provider runs for `graph` (a path or a
+    ModelProto) on this machine:
     the graph after all its optimisations (QLinear kernels, fused activations, the NCHWc
     blocked layout and its reorders, the Transposes around NHWC int8 kernels), which is
     what a session on this CPU executes and what the host profile is fitted to."""
     with tempfile.TemporaryDirectory() as tmp:
         opt = Path(tmp) / "optimized.onnx"
-        make_session(str(path), 1, optimized_path=str(opt))
+        session(graph, 1, optimized_path=str(opt))
         model = onnx.load(str(opt))
     return graph_cost(model, name, bindings=bindings, feeds=feeds)
-
-
-def cost_bundle_on_host(bundle: str | Path, precision: str = "fp32", frames: int | None = None,
-                        variant: str | None = None) -> dict[str, tuple]:
-    """cost_bundle, every graph costed as ONNX Runtime runs it here (ort_cost)."""
-    manifest = load_manifest(bundle)
-    out = {}
-    for g, (cost, rel) in cost_bundle(bundle, precision, frames, variant).items():
-        feeds = conformance_feeds(bundle, manifest, g)
-        if "window" in feeds and feeds["window"].shape[1] != cost.bindings.get("frames"):
-            feeds = None  # the vectors' window is not the length asked for: zeros of the bound shape
-        out[g] = (ort_cost(Path(bundle) / rel, g, cost.bindings, feeds), rel)
-    return out
 
 
 def bundle_graphs(bundles: list[str | Path], precisions=MEASURED_PRECISIONS, log=print):
@@ -156,7 +146,7 @@ def bundle_graphs(bundles: list[str | Path], precisions=MEASURED_PRECISIONS, log
             if p not in manifest["variants"]:
                 log(f"{b}: no {p} variant, skipped")
                 continue
-            for g, (cost, rel) in cost_bundle_on_host(b, p).items():
+            for g, (cost, rel) in cost_bundle(b, p, cost_fn=ort_cost).items():
                 yield {"bundle": str(b), "graph": g, "precision": p, "file": rel, "cost": cost,
                        "feeds": conformance_feeds(b, manifest, g)}
 

@@ -116,9 +116,10 @@ def estimate_graph(cost: GraphCost, profile: DeviceProfile, unit_name: str | Non
             by_class[n.op_class] += t
             by_op[n.op_type] = by_op.get(n.op_type, 0.0) + t
     call = unit.call_us(unit_precision(unit, cost.precision)) * 1e-6
-    return GraphEstimate(cost.name, file, precision, unit.name, sum(by_class.values()) + call, energy, cost.total("flops"),
-                         cost.macs, cost.total("bytes"), cost.weight_bytes, cost.peak_activation_bytes, by_class, by_op,
-                         bound, float(times.sum()) + call if unit.schedule == "critical_path" else sum(by_class.values()) + call)
+    latency = sum(by_class.values()) + call
+    serial = float(times.sum()) + call if unit.schedule == "critical_path" else latency
+    return GraphEstimate(cost.name, file, precision, unit.name, latency, energy, cost.total("flops"), cost.macs,
+                         cost.total("bytes"), cost.weight_bytes, cost.peak_activation_bytes, by_class, by_op, bound, serial)
 
 
 def load_manifest(bundle: str | Path) -> dict:
@@ -161,10 +162,11 @@ def conformance_feeds(bundle: str | Path, manifest: dict, graph: str) -> dict[st
 
 
 def cost_bundle(bundle: str | Path, precision: str = "fp32", frames: int | None = None,
-                variant: str | None = None) -> dict[str, tuple]:
+                variant: str | None = None, cost_fn=graph_cost) -> dict[str, tuple]:
     """graph -> (GraphCost, file) for every graph of a bundle at `precision` (from `variant`
     when given). frames binds the classifier's dynamic axis; default: the T of its
-    conformance vectors."""
+    conformance vectors. cost_fn(graph, name, bindings=, feeds=): the costing (default the
+    graph as stored; host.ort_cost: as ONNX Runtime runs it here)."""
     manifest = load_manifest(bundle)
     out = {}
     for g in GRAPHS:
@@ -178,7 +180,7 @@ def cost_bundle(bundle: str | Path, precision: str = "fp32", frames: int | None 
             bindings = {"frames": int(t)}
             if "window" in feeds and feeds["window"].shape[1] != t:
                 feeds = {}
-        out[g] = (graph_cost(path, g, bindings=bindings, feeds=feeds), str(Path(path).relative_to(bundle)))
+        out[g] = (cost_fn(path, g, bindings=bindings, feeds=feeds), str(Path(path).relative_to(bundle)))
     return out
 
 
@@ -203,11 +205,11 @@ PLAIN = "model"  # the graph name of a plain ONNX file
 
 
 def cost_model(path: str | Path, precision: str | None = None, dims: dict | None = None,
-               cost_fn=None) -> dict[str, tuple]:
+               cost_fn=graph_cost) -> dict[str, tuple]:
     """{"model": (GraphCost, file)} of any ONNX graph. dims binds symbolic input dims;
     precision: the precision to cost an fp32 graph at (what a device compiler makes of it:
-    fp16, or int8 as w8a8); a graph already at fp16 / int8 is costed as it is. cost_fn(path,
-    name, bindings): the costing (default graph_cost of the graph as stored).
+    fp16, or int8 as w8a8); a graph already at fp16 / int8 is costed as it is. cost_fn: as
+    for cost_bundle.
     Errors (GraphCostError) name the file."""
     import onnx
 
@@ -229,7 +231,7 @@ def cost_model(path: str | Path, precision: str | None = None, dims: dict | None
         raise GraphCostError(f"{path}: input dims {', '.join(unbound)} are symbolic: bind them with --dims "
                              + ",".join(f"{d}=N" for d in unbound))
     try:
-        cost = cost_fn(path, path.stem, dims or {}) if cost_fn else graph_cost(model, path.stem, bindings=dims or {})
+        cost = cost_fn(model, path.stem, bindings=dims or {})
     except GraphCostError as err:
         raise GraphCostError(f"{path}: {err}") from None
     if precision and precision != cost.precision and cost.precision == "fp32":

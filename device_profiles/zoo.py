@@ -384,7 +384,7 @@ def googlenet(n: Net, caffe: bool = False) -> str:
 
 def inception_v3(n: Net) -> str:
     """torchvision Inception-v3 (no aux head at inference; AI Hub exports it at 224x224)."""
-    def conv(x, c, k, s=1, p=None):
+    def conv(x, c, k, s=1, p=None):  # torchvision pads every conv to keep its size but the 3x3 stride-2 ones
         return n.conv(x, c, k, s, 0 if p is None and k == 3 and s == 2 else p)
 
     def avg(x):

@@ -129,7 +129,7 @@ def _resolve_out(shape: tuple[int, int, int], out) -> np.ndarray:
     return out
 
 
-_PREFETCH_AHEAD = 64  # events ahead; 32 to 256 measured within 10 % of each other
+_PREFETCH_AHEAD = 64  # events ahead: far enough to cover a memory load, near enough to stay cached
 
 
 def _lnes_compiled(t, x, y, p, start, dt_us, summed, height, width, flat):
@@ -143,7 +143,7 @@ def _lnes_compiled(t, x, y, p, start, dt_us, summed, height, width, flat):
     if summed:
         # Each add reads its pixel. The load of the event _PREFETCH_AHEAD places on is
         # started now, so noise scattered over an image larger than the caches does not
-        # stall every add (x2 at 1280 x 720).
+        # stall every add.
         for i in range(n):
             j = i + _PREFETCH_AHEAD
             if j < n:

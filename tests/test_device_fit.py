@@ -173,10 +173,8 @@ _ZC = {}
 
 
 def zoo_cost(name):
-    from device_profiles import graph_cost
-
     if name not in _ZC:
-        _ZC[name] = graph_cost(zoo.build(name), name)
+        _ZC[name] = graph_cost_of(zoo.build(name))
     return _ZC[name]
 
 

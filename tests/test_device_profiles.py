@@ -350,15 +350,15 @@ def test_int8_variant_is_profiled_at_int8(tiny_bundle, tmp_path):
     assert rep["graphs"]["backbone"]["unit"] == "npu"
     # on the host each graph is costed as ONNX Runtime runs it: its integer kernels at int8,
     # no Q/DQ pair left where a QLinear kernel took it in, activations fused into convolutions
-    from device_profiles.host import cost_bundle_on_host
+    from device_profiles.host import ort_cost
 
-    here = cost_bundle_on_host(b, "int8")
+    here = cost_bundle(b, "int8", cost_fn=ort_cost)
     qdq = lambda c: sum(n.op_type in ("QuantizeLinear", "DequantizeLinear") for n in c.nodes)  # noqa: E731
     assert "QLinearConv" in {n.op_type for n in here["backbone"][0].nodes}
     assert qdq(here["backbone"][0]) < qdq(costs["backbone"][0])
     assert {n.precision for n in here["backbone"][0].nodes if n.op_type.startswith("QLinear")} == {"int8"}
     assert here["backbone"][0].macs == costs["backbone"][0].macs
-    f32 = cost_bundle_on_host(b, "fp32")["backbone"][0]
+    f32 = cost_bundle(b, "fp32", cost_fn=ort_cost)["backbone"][0]
     assert not {"Relu", "Sigmoid"} & {n.op_type for n in f32.nodes if n.after and f32.nodes[n.after[0]].op_type == "Conv"}
 
 
