@@ -7,7 +7,9 @@ Counting convention (what a node costs at run time):
   the tap weights; elementwise ops 1 per output element (transcendentals and norms: the
   per-element figures in ELEMENTWISE_FLOPS); pools and resizes per tap; data movement 0.
 - Bytes: every input read once (weights included) plus every output written once, per
-  node. View ops (Reshape, Squeeze, Unsqueeze, Flatten, Identity) move nothing.
+  node. View ops (Reshape, Squeeze, Unsqueeze, Flatten, Identity) move nothing. Ops that
+  pick from their data input (GridSample, Gather*, Slice) read at most what they pick:
+  the output's bytes times the taps per output element.
 - Folded nodes cost nothing: a node whose inputs are all constants (initialisers,
   Constant outputs, folded outputs), and a Shape/Size of a statically shaped tensor, is
   folded by ONNX Runtime's constant folding (and by any device compiler) before run time.
@@ -65,6 +67,7 @@ REDUCTION_FLOPS = {"Softmax": 5, "LogSoftmax": 5, "LayerNormalization": 8, "Batc
                    "InstanceNormalization": 8, "LRN": 20}  # LRN: 5-channel sum of squares, pow, scale
 ACTIVATIONS = {"Relu", "Clip", "Sigmoid", "LeakyRelu", "HardSigmoid", "HardSwish", "Tanh", "Gelu", "Erf"}
 GRID_TAPS = {"bilinear": 4, "linear": 4, "nearest": 1, "bicubic": 16, "cubic": 16}
+PICKING_OPS = {"GridSample", "Gather", "GatherElements", "GatherND", "Slice"}
 
 
 class GraphCostError(ValueError):
@@ -236,6 +239,19 @@ def node_macs(node, shapes: dict[str, list[int]]) -> int:
     return 0
 
 
+def grid_taps(node) -> int:
+    mode = _attr(node, "mode", b"linear")
+    return GRID_TAPS[mode.decode() if isinstance(mode, bytes) else mode]
+
+
+def picked_bytes(node, out_bytes: int) -> int | None:
+    """The most a PICKING_OPS node reads of its data input (input 0): each output
+    element's taps (GridSample) or the element itself; None for other ops."""
+    if node.op_type not in PICKING_OPS:
+        return None
+    return out_bytes * (grid_taps(node) if node.op_type == "GridSample" else 1)
+
+
 def node_flops(node, shapes: dict[str, list[int]], macs: int) -> int:
     """FLOPs (ops) of one node at run time, per the module's convention."""
     op = node.op_type
@@ -245,8 +261,7 @@ def node_flops(node, shapes: dict[str, list[int]], macs: int) -> int:
         return 2 * macs + bias
     if op == "GridSample":
         ys = shapes[node.output[0]]  # (N, C, Ho, Wo)
-        mode = _attr(node, "mode", b"linear")
-        taps = GRID_TAPS[mode.decode() if isinstance(mode, bytes) else mode]
+        taps = grid_taps(node)
         locations = ys[0] * int(math.prod(ys[2:]))
         return 2 * taps * _numel(ys) + 12 * locations
     if op in ("MaxPool", "AveragePool"):
@@ -366,16 +381,19 @@ def graph_cost(model: onnx.ModelProto | str | Path, name: str = "graph", *, bind
             raise GraphCostError(f"{name}: node '{n.name}' ({n.op_type}): no shape for {err}") from None
         w_bytes = a_bytes = 0
         if not folded and n.op_type not in VIEW_OPS:
-            for i in n.input:
+            out_bytes = sum(nbytes.get(o, 0) for o in n.output if o)
+            cap = picked_bytes(n, out_bytes)
+            for k, i in enumerate(n.input):
                 if not i:
                     continue
                 src = quant_source(i)
                 is_weight = i in constant or (src is not None and src in constant)
+                b = eff_bytes(i, n) if k or cap is None else min(eff_bytes(i, n), cap)
                 if is_weight:
-                    w_bytes += eff_bytes(i, n)
+                    w_bytes += b
                 else:
-                    a_bytes += eff_bytes(i, n)
-            a_bytes += sum(nbytes.get(o, 0) for o in n.output if o)
+                    a_bytes += b
+            a_bytes += out_bytes
         # a folded node's outputs are known before run time: nothing waits on its inputs' producers
         after = () if folded else tuple(sorted({index[i] for i in n.input if i in index}))
         if not folded:

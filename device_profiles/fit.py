@@ -553,8 +553,9 @@ def apply_fit(data: dict, fit: UnitFit, files: list[str], where: str, *,
             continue
         if kind(k) == "eff":
             p, c = k
-            if p == base and not fit.fitted.get(k) and k not in fit.derived:
-                continue  # the base table's own fact, unchanged
+            prior_only = fit.derived.get(k, "the prior").startswith("the prior")
+            if p == base and not fit.fitted.get(k) and prior_only and c in unit["efficiency"]:
+                continue  # the base table's own fact (a micro-benchmark's, say), unchanged
             f = fact_for(k, _sig(fit.efficiency(k)))
             if p == base:
                 unit["efficiency"][c] = f

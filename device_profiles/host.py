@@ -3,7 +3,7 @@ wall times of bundle graphs fitted as `fit` fits a device to published latencies
 report of predicted against measured latency.
 
 All measurements: ONNX Runtime CPU, intra_op_num_threads=1 (unless named), all graph
-optimisations on, medians over repeated runs after warm-up runs.
+optimisations on, the fastest of repeated runs after warm-up runs (measured_s says why).
 """
 from __future__ import annotations
 
@@ -40,10 +40,10 @@ def session(model, threads: int = 1, optimized_path: str | None = None) -> ort.I
     return make_session(src, threads, optimized_path=optimized_path)
 
 
-def median_run_s(sess, feeds, runs: int, warmup: int = 2, min_seconds: float = 0.0) -> float:
-    """Median seconds of one `sess.run` over at least `runs` runs and `min_seconds` of
-    running (a sub-millisecond graph timed over a few milliseconds measures whatever the
-    machine did in them), after `warmup` runs."""
+def run_times_s(sess, feeds, runs: int, warmup: int = 2, min_seconds: float = 0.0) -> list[float]:
+    """Seconds of each `sess.run` over at least `runs` runs and `min_seconds` of running (a
+    sub-millisecond graph timed over a few milliseconds measures whatever the machine did in
+    them), after `warmup` runs."""
     for _ in range(warmup):
         sess.run(None, feeds)
     times = []
@@ -52,7 +52,12 @@ def median_run_s(sess, feeds, runs: int, warmup: int = 2, min_seconds: float = 0
         t = time.perf_counter()
         sess.run(None, feeds)
         times.append(time.perf_counter() - t)
-    return statistics.median(times)
+    return times
+
+
+def fastest_run_s(sess, feeds, runs: int, warmup: int = 2, min_seconds: float = 0.0) -> float:
+    """The fastest of run_times_s (measured_s says why)."""
+    return min(run_times_s(sess, feeds, runs, warmup, min_seconds))
 
 
 def _model(nodes, inputs, outputs, inits=()):
@@ -77,7 +82,7 @@ def measure_matmul_ops_s(n: int = 768, precision: str = "fp32", threads: int = 1
         feeds = {"A": rng.integers(0, 255, (n, n)).astype(np.uint8)}
     else:
         raise ValueError(f"no host micro-benchmark for {precision}")
-    return 2 * n ** 3 / median_run_s(session(m, threads), feeds, runs)
+    return 2 * n ** 3 / fastest_run_s(session(m, threads), feeds, runs)
 
 
 def measure_bandwidth_b_s(mib: int = 64, runs: int = 7) -> float:
@@ -88,7 +93,7 @@ def measure_bandwidth_b_s(mib: int = 64, runs: int = 7) -> float:
                [helper.make_tensor_value_info("Y", TensorProto.FLOAT, (n,))])
     rng = np.random.default_rng(0)
     feeds = {k: rng.standard_normal(n).astype(np.float32) for k in "AB"}
-    return 3 * n * 4 / median_run_s(session(m), feeds, runs)
+    return 3 * n * 4 / fastest_run_s(session(m), feeds, runs)
 
 
 def measure_dispatch_us(chain: int = 400, runs: int = 15) -> tuple[float, float]:
@@ -101,9 +106,33 @@ def measure_dispatch_us(chain: int = 400, runs: int = 15) -> tuple[float, float]
                  [helper.make_tensor_value_info(k, TensorProto.FLOAT, (4,)) for k in ("t0", "X")],
                  [helper.make_tensor_value_info("t1", TensorProto.FLOAT, (4,))])
     feeds = {"t0": np.zeros(4, np.float32), "X": np.ones(4, np.float32)}
-    t_chain = median_run_s(session(m), feeds, runs)
-    t_one = median_run_s(session(one), feeds, runs)
+    t_chain = fastest_run_s(session(m), feeds, runs)
+    t_one = fastest_run_s(session(one), feeds, runs)
     return (t_chain - t_one) / (chain - 1) * 1e6, t_one * 1e6
+
+
+def measure_grid_sample_eff(peak_ops_s: float, nodes: int = 24, runs: int = 15) -> float:
+    """Achieved share of `peak_ops_s` of bilinear GridSample (costs.py's FLOPs) at the demo
+    refiner's scale: 42 points from a 32-channel 48 x 80 map, `nodes` of them at once (the
+    time of a graph with one subtracted). No bundle graph spends enough time in GridSample
+    for the fit to see it."""
+    from .costs import graph_cost
+
+    rng = np.random.default_rng(0)
+
+    def graph(n):
+        grids = [helper.make_tensor(f"G{k}", TensorProto.FLOAT, (1, 42, 1, 2), rng.uniform(-1, 1, 84).astype(np.float32))
+                 for k in range(n)]
+        ops = [helper.make_node("GridSample", ["X", f"G{k}"], [f"Y{k}"], align_corners=0) for k in range(n)]
+        ops.append(helper.make_node("Concat", [f"Y{k}" for k in range(n)], ["Y"], axis=3))
+        return _model(ops, [helper.make_tensor_value_info("X", TensorProto.FLOAT, (1, 32, 48, 80))],
+                      [helper.make_tensor_value_info("Y", TensorProto.FLOAT, (1, 32, 42, n))], grids)
+
+    many, one = graph(nodes), graph(1)
+    feeds = {"X": rng.standard_normal((1, 32, 48, 80)).astype(np.float32)}
+    per_node = sum(n.flops for n in graph_cost(one).nodes if n.op_type == "GridSample")
+    dt = fastest_run_s(session(many), feeds, runs) - fastest_run_s(session(one), feeds, runs)
+    return per_node / peak_ops_s / (dt / (nodes - 1))
 
 
 def load_average() -> str:
@@ -117,7 +146,7 @@ MIN_SECONDS = 0.15  # the least time each graph is run for per round
 
 
 def runs_for(cost: GraphCost) -> int:
-    """Enough repeats for a stable median without minutes of profiling on the big graphs."""
+    """Enough repeats for a stable fastest run without minutes of profiling on the big graphs."""
     flops = cost.total("flops")
     return 5 if flops > 5e9 else 10 if flops > 5e8 else 20
 
@@ -177,19 +206,24 @@ ROUNDS = 5  # interleaved timing rounds per graph (more rounds: more chances to 
 def time_graphs(items: list[dict], rounds: int = ROUNDS) -> None:
     """Time every item's graph (bundle_graphs' dicts) in `rounds` rounds, the graphs
     interleaved within a round, so that a slow spell of a shared machine lands on every graph
-    rather than on one. Sets item["walls"] to the round medians (s)."""
+    rather than on one. Sets item["runs"] to each round's run times (s)."""
     for it in items:
-        it["session"], it["walls"] = session(Path(it["bundle"]) / it["file"]), []
+        it["session"], it["runs"] = session(Path(it["bundle"]) / it["file"]), []
     for _ in range(rounds):
         for it in items:
-            it["walls"].append(median_run_s(it["session"], it["feeds"], runs_for(it["cost"]), 3, MIN_SECONDS))
+            it["runs"].append(run_times_s(it["session"], it["feeds"], runs_for(it["cost"]), 3, MIN_SECONDS))
 
 
-def measured_s(walls: list[float]) -> float:
-    """A graph's time on this machine: its least disturbed round. On a shared host a busy
-    neighbour only ever slows a round down, so the fastest round median is what the CPU does
-    undisturbed, the figure that calibration and report compare alike."""
-    return min(walls)
+def measured_s(runs: list[list[float]]) -> float:
+    """A graph's time on this machine: its fastest run of all rounds. On a shared host a busy
+    neighbour only ever slows a run down, so the fastest of many is what the CPU does
+    undisturbed: of the statistics tried (round medians, low percentiles) it is the one two
+    back-to-back measurements agree on best (README, The host)."""
+    return min(min(r) for r in runs)
+
+
+def round_medians_s(runs: list[list[float]]) -> list[float]:
+    return [statistics.median(r) for r in runs]
 
 
 def graph_label(item: dict) -> str:
@@ -203,10 +237,10 @@ def host_measurements(items: list[dict], cpu: str, how: str) -> tuple[list[Measu
         label = graph_label(it)
         costs[label] = it["cost"]
         rows.append(Measurement(model=label, device=cpu, unit="cpu", runtime=f"onnxruntime {ort.__version__}",
-                                latency_ms=measured_s(it["walls"]) * 1e3, source_repo="this machine",
+                                latency_ms=measured_s(it["runs"]) * 1e3, source_repo="this machine",
                                 source_path="calibrate-host", precision=it["precision"],
                                 onnx=str(Path(it["bundle"]) / it["file"]), threads="1",
-                                statistic=f"least of {len(it['walls'])} interleaved rounds' medians ({how})"))
+                                statistic=f"fastest run of {len(it['runs'])} interleaved rounds ({how})"))
     return rows, costs
 
 
@@ -242,9 +276,11 @@ def calibrate_host(bundles: list[str | Path], out: str | Path | None = None, hel
     peaks2 = {p: measure_matmul_ops_s(precision=p, threads=2) for p in MEASURED_PRECISIONS}
     bandwidth = measure_bandwidth_b_s()
     dispatch, call = measure_dispatch_us()
+    grid = measure_grid_sample_eff(peaks["fp32"])
     log(f"peaks 1 thread: fp32 {peaks['fp32'] / 1e9:.1f} GFLOP/s, int8 {peaks['int8'] / 1e9:.1f} GOP/s; 2 threads: "
         f"fp32 {peaks2['fp32'] / 1e9:.1f}, int8 {peaks2['int8'] / 1e9:.1f}; bandwidth {bandwidth / 1e9:.1f} GB/s; "
-        f"dispatch (Add chain) {dispatch:.2f} us/node, one-node call {call:.1f} us")
+        f"dispatch (Add chain) {dispatch:.2f} us/node, one-node call {call:.1f} us; GridSample at {grid:.4f} of the "
+        "fp32 peak")
     busy = [p for p in MEASURED_PRECISIONS if peaks2[p] < 1.3 * peaks[p]] if (os.cpu_count() or 1) > 1 else []
     if busy:
         log(f"warning: two threads gave under 1.3x one thread's {' and '.join(busy)} peak: another process "
@@ -257,17 +293,19 @@ def calibrate_host(bundles: list[str | Path], out: str | Path | None = None, hel
     when = time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime())
     how = f"ONNX Runtime {ort.__version__} CPU, 1 thread, {when}, load average {load0} -> {load_average()}"
     for it in items:
-        log(f"  {graph_label(it):<28} {measured_s(it['walls']) * 1e3:10.3f} ms (rounds "
-            + ", ".join(f"{w * 1e3:.3f}" for w in it["walls"]) + ")")
+        log(f"  {graph_label(it):<28} {measured_s(it['runs']) * 1e3:10.3f} ms (round medians "
+            + ", ".join(f"{w * 1e3:.3f}" for w in round_medians_s(it["runs"])) + ")")
 
     cpu_unit = {
         "peak_ops_per_s": {p: _fact(peaks[p], "measured", f"{'MatMul fp32' if p == 'fp32' else 'MatMulInteger u8 x s8'} "
-                                                          f"768^3, median of 7 ({how})") for p in MEASURED_PRECISIONS},
-        # the priors of the fit: the last calibration's efficiencies, this run's micro-benchmarks
-        "efficiency": copy.deepcopy(prior["efficiency"]),
+                                                          f"768^3, fastest of 7 ({how})") for p in MEASURED_PRECISIONS},
+        # the priors of the fit: the last calibration's efficiencies, this run's micro-benchmarks (GridSample's
+        # too: no graph spends enough time in it for the fit to see it)
+        "efficiency": dict(copy.deepcopy(prior["efficiency"]), grid_sample=_fact(
+            round(grid, 5), "measured", f"24 bilinear GridSamples of 42 points from a 32 x 48 x 80 map less one ({how})")),
         "precision_efficiency": copy.deepcopy(prior.get("precision_efficiency") or {}),
         "dispatch_overhead_us": _fact(round(dispatch, 3), "measured", f"a chain of 400 tiny Adds ({how})"),
-        "inference_overhead_us": _fact(round(call, 2), "measured", f"session.run of a one-Add graph, median of 15 ({how})"),
+        "inference_overhead_us": _fact(round(call, 2), "measured", f"session.run of a one-Add graph, fastest of 15 ({how})"),
     }
     node = 10
     s = node / 45.0
@@ -321,15 +359,15 @@ def host_report(bundles: list[str | Path], profile: str | Path = "host", rounds:
     time_graphs(items, rounds)
     rows = []
     for it in items:
-        pred, wall = predict_us(it["cost"], prof), measured_s(it["walls"]) * 1e6
+        pred, wall, meds = predict_us(it["cost"], prof), measured_s(it["runs"]) * 1e6, round_medians_s(it["runs"])
         rows.append({"bundle": it["bundle"], "graph": it["graph"], "precision": it["precision"],
                      "predicted_ms": pred / 1e3, "measured_ms": wall / 1e3,
-                     "measured_rounds_ms": [w * 1e3 for w in it["walls"]],
-                     "spread_pct": (max(it["walls"]) - min(it["walls"])) / min(it["walls"]) * 100,
+                     "round_medians_ms": [w * 1e3 for w in meds],
+                     "spread_pct": (max(meds) - min(meds)) / min(meds) * 100,
                      "error_pct": (pred - wall) / wall * 100})
     load1 = load_average()
     log(f"host: {cpu_model()}, ONNX Runtime {ort.__version__}, 1 thread, load average {load0} -> {load1}; "
-        f"profile {prof.name}; measured: the least of {rounds} interleaved rounds' medians")
+        f"profile {prof.name}; measured: the fastest run of {rounds} interleaved rounds; spread: between the round medians")
     log(f"{'bundle':<28}{'prec':<6}{'graph':<11}{'predicted ms':>13}{'measured ms':>13}{'spread':>8}{'error':>9}")
     for r in rows:
         log(f"{Path(r['bundle']).name:<28}{r['precision']:<6}{r['graph']:<11}{r['predicted_ms']:>13.3f}"
@@ -416,7 +454,7 @@ def refit_host(check: dict, out: str | Path | None = None) -> dict:
     path = Path(out or check["path"])
     data = yaml.safe_load(Path(check["path"]).read_text())
     p = check["probe"]
-    how = (f"`profile --device host` probe: MatMul 512^3 and 32 MiB Add, median of 5, ONNX Runtime {p['onnxruntime']} "
+    how = (f"`profile --device host` probe: MatMul 512^3 and 32 MiB Add, fastest of 5, ONNX Runtime {p['onnxruntime']} "
            f"CPU, {p['when']}, load average {p['load_average']}")
     for name, u in data["compute_units"].items():
         for prec, key in (("fp32", "fp32_ops_s"), ("int8", "int8_ops_s")):

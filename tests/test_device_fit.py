@@ -393,9 +393,9 @@ def test_host_fit_to_wall_times_recovers_the_machine(tmp_path):
         cost = graph_cost_of(tiny_net(f"h{k}", *spec))
         wall = estimate_graph(cost, prof, "cpu", "fp32").latency_s
         items.append({"bundle": f"b{k}", "graph": "model", "precision": "fp32", "file": "model.onnx", "cost": cost,
-                      "walls": [wall * 1.3, wall, wall * 1.1]})  # busy rounds only ever slow a graph down
+                      "runs": [[wall * 1.3, wall * 2], [wall * 1.2, wall], [wall * 1.1]]})  # busy spells only slow runs
     rows, costs = host_measurements(items, "test CPU", "synthetic")
-    assert [r.latency_ms for r in rows] == pytest.approx([it["walls"][1] * 1e3 for it in items])
+    assert [r.latency_ms for r in rows] == pytest.approx([it["runs"][1][1] * 1e3 for it in items])
     guess = copy.deepcopy(truth)
     guess["compute_units"]["cpu"]["efficiency"]["conv"] = _fact(0.1)
     guess["compute_units"]["cpu"]["dispatch_overhead_us"] = _fact(1.0)

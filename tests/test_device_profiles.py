@@ -80,6 +80,22 @@ def test_grid_sample_counts(mode, taps):
     assert n.op_class == "grid_sample"
 
 
+def test_picking_ops_read_what_they_pick():
+    """GridSample of 3 points from a 64 x 64 map reads 4 taps per output element, not the
+    map; a Gather of 2 rows of a 1000-row table reads 2 rows; a small map is read whole."""
+    big = one_node("GridSample", [("x", TensorProto.FLOAT, (1, 8, 64, 64)), ("g", TensorProto.FLOAT, (1, 1, 3, 2))],
+                   ("y", TensorProto.FLOAT, None))
+    n = graph_cost(big).nodes[0]
+    assert n.activation_bytes == (4 * 8 * 3 + 3 * 2 + 8 * 3) * 4  # taps of x, the grid, the output
+    small = one_node("GridSample", [("x", TensorProto.FLOAT, (1, 2, 2, 2)), ("g", TensorProto.FLOAT, (1, 4, 4, 2))],
+                     ("y", TensorProto.FLOAT, None))
+    assert graph_cost(small).nodes[0].activation_bytes == (8 + 32 + 32) * 4
+    idx = numpy_helper.from_array(np.array([3, 7], np.int64), "i")
+    gather = one_node("Gather", [("t", TensorProto.FLOAT, (1000, 16))], ("y", TensorProto.FLOAT, None), [idx])
+    n = graph_cost(gather).nodes[0]
+    assert n.activation_bytes == 2 * 16 * 4 * 2 and n.weight_bytes == 2 * 8  # rows read and written, indices
+
+
 def test_folding_and_fusion():
     """An initialiser-only Add and a Shape of a static tensor fold; Relu after Conv fuses."""
     nodes = [helper.make_node("Add", ["w0", "w1"], ["w"]),
