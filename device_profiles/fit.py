@@ -86,7 +86,9 @@ class Sample:
     after: list = field(default_factory=list)   # per node, the indices of the nodes it reads from
 
 
-def sample(m: Measurement, cost: GraphCost, unit, bandwidth_b_s: float) -> Sample:
+def sample(m: Measurement, cost: GraphCost, unit, bandwidth_b_s) -> Sample:
+    """bandwidth_b_s: B/s of a node by its working set and traffic precision
+    (DeviceProfile.bandwidth_b_s)."""
     comp, mem, wts, ek, mk, dk, after = [], [], [], [], [], [], []
     runtime_index = {}
     for i, n in enumerate(cost.nodes):
@@ -97,8 +99,9 @@ def sample(m: Measurement, cost: GraphCost, unit, bandwidth_b_s: float) -> Sampl
         p = unit_precision(unit, n.precision)
         comp.append(n.flops / unit.peak_ops_per_s[p].value)
         w = n.weight_bytes if n.bytes else 0
-        mem.append((n.bytes - w) / bandwidth_b_s)
-        wts.append(w / bandwidth_b_s)
+        bw = bandwidth_b_s(n.bytes, unit_precision(unit, n.traffic))
+        mem.append((n.bytes - w) / bw)
+        wts.append(w / bw)
         ek.append((p, n.op_class))
         mk.append(("memory", unit_precision(unit, n.traffic)))
         dk.append(None if n.fused else ("dispatch", p))
@@ -386,8 +389,8 @@ def samples_for(measurements: list[Measurement], profile: DeviceProfile, unit_na
     """costs: model label -> GraphCost for measurements whose graph the caller has costed
     already (e.g. a bundle's, with its conformance feeds); the rest are costed here."""
     unit = profile.units[unit_name]
-    bw = profile.fact("memory_bandwidth_gb_s") * 1e9
-    return [sample(m, (costs or {}).get(m.model) or measurement_cost(m), unit, bw) for m in measurements]
+    return [sample(m, (costs or {}).get(m.model) or measurement_cost(m), unit, profile.bandwidth_b_s)
+            for m in measurements]
 
 
 def fit_unit(measurements: list[Measurement], profile: DeviceProfile, unit_name: str, *, fraction: float = 0.3,

@@ -85,15 +85,29 @@ def measure_matmul_ops_s(n: int = 768, precision: str = "fp32", threads: int = 1
     return 2 * n ** 3 / fastest_run_s(session(m, threads), feeds, runs)
 
 
-def measure_bandwidth_b_s(mib: int = 64, runs: int = 7) -> float:
-    """Achieved DRAM bytes/s of a large fp32 Add (two reads and one write per element)."""
-    n = mib * 2 ** 20 // 4
-    m = _model([helper.make_node("Add", ["A", "B"], ["Y"])],
-               [helper.make_tensor_value_info(k, TensorProto.FLOAT, (n,)) for k in "AB"],
-               [helper.make_tensor_value_info("Y", TensorProto.FLOAT, (n,))])
+def measure_bandwidth_b_s(kib: int = 65536, runs: int = 7, chain: int = 1, overheads_s=(0.0, 0.0)) -> float:
+    """Achieved bytes/s of fp32 Adds of `kib` KiB arrays, two reads and one write per element,
+    `chain` of them in a row (Y_k+1 = Y_k + B, so that small arrays stay in the caches);
+    overheads_s: (per node, per call) taken off first."""
+    n = kib * 1024 // 4
+    nodes = [helper.make_node("Add", [f"Y{k}", "B"], [f"Y{k + 1}"]) for k in range(chain)]
+    m = _model(nodes, [helper.make_tensor_value_info(k, TensorProto.FLOAT, (n,)) for k in ("Y0", "B")],
+               [helper.make_tensor_value_info(f"Y{chain}", TensorProto.FLOAT, (n,))])
     rng = np.random.default_rng(0)
-    feeds = {k: rng.standard_normal(n).astype(np.float32) for k in "AB"}
-    return 3 * n * 4 / fastest_run_s(session(m), feeds, runs)
+    feeds = {k: rng.standard_normal(n).astype(np.float32) for k in ("Y0", "B")}
+    node_s, call_s = overheads_s
+    return 3 * n * 4 * chain / (fastest_run_s(session(m), feeds, runs) - call_s - chain * node_s)
+
+
+CACHE_KIB = (64, 256, 1024, 4096, 16384)  # per array, below the DRAM point: working sets from L2 to L3
+
+
+def measure_cache_bandwidth(dram_b_s: float, overheads_s) -> list[dict]:
+    """cache_bandwidth points ({bytes: working set, gb_s}): chained Adds at CACHE_KIB, then
+    the DRAM figure at 64 MiB arrays."""
+    pts = [{"bytes": 3 * kib * 1024, "gb_s": round(measure_bandwidth_b_s(
+        kib, runs=9, chain=max(2, min(64, 16384 // kib)), overheads_s=overheads_s) / 1e9, 3)} for kib in CACHE_KIB]
+    return pts + [{"bytes": 3 * 65536 * 1024, "gb_s": round(dram_b_s / 1e9, 3)}]
 
 
 def measure_dispatch_us(chain: int = 400, runs: int = 15) -> tuple[float, float]:
@@ -116,8 +130,6 @@ def measure_grid_sample_eff(peak_ops_s: float, nodes: int = 24, runs: int = 15) 
     refiner's scale: 42 points from a 32-channel 48 x 80 map, `nodes` of them at once (the
     time of a graph with one subtracted). No bundle graph spends enough time in GridSample
     for the fit to see it."""
-    from .costs import graph_cost
-
     rng = np.random.default_rng(0)
 
     def graph(n):
@@ -276,11 +288,13 @@ def calibrate_host(bundles: list[str | Path], out: str | Path | None = None, hel
     peaks2 = {p: measure_matmul_ops_s(precision=p, threads=2) for p in MEASURED_PRECISIONS}
     bandwidth = measure_bandwidth_b_s()
     dispatch, call = measure_dispatch_us()
+    cache = measure_cache_bandwidth(bandwidth, (dispatch * 1e-6, call * 1e-6))
     grid = measure_grid_sample_eff(peaks["fp32"])
     log(f"peaks 1 thread: fp32 {peaks['fp32'] / 1e9:.1f} GFLOP/s, int8 {peaks['int8'] / 1e9:.1f} GOP/s; 2 threads: "
         f"fp32 {peaks2['fp32'] / 1e9:.1f}, int8 {peaks2['int8'] / 1e9:.1f}; bandwidth {bandwidth / 1e9:.1f} GB/s; "
         f"dispatch (Add chain) {dispatch:.2f} us/node, one-node call {call:.1f} us; GridSample at {grid:.4f} of the "
-        "fp32 peak")
+        "fp32 peak; bandwidth by working set " + ", ".join(f"{p['bytes'] / 2 ** 20:g} MiB {p['gb_s']:.0f}" for p in cache)
+        + " GB/s")
     busy = [p for p in MEASURED_PRECISIONS if peaks2[p] < 1.3 * peaks[p]] if (os.cpu_count() or 1) > 1 else []
     if busy:
         log(f"warning: two threads gave under 1.3x one thread's {' and '.join(busy)} peak: another process "
@@ -316,6 +330,12 @@ def calibrate_host(bundles: list[str | Path], out: str | Path | None = None, hel
         "compute_units": {"cpu": cpu_unit},
         "default_unit": {"fp32": "cpu", "int8": "cpu"},
         "memory_bandwidth_gb_s": _fact(round(bandwidth / 1e9, 3), "measured", f"64 MiB fp32 Add, 3 x 4 B per element ({how})"),
+        # ONNX Runtime's integer elementwise kernels (requantising, NHWC transposes) are held up
+        # by their arithmetic per element, not by the caches: int8 traffic keeps the flat bandwidth
+        "cache_bandwidth": {"provenance": "measured", "precisions": ["fp32"], "points": cache,
+                            "source": f"chains of fp32 Adds of {', '.join(f'{k:g}' for k in CACHE_KIB)} KiB arrays and "
+                                      f"one of 64 MiB (working set 3 arrays), per-node and per-call overheads taken "
+                                      f"off, fastest of 9 runs ({how})"},
         "ram_for_model_mb": _fact(1024, "estimate", "what a tracking service may take on a workstation"),
         "power_budget_w": _fact(15.0, "estimate", "one server core's share of the package power"),
         "target_pose_rate_hz": _fact(30, "estimate", "the dataset's 30 Hz label rate"),
@@ -416,7 +436,7 @@ def probe_host(seconds_budget: float = 3.0) -> dict:
     load0 = load_average()
     fp32 = measure_matmul_ops_s(512, "fp32", runs=5)
     int8 = measure_matmul_ops_s(512, "int8", runs=5)
-    bw = measure_bandwidth_b_s(32, runs=5)
+    bw = measure_bandwidth_b_s(32768, runs=5)
     return {"cpu_model": cpu_model(), "fp32_ops_s": fp32, "int8_ops_s": int8, "bandwidth_b_s": bw,
             "load_average": f"{load0} -> {load_average()}", "seconds": time.perf_counter() - t0,
             "onnxruntime": ort.__version__, "when": time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime())}
@@ -463,7 +483,12 @@ def refit_host(check: dict, out: str | Path | None = None) -> dict:
                 scale = p[key] / check["profile"][key]
                 f.update(_fact(f["value"] * scale, "measured",
                                f"{how}; x{scale:.3f} of the previous figure ({'1 thread' if name == 'cpu' else name})"))
+    scale = p["bandwidth_b_s"] / check["profile"]["bandwidth_b_s"]
     data["memory_bandwidth_gb_s"] = _fact(round(p["bandwidth_b_s"] / 1e9, 3), "measured", how)
+    if data.get("cache_bandwidth"):
+        cb = data["cache_bandwidth"]
+        cb["points"] = [{"bytes": q["bytes"], "gb_s": round(q["gb_s"] * scale, 3)} for q in cb["points"]]
+        cb["source"] = f"{how}; x{scale:.3f} of the last calibrate-host's curve ({cb['source']})"
     data["display_name"] = f"development host ({p['cpu_model']}, ONNX Runtime CPU)"
     data["host"] = {"cpu_model": p["cpu_model"], "probe": {k: (float(v) if isinstance(v, float) else v)
                                                             for k, v in p.items()},

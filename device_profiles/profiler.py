@@ -6,7 +6,8 @@ or, on a unit whose memory efficiency was measured apart (`fit`):
     t = max(FLOPs / peak[p] / efficiency[class, p],
             activation bytes / bandwidth / memory_efficiency[p] + weight bytes / bandwidth / weight_memory_efficiency[p])
         + dispatch[p]
-(fused nodes: compute only, no dispatch; folded nodes: nothing; the memory efficiencies are
+(bandwidth: the profile's cache_bandwidth at the node's bytes where it has one for the
+precision the bytes are charged at, else its memory_bandwidth_gb_s; fused nodes: compute only, no dispatch; folded nodes: nothing; the memory efficiencies are
 those of the precision a node's bytes are charged at, fp32 for integer kernels that give
 float tensors). A graph call takes the sum
 of its nodes' times, or on a unit with `schedule: critical_path` (independent branches run
@@ -96,7 +97,6 @@ def estimate_graph(cost: GraphCost, profile: DeviceProfile, unit_name: str | Non
     """Roofline latency and energy of one call of a costed graph."""
     precision = precision or cost.precision
     unit = profile.unit_for(precision, unit_name)
-    bw = profile.fact("memory_bandwidth_gb_s") * 1e9
     by_class = {c: 0.0 for c in OP_CLASSES}
     by_op: dict[str, float] = {}
     bound = {"compute": 0, "memory": 0}
@@ -105,7 +105,7 @@ def estimate_graph(cost: GraphCost, profile: DeviceProfile, unit_name: str | Non
     for i, n in enumerate(cost.nodes):
         if not n.runtime:
             continue
-        times[i], b = node_time_s(n, unit, bw)
+        times[i], b = node_time_s(n, unit, profile.bandwidth_b_s(n.bytes, unit_precision(unit, n.traffic)))
         bound[b] += 1
         p = unit_precision(unit, n.precision)
         energy += n.flops * profile.energy_per_op_pj[p].value * 1e-12 + n.bytes * profile.energy_per_byte_pj.value * 1e-12

@@ -30,6 +30,13 @@ source: "..."}`. Layout (units in the key names):
     default_unit: {fp32: unit, fp16: unit, int8: unit}
     memory_bandwidth_gb_s, ram_for_model_mb, power_budget_w, target_pose_rate_hz,
     latency_budget_ms, sustained_thermal_factor (0-1]: facts
+    cache_bandwidth: {provenance, source, precisions: [fp32, ...], points: [{bytes: B, gb_s: G}, ...]}
+                                                 optional: the bandwidth a node whose bytes are
+                                                 charged at one of `precisions` gets by its working
+                                                 set (its bytes read and written), bytes increasing;
+                                                 log-log between points, the end points' beyond
+                                                 them; other nodes, and every node without it:
+                                                 memory_bandwidth_gb_s
     energy: {scaling: "rule", per_op_pj: {fp32|fp16|int8: fact}, per_byte_pj: fact}
     latency_error_band: {low: fact, high: fact}  optional: the band of a unit without its own
     power_error_band: {low: fact, high: fact}    optional: measured / predicted power
@@ -41,6 +48,8 @@ L x high. Profiles without one get DEFAULT_BAND (an estimate).
 """
 from __future__ import annotations
 
+import bisect
+import math
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -113,6 +122,24 @@ class ComputeUnit:
 
 
 @dataclass(frozen=True)
+class CacheBandwidth:
+    """Achieved bandwidth by working set: bytes (B, increasing) -> b_s (B/s)."""
+    bytes: tuple
+    b_s: tuple
+    precisions: tuple
+    provenance: str
+    source: str
+
+    def at(self, working_set: float) -> float:
+        """B/s for a node moving `working_set` bytes: log-log interpolation, clamped."""
+        x = math.log(min(max(working_set, self.bytes[0]), self.bytes[-1]))
+        xs = [math.log(b) for b in self.bytes]
+        k = max(1, min(bisect.bisect_left(xs, x), len(xs) - 1))
+        t = (x - xs[k - 1]) / (xs[k] - xs[k - 1])
+        return math.exp((1 - t) * math.log(self.b_s[k - 1]) + t * math.log(self.b_s[k]))
+
+
+@dataclass(frozen=True)
 class DeviceProfile:
     name: str
     display_name: str
@@ -127,6 +154,14 @@ class DeviceProfile:
     latency_error_band: Band | None = None
     power_error_band: Band | None = None
     power_reference: dict | None = None
+    cache_bandwidth: CacheBandwidth | None = None
+
+    def bandwidth_b_s(self, working_set: float, precision: str = "fp32") -> float:
+        """B/s a node moving `working_set` bytes charged at `precision` gets: cache_bandwidth's
+        where the profile has one for that precision, else memory_bandwidth_gb_s."""
+        if self.cache_bandwidth is not None and precision in self.cache_bandwidth.precisions:
+            return self.cache_bandwidth.at(working_set)
+        return self.fact("memory_bandwidth_gb_s") * 1e9
 
     def band(self, unit: str | None = None) -> Band:
         """The latency band of `unit` (its own, else the profile's, else DEFAULT_BAND)."""
@@ -248,6 +283,34 @@ def parse_band(d, where: str) -> Band | None:
     return Band(low, high)
 
 
+def parse_cache_bandwidth(d, where: str) -> CacheBandwidth | None:
+    if d is None:
+        return None
+    if not isinstance(d, dict):
+        raise ProfileError(f"{where}: expected {{provenance, source, points}}")
+    for k in ("provenance", "source", "precisions", "points"):
+        _need(d, k, where)
+    precs = d["precisions"]
+    if not isinstance(precs, list) or not precs or any(p not in PRECISIONS for p in precs):
+        raise ProfileError(f"{where}.precisions: expected a list of {', '.join(PRECISIONS)}, got {precs!r}")
+    if d["provenance"] not in PROVENANCES:
+        raise ProfileError(f"{where}.provenance: '{d['provenance']}' is not one of {', '.join(PROVENANCES)}")
+    pts = d["points"]
+    if not isinstance(pts, list) or len(pts) < 2:
+        raise ProfileError(f"{where}.points: expected at least two {{bytes, gb_s}} points")
+    xs, ys = [], []
+    for i, pt in enumerate(pts):
+        for k in ("bytes", "gb_s"):
+            v = _need(pt, k, f"{where}.points[{i}]")
+            if isinstance(v, bool) or not isinstance(v, (int, float)) or not v > 0:
+                raise ProfileError(f"{where}.points[{i}].{k}: expected a positive number, got {v!r}")
+        if xs and pt["bytes"] <= xs[-1]:
+            raise ProfileError(f"{where}.points[{i}].bytes: must increase, got {pt['bytes']!r} after {xs[-1]!r}")
+        xs.append(float(pt["bytes"]))
+        ys.append(float(pt["gb_s"]) * 1e9)
+    return CacheBandwidth(tuple(xs), tuple(ys), tuple(precs), d["provenance"], str(d["source"]))
+
+
 def parse_profile(data: dict, path: str = "<profile>") -> DeviceProfile:
     """Validate a profile mapping; raises ProfileError naming `path` and the dotted key."""
     if not isinstance(data, dict):
@@ -289,7 +352,8 @@ def parse_profile(data: dict, path: str = "<profile>") -> DeviceProfile:
     return DeviceProfile(data["name"], data["display_name"], data["kind"], facts, units, dict(defaults),
                          scaling.strip(), e_op, e_byte, str(path),
                          parse_band(data.get("latency_error_band"), f"{path}: latency_error_band"),
-                         parse_band(data.get("power_error_band"), f"{path}: power_error_band"), pref)
+                         parse_band(data.get("power_error_band"), f"{path}: power_error_band"), pref,
+                         parse_cache_bandwidth(data.get("cache_bandwidth"), f"{path}: cache_bandwidth"))
 
 
 def load_profile(name_or_path: str | Path) -> DeviceProfile:

@@ -236,6 +236,42 @@ def test_roofline_compute_and_memory_bound():
     assert t == pytest.approx(3 * 4 * (1 << 20) / bw / unit.eff("elementwise", "fp32") + unit.dispatch_overhead_us.value * 1e-6)
 
 
+def test_cache_bandwidth_by_working_set():
+    """A profile's cache_bandwidth gives a node the bandwidth of its working set (log-log
+    between points, the ends beyond them) for the precisions it names; other traffic and
+    profiles without one get memory_bandwidth_gb_s; a bad curve is named."""
+    import copy
+
+    d = yaml.safe_load((PROFILE_DIR / "raspberry_pi_5.yaml").read_text())
+    dram = d["memory_bandwidth_gb_s"]["value"] * 1e9
+    d["cache_bandwidth"] = {"provenance": "measured", "source": "test", "precisions": ["fp32"],
+                            "points": [{"bytes": 1 << 20, "gb_s": 80.0}, {"bytes": 1 << 24, "gb_s": 20.0}]}
+    prof = parse_profile(copy.deepcopy(d), "curve.yaml")
+    assert prof.bandwidth_b_s(1 << 10) == pytest.approx(80e9) and prof.bandwidth_b_s(1 << 30) == pytest.approx(20e9)
+    assert prof.bandwidth_b_s(1 << 22) == pytest.approx(40e9)  # halfway in log bytes: the geometric mean
+    assert prof.bandwidth_b_s(1 << 22, "int8") == pytest.approx(dram)
+    assert load_profile("raspberry_pi_5").bandwidth_b_s(1 << 10) == pytest.approx(dram)
+    # an Add whose 1.5 MiB fits the cache runs at the cache's figure, one of 48 MiB at the DRAM end
+    small = graph_cost(one_node("Add", [("a", TensorProto.FLOAT, (1 << 17,))], ("y", TensorProto.FLOAT, None),
+                                [weight("b", (1 << 17,))]))
+    big = graph_cost(one_node("Add", [("a", TensorProto.FLOAT, (1 << 22,))], ("y", TensorProto.FLOAT, None),
+                              [weight("b", (1 << 22,))]))
+    from device_profiles.profiler import estimate_graph
+
+    unit = prof.units["cpu"]
+    call = unit.call_us("fp32") * 1e-6
+    t_small, t_big = (estimate_graph(c, prof, "cpu").latency_s - call for c in (small, big))
+    assert t_small == pytest.approx(node_time_s(small.nodes[0], unit, prof.bandwidth_b_s(3 << 19))[0])
+    assert t_big == pytest.approx(node_time_s(big.nodes[0], unit, 20e9)[0])
+    for bad, key in (({"precisions": ["fp64"]}, "precisions"),
+                     ({"points": [{"bytes": 2, "gb_s": 1}, {"bytes": 1, "gb_s": 1}]}, r"points\[1\]\.bytes"),
+                     ({"points": [{"bytes": 2, "gb_s": -1}, {"bytes": 3, "gb_s": 1}]}, r"points\[0\]\.gb_s")):
+        e = copy.deepcopy(d)
+        e["cache_bandwidth"].update(bad)
+        with pytest.raises(ProfileError, match=rf"bad\.yaml: cache_bandwidth\.{key}"):
+            parse_profile(e, "bad.yaml")
+
+
 def test_onnx_runtime_convolutions_are_costed_as_convolutions():
     """The kernels ONNX Runtime puts in the graphs it runs: FusedConv (a conv with its
     activation) and NHWC QLinearConv (channels last), classed and counted as convs."""
