@@ -61,7 +61,7 @@ REDUCTION_OPS = {"Softmax", "LogSoftmax", "LayerNormalization", "BatchNormalizat
 ELEMENTWISE_FLOPS = {"Sigmoid": 4, "Tanh": 6, "Erf": 8, "Exp": 4, "Log": 4, "Sin": 6, "Cos": 6, "Softplus": 6,
                      "Gelu": 10, "Sqrt": 2, "Reciprocal": 2, "Div": 2, "Pow": 4, "HardSigmoid": 3,
                      "HardSwish": 4, "LeakyRelu": 2, "Clip": 2, "QuantizeLinear": 3, "DequantizeLinear": 2,
-                     "DynamicQuantizeLinear": 5}
+                     "DynamicQuantizeLinear": 5, "QuickGelu": 6}  # QuickGelu: x * sigmoid(a x), ONNX Runtime's
 # FLOPs per input element of a normalisation / softmax (mean, variance, scale, shift).
 REDUCTION_FLOPS = {"Softmax": 5, "LogSoftmax": 5, "LayerNormalization": 8, "BatchNormalization": 2,
                    "InstanceNormalization": 8, "LRN": 20}  # LRN: 5-channel sum of squares, pow, scale
