@@ -50,8 +50,8 @@ FLOAT_IO_OPS = {"DynamicQuantizeMatMul", "MatMulIntegerToFloat"}
 VIEW_OPS = {"Reshape", "Squeeze", "Unsqueeze", "Flatten", "Identity", "Dropout"}
 DATA_OPS = VIEW_OPS | {"Transpose", "Concat", "Slice", "Gather", "GatherElements", "GatherND", "Pad", "Split",
                        "Expand", "Tile", "Cast", "Shape", "Size", "ConstantOfShape", "Range", "ScatterND",
-                       "ScatterElements", "DepthToSpace", "SpaceToDepth", "NonZero", "Constant", "Where",
-                       "QLinearConcat", "QLinearWhere", "ReorderInput", "ReorderOutput"}
+                       "ScatterElements", "DepthToSpace", "SpaceToDepth", "NonZero", "Constant",
+                       "QLinearConcat", "ReorderInput", "ReorderOutput"}  # Where selects per element: elementwise
 REDUCTION_OPS = {"Softmax", "LogSoftmax", "LayerNormalization", "BatchNormalization", "InstanceNormalization",
                  "ReduceSum", "ReduceMean", "ReduceMax", "ReduceMin", "ReduceProd", "ReduceL2", "ReduceSumSquare",
                  "ArgMax", "ArgMin", "MaxPool", "AveragePool", "GlobalAveragePool", "GlobalMaxPool", "TopK",

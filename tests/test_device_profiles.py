@@ -96,6 +96,14 @@ def test_picking_ops_read_what_they_pick():
     assert n.activation_bytes == 2 * 16 * 4 * 2 and n.weight_bytes == 2 * 8  # rows read and written, indices
 
 
+def test_where_selects_per_element():
+    m = one_node("Where", [("c", TensorProto.BOOL, (2, 1, 5)), ("x", TensorProto.FLOAT, (2, 3, 5)),
+                           ("y", TensorProto.FLOAT, (1, 3, 5))], ("z", TensorProto.FLOAT, None))
+    n = graph_cost(m).nodes[0]
+    assert n.op_class == "elementwise" and n.flops == 30
+    assert n.activation_bytes == 10 + 30 * 4 + 15 * 4 + 30 * 4
+
+
 def test_folding_and_fusion():
     """An initialiser-only Add and a Shape of a static tensor fold; Relu after Conv fuses."""
     nodes = [helper.make_node("Add", ["w0", "w1"], ["w"]),
