@@ -19,6 +19,10 @@ Counting convention (what a node costs at run time):
 - Precision of a node: int8 for integer/QLinear ops and for any node fed by a
   DequantizeLinear of an int8/uint8 tensor (except GridSample, which has no integer
   kernel); fp16 when a float16 tensor goes in or out; fp32 otherwise.
+- A graph as a runtime runs it (`as_run`, the graph after the runtime's own fusions, e.g.
+  ONNX Runtime's optimised graph): its integer kernels are int8 and every other node is
+  float, Quantize/DequantizeLinear included; nothing is fused further: each node left
+  is a kernel of its own.
 - Peak activation memory: tensors live from their producer to their last consumer (graph
   inputs from the start, graph outputs to the end), in the graph's node order.
 """
@@ -37,7 +41,8 @@ PRECISIONS = ("fp32", "fp16", "int8")
 
 CONV_OPS = {"Conv", "ConvInteger", "QLinearConv", "ConvTranspose", "FusedConv"}
 MATMUL_OPS = {"MatMul", "Gemm", "MatMulInteger", "QLinearMatMul", "DynamicQuantizeMatMul", "MatMulIntegerToFloat",
-              "FusedMatMul", "Einsum", "QGemm", "FusedGemm"}
+              "FusedMatMul", "Einsum", "QGemm", "FusedGemm",
+              "MatMulNBits"}  # ONNX Runtime's float MatMul on block-quantised weights
 INTEGER_OPS = {"ConvInteger", "QLinearConv", "MatMulInteger", "QLinearMatMul", "DynamicQuantizeMatMul",
                "MatMulIntegerToFloat",
                # ONNX Runtime's own integer kernels (com.microsoft), in the graphs it runs
@@ -298,8 +303,9 @@ def op_class(node, shapes: dict[str, list[int]]) -> str:
 
 
 def graph_cost(model: onnx.ModelProto | str | Path, name: str = "graph", *, bindings: dict[str, int] | None = None,
-               feeds: dict[str, np.ndarray] | None = None) -> GraphCost:
-    """Per-node cost of a graph. bindings: sizes for symbolic input dims, e.g. {"frames": 16}."""
+               feeds: dict[str, np.ndarray] | None = None, as_run: bool = False) -> GraphCost:
+    """Per-node cost of a graph. bindings: sizes for symbolic input dims, e.g. {"frames": 16}.
+    as_run: the graph is what a runtime executes (module docstring)."""
     if not isinstance(model, onnx.ModelProto):
         model = onnx.load(str(model))
     bindings = dict(bindings or {})
@@ -327,6 +333,8 @@ def graph_cost(model: onnx.ModelProto | str | Path, name: str = "graph", *, bind
             constant.update(o for o in n.output if o)
 
     def quant_source(t):  # int8/uint8 tensor behind a DequantizeLinear, else None
+        if as_run:  # the runtime left that DequantizeLinear standing: its consumer reads floats
+            return None
         p = producer.get(t)
         if p is not None and p.op_type == "DequantizeLinear" and types.get(p.input[0], (0,))[0] in (
                 onnx.TensorProto.INT8, onnx.TensorProto.UINT8):
@@ -338,7 +346,7 @@ def graph_cost(model: onnx.ModelProto | str | Path, name: str = "graph", *, bind
         dtypes = {types.get(t, (0,))[0] for t in list(n.input) + list(n.output) if t}
         if n.op_type in INTEGER_OPS or (n.op_type != "GridSample" and any(quant_source(i) for i in n.input if i)):
             precision[id(n)] = "int8"
-        elif n.op_type in ("QuantizeLinear", "DequantizeLinear", "DynamicQuantizeLinear"):
+        elif n.op_type in ("QuantizeLinear", "DequantizeLinear", "DynamicQuantizeLinear") and not as_run:
             precision[id(n)] = "int8"
         elif onnx.TensorProto.FLOAT16 in dtypes:
             precision[id(n)] = "fp16"
@@ -350,7 +358,7 @@ def graph_cost(model: onnx.ModelProto | str | Path, name: str = "graph", *, bind
             "QuantizeLinear", "DequantizeLinear", "DynamicQuantizeLinear")
 
     fused = set()
-    for n in graph.node:
+    for n in [] if as_run else graph.node:
         if (n.name or id(n)) in folded_nodes:
             continue
         if n.op_type == "DequantizeLinear" and consumers.get(n.output[0]) and all(

@@ -169,26 +169,31 @@ def ort_cost(graph: onnx.ModelProto | str | Path, name: str, bindings: dict | No
     ModelProto) on this machine:
     the graph after all its optimisations (QLinear kernels, fused activations, the NCHWc
     blocked layout and its reorders, the Transposes around NHWC int8 kernels), which is
-    what a session on this CPU executes and what the host profile is fitted to."""
+    what a session on this CPU executes and what the host profile is fitted to. Costed
+    `as_run`: a Quantize/DequantizeLinear it left standing is a float kernel of its own."""
     with tempfile.TemporaryDirectory() as tmp:
         opt = Path(tmp) / "optimized.onnx"
         session(graph, 1, optimized_path=str(opt))
         model = onnx.load(str(opt))
-    return graph_cost(model, name, bindings=bindings, feeds=feeds)
+    return graph_cost(model, name, bindings=bindings, feeds=feeds, as_run=True)
 
 
 def bundle_graphs(bundles: list[str | Path], precisions=MEASURED_PRECISIONS, log=print):
-    """Every graph of every bundle at every precision present: yields dicts with bundle,
-    graph, precision, file (relative), cost (as ONNX Runtime runs it here) and feeds (the
-    first FP32 conformance inputs)."""
+    """Every graph of every variant at one of `precisions` of every bundle (the quantize
+    stage's int8_static, npu_qdq and int8_dynamic, make-int8's int8): yields dicts with bundle,
+    variant, graph, precision, file (relative), cost (as ONNX Runtime runs it here) and
+    feeds (the first FP32 conformance inputs)."""
     for b in bundles:
         manifest = load_manifest(b)
-        for p in precisions:
-            if p not in manifest["variants"]:
-                log(f"{b}: no {p} variant, skipped")
+        variants = {n: v.get("precision", n) for n, v in manifest["variants"].items()}
+        skipped = sorted(n for n, p in variants.items() if p not in precisions)
+        if skipped:
+            log(f"{b}: variants {', '.join(skipped)} skipped (the host is measured at {', '.join(precisions)})")
+        for v, p in variants.items():
+            if p not in precisions:
                 continue
-            for g, (cost, rel) in cost_bundle(b, p, cost_fn=ort_cost).items():
-                yield {"bundle": str(b), "graph": g, "precision": p, "file": rel, "cost": cost,
+            for g, (cost, rel) in cost_bundle(b, p, variant=v, cost_fn=ort_cost).items():
+                yield {"bundle": str(b), "variant": v, "graph": g, "precision": p, "file": rel, "cost": cost,
                        "feeds": conformance_feeds(b, manifest, g)}
 
 
@@ -208,7 +213,7 @@ def zoo_graphs(folder: str | Path, models=ZOO_GRAPHS):
         path = folder / f"{name}_{size}.onnx"
         onnx.save(zoo.build(name, weights=True, input_size=size), str(path))
         feeds = {"image": np.random.default_rng(0).random((1, 3, size, size), np.float32)}
-        yield {"bundle": str(folder), "graph": f"{name}_{size}", "precision": "fp32", "file": path.name,
+        yield {"bundle": str(folder), "variant": "fp32", "graph": f"{name}_{size}", "precision": "fp32", "file": path.name,
                "cost": ort_cost(path, name, feeds=feeds), "feeds": feeds}
 
 
@@ -239,7 +244,7 @@ def round_medians_s(runs: list[list[float]]) -> list[float]:
 
 
 def graph_label(item: dict) -> str:
-    return f"{Path(item['bundle']).name}/{item['precision']}/{item['graph']}"
+    return f"{Path(item['bundle']).name}/{item['variant']}/{item['graph']}"
 
 
 def host_measurements(items: list[dict], cpu: str, how: str) -> tuple[list[Measurement], dict]:
@@ -380,7 +385,7 @@ def host_report(bundles: list[str | Path], profile: str | Path = "host", rounds:
     rows = []
     for it in items:
         pred, wall, meds = predict_us(it["cost"], prof), measured_s(it["runs"]) * 1e6, round_medians_s(it["runs"])
-        rows.append({"bundle": it["bundle"], "graph": it["graph"], "precision": it["precision"],
+        rows.append({"bundle": it["bundle"], "variant": it["variant"], "graph": it["graph"], "precision": it["precision"],
                      "predicted_ms": pred / 1e3, "measured_ms": wall / 1e3,
                      "round_medians_ms": [w * 1e3 for w in meds],
                      "spread_pct": (max(meds) - min(meds)) / min(meds) * 100,
@@ -388,9 +393,9 @@ def host_report(bundles: list[str | Path], profile: str | Path = "host", rounds:
     load1 = load_average()
     log(f"host: {cpu_model()}, ONNX Runtime {ort.__version__}, 1 thread, load average {load0} -> {load1}; "
         f"profile {prof.name}; measured: the fastest run of {rounds} interleaved rounds; spread: between the round medians")
-    log(f"{'bundle':<28}{'prec':<6}{'graph':<11}{'predicted ms':>13}{'measured ms':>13}{'spread':>8}{'error':>9}")
+    log(f"{'bundle':<20}{'variant':<14}{'graph':<11}{'predicted ms':>13}{'measured ms':>13}{'spread':>8}{'error':>9}")
     for r in rows:
-        log(f"{Path(r['bundle']).name:<28}{r['precision']:<6}{r['graph']:<11}{r['predicted_ms']:>13.3f}"
+        log(f"{Path(r['bundle']).name:<20}{r['variant']:<14}{r['graph']:<11}{r['predicted_ms']:>13.3f}"
             f"{r['measured_ms']:>13.3f}{r['spread_pct']:>7.0f}%{r['error_pct']:>+8.1f}%")
     within = sum(abs(r["error_pct"]) <= 15 for r in rows)
     log(f"{within} of {len(rows)} graphs within 15 %, {sum(abs(r['error_pct']) <= 10 for r in rows)} within 10 %; "

@@ -392,7 +392,7 @@ def test_host_fit_to_wall_times_recovers_the_machine(tmp_path):
                               (8, 256, 1, 8192)]):
         cost = graph_cost_of(tiny_net(f"h{k}", *spec))
         wall = estimate_graph(cost, prof, "cpu", "fp32").latency_s
-        items.append({"bundle": f"b{k}", "graph": "model", "precision": "fp32", "file": "model.onnx", "cost": cost,
+        items.append({"bundle": f"b{k}", "variant": "fp32", "graph": "model", "precision": "fp32", "file": "model.onnx", "cost": cost,
                       "runs": [[wall * 1.3, wall * 2], [wall * 1.2, wall], [wall * 1.1]]})  # busy spells only slow runs
     rows, costs = host_measurements(items, "test CPU", "synthetic")
     assert [r.latency_ms for r in rows] == pytest.approx([it["runs"][1][1] * 1e3 for it in items])

@@ -140,6 +140,12 @@ def test_qdq_precision_and_int8_weight_bytes():
     assert conv.activation_bytes == 3 * 36 + 4 * 36 * 4  # u8 input, fp32 output
     assert cost.nodes[1].fused and not cost.nodes[0].fused  # the input Q is real work, its DQ joins the conv
     assert cost.nodes[2].folded  # weight DQ: constant in, folded into the int8 kernel
+    # as a runtime that left the Q/DQ standing runs it: a float conv on float weights, the
+    # Q and DQ float kernels of their own
+    run = graph_cost(helper.make_model(g, opset_imports=[helper.make_opsetid("", 17)]), as_run=True)
+    assert [n.precision for n in run.nodes if n.runtime] == ["fp32"] * 3 and not any(n.fused for n in run.nodes)
+    assert run.nodes[3].weight_bytes == 4 * 3 * 9 * 4 and run.nodes[3].activation_bytes == 3 * 36 * 4 + 4 * 36 * 4
+    assert run.nodes[1].activation_bytes == 3 * 36 * (1 + 4) and run.nodes[1].weight_bytes == 4 + 1  # scale, zero point
 
 
 def test_16bit_qdq_of_the_microsoft_domain_is_costed():
@@ -420,6 +426,17 @@ def test_int8_variant_is_profiled_at_int8(tiny_bundle, tmp_path):
     assert here["backbone"][0].macs == costs["backbone"][0].macs
     f32 = cost_bundle(b, "fp32", cost_fn=ort_cost)["backbone"][0]
     assert not {"Relu", "Sigmoid"} & {n.op_type for n in f32.nodes if n.after and f32.nodes[n.after[0]].op_type == "Conv"}
+    # the host is timed on every variant at a measured precision, each under its own name
+    from device_profiles.host import bundle_graphs, graph_label
+
+    manifest = json.loads((Path(b) / "manifest.json").read_text())
+    manifest["variants"]["npu_qdq"] = manifest["variants"]["int8"]
+    manifest["variants"]["half"] = dict(manifest["variants"]["fp32"], precision="fp16")
+    (Path(b) / "manifest.json").write_text(json.dumps(manifest))
+    said = []
+    labels = [graph_label(it) for it in bundle_graphs([b], log=said.append) if it["graph"] == "backbone"]
+    assert labels == ["b8/fp32/backbone", "b8/int8/backbone", "b8/npu_qdq/backbone"]
+    assert said and "half" in said[0]
 
 
 def test_package_never_imports_torch():
