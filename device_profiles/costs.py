@@ -20,9 +20,9 @@ Counting convention (what a node costs at run time):
   DequantizeLinear of an int8/uint8 tensor (except GridSample, which has no integer
   kernel); fp16 when a float16 tensor goes in or out; fp32 otherwise.
 - A graph as a runtime runs it (`as_run`, the graph after the runtime's own fusions, e.g.
-  ONNX Runtime's optimised graph): its integer kernels are int8 and every other node is
-  float, Quantize/DequantizeLinear included; nothing is fused further: each node left
-  is a kernel of its own.
+  ONNX Runtime's optimised graph): its integer kernels and Quantize/DequantizeLinear are
+  int8 and every other node is float (a DequantizeLinear left standing hands its consumer
+  floats); nothing is fused further: each node left is a kernel of its own.
 - Peak activation memory: tensors live from their producer to their last consumer (graph
   inputs from the start, graph outputs to the end), in the graph's node order.
 """
@@ -346,7 +346,7 @@ def graph_cost(model: onnx.ModelProto | str | Path, name: str = "graph", *, bind
         dtypes = {types.get(t, (0,))[0] for t in list(n.input) + list(n.output) if t}
         if n.op_type in INTEGER_OPS or (n.op_type != "GridSample" and any(quant_source(i) for i in n.input if i)):
             precision[id(n)] = "int8"
-        elif n.op_type in ("QuantizeLinear", "DequantizeLinear", "DynamicQuantizeLinear") and not as_run:
+        elif n.op_type in ("QuantizeLinear", "DequantizeLinear", "DynamicQuantizeLinear"):
             precision[id(n)] = "int8"
         elif onnx.TensorProto.FLOAT16 in dtypes:
             precision[id(n)] = "fp16"

@@ -86,9 +86,11 @@ class Sample:
     after: list = field(default_factory=list)   # per node, the indices of the nodes it reads from
 
 
-def sample(m: Measurement, cost: GraphCost, unit, bandwidth_b_s) -> Sample:
+def sample(m: Measurement, cost: GraphCost, unit, bandwidth_b_s, memory_classes=()) -> Sample:
     """bandwidth_b_s: B/s of a node by its working set and traffic precision
-    (DeviceProfile.bandwidth_b_s)."""
+    (DeviceProfile.bandwidth_b_s). memory_classes: the precisions whose activation traffic
+    gets a memory efficiency per op class (with those the unit has already)."""
+    split = set(memory_classes) | set(unit.memory_class_efficiency or {})
     comp, mem, wts, ek, mk, dk, after = [], [], [], [], [], [], []
     runtime_index = {}
     for i, n in enumerate(cost.nodes):
@@ -103,7 +105,8 @@ def sample(m: Measurement, cost: GraphCost, unit, bandwidth_b_s) -> Sample:
         mem.append((n.bytes - w) / bw)
         wts.append(w / bw)
         ek.append((p, n.op_class))
-        mk.append(("memory", unit_precision(unit, n.traffic)))
+        pt = unit_precision(unit, n.traffic)
+        mk.append(("memory", pt, n.op_class) if pt in split else ("memory", pt))
         dk.append(None if n.fused else ("dispatch", p))
     return Sample(m, m.latency_ms * 1e-3, np.array(comp), np.array(mem), np.array(wts), ek, mk, dk,
                   ("call", unit_precision(unit, cost.precision)), after)
@@ -169,7 +172,7 @@ def kind(key) -> str:
 
 
 def key_name(key) -> str:
-    return f"{key[0]}/{key[1]}" if kind(key) == "eff" else f"{key[0]} {key[1]}"
+    return f"{key[0]}/{key[1]}" if kind(key) == "eff" else f"{key[0]} {'/'.join(key[1:])}"
 
 
 # --- graphs for measurements -----------------------------------------------------------------
@@ -288,8 +291,8 @@ def prior_values(unit, keys) -> dict:
             v[k] = max(unit.call_us(k[1]) or DEFAULT_CALL_US, 1.0) * 1e-6
         elif kind(k) == "ratio":
             v[k] = 1.0
-        elif kind(k) == "memory":
-            e = (unit.memory_efficiency or {}).get(k[1])
+        elif kind(k) == "memory":  # ("memory", precision[, class])
+            e = unit.memory_eff(k[2], k[1]) if len(k) == 3 else (unit.memory_efficiency or {}).get(k[1])
             v[k] = 1.0 / e.value if e else MEMORY_PRIOR
         elif kind(k) == "weights":
             e = (unit.weight_memory_efficiency or {}).get(k[1]) or (unit.memory_efficiency or {}).get(k[1])
@@ -385,22 +388,23 @@ def robust_log_fit(samples: list[Sample], keys: list, prior: dict, free: set, it
 
 
 def samples_for(measurements: list[Measurement], profile: DeviceProfile, unit_name: str,
-                costs: dict | None = None) -> list[Sample]:
+                costs: dict | None = None, memory_classes=()) -> list[Sample]:
     """costs: model label -> GraphCost for measurements whose graph the caller has costed
     already (e.g. a bundle's, with its conformance feeds); the rest are costed here."""
     unit = profile.units[unit_name]
-    return [sample(m, (costs or {}).get(m.model) or measurement_cost(m), unit, profile.bandwidth_b_s)
+    return [sample(m, (costs or {}).get(m.model) or measurement_cost(m), unit, profile.bandwidth_b_s, memory_classes)
             for m in measurements]
 
 
 def fit_unit(measurements: list[Measurement], profile: DeviceProfile, unit_name: str, *, fraction: float = 0.3,
              seed: int = 0, holdout=None, prior_weight: float = PRIOR_WEIGHT, schedule: str | None = None,
-             tune: bool = False, schedules=SCHEDULES, costs: dict | None = None, log=lambda *_: None) -> UnitFit:
+             tune: bool = False, schedules=SCHEDULES, costs: dict | None = None, memory_classes=(),
+             log=lambda *_: None) -> UnitFit:
     """Fit one compute unit of `profile` to `measurements` (already filtered to that unit,
     modelled precisions, a graph each). schedule: how a call adds up its nodes (default: the
     unit's). tune: choose the prior weight among PRIOR_WEIGHTS and the schedule among
     `schedules` by leave-one-model-out over the training models only (the held-out ones stay
-    unseen). costs: as samples_for."""
+    unseen). costs, memory_classes: as samples_for."""
     if unit_name not in profile.units:
         raise FitError(f"{profile.name}: no compute unit '{unit_name}' (has {', '.join(profile.units)})")
     if not measurements:
@@ -413,20 +417,21 @@ def fit_unit(measurements: list[Measurement], profile: DeviceProfile, unit_name:
             for w in PRIOR_WEIGHTS:
                 errs = []
                 for model in train_m:
-                    f = fit_unit(inner, profile, unit_name, holdout=[model], prior_weight=w, schedule=sch, costs=costs)
+                    f = fit_unit(inner, profile, unit_name, holdout=[model], prior_weight=w, schedule=sch, costs=costs,
+                                 memory_classes=memory_classes)
                     errs += [abs(math.log(r["ratio"])) for r in f.rows_held]
                 scores[(sch, w)] = statistics.fmean(errs)
                 log(f"  {sch}, prior weight {w:g}: inner leave-one-model-out mean |log error| {scores[(sch, w)]:.3f}")
         best_sch, best_w = min(scores, key=scores.get)
         fit = fit_unit(measurements, profile, unit_name, fraction=fraction, seed=seed, holdout=holdout,
-                       prior_weight=best_w, schedule=best_sch, costs=costs)
+                       prior_weight=best_w, schedule=best_sch, costs=costs, memory_classes=memory_classes)
         fit.tuning = {f"{sch} {w:g}": round(v, 4) for (sch, w), v in scores.items()}
         fit.schedule_scores = {sch: min(v for (s, _), v in scores.items() if s == sch) for sch in schedules}
         return fit
     unit = profile.units[unit_name]
     schedule = schedule or unit.schedule
     train_m, held_m = split_models([m.key for m in measurements], fraction, seed, holdout)
-    full = samples_for(measurements, profile, unit_name, costs)
+    full = samples_for(measurements, profile, unit_name, costs, memory_classes)
     values = prior_values(unit, sorted(set().union(*(used_keys(s) for s in full))))
     paths = None
     for _ in range(PATH_ROUNDS if schedule == "critical_path" else 1):
@@ -564,6 +569,8 @@ def apply_fit(data: dict, fit: UnitFit, files: list[str], where: str, *,
                 unit["efficiency"][c] = f
             else:
                 unit.setdefault("precision_efficiency", {}).setdefault(p, {})[c] = f
+        elif kind(k) == "memory" and len(k) == 3:
+            unit.setdefault("memory_class_efficiency", {}).setdefault(k[1], {})[k[2]] = fact_for(k, _sig(1.0 / fit.values[k]))
         elif kind(k) in ("memory", "weights"):
             name = "memory_efficiency" if kind(k) == "memory" else "weight_memory_efficiency"
             unit.setdefault(name, {})[k[1]] = fact_for(k, _sig(1.0 / fit.values[k]))

@@ -78,9 +78,9 @@ def node_time_s(node, unit, bandwidth_b_s: float) -> tuple[float, str]:
     compute = node.flops / unit.peak_ops_per_s[p].value
     memory = node.bytes / bandwidth_b_s
     pm = unit_precision(unit, node.traffic)
-    mem_eff = (unit.memory_efficiency or {}).get(pm)
+    mem_eff = unit.memory_eff(node.op_class, pm)
     if mem_eff is not None:  # measured apart: compute, activation and weight traffic scale separately
-        w_eff = (unit.weight_memory_efficiency or {}).get(pm) or mem_eff
+        w_eff = (unit.weight_memory_efficiency or {}).get(pm) or (unit.memory_efficiency or {}).get(pm) or mem_eff
         w = node.weight_bytes if node.bytes else 0
         compute = compute / unit.eff(node.op_class, p)
         memory = (node.bytes - w) / bandwidth_b_s / mem_eff.value + w / bandwidth_b_s / w_eff.value

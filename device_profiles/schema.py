@@ -19,6 +19,9 @@ source: "..."}`. Layout (units in the key names):
                                                  max(compute, memory) / efficiency
         weight_memory_efficiency: {fp16: fact}   optional: the same for weight bytes, which add to
                                                  the activations' memory time
+        memory_class_efficiency: {int8: {<op class>: fact}}   optional: memory_efficiency of
+                                                 one op class's activation traffic (a transpose
+                                                 streams worse than a quantisation)
         schedule: {value: sequential|critical_path, provenance, source}   optional (default
                                                  sequential): a graph call takes the sum of its
                                                  nodes' times, or, where independent branches
@@ -107,6 +110,13 @@ class ComputeUnit:
     latency_error_band: Band | None = None
     fit: dict | None = None
     schedule: str = "sequential"   # one of SCHEDULES
+    memory_class_efficiency: dict = None  # precision -> {op class -> Fact}
+
+    def memory_eff(self, op_class: str, precision: str):
+        """The achieved share of the bandwidth of `op_class`'s activation traffic at
+        `precision` (a Fact): its class's, else the precision's, else None (not measured apart)."""
+        f = (self.memory_class_efficiency or {}).get(precision, {}).get(op_class)
+        return f or (self.memory_efficiency or {}).get(precision)
 
     def eff(self, op_class: str, precision: str) -> float:
         over = self.precision_efficiency.get(precision, {})
@@ -259,6 +269,16 @@ def _parse_unit(name, d, where) -> ComputeUnit:
         if p not in PRECISIONS:
             raise ProfileError(f"{where}.weight_memory_efficiency.{p}: unknown precision")
         wmemeff[p] = parse_fact(f, f"{where}.weight_memory_efficiency.{p}", at_most=10.0)
+    mclass = {}
+    for p, table in (d.get("memory_class_efficiency") or {}).items():
+        if p not in PRECISIONS:
+            raise ProfileError(f"{where}.memory_class_efficiency.{p}: unknown precision")
+        if not isinstance(table, dict):
+            raise ProfileError(f"{where}.memory_class_efficiency.{p}: expected a mapping op class -> fact")
+        for c, f in table.items():
+            if c not in OP_CLASSES:
+                raise ProfileError(f"{where}.memory_class_efficiency.{p}.{c}: unknown op class")
+            mclass.setdefault(p, {})[c] = parse_fact(f, f"{where}.memory_class_efficiency.{p}.{c}", at_most=10.0)
     schedule = "sequential"
     if d.get("schedule") is not None:
         rec = d["schedule"]
@@ -269,7 +289,8 @@ def _parse_unit(name, d, where) -> ComputeUnit:
         if rec["provenance"] not in PROVENANCES:
             raise ProfileError(f"{where}.schedule.provenance: '{rec['provenance']}' is not one of {', '.join(PROVENANCES)}")
         schedule = rec["value"]
-    return ComputeUnit(name, peak, eff, over, dispatch, inference, povers, memeff, wmemeff, band, fit, schedule)
+    return ComputeUnit(name, peak, eff, over, dispatch, inference, povers, memeff, wmemeff, band, fit, schedule,
+                       mclass)
 
 
 def parse_band(d, where: str) -> Band | None:

@@ -141,9 +141,10 @@ def test_qdq_precision_and_int8_weight_bytes():
     assert cost.nodes[1].fused and not cost.nodes[0].fused  # the input Q is real work, its DQ joins the conv
     assert cost.nodes[2].folded  # weight DQ: constant in, folded into the int8 kernel
     # as a runtime that left the Q/DQ standing runs it: a float conv on float weights, the
-    # Q and DQ float kernels of their own
+    # Q and DQ kernels of their own
     run = graph_cost(helper.make_model(g, opset_imports=[helper.make_opsetid("", 17)]), as_run=True)
-    assert [n.precision for n in run.nodes if n.runtime] == ["fp32"] * 3 and not any(n.fused for n in run.nodes)
+    assert [n.precision for n in run.nodes if n.runtime] == ["int8", "int8", "fp32"]
+    assert not any(n.fused for n in run.nodes)
     assert run.nodes[3].weight_bytes == 4 * 3 * 9 * 4 and run.nodes[3].activation_bytes == 3 * 36 * 4 + 4 * 36 * 4
     assert run.nodes[1].activation_bytes == 3 * 36 * (1 + 4) and run.nodes[1].weight_bytes == 4 + 1  # scale, zero point
 
@@ -284,6 +285,31 @@ def test_cache_bandwidth_by_working_set():
         e["cache_bandwidth"].update(bad)
         with pytest.raises(ProfileError, match=rf"bad\.yaml: cache_bandwidth\.{key}"):
             parse_profile(e, "bad.yaml")
+
+
+def test_memory_efficiency_per_op_class():
+    """memory_class_efficiency overrides memory_efficiency for one class's activation
+    traffic at one precision; other classes keep the precision's; a bad class is named."""
+    import copy
+
+    d = yaml.safe_load((PROFILE_DIR / "raspberry_pi_5.yaml").read_text())
+    unit = next(iter(d["compute_units"]))
+    d["compute_units"][unit]["memory_efficiency"] = {"fp32": {"value": 0.5, "provenance": "measured", "source": "t"}}
+    d["compute_units"][unit]["memory_class_efficiency"] = {
+        "fp32": {"data_movement": {"value": 0.1, "provenance": "measured", "source": "t"}}}
+    prof = parse_profile(copy.deepcopy(d), "classes.yaml")
+    u, bw = prof.units[unit], prof.fact("memory_bandwidth_gb_s") * 1e9
+    x = [("a", TensorProto.FLOAT, (1 << 20,))]
+    add = graph_cost(one_node("Add", x, ("y", TensorProto.FLOAT, None), [weight("b", (1 << 20,))])).nodes[0]
+    tr = graph_cost(one_node("Transpose", [("a", TensorProto.FLOAT, (1024, 1024))], ("y", TensorProto.FLOAT, None),
+                             perm=[1, 0])).nodes[0]
+    dispatch = u.dispatch_us("fp32") * 1e-6
+    assert node_time_s(add, u, bw)[0] - dispatch == pytest.approx(add.bytes / bw / 0.5, rel=1e-6)
+    assert node_time_s(tr, u, bw)[0] - dispatch == pytest.approx(tr.bytes / bw / 0.1, rel=1e-6)
+    d["compute_units"][unit]["memory_class_efficiency"]["fp32"]["copy"] = {"value": 1, "provenance": "measured",
+                                                                          "source": "t"}
+    with pytest.raises(ProfileError, match=rf"compute_units\.{unit}\.memory_class_efficiency\.fp32\.copy: unknown"):
+        parse_profile(d, "bad.yaml")
 
 
 def test_onnx_runtime_convolutions_are_costed_as_convolutions():
