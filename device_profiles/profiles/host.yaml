@@ -13,155 +13,129 @@ compute_units:
   cpu:
     peak_ops_per_s:
       fp32:
-        value: 98194543348.96086
+        value: 89150253891.19275
         provenance: measured
-        source: MatMul fp32 768^3, fastest of 7 (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 19:39 UTC, load average 0.60
-          0.76 0.87 -> 0.88 0.82 0.89)
+        source: MatMul fp32 768^3, fastest of 7 (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 20:20 UTC, load average 0.81
+          0.94 0.97 -> 0.96 0.96 0.97)
       int8:
-        value: 365685027797.04675
+        value: 369080776097.6576
         provenance: measured
-        source: MatMulInteger u8 x s8 768^3, fastest of 7 (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 19:39 UTC, load average
-          0.60 0.76 0.87 -> 0.88 0.82 0.89)
+        source: MatMulInteger u8 x s8 768^3, fastest of 7 (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 20:20 UTC, load average
+          0.81 0.94 0.97 -> 0.96 0.96 0.97)
     efficiency:
       conv:
-        value: 0.9509
+        value: 1.023
         provenance: measured
-        source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 22 wall times on this machine of 22 models
-          (host/cpu, graphs of paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 19:39
-          UTC, load average 0.60 0.76 0.87 -> 0.88 0.82 0.89; calibrate-host); 6 held-out models never in the fit; share of
-          a prediction up to 98%
+        source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
+          (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
+          20:20 UTC, load average 0.81 0.94 0.97 -> 0.96 0.96 0.97; calibrate-host); 6 held-out models never in the fit; share
+          of a prediction up to 98%
       depthwise_conv:
-        value: 0.933
+        value: 1.027
         provenance: measured
-        source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 22 wall times on this machine of 22 models
-          (host/cpu, graphs of paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 19:39
-          UTC, load average 0.60 0.76 0.87 -> 0.88 0.82 0.89; calibrate-host); 6 held-out models never in the fit; share of
-          a prediction up to 13%
+        source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
+          (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
+          20:20 UTC, load average 0.81 0.94 0.97 -> 0.96 0.96 0.97; calibrate-host); 6 held-out models never in the fit; share
+          of a prediction up to 12%
       matmul:
-        value: 1.064
+        value: 1.163
         provenance: measured
-        source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 22 wall times on this machine of 22 models
-          (host/cpu, graphs of paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 19:39
-          UTC, load average 0.60 0.76 0.87 -> 0.88 0.82 0.89; calibrate-host); 6 held-out models never in the fit; share of
-          a prediction up to 87%
+        source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
+          (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
+          20:20 UTC, load average 0.81 0.94 0.97 -> 0.96 0.96 0.97; calibrate-host); 6 held-out models never in the fit; share
+          of a prediction up to 86%
       grid_sample:
-        value: 0.02268
+        value: 0.01688
         provenance: measured
-        source: 24 bilinear GridSamples of 42 points from a 32 x 48 x 80 map less one (ONNX Runtime 1.32.0 CPU, 1 thread,
-          2026-12-21 19:39 UTC, load average 0.60 0.76 0.87 -> 0.88 0.82 0.89)
+        source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
+          (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
+          20:20 UTC, load average 0.81 0.94 0.97 -> 0.96 0.96 0.97; calibrate-host); 6 held-out models never in the fit; share
+          of a prediction up to 2%
       elementwise:
-        value: 0.1309
+        value: 0.1361
         provenance: measured
-        source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 22 wall times on this machine of 22 models
-          (host/cpu, graphs of paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 19:39
-          UTC, load average 0.60 0.76 0.87 -> 0.88 0.82 0.89; calibrate-host); 6 held-out models never in the fit; share of
-          a prediction up to 22%
+        source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
+          (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
+          20:20 UTC, load average 0.81 0.94 0.97 -> 0.96 0.96 0.97; calibrate-host); 6 held-out models never in the fit; share
+          of a prediction up to 21%
       reduction:
-        value: 0.0322
+        value: 0.03414
         provenance: measured
-        source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 22 wall times on this machine of 22 models
-          (host/cpu, graphs of paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 19:39
-          UTC, load average 0.60 0.76 0.87 -> 0.88 0.82 0.89; calibrate-host); 6 held-out models never in the fit; share of
-          a prediction up to 38%
+        source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
+          (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
+          20:20 UTC, load average 0.81 0.94 0.97 -> 0.96 0.96 0.97; calibrate-host); 6 held-out models never in the fit; share
+          of a prediction up to 38%
       data_movement:
-        value: 0.148
+        value: 0.1586
         provenance: estimate
         source: int8/data_movement x the median fp32/int8 ratio of conv, depthwise_conv, matmul, elementwise, reduction (fp32
-          data_movement not identified by the measurements); as used by the fit 2026-12-21 (host/cpu, graphs of paper_int8,
-          tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 19:39 UTC, load average 0.60 0.76 0.87
-          -> 0.88 0.82 0.89)
+          data_movement not identified by the measurements); as used by the fit 2026-12-21 (host/cpu, graphs of bundle, paper_int8,
+          tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 20:20 UTC, load average 0.81 0.94 0.97
+          -> 0.96 0.96 0.97)
     precision_efficiency:
       int8:
         conv:
-          value: 1.188
-          provenance: measured
-          source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 22 wall times on this machine of 22 models
-            (host/cpu, graphs of paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 19:39
-            UTC, load average 0.60 0.76 0.87 -> 0.88 0.82 0.89; calibrate-host); 6 held-out models never in the fit; share
-            of a prediction up to 4%
+          value: 1.114
+          provenance: estimate
+          source: 'not identified by the measurements (share of a prediction up to 1%): set by its tie to fp32/conv x the
+            fitted int8/fp32 ratio; fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this
+            machine of 34 models (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU,
+            1 thread, 2026-12-21 20:20 UTC, load average 0.81 0.94 0.97 -> 0.96 0.96 0.97; calibrate-host); 6 held-out models
+            never in the fit'
         depthwise_conv:
-          value: 1.163
+          value: 1.117
           provenance: estimate
           source: 'not identified by the measurements (share of a prediction up to 0%): set by its tie to fp32/depthwise_conv
-            x the fitted int8/fp32 ratio; fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 22 wall times
-            on this machine of 22 models (host/cpu, graphs of paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU,
-            1 thread, 2026-12-21 19:39 UTC, load average 0.60 0.76 0.87 -> 0.88 0.82 0.89; calibrate-host); 6 held-out models
-            never in the fit'
+            x the fitted int8/fp32 ratio; fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times
+            on this machine of 34 models (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime
+            1.32.0 CPU, 1 thread, 2026-12-21 20:20 UTC, load average 0.81 0.94 0.97 -> 0.96 0.96 0.97; calibrate-host); 6
+            held-out models never in the fit'
         matmul:
-          value: 1.332
+          value: 1.242
           provenance: measured
-          source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 22 wall times on this machine of 22 models
-            (host/cpu, graphs of paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 19:39
-            UTC, load average 0.60 0.76 0.87 -> 0.88 0.82 0.89; calibrate-host); 6 held-out models never in the fit; share
-            of a prediction up to 52%
+          source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
+            (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
+            20:20 UTC, load average 0.81 0.94 0.97 -> 0.96 0.96 0.97; calibrate-host); 6 held-out models never in the fit;
+            share of a prediction up to 56%
         elementwise:
-          value: 0.164
+          value: 0.1484
           provenance: estimate
-          source: 'not identified by the measurements (share of a prediction up to 1%): set by its tie to fp32/elementwise
-            x the fitted int8/fp32 ratio; fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 22 wall times
-            on this machine of 22 models (host/cpu, graphs of paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU,
-            1 thread, 2026-12-21 19:39 UTC, load average 0.60 0.76 0.87 -> 0.88 0.82 0.89; calibrate-host); 6 held-out models
-            never in the fit'
+          source: 'not identified by the measurements (share of a prediction up to 0%): set by its tie to fp32/elementwise
+            x the fitted int8/fp32 ratio; fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times
+            on this machine of 34 models (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime
+            1.32.0 CPU, 1 thread, 2026-12-21 20:20 UTC, load average 0.81 0.94 0.97 -> 0.96 0.96 0.97; calibrate-host); 6
+            held-out models never in the fit'
         reduction:
-          value: 0.04035
+          value: 0.03719
           provenance: estimate
           source: 'not identified by the measurements (share of a prediction up to 0%): set by its tie to fp32/reduction x
-            the fitted int8/fp32 ratio; fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 22 wall times on
-            this machine of 22 models (host/cpu, graphs of paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU,
-            1 thread, 2026-12-21 19:39 UTC, load average 0.60 0.76 0.87 -> 0.88 0.82 0.89; calibrate-host); 6 held-out models
-            never in the fit'
+            the fitted int8/fp32 ratio; fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on
+            this machine of 34 models (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0
+            CPU, 1 thread, 2026-12-21 20:20 UTC, load average 0.81 0.94 0.97 -> 0.96 0.96 0.97; calibrate-host); 6 held-out
+            models never in the fit'
         data_movement:
-          value: 0.1851
+          value: 0.1727
           provenance: estimate
           source: 'not identified by the measurements (share of a prediction up to 0%): set by its tie to fp32/data_movement
-            x the fitted int8/fp32 ratio; fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 22 wall times
-            on this machine of 22 models (host/cpu, graphs of paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU,
-            1 thread, 2026-12-21 19:39 UTC, load average 0.60 0.76 0.87 -> 0.88 0.82 0.89; calibrate-host); 6 held-out models
-            never in the fit'
+            x the fitted int8/fp32 ratio; fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times
+            on this machine of 34 models (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime
+            1.32.0 CPU, 1 thread, 2026-12-21 20:20 UTC, load average 0.81 0.94 0.97 -> 0.96 0.96 0.97; calibrate-host); 6
+            held-out models never in the fit'
         grid_sample:
-          value: 10.0
+          value: 0.01838
           provenance: estimate
-          source: the prior (no measurement exercised it); as used by the fit 2026-12-21 (host/cpu, graphs of paper_int8,
-            tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 19:39 UTC, load average 0.60 0.76 0.87
-            -> 0.88 0.82 0.89)
-    dispatch_overhead_us:
-      value: 0.4334
-      provenance: measured
-      source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 22 wall times on this machine of 22 models
-        (host/cpu, graphs of paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 19:39 UTC,
-        load average 0.60 0.76 0.87 -> 0.88 0.82 0.89; calibrate-host); 6 held-out models never in the fit; share of a prediction
-        up to 82%
-    inference_overhead_us:
-      value: 17.59
-      provenance: measured
-      source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 22 wall times on this machine of 22 models
-        (host/cpu, graphs of paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 19:39 UTC,
-        load average 0.60 0.76 0.87 -> 0.88 0.82 0.89; calibrate-host); 6 held-out models never in the fit; share of a prediction
-        up to 43%
-    precision_overheads:
-      int8:
-        inference_overhead_us:
-          value: 11.24
-          provenance: measured
-          source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 22 wall times on this machine of 22 models
-            (host/cpu, graphs of paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 19:39
-            UTC, load average 0.60 0.76 0.87 -> 0.88 0.82 0.89; calibrate-host); 6 held-out models never in the fit; share
-            of a prediction up to 28%
-        dispatch_overhead_us:
-          value: 1.32
-          provenance: measured
-          source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 22 wall times on this machine of 22 models
-            (host/cpu, graphs of paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 19:39
-            UTC, load average 0.60 0.76 0.87 -> 0.88 0.82 0.89; calibrate-host); 6 held-out models never in the fit; share
-            of a prediction up to 32%
+          source: fp32/grid_sample x the median int8/fp32 ratio of conv, depthwise_conv, matmul, elementwise, reduction (int8
+            grid_sample not identified by the measurements); as used by the fit 2026-12-21 (host/cpu, graphs of bundle, paper_int8,
+            tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 20:20 UTC, load average 0.81 0.94 0.97
+            -> 0.96 0.96 0.97)
     memory_efficiency:
       fp32:
-        value: 2.373
+        value: 1.945
         provenance: measured
-        source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 22 wall times on this machine of 22 models
-          (host/cpu, graphs of paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 19:39
-          UTC, load average 0.60 0.76 0.87 -> 0.88 0.82 0.89; calibrate-host); 6 held-out models never in the fit; share of
-          a prediction up to 18%
+        source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
+          (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
+          20:20 UTC, load average 0.81 0.94 0.97 -> 0.96 0.96 0.97; calibrate-host); 6 held-out models never in the fit; share
+          of a prediction up to 22%
       int8:
         value: 0.2748
         provenance: measured
@@ -169,49 +143,136 @@ compute_units:
           (host/cpu, graphs of paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 19:39
           UTC, load average 0.60 0.76 0.87 -> 0.88 0.82 0.89; calibrate-host); 6 held-out models never in the fit; share of
           a prediction up to 89%
+    dispatch_overhead_us:
+      value: 0.4304
+      provenance: measured
+      source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
+        (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
+        20:20 UTC, load average 0.81 0.94 0.97 -> 0.96 0.96 0.97; calibrate-host); 6 held-out models never in the fit; share
+        of a prediction up to 81%
+    inference_overhead_us:
+      value: 14.48
+      provenance: measured
+      source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
+        (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
+        20:20 UTC, load average 0.81 0.94 0.97 -> 0.96 0.96 0.97; calibrate-host); 6 held-out models never in the fit; share
+        of a prediction up to 36%
+    precision_overheads:
+      int8:
+        inference_overhead_us:
+          value: 18.93
+          provenance: measured
+          source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
+            (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
+            20:20 UTC, load average 0.81 0.94 0.97 -> 0.96 0.96 0.97; calibrate-host); 6 held-out models never in the fit;
+            share of a prediction up to 47%
+        dispatch_overhead_us:
+          value: 0.4345
+          provenance: measured
+          source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
+            (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
+            20:20 UTC, load average 0.81 0.94 0.97 -> 0.96 0.96 0.97; calibrate-host); 6 held-out models never in the fit;
+            share of a prediction up to 17%
+    memory_class_efficiency:
+      int8:
+        conv:
+          value: 0.1735
+          provenance: measured
+          source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
+            (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
+            20:20 UTC, load average 0.81 0.94 0.97 -> 0.96 0.96 0.97; calibrate-host); 6 held-out models never in the fit;
+            share of a prediction up to 21%
+        data_movement:
+          value: 0.2748
+          provenance: estimate
+          source: the prior (no measurement exercised it); as used by the fit 2026-12-21 (host/cpu, graphs of bundle, paper_int8,
+            tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 20:20 UTC, load average 0.81 0.94 0.97
+            -> 0.96 0.96 0.97)
+        depthwise_conv:
+          value: 0.1877
+          provenance: measured
+          source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
+            (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
+            20:20 UTC, load average 0.81 0.94 0.97 -> 0.96 0.96 0.97; calibrate-host); 6 held-out models never in the fit;
+            share of a prediction up to 29%
+        elementwise:
+          value: 1.026
+          provenance: measured
+          source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
+            (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
+            20:20 UTC, load average 0.81 0.94 0.97 -> 0.96 0.96 0.97; calibrate-host); 6 held-out models never in the fit;
+            share of a prediction up to 70%
+        matmul:
+          value: 0.3086
+          provenance: measured
+          source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
+            (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
+            20:20 UTC, load average 0.81 0.94 0.97 -> 0.96 0.96 0.97; calibrate-host); 6 held-out models never in the fit;
+            share of a prediction up to 11%
+        reduction:
+          value: 0.2515
+          provenance: measured
+          source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
+            (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
+            20:20 UTC, load average 0.81 0.94 0.97 -> 0.96 0.96 0.97; calibrate-host); 6 held-out models never in the fit;
+            share of a prediction up to 3%
     weight_memory_efficiency:
       fp32:
-        value: 1.563
+        value: 2.519
         provenance: measured
-        source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 22 wall times on this machine of 22 models
-          (host/cpu, graphs of paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 19:39
-          UTC, load average 0.60 0.76 0.87 -> 0.88 0.82 0.89; calibrate-host); 6 held-out models never in the fit; share of
-          a prediction up to 13%
+        source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
+          (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
+          20:20 UTC, load average 0.81 0.94 0.97 -> 0.96 0.96 0.97; calibrate-host); 6 held-out models never in the fit; share
+          of a prediction up to 8%
       int8:
-        value: 1.0
-        provenance: estimate
-        source: the prior (no measurement exercised it); as used by the fit 2026-12-21 (host/cpu, graphs of paper_int8, tiny_int8
-          and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 19:39 UTC, load average 0.60 0.76 0.87 -> 0.88 0.82
-          0.89)
+        value: 0.5054
+        provenance: measured
+        source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
+          (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
+          20:20 UTC, load average 0.81 0.94 0.97 -> 0.96 0.96 0.97; calibrate-host); 6 held-out models never in the fit; share
+          of a prediction up to 24%
     schedule:
       value: sequential
       provenance: estimate
-      source: the only schedule tried; fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 22 wall times on
-        this machine of 22 models (host/cpu, graphs of paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread,
-        2026-12-21 19:39 UTC, load average 0.60 0.76 0.87 -> 0.88 0.82 0.89; calibrate-host); 6 held-out models never in the
-        fit
+      source: the only schedule tried; fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on
+        this machine of 34 models (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0
+        CPU, 1 thread, 2026-12-21 20:20 UTC, load average 0.81 0.94 0.97 -> 0.96 0.96 0.97; calibrate-host); 6 held-out models
+        never in the fit
     latency_error_band:
       low:
-        value: 0.9
+        value: 0.837
         provenance: measured
-        source: 'measured / predicted latency of the 6 held-out measurements (small_i8/fp32/backbone, small_i8/fp32/classifier,
-          small_i8/fp32/refiner, small_i8/int8/backbone, small_i8/int8/classifier, small_i8/int8/refiner): median |error|
-          4.4 %, worst x1.10; at least +-10%'
+        source: measured / predicted latency of 30 graphs (bundle, paper_int8, small_i8, tiny_int8) by `host-report`, 2026-12-21
+          20:24 UTC, AMD EPYC (family 25 model 17; features avx2 fma avx512f avx512_vnni avx512_bf16), load average 0.99 0.98
+          0.99
       high:
-        value: 1.238
+        value: 1.661
         provenance: measured
-        source: measured / predicted latency of 18 graphs (paper_int8, small_i8, tiny_int8) by `host-report`, 2026-12-21 19:44
-          UTC, AMD EPYC (family 25 model 17; features avx2 fma avx512f avx512_vnni avx512_bf16), load average 0.93 0.87 0.90
+        source: measured / predicted latency of 30 graphs (bundle, paper_int8, small_i8, tiny_int8) by `host-report`, 2026-12-21
+          20:24 UTC, AMD EPYC (family 25 model 17; features avx2 fma avx512f avx512_vnni avx512_bf16), load average 0.99 0.98
+          0.99
     fit:
       date: '2026-12-21'
       files:
       - calibrate-host
-      selection: host/cpu, graphs of paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
-        19:39 UTC, load average 0.60 0.76 0.87 -> 0.88 0.82 0.89
+      selection: host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
+        20:20 UTC, load average 0.81 0.94 0.97 -> 0.96 0.96 0.97
       method: 'Huber IRLS Gauss-Newton on log latency, schedule sequential, huber 0.1, prior weight 0.001 (chosen by leave-one-model-out
-        over the training models: {''sequential 1e-05'': 0.1953, ''sequential 0.0001'': 0.1801, ''sequential 0.001'': 0.1167,
-        ''sequential 0.01'': 0.2352}), tie weight 1.0; parameters under 2% of every prediction kept at the prior'
+        over the training models: {''sequential 1e-05'': 0.1917, ''sequential 0.0001'': 0.1587, ''sequential 0.001'': 0.1189,
+        ''sequential 0.01'': 0.1567}), tie weight 1.0; parameters under 2% of every prediction kept at the prior'
       train_models:
+      - bundle/fp32/backbone
+      - bundle/fp32/classifier
+      - bundle/fp32/refiner
+      - bundle/int8_dynamic/backbone
+      - bundle/int8_dynamic/classifier
+      - bundle/int8_dynamic/refiner
+      - bundle/int8_static/backbone
+      - bundle/int8_static/classifier
+      - bundle/int8_static/refiner
+      - bundle/npu_qdq/backbone
+      - bundle/npu_qdq/classifier
+      - bundle/npu_qdq/refiner
       - paper_int8/fp32/backbone
       - paper_int8/fp32/classifier
       - paper_int8/fp32/refiner
@@ -243,215 +304,188 @@ compute_units:
       - small_i8/int8/refiner
       not_identified:
       - fp32/data_movement
-      - fp32/grid_sample
-      - weights int8
+      - memory int8/data_movement
       train_error:
-        n: 22
-        median_abs_error_pct: 3.152
-        max_abs_error_pct: 32.11
-        worst_factor: 1.321
-        within_1_5x: 22
-        within_25pct: 21
-        band_low: 0.757
-        band_high: 1.242
+        n: 34
+        median_abs_error_pct: 3.986
+        max_abs_error_pct: 37.57
+        worst_factor: 1.586
+        within_1_5x: 33
+        within_25pct: 32
+        band_low: 0.7269
+        band_high: 1.586
       held_out_error:
         n: 6
-        median_abs_error_pct: 4.384
-        max_abs_error_pct: 9.858
-        worst_factor: 1.099
+        median_abs_error_pct: 5.38
+        max_abs_error_pct: 14.93
+        worst_factor: 1.176
         within_1_5x: 6
         within_25pct: 6
         band_low: 0.9
-        band_high: 1.1
+        band_high: 1.176
       held_out:
       - model: small_i8/fp32/backbone
         precision: fp32
         runtime: onnxruntime 1.32.0
-        predicted_ms: 4.794
-        measured_ms: 4.94775699917227
-        error_pct: -3.1
+        predicted_ms: 5.075
+        measured_ms: 5.1935709998360835
+        error_pct: -2.3
       - model: small_i8/fp32/refiner
         precision: fp32
         runtime: onnxruntime 1.32.0
-        predicted_ms: 3.899
-        measured_ms: 3.5489850015437696
-        error_pct: 9.9
+        predicted_ms: 3.978
+        measured_ms: 3.698366999742575
+        error_pct: 7.5
       - model: small_i8/fp32/classifier
         precision: fp32
         runtime: onnxruntime 1.32.0
-        predicted_ms: 0.1701
-        measured_ms: 0.18035699758911505
-        error_pct: -5.7
+        predicted_ms: 0.1744
+        measured_ms: 0.18022700169240125
+        error_pct: -3.2
       - model: small_i8/int8/backbone
         precision: int8
         runtime: onnxruntime 1.32.0
-        predicted_ms: 8.916
-        measured_ms: 8.942142001615139
-        error_pct: -0.3
+        predicted_ms: 7.885
+        measured_ms: 9.269696998671861
+        error_pct: -14.9
       - model: small_i8/int8/refiner
         precision: int8
         runtime: onnxruntime 1.32.0
-        predicted_ms: 3.43
-        measured_ms: 3.1270209983631503
-        error_pct: 9.7
+        predicted_ms: 3.444
+        measured_ms: 3.391802998521598
+        error_pct: 1.5
       - model: small_i8/int8/classifier
         precision: int8
         runtime: onnxruntime 1.32.0
-        predicted_ms: 0.1152
-        measured_ms: 0.11779399937950075
-        error_pct: -2.2
+        predicted_ms: 0.1082
+        measured_ms: 0.11817500126198865
+        error_pct: -8.5
   cpu_2t:
     peak_ops_per_s:
       fp32:
-        value: 196680517347.46786
+        value: 171970762487.6278
         provenance: measured
-        source: same micro-benchmark on 2 threads (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 19:39 UTC, load average 0.60
-          0.76 0.87 -> 0.88 0.82 0.89)
+        source: same micro-benchmark on 2 threads (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 20:20 UTC, load average 0.81
+          0.94 0.97 -> 0.96 0.96 0.97)
       int8:
-        value: 789958012003.235
+        value: 739431257728.4805
         provenance: measured
-        source: same micro-benchmark on 2 threads (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 19:39 UTC, load average 0.60
-          0.76 0.87 -> 0.88 0.82 0.89)
+        source: same micro-benchmark on 2 threads (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 20:20 UTC, load average 0.81
+          0.94 0.97 -> 0.96 0.96 0.97)
     efficiency:
       conv:
-        value: 0.9509
+        value: 1.023
         provenance: measured
-        source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 22 wall times on this machine of 22 models
-          (host/cpu, graphs of paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 19:39
-          UTC, load average 0.60 0.76 0.87 -> 0.88 0.82 0.89; calibrate-host); 6 held-out models never in the fit; share of
-          a prediction up to 98%
+        source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
+          (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
+          20:20 UTC, load average 0.81 0.94 0.97 -> 0.96 0.96 0.97; calibrate-host); 6 held-out models never in the fit; share
+          of a prediction up to 98%
       depthwise_conv:
-        value: 0.933
+        value: 1.027
         provenance: measured
-        source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 22 wall times on this machine of 22 models
-          (host/cpu, graphs of paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 19:39
-          UTC, load average 0.60 0.76 0.87 -> 0.88 0.82 0.89; calibrate-host); 6 held-out models never in the fit; share of
-          a prediction up to 13%
+        source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
+          (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
+          20:20 UTC, load average 0.81 0.94 0.97 -> 0.96 0.96 0.97; calibrate-host); 6 held-out models never in the fit; share
+          of a prediction up to 12%
       matmul:
-        value: 1.064
+        value: 1.163
         provenance: measured
-        source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 22 wall times on this machine of 22 models
-          (host/cpu, graphs of paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 19:39
-          UTC, load average 0.60 0.76 0.87 -> 0.88 0.82 0.89; calibrate-host); 6 held-out models never in the fit; share of
-          a prediction up to 87%
+        source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
+          (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
+          20:20 UTC, load average 0.81 0.94 0.97 -> 0.96 0.96 0.97; calibrate-host); 6 held-out models never in the fit; share
+          of a prediction up to 86%
       grid_sample:
-        value: 0.02268
+        value: 0.01688
         provenance: measured
-        source: 24 bilinear GridSamples of 42 points from a 32 x 48 x 80 map less one (ONNX Runtime 1.32.0 CPU, 1 thread,
-          2026-12-21 19:39 UTC, load average 0.60 0.76 0.87 -> 0.88 0.82 0.89)
+        source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
+          (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
+          20:20 UTC, load average 0.81 0.94 0.97 -> 0.96 0.96 0.97; calibrate-host); 6 held-out models never in the fit; share
+          of a prediction up to 2%
       elementwise:
-        value: 0.1309
+        value: 0.1361
         provenance: measured
-        source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 22 wall times on this machine of 22 models
-          (host/cpu, graphs of paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 19:39
-          UTC, load average 0.60 0.76 0.87 -> 0.88 0.82 0.89; calibrate-host); 6 held-out models never in the fit; share of
-          a prediction up to 22%
+        source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
+          (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
+          20:20 UTC, load average 0.81 0.94 0.97 -> 0.96 0.96 0.97; calibrate-host); 6 held-out models never in the fit; share
+          of a prediction up to 21%
       reduction:
-        value: 0.0322
+        value: 0.03414
         provenance: measured
-        source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 22 wall times on this machine of 22 models
-          (host/cpu, graphs of paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 19:39
-          UTC, load average 0.60 0.76 0.87 -> 0.88 0.82 0.89; calibrate-host); 6 held-out models never in the fit; share of
-          a prediction up to 38%
+        source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
+          (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
+          20:20 UTC, load average 0.81 0.94 0.97 -> 0.96 0.96 0.97; calibrate-host); 6 held-out models never in the fit; share
+          of a prediction up to 38%
       data_movement:
-        value: 0.148
+        value: 0.1586
         provenance: estimate
         source: int8/data_movement x the median fp32/int8 ratio of conv, depthwise_conv, matmul, elementwise, reduction (fp32
-          data_movement not identified by the measurements); as used by the fit 2026-12-21 (host/cpu, graphs of paper_int8,
-          tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 19:39 UTC, load average 0.60 0.76 0.87
-          -> 0.88 0.82 0.89)
+          data_movement not identified by the measurements); as used by the fit 2026-12-21 (host/cpu, graphs of bundle, paper_int8,
+          tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 20:20 UTC, load average 0.81 0.94 0.97
+          -> 0.96 0.96 0.97)
     precision_efficiency:
       int8:
         conv:
-          value: 1.188
-          provenance: measured
-          source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 22 wall times on this machine of 22 models
-            (host/cpu, graphs of paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 19:39
-            UTC, load average 0.60 0.76 0.87 -> 0.88 0.82 0.89; calibrate-host); 6 held-out models never in the fit; share
-            of a prediction up to 4%
+          value: 1.114
+          provenance: estimate
+          source: 'not identified by the measurements (share of a prediction up to 1%): set by its tie to fp32/conv x the
+            fitted int8/fp32 ratio; fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this
+            machine of 34 models (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU,
+            1 thread, 2026-12-21 20:20 UTC, load average 0.81 0.94 0.97 -> 0.96 0.96 0.97; calibrate-host); 6 held-out models
+            never in the fit'
         depthwise_conv:
-          value: 1.163
+          value: 1.117
           provenance: estimate
           source: 'not identified by the measurements (share of a prediction up to 0%): set by its tie to fp32/depthwise_conv
-            x the fitted int8/fp32 ratio; fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 22 wall times
-            on this machine of 22 models (host/cpu, graphs of paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU,
-            1 thread, 2026-12-21 19:39 UTC, load average 0.60 0.76 0.87 -> 0.88 0.82 0.89; calibrate-host); 6 held-out models
-            never in the fit'
+            x the fitted int8/fp32 ratio; fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times
+            on this machine of 34 models (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime
+            1.32.0 CPU, 1 thread, 2026-12-21 20:20 UTC, load average 0.81 0.94 0.97 -> 0.96 0.96 0.97; calibrate-host); 6
+            held-out models never in the fit'
         matmul:
-          value: 1.332
+          value: 1.242
           provenance: measured
-          source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 22 wall times on this machine of 22 models
-            (host/cpu, graphs of paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 19:39
-            UTC, load average 0.60 0.76 0.87 -> 0.88 0.82 0.89; calibrate-host); 6 held-out models never in the fit; share
-            of a prediction up to 52%
+          source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
+            (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
+            20:20 UTC, load average 0.81 0.94 0.97 -> 0.96 0.96 0.97; calibrate-host); 6 held-out models never in the fit;
+            share of a prediction up to 56%
         elementwise:
-          value: 0.164
+          value: 0.1484
           provenance: estimate
-          source: 'not identified by the measurements (share of a prediction up to 1%): set by its tie to fp32/elementwise
-            x the fitted int8/fp32 ratio; fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 22 wall times
-            on this machine of 22 models (host/cpu, graphs of paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU,
-            1 thread, 2026-12-21 19:39 UTC, load average 0.60 0.76 0.87 -> 0.88 0.82 0.89; calibrate-host); 6 held-out models
-            never in the fit'
+          source: 'not identified by the measurements (share of a prediction up to 0%): set by its tie to fp32/elementwise
+            x the fitted int8/fp32 ratio; fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times
+            on this machine of 34 models (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime
+            1.32.0 CPU, 1 thread, 2026-12-21 20:20 UTC, load average 0.81 0.94 0.97 -> 0.96 0.96 0.97; calibrate-host); 6
+            held-out models never in the fit'
         reduction:
-          value: 0.04035
+          value: 0.03719
           provenance: estimate
           source: 'not identified by the measurements (share of a prediction up to 0%): set by its tie to fp32/reduction x
-            the fitted int8/fp32 ratio; fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 22 wall times on
-            this machine of 22 models (host/cpu, graphs of paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU,
-            1 thread, 2026-12-21 19:39 UTC, load average 0.60 0.76 0.87 -> 0.88 0.82 0.89; calibrate-host); 6 held-out models
-            never in the fit'
+            the fitted int8/fp32 ratio; fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on
+            this machine of 34 models (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0
+            CPU, 1 thread, 2026-12-21 20:20 UTC, load average 0.81 0.94 0.97 -> 0.96 0.96 0.97; calibrate-host); 6 held-out
+            models never in the fit'
         data_movement:
-          value: 0.1851
+          value: 0.1727
           provenance: estimate
           source: 'not identified by the measurements (share of a prediction up to 0%): set by its tie to fp32/data_movement
-            x the fitted int8/fp32 ratio; fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 22 wall times
-            on this machine of 22 models (host/cpu, graphs of paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU,
-            1 thread, 2026-12-21 19:39 UTC, load average 0.60 0.76 0.87 -> 0.88 0.82 0.89; calibrate-host); 6 held-out models
-            never in the fit'
+            x the fitted int8/fp32 ratio; fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times
+            on this machine of 34 models (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime
+            1.32.0 CPU, 1 thread, 2026-12-21 20:20 UTC, load average 0.81 0.94 0.97 -> 0.96 0.96 0.97; calibrate-host); 6
+            held-out models never in the fit'
         grid_sample:
-          value: 10.0
+          value: 0.01838
           provenance: estimate
-          source: the prior (no measurement exercised it); as used by the fit 2026-12-21 (host/cpu, graphs of paper_int8,
-            tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 19:39 UTC, load average 0.60 0.76 0.87
-            -> 0.88 0.82 0.89)
-    dispatch_overhead_us:
-      value: 0.4334
-      provenance: measured
-      source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 22 wall times on this machine of 22 models
-        (host/cpu, graphs of paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 19:39 UTC,
-        load average 0.60 0.76 0.87 -> 0.88 0.82 0.89; calibrate-host); 6 held-out models never in the fit; share of a prediction
-        up to 82%
-    inference_overhead_us:
-      value: 17.59
-      provenance: measured
-      source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 22 wall times on this machine of 22 models
-        (host/cpu, graphs of paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 19:39 UTC,
-        load average 0.60 0.76 0.87 -> 0.88 0.82 0.89; calibrate-host); 6 held-out models never in the fit; share of a prediction
-        up to 43%
-    precision_overheads:
-      int8:
-        inference_overhead_us:
-          value: 11.24
-          provenance: measured
-          source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 22 wall times on this machine of 22 models
-            (host/cpu, graphs of paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 19:39
-            UTC, load average 0.60 0.76 0.87 -> 0.88 0.82 0.89; calibrate-host); 6 held-out models never in the fit; share
-            of a prediction up to 28%
-        dispatch_overhead_us:
-          value: 1.32
-          provenance: measured
-          source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 22 wall times on this machine of 22 models
-            (host/cpu, graphs of paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 19:39
-            UTC, load average 0.60 0.76 0.87 -> 0.88 0.82 0.89; calibrate-host); 6 held-out models never in the fit; share
-            of a prediction up to 32%
+          source: fp32/grid_sample x the median int8/fp32 ratio of conv, depthwise_conv, matmul, elementwise, reduction (int8
+            grid_sample not identified by the measurements); as used by the fit 2026-12-21 (host/cpu, graphs of bundle, paper_int8,
+            tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 20:20 UTC, load average 0.81 0.94 0.97
+            -> 0.96 0.96 0.97)
     memory_efficiency:
       fp32:
-        value: 2.373
+        value: 1.945
         provenance: measured
-        source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 22 wall times on this machine of 22 models
-          (host/cpu, graphs of paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 19:39
-          UTC, load average 0.60 0.76 0.87 -> 0.88 0.82 0.89; calibrate-host); 6 held-out models never in the fit; share of
-          a prediction up to 18%
+        source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
+          (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
+          20:20 UTC, load average 0.81 0.94 0.97 -> 0.96 0.96 0.97; calibrate-host); 6 held-out models never in the fit; share
+          of a prediction up to 22%
       int8:
         value: 0.2748
         provenance: measured
@@ -459,68 +493,142 @@ compute_units:
           (host/cpu, graphs of paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 19:39
           UTC, load average 0.60 0.76 0.87 -> 0.88 0.82 0.89; calibrate-host); 6 held-out models never in the fit; share of
           a prediction up to 89%
+    dispatch_overhead_us:
+      value: 0.4304
+      provenance: measured
+      source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
+        (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
+        20:20 UTC, load average 0.81 0.94 0.97 -> 0.96 0.96 0.97; calibrate-host); 6 held-out models never in the fit; share
+        of a prediction up to 81%
+    inference_overhead_us:
+      value: 14.48
+      provenance: measured
+      source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
+        (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
+        20:20 UTC, load average 0.81 0.94 0.97 -> 0.96 0.96 0.97; calibrate-host); 6 held-out models never in the fit; share
+        of a prediction up to 36%
+    precision_overheads:
+      int8:
+        inference_overhead_us:
+          value: 18.93
+          provenance: measured
+          source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
+            (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
+            20:20 UTC, load average 0.81 0.94 0.97 -> 0.96 0.96 0.97; calibrate-host); 6 held-out models never in the fit;
+            share of a prediction up to 47%
+        dispatch_overhead_us:
+          value: 0.4345
+          provenance: measured
+          source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
+            (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
+            20:20 UTC, load average 0.81 0.94 0.97 -> 0.96 0.96 0.97; calibrate-host); 6 held-out models never in the fit;
+            share of a prediction up to 17%
+    memory_class_efficiency:
+      int8:
+        conv:
+          value: 0.1735
+          provenance: measured
+          source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
+            (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
+            20:20 UTC, load average 0.81 0.94 0.97 -> 0.96 0.96 0.97; calibrate-host); 6 held-out models never in the fit;
+            share of a prediction up to 21%
+        data_movement:
+          value: 0.2748
+          provenance: estimate
+          source: the prior (no measurement exercised it); as used by the fit 2026-12-21 (host/cpu, graphs of bundle, paper_int8,
+            tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 20:20 UTC, load average 0.81 0.94 0.97
+            -> 0.96 0.96 0.97)
+        depthwise_conv:
+          value: 0.1877
+          provenance: measured
+          source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
+            (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
+            20:20 UTC, load average 0.81 0.94 0.97 -> 0.96 0.96 0.97; calibrate-host); 6 held-out models never in the fit;
+            share of a prediction up to 29%
+        elementwise:
+          value: 1.026
+          provenance: measured
+          source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
+            (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
+            20:20 UTC, load average 0.81 0.94 0.97 -> 0.96 0.96 0.97; calibrate-host); 6 held-out models never in the fit;
+            share of a prediction up to 70%
+        matmul:
+          value: 0.3086
+          provenance: measured
+          source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
+            (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
+            20:20 UTC, load average 0.81 0.94 0.97 -> 0.96 0.96 0.97; calibrate-host); 6 held-out models never in the fit;
+            share of a prediction up to 11%
+        reduction:
+          value: 0.2515
+          provenance: measured
+          source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
+            (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
+            20:20 UTC, load average 0.81 0.94 0.97 -> 0.96 0.96 0.97; calibrate-host); 6 held-out models never in the fit;
+            share of a prediction up to 3%
     weight_memory_efficiency:
       fp32:
-        value: 1.563
+        value: 2.519
         provenance: measured
-        source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 22 wall times on this machine of 22 models
-          (host/cpu, graphs of paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 19:39
-          UTC, load average 0.60 0.76 0.87 -> 0.88 0.82 0.89; calibrate-host); 6 held-out models never in the fit; share of
-          a prediction up to 13%
+        source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
+          (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
+          20:20 UTC, load average 0.81 0.94 0.97 -> 0.96 0.96 0.97; calibrate-host); 6 held-out models never in the fit; share
+          of a prediction up to 8%
       int8:
-        value: 1.0
-        provenance: estimate
-        source: the prior (no measurement exercised it); as used by the fit 2026-12-21 (host/cpu, graphs of paper_int8, tiny_int8
-          and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 19:39 UTC, load average 0.60 0.76 0.87 -> 0.88 0.82
-          0.89)
+        value: 0.5054
+        provenance: measured
+        source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
+          (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
+          20:20 UTC, load average 0.81 0.94 0.97 -> 0.96 0.96 0.97; calibrate-host); 6 held-out models never in the fit; share
+          of a prediction up to 24%
     schedule:
       value: sequential
       provenance: estimate
-      source: the only schedule tried; fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 22 wall times on
-        this machine of 22 models (host/cpu, graphs of paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread,
-        2026-12-21 19:39 UTC, load average 0.60 0.76 0.87 -> 0.88 0.82 0.89; calibrate-host); 6 held-out models never in the
-        fit
+      source: the only schedule tried; fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on
+        this machine of 34 models (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0
+        CPU, 1 thread, 2026-12-21 20:20 UTC, load average 0.81 0.94 0.97 -> 0.96 0.96 0.97; calibrate-host); 6 held-out models
+        never in the fit
     latency_error_band:
       low:
         value: 0.9
         provenance: measured
         source: 'measured / predicted latency of the 6 held-out measurements (small_i8/fp32/backbone, small_i8/fp32/classifier,
           small_i8/fp32/refiner, small_i8/int8/backbone, small_i8/int8/classifier, small_i8/int8/refiner): median |error|
-          4.4 %, worst x1.10; at least +-10%'
+          5.4 %, worst x1.18; at least +-10%'
       high:
-        value: 1.1
+        value: 1.18
         provenance: measured
         source: 'measured / predicted latency of the 6 held-out measurements (small_i8/fp32/backbone, small_i8/fp32/classifier,
           small_i8/fp32/refiner, small_i8/int8/backbone, small_i8/int8/classifier, small_i8/int8/refiner): median |error|
-          4.4 %, worst x1.10; at least +-10%'
+          5.4 %, worst x1.18; at least +-10%'
 default_unit:
   fp32: cpu
   int8: cpu
 memory_bandwidth_gb_s:
-  value: 13.647
+  value: 12.339
   provenance: measured
-  source: 64 MiB fp32 Add, 3 x 4 B per element (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 19:39 UTC, load average 0.60
-    0.76 0.87 -> 0.88 0.82 0.89)
+  source: 64 MiB fp32 Add, 3 x 4 B per element (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 20:20 UTC, load average 0.81
+    0.94 0.97 -> 0.96 0.96 0.97)
 cache_bandwidth:
   provenance: measured
   precisions:
   - fp32
   points:
   - bytes: 196608
-    gb_s: 46.536
+    gb_s: 45.799
   - bytes: 786432
-    gb_s: 46.236
+    gb_s: 46.822
   - bytes: 3145728
-    gb_s: 47.777
+    gb_s: 44.922
   - bytes: 12582912
-    gb_s: 25.932
+    gb_s: 31.963
   - bytes: 50331648
-    gb_s: 20.085
+    gb_s: 16.58
   - bytes: 201326592
-    gb_s: 13.647
+    gb_s: 12.339
   source: chains of fp32 Adds of 64, 256, 1024, 4096, 16384 KiB arrays and one of 64 MiB (working set 3 arrays), per-node
-    and per-call overheads taken off, fastest of 9 runs (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 19:39 UTC, load average
-    0.60 0.76 0.87 -> 0.88 0.82 0.89)
+    and per-call overheads taken off, fastest of 9 runs (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 20:20 UTC, load average
+    0.81 0.94 0.97 -> 0.96 0.96 0.97)
 ram_for_model_mb:
   value: 1024.0
   provenance: estimate
