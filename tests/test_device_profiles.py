@@ -349,7 +349,7 @@ def test_dynamic_quantisation_moves_float_tensors():
     args = dict(op_class="matmul", precision="int8", flops=0, macs=0, weight_bytes=0, activation_bytes=1 << 20)
     dq, q = NodeCost("a", "DynamicQuantizeMatMul", **args), NodeCost("b", "QLinearMatMul", **args)
     assert (dq.traffic, q.traffic) == ("fp32", "int8")
-    mem = {p: unit.memory_efficiency[p].value for p in ("fp32", "int8")}
+    mem = {p: unit.memory_eff("matmul", p).value for p in ("fp32", "int8")}
     assert mem["fp32"] != mem["int8"]
     for node, p in ((dq, "fp32"), (q, "int8")):
         assert node_time_s(node, unit, bw)[0] == pytest.approx((1 << 20) / bw / mem[p] + unit.dispatch_us("int8") * 1e-6)
