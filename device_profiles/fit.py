@@ -101,11 +101,11 @@ def sample(m: Measurement, cost: GraphCost, unit, bandwidth_b_s, memory_classes=
         p = unit_precision(unit, n.precision)
         comp.append(n.flops / unit.peak_ops_per_s[p].value)
         w = n.weight_bytes if n.bytes else 0
-        bw = bandwidth_b_s(n.bytes, unit_precision(unit, n.traffic))
+        pt = unit_precision(unit, n.traffic)
+        bw = bandwidth_b_s(n.bytes, pt)
         mem.append((n.bytes - w) / bw)
         wts.append(w / bw)
         ek.append((p, n.op_class))
-        pt = unit_precision(unit, n.traffic)
         mk.append(("memory", pt, n.op_class) if pt in split else ("memory", pt))
         dk.append(None if n.fused else ("dispatch", p))
     return Sample(m, m.latency_ms * 1e-3, np.array(comp), np.array(mem), np.array(wts), ek, mk, dk,
@@ -569,8 +569,9 @@ def apply_fit(data: dict, fit: UnitFit, files: list[str], where: str, *,
                 unit["efficiency"][c] = f
             else:
                 unit.setdefault("precision_efficiency", {}).setdefault(p, {})[c] = f
-        elif kind(k) == "memory" and len(k) == 3:
-            unit.setdefault("memory_class_efficiency", {}).setdefault(k[1], {})[k[2]] = fact_for(k, _sig(1.0 / fit.values[k]))
+        elif kind(k) == "memory" and len(k) == 3:  # ("memory", precision, class)
+            table = unit.setdefault("memory_class_efficiency", {}).setdefault(k[1], {})
+            table[k[2]] = fact_for(k, _sig(1.0 / fit.values[k]))
         elif kind(k) in ("memory", "weights"):
             name = "memory_efficiency" if kind(k) == "memory" else "weight_memory_efficiency"
             unit.setdefault(name, {})[k[1]] = fact_for(k, _sig(1.0 / fit.values[k]))

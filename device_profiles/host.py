@@ -339,8 +339,9 @@ def calibrate_host(bundles: list[str | Path], out: str | Path | None = None, hel
         "compute_units": {"cpu": cpu_unit},
         "default_unit": {"fp32": "cpu", "int8": "cpu"},
         "memory_bandwidth_gb_s": _fact(round(bandwidth / 1e9, 3), "measured", f"64 MiB fp32 Add, 3 x 4 B per element ({how})"),
-        # ONNX Runtime's integer elementwise kernels (requantising, NHWC transposes) are held up
-        # by their arithmetic per element, not by the caches: int8 traffic keeps the flat bandwidth
+        # int8 traffic keeps the flat bandwidth: ONNX Runtime's requantising kernels and byte
+        # transposes are held up by their work per element more than by the caches (charged by
+        # the curve, the fit's INT8 backbones came out further off)
         "cache_bandwidth": {"provenance": "measured", "precisions": ["fp32"], "points": cache,
                             "source": f"chains of fp32 Adds of {', '.join(f'{k:g}' for k in CACHE_KIB)} KiB arrays and "
                                       f"one of 64 MiB (working set 3 arrays), per-node and per-call overheads taken "

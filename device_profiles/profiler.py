@@ -4,12 +4,13 @@ Latency of a node on a compute unit at precision p (s):
     t = max(FLOPs / peak[p], bytes / bandwidth) / efficiency[class, p] + dispatch overhead[p]
 or, on a unit whose memory efficiency was measured apart (`fit`):
     t = max(FLOPs / peak[p] / efficiency[class, p],
-            activation bytes / bandwidth / memory_efficiency[p] + weight bytes / bandwidth / weight_memory_efficiency[p])
+            activation bytes / bandwidth / memory_efficiency[p, class] + weight bytes / bandwidth / weight_memory_efficiency[p])
         + dispatch[p]
 (bandwidth: the profile's cache_bandwidth at the node's bytes where it has one for the
-precision the bytes are charged at, else its memory_bandwidth_gb_s; fused nodes: compute only, no dispatch; folded nodes: nothing; the memory efficiencies are
-those of the precision a node's bytes are charged at, fp32 for integer kernels that give
-float tensors). A graph call takes the sum
+precision the bytes are charged at, else its memory_bandwidth_gb_s; memory_efficiency[p,
+class]: the class's where memory_class_efficiency has it, else the precision's; fused nodes:
+compute only, no dispatch; folded nodes: nothing; the memory efficiencies are those of the
+precision a node's bytes are charged at, fp32 for integer kernels that give float tensors). A graph call takes the sum
 of its nodes' times, or on a unit with `schedule: critical_path` (independent branches run
 side by side) the sum along its longest chain of dependent nodes, plus the unit's per-call
 overhead. Nodes at a precision the unit lacks run at the nearest one it has
@@ -80,7 +81,7 @@ def node_time_s(node, unit, bandwidth_b_s: float) -> tuple[float, str]:
     pm = unit_precision(unit, node.traffic)
     mem_eff = unit.memory_eff(node.op_class, pm)
     if mem_eff is not None:  # measured apart: compute, activation and weight traffic scale separately
-        w_eff = (unit.weight_memory_efficiency or {}).get(pm) or (unit.memory_efficiency or {}).get(pm) or mem_eff
+        w_eff = (unit.weight_memory_efficiency or {}).get(pm) or mem_eff
         w = node.weight_bytes if node.bytes else 0
         compute = compute / unit.eff(node.op_class, p)
         memory = (node.bytes - w) / bandwidth_b_s / mem_eff.value + w / bandwidth_b_s / w_eff.value

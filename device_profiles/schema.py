@@ -308,7 +308,7 @@ def parse_cache_bandwidth(d, where: str) -> CacheBandwidth | None:
     if d is None:
         return None
     if not isinstance(d, dict):
-        raise ProfileError(f"{where}: expected {{provenance, source, points}}")
+        raise ProfileError(f"{where}: expected {{provenance, source, precisions, points}}")
     for k in ("provenance", "source", "precisions", "points"):
         _need(d, k, where)
     precs = d["precisions"]
