@@ -86,12 +86,11 @@ class Sample:
     after: list = field(default_factory=list)   # per node, the indices of the nodes it reads from
 
 
-def sample(m: Measurement, cost: GraphCost, unit, bandwidth_b_s, memory_classes=(), dispatch_classes=()) -> Sample:
+def sample(m: Measurement, cost: GraphCost, unit, bandwidth_b_s, memory_classes=()) -> Sample:
     """bandwidth_b_s: B/s of a node by its working set and traffic precision
-    (DeviceProfile.bandwidth_b_s). memory_classes, dispatch_classes: the precisions whose
-    activation traffic, or per-node overhead, goes by op class (with those the unit has)."""
+    (DeviceProfile.bandwidth_b_s). memory_classes: the precisions whose activation traffic
+    gets a memory efficiency per op class (with those the unit has already)."""
     split = set(memory_classes) | set(unit.memory_class_efficiency or {})
-    split_dispatch = set(dispatch_classes) | set(unit.class_dispatch_us or {})
     comp, mem, wts, ek, mk, dk, after = [], [], [], [], [], [], []
     runtime_index = {}
     for i, n in enumerate(cost.nodes):
@@ -108,7 +107,7 @@ def sample(m: Measurement, cost: GraphCost, unit, bandwidth_b_s, memory_classes=
         wts.append(w / bw)
         ek.append((p, n.op_class))
         mk.append(("memory", pt, n.op_class) if pt in split else ("memory", pt))
-        dk.append(None if n.fused else ("dispatch", p, n.op_class) if p in split_dispatch else ("dispatch", p))
+        dk.append(None if n.fused else ("dispatch", p))
     return Sample(m, m.latency_ms * 1e-3, np.array(comp), np.array(mem), np.array(wts), ek, mk, dk,
                   ("call", unit_precision(unit, cost.precision)), after)
 
@@ -287,7 +286,7 @@ def prior_values(unit, keys) -> dict:
     v = {}
     for k in keys:
         if kind(k) == "dispatch":
-            v[k] = max(unit.dispatch_us(*k[1:]), 0.01) * 1e-6  # ("dispatch", precision[, class])
+            v[k] = max(unit.dispatch_us(k[1]), 0.01) * 1e-6
         elif kind(k) == "call":
             v[k] = max(unit.call_us(k[1]) or DEFAULT_CALL_US, 1.0) * 1e-6
         elif kind(k) == "ratio":
@@ -389,23 +388,23 @@ def robust_log_fit(samples: list[Sample], keys: list, prior: dict, free: set, it
 
 
 def samples_for(measurements: list[Measurement], profile: DeviceProfile, unit_name: str,
-                costs: dict | None = None, memory_classes=(), dispatch_classes=()) -> list[Sample]:
+                costs: dict | None = None, memory_classes=()) -> list[Sample]:
     """costs: model label -> GraphCost for measurements whose graph the caller has costed
     already (e.g. a bundle's, with its conformance feeds); the rest are costed here."""
     unit = profile.units[unit_name]
-    return [sample(m, (costs or {}).get(m.model) or measurement_cost(m), unit, profile.bandwidth_b_s, memory_classes,
-                   dispatch_classes) for m in measurements]
+    return [sample(m, (costs or {}).get(m.model) or measurement_cost(m), unit, profile.bandwidth_b_s, memory_classes)
+            for m in measurements]
 
 
 def fit_unit(measurements: list[Measurement], profile: DeviceProfile, unit_name: str, *, fraction: float = 0.3,
              seed: int = 0, holdout=None, prior_weight: float = PRIOR_WEIGHT, schedule: str | None = None,
              tune: bool = False, schedules=SCHEDULES, costs: dict | None = None, memory_classes=(),
-             dispatch_classes=(), log=lambda *_: None) -> UnitFit:
+             log=lambda *_: None) -> UnitFit:
     """Fit one compute unit of `profile` to `measurements` (already filtered to that unit,
     modelled precisions, a graph each). schedule: how a call adds up its nodes (default: the
     unit's). tune: choose the prior weight among PRIOR_WEIGHTS and the schedule among
     `schedules` by leave-one-model-out over the training models only (the held-out ones stay
-    unseen). costs, memory_classes, dispatch_classes: as samples_for."""
+    unseen). costs, memory_classes: as samples_for."""
     if unit_name not in profile.units:
         raise FitError(f"{profile.name}: no compute unit '{unit_name}' (has {', '.join(profile.units)})")
     if not measurements:
@@ -419,21 +418,20 @@ def fit_unit(measurements: list[Measurement], profile: DeviceProfile, unit_name:
                 errs = []
                 for model in train_m:
                     f = fit_unit(inner, profile, unit_name, holdout=[model], prior_weight=w, schedule=sch, costs=costs,
-                                 memory_classes=memory_classes, dispatch_classes=dispatch_classes)
+                                 memory_classes=memory_classes)
                     errs += [abs(math.log(r["ratio"])) for r in f.rows_held]
                 scores[(sch, w)] = statistics.fmean(errs)
                 log(f"  {sch}, prior weight {w:g}: inner leave-one-model-out mean |log error| {scores[(sch, w)]:.3f}")
         best_sch, best_w = min(scores, key=scores.get)
         fit = fit_unit(measurements, profile, unit_name, fraction=fraction, seed=seed, holdout=holdout,
-                       prior_weight=best_w, schedule=best_sch, costs=costs, memory_classes=memory_classes,
-                       dispatch_classes=dispatch_classes)
+                       prior_weight=best_w, schedule=best_sch, costs=costs, memory_classes=memory_classes)
         fit.tuning = {f"{sch} {w:g}": round(v, 4) for (sch, w), v in scores.items()}
         fit.schedule_scores = {sch: min(v for (s, _), v in scores.items() if s == sch) for sch in schedules}
         return fit
     unit = profile.units[unit_name]
     schedule = schedule or unit.schedule
     train_m, held_m = split_models([m.key for m in measurements], fraction, seed, holdout)
-    full = samples_for(measurements, profile, unit_name, costs, memory_classes, dispatch_classes)
+    full = samples_for(measurements, profile, unit_name, costs, memory_classes)
     values = prior_values(unit, sorted(set().union(*(used_keys(s) for s in full))))
     paths = None
     for _ in range(PATH_ROUNDS if schedule == "critical_path" else 1):
@@ -580,9 +578,7 @@ def apply_fit(data: dict, fit: UnitFit, files: list[str], where: str, *,
         else:
             field_name = {"dispatch": "dispatch_overhead_us", "call": "inference_overhead_us"}[kind(k)]
             f = fact_for(k, _sig(fit.values[k] * 1e6))
-            if len(k) == 3:  # ("dispatch", precision, class)
-                unit.setdefault("class_dispatch_us", {}).setdefault(k[1], {})[k[2]] = f
-            elif k[1] == base:
+            if k[1] == base:
                 unit[field_name] = f
             else:
                 unit.setdefault("precision_overheads", {}).setdefault(k[1], {})[field_name] = f

@@ -266,13 +266,11 @@ def fit_host(data: dict, rows: list[Measurement], costs: dict, where: str, held_
     """Fit the `cpu` unit of the host profile mapping `data` (its peaks measured, its other
     numbers the priors) to wall times of whole graphs, in place, as `fit` fits a device to
     published ones; `held_out` labels stay out and give the unit's band. ONNX Runtime's
-    sequential executor runs one node at a time, so the schedule is sequential. Integer nodes
-    get a memory efficiency and a per-node overhead per op class: ONNX Runtime's quantising
-    kernels, its NHWC int8 convolutions and its byte transposes stream at very different
-    rates, and a QLinearConv sets up more than a QuantizeLinear."""
+    sequential executor runs one node at a time, so the schedule is sequential. Integer traffic
+    gets a memory efficiency per op class: ONNX Runtime's quantising kernels, its NHWC int8
+    convolutions and its byte transposes stream at very different rates."""
     fit = fit_unit(rows, parse_profile(data, "host.yaml"), "cpu", fraction=0, holdout=list(held_out) or None,
-                   tune=True, schedules=("sequential",), costs=costs, memory_classes=("int8",),
-                   dispatch_classes=("int8",), log=log)
+                   tune=True, schedules=("sequential",), costs=costs, memory_classes=("int8",), log=log)
     apply_fit(data, fit, ["calibrate-host"], where, by="`python -m device_profiles calibrate-host`",
               what="wall times on this machine")
     return fit
@@ -328,8 +326,7 @@ def calibrate_host(bundles: list[str | Path], out: str | Path | None = None, hel
         "efficiency": dict(copy.deepcopy(prior["efficiency"]), grid_sample=_fact(
             round(grid, 5), "measured", f"24 bilinear GridSamples of 42 points from a 32 x 48 x 80 map less one ({how})")),
         "precision_efficiency": copy.deepcopy(prior.get("precision_efficiency") or {}),
-        **{k: copy.deepcopy(prior[k]) for k in ("memory_efficiency", "memory_class_efficiency", "class_dispatch_us")
-           if prior.get(k)},
+        **{k: copy.deepcopy(prior[k]) for k in ("memory_efficiency", "memory_class_efficiency") if prior.get(k)},
         "dispatch_overhead_us": _fact(round(dispatch, 3), "measured", f"a chain of 400 tiny Adds ({how})"),
         "inference_overhead_us": _fact(round(call, 2), "measured", f"session.run of a one-Add graph, fastest of 15 ({how})"),
     }

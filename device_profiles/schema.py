@@ -13,9 +13,6 @@ source: "..."}`. Layout (units in the key names):
         dispatch_overhead_us: fact               per executed node
         inference_overhead_us: fact (optional)   per graph call
         precision_overheads: {int8: {dispatch_overhead_us: fact, inference_overhead_us: fact}}  optional
-        class_dispatch_us: {int8: {<op class>: fact}}   optional: one op class's per-node
-                                                 overhead at a precision (a QLinearConv sets up
-                                                 more than a QuantizeLinear)
         memory_efficiency: {fp16: fact, ...}     optional: achieved share of the bandwidth; where
                                                  given, a node takes max(compute / efficiency,
                                                  memory / memory_efficiency), else
@@ -114,7 +111,6 @@ class ComputeUnit:
     fit: dict | None = None
     schedule: str = "sequential"   # one of SCHEDULES
     memory_class_efficiency: dict = None  # precision -> {op class -> Fact}
-    class_dispatch_us: dict = None  # precision -> {op class -> Fact}
 
     def memory_eff(self, op_class: str, precision: str):
         """The achieved share of the bandwidth of `op_class`'s activation traffic at
@@ -126,11 +122,8 @@ class ComputeUnit:
         over = self.precision_efficiency.get(precision, {})
         return (over.get(op_class) or self.efficiency[op_class]).value
 
-    def dispatch_us(self, precision: str, op_class: str | None = None) -> float:
-        """Per-node overhead (us) at `precision`: `op_class`'s where class_dispatch_us has it,
-        else the precision's, else the unit's."""
-        f = (self.class_dispatch_us or {}).get(precision, {}).get(op_class)
-        f = f or (self.precision_overheads or {}).get(precision, {}).get("dispatch_overhead_us")
+    def dispatch_us(self, precision: str) -> float:
+        f = (self.precision_overheads or {}).get(precision, {}).get("dispatch_overhead_us")
         return (f or self.dispatch_overhead_us).value
 
     def call_us(self, precision: str) -> float:
@@ -286,16 +279,6 @@ def _parse_unit(name, d, where) -> ComputeUnit:
             if c not in OP_CLASSES:
                 raise ProfileError(f"{where}.memory_class_efficiency.{p}.{c}: unknown op class")
             mclass.setdefault(p, {})[c] = parse_fact(f, f"{where}.memory_class_efficiency.{p}.{c}", at_most=10.0)
-    cdisp = {}
-    for p, table in (d.get("class_dispatch_us") or {}).items():
-        if p not in PRECISIONS:
-            raise ProfileError(f"{where}.class_dispatch_us.{p}: unknown precision")
-        if not isinstance(table, dict):
-            raise ProfileError(f"{where}.class_dispatch_us.{p}: expected a mapping op class -> fact")
-        for c, f in table.items():
-            if c not in OP_CLASSES:
-                raise ProfileError(f"{where}.class_dispatch_us.{p}.{c}: unknown op class")
-            cdisp.setdefault(p, {})[c] = parse_fact(f, f"{where}.class_dispatch_us.{p}.{c}", positive=False)
     schedule = "sequential"
     if d.get("schedule") is not None:
         rec = d["schedule"]
@@ -307,7 +290,7 @@ def _parse_unit(name, d, where) -> ComputeUnit:
             raise ProfileError(f"{where}.schedule.provenance: '{rec['provenance']}' is not one of {', '.join(PROVENANCES)}")
         schedule = rec["value"]
     return ComputeUnit(name, peak, eff, over, dispatch, inference, povers, memeff, wmemeff, band, fit, schedule,
-                       mclass, cdisp)
+                       mclass)
 
 
 def parse_band(d, where: str) -> Band | None:

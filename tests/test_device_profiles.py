@@ -312,27 +312,6 @@ def test_memory_efficiency_per_op_class():
         parse_profile(d, "bad.yaml")
 
 
-def test_dispatch_per_op_class():
-    """class_dispatch_us gives one class's nodes at one precision their own per-node
-    overhead; other nodes keep the precision's; a bad class is named."""
-    import copy
-
-    d = yaml.safe_load((PROFILE_DIR / "raspberry_pi_5.yaml").read_text())
-    unit = next(iter(d["compute_units"]))
-    d["compute_units"][unit]["class_dispatch_us"] = {"fp32": {"conv": {"value": 7.0, "provenance": "measured",
-                                                                       "source": "t"}}}
-    u = parse_profile(copy.deepcopy(d), "classes.yaml").units[unit]
-    assert u.dispatch_us("fp32", "conv") == 7.0 and u.dispatch_us("fp32", "elementwise") == u.dispatch_us("fp32")
-    conv = graph_cost(one_node("Conv", [("x", TensorProto.FLOAT, (1, 2, 4, 4))], ("y", TensorProto.FLOAT, None),
-                               [weight("w", (2, 2, 1, 1))])).nodes[0]
-    base = parse_profile(yaml.safe_load((PROFILE_DIR / "raspberry_pi_5.yaml").read_text()), "p.yaml").units[unit]
-    assert node_time_s(conv, u, 1e10)[0] - node_time_s(conv, base, 1e10)[0] == pytest.approx(
-        (7.0 - base.dispatch_us("fp32")) * 1e-6)
-    d["compute_units"][unit]["class_dispatch_us"]["fp32"]["gemm"] = {"value": 1, "provenance": "measured", "source": "t"}
-    with pytest.raises(ProfileError, match=rf"compute_units\.{unit}\.class_dispatch_us\.fp32\.gemm: unknown"):
-        parse_profile(d, "bad.yaml")
-
-
 def test_onnx_runtime_convolutions_are_costed_as_convolutions():
     """The kernels ONNX Runtime puts in the graphs it runs: FusedConv (a conv with its
     activation) and NHWC QLinearConv (channels last), classed and counted as convs."""
