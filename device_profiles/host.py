@@ -85,16 +85,21 @@ def measure_matmul_ops_s(n: int = 768, precision: str = "fp32", threads: int = 1
     return 2 * n ** 3 / fastest_run_s(session(m, threads), feeds, runs)
 
 
-def measure_bandwidth_b_s(kib: int = 65536, runs: int = 7, chain: int = 1, overheads_s=(0.0, 0.0)) -> float:
-    """Achieved bytes/s of fp32 Adds of `kib` KiB arrays, two reads and one write per element,
-    `chain` of them in a row (Y_k+1 = Y_k + B, so that small arrays stay in the caches);
-    overheads_s: (per node, per call) taken off first."""
-    n = kib * 1024 // 4
+def add_chain(n: int, chain: int) -> tuple[onnx.ModelProto, dict]:
+    """(model, feeds): `chain` fp32 Adds of n-element tensors in a row, Y_k+1 = Y_k + B."""
     nodes = [helper.make_node("Add", [f"Y{k}", "B"], [f"Y{k + 1}"]) for k in range(chain)]
     m = _model(nodes, [helper.make_tensor_value_info(k, TensorProto.FLOAT, (n,)) for k in ("Y0", "B")],
                [helper.make_tensor_value_info(f"Y{chain}", TensorProto.FLOAT, (n,))])
     rng = np.random.default_rng(0)
-    feeds = {k: rng.standard_normal(n).astype(np.float32) for k in ("Y0", "B")}
+    return m, {k: rng.standard_normal(n).astype(np.float32) for k in ("Y0", "B")}
+
+
+def measure_bandwidth_b_s(kib: int = 65536, runs: int = 7, chain: int = 1, overheads_s=(0.0, 0.0)) -> float:
+    """Achieved bytes/s of fp32 Adds of `kib` KiB arrays, two reads and one write per element,
+    `chain` of them in a row (so that small arrays stay in the caches); overheads_s: (per
+    node, per call) taken off first."""
+    n = kib * 1024 // 4
+    m, feeds = add_chain(n, chain)
     node_s, call_s = overheads_s
     return 3 * n * 4 * chain / (fastest_run_s(session(m), feeds, runs) - call_s - chain * node_s)
 
@@ -112,14 +117,7 @@ def measure_cache_bandwidth(dram_b_s: float, overheads_s) -> list[dict]:
 
 def measure_dispatch_us(chain: int = 400, runs: int = 15) -> tuple[float, float]:
     """(per-node us, per-call us): a chain of Adds on 4-element tensors against one Add."""
-    nodes = [helper.make_node("Add", [f"t{k}", "X"], [f"t{k + 1}"]) for k in range(chain)]
-    m = _model(nodes, [helper.make_tensor_value_info("t0", TensorProto.FLOAT, (4,)),
-                       helper.make_tensor_value_info("X", TensorProto.FLOAT, (4,))],
-               [helper.make_tensor_value_info(f"t{chain}", TensorProto.FLOAT, (4,))])
-    one = _model([helper.make_node("Add", ["t0", "X"], ["t1"])],
-                 [helper.make_tensor_value_info(k, TensorProto.FLOAT, (4,)) for k in ("t0", "X")],
-                 [helper.make_tensor_value_info("t1", TensorProto.FLOAT, (4,))])
-    feeds = {"t0": np.zeros(4, np.float32), "X": np.ones(4, np.float32)}
+    (m, feeds), (one, _) = add_chain(4, chain), add_chain(4, 1)
     t_chain = fastest_run_s(session(m), feeds, runs)
     t_one = fastest_run_s(session(one), feeds, runs)
     return (t_chain - t_one) / (chain - 1) * 1e6, t_one * 1e6
@@ -190,12 +188,15 @@ def bundle_graphs(bundles: list[str | Path], precisions=MEASURED_PRECISIONS, log
         skipped = sorted(n for n, p in variants.items() if p not in precisions)
         if skipped:
             log(f"{b}: variants {', '.join(skipped)} skipped (the host is measured at {', '.join(precisions)})")
+        feeds = {}  # every variant is fed the FP32 conformance inputs: read them once
         for v, p in variants.items():
             if p not in precisions:
                 continue
             for g, (cost, rel) in cost_bundle(b, p, variant=v, cost_fn=ort_cost).items():
+                if g not in feeds:
+                    feeds[g] = conformance_feeds(b, manifest, g)
                 yield {"bundle": str(b), "variant": v, "graph": g, "precision": p, "file": rel, "cost": cost,
-                       "feeds": conformance_feeds(b, manifest, g)}
+                       "feeds": feeds[g]}
 
 
 # Public CNNs at small inputs (random weights), timed beside the bundles' graphs so that the

@@ -223,6 +223,32 @@ def parse_fact(d, where: str, *, positive: bool = True, at_most: float | None = 
     return Fact(float(v), d["provenance"], d["source"].strip())
 
 
+def _precision_facts(d, key, where) -> dict:
+    """An optional {precision: fact} of shares (at most 10) under `key`."""
+    out = {}
+    for p, f in (d.get(key) or {}).items():
+        if p not in PRECISIONS:
+            raise ProfileError(f"{where}.{key}.{p}: unknown precision")
+        out[p] = parse_fact(f, f"{where}.{key}.{p}", at_most=10.0)
+    return out
+
+
+def _precision_tables(d, key, where, names, what, **fact_kw) -> dict:
+    """An optional {precision: {name: fact}} under `key`, each name one of `names` (`what`
+    in the message of a bad one); fact_kw as parse_fact's."""
+    out = {}
+    for p, table in (d.get(key) or {}).items():
+        if p not in PRECISIONS:
+            raise ProfileError(f"{where}.{key}.{p}: unknown precision")
+        if not isinstance(table, dict):
+            raise ProfileError(f"{where}.{key}.{p}: expected a mapping {what} -> fact")
+        for n, f in table.items():
+            if n not in names:
+                raise ProfileError(f"{where}.{key}.{p}.{n}: unknown {what}")
+            out.setdefault(p, {})[n] = parse_fact(f, f"{where}.{key}.{p}.{n}", **fact_kw)
+    return out
+
+
 def _parse_unit(name, d, where) -> ComputeUnit:
     peaks = _need(d, "peak_ops_per_s", where)
     if not isinstance(peaks, dict) or not peaks:
@@ -234,51 +260,19 @@ def _parse_unit(name, d, where) -> ComputeUnit:
     effs = _need(d, "efficiency", where)
     eff = {c: parse_fact(_need(effs, c, f"{where}.efficiency"), f"{where}.efficiency.{c}", at_most=10.0)
            for c in OP_CLASSES}
-    over = {}
-    for p, table in (d.get("precision_efficiency") or {}).items():
-        if p not in PRECISIONS:
-            raise ProfileError(f"{where}.precision_efficiency.{p}: unknown precision")
-        over[p] = {c: parse_fact(f, f"{where}.precision_efficiency.{p}.{c}", at_most=10.0) for c, f in table.items()}
-        bad = set(over[p]) - set(OP_CLASSES)
-        if bad:
-            raise ProfileError(f"{where}.precision_efficiency.{p}.{sorted(bad)[0]}: unknown op class")
+    over = _precision_tables(d, "precision_efficiency", where, OP_CLASSES, "op class", at_most=10.0)
     dispatch = parse_fact(_need(d, "dispatch_overhead_us", where), f"{where}.dispatch_overhead_us", positive=False)
     inf = d.get("inference_overhead_us")
     inference = parse_fact(inf, f"{where}.inference_overhead_us", positive=False) if inf is not None else None
-    povers = {}
-    for p, table in (d.get("precision_overheads") or {}).items():
-        if p not in PRECISIONS:
-            raise ProfileError(f"{where}.precision_overheads.{p}: unknown precision")
-        if not isinstance(table, dict):
-            raise ProfileError(f"{where}.precision_overheads.{p}: expected a mapping")
-        for k, f in table.items():
-            if k not in ("dispatch_overhead_us", "inference_overhead_us"):
-                raise ProfileError(f"{where}.precision_overheads.{p}.{k}: unknown field")
-            povers.setdefault(p, {})[k] = parse_fact(f, f"{where}.precision_overheads.{p}.{k}", positive=False)
+    povers = _precision_tables(d, "precision_overheads", where, ("dispatch_overhead_us", "inference_overhead_us"),
+                               "field", positive=False)
     band = parse_band(d.get("latency_error_band"), f"{where}.latency_error_band")
     fit = d.get("fit")
     if fit is not None and not isinstance(fit, dict):
         raise ProfileError(f"{where}.fit: expected a mapping")
-    memeff = {}
-    for p, f in (d.get("memory_efficiency") or {}).items():
-        if p not in PRECISIONS:
-            raise ProfileError(f"{where}.memory_efficiency.{p}: unknown precision")
-        memeff[p] = parse_fact(f, f"{where}.memory_efficiency.{p}", at_most=10.0)
-    wmemeff = {}
-    for p, f in (d.get("weight_memory_efficiency") or {}).items():
-        if p not in PRECISIONS:
-            raise ProfileError(f"{where}.weight_memory_efficiency.{p}: unknown precision")
-        wmemeff[p] = parse_fact(f, f"{where}.weight_memory_efficiency.{p}", at_most=10.0)
-    mclass = {}
-    for p, table in (d.get("memory_class_efficiency") or {}).items():
-        if p not in PRECISIONS:
-            raise ProfileError(f"{where}.memory_class_efficiency.{p}: unknown precision")
-        if not isinstance(table, dict):
-            raise ProfileError(f"{where}.memory_class_efficiency.{p}: expected a mapping op class -> fact")
-        for c, f in table.items():
-            if c not in OP_CLASSES:
-                raise ProfileError(f"{where}.memory_class_efficiency.{p}.{c}: unknown op class")
-            mclass.setdefault(p, {})[c] = parse_fact(f, f"{where}.memory_class_efficiency.{p}.{c}", at_most=10.0)
+    memeff = _precision_facts(d, "memory_efficiency", where)
+    wmemeff = _precision_facts(d, "weight_memory_efficiency", where)
+    mclass = _precision_tables(d, "memory_class_efficiency", where, OP_CLASSES, "op class", at_most=10.0)
     schedule = "sequential"
     if d.get("schedule") is not None:
         rec = d["schedule"]
