@@ -13,6 +13,9 @@ Counting convention (what a node costs at run time):
 - Folded nodes cost nothing: a node whose inputs are all constants (initialisers,
   Constant outputs, folded outputs), and a Shape/Size of a statically shaped tensor, is
   folded by ONNX Runtime's constant folding (and by any device compiler) before run time.
+- Broadcast restarts: a binary elementwise op whose operands broadcast (BROADCAST_OPS)
+  counts how often it restarts an operand (broadcast_restarts); ONNX Runtime's CPU kernels
+  pay a fixed time for each, which a profile may charge (`broadcast_restart_ns`).
 - Fused nodes cost their FLOPs but no bytes and no dispatch: an activation or
   constant-bias Add right after its only producer Conv/MatMul/Gemm, and Quantize/
   DequantizeLinear next to an INT8 compute node (they become QLinear kernels).
@@ -73,6 +76,10 @@ REDUCTION_FLOPS = {"Softmax": 5, "LogSoftmax": 5, "LayerNormalization": 8, "Batc
 ACTIVATIONS = {"Relu", "Clip", "Sigmoid", "LeakyRelu", "HardSigmoid", "HardSwish", "Tanh", "Gelu", "Erf"}
 GRID_TAPS = {"bilinear": 4, "linear": 4, "nearest": 1, "bicubic": 16, "cubic": 16}
 PICKING_OPS = {"GridSample", "Gather", "GatherElements", "GatherND", "Slice"}
+# binary elementwise ops that broadcast their operands: (operand input indices)
+BROADCAST_OPS = {op: (0, 1) for op in ("Add", "Sub", "Mul", "Div", "Pow", "Max", "Min", "Mod", "PRelu", "Equal", "Less",
+                                       "Greater", "LessOrEqual", "GreaterOrEqual", "And", "Or", "Xor")}
+BROADCAST_OPS.update(QLinearAdd=(0, 3), QLinearMul=(0, 3))
 
 
 class GraphCostError(ValueError):
@@ -93,6 +100,7 @@ class NodeCost:
     folded: bool = False
     fused: bool = False
     after: tuple = ()   # indices (in GraphCost.nodes) of the nodes whose outputs this one reads
+    restarts: int = 0   # broadcast_restarts of its operands (BROADCAST_OPS), else 0
 
     @property
     def bytes(self) -> int:
@@ -257,6 +265,32 @@ def picked_bytes(node, out_bytes: int) -> int | None:
     return out_bytes * (grid_taps(node) if node.op_type == "GridSample" else 1)
 
 
+def broadcast_restarts(shapes: list) -> int:
+    """How often a broadcasting elementwise op restarts one of its operands: the output's
+    contiguous runs (its trailing dims over which each operand is either whole or repeated
+    alike) times the operands that broadcast (shaped neither as the output nor as a single
+    value). 0 when nothing broadcasts. shapes: each operand's dims (numpy broadcasting).
+
+    (R, 1) with (R, L): R runs of L, one operand broadcast: R. (R, 1) with (1, L): 2 R."""
+    if len(shapes) < 2 or any(s is None for s in shapes):
+        return 0
+    rank = max(len(s) for s in shapes)
+    dims = [(1,) * (rank - len(s)) + tuple(s) for s in shapes]
+    out = tuple(max(d) for d in zip(*dims))
+    broadcast = [d for d in dims if d != out and math.prod(d) > 1]
+    if not broadcast or math.prod(out) == 0:
+        return 0
+    run, pattern = 1, None
+    for i in reversed(range(rank)):
+        if out[i] == 1:
+            continue
+        here = tuple(d[i] == out[i] for d in dims)
+        if pattern not in (None, here):
+            break
+        pattern, run = here, run * out[i]
+    return math.prod(out) // run * len(broadcast)
+
+
 def node_flops(node, shapes: dict[str, list[int]], macs: int) -> int:
     """FLOPs (ops) of one node at run time, per the module's convention."""
     op = node.op_type
@@ -407,8 +441,11 @@ def graph_cost(model: onnx.ModelProto | str | Path, name: str = "graph", *, bind
         if not folded:
             for o in n.output:
                 index[o] = len(nodes)
+        operands = BROADCAST_OPS.get(n.op_type, ())
+        restarts = 0 if folded else broadcast_restarts([shapes.get(n.input[k]) for k in operands if k < len(n.input)])
         nodes.append(NodeCost(n.name or f"{n.op_type}_{len(nodes)}", n.op_type, cls, precision[id(n)], int(flops),
-                              int(macs), int(w_bytes), int(a_bytes), folded=folded, fused=id(n) in fused, after=after))
+                              int(macs), int(w_bytes), int(a_bytes), folded=folded, fused=id(n) in fused, after=after,
+                              restarts=restarts))
     weight_bytes = sum(nbytes.get(i.name, 0) for i in graph.initializer) + sum(
         nbytes.get(n.output[0], 0) for n in graph.node if n.op_type == "Constant")
     return GraphCost(name, nodes, int(weight_bytes), peak_activation_bytes(model, nbytes, constant), bindings)

@@ -3,11 +3,13 @@ dispatch and per-call overhead, robustly in log space, judged on held-out whole 
 
 The profiler's model of one graph call on a unit (profiler.py) is linear in its unknowns:
 
-    t = sum_k a_k X_k + d N + o
+    t = sum_k a_k X_k + d N + o + F
 
 X_k = sum over runtime nodes of key k = (precision, op class) of max(FLOPs / peak, bytes /
 bandwidth) (the roofline time at efficiency 1, s), a_k = 1 / efficiency_k, N the dispatched
-(non-fused) nodes, d the dispatch overhead per node, o the per-call overhead. The fit
+(non-fused) nodes, d the dispatch overhead per node, o the per-call overhead, F the time
+the fit does not scale: broadcast restarts, and the dispatch of the op classes the unit
+measured apart (class_dispatch_us), at the unit's measured costs. The fit
 minimises sum_i huber(log t_i - log y_i) over the training measurements y_i plus a weak
 pull of every log-parameter towards the profile's prior value (so that a parameter the
 data cannot see stays where it was), by iteratively reweighted Gauss-Newton on the log
@@ -73,7 +75,9 @@ def as_precision(cost: GraphCost, precision: str) -> GraphCost:
 class Sample:
     """One measurement and its graph's nodes as the profiler sees them on the unit: per
     runtime node its roofline compute and memory times at efficiency 1 (s) and the keys of
-    the unknowns that scale them, its dispatch key (None when fused), and the call key."""
+    the unknowns that scale them, its dispatch key (None when fused or measured apart), the
+    call key, and the time no unknown scales (its broadcast restarts, and its class's dispatch
+    where the unit measured that apart)."""
     m: Measurement
     y_s: float
     compute: np.ndarray
@@ -84,6 +88,7 @@ class Sample:
     dispatch_keys: list
     call_key: tuple
     after: list = field(default_factory=list)   # per node, the indices of the nodes it reads from
+    fixed: np.ndarray | None = None             # per node, s the fit does not scale (measured apart)
 
 
 def sample(m: Measurement, cost: GraphCost, unit, bandwidth_b_s, memory_classes=()) -> Sample:
@@ -91,7 +96,7 @@ def sample(m: Measurement, cost: GraphCost, unit, bandwidth_b_s, memory_classes=
     (DeviceProfile.bandwidth_b_s). memory_classes: the precisions whose activation traffic
     gets a memory efficiency per op class (with those the unit has already)."""
     split = set(memory_classes) | set(unit.memory_class_efficiency or {})
-    comp, mem, wts, ek, mk, dk, after = [], [], [], [], [], [], []
+    comp, mem, wts, ek, mk, dk, after, fixed = [], [], [], [], [], [], [], []
     runtime_index = {}
     for i, n in enumerate(cost.nodes):
         if not n.runtime:
@@ -107,28 +112,30 @@ def sample(m: Measurement, cost: GraphCost, unit, bandwidth_b_s, memory_classes=
         wts.append(w / bw)
         ek.append((p, n.op_class))
         mk.append(("memory", pt, n.op_class) if pt in split else ("memory", pt))
-        dk.append(None if n.fused else ("dispatch", p))
+        measured_apart = unit.class_dispatch(p, n.op_class)  # its class's dispatch: fixed, not fitted
+        dk.append(None if n.fused or measured_apart else ("dispatch", p))
+        fixed.append(n.restarts * unit.restart_s(p) + (measured_apart.value * 1e-6 if measured_apart and not n.fused else 0))
     return Sample(m, m.latency_ms * 1e-3, np.array(comp), np.array(mem), np.array(wts), ek, mk, dk,
-                  ("call", unit_precision(unit, cost.precision)), after)
+                  ("call", unit_precision(unit, cost.precision)), after, np.array(fixed))
 
 
-def node_parts(values: dict, c, mm, ww, ek, mk, dk) -> list:
+def node_parts(values: dict, c, mm, ww, ek, mk, dk, fx=0.0) -> list:
     """[(key, s)] of one node's predicted time, as profiler.node_time_s adds it up: compute
     (c x a_class) or activation plus weight traffic (mm x b_memory + ww x b_weights; x a_class
     where the unit has no memory efficiency for that precision), whichever is longer, plus
-    its dispatch (dk None: fused, none)."""
+    its dispatch (dk None: fused, none), plus its fixed time fx (key "fixed")."""
     tc = values[ek] * c
     ka = mk if mk in values else ek
     kw = ("weights", mk[1]) if ("weights", mk[1]) in values else ka
     ta, tw = values[ka] * mm, values[kw] * ww
     parts = [(ek, tc)] if tc >= ta + tw else [(ka, ta), (kw, tw)]
-    return parts + ([(dk, values[dk])] if dk is not None else [])
+    return parts + ([(dk, values[dk])] if dk is not None else []) + ([("fixed", fx)] if fx else [])
 
 
 def node_times(values: dict, s: Sample) -> np.ndarray:
     """(N,) s: each node's predicted time, the call left out."""
     return np.array([sum(t for _, t in node_parts(values, *n))
-                     for n in zip(s.compute, s.memory, s.weights, s.eff_keys, s.mem_keys, s.dispatch_keys)])
+                     for n in zip(s.compute, s.memory, s.weights, s.eff_keys, s.mem_keys, s.dispatch_keys, s.fixed)])
 
 
 def waits_for(values: dict, s: Sample, schedule: str) -> np.ndarray:
@@ -146,14 +153,14 @@ def keep_nodes(s: Sample, keep: np.ndarray) -> Sample:
         return s
     pick = np.flatnonzero(keep)
     return Sample(s.m, s.y_s, s.compute[keep], s.memory[keep], s.weights[keep], [s.eff_keys[i] for i in pick],
-                  [s.mem_keys[i] for i in pick], [s.dispatch_keys[i] for i in pick], s.call_key)
+                  [s.mem_keys[i] for i in pick], [s.dispatch_keys[i] for i in pick], s.call_key, fixed=s.fixed[keep])
 
 
 def predict_terms(values: dict, s: Sample) -> dict:
     """key -> its part of the predicted time (s) of one call: node_parts of every node, + the
     call."""
     parts = {}
-    for n in zip(s.compute, s.memory, s.weights, s.eff_keys, s.mem_keys, s.dispatch_keys):
+    for n in zip(s.compute, s.memory, s.weights, s.eff_keys, s.mem_keys, s.dispatch_keys, s.fixed):
         for k, t in node_parts(values, *n):
             parts[k] = parts.get(k, 0.0) + t
     parts[s.call_key] = parts.get(s.call_key, 0.0) + values[s.call_key]
@@ -322,6 +329,7 @@ def robust_log_fit(samples: list[Sample], keys: list, prior: dict, free: set, it
     dmask = np.array([k is not None for s in samples for k in s.dispatch_keys])
     di = np.array([index[k] for s in samples for k in s.dispatch_keys if k is not None], dtype=int)
     ci = np.array([index[s.call_key] for s in samples], dtype=int)
+    fixed = np.bincount(sid, np.concatenate([s.fixed for s in samples]), len(samples))
     S, K = len(samples), len(keys)
     y = np.log(np.array([s.y_s for s in samples]))
 
@@ -332,7 +340,7 @@ def robust_log_fit(samples: list[Sample], keys: list, prior: dict, free: set, it
         ta, tw = p[ka] * M, p[kw] * W
         comp = tc >= ta + tw
         node = np.where(comp, tc, ta + tw)
-        t = np.bincount(sid, node, S) + np.bincount(sid[dmask], p[di], S) + p[ci]
+        t = np.bincount(sid, node, S) + np.bincount(sid[dmask], p[di], S) + p[ci] + fixed
         J = np.zeros((S, K))
         np.add.at(J, (sid[comp], ei[comp]), tc[comp])
         np.add.at(J, (sid[~comp], ka[~comp]), ta[~comp])

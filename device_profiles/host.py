@@ -123,6 +123,75 @@ def measure_dispatch_us(chain: int = 400, runs: int = 15) -> tuple[float, float]
     return (t_chain - t_one) / (chain - 1) * 1e6, t_one * 1e6
 
 
+CONV_DISPATCH_SHAPE = (16, 4, 4)  # channels, height, width: convolutions whose work is well under their set-up
+
+
+def measure_conv_dispatch_us(peaks: dict, runs: int = 15) -> dict:
+    """{precision: {conv|depthwise_conv: us}}: the time a small convolution takes beyond its
+    FLOPs at `peaks` (ops/s by precision): chains of 16 and of 64 3 x 3 convolutions (Conv,
+    QLinearConv at int8) of CONV_DISPATCH_SHAPE tensors, the difference per node. ONNX
+    Runtime's convolutions set up far more per call than an Add (measure_dispatch_us)."""
+    rng = np.random.default_rng(0)
+    c, h, w = CONV_DISPATCH_SHAPE
+    out = {}
+    for p in MEASURED_PRECISIONS:
+        q = p == "int8"
+        et = TensorProto.UINT8 if q else TensorProto.FLOAT
+        for cls, group in (("conv", 1), ("depthwise_conv", c)):
+            wshape = (c, c // group, 3, 3)
+
+            def chain(n):
+                inits, ops = [], []
+                if q:
+                    inits = [helper.make_tensor("s", TensorProto.FLOAT, (), [0.05]),
+                             helper.make_tensor("z", TensorProto.UINT8, (), [128]),
+                             helper.make_tensor("ws", TensorProto.FLOAT, (), [0.01]),
+                             helper.make_tensor("wz", TensorProto.INT8, (), [0])]
+                for k in range(n):
+                    wk = rng.integers(-20, 20, wshape).astype(np.int8) if q else (
+                        rng.standard_normal(wshape).astype(np.float32) * 0.1)
+                    inits.append(onnx.numpy_helper.from_array(wk, f"W{k}"))
+                    ins = [f"Y{k}", "s", "z", f"W{k}", "ws", "wz", "s", "z"] if q else [f"Y{k}", f"W{k}"]
+                    ops.append(helper.make_node("QLinearConv" if q else "Conv", ins, [f"Y{k + 1}"], pads=[1, 1, 1, 1],
+                                                group=group))
+                return _model(ops, [helper.make_tensor_value_info("Y0", et, (1, c, h, w))],
+                              [helper.make_tensor_value_info(f"Y{n}", et, (1, c, h, w))], inits)
+
+            x = rng.integers(100, 156, (1, c, h, w)).astype(np.uint8) if q else rng.random((1, c, h, w), np.float32)
+            per_node = (fastest_run_s(session(chain(64)), {"Y0": x}, runs, min_seconds=0.3)
+                        - fastest_run_s(session(chain(16)), {"Y0": x}, runs, min_seconds=0.3)) / 48
+            work = 2 * c * (c // group) * 9 * h * w / peaks[p]
+            out.setdefault(p, {})[cls] = max(per_node - work, 0.0) * 1e6
+    return out
+
+
+def measure_restart_ns(precision: str = "fp32", nodes: int = 16, runs: int = 15) -> float:
+    """ns a broadcasting elementwise node spends per operand restart (costs.broadcast_restarts):
+    `nodes` Adds and Muls (QLinearAdd and QLinearMul at int8, whose restarts cost apart) of
+    (R, 1) with (R, 32768 / R), at R = 64 and R = 2048. The output, the dispatch and the call
+    are the same at both R and cancel in the difference."""
+    rng = np.random.default_rng(0)
+    q = precision == "int8"
+    if precision not in ("fp32", "int8"):
+        raise ValueError(f"no host micro-benchmark for {precision}")
+    et = TensorProto.UINT8 if q else TensorProto.FLOAT
+    scale = [helper.make_tensor("s", TensorProto.FLOAT, (), [0.05]), helper.make_tensor("z", TensorProto.UINT8, (), [128])]
+
+    def per_node_s(r):
+        ops = [helper.make_node(("QLinear" if q else "") + ("Add", "Mul")[k % 2],
+                                ["A", "s", "z", "B", "s", "z", "s", "z"] if q else ["A", "B"], [f"Y{k}"],
+                                domain="com.microsoft" if q else "") for k in range(nodes)]
+        shapes = {"A": (r, 1), "B": (r, 32768 // r)}
+        m = _model(ops, [helper.make_tensor_value_info(k, et, v) for k, v in shapes.items()],
+                   [helper.make_tensor_value_info(f"Y{k}", et, None) for k in range(nodes)], scale if q else ())
+        m.opset_import.append(helper.make_opsetid("com.microsoft", 1))
+        feeds = {k: (rng.integers(100, 156, v).astype(np.uint8) if q else rng.random(v, np.float32))
+                 for k, v in shapes.items()}
+        return fastest_run_s(session(m), feeds, runs) / nodes
+
+    return (per_node_s(2048) - per_node_s(64)) / (2048 - 64) * 1e9
+
+
 def measure_grid_sample_eff(peak_ops_s: float, nodes: int = 24, runs: int = 15) -> float:
     """Achieved share of `peak_ops_s` of bilinear GridSample (costs.py's FLOPs) at the demo
     refiner's scale: 42 points from a 32-channel 48 x 80 map, `nodes` of them at once (the
@@ -299,11 +368,14 @@ def calibrate_host(bundles: list[str | Path], out: str | Path | None = None, hel
     dispatch, call = measure_dispatch_us()
     cache = measure_cache_bandwidth(bandwidth, (dispatch * 1e-6, call * 1e-6))
     grid = measure_grid_sample_eff(peaks["fp32"])
+    restart = {p: measure_restart_ns(p) for p in MEASURED_PRECISIONS}
+    conv_dispatch = measure_conv_dispatch_us(peaks)
     log(f"peaks 1 thread: fp32 {peaks['fp32'] / 1e9:.1f} GFLOP/s, int8 {peaks['int8'] / 1e9:.1f} GOP/s; 2 threads: "
         f"fp32 {peaks2['fp32'] / 1e9:.1f}, int8 {peaks2['int8'] / 1e9:.1f}; bandwidth {bandwidth / 1e9:.1f} GB/s; "
         f"dispatch (Add chain) {dispatch:.2f} us/node, one-node call {call:.1f} us; GridSample at {grid:.4f} of the "
         "fp32 peak; bandwidth by working set " + ", ".join(f"{p['bytes'] / 2 ** 20:g} MiB {p['gb_s']:.0f}" for p in cache)
-        + " GB/s")
+        + " GB/s; broadcast restart " + ", ".join(f"{p} {v:.1f} ns" for p, v in restart.items()) + "; convolution "
+        "dispatch " + ", ".join(f"{p} {c} {v:.2f} us" for p, t in conv_dispatch.items() for c, v in t.items()))
     busy = [p for p in MEASURED_PRECISIONS if peaks2[p] < 1.3 * peaks[p]] if (os.cpu_count() or 1) > 1 else []
     if busy:
         log(f"warning: two threads gave under 1.3x one thread's {' and '.join(busy)} peak: another process "
@@ -330,6 +402,14 @@ def calibrate_host(bundles: list[str | Path], out: str | Path | None = None, hel
         **{k: copy.deepcopy(prior[k]) for k in ("memory_efficiency", "memory_class_efficiency") if prior.get(k)},
         "dispatch_overhead_us": _fact(round(dispatch, 3), "measured", f"a chain of 400 tiny Adds ({how})"),
         "inference_overhead_us": _fact(round(call, 2), "measured", f"session.run of a one-Add graph, fastest of 15 ({how})"),
+        "class_dispatch_us": {p: {c: _fact(round(v, 3), "measured", (
+            f"chains of 64 against 16 3 x 3 {'QLinearConvs' if p == 'int8' else 'Convs'} "
+            f"({'depthwise' if c == 'depthwise_conv' else 'dense'}) of {' x '.join(map(str, CONV_DISPATCH_SHAPE))} "
+            f"tensors, per node less its FLOPs at the peak, fastest runs ({how})")) for c, v in t.items()}
+            for p, t in conv_dispatch.items()},
+        "broadcast_restart_ns": {p: _fact(round(v, 2), "measured", (
+            f"16 {'QLinearAdds and QLinearMuls' if p == 'int8' else 'Adds and Muls'} of (R, 1) with (R, 32768 / R), "
+            f"R = 2048 against R = 64, fastest of 15 ({how})")) for p, v in restart.items()},
     }
     node = 10
     s = node / 45.0

@@ -89,7 +89,8 @@ def node_time_s(node, unit, bandwidth_b_s: float) -> tuple[float, str]:
     else:
         t = max(compute, memory) / unit.eff(node.op_class, p)
     if not node.fused:
-        t += unit.dispatch_us(p) * 1e-6
+        t += unit.dispatch_us(p, node.op_class) * 1e-6
+    t += node.restarts * unit.restart_s(p)
     return t, ("compute" if compute >= memory else "memory")
 
 

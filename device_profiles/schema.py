@@ -22,6 +22,13 @@ source: "..."}`. Layout (units in the key names):
         memory_class_efficiency: {int8: {<op class>: fact}}   optional: memory_efficiency of
                                                  one op class's activation traffic (a transpose
                                                  streams worse than a quantisation)
+        class_dispatch_us: {fp32: {<op class>: fact}}   optional: dispatch_overhead_us of one
+                                                 op class, measured apart (a convolution sets up
+                                                 more per call than an Add); the fit keeps it
+        broadcast_restart_ns: {fp32: fact, int8: fact}   optional: ns a broadcasting
+                                                 elementwise node spends each time it restarts an
+                                                 operand (costs.broadcast_restarts), added to its
+                                                 time like the dispatch (ONNX Runtime's CPU kernels)
         schedule: {value: sequential|critical_path, provenance, source}   optional (default
                                                  sequential): a graph call takes the sum of its
                                                  nodes' times, or, where independent branches
@@ -111,6 +118,8 @@ class ComputeUnit:
     fit: dict | None = None
     schedule: str = "sequential"   # one of SCHEDULES
     memory_class_efficiency: dict = None  # precision -> {op class -> Fact}
+    broadcast_restart_ns: dict = None     # precision -> Fact (ns per operand restart)
+    class_dispatch_us: dict = None        # precision -> {op class -> Fact}: measured apart, not fitted
 
     def memory_eff(self, op_class: str, precision: str):
         """The achieved share of the bandwidth of `op_class`'s activation traffic at
@@ -122,9 +131,20 @@ class ComputeUnit:
         over = self.precision_efficiency.get(precision, {})
         return (over.get(op_class) or self.efficiency[op_class]).value
 
-    def dispatch_us(self, precision: str) -> float:
-        f = (self.precision_overheads or {}).get(precision, {}).get("dispatch_overhead_us")
+    def class_dispatch(self, precision: str, op_class: str):
+        """The measured per-node overhead (a Fact) of `op_class` at `precision`, else None."""
+        return (self.class_dispatch_us or {}).get(precision, {}).get(op_class)
+
+    def dispatch_us(self, precision: str, op_class: str | None = None) -> float:
+        """Per-node overhead (us): `op_class`'s own where measured, else the precision's."""
+        f = self.class_dispatch(precision, op_class) or (self.precision_overheads or {}).get(precision, {}).get(
+            "dispatch_overhead_us")
         return (f or self.dispatch_overhead_us).value
+
+    def restart_s(self, precision: str) -> float:
+        """Seconds per broadcast restart of an operand at `precision` (0 where not measured)."""
+        f = (self.broadcast_restart_ns or {}).get(precision)
+        return f.value * 1e-9 if f else 0.0
 
     def call_us(self, precision: str) -> float:
         f = (self.precision_overheads or {}).get(precision, {}).get("inference_overhead_us") or self.inference_overhead_us
@@ -223,13 +243,14 @@ def parse_fact(d, where: str, *, positive: bool = True, at_most: float | None = 
     return Fact(float(v), d["provenance"], d["source"].strip())
 
 
-def _precision_facts(d, key, where) -> dict:
-    """An optional {precision: fact} of shares (at most 10) under `key`."""
+def _precision_facts(d, key, where, **fact_kw) -> dict:
+    """An optional {precision: fact} under `key`; fact_kw as parse_fact's (default: shares, at
+    most 10)."""
     out = {}
     for p, f in (d.get(key) or {}).items():
         if p not in PRECISIONS:
             raise ProfileError(f"{where}.{key}.{p}: unknown precision")
-        out[p] = parse_fact(f, f"{where}.{key}.{p}", at_most=10.0)
+        out[p] = parse_fact(f, f"{where}.{key}.{p}", **(fact_kw or {"at_most": 10.0}))
     return out
 
 
@@ -273,6 +294,8 @@ def _parse_unit(name, d, where) -> ComputeUnit:
     memeff = _precision_facts(d, "memory_efficiency", where)
     wmemeff = _precision_facts(d, "weight_memory_efficiency", where)
     mclass = _precision_tables(d, "memory_class_efficiency", where, OP_CLASSES, "op class", at_most=10.0)
+    restart = _precision_facts(d, "broadcast_restart_ns", where, positive=False)
+    cdispatch = _precision_tables(d, "class_dispatch_us", where, OP_CLASSES, "op class", positive=False)
     schedule = "sequential"
     if d.get("schedule") is not None:
         rec = d["schedule"]
@@ -284,7 +307,7 @@ def _parse_unit(name, d, where) -> ComputeUnit:
             raise ProfileError(f"{where}.schedule.provenance: '{rec['provenance']}' is not one of {', '.join(PROVENANCES)}")
         schedule = rec["value"]
     return ComputeUnit(name, peak, eff, over, dispatch, inference, povers, memeff, wmemeff, band, fit, schedule,
-                       mclass)
+                       mclass, restart, cdispatch)
 
 
 def parse_band(d, where: str) -> Band | None:

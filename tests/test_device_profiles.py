@@ -1,4 +1,5 @@
 """device_profiles: op-count formulas, profile validation, roofline, verdicts, CLI."""
+import copy
 import json
 import subprocess
 import sys
@@ -13,6 +14,7 @@ from bundle import BundleError
 from device_profiles import (ProfileError, cost_bundle, graph_cost, load_all, load_profile, parse_profile,
                              profile_pipeline)
 from device_profiles.__main__ import main
+from device_profiles.costs import broadcast_restarts
 from device_profiles.profiler import node_time_s
 from device_profiles.schema import PROFILE_DIR
 
@@ -147,6 +149,74 @@ def test_qdq_precision_and_int8_weight_bytes():
     assert not any(n.fused for n in run.nodes)
     assert run.nodes[3].weight_bytes == 4 * 3 * 9 * 4 and run.nodes[3].activation_bytes == 3 * 36 * 4 + 4 * 36 * 4
     assert run.nodes[1].activation_bytes == 3 * 36 * (1 + 4) and run.nodes[1].weight_bytes == 4 + 1  # scale, zero point
+
+
+@pytest.mark.parametrize("shapes, restarts", [
+    (((8, 1), (8, 16)), 8),            # 8 runs of 16, one operand broadcast
+    (((8, 1), (1, 16)), 16),           # an outer product: both operands restart at each of 8 runs
+    (((2, 64, 4, 1), (5,)), 1024),     # 512 runs of 5, both broadcast
+    (((2, 2, 3, 64), (1, 1, 1, 64)), 12),
+    (((3, 4), (3, 4)), 0), (((3, 4), ()), 0), (((3, 4), (1,)), 0),  # same shape, or a single value
+    (((0, 4), (1, 4)), 0), (((3, 4),), 0)])
+def test_broadcast_restarts(shapes, restarts):
+    assert broadcast_restarts(list(shapes)) == restarts
+    if len(shapes) == 2 and 0 not in shapes[0]:  # the graph's nodes carry the count
+        a, b = (helper.make_tensor_value_info(k, TensorProto.FLOAT, s) for k, s in zip("ab", shapes))
+        g = helper.make_graph([helper.make_node("Mul", ["a", "b"], ["y"])], "t", [a, b],
+                              [helper.make_tensor_value_info("y", TensorProto.FLOAT, None)])
+        assert graph_cost(helper.make_model(g, opset_imports=[helper.make_opsetid("", 17)])).nodes[0].restarts == restarts
+
+
+def test_broadcast_restarts_are_charged_where_measured():
+    """A profile's broadcast_restart_ns adds restarts x ns to a node, like its dispatch; a
+    profile without it charges none; a bad value names its key."""
+    a, b = helper.make_tensor_value_info("a", TensorProto.FLOAT, (512, 1)), helper.make_tensor_value_info("b", TensorProto.FLOAT, (512, 8))
+    g = helper.make_graph([helper.make_node("Add", ["a", "b"], ["y"])], "t", [a, b],
+                          [helper.make_tensor_value_info("y", TensorProto.FLOAT, None)])
+    cost = graph_cost(helper.make_model(g, opset_imports=[helper.make_opsetid("", 17)]))
+    d = yaml.safe_load((PROFILE_DIR / "host.yaml").read_text())
+    d["compute_units"]["cpu"].pop("broadcast_restart_ns", None)
+    unit = parse_profile(copy.deepcopy(d), "h").units["cpu"]
+    base = node_time_s(cost.nodes[0], unit, 1e10)[0]
+    d["compute_units"]["cpu"]["broadcast_restart_ns"] = {"fp32": {"value": 20.0, "provenance": "measured", "source": "t"}}
+    unit = parse_profile(copy.deepcopy(d), "h").units["cpu"]
+    assert node_time_s(cost.nodes[0], unit, 1e10)[0] == pytest.approx(base + 512 * 20e-9)
+    d["compute_units"]["cpu"]["broadcast_restart_ns"] = {"fp64": {"value": 20.0, "provenance": "measured", "source": "t"}}
+    with pytest.raises(ProfileError, match=r"compute_units\.cpu\.broadcast_restart_ns\.fp64: unknown precision"):
+        parse_profile(d, "h")
+
+
+def test_class_dispatch_is_measured_apart_and_kept_by_the_fit():
+    """class_dispatch_us replaces the dispatch of its class's nodes; the fit takes it as
+    fixed time (no dispatch unknown for those nodes); a bad class names its key."""
+    from device_profiles.fit import sample
+    from device_profiles.measured import Measurement
+
+    nodes = [helper.make_node("Conv", ["x", "w"], ["c"], pads=[1, 1, 1, 1]), helper.make_node("Relu", ["c"], ["r"]),
+             helper.make_node("Add", ["r", "x"], ["y"])]
+    g = helper.make_graph(nodes, "t", [helper.make_tensor_value_info("x", TensorProto.FLOAT, (1, 4, 6, 6))],
+                          [helper.make_tensor_value_info("y", TensorProto.FLOAT, None)],
+                          [numpy_helper.from_array(np.ones((4, 4, 3, 3), np.float32), "w")])
+    cost = graph_cost(helper.make_model(g, opset_imports=[helper.make_opsetid("", 17)]))
+    d = yaml.safe_load((PROFILE_DIR / "host.yaml").read_text())
+    cpu = d["compute_units"]["cpu"]
+    cpu.pop("class_dispatch_us", None)
+    plain = parse_profile(copy.deepcopy(d), "h").units["cpu"]
+    cpu["class_dispatch_us"] = {"fp32": {"conv": {"value": 5.0, "provenance": "measured", "source": "t"}}}
+    unit = parse_profile(copy.deepcopy(d), "h").units["cpu"]
+    conv, add = cost.nodes[0], cost.nodes[2]
+    assert node_time_s(conv, unit, 1e10)[0] - node_time_s(conv, plain, 1e10)[0] == pytest.approx(
+        (5.0 - plain.dispatch_us("fp32")) * 1e-6)
+    assert node_time_s(add, unit, 1e10)[0] == node_time_s(add, plain, 1e10)[0]
+    m = Measurement(model="t", device="d", unit="cpu", runtime="r", latency_ms=1.0, source_repo="s", source_path="p",
+                    precision="fp32")
+    s = sample(m, cost, unit, lambda b, p: 1e10)
+    runtime = [n for n in cost.nodes if n.runtime]
+    assert s.dispatch_keys[0] is None and s.fixed[0] == pytest.approx(5e-6)
+    assert s.dispatch_keys[runtime.index(add)] == ("dispatch", "fp32")
+    cpu["class_dispatch_us"]["fp32"]["convolution"] = cpu["class_dispatch_us"]["fp32"]["conv"]
+    with pytest.raises(ProfileError, match=r"compute_units\.cpu\.class_dispatch_us\.fp32\.convolution: unknown op class"):
+        parse_profile(d, "h")
 
 
 def test_16bit_qdq_of_the_microsoft_domain_is_costed():
