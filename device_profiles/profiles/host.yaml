@@ -13,129 +13,128 @@ compute_units:
   cpu:
     peak_ops_per_s:
       fp32:
-        value: 89150253891.19275
+        value: 112376581822.33893
         provenance: measured
-        source: MatMul fp32 768^3, fastest of 7 (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 20:20 UTC, load average 0.81
-          0.94 0.97 -> 0.96 0.96 0.97)
+        source: MatMul fp32 768^3, fastest of 7 (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 21:31 UTC, load average 1.55
+          1.59 1.36 -> 1.14 1.45 1.33)
       int8:
-        value: 369080776097.6576
+        value: 441337924037.3461
         provenance: measured
-        source: MatMulInteger u8 x s8 768^3, fastest of 7 (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 20:20 UTC, load average
-          0.81 0.94 0.97 -> 0.96 0.96 0.97)
+        source: MatMulInteger u8 x s8 768^3, fastest of 7 (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 21:31 UTC, load average
+          1.55 1.59 1.36 -> 1.14 1.45 1.33)
     efficiency:
       conv:
-        value: 1.023
+        value: 0.8731
         provenance: measured
         source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
           (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
-          20:20 UTC, load average 0.81 0.94 0.97 -> 0.96 0.96 0.97; calibrate-host); 6 held-out models never in the fit; share
+          21:31 UTC, load average 1.55 1.59 1.36 -> 1.14 1.45 1.33; calibrate-host); 6 held-out models never in the fit; share
           of a prediction up to 98%
       depthwise_conv:
-        value: 1.027
+        value: 1.007
         provenance: measured
         source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
           (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
-          20:20 UTC, load average 0.81 0.94 0.97 -> 0.96 0.96 0.97; calibrate-host); 6 held-out models never in the fit; share
-          of a prediction up to 12%
+          21:31 UTC, load average 1.55 1.59 1.36 -> 1.14 1.45 1.33; calibrate-host); 6 held-out models never in the fit; share
+          of a prediction up to 10%
       matmul:
-        value: 1.163
+        value: 0.9882
         provenance: measured
         source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
           (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
-          20:20 UTC, load average 0.81 0.94 0.97 -> 0.96 0.96 0.97; calibrate-host); 6 held-out models never in the fit; share
-          of a prediction up to 86%
+          21:31 UTC, load average 1.55 1.59 1.36 -> 1.14 1.45 1.33; calibrate-host); 6 held-out models never in the fit; share
+          of a prediction up to 87%
       grid_sample:
-        value: 0.01688
+        value: 0.0131
         provenance: measured
         source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
           (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
-          20:20 UTC, load average 0.81 0.94 0.97 -> 0.96 0.96 0.97; calibrate-host); 6 held-out models never in the fit; share
+          21:31 UTC, load average 1.55 1.59 1.36 -> 1.14 1.45 1.33; calibrate-host); 6 held-out models never in the fit; share
           of a prediction up to 2%
       elementwise:
-        value: 0.1361
+        value: 0.1528
         provenance: measured
         source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
           (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
-          20:20 UTC, load average 0.81 0.94 0.97 -> 0.96 0.96 0.97; calibrate-host); 6 held-out models never in the fit; share
-          of a prediction up to 21%
+          21:31 UTC, load average 1.55 1.59 1.36 -> 1.14 1.45 1.33; calibrate-host); 6 held-out models never in the fit; share
+          of a prediction up to 16%
       reduction:
-        value: 0.03414
+        value: 0.03071
         provenance: measured
         source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
           (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
-          20:20 UTC, load average 0.81 0.94 0.97 -> 0.96 0.96 0.97; calibrate-host); 6 held-out models never in the fit; share
-          of a prediction up to 38%
+          21:31 UTC, load average 1.55 1.59 1.36 -> 1.14 1.45 1.33; calibrate-host); 6 held-out models never in the fit; share
+          of a prediction up to 37%
       data_movement:
-        value: 0.1586
+        value: 0.1643
         provenance: estimate
         source: int8/data_movement x the median fp32/int8 ratio of conv, depthwise_conv, matmul, elementwise, reduction (fp32
           data_movement not identified by the measurements); as used by the fit 2026-12-21 (host/cpu, graphs of bundle, paper_int8,
-          tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 20:20 UTC, load average 0.81 0.94 0.97
-          -> 0.96 0.96 0.97)
+          tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 21:31 UTC, load average 1.55 1.59 1.36
+          -> 1.14 1.45 1.33)
     precision_efficiency:
       int8:
         conv:
-          value: 1.114
-          provenance: estimate
-          source: 'not identified by the measurements (share of a prediction up to 1%): set by its tie to fp32/conv x the
-            fitted int8/fp32 ratio; fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this
-            machine of 34 models (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU,
-            1 thread, 2026-12-21 20:20 UTC, load average 0.81 0.94 0.97 -> 0.96 0.96 0.97; calibrate-host); 6 held-out models
-            never in the fit'
+          value: 0.8883
+          provenance: measured
+          source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
+            (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
+            21:31 UTC, load average 1.55 1.59 1.36 -> 1.14 1.45 1.33; calibrate-host); 6 held-out models never in the fit;
+            share of a prediction up to 3%
         depthwise_conv:
-          value: 1.117
+          value: 1.02
           provenance: estimate
           source: 'not identified by the measurements (share of a prediction up to 0%): set by its tie to fp32/depthwise_conv
             x the fitted int8/fp32 ratio; fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times
             on this machine of 34 models (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime
-            1.32.0 CPU, 1 thread, 2026-12-21 20:20 UTC, load average 0.81 0.94 0.97 -> 0.96 0.96 0.97; calibrate-host); 6
+            1.32.0 CPU, 1 thread, 2026-12-21 21:31 UTC, load average 1.55 1.59 1.36 -> 1.14 1.45 1.33; calibrate-host); 6
             held-out models never in the fit'
         matmul:
-          value: 1.242
+          value: 0.9796
           provenance: measured
           source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
             (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
-            20:20 UTC, load average 0.81 0.94 0.97 -> 0.96 0.96 0.97; calibrate-host); 6 held-out models never in the fit;
-            share of a prediction up to 56%
+            21:31 UTC, load average 1.55 1.59 1.36 -> 1.14 1.45 1.33; calibrate-host); 6 held-out models never in the fit;
+            share of a prediction up to 61%
         elementwise:
-          value: 0.1484
+          value: 0.1541
           provenance: estimate
           source: 'not identified by the measurements (share of a prediction up to 0%): set by its tie to fp32/elementwise
             x the fitted int8/fp32 ratio; fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times
             on this machine of 34 models (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime
-            1.32.0 CPU, 1 thread, 2026-12-21 20:20 UTC, load average 0.81 0.94 0.97 -> 0.96 0.96 0.97; calibrate-host); 6
+            1.32.0 CPU, 1 thread, 2026-12-21 21:31 UTC, load average 1.55 1.59 1.36 -> 1.14 1.45 1.33; calibrate-host); 6
             held-out models never in the fit'
         reduction:
-          value: 0.03719
+          value: 0.03121
           provenance: estimate
           source: 'not identified by the measurements (share of a prediction up to 0%): set by its tie to fp32/reduction x
             the fitted int8/fp32 ratio; fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on
             this machine of 34 models (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0
-            CPU, 1 thread, 2026-12-21 20:20 UTC, load average 0.81 0.94 0.97 -> 0.96 0.96 0.97; calibrate-host); 6 held-out
+            CPU, 1 thread, 2026-12-21 21:31 UTC, load average 1.55 1.59 1.36 -> 1.14 1.45 1.33; calibrate-host); 6 held-out
             models never in the fit'
         data_movement:
-          value: 0.1727
+          value: 0.1662
           provenance: estimate
           source: 'not identified by the measurements (share of a prediction up to 0%): set by its tie to fp32/data_movement
             x the fitted int8/fp32 ratio; fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times
             on this machine of 34 models (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime
-            1.32.0 CPU, 1 thread, 2026-12-21 20:20 UTC, load average 0.81 0.94 0.97 -> 0.96 0.96 0.97; calibrate-host); 6
+            1.32.0 CPU, 1 thread, 2026-12-21 21:31 UTC, load average 1.55 1.59 1.36 -> 1.14 1.45 1.33; calibrate-host); 6
             held-out models never in the fit'
         grid_sample:
-          value: 0.01838
+          value: 0.01328
           provenance: estimate
           source: fp32/grid_sample x the median int8/fp32 ratio of conv, depthwise_conv, matmul, elementwise, reduction (int8
             grid_sample not identified by the measurements); as used by the fit 2026-12-21 (host/cpu, graphs of bundle, paper_int8,
-            tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 20:20 UTC, load average 0.81 0.94 0.97
-            -> 0.96 0.96 0.97)
+            tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 21:31 UTC, load average 1.55 1.59 1.36
+            -> 1.14 1.45 1.33)
     memory_efficiency:
       fp32:
-        value: 1.945
+        value: 1.369
         provenance: measured
         source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
           (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
-          20:20 UTC, load average 0.81 0.94 0.97 -> 0.96 0.96 0.97; calibrate-host); 6 held-out models never in the fit; share
-          of a prediction up to 22%
+          21:31 UTC, load average 1.55 1.59 1.36 -> 1.14 1.45 1.33; calibrate-host); 6 held-out models never in the fit; share
+          of a prediction up to 23%
       int8:
         value: 0.2748
         provenance: measured
@@ -143,123 +142,160 @@ compute_units:
           (host/cpu, graphs of paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 19:39
           UTC, load average 0.60 0.76 0.87 -> 0.88 0.82 0.89; calibrate-host); 6 held-out models never in the fit; share of
           a prediction up to 89%
-    dispatch_overhead_us:
-      value: 0.4304
-      provenance: measured
-      source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
-        (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
-        20:20 UTC, load average 0.81 0.94 0.97 -> 0.96 0.96 0.97; calibrate-host); 6 held-out models never in the fit; share
-        of a prediction up to 81%
-    inference_overhead_us:
-      value: 14.48
-      provenance: measured
-      source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
-        (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
-        20:20 UTC, load average 0.81 0.94 0.97 -> 0.96 0.96 0.97; calibrate-host); 6 held-out models never in the fit; share
-        of a prediction up to 36%
-    precision_overheads:
-      int8:
-        inference_overhead_us:
-          value: 18.93
-          provenance: measured
-          source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
-            (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
-            20:20 UTC, load average 0.81 0.94 0.97 -> 0.96 0.96 0.97; calibrate-host); 6 held-out models never in the fit;
-            share of a prediction up to 47%
-        dispatch_overhead_us:
-          value: 0.4345
-          provenance: measured
-          source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
-            (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
-            20:20 UTC, load average 0.81 0.94 0.97 -> 0.96 0.96 0.97; calibrate-host); 6 held-out models never in the fit;
-            share of a prediction up to 17%
     memory_class_efficiency:
       int8:
         conv:
-          value: 0.1735
+          value: 0.1008
           provenance: measured
           source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
             (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
-            20:20 UTC, load average 0.81 0.94 0.97 -> 0.96 0.96 0.97; calibrate-host); 6 held-out models never in the fit;
-            share of a prediction up to 21%
+            21:31 UTC, load average 1.55 1.59 1.36 -> 1.14 1.45 1.33; calibrate-host); 6 held-out models never in the fit;
+            share of a prediction up to 20%
         data_movement:
           value: 0.2748
           provenance: estimate
           source: the prior (no measurement exercised it); as used by the fit 2026-12-21 (host/cpu, graphs of bundle, paper_int8,
-            tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 20:20 UTC, load average 0.81 0.94 0.97
-            -> 0.96 0.96 0.97)
+            tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 21:31 UTC, load average 1.55 1.59 1.36
+            -> 1.14 1.45 1.33)
         depthwise_conv:
-          value: 0.1877
+          value: 0.1022
           provenance: measured
           source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
             (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
-            20:20 UTC, load average 0.81 0.94 0.97 -> 0.96 0.96 0.97; calibrate-host); 6 held-out models never in the fit;
-            share of a prediction up to 29%
+            21:31 UTC, load average 1.55 1.59 1.36 -> 1.14 1.45 1.33; calibrate-host); 6 held-out models never in the fit;
+            share of a prediction up to 31%
         elementwise:
-          value: 1.026
+          value: 0.6184
           provenance: measured
           source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
             (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
-            20:20 UTC, load average 0.81 0.94 0.97 -> 0.96 0.96 0.97; calibrate-host); 6 held-out models never in the fit;
+            21:31 UTC, load average 1.55 1.59 1.36 -> 1.14 1.45 1.33; calibrate-host); 6 held-out models never in the fit;
             share of a prediction up to 70%
         matmul:
-          value: 0.3086
+          value: 0.2982
           provenance: measured
           source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
             (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
-            20:20 UTC, load average 0.81 0.94 0.97 -> 0.96 0.96 0.97; calibrate-host); 6 held-out models never in the fit;
-            share of a prediction up to 11%
+            21:31 UTC, load average 1.55 1.59 1.36 -> 1.14 1.45 1.33; calibrate-host); 6 held-out models never in the fit;
+            share of a prediction up to 7%
         reduction:
           value: 0.2515
+          provenance: estimate
+          source: the prior (no measurement exercised it); as used by the fit 2026-12-21 (host/cpu, graphs of bundle, paper_int8,
+            tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 21:31 UTC, load average 1.55 1.59 1.36
+            -> 1.14 1.45 1.33)
+    dispatch_overhead_us:
+      value: 0.4079
+      provenance: measured
+      source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
+        (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
+        21:31 UTC, load average 1.55 1.59 1.36 -> 1.14 1.45 1.33; calibrate-host); 6 held-out models never in the fit; share
+        of a prediction up to 77%
+    inference_overhead_us:
+      value: 13.78
+      provenance: measured
+      source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
+        (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
+        21:31 UTC, load average 1.55 1.59 1.36 -> 1.14 1.45 1.33; calibrate-host); 6 held-out models never in the fit; share
+        of a prediction up to 35%
+    class_dispatch_us:
+      fp32:
+        conv:
+          value: 1.409
+          provenance: measured
+          source: chains of 64 against 16 3 x 3 Convs (dense) of 16 x 4 x 4 tensors, per node less its FLOPs at the peak,
+            fastest runs (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 21:31 UTC, load average 1.55 1.59 1.36 -> 1.14 1.45
+            1.33)
+        depthwise_conv:
+          value: 0.479
+          provenance: measured
+          source: chains of 64 against 16 3 x 3 Convs (depthwise) of 16 x 4 x 4 tensors, per node less its FLOPs at the peak,
+            fastest runs (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 21:31 UTC, load average 1.55 1.59 1.36 -> 1.14 1.45
+            1.33)
+      int8:
+        conv:
+          value: 1.079
+          provenance: measured
+          source: chains of 64 against 16 3 x 3 QLinearConvs (dense) of 16 x 4 x 4 tensors, per node less its FLOPs at the
+            peak, fastest runs (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 21:31 UTC, load average 1.55 1.59 1.36 -> 1.14
+            1.45 1.33)
+        depthwise_conv:
+          value: 1.059
+          provenance: measured
+          source: chains of 64 against 16 3 x 3 QLinearConvs (depthwise) of 16 x 4 x 4 tensors, per node less its FLOPs at
+            the peak, fastest runs (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 21:31 UTC, load average 1.55 1.59 1.36 ->
+            1.14 1.45 1.33)
+    broadcast_restart_ns:
+      fp32:
+        value: 16.07
+        provenance: measured
+        source: 16 Adds and Muls of (R, 1) with (R, 32768 / R), R = 2048 against R = 64, fastest of 15 (ONNX Runtime 1.32.0
+          CPU, 1 thread, 2026-12-21 21:31 UTC, load average 1.55 1.59 1.36 -> 1.14 1.45 1.33)
+      int8:
+        value: 27.37
+        provenance: measured
+        source: 16 QLinearAdds and QLinearMuls of (R, 1) with (R, 32768 / R), R = 2048 against R = 64, fastest of 15 (ONNX
+          Runtime 1.32.0 CPU, 1 thread, 2026-12-21 21:31 UTC, load average 1.55 1.59 1.36 -> 1.14 1.45 1.33)
+    precision_overheads:
+      int8:
+        inference_overhead_us:
+          value: 21.49
           provenance: measured
           source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
             (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
-            20:20 UTC, load average 0.81 0.94 0.97 -> 0.96 0.96 0.97; calibrate-host); 6 held-out models never in the fit;
-            share of a prediction up to 3%
+            21:31 UTC, load average 1.55 1.59 1.36 -> 1.14 1.45 1.33; calibrate-host); 6 held-out models never in the fit;
+            share of a prediction up to 54%
+        dispatch_overhead_us:
+          value: 0.2837
+          provenance: measured
+          source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
+            (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
+            21:31 UTC, load average 1.55 1.59 1.36 -> 1.14 1.45 1.33; calibrate-host); 6 held-out models never in the fit;
+            share of a prediction up to 13%
     weight_memory_efficiency:
       fp32:
-        value: 2.519
+        value: 1.897
         provenance: measured
         source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
           (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
-          20:20 UTC, load average 0.81 0.94 0.97 -> 0.96 0.96 0.97; calibrate-host); 6 held-out models never in the fit; share
-          of a prediction up to 8%
+          21:31 UTC, load average 1.55 1.59 1.36 -> 1.14 1.45 1.33; calibrate-host); 6 held-out models never in the fit; share
+          of a prediction up to 6%
       int8:
-        value: 0.5054
+        value: 0.3174
         provenance: measured
         source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
           (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
-          20:20 UTC, load average 0.81 0.94 0.97 -> 0.96 0.96 0.97; calibrate-host); 6 held-out models never in the fit; share
+          21:31 UTC, load average 1.55 1.59 1.36 -> 1.14 1.45 1.33; calibrate-host); 6 held-out models never in the fit; share
           of a prediction up to 24%
     schedule:
       value: sequential
       provenance: estimate
       source: the only schedule tried; fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on
         this machine of 34 models (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0
-        CPU, 1 thread, 2026-12-21 20:20 UTC, load average 0.81 0.94 0.97 -> 0.96 0.96 0.97; calibrate-host); 6 held-out models
+        CPU, 1 thread, 2026-12-21 21:31 UTC, load average 1.55 1.59 1.36 -> 1.14 1.45 1.33; calibrate-host); 6 held-out models
         never in the fit
     latency_error_band:
       low:
-        value: 0.837
+        value: 0.9
         provenance: measured
-        source: measured / predicted latency of 30 graphs (bundle, paper_int8, small_i8, tiny_int8) by `host-report`, 2026-12-21
-          20:24 UTC, AMD EPYC (family 25 model 17; features avx2 fma avx512f avx512_vnni avx512_bf16), load average 0.99 0.98
-          0.99
+        source: 'measured / predicted latency of the 6 held-out measurements (small_i8/fp32/backbone, small_i8/fp32/classifier,
+          small_i8/fp32/refiner, small_i8/int8/backbone, small_i8/int8/classifier, small_i8/int8/refiner): median |error|
+          7.7 %, worst x1.17; at least +-10%'
       high:
-        value: 1.661
+        value: 2.132
         provenance: measured
         source: measured / predicted latency of 30 graphs (bundle, paper_int8, small_i8, tiny_int8) by `host-report`, 2026-12-21
-          20:24 UTC, AMD EPYC (family 25 model 17; features avx2 fma avx512f avx512_vnni avx512_bf16), load average 0.99 0.98
-          0.99
+          21:41 UTC, AMD EPYC (family 25 model 17; features avx2 fma avx512f avx512_vnni avx512_bf16), load average 1.06 1.29
+          1.32
     fit:
       date: '2026-12-21'
       files:
       - calibrate-host
       selection: host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
-        20:20 UTC, load average 0.81 0.94 0.97 -> 0.96 0.96 0.97
+        21:31 UTC, load average 1.55 1.59 1.36 -> 1.14 1.45 1.33
       method: 'Huber IRLS Gauss-Newton on log latency, schedule sequential, huber 0.1, prior weight 0.001 (chosen by leave-one-model-out
-        over the training models: {''sequential 1e-05'': 0.1917, ''sequential 0.0001'': 0.1587, ''sequential 0.001'': 0.1189,
-        ''sequential 0.01'': 0.1567}), tie weight 1.0; parameters under 2% of every prediction kept at the prior'
+        over the training models: {''sequential 1e-05'': 0.1672, ''sequential 0.0001'': 0.1605, ''sequential 0.001'': 0.102,
+        ''sequential 0.01'': 0.1199}), tie weight 1.0; parameters under 2% of every prediction kept at the prior'
       train_models:
       - bundle/fp32/backbone
       - bundle/fp32/classifier
@@ -305,187 +341,187 @@ compute_units:
       not_identified:
       - fp32/data_movement
       - memory int8/data_movement
+      - memory int8/reduction
       train_error:
         n: 34
-        median_abs_error_pct: 3.986
-        max_abs_error_pct: 37.57
-        worst_factor: 1.586
-        within_1_5x: 33
+        median_abs_error_pct: 3.693
+        max_abs_error_pct: 30.39
+        worst_factor: 1.437
+        within_1_5x: 34
         within_25pct: 32
-        band_low: 0.7269
-        band_high: 1.586
+        band_low: 0.7741
+        band_high: 1.437
       held_out_error:
         n: 6
-        median_abs_error_pct: 5.38
-        max_abs_error_pct: 14.93
-        worst_factor: 1.176
+        median_abs_error_pct: 7.659
+        max_abs_error_pct: 14.44
+        worst_factor: 1.169
         within_1_5x: 6
         within_25pct: 6
         band_low: 0.9
-        band_high: 1.176
+        band_high: 1.169
       held_out:
       - model: small_i8/fp32/backbone
         precision: fp32
         runtime: onnxruntime 1.32.0
-        predicted_ms: 5.075
-        measured_ms: 5.1935709998360835
-        error_pct: -2.3
+        predicted_ms: 4.66
+        measured_ms: 4.838345001189737
+        error_pct: -3.7
       - model: small_i8/fp32/refiner
         precision: fp32
         runtime: onnxruntime 1.32.0
-        predicted_ms: 3.978
-        measured_ms: 3.698366999742575
-        error_pct: 7.5
+        predicted_ms: 3.71
+        measured_ms: 3.4791320031217765
+        error_pct: 6.6
       - model: small_i8/fp32/classifier
         precision: fp32
         runtime: onnxruntime 1.32.0
-        predicted_ms: 0.1744
-        measured_ms: 0.18022700169240125
-        error_pct: -3.2
+        predicted_ms: 0.1639
+        measured_ms: 0.17953600035980344
+        error_pct: -8.7
       - model: small_i8/int8/backbone
         precision: int8
         runtime: onnxruntime 1.32.0
-        predicted_ms: 7.885
-        measured_ms: 9.269696998671861
-        error_pct: -14.9
+        predicted_ms: 7.587
+        measured_ms: 8.866739997756667
+        error_pct: -14.4
       - model: small_i8/int8/refiner
         precision: int8
         runtime: onnxruntime 1.32.0
-        predicted_ms: 3.444
-        measured_ms: 3.391802998521598
-        error_pct: 1.5
+        predicted_ms: 3.227
+        measured_ms: 3.058889000385534
+        error_pct: 5.5
       - model: small_i8/int8/classifier
         precision: int8
         runtime: onnxruntime 1.32.0
-        predicted_ms: 0.1082
-        measured_ms: 0.11817500126198865
-        error_pct: -8.5
+        predicted_ms: 0.1019
+        measured_ms: 0.11703299969667569
+        error_pct: -12.9
   cpu_2t:
     peak_ops_per_s:
       fp32:
-        value: 171970762487.6278
+        value: 204809213493.07123
         provenance: measured
-        source: same micro-benchmark on 2 threads (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 20:20 UTC, load average 0.81
-          0.94 0.97 -> 0.96 0.96 0.97)
+        source: same micro-benchmark on 2 threads (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 21:31 UTC, load average 1.55
+          1.59 1.36 -> 1.14 1.45 1.33)
       int8:
-        value: 739431257728.4805
+        value: 809090754542.7883
         provenance: measured
-        source: same micro-benchmark on 2 threads (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 20:20 UTC, load average 0.81
-          0.94 0.97 -> 0.96 0.96 0.97)
+        source: same micro-benchmark on 2 threads (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 21:31 UTC, load average 1.55
+          1.59 1.36 -> 1.14 1.45 1.33)
     efficiency:
       conv:
-        value: 1.023
+        value: 0.8731
         provenance: measured
         source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
           (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
-          20:20 UTC, load average 0.81 0.94 0.97 -> 0.96 0.96 0.97; calibrate-host); 6 held-out models never in the fit; share
+          21:31 UTC, load average 1.55 1.59 1.36 -> 1.14 1.45 1.33; calibrate-host); 6 held-out models never in the fit; share
           of a prediction up to 98%
       depthwise_conv:
-        value: 1.027
+        value: 1.007
         provenance: measured
         source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
           (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
-          20:20 UTC, load average 0.81 0.94 0.97 -> 0.96 0.96 0.97; calibrate-host); 6 held-out models never in the fit; share
-          of a prediction up to 12%
+          21:31 UTC, load average 1.55 1.59 1.36 -> 1.14 1.45 1.33; calibrate-host); 6 held-out models never in the fit; share
+          of a prediction up to 10%
       matmul:
-        value: 1.163
+        value: 0.9882
         provenance: measured
         source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
           (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
-          20:20 UTC, load average 0.81 0.94 0.97 -> 0.96 0.96 0.97; calibrate-host); 6 held-out models never in the fit; share
-          of a prediction up to 86%
+          21:31 UTC, load average 1.55 1.59 1.36 -> 1.14 1.45 1.33; calibrate-host); 6 held-out models never in the fit; share
+          of a prediction up to 87%
       grid_sample:
-        value: 0.01688
+        value: 0.0131
         provenance: measured
         source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
           (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
-          20:20 UTC, load average 0.81 0.94 0.97 -> 0.96 0.96 0.97; calibrate-host); 6 held-out models never in the fit; share
+          21:31 UTC, load average 1.55 1.59 1.36 -> 1.14 1.45 1.33; calibrate-host); 6 held-out models never in the fit; share
           of a prediction up to 2%
       elementwise:
-        value: 0.1361
+        value: 0.1528
         provenance: measured
         source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
           (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
-          20:20 UTC, load average 0.81 0.94 0.97 -> 0.96 0.96 0.97; calibrate-host); 6 held-out models never in the fit; share
-          of a prediction up to 21%
+          21:31 UTC, load average 1.55 1.59 1.36 -> 1.14 1.45 1.33; calibrate-host); 6 held-out models never in the fit; share
+          of a prediction up to 16%
       reduction:
-        value: 0.03414
+        value: 0.03071
         provenance: measured
         source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
           (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
-          20:20 UTC, load average 0.81 0.94 0.97 -> 0.96 0.96 0.97; calibrate-host); 6 held-out models never in the fit; share
-          of a prediction up to 38%
+          21:31 UTC, load average 1.55 1.59 1.36 -> 1.14 1.45 1.33; calibrate-host); 6 held-out models never in the fit; share
+          of a prediction up to 37%
       data_movement:
-        value: 0.1586
+        value: 0.1643
         provenance: estimate
         source: int8/data_movement x the median fp32/int8 ratio of conv, depthwise_conv, matmul, elementwise, reduction (fp32
           data_movement not identified by the measurements); as used by the fit 2026-12-21 (host/cpu, graphs of bundle, paper_int8,
-          tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 20:20 UTC, load average 0.81 0.94 0.97
-          -> 0.96 0.96 0.97)
+          tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 21:31 UTC, load average 1.55 1.59 1.36
+          -> 1.14 1.45 1.33)
     precision_efficiency:
       int8:
         conv:
-          value: 1.114
-          provenance: estimate
-          source: 'not identified by the measurements (share of a prediction up to 1%): set by its tie to fp32/conv x the
-            fitted int8/fp32 ratio; fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this
-            machine of 34 models (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU,
-            1 thread, 2026-12-21 20:20 UTC, load average 0.81 0.94 0.97 -> 0.96 0.96 0.97; calibrate-host); 6 held-out models
-            never in the fit'
+          value: 0.8883
+          provenance: measured
+          source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
+            (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
+            21:31 UTC, load average 1.55 1.59 1.36 -> 1.14 1.45 1.33; calibrate-host); 6 held-out models never in the fit;
+            share of a prediction up to 3%
         depthwise_conv:
-          value: 1.117
+          value: 1.02
           provenance: estimate
           source: 'not identified by the measurements (share of a prediction up to 0%): set by its tie to fp32/depthwise_conv
             x the fitted int8/fp32 ratio; fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times
             on this machine of 34 models (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime
-            1.32.0 CPU, 1 thread, 2026-12-21 20:20 UTC, load average 0.81 0.94 0.97 -> 0.96 0.96 0.97; calibrate-host); 6
+            1.32.0 CPU, 1 thread, 2026-12-21 21:31 UTC, load average 1.55 1.59 1.36 -> 1.14 1.45 1.33; calibrate-host); 6
             held-out models never in the fit'
         matmul:
-          value: 1.242
+          value: 0.9796
           provenance: measured
           source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
             (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
-            20:20 UTC, load average 0.81 0.94 0.97 -> 0.96 0.96 0.97; calibrate-host); 6 held-out models never in the fit;
-            share of a prediction up to 56%
+            21:31 UTC, load average 1.55 1.59 1.36 -> 1.14 1.45 1.33; calibrate-host); 6 held-out models never in the fit;
+            share of a prediction up to 61%
         elementwise:
-          value: 0.1484
+          value: 0.1541
           provenance: estimate
           source: 'not identified by the measurements (share of a prediction up to 0%): set by its tie to fp32/elementwise
             x the fitted int8/fp32 ratio; fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times
             on this machine of 34 models (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime
-            1.32.0 CPU, 1 thread, 2026-12-21 20:20 UTC, load average 0.81 0.94 0.97 -> 0.96 0.96 0.97; calibrate-host); 6
+            1.32.0 CPU, 1 thread, 2026-12-21 21:31 UTC, load average 1.55 1.59 1.36 -> 1.14 1.45 1.33; calibrate-host); 6
             held-out models never in the fit'
         reduction:
-          value: 0.03719
+          value: 0.03121
           provenance: estimate
           source: 'not identified by the measurements (share of a prediction up to 0%): set by its tie to fp32/reduction x
             the fitted int8/fp32 ratio; fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on
             this machine of 34 models (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0
-            CPU, 1 thread, 2026-12-21 20:20 UTC, load average 0.81 0.94 0.97 -> 0.96 0.96 0.97; calibrate-host); 6 held-out
+            CPU, 1 thread, 2026-12-21 21:31 UTC, load average 1.55 1.59 1.36 -> 1.14 1.45 1.33; calibrate-host); 6 held-out
             models never in the fit'
         data_movement:
-          value: 0.1727
+          value: 0.1662
           provenance: estimate
           source: 'not identified by the measurements (share of a prediction up to 0%): set by its tie to fp32/data_movement
             x the fitted int8/fp32 ratio; fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times
             on this machine of 34 models (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime
-            1.32.0 CPU, 1 thread, 2026-12-21 20:20 UTC, load average 0.81 0.94 0.97 -> 0.96 0.96 0.97; calibrate-host); 6
+            1.32.0 CPU, 1 thread, 2026-12-21 21:31 UTC, load average 1.55 1.59 1.36 -> 1.14 1.45 1.33; calibrate-host); 6
             held-out models never in the fit'
         grid_sample:
-          value: 0.01838
+          value: 0.01328
           provenance: estimate
           source: fp32/grid_sample x the median int8/fp32 ratio of conv, depthwise_conv, matmul, elementwise, reduction (int8
             grid_sample not identified by the measurements); as used by the fit 2026-12-21 (host/cpu, graphs of bundle, paper_int8,
-            tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 20:20 UTC, load average 0.81 0.94 0.97
-            -> 0.96 0.96 0.97)
+            tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 21:31 UTC, load average 1.55 1.59 1.36
+            -> 1.14 1.45 1.33)
     memory_efficiency:
       fp32:
-        value: 1.945
+        value: 1.369
         provenance: measured
         source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
           (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
-          20:20 UTC, load average 0.81 0.94 0.97 -> 0.96 0.96 0.97; calibrate-host); 6 held-out models never in the fit; share
-          of a prediction up to 22%
+          21:31 UTC, load average 1.55 1.59 1.36 -> 1.14 1.45 1.33; calibrate-host); 6 held-out models never in the fit; share
+          of a prediction up to 23%
       int8:
         value: 0.2748
         provenance: measured
@@ -493,100 +529,137 @@ compute_units:
           (host/cpu, graphs of paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 19:39
           UTC, load average 0.60 0.76 0.87 -> 0.88 0.82 0.89; calibrate-host); 6 held-out models never in the fit; share of
           a prediction up to 89%
-    dispatch_overhead_us:
-      value: 0.4304
-      provenance: measured
-      source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
-        (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
-        20:20 UTC, load average 0.81 0.94 0.97 -> 0.96 0.96 0.97; calibrate-host); 6 held-out models never in the fit; share
-        of a prediction up to 81%
-    inference_overhead_us:
-      value: 14.48
-      provenance: measured
-      source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
-        (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
-        20:20 UTC, load average 0.81 0.94 0.97 -> 0.96 0.96 0.97; calibrate-host); 6 held-out models never in the fit; share
-        of a prediction up to 36%
-    precision_overheads:
-      int8:
-        inference_overhead_us:
-          value: 18.93
-          provenance: measured
-          source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
-            (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
-            20:20 UTC, load average 0.81 0.94 0.97 -> 0.96 0.96 0.97; calibrate-host); 6 held-out models never in the fit;
-            share of a prediction up to 47%
-        dispatch_overhead_us:
-          value: 0.4345
-          provenance: measured
-          source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
-            (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
-            20:20 UTC, load average 0.81 0.94 0.97 -> 0.96 0.96 0.97; calibrate-host); 6 held-out models never in the fit;
-            share of a prediction up to 17%
     memory_class_efficiency:
       int8:
         conv:
-          value: 0.1735
+          value: 0.1008
           provenance: measured
           source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
             (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
-            20:20 UTC, load average 0.81 0.94 0.97 -> 0.96 0.96 0.97; calibrate-host); 6 held-out models never in the fit;
-            share of a prediction up to 21%
+            21:31 UTC, load average 1.55 1.59 1.36 -> 1.14 1.45 1.33; calibrate-host); 6 held-out models never in the fit;
+            share of a prediction up to 20%
         data_movement:
           value: 0.2748
           provenance: estimate
           source: the prior (no measurement exercised it); as used by the fit 2026-12-21 (host/cpu, graphs of bundle, paper_int8,
-            tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 20:20 UTC, load average 0.81 0.94 0.97
-            -> 0.96 0.96 0.97)
+            tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 21:31 UTC, load average 1.55 1.59 1.36
+            -> 1.14 1.45 1.33)
         depthwise_conv:
-          value: 0.1877
+          value: 0.1022
           provenance: measured
           source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
             (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
-            20:20 UTC, load average 0.81 0.94 0.97 -> 0.96 0.96 0.97; calibrate-host); 6 held-out models never in the fit;
-            share of a prediction up to 29%
+            21:31 UTC, load average 1.55 1.59 1.36 -> 1.14 1.45 1.33; calibrate-host); 6 held-out models never in the fit;
+            share of a prediction up to 31%
         elementwise:
-          value: 1.026
+          value: 0.6184
           provenance: measured
           source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
             (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
-            20:20 UTC, load average 0.81 0.94 0.97 -> 0.96 0.96 0.97; calibrate-host); 6 held-out models never in the fit;
+            21:31 UTC, load average 1.55 1.59 1.36 -> 1.14 1.45 1.33; calibrate-host); 6 held-out models never in the fit;
             share of a prediction up to 70%
         matmul:
-          value: 0.3086
+          value: 0.2982
           provenance: measured
           source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
             (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
-            20:20 UTC, load average 0.81 0.94 0.97 -> 0.96 0.96 0.97; calibrate-host); 6 held-out models never in the fit;
-            share of a prediction up to 11%
+            21:31 UTC, load average 1.55 1.59 1.36 -> 1.14 1.45 1.33; calibrate-host); 6 held-out models never in the fit;
+            share of a prediction up to 7%
         reduction:
           value: 0.2515
+          provenance: estimate
+          source: the prior (no measurement exercised it); as used by the fit 2026-12-21 (host/cpu, graphs of bundle, paper_int8,
+            tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 21:31 UTC, load average 1.55 1.59 1.36
+            -> 1.14 1.45 1.33)
+    dispatch_overhead_us:
+      value: 0.4079
+      provenance: measured
+      source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
+        (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
+        21:31 UTC, load average 1.55 1.59 1.36 -> 1.14 1.45 1.33; calibrate-host); 6 held-out models never in the fit; share
+        of a prediction up to 77%
+    inference_overhead_us:
+      value: 13.78
+      provenance: measured
+      source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
+        (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
+        21:31 UTC, load average 1.55 1.59 1.36 -> 1.14 1.45 1.33; calibrate-host); 6 held-out models never in the fit; share
+        of a prediction up to 35%
+    class_dispatch_us:
+      fp32:
+        conv:
+          value: 1.409
+          provenance: measured
+          source: chains of 64 against 16 3 x 3 Convs (dense) of 16 x 4 x 4 tensors, per node less its FLOPs at the peak,
+            fastest runs (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 21:31 UTC, load average 1.55 1.59 1.36 -> 1.14 1.45
+            1.33)
+        depthwise_conv:
+          value: 0.479
+          provenance: measured
+          source: chains of 64 against 16 3 x 3 Convs (depthwise) of 16 x 4 x 4 tensors, per node less its FLOPs at the peak,
+            fastest runs (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 21:31 UTC, load average 1.55 1.59 1.36 -> 1.14 1.45
+            1.33)
+      int8:
+        conv:
+          value: 1.079
+          provenance: measured
+          source: chains of 64 against 16 3 x 3 QLinearConvs (dense) of 16 x 4 x 4 tensors, per node less its FLOPs at the
+            peak, fastest runs (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 21:31 UTC, load average 1.55 1.59 1.36 -> 1.14
+            1.45 1.33)
+        depthwise_conv:
+          value: 1.059
+          provenance: measured
+          source: chains of 64 against 16 3 x 3 QLinearConvs (depthwise) of 16 x 4 x 4 tensors, per node less its FLOPs at
+            the peak, fastest runs (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 21:31 UTC, load average 1.55 1.59 1.36 ->
+            1.14 1.45 1.33)
+    broadcast_restart_ns:
+      fp32:
+        value: 16.07
+        provenance: measured
+        source: 16 Adds and Muls of (R, 1) with (R, 32768 / R), R = 2048 against R = 64, fastest of 15 (ONNX Runtime 1.32.0
+          CPU, 1 thread, 2026-12-21 21:31 UTC, load average 1.55 1.59 1.36 -> 1.14 1.45 1.33)
+      int8:
+        value: 27.37
+        provenance: measured
+        source: 16 QLinearAdds and QLinearMuls of (R, 1) with (R, 32768 / R), R = 2048 against R = 64, fastest of 15 (ONNX
+          Runtime 1.32.0 CPU, 1 thread, 2026-12-21 21:31 UTC, load average 1.55 1.59 1.36 -> 1.14 1.45 1.33)
+    precision_overheads:
+      int8:
+        inference_overhead_us:
+          value: 21.49
           provenance: measured
           source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
             (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
-            20:20 UTC, load average 0.81 0.94 0.97 -> 0.96 0.96 0.97; calibrate-host); 6 held-out models never in the fit;
-            share of a prediction up to 3%
+            21:31 UTC, load average 1.55 1.59 1.36 -> 1.14 1.45 1.33; calibrate-host); 6 held-out models never in the fit;
+            share of a prediction up to 54%
+        dispatch_overhead_us:
+          value: 0.2837
+          provenance: measured
+          source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
+            (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
+            21:31 UTC, load average 1.55 1.59 1.36 -> 1.14 1.45 1.33; calibrate-host); 6 held-out models never in the fit;
+            share of a prediction up to 13%
     weight_memory_efficiency:
       fp32:
-        value: 2.519
+        value: 1.897
         provenance: measured
         source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
           (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
-          20:20 UTC, load average 0.81 0.94 0.97 -> 0.96 0.96 0.97; calibrate-host); 6 held-out models never in the fit; share
-          of a prediction up to 8%
+          21:31 UTC, load average 1.55 1.59 1.36 -> 1.14 1.45 1.33; calibrate-host); 6 held-out models never in the fit; share
+          of a prediction up to 6%
       int8:
-        value: 0.5054
+        value: 0.3174
         provenance: measured
         source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
           (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
-          20:20 UTC, load average 0.81 0.94 0.97 -> 0.96 0.96 0.97; calibrate-host); 6 held-out models never in the fit; share
+          21:31 UTC, load average 1.55 1.59 1.36 -> 1.14 1.45 1.33; calibrate-host); 6 held-out models never in the fit; share
           of a prediction up to 24%
     schedule:
       value: sequential
       provenance: estimate
       source: the only schedule tried; fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on
         this machine of 34 models (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0
-        CPU, 1 thread, 2026-12-21 20:20 UTC, load average 0.81 0.94 0.97 -> 0.96 0.96 0.97; calibrate-host); 6 held-out models
+        CPU, 1 thread, 2026-12-21 21:31 UTC, load average 1.55 1.59 1.36 -> 1.14 1.45 1.33; calibrate-host); 6 held-out models
         never in the fit
     latency_error_band:
       low:
@@ -594,41 +667,41 @@ compute_units:
         provenance: measured
         source: 'measured / predicted latency of the 6 held-out measurements (small_i8/fp32/backbone, small_i8/fp32/classifier,
           small_i8/fp32/refiner, small_i8/int8/backbone, small_i8/int8/classifier, small_i8/int8/refiner): median |error|
-          5.4 %, worst x1.18; at least +-10%'
+          7.7 %, worst x1.17; at least +-10%'
       high:
-        value: 1.18
+        value: 1.17
         provenance: measured
         source: 'measured / predicted latency of the 6 held-out measurements (small_i8/fp32/backbone, small_i8/fp32/classifier,
           small_i8/fp32/refiner, small_i8/int8/backbone, small_i8/int8/classifier, small_i8/int8/refiner): median |error|
-          5.4 %, worst x1.18; at least +-10%'
+          7.7 %, worst x1.17; at least +-10%'
 default_unit:
   fp32: cpu
   int8: cpu
 memory_bandwidth_gb_s:
-  value: 12.339
+  value: 22.612
   provenance: measured
-  source: 64 MiB fp32 Add, 3 x 4 B per element (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 20:20 UTC, load average 0.81
-    0.94 0.97 -> 0.96 0.96 0.97)
+  source: 64 MiB fp32 Add, 3 x 4 B per element (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 21:31 UTC, load average 1.55
+    1.59 1.36 -> 1.14 1.45 1.33)
 cache_bandwidth:
   provenance: measured
   precisions:
   - fp32
   points:
   - bytes: 196608
-    gb_s: 45.799
+    gb_s: 82.277
   - bytes: 786432
-    gb_s: 46.822
+    gb_s: 82.331
   - bytes: 3145728
-    gb_s: 44.922
+    gb_s: 83.747
   - bytes: 12582912
-    gb_s: 31.963
+    gb_s: 42.23
   - bytes: 50331648
-    gb_s: 16.58
+    gb_s: 23.625
   - bytes: 201326592
-    gb_s: 12.339
+    gb_s: 22.612
   source: chains of fp32 Adds of 64, 256, 1024, 4096, 16384 KiB arrays and one of 64 MiB (working set 3 arrays), per-node
-    and per-call overheads taken off, fastest of 9 runs (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 20:20 UTC, load average
-    0.81 0.94 0.97 -> 0.96 0.96 0.97)
+    and per-call overheads taken off, fastest of 9 runs (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 21:31 UTC, load average
+    1.55 1.59 1.36 -> 1.14 1.45 1.33)
 ram_for_model_mb:
   value: 1024.0
   provenance: estimate
