@@ -115,6 +115,15 @@ def measure_cache_bandwidth(dram_b_s: float, overheads_s) -> list[dict]:
     return pts + [{"bytes": 3 * 65536 * 1024, "gb_s": round(dram_b_s / 1e9, 3)}]
 
 
+def measure_cache_state_b_s() -> float:
+    """The first cache_bandwidth point (L2-resident chained Adds), in a fraction of a second:
+    what tells a shared host's fast state from its slow one (both its per-node overheads and
+    its cache bandwidth move with it, by up to 2x within minutes)."""
+    dispatch, call = measure_dispatch_us(runs=9)
+    kib = CACHE_KIB[0]
+    return measure_bandwidth_b_s(kib, runs=9, chain=max(2, min(64, 16384 // kib)), overheads_s=(dispatch * 1e-6, call * 1e-6))
+
+
 def measure_dispatch_us(chain: int = 400, runs: int = 15) -> tuple[float, float]:
     """(per-node us, per-call us): a chain of Adds on 4-element tensors against one Add."""
     (m, feeds), (one, _) = add_chain(4, chain), add_chain(4, 1)
@@ -385,6 +394,7 @@ def calibrate_host(bundles: list[str | Path], out: str | Path | None = None, hel
         zoo_dir.mkdir()
         items = list(bundle_graphs(list(bundles) + list(held_out), log=log)) + list(zoo_graphs(zoo_dir, zoo_models))
         time_graphs(items)
+    log(state_line({"after": measure_cache_state_b_s()}, cache[0]["gb_s"] * 1e9, "the micro-benchmarks'"))
     when = time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime())
     how = f"ONNX Runtime {ort.__version__} CPU, 1 thread, {when}, load average {load0} -> {load_average()}"
     for it in items:
@@ -467,7 +477,9 @@ def host_report(bundles: list[str | Path], profile: str | Path = "host", rounds:
     prof = load_profile(profile)
     load0 = load_average()
     items = list(bundle_graphs(bundles, log=lambda *_: None))
+    state = {"before": measure_cache_state_b_s()}
     time_graphs(items, rounds)
+    state["after"] = measure_cache_state_b_s()
     rows = []
     for it in items:
         pred, wall, meds = predict_us(it["cost"], prof), measured_s(it["runs"]) * 1e6, round_medians_s(it["runs"])
@@ -486,7 +498,25 @@ def host_report(bundles: list[str | Path], profile: str | Path = "host", rounds:
     within = sum(abs(r["error_pct"]) <= 15 for r in rows)
     log(f"{within} of {len(rows)} graphs within 15 %, {sum(abs(r['error_pct']) <= 10 for r in rows)} within 10 %; "
         f"median spread between rounds {statistics.median(r['spread_pct'] for r in rows):.0f} %")
+    log(state_line(state, prof.cache_bandwidth.b_s[0] if prof.cache_bandwidth else None))
     return rows
+
+
+def state_line(state_b_s: dict, ref_b_s: float | None, of: str = "the profile's") -> str:
+    """The host's state around a timing ({"before"|"after": measure_cache_state_b_s}) against
+    `ref_b_s` (the profile's first cache_bandwidth point), with a warning where either is off
+    by over HOST_TOLERANCE: the timings then measure the machine's state as much as the model."""
+    line = "host state: L2-resident Add bandwidth " + ", ".join(f"{b / 1e9:.0f} GB/s {k} the timing"
+                                                              for k, b in state_b_s.items())
+    if ref_b_s is None:
+        return line + " (no cache curve to compare)"
+    line += f"; {of} {ref_b_s / 1e9:.0f} GB/s"
+    off = [b / ref_b_s for b in state_b_s.values() if abs(math.log(b / ref_b_s)) > math.log(1 + HOST_TOLERANCE)]
+    if off:
+        line += (f"\nwarning: the host ran in another state than {of} figure (x{off[0]:.2f}): a shared machine's "
+                 "per-node overheads and cache bandwidth move together by up to 2x within minutes, so these timings "
+                 "measure that as much as the model; run it again")
+    return line
 
 
 def write_host_band(rows: list[dict], profile_path: str | Path | None = None) -> dict:
@@ -522,39 +552,47 @@ HOST_TOLERANCE = 0.25   # a measured peak more than 25 % off the profile's: the 
 
 def probe_host(seconds_budget: float = 3.0) -> dict:
     """A few-second probe of this CPU: model name, 1-thread fp32 and int8 MatMul peaks, fp32
-    Add bandwidth, load average before and after."""
+    Add bandwidth (DRAM, and L2-resident: measure_cache_state_b_s), load average before and
+    after."""
     t0 = time.perf_counter()
     load0 = load_average()
     fp32 = measure_matmul_ops_s(512, "fp32", runs=5)
     int8 = measure_matmul_ops_s(512, "int8", runs=5)
     bw = measure_bandwidth_b_s(32768, runs=5)
     return {"cpu_model": cpu_model(), "fp32_ops_s": fp32, "int8_ops_s": int8, "bandwidth_b_s": bw,
+            "cache_b_s": measure_cache_state_b_s(),
             "load_average": f"{load0} -> {load_average()}", "seconds": time.perf_counter() - t0,
             "onnxruntime": ort.__version__, "when": time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime())}
 
 
 def check_host(profile_path: str | Path | None = None, probe: dict | None = None) -> dict:
     """Compare the host profile with a probe of this machine: {"probe", "profile": {...},
-    "ratios": {measured / profile}, "differs": [reasons], "cpu_model_profile"}."""
+    "ratios": {measured / profile}, "differs": [reasons it is another machine], "state": why
+    the machine runs in another state than the profile's (the L2-resident bandwidth), else
+    None, "cpu_model_profile"}."""
     path = Path(profile_path or PROFILE_DIR / "host.yaml")
     data = yaml.safe_load(path.read_text())
     probe = probe or probe_host()
     cpu = data["compute_units"]["cpu"]
     have = {"fp32_ops_s": cpu["peak_ops_per_s"]["fp32"]["value"], "int8_ops_s": cpu["peak_ops_per_s"]["int8"]["value"],
             "bandwidth_b_s": data["memory_bandwidth_gb_s"]["value"] * 1e9}
+    if data.get("cache_bandwidth") and "cache_b_s" in probe:  # profiles and probes from before it lack it
+        have["cache_b_s"] = data["cache_bandwidth"]["points"][0]["gb_s"] * 1e9
     ratios = {k: probe[k] / v for k, v in have.items()}
     prof_cpu = (data.get("host") or {}).get("cpu_model") or data.get("display_name", "")
     label = {"fp32_ops_s": ("fp32 MatMul", "GFLOP/s"), "int8_ops_s": ("int8 MatMul", "GOP/s"),
-             "bandwidth_b_s": ("bandwidth", "GB/s")}
-    differs = [f"{label[k][0]} measured {probe[k] / 1e9:.3g} {label[k][1]} against the profile's {have[k] / 1e9:.3g} "
-               f"(x{r:.2f})" for k, r in ratios.items() if abs(math.log(r)) > math.log(1 + HOST_TOLERANCE)]
+             "bandwidth_b_s": ("bandwidth", "GB/s"), "cache_b_s": ("L2-resident bandwidth", "GB/s")}
+    off = {k: f"{label[k][0]} measured {probe[k] / 1e9:.3g} {label[k][1]} against the profile's {have[k] / 1e9:.3g} "
+              f"(x{r:.2f})" for k, r in ratios.items() if abs(math.log(r)) > math.log(1 + HOST_TOLERANCE)}
+    state = off.pop("cache_b_s", None)  # the machine's state, not another machine
+    differs = list(off.values())
     # Profiles written before CPUs carried family, model and features record the name alone.
     recorded = (data.get("host") or {}).get("cpu_model") or ""
     seen = probe["cpu_model"] if "(" in recorded else probe["cpu_model"].split(" (")[0]
     if seen and seen not in prof_cpu:
         differs.insert(0, f"CPU '{probe['cpu_model']}' is not the profile's ({prof_cpu})")
-    return {"probe": probe, "profile": have, "ratios": ratios, "differs": differs, "cpu_model_profile": prof_cpu,
-            "path": str(path)}
+    return {"probe": probe, "profile": have, "ratios": ratios, "differs": differs, "state": state,
+            "cpu_model_profile": prof_cpu, "path": str(path)}
 
 
 def refit_host(check: dict, out: str | Path | None = None) -> dict:
@@ -577,9 +615,13 @@ def refit_host(check: dict, out: str | Path | None = None) -> dict:
     scale = p["bandwidth_b_s"] / check["profile"]["bandwidth_b_s"]
     data["memory_bandwidth_gb_s"] = _fact(round(p["bandwidth_b_s"] / 1e9, 3), "measured", how)
     if data.get("cache_bandwidth"):
+        # the probe measures the curve's first point and DRAM: the cached points move with the first
         cb = data["cache_bandwidth"]
-        cb["points"] = [{"bytes": q["bytes"], "gb_s": round(q["gb_s"] * scale, 3)} for q in cb["points"]]
-        cb["source"] = f"{how}; x{scale:.3f} of the last calibrate-host's curve ({cb['source']})"
+        cached = check["ratios"].get("cache_b_s", scale)
+        cb["points"] = [{"bytes": q["bytes"], "gb_s": round(q["gb_s"] * (scale if k == len(cb["points"]) - 1 else cached), 3)}
+                        for k, q in enumerate(cb["points"])]
+        cb["source"] = (f"{how}; x{cached:.3f} (DRAM x{scale:.3f}) of the last calibrate-host's curve "
+                        f"({cb['source']})")
     data["display_name"] = f"development host ({p['cpu_model']}, ONNX Runtime CPU)"
     data["host"] = {"cpu_model": p["cpu_model"], "probe": {k: (float(v) if isinstance(v, float) else v)
                                                             for k, v in p.items()},
@@ -595,8 +637,14 @@ def format_check(check: dict) -> str:
     lines = [f"host check: {p['cpu_model']}, probe {p['seconds']:.1f} s, load average {p['load_average']}: "
              f"fp32 {p['fp32_ops_s'] / 1e9:.1f} GFLOP/s (x{check['ratios']['fp32_ops_s']:.2f} of the profile), "
              f"int8 {p['int8_ops_s'] / 1e9:.1f} GOP/s (x{check['ratios']['int8_ops_s']:.2f}), bandwidth "
-             f"{p['bandwidth_b_s'] / 1e9:.1f} GB/s (x{check['ratios']['bandwidth_b_s']:.2f})"]
+             f"{p['bandwidth_b_s'] / 1e9:.1f} GB/s (x{check['ratios']['bandwidth_b_s']:.2f})"
+             + (f", L2-resident {p['cache_b_s'] / 1e9:.0f} GB/s (x{check['ratios']['cache_b_s']:.2f})"
+                if "cache_b_s" in check["ratios"] else "")]
     if check["differs"]:
         lines.append("warning: the host profile describes another machine: " + "; ".join(check["differs"])
                      + " (pass --refit-host to refit it from this probe, or run calibrate-host)")
+    if check.get("state"):
+        lines.append(f"warning: this host runs in another state than when it was profiled: {check['state']}; a shared "
+                     "machine's per-node overheads and cache bandwidth move together by up to 2x within minutes, and "
+                     "the latencies below are those of the profiled state")
     return "\n".join(lines)

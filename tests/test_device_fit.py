@@ -330,6 +330,25 @@ def test_host_check_warns_and_refits(tmp_path):
     assert prof.units["cpu"].peak_ops_per_s["fp32"].provenance == "measured"
     assert data["host"]["cpu_model"] == "Some Other CPU"
     assert check_host(out, slow)["differs"] == []
+    # a host in its slow state: the L2-resident bandwidth is off, the peaks are not
+    first = d["cache_bandwidth"]["points"][0]["gb_s"] * 1e9
+    assert check_host(src, dict(same, cache_b_s=first))["differs"] == []
+    check = check_host(src, dict(same, cache_b_s=first / 2))
+    assert check["differs"] == [] and "L2-resident bandwidth" in check["state"]
+    assert "another state" in format_check(check)
+    pts = refit_host(check, out)["cache_bandwidth"]["points"]
+    was = d["cache_bandwidth"]["points"]
+    assert [q["gb_s"] for q in pts[:-1]] == pytest.approx([q["gb_s"] / 2 for q in was[:-1]], rel=1e-3)
+    assert pts[-1]["gb_s"] == pytest.approx(was[-1]["gb_s"], rel=1e-3)  # DRAM: the probe's own figure
+
+
+def test_host_state_line_warns_when_the_host_ran_in_another_state():
+    from device_profiles.host import state_line
+
+    assert "warning" not in state_line({"before": 80e9, "after": 90e9}, 82e9)
+    line = state_line({"before": 40e9, "after": 80e9}, 82e9)
+    assert "40 GB/s before the timing" in line and "warning" in line and "x0.49" in line
+    assert "no cache curve" in state_line({"after": 80e9}, None)
 
 
 def test_host_check_tells_cpus_of_one_model_name_apart_where_the_profile_records_them(tmp_path):
