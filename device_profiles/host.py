@@ -107,11 +107,17 @@ def measure_bandwidth_b_s(kib: int = 65536, runs: int = 7, chain: int = 1, overh
 CACHE_KIB = (64, 256, 1024, 4096, 16384)  # per array, below the DRAM point: working sets from L2 to L3
 
 
+def cache_chain(kib: int) -> int:
+    """Adds in a row for `kib` KiB arrays: enough to time a small array well, few enough that a
+    large one stays a few milliseconds."""
+    return max(2, min(64, 16384 // kib))
+
+
 def measure_cache_bandwidth(dram_b_s: float, overheads_s) -> list[dict]:
     """cache_bandwidth points ({bytes: working set, gb_s}): chained Adds at CACHE_KIB, then
     the DRAM figure at 64 MiB arrays."""
     pts = [{"bytes": 3 * kib * 1024, "gb_s": round(measure_bandwidth_b_s(
-        kib, runs=9, chain=max(2, min(64, 16384 // kib)), overheads_s=overheads_s) / 1e9, 3)} for kib in CACHE_KIB]
+        kib, runs=9, chain=cache_chain(kib), overheads_s=overheads_s) / 1e9, 3)} for kib in CACHE_KIB]
     return pts + [{"bytes": 3 * 65536 * 1024, "gb_s": round(dram_b_s / 1e9, 3)}]
 
 
@@ -121,7 +127,7 @@ def measure_cache_state_b_s() -> float:
     its cache bandwidth move with it, by up to 2x within minutes)."""
     dispatch, call = measure_dispatch_us(runs=9)
     kib = CACHE_KIB[0]
-    return measure_bandwidth_b_s(kib, runs=9, chain=max(2, min(64, 16384 // kib)), overheads_s=(dispatch * 1e-6, call * 1e-6))
+    return measure_bandwidth_b_s(kib, runs=9, chain=cache_chain(kib), overheads_s=(dispatch * 1e-6, call * 1e-6))
 
 
 def measure_dispatch_us(chain: int = 400, runs: int = 15) -> tuple[float, float]:
@@ -176,7 +182,7 @@ def measure_conv_dispatch_us(peaks: dict, runs: int = 15) -> dict:
 
 def measure_restart_ns(precision: str = "fp32", nodes: int = 16, runs: int = 15) -> float:
     """ns a broadcasting elementwise node spends per operand restart (costs.broadcast_restarts):
-    `nodes` Adds and Muls (QLinearAdd and QLinearMul at int8, whose restarts cost apart) of
+    `nodes` Adds and Muls (at int8 QLinearAdds and QLinearMuls, whose restarts differ: their mean) of
     (R, 1) with (R, 32768 / R), at R = 64 and R = 2048. The output, the dispatch and the call
     are the same at both R and cancel in the difference."""
     rng = np.random.default_rng(0)
