@@ -32,6 +32,9 @@ from .profiler import conformance_feeds, cost_bundle, estimate_graph, load_manif
 from .schema import PROFILE_DIR, load_profile, parse_profile
 
 MEASURED_PRECISIONS = ("fp32", "int8")
+# a peak measured more than this far off the profile's: another machine; the L2-resident
+# bandwidth that far off: another state of this one
+HOST_TOLERANCE = 0.25
 
 
 def session(model, threads: int = 1, optimized_path: str | None = None) -> ort.InferenceSession:
@@ -306,15 +309,35 @@ def zoo_graphs(folder: str | Path, models=ZOO_GRAPHS):
 ROUNDS = 5  # interleaved timing rounds per graph (more rounds: more chances to catch an undisturbed one)
 
 
-def time_graphs(items: list[dict], rounds: int = ROUNDS) -> None:
+def in_state(b_s: float, ref_b_s: float) -> bool:
+    """Whether an L2-resident bandwidth (measure_cache_state_b_s) is within HOST_TOLERANCE of
+    `ref_b_s`: the host runs in the state `ref_b_s` was measured in."""
+    return abs(math.log(b_s / ref_b_s)) <= math.log(1 + HOST_TOLERANCE)
+
+
+def time_graphs(items: list[dict], rounds: int = ROUNDS, ref_b_s: float | None = None) -> dict:
     """Time every item's graph (bundle_graphs' dicts) in `rounds` rounds, the graphs
     interleaved within a round, so that a slow spell of a shared machine lands on every graph
-    rather than on one. Sets item["runs"] to each round's run times (s)."""
+    rather than on one. Sets item["runs"] to each round's run times (s).
+
+    ref_b_s: the L2-resident bandwidth of the state a profile describes. The state is measured
+    between rounds (measure_cache_state_b_s); while fewer than two rounds began and ended in
+    that state, up to `rounds` more are timed, since a shared host flips between a fast and a
+    slow state within minutes. Returns {"rounds", "in_state"} (rounds timed, and of those
+    begun and ended in the state; None without ref_b_s)."""
     for it in items:
         it["session"], it["runs"] = session(Path(it["bundle"]) / it["file"]), []
-    for _ in range(rounds):
+    states = [measure_cache_state_b_s()] if ref_b_s else []
+    good = 0
+    for r in range(2 * rounds if ref_b_s else rounds):
+        if r >= rounds and good >= 2:
+            break
         for it in items:
             it["runs"].append(run_times_s(it["session"], it["feeds"], runs_for(it["cost"]), 3, MIN_SECONDS))
+        if ref_b_s:
+            states.append(measure_cache_state_b_s())
+            good += in_state(states[-2], ref_b_s) and in_state(states[-1], ref_b_s)
+    return {"rounds": len(items[0]["runs"]) if items else 0, "in_state": good if ref_b_s else None}
 
 
 def measured_s(runs: list[list[float]]) -> float:
@@ -399,8 +422,9 @@ def calibrate_host(bundles: list[str | Path], out: str | Path | None = None, hel
         zoo_dir = Path(tmp) / "zoo"
         zoo_dir.mkdir()
         items = list(bundle_graphs(list(bundles) + list(held_out), log=log)) + list(zoo_graphs(zoo_dir, zoo_models))
-        time_graphs(items)
-    log(state_line({"after": measure_cache_state_b_s()}, cache[0]["gb_s"] * 1e9, "the micro-benchmarks'"))
+        timed = time_graphs(items, ref_b_s=cache[0]["gb_s"] * 1e9)
+    log(f"{timed['rounds']} rounds, {timed['in_state']} begun and ended in the micro-benchmarks' state; "
+        + state_line({"after": measure_cache_state_b_s()}, cache[0]["gb_s"] * 1e9, "the micro-benchmarks'"))
     when = time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime())
     how = f"ONNX Runtime {ort.__version__} CPU, 1 thread, {when}, load average {load0} -> {load_average()}"
     for it in items:
@@ -483,8 +507,9 @@ def host_report(bundles: list[str | Path], profile: str | Path = "host", rounds:
     prof = load_profile(profile)
     load0 = load_average()
     items = list(bundle_graphs(bundles, log=lambda *_: None))
+    ref = prof.cache_bandwidth.b_s[0] if prof.cache_bandwidth else None
     state = {"before": measure_cache_state_b_s()}
-    time_graphs(items, rounds)
+    timed = time_graphs(items, rounds, ref)
     state["after"] = measure_cache_state_b_s()
     rows = []
     for it in items:
@@ -495,8 +520,10 @@ def host_report(bundles: list[str | Path], profile: str | Path = "host", rounds:
                      "spread_pct": (max(meds) - min(meds)) / min(meds) * 100,
                      "error_pct": (pred - wall) / wall * 100})
     load1 = load_average()
+    in_profiled = "" if timed["in_state"] is None else f", {timed['in_state']} begun and ended in the profiled state"
     log(f"host: {cpu_model()}, ONNX Runtime {ort.__version__}, 1 thread, load average {load0} -> {load1}; "
-        f"profile {prof.name}; measured: the fastest run of {rounds} interleaved rounds; spread: between the round medians")
+        f"profile {prof.name}; measured: the fastest run of {timed['rounds']} interleaved rounds{in_profiled}; "
+        "spread: between the round medians")
     log(f"{'bundle':<20}{'variant':<14}{'graph':<11}{'predicted ms':>13}{'measured ms':>13}{'spread':>8}{'error':>9}")
     for r in rows:
         log(f"{Path(r['bundle']).name:<20}{r['variant']:<14}{r['graph']:<11}{r['predicted_ms']:>13.3f}"
@@ -504,7 +531,7 @@ def host_report(bundles: list[str | Path], profile: str | Path = "host", rounds:
     within = sum(abs(r["error_pct"]) <= 15 for r in rows)
     log(f"{within} of {len(rows)} graphs within 15 %, {sum(abs(r['error_pct']) <= 10 for r in rows)} within 10 %; "
         f"median spread between rounds {statistics.median(r['spread_pct'] for r in rows):.0f} %")
-    log(state_line(state, prof.cache_bandwidth.b_s[0] if prof.cache_bandwidth else None))
+    log(state_line(state, ref))
     return rows
 
 
@@ -517,7 +544,7 @@ def state_line(state_b_s: dict, ref_b_s: float | None, of: str = "the profile's"
     if ref_b_s is None:
         return line + " (no cache curve to compare)"
     line += f"; {of} {ref_b_s / 1e9:.0f} GB/s"
-    off = [b / ref_b_s for b in state_b_s.values() if abs(math.log(b / ref_b_s)) > math.log(1 + HOST_TOLERANCE)]
+    off = [b / ref_b_s for b in state_b_s.values() if not in_state(b, ref_b_s)]
     if off:
         line += (f"\nwarning: the host ran in another state than {of} figure (x{off[0]:.2f}): a shared machine's "
                  "per-node overheads and cache bandwidth move together by up to 2x within minutes, so these timings "
@@ -553,7 +580,6 @@ def write_host_band(rows: list[dict], profile_path: str | Path | None = None) ->
 
 
 # --- `profile --device host`: does the host profile describe this machine? ----------------------
-HOST_TOLERANCE = 0.25   # a measured peak more than 25 % off the profile's: the profile describes another machine
 
 
 def probe_host(seconds_budget: float = 3.0) -> dict:

@@ -507,3 +507,20 @@ def test_fit_chooses_the_schedule_the_measurements_follow(truth, tmp_path, monke
     data = fit.apply_fit(npu_profile(False), f, ["synthetic"], "test")
     assert data["compute_units"]["npu"]["schedule"]["value"] == truth
     assert "leave-one-model-out" in data["compute_units"]["npu"]["schedule"]["source"]
+
+
+def test_time_graphs_times_more_rounds_until_two_ran_in_the_profiled_state(monkeypatch):
+    """A host in its slow state between rounds gets up to as many rounds again, until two
+    rounds began and ended in the state the profile describes; without a reference, the
+    rounds asked for."""
+    from device_profiles import host
+
+    states = iter([40e9, 40e9, 80e9, 80e9, 82e9, 40e9])  # before round 1, then after each round
+    monkeypatch.setattr(host, "measure_cache_state_b_s", lambda: next(states))
+    monkeypatch.setattr(host, "session", lambda path: None)
+    monkeypatch.setattr(host, "run_times_s", lambda *a: [1.0])
+    items = [{"bundle": "b", "file": "f.onnx", "feeds": {}, "cost": None}]
+    monkeypatch.setattr(host, "runs_for", lambda cost: 1)
+    assert host.time_graphs(items, rounds=2, ref_b_s=82e9) == {"rounds": 4, "in_state": 2}
+    assert len(items[0]["runs"]) == 4
+    assert host.time_graphs(items, rounds=2) == {"rounds": 2, "in_state": None}
