@@ -424,7 +424,8 @@ def calibrate_host(bundles: list[str | Path], out: str | Path | None = None, hel
         items = list(bundle_graphs(list(bundles) + list(held_out), log=log)) + list(zoo_graphs(zoo_dir, zoo_models))
         timed = time_graphs(items, ref_b_s=cache[0]["gb_s"] * 1e9)
     log(f"{timed['rounds']} rounds, {timed['in_state']} begun and ended in the micro-benchmarks' state; "
-        + state_line({"after": measure_cache_state_b_s()}, cache[0]["gb_s"] * 1e9, "the micro-benchmarks'"))
+        + state_line({"after": measure_cache_state_b_s()}, cache[0]["gb_s"] * 1e9, "the micro-benchmarks'",
+                     timed["in_state"]))
     when = time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime())
     how = f"ONNX Runtime {ort.__version__} CPU, 1 thread, {when}, load average {load0} -> {load_average()}"
     for it in items:
@@ -531,20 +532,24 @@ def host_report(bundles: list[str | Path], profile: str | Path = "host", rounds:
     within = sum(abs(r["error_pct"]) <= 15 for r in rows)
     log(f"{within} of {len(rows)} graphs within 15 %, {sum(abs(r['error_pct']) <= 10 for r in rows)} within 10 %; "
         f"median spread between rounds {statistics.median(r['spread_pct'] for r in rows):.0f} %")
-    log(state_line(state, ref))
+    log(state_line(state, ref, rounds_in_state=timed["in_state"]))
     return rows
 
 
-def state_line(state_b_s: dict, ref_b_s: float | None, of: str = "the profile's") -> str:
+def state_line(state_b_s: dict, ref_b_s: float | None, of: str = "the profile's",
+               rounds_in_state: int | None = None) -> str:
     """The host's state around a timing ({"before"|"after": measure_cache_state_b_s}) against
     `ref_b_s` (the profile's first cache_bandwidth point), with a warning where either is off
-    by over HOST_TOLERANCE: the timings then measure the machine's state as much as the model."""
+    by over HOST_TOLERANCE, unless two or more rounds ran in the state anyway (time_graphs'
+    count): else the timings measure the machine's state as much as the model."""
     line = "host state: L2-resident Add bandwidth " + ", ".join(f"{b / 1e9:.0f} GB/s {k} the timing"
                                                               for k, b in state_b_s.items())
     if ref_b_s is None:
         return line + " (no cache curve to compare)"
     line += f"; {of} {ref_b_s / 1e9:.0f} GB/s"
     off = [b / ref_b_s for b in state_b_s.values() if not in_state(b, ref_b_s)]
+    if off and (rounds_in_state or 0) >= 2:
+        return line + f"; {rounds_in_state} rounds ran in that state, and their fastest runs stand"
     if off:
         line += (f"\nwarning: the host ran in another state than {of} figure (x{off[0]:.2f}): a shared machine's "
                  "per-node overheads and cache bandwidth move together by up to 2x within minutes, so these timings "

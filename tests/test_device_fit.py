@@ -349,6 +349,9 @@ def test_host_state_line_warns_when_the_host_ran_in_another_state():
     line = state_line({"before": 40e9, "after": 80e9}, 82e9)
     assert "40 GB/s before the timing" in line and "warning" in line and "x0.49" in line
     assert "no cache curve" in state_line({"after": 80e9}, None)
+    kept = state_line({"before": 40e9, "after": 80e9}, 82e9, rounds_in_state=2)  # two rounds ran in the state
+    assert "warning" not in kept and "2 rounds ran in that state" in kept
+    assert "warning" in state_line({"before": 40e9, "after": 80e9}, 82e9, rounds_in_state=1)
 
 
 def test_host_check_tells_cpus_of_one_model_name_apart_where_the_profile_records_them(tmp_path):
