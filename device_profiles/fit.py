@@ -35,7 +35,7 @@ import yaml
 
 from .costs import OP_CLASSES, PRECISIONS, GraphCost, NodeCost, critical_path, graph_cost
 from .measured import Measurement
-from .profiler import unit_precision
+from .profiler import measured_apart_s, unit_precision
 from .schema import PROFILE_DIR, SCHEDULES, DeviceProfile, parse_profile
 
 PATH_ROUNDS = 4          # refits at most, until the critical paths of a critical_path schedule stay put
@@ -112,9 +112,8 @@ def sample(m: Measurement, cost: GraphCost, unit, bandwidth_b_s, memory_classes=
         wts.append(w / bw)
         ek.append((p, n.op_class))
         mk.append(("memory", pt, n.op_class) if pt in split else ("memory", pt))
-        measured_apart = unit.class_dispatch(p, n.op_class)  # its class's dispatch: fixed, not fitted
-        dk.append(None if n.fused or measured_apart else ("dispatch", p))
-        fixed.append(n.restarts * unit.restart_s(p) + (measured_apart.value * 1e-6 if measured_apart and not n.fused else 0))
+        dk.append(None if n.fused or unit.class_dispatch(p, n.op_class) else ("dispatch", p))
+        fixed.append(measured_apart_s(n, unit, p))
     return Sample(m, m.latency_ms * 1e-3, np.array(comp), np.array(mem), np.array(wts), ek, mk, dk,
                   ("call", unit_precision(unit, cost.precision)), after, np.array(fixed))
 

@@ -110,17 +110,17 @@ def measure_bandwidth_b_s(kib: int = 65536, runs: int = 7, chain: int = 1, overh
 CACHE_KIB = (64, 256, 1024, 4096, 16384)  # per array, below the DRAM point: working sets from L2 to L3
 
 
-def cache_chain(kib: int) -> int:
-    """Adds in a row for `kib` KiB arrays: enough to time a small array well, few enough that a
-    large one stays a few milliseconds."""
-    return max(2, min(64, 16384 // kib))
+def measure_cache_point_b_s(kib: int, overheads_s) -> float:
+    """One cache_bandwidth point: B/s of chained Adds of `kib` KiB arrays, overheads_s as
+    measure_bandwidth_b_s's."""
+    return measure_bandwidth_b_s(kib, runs=9, chain=max(2, min(64, 16384 // kib)), overheads_s=overheads_s)
 
 
 def measure_cache_bandwidth(dram_b_s: float, overheads_s) -> list[dict]:
     """cache_bandwidth points ({bytes: working set, gb_s}): chained Adds at CACHE_KIB, then
     the DRAM figure at 64 MiB arrays."""
-    pts = [{"bytes": 3 * kib * 1024, "gb_s": round(measure_bandwidth_b_s(
-        kib, runs=9, chain=cache_chain(kib), overheads_s=overheads_s) / 1e9, 3)} for kib in CACHE_KIB]
+    pts = [{"bytes": 3 * kib * 1024, "gb_s": round(measure_cache_point_b_s(kib, overheads_s) / 1e9, 3)}
+           for kib in CACHE_KIB]
     return pts + [{"bytes": 3 * 65536 * 1024, "gb_s": round(dram_b_s / 1e9, 3)}]
 
 
@@ -129,8 +129,7 @@ def measure_cache_state_b_s() -> float:
     what tells a shared host's fast state from its slow one (both its per-node overheads and
     its cache bandwidth move with it, by up to 2x within minutes)."""
     dispatch, call = measure_dispatch_us(runs=9)
-    kib = CACHE_KIB[0]
-    return measure_bandwidth_b_s(kib, runs=9, chain=cache_chain(kib), overheads_s=(dispatch * 1e-6, call * 1e-6))
+    return measure_cache_point_b_s(CACHE_KIB[0], (dispatch * 1e-6, call * 1e-6))
 
 
 def measure_dispatch_us(chain: int = 400, runs: int = 15) -> tuple[float, float]:
@@ -309,10 +308,10 @@ def zoo_graphs(folder: str | Path, models=ZOO_GRAPHS):
 ROUNDS = 5  # interleaved timing rounds per graph (more rounds: more chances to catch an undisturbed one)
 
 
-def in_state(b_s: float, ref_b_s: float) -> bool:
-    """Whether an L2-resident bandwidth (measure_cache_state_b_s) is within HOST_TOLERANCE of
-    `ref_b_s`: the host runs in the state `ref_b_s` was measured in."""
-    return abs(math.log(b_s / ref_b_s)) <= math.log(1 + HOST_TOLERANCE)
+def within_tolerance(measured: float, ref: float) -> bool:
+    """Whether `measured` is within HOST_TOLERANCE of the profile's `ref` (either way): for a
+    peak, the same machine; for the L2-resident bandwidth, the same state of it."""
+    return abs(math.log(measured / ref)) <= math.log(1 + HOST_TOLERANCE)
 
 
 def time_graphs(items: list[dict], rounds: int = ROUNDS, ref_b_s: float | None = None) -> dict:
@@ -323,8 +322,9 @@ def time_graphs(items: list[dict], rounds: int = ROUNDS, ref_b_s: float | None =
     ref_b_s: the L2-resident bandwidth of the state a profile describes. The state is measured
     between rounds (measure_cache_state_b_s); while fewer than two rounds began and ended in
     that state, up to `rounds` more are timed, since a shared host flips between a fast and a
-    slow state within minutes. Returns {"rounds", "in_state"} (rounds timed, and of those
-    begun and ended in the state; None without ref_b_s)."""
+    slow state within minutes. Returns {"rounds", "in_state", "states"}: rounds timed, of
+    those the ones begun and ended in the state (None without ref_b_s), and the state before
+    the first round and after the last ({} without ref_b_s)."""
     for it in items:
         it["session"], it["runs"] = session(Path(it["bundle"]) / it["file"]), []
     states = [measure_cache_state_b_s()] if ref_b_s else []
@@ -336,8 +336,9 @@ def time_graphs(items: list[dict], rounds: int = ROUNDS, ref_b_s: float | None =
             it["runs"].append(run_times_s(it["session"], it["feeds"], runs_for(it["cost"]), 3, MIN_SECONDS))
         if ref_b_s:
             states.append(measure_cache_state_b_s())
-            good += in_state(states[-2], ref_b_s) and in_state(states[-1], ref_b_s)
-    return {"rounds": len(items[0]["runs"]) if items else 0, "in_state": good if ref_b_s else None}
+            good += within_tolerance(states[-2], ref_b_s) and within_tolerance(states[-1], ref_b_s)
+    return {"rounds": len(items[0]["runs"]) if items else 0, "in_state": good if ref_b_s else None,
+            "states": {"before": states[0], "after": states[-1]} if states else {}}
 
 
 def measured_s(runs: list[list[float]]) -> float:
@@ -424,8 +425,7 @@ def calibrate_host(bundles: list[str | Path], out: str | Path | None = None, hel
         items = list(bundle_graphs(list(bundles) + list(held_out), log=log)) + list(zoo_graphs(zoo_dir, zoo_models))
         timed = time_graphs(items, ref_b_s=cache[0]["gb_s"] * 1e9)
     log(f"{timed['rounds']} rounds, {timed['in_state']} begun and ended in the micro-benchmarks' state; "
-        + state_line({"after": measure_cache_state_b_s()}, cache[0]["gb_s"] * 1e9, "the micro-benchmarks'",
-                     timed["in_state"]))
+        + state_line(timed["states"], cache[0]["gb_s"] * 1e9, "the micro-benchmarks'", timed["in_state"]))
     when = time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime())
     how = f"ONNX Runtime {ort.__version__} CPU, 1 thread, {when}, load average {load0} -> {load_average()}"
     for it in items:
@@ -509,9 +509,7 @@ def host_report(bundles: list[str | Path], profile: str | Path = "host", rounds:
     load0 = load_average()
     items = list(bundle_graphs(bundles, log=lambda *_: None))
     ref = prof.cache_bandwidth.b_s[0] if prof.cache_bandwidth else None
-    state = {"before": measure_cache_state_b_s()}
     timed = time_graphs(items, rounds, ref)
-    state["after"] = measure_cache_state_b_s()
     rows = []
     for it in items:
         pred, wall, meds = predict_us(it["cost"], prof), measured_s(it["runs"]) * 1e6, round_medians_s(it["runs"])
@@ -532,7 +530,7 @@ def host_report(bundles: list[str | Path], profile: str | Path = "host", rounds:
     within = sum(abs(r["error_pct"]) <= 15 for r in rows)
     log(f"{within} of {len(rows)} graphs within 15 %, {sum(abs(r['error_pct']) <= 10 for r in rows)} within 10 %; "
         f"median spread between rounds {statistics.median(r['spread_pct'] for r in rows):.0f} %")
-    log(state_line(state, ref, rounds_in_state=timed["in_state"]))
+    log(state_line(timed["states"], ref, rounds_in_state=timed["in_state"]))
     return rows
 
 
@@ -542,12 +540,12 @@ def state_line(state_b_s: dict, ref_b_s: float | None, of: str = "the profile's"
     `ref_b_s` (the profile's first cache_bandwidth point), with a warning where either is off
     by over HOST_TOLERANCE, unless two or more rounds ran in the state anyway (time_graphs'
     count): else the timings measure the machine's state as much as the model."""
+    if ref_b_s is None:
+        return "host state: not checked (no cache curve to compare)"
     line = "host state: L2-resident Add bandwidth " + ", ".join(f"{b / 1e9:.0f} GB/s {k} the timing"
                                                               for k, b in state_b_s.items())
-    if ref_b_s is None:
-        return line + " (no cache curve to compare)"
     line += f"; {of} {ref_b_s / 1e9:.0f} GB/s"
-    off = [b / ref_b_s for b in state_b_s.values() if not in_state(b, ref_b_s)]
+    off = [b / ref_b_s for b in state_b_s.values() if not within_tolerance(b, ref_b_s)]
     if off and (rounds_in_state or 0) >= 2:
         return line + f"; {rounds_in_state} rounds ran in that state, and their fastest runs stand"
     if off:
@@ -620,7 +618,7 @@ def check_host(profile_path: str | Path | None = None, probe: dict | None = None
     label = {"fp32_ops_s": ("fp32 MatMul", "GFLOP/s"), "int8_ops_s": ("int8 MatMul", "GOP/s"),
              "bandwidth_b_s": ("bandwidth", "GB/s"), "cache_b_s": ("L2-resident bandwidth", "GB/s")}
     off = {k: f"{label[k][0]} measured {probe[k] / 1e9:.3g} {label[k][1]} against the profile's {have[k] / 1e9:.3g} "
-              f"(x{r:.2f})" for k, r in ratios.items() if abs(math.log(r)) > math.log(1 + HOST_TOLERANCE)}
+              f"(x{r:.2f})" for k, r in ratios.items() if not within_tolerance(probe[k], have[k])}
     state = off.pop("cache_b_s", None)  # the machine's state, not another machine
     differs = list(off.values())
     # Profiles written before CPUs carried family, model and features record the name alone.

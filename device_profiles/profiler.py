@@ -73,6 +73,13 @@ def unit_precision(unit, precision: str) -> str:
     raise BundleError(f"unit {unit.name} has no peak for any precision")
 
 
+def measured_apart_s(node, unit, precision: str) -> float:
+    """The part of a node's time its unit measured apart rather than fitted: its broadcast
+    restarts, and its op class's dispatch where the unit has one (class_dispatch_us)."""
+    own = unit.class_dispatch(precision, node.op_class)
+    return node.restarts * unit.restart_s(precision) + (own.value * 1e-6 if own and not node.fused else 0.0)
+
+
 def node_time_s(node, unit, bandwidth_b_s: float) -> tuple[float, str]:
     """(seconds, 'compute'|'memory') of one runtime node on `unit`."""
     p = unit_precision(unit, node.precision)
@@ -88,9 +95,9 @@ def node_time_s(node, unit, bandwidth_b_s: float) -> tuple[float, str]:
         t = max(compute, memory)
     else:
         t = max(compute, memory) / unit.eff(node.op_class, p)
-    if not node.fused:
-        t += unit.dispatch_us(p, node.op_class) * 1e-6
-    t += node.restarts * unit.restart_s(p)
+    if not node.fused and not unit.class_dispatch(p, node.op_class):
+        t += unit.dispatch_us(p) * 1e-6
+    t += measured_apart_s(node, unit, p)
     return t, ("compute" if compute >= memory else "memory")
 
 

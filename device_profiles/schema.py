@@ -135,10 +135,9 @@ class ComputeUnit:
         """The measured per-node overhead (a Fact) of `op_class` at `precision`, else None."""
         return (self.class_dispatch_us or {}).get(precision, {}).get(op_class)
 
-    def dispatch_us(self, precision: str, op_class: str | None = None) -> float:
-        """Per-node overhead (us): `op_class`'s own where measured, else the precision's."""
-        f = self.class_dispatch(precision, op_class) or (self.precision_overheads or {}).get(precision, {}).get(
-            "dispatch_overhead_us")
+    def dispatch_us(self, precision: str) -> float:
+        """Per-node overhead (us) at `precision`, of the op classes without class_dispatch_us."""
+        f = (self.precision_overheads or {}).get(precision, {}).get("dispatch_overhead_us")
         return (f or self.dispatch_overhead_us).value
 
     def restart_s(self, precision: str) -> float:

@@ -524,6 +524,7 @@ def test_time_graphs_times_more_rounds_until_two_ran_in_the_profiled_state(monke
     monkeypatch.setattr(host, "run_times_s", lambda *a: [1.0])
     items = [{"bundle": "b", "file": "f.onnx", "feeds": {}, "cost": None}]
     monkeypatch.setattr(host, "runs_for", lambda cost: 1)
-    assert host.time_graphs(items, rounds=2, ref_b_s=82e9) == {"rounds": 4, "in_state": 2}
+    assert host.time_graphs(items, rounds=2, ref_b_s=82e9) == {"rounds": 4, "in_state": 2,
+                                                               "states": {"before": 40e9, "after": 82e9}}
     assert len(items[0]["runs"]) == 4
-    assert host.time_graphs(items, rounds=2) == {"rounds": 2, "in_state": None}
+    assert host.time_graphs(items, rounds=2) == {"rounds": 2, "in_state": None, "states": {}}
