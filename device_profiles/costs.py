@@ -16,16 +16,21 @@ Counting convention (what a node costs at run time):
 - Broadcast restarts: a binary elementwise op whose operands broadcast (BROADCAST_OPS)
   counts how often it restarts an operand (broadcast_restarts); ONNX Runtime's CPU kernels
   pay a fixed time for each, which a profile may charge (`broadcast_restart_ns`).
+- Scale runs: a Quantize/DequantizeLinear with one scale per channel (per-axis) counts the
+  contiguous runs that share one scale (scale_runs); ONNX Runtime's CPU kernel pays a fixed
+  time for each (per output element where the axis is the last), which a profile may charge
+  (`scale_run_ns`).
 - Fused nodes cost their FLOPs but no bytes and no dispatch: an activation or
   constant-bias Add right after its only producer Conv/MatMul/Gemm, and Quantize/
   DequantizeLinear next to an INT8 compute node (they become QLinear kernels).
 - Precision of a node: int8 for integer/QLinear ops and for any node fed by a
   DequantizeLinear of an int8/uint8 tensor (except GridSample, which has no integer
   kernel); fp16 when a float16 tensor goes in or out; fp32 otherwise.
-- A graph as a runtime runs it (`as_run`, the graph after the runtime's own fusions, e.g.
-  ONNX Runtime's optimised graph): its integer kernels and Quantize/DequantizeLinear are
-  int8 and every other node is float (a DequantizeLinear left standing hands its consumer
-  floats); nothing is fused further: each node left is a kernel of its own.
+- A graph as a runtime runs it (`as_run`, the graph after the runtime's own fusions and
+  constant folding, e.g. ONNX Runtime's optimised graph): its integer kernels and
+  Quantize/DequantizeLinear are int8 and every other node is float (a DequantizeLinear left
+  standing hands its consumer floats); nothing is fused or folded further: each node left is
+  a kernel of its own that runs at every call, a DequantizeLinear of a weight included.
 - Peak activation memory: tensors live from their producer to their last consumer (graph
   inputs from the start, graph outputs to the end), in the graph's node order.
 """
@@ -101,6 +106,7 @@ class NodeCost:
     fused: bool = False
     after: tuple = ()   # indices (in GraphCost.nodes) of the nodes whose outputs this one reads
     restarts: int = 0   # broadcast_restarts of its operands (BROADCAST_OPS), else 0
+    scale_runs: int = 0  # scale_runs of a per-axis Quantize/DequantizeLinear, else 0
 
     @property
     def bytes(self) -> int:
@@ -291,6 +297,21 @@ def broadcast_restarts(shapes: list) -> int:
     return math.prod(out) // run * len(broadcast)
 
 
+def scale_runs(node, shapes: dict[str, list[int]]) -> int:
+    """The contiguous runs of a Quantize/DequantizeLinear's input that share one scale when
+    its scale is per-axis (one per channel along `axis`): the elements over the product of
+    the dims after `axis`. 0 for a per-tensor scale and for other ops.
+
+    (K, N) with N scales on axis 1: K N runs of 1. (C, K) with C scales on axis 0: C runs."""
+    if node.op_type not in ("QuantizeLinear", "DequantizeLinear") or len(node.input) < 2:
+        return 0
+    data, scale = shapes.get(node.input[0]), shapes.get(node.input[1])
+    if data is None or scale is None or math.prod(scale) <= 1:
+        return 0
+    axis = _attr(node, "axis", 1) % len(data)
+    return math.prod(data) // math.prod(data[axis + 1:])
+
+
 def node_flops(node, shapes: dict[str, list[int]], macs: int) -> int:
     """FLOPs (ops) of one node at run time, per the module's convention."""
     op = node.op_type
@@ -362,7 +383,8 @@ def graph_cost(model: onnx.ModelProto | str | Path, name: str = "graph", *, bind
     for n in graph.node:  # node order is topological in a valid ONNX graph
         ins = [i for i in n.input if i]
         static_shape_query = n.op_type in ("Shape", "Size") and shapes.get(n.input[0]) is not None
-        if n.op_type == "Constant" or static_shape_query or (ins and all(i in constant for i in ins)):
+        # a runtime's optimised graph is already folded: what it kept of constants, it runs
+        if n.op_type == "Constant" or static_shape_query or (not as_run and ins and all(i in constant for i in ins)):
             folded_nodes.add(n.name or id(n))
             constant.update(o for o in n.output if o)
 
@@ -445,7 +467,7 @@ def graph_cost(model: onnx.ModelProto | str | Path, name: str = "graph", *, bind
         restarts = 0 if folded else broadcast_restarts([shapes.get(n.input[k]) for k in operands if k < len(n.input)])
         nodes.append(NodeCost(n.name or f"{n.op_type}_{len(nodes)}", n.op_type, cls, precision[id(n)], int(flops),
                               int(macs), int(w_bytes), int(a_bytes), folded=folded, fused=id(n) in fused, after=after,
-                              restarts=restarts))
+                              restarts=restarts, scale_runs=0 if folded else scale_runs(n, shapes)))
     weight_bytes = sum(nbytes.get(i.name, 0) for i in graph.initializer) + sum(
         nbytes.get(n.output[0], 0) for n in graph.node if n.op_type == "Constant")
     return GraphCost(name, nodes, int(weight_bytes), peak_activation_bytes(model, nbytes, constant), bindings)

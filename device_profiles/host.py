@@ -209,6 +209,26 @@ def measure_restart_ns(precision: str = "fp32", nodes: int = 16, runs: int = 15)
     return (per_node_s(2048) - per_node_s(64)) / (2048 - 64) * 1e9
 
 
+def measure_scale_run_ns(shape=(64, 512), nodes: int = 16, runs: int = 15) -> float:
+    """ns a per-axis DequantizeLinear spends per run of elements sharing one scale
+    (costs.scale_runs): `nodes` DequantizeLinears of one int8 `shape` tensor with a scale per
+    column (axis 1: a run per element) against one scale for all. The bytes, the dispatch and
+    the call are the same in both and cancel in the difference."""
+    rng = np.random.default_rng(0)
+    rows, cols = shape
+
+    def per_node_s(per_axis):
+        n = cols if per_axis else 1
+        inits = [helper.make_tensor("s", TensorProto.FLOAT, (n,) if per_axis else (), [0.01] * n),
+                 helper.make_tensor("z", TensorProto.INT8, (n,) if per_axis else (), [0] * n)]
+        ops = [helper.make_node("DequantizeLinear", ["X", "s", "z"], [f"Y{k}"], axis=1) for k in range(nodes)]
+        m = _model(ops, [helper.make_tensor_value_info("X", TensorProto.INT8, shape)],
+                   [helper.make_tensor_value_info(f"Y{k}", TensorProto.FLOAT, shape) for k in range(nodes)], inits)
+        return fastest_run_s(session(m), {"X": rng.integers(-100, 100, shape).astype(np.int8)}, runs) / nodes
+
+    return (per_node_s(True) - per_node_s(False)) / (rows * cols) * 1e9
+
+
 def measure_grid_sample_eff(peak_ops_s: float, nodes: int = 24, runs: int = 15) -> float:
     """Achieved share of `peak_ops_s` of bilinear GridSample (costs.py's FLOPs) at the demo
     refiner's scale: 42 points from a 32-channel 48 x 80 map, `nodes` of them at once (the
@@ -409,11 +429,13 @@ def calibrate_host(bundles: list[str | Path], out: str | Path | None = None, hel
     grid = measure_grid_sample_eff(peaks["fp32"])
     restart = {p: measure_restart_ns(p) for p in MEASURED_PRECISIONS}
     conv_dispatch = measure_conv_dispatch_us(peaks)
+    scale_run = measure_scale_run_ns()
     log(f"peaks 1 thread: fp32 {peaks['fp32'] / 1e9:.1f} GFLOP/s, int8 {peaks['int8'] / 1e9:.1f} GOP/s; 2 threads: "
         f"fp32 {peaks2['fp32'] / 1e9:.1f}, int8 {peaks2['int8'] / 1e9:.1f}; bandwidth {bandwidth / 1e9:.1f} GB/s; "
         f"dispatch (Add chain) {dispatch:.2f} us/node, one-node call {call:.1f} us; GridSample at {grid:.4f} of the "
         "fp32 peak; bandwidth by working set " + ", ".join(f"{p['bytes'] / 2 ** 20:g} MiB {p['gb_s']:.0f}" for p in cache)
-        + " GB/s; broadcast restart " + ", ".join(f"{p} {v:.1f} ns" for p, v in restart.items()) + "; convolution "
+        + " GB/s; broadcast restart " + ", ".join(f"{p} {v:.1f} ns" for p, v in restart.items())
+        + f"; per-axis scale run {scale_run:.2f} ns; convolution "
         "dispatch " + ", ".join(f"{p} {c} {v:.2f} us" for p, t in conv_dispatch.items() for c, v in t.items()))
     busy = [p for p in MEASURED_PRECISIONS if peaks2[p] < 1.3 * peaks[p]] if (os.cpu_count() or 1) > 1 else []
     if busy:
@@ -451,6 +473,9 @@ def calibrate_host(bundles: list[str | Path], out: str | Path | None = None, hel
         "broadcast_restart_ns": {p: _fact(round(v, 2), "measured", (
             f"16 {'QLinearAdds and QLinearMuls' if p == 'int8' else 'Adds and Muls'} of (R, 1) with (R, 32768 / R), "
             f"R = 2048 against R = 64, fastest of 15 ({how})")) for p, v in restart.items()},
+        "scale_run_ns": {"int8": _fact(round(scale_run, 3), "measured", (
+            "16 DequantizeLinears of a 64 x 512 int8 tensor, a scale per column against one for all, "
+            f"per element, fastest of 15 ({how})"))},
     }
     node = 10
     s = node / 45.0

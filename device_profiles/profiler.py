@@ -75,9 +75,11 @@ def unit_precision(unit, precision: str) -> str:
 
 def measured_apart_s(node, unit, precision: str) -> float:
     """The part of a node's time its unit measured apart rather than fitted: its broadcast
-    restarts, and its op class's dispatch where the unit has one (class_dispatch_us)."""
+    restarts, its per-axis scale runs, and its op class's dispatch where the unit has one
+    (class_dispatch_us)."""
     own = unit.class_dispatch(precision, node.op_class)
-    return node.restarts * unit.restart_s(precision) + (own.value * 1e-6 if own and not node.fused else 0.0)
+    return (node.restarts * unit.restart_s(precision) + node.scale_runs * unit.scale_run_s(precision)
+            + (own.value * 1e-6 if own and not node.fused else 0.0))
 
 
 def node_time_s(node, unit, bandwidth_b_s: float) -> tuple[float, str]:

@@ -29,6 +29,9 @@ source: "..."}`. Layout (units in the key names):
                                                  elementwise node spends each time it restarts an
                                                  operand (costs.broadcast_restarts), added to its
                                                  time like the dispatch (ONNX Runtime's CPU kernels)
+        scale_run_ns: {int8: fact}               optional: ns a per-axis Quantize/DequantizeLinear
+                                                 spends on each run of elements sharing one scale
+                                                 (costs.scale_runs), added the same way
         schedule: {value: sequential|critical_path, provenance, source}   optional (default
                                                  sequential): a graph call takes the sum of its
                                                  nodes' times, or, where independent branches
@@ -120,6 +123,7 @@ class ComputeUnit:
     memory_class_efficiency: dict = None  # precision -> {op class -> Fact}
     broadcast_restart_ns: dict = None     # precision -> Fact (ns per operand restart)
     class_dispatch_us: dict = None        # precision -> {op class -> Fact}: measured apart, not fitted
+    scale_run_ns: dict = None             # precision -> Fact (ns per run sharing one scale)
 
     def memory_eff(self, op_class: str, precision: str):
         """The achieved share of the bandwidth of `op_class`'s activation traffic at
@@ -143,6 +147,11 @@ class ComputeUnit:
     def restart_s(self, precision: str) -> float:
         """Seconds per broadcast restart of an operand at `precision` (0 where not measured)."""
         f = (self.broadcast_restart_ns or {}).get(precision)
+        return f.value * 1e-9 if f else 0.0
+
+    def scale_run_s(self, precision: str) -> float:
+        """Seconds per run of a per-axis Quantize/DequantizeLinear at `precision` (0 where not measured)."""
+        f = (self.scale_run_ns or {}).get(precision)
         return f.value * 1e-9 if f else 0.0
 
     def call_us(self, precision: str) -> float:
@@ -295,6 +304,7 @@ def _parse_unit(name, d, where) -> ComputeUnit:
     mclass = _precision_tables(d, "memory_class_efficiency", where, OP_CLASSES, "op class", at_most=10.0)
     restart = _precision_facts(d, "broadcast_restart_ns", where, positive=False)
     cdispatch = _precision_tables(d, "class_dispatch_us", where, OP_CLASSES, "op class", positive=False)
+    scale_run = _precision_facts(d, "scale_run_ns", where, positive=False)
     schedule = "sequential"
     if d.get("schedule") is not None:
         rec = d["schedule"]
@@ -306,7 +316,7 @@ def _parse_unit(name, d, where) -> ComputeUnit:
             raise ProfileError(f"{where}.schedule.provenance: '{rec['provenance']}' is not one of {', '.join(PROVENANCES)}")
         schedule = rec["value"]
     return ComputeUnit(name, peak, eff, over, dispatch, inference, povers, memeff, wmemeff, band, fit, schedule,
-                       mclass, restart, cdispatch)
+                       mclass, restart, cdispatch, scale_run)
 
 
 def parse_band(d, where: str) -> Band | None:

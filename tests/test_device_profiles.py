@@ -143,11 +143,13 @@ def test_qdq_precision_and_int8_weight_bytes():
     assert cost.nodes[1].fused and not cost.nodes[0].fused  # the input Q is real work, its DQ joins the conv
     assert cost.nodes[2].folded  # weight DQ: constant in, folded into the int8 kernel
     # as a runtime that left the Q/DQ standing runs it: a float conv on float weights, the
-    # Q and DQ kernels of their own
+    # Q and DQ kernels of their own, the weight's DQ too (the runtime did not fold it)
     run = graph_cost(helper.make_model(g, opset_imports=[helper.make_opsetid("", 17)]), as_run=True)
-    assert [n.precision for n in run.nodes if n.runtime] == ["int8", "int8", "fp32"]
+    assert [n.precision for n in run.nodes if n.runtime] == ["int8", "int8", "int8", "fp32"]
+    assert run.nodes[2].weight_bytes == 4 * 3 * 9 + 4 + 1 and run.nodes[2].activation_bytes == 4 * 3 * 9 * 4
     assert not any(n.fused for n in run.nodes)
-    assert run.nodes[3].weight_bytes == 4 * 3 * 9 * 4 and run.nodes[3].activation_bytes == 3 * 36 * 4 + 4 * 36 * 4
+    # the conv reads a float weight its DQ writes at every call: activation traffic, not a weight's
+    assert run.nodes[3].weight_bytes == 0 and run.nodes[3].activation_bytes == 3 * 36 * 4 + 4 * 3 * 9 * 4 + 4 * 36 * 4
     assert run.nodes[1].activation_bytes == 3 * 36 * (1 + 4) and run.nodes[1].weight_bytes == 4 + 1  # scale, zero point
 
 
@@ -165,6 +167,44 @@ def test_broadcast_restarts(shapes, restarts):
         g = helper.make_graph([helper.make_node("Mul", ["a", "b"], ["y"])], "t", [a, b],
                               [helper.make_tensor_value_info("y", TensorProto.FLOAT, None)])
         assert graph_cost(helper.make_model(g, opset_imports=[helper.make_opsetid("", 17)])).nodes[0].restarts == restarts
+
+
+@pytest.mark.parametrize("op, data, scale, axis, runs", [
+    ("DequantizeLinear", (256, 128), (128,), 1, 256 * 128),   # a MatMul weight per column: a run per element
+    ("DequantizeLinear", (16, 8, 3, 3), (16,), 0, 16),       # a conv weight per output channel
+    ("DequantizeLinear", (2, 16, 5, 5), (16,), 1, 32),
+    ("QuantizeLinear", (4, 6), (4,), 0, 4),
+    ("DequantizeLinear", (256, 128), (), 1, 0), ("DequantizeLinear", (256, 128), (1,), 1, 0)])  # per tensor
+def test_scale_runs_of_per_axis_quantisation(op, data, scale, axis, runs):
+    from device_profiles.costs import scale_runs
+
+    q = op == "QuantizeLinear"
+    inits = [numpy_helper.from_array(np.full(scale, 0.1, np.float32), "s"),
+             numpy_helper.from_array(np.zeros(scale, np.int8), "z")]
+    x = helper.make_tensor_value_info("x", TensorProto.FLOAT if q else TensorProto.INT8, data)
+    node = helper.make_node(op, ["x", "s", "z"], ["y"], axis=axis)
+    g = helper.make_graph([node], "t", [x], [helper.make_tensor_value_info("y", TensorProto.INT8 if q else TensorProto.FLOAT, None)], inits)
+    assert scale_runs(node, {"x": list(data), "s": list(scale)}) == runs
+    assert graph_cost(helper.make_model(g, opset_imports=[helper.make_opsetid("", 17)])).nodes[0].scale_runs == runs
+
+
+def test_scale_runs_are_charged_where_measured():
+    """A profile's scale_run_ns adds runs x ns to a per-axis DequantizeLinear; a profile
+    without it charges none; a bad value names its key."""
+    inits = [numpy_helper.from_array(np.full(64, 0.1, np.float32), "s"), numpy_helper.from_array(np.zeros(64, np.int8), "z")]
+    g = helper.make_graph([helper.make_node("DequantizeLinear", ["x", "s", "z"], ["y"], axis=1)], "t",
+                          [helper.make_tensor_value_info("x", TensorProto.INT8, (32, 64))],
+                          [helper.make_tensor_value_info("y", TensorProto.FLOAT, None)], inits)
+    node = graph_cost(helper.make_model(g, opset_imports=[helper.make_opsetid("", 17)])).nodes[0]
+    d = yaml.safe_load((PROFILE_DIR / "host.yaml").read_text())
+    d["compute_units"]["cpu"].pop("scale_run_ns", None)
+    base = node_time_s(node, parse_profile(copy.deepcopy(d), "h").units["cpu"], 1e10)[0]
+    d["compute_units"]["cpu"]["scale_run_ns"] = {"int8": {"value": 1.5, "provenance": "measured", "source": "t"}}
+    unit = parse_profile(copy.deepcopy(d), "h").units["cpu"]
+    assert node_time_s(node, unit, 1e10)[0] == pytest.approx(base + 32 * 64 * 1.5e-9)
+    d["compute_units"]["cpu"]["scale_run_ns"] = {"int8": {"value": "fast", "provenance": "measured", "source": "t"}}
+    with pytest.raises(ProfileError, match=r"compute_units\.cpu\.scale_run_ns\.int8"):
+        parse_profile(d, "h")
 
 
 def test_broadcast_restarts_are_charged_where_measured():
