@@ -229,6 +229,40 @@ def measure_scale_run_ns(shape=(64, 512), nodes: int = 16, runs: int = 15) -> fl
     return (per_node_s(True) - per_node_s(False)) / (rows * cols) * 1e9
 
 
+def micro_benchmarks() -> dict:
+    """One pass of calibrate-host's micro-benchmarks (a few seconds): peaks (1 and 2 threads),
+    DRAM bandwidth, dispatch and call, the cache curve, GridSample's efficiency, broadcast
+    restarts, per-axis scale runs and the convolutions' set-up."""
+    peaks = {p: measure_matmul_ops_s(precision=p) for p in MEASURED_PRECISIONS}
+    bandwidth = measure_bandwidth_b_s()
+    dispatch, call = measure_dispatch_us()
+    return {"peaks": peaks, "peaks2": {p: measure_matmul_ops_s(precision=p, threads=2) for p in MEASURED_PRECISIONS},
+            "bandwidth": bandwidth, "dispatch": dispatch, "call": call,
+            "cache": measure_cache_bandwidth(bandwidth, (dispatch * 1e-6, call * 1e-6)),
+            "grid": measure_grid_sample_eff(peaks["fp32"]),
+            "restart": {p: measure_restart_ns(p) for p in MEASURED_PRECISIONS},
+            "conv_dispatch": measure_conv_dispatch_us(peaks), "scale_run": measure_scale_run_ns()}
+
+
+# micro-benchmark figures that are times (lower is faster); the others are rates
+_TIME_FIGURES = {"dispatch", "call", "restart", "conv_dispatch", "scale_run"}
+
+
+def fastest_figures(passes: list[dict]) -> dict:
+    """Each micro-benchmark figure at its fastest over `passes` (micro_benchmarks' dicts): the
+    least time, the highest rate, point by point of the cache curve. A shared host's slow
+    spells only ever slow a figure down, as with the graphs' fastest runs (measured_s)."""
+    def best(key, values):
+        if isinstance(values[0], dict):
+            return {k: best(key, [v[k] for v in values]) for k in values[0]}
+        return (min if key in _TIME_FIGURES else max)(values)
+
+    out = {k: best(k, [p[k] for p in passes]) for k in passes[0] if k != "cache"}
+    out["cache"] = [{"bytes": pt["bytes"], "gb_s": max(p["cache"][i]["gb_s"] for p in passes)}
+                    for i, pt in enumerate(passes[0]["cache"])]
+    return out
+
+
 def measure_grid_sample_eff(peak_ops_s: float, nodes: int = 24, runs: int = 15) -> float:
     """Achieved share of `peak_ops_s` of bilinear GridSample (costs.py's FLOPs) at the demo
     refiner's scale: 42 points from a 32-channel 48 x 80 map, `nodes` of them at once (the
@@ -334,30 +368,35 @@ def within_tolerance(measured: float, ref: float) -> bool:
     return abs(math.log(measured / ref)) <= math.log(1 + HOST_TOLERANCE)
 
 
-def time_graphs(items: list[dict], rounds: int = ROUNDS, ref_b_s: float | None = None) -> dict:
+def time_graphs(items: list[dict], rounds: int = ROUNDS, ref_b_s: float | None = None, probe=None) -> dict:
     """Time every item's graph (bundle_graphs' dicts) in `rounds` rounds, the graphs
     interleaved within a round, so that a slow spell of a shared machine lands on every graph
     rather than on one. Sets item["runs"] to each round's run times (s).
 
-    ref_b_s: the L2-resident bandwidth of the state a profile describes. The state is measured
-    between rounds (measure_cache_state_b_s); while fewer than two rounds began and ended in
-    that state, up to `rounds` more are timed, since a shared host flips between a fast and a
-    slow state within minutes. Returns {"rounds", "in_state", "states"}: rounds timed, of
-    those the ones begun and ended in the state (None without ref_b_s), and the state before
-    the first round and after the last ({} without ref_b_s)."""
+    The host's state (the L2-resident bandwidth, B/s) is measured before the first round and
+    after each one by `probe` (default measure_cache_state_b_s) where ref_b_s or probe is
+    given. The reference state is ref_b_s (the one a profile describes), else the fastest the
+    probe measured. While fewer than two rounds began and ended in it, up to `rounds` more are
+    timed, since a shared host flips between a fast and a slow state within minutes. Returns
+    {"rounds", "in_state", "states"}: rounds timed, of those the ones begun and ended in the
+    state (None without a probe), and the state before the first round and after the last
+    ({} without a probe)."""
+    track = ref_b_s is not None or probe is not None
+    probe = probe or measure_cache_state_b_s
     for it in items:
         it["session"], it["runs"] = session(Path(it["bundle"]) / it["file"]), []
-    states = [measure_cache_state_b_s()] if ref_b_s else []
+    states = [probe()] if track else []
     good = 0
-    for r in range(2 * rounds if ref_b_s else rounds):
+    for r in range(2 * rounds if track else rounds):
         if r >= rounds and good >= 2:
             break
         for it in items:
             it["runs"].append(run_times_s(it["session"], it["feeds"], runs_for(it["cost"]), 3, MIN_SECONDS))
-        if ref_b_s:
-            states.append(measure_cache_state_b_s())
-            good += within_tolerance(states[-2], ref_b_s) and within_tolerance(states[-1], ref_b_s)
-    return {"rounds": len(items[0]["runs"]) if items else 0, "in_state": good if ref_b_s else None,
+        if track:
+            states.append(probe())
+            ref = ref_b_s or max(states)
+            good = sum(within_tolerance(a, ref) and within_tolerance(b, ref) for a, b in zip(states, states[1:]))
+    return {"rounds": len(items[0]["runs"]) if items else 0, "in_state": good if track else None,
             "states": {"before": states[0], "after": states[-1]} if states else {}}
 
 
@@ -421,35 +460,37 @@ def calibrate_host(bundles: list[str | Path], out: str | Path | None = None, hel
     prior = yaml.safe_load((out if out.exists() else PROFILE_DIR / "host.yaml").read_text())["compute_units"]["cpu"]
     cpu, load0 = cpu_model(), load_average()
     log(f"host: {cpu}, load average {load0}")
-    peaks = {p: measure_matmul_ops_s(precision=p) for p in MEASURED_PRECISIONS}
-    peaks2 = {p: measure_matmul_ops_s(precision=p, threads=2) for p in MEASURED_PRECISIONS}
-    bandwidth = measure_bandwidth_b_s()
-    dispatch, call = measure_dispatch_us()
-    cache = measure_cache_bandwidth(bandwidth, (dispatch * 1e-6, call * 1e-6))
-    grid = measure_grid_sample_eff(peaks["fp32"])
-    restart = {p: measure_restart_ns(p) for p in MEASURED_PRECISIONS}
-    conv_dispatch = measure_conv_dispatch_us(peaks)
-    scale_run = measure_scale_run_ns()
-    log(f"peaks 1 thread: fp32 {peaks['fp32'] / 1e9:.1f} GFLOP/s, int8 {peaks['int8'] / 1e9:.1f} GOP/s; 2 threads: "
-        f"fp32 {peaks2['fp32'] / 1e9:.1f}, int8 {peaks2['int8'] / 1e9:.1f}; bandwidth {bandwidth / 1e9:.1f} GB/s; "
-        f"dispatch (Add chain) {dispatch:.2f} us/node, one-node call {call:.1f} us; GridSample at {grid:.4f} of the "
-        "fp32 peak; bandwidth by working set " + ", ".join(f"{p['bytes'] / 2 ** 20:g} MiB {p['gb_s']:.0f}" for p in cache)
-        + " GB/s; broadcast restart " + ", ".join(f"{p} {v:.1f} ns" for p, v in restart.items())
-        + f"; per-axis scale run {scale_run:.2f} ns; convolution "
-        "dispatch " + ", ".join(f"{p} {c} {v:.2f} us" for p, t in conv_dispatch.items() for c, v in t.items()))
-    busy = [p for p in MEASURED_PRECISIONS if peaks2[p] < 1.3 * peaks[p]] if (os.cpu_count() or 1) > 1 else []
-    if busy:
-        log(f"warning: two threads gave under 1.3x one thread's {' and '.join(busy)} peak: another process "
-            "holds the second core, so cpu_2t and the timings below are not this machine's own; run it again")
+    passes = []
+
+    def probe():  # a pass of micro-benchmarks before the timing and after each round; its L2 figure tells the state
+        passes.append(micro_benchmarks())
+        return passes[-1]["cache"][0]["gb_s"] * 1e9
+
     with tempfile.TemporaryDirectory() as tmp:
         zoo_dir = Path(tmp) / "zoo"
         zoo_dir.mkdir()
         items = list(bundle_graphs(list(bundles) + list(held_out), log=log)) + list(zoo_graphs(zoo_dir, zoo_models))
-        timed = time_graphs(items, ref_b_s=cache[0]["gb_s"] * 1e9)
-    log(f"{timed['rounds']} rounds, {timed['in_state']} begun and ended in the micro-benchmarks' state; "
-        + state_line(timed["states"], cache[0]["gb_s"] * 1e9, "the micro-benchmarks'", timed["in_state"]))
+        timed = time_graphs(items, probe=probe)
+    mb = fastest_figures(passes)
+    peaks, peaks2, bandwidth, dispatch, call, cache, grid, restart, conv_dispatch, scale_run = (mb[k] for k in (
+        "peaks", "peaks2", "bandwidth", "dispatch", "call", "cache", "grid", "restart", "conv_dispatch", "scale_run"))
+    log(f"micro-benchmarks, the fastest of {len(passes)} passes: peaks 1 thread: fp32 {peaks['fp32'] / 1e9:.1f} GFLOP/s, "
+        f"int8 {peaks['int8'] / 1e9:.1f} GOP/s; 2 threads: fp32 {peaks2['fp32'] / 1e9:.1f}, int8 {peaks2['int8'] / 1e9:.1f}; "
+        f"bandwidth {bandwidth / 1e9:.1f} GB/s; dispatch (Add chain) {dispatch:.2f} us/node, one-node call {call:.1f} us; "
+        f"GridSample at {grid:.4f} of the fp32 peak; bandwidth by working set "
+        + ", ".join(f"{p['bytes'] / 2 ** 20:g} MiB {p['gb_s']:.0f}" for p in cache)
+        + " GB/s; broadcast restart " + ", ".join(f"{p} {v:.1f} ns" for p, v in restart.items())
+        + f"; per-axis scale run {scale_run:.2f} ns; convolution dispatch "
+        + ", ".join(f"{p} {c} {v:.2f} us" for p, t in conv_dispatch.items() for c, v in t.items()))
+    busy = [p for p in MEASURED_PRECISIONS if peaks2[p] < 1.3 * peaks[p]] if (os.cpu_count() or 1) > 1 else []
+    if busy:
+        log(f"warning: two threads gave under 1.3x one thread's {' and '.join(busy)} peak: another process "
+            "holds the second core, so cpu_2t and the timings below are not this machine's own; run it again")
+    log(f"{timed['rounds']} rounds, {timed['in_state']} begun and ended in the micro-benchmarks' fastest state; "
+        + state_line(timed["states"], cache[0]["gb_s"] * 1e9, "the micro-benchmarks' fastest", timed["in_state"]))
     when = time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime())
-    how = f"ONNX Runtime {ort.__version__} CPU, 1 thread, {when}, load average {load0} -> {load_average()}"
+    how = (f"ONNX Runtime {ort.__version__} CPU, 1 thread, {when}, load average {load0} -> {load_average()}; "
+           f"micro-benchmarks: the fastest of {len(passes)} passes, before the timing and after each round")
     for it in items:
         log(f"  {graph_label(it):<28} {measured_s(it['runs']) * 1e3:10.3f} ms (round medians "
             + ", ".join(f"{w * 1e3:.3f}" for w in round_medians_s(it["runs"])) + ")")

@@ -528,3 +528,21 @@ def test_time_graphs_times_more_rounds_until_two_ran_in_the_profiled_state(monke
                                                                "states": {"before": 40e9, "after": 82e9}}
     assert len(items[0]["runs"]) == 4
     assert host.time_graphs(items, rounds=2) == {"rounds": 2, "in_state": None, "states": {}}
+    # calibrate-host's probe without a reference: the fastest state it measured is the one
+    # (the rounds first judged in 40 GB/s are judged again once 80 GB/s turns up)
+    probed = iter([40e9, 40e9, 80e9, 80e9, 80e9])
+    assert host.time_graphs(items, rounds=2, probe=lambda: next(probed)) == {
+        "rounds": 4, "in_state": 2, "states": {"before": 40e9, "after": 80e9}}
+
+
+def test_micro_benchmarks_are_taken_at_their_fastest_pass():
+    """Times at their least, rates at their highest, figure by figure and point by point."""
+    from device_profiles import host
+
+    a = {"peaks": {"fp32": 100.0}, "dispatch": 0.5, "restart": {"int8": 30.0}, "scale_run": 1.5,
+         "conv_dispatch": {"int8": {"conv": 1.0}}, "cache": [{"bytes": 1, "gb_s": 40.0}, {"bytes": 9, "gb_s": 20.0}]}
+    b = {"peaks": {"fp32": 120.0}, "dispatch": 0.25, "restart": {"int8": 35.0}, "scale_run": 3.0,
+         "conv_dispatch": {"int8": {"conv": 1.8}}, "cache": [{"bytes": 1, "gb_s": 80.0}, {"bytes": 9, "gb_s": 19.0}]}
+    assert host.fastest_figures([a, b]) == {
+        "peaks": {"fp32": 120.0}, "dispatch": 0.25, "restart": {"int8": 30.0}, "scale_run": 1.5,
+        "conv_dispatch": {"int8": {"conv": 1.0}}, "cache": [{"bytes": 1, "gb_s": 80.0}, {"bytes": 9, "gb_s": 20.0}]}
