@@ -107,6 +107,7 @@ class NodeCost:
     after: tuple = ()   # indices (in GraphCost.nodes) of the nodes whose outputs this one reads
     restarts: int = 0   # broadcast_restarts of its operands (BROADCAST_OPS), else 0
     scale_runs: int = 0  # scale_runs of a per-axis Quantize/DequantizeLinear, else 0
+    pixels: int = 0      # output_pixels of a convolution, else 0
 
     @property
     def bytes(self) -> int:
@@ -312,6 +313,16 @@ def scale_runs(node, shapes: dict[str, list[int]]) -> int:
     return math.prod(data) // math.prod(data[axis + 1:])
 
 
+def output_pixels(node, shapes: dict[str, list[int]]) -> int:
+    """The output positions of a convolution (CONV_OPS): batch times spatial positions, its
+    output's elements over its channels (the last dim for ONNX Runtime's NHWC int8 kernels).
+    0 for other ops."""
+    out = shapes.get(node.output[0]) if node.output else None
+    if node.op_type not in CONV_OPS or not out or len(out) < 3:
+        return 0
+    return math.prod(out) // (out[-1] if _attr(node, "channels_last", 0) else out[1])
+
+
 def node_flops(node, shapes: dict[str, list[int]], macs: int) -> int:
     """FLOPs (ops) of one node at run time, per the module's convention."""
     op = node.op_type
@@ -467,7 +478,8 @@ def graph_cost(model: onnx.ModelProto | str | Path, name: str = "graph", *, bind
         restarts = 0 if folded else broadcast_restarts([shapes.get(n.input[k]) for k in operands if k < len(n.input)])
         nodes.append(NodeCost(n.name or f"{n.op_type}_{len(nodes)}", n.op_type, cls, precision[id(n)], int(flops),
                               int(macs), int(w_bytes), int(a_bytes), folded=folded, fused=id(n) in fused, after=after,
-                              restarts=restarts, scale_runs=0 if folded else scale_runs(n, shapes)))
+                              restarts=restarts, scale_runs=0 if folded else scale_runs(n, shapes),
+                              pixels=0 if folded else output_pixels(n, shapes)))
     weight_bytes = sum(nbytes.get(i.name, 0) for i in graph.initializer) + sum(
         nbytes.get(n.output[0], 0) for n in graph.node if n.op_type == "Constant")
     return GraphCost(name, nodes, int(weight_bytes), peak_activation_bytes(model, nbytes, constant), bindings)

@@ -35,7 +35,7 @@ import yaml
 
 from .costs import OP_CLASSES, PRECISIONS, GraphCost, NodeCost, critical_path, graph_cost
 from .measured import Measurement
-from .profiler import measured_apart_s, unit_precision
+from .profiler import floor_s, measured_apart_s, unit_precision
 from .schema import PROFILE_DIR, SCHEDULES, DeviceProfile, parse_profile
 
 PATH_ROUNDS = 4          # refits at most, until the critical paths of a critical_path schedule stay put
@@ -89,6 +89,7 @@ class Sample:
     call_key: tuple
     after: list = field(default_factory=list)   # per node, the indices of the nodes it reads from
     fixed: np.ndarray | None = None             # per node, s the fit does not scale (measured apart)
+    floor: np.ndarray | None = None             # per node, the least s of its work (profiler.floor_s)
 
 
 def sample(m: Measurement, cost: GraphCost, unit, bandwidth_b_s, memory_classes=()) -> Sample:
@@ -96,7 +97,7 @@ def sample(m: Measurement, cost: GraphCost, unit, bandwidth_b_s, memory_classes=
     (DeviceProfile.bandwidth_b_s). memory_classes: the precisions whose activation traffic
     gets a memory efficiency per op class (with those the unit has already)."""
     split = set(memory_classes) | set(unit.memory_class_efficiency or {})
-    comp, mem, wts, ek, mk, dk, after, fixed = [], [], [], [], [], [], [], []
+    comp, mem, wts, ek, mk, dk, after, fixed, floor = [], [], [], [], [], [], [], [], []
     runtime_index = {}
     for i, n in enumerate(cost.nodes):
         if not n.runtime:
@@ -114,27 +115,33 @@ def sample(m: Measurement, cost: GraphCost, unit, bandwidth_b_s, memory_classes=
         mk.append(("memory", pt, n.op_class) if pt in split else ("memory", pt))
         dk.append(None if n.fused or unit.class_dispatch(p, n.op_class) else ("dispatch", p))
         fixed.append(measured_apart_s(n, unit, p))
+        floor.append(floor_s(n, unit, p))
     return Sample(m, m.latency_ms * 1e-3, np.array(comp), np.array(mem), np.array(wts), ek, mk, dk,
-                  ("call", unit_precision(unit, cost.precision)), after, np.array(fixed))
+                  ("call", unit_precision(unit, cost.precision)), after, np.array(fixed), np.array(floor))
 
 
-def node_parts(values: dict, c, mm, ww, ek, mk, dk, fx=0.0) -> list:
+def node_parts(values: dict, c, mm, ww, ek, mk, dk, fx=0.0, fl=0.0) -> list:
     """[(key, s)] of one node's predicted time, as profiler.node_time_s adds it up: compute
     (c x a_class) or activation plus weight traffic (mm x b_memory + ww x b_weights; x a_class
-    where the unit has no memory efficiency for that precision), whichever is longer, plus
-    its dispatch (dk None: fused, none), plus its fixed time fx (key "fixed")."""
+    where the unit has no memory efficiency for that precision), or its floor fl (key
+    "fixed"), whichever is longest, plus its dispatch (dk None: fused, none), plus its fixed
+    time fx (key "fixed")."""
     tc = values[ek] * c
     ka = mk if mk in values else ek
     kw = ("weights", mk[1]) if ("weights", mk[1]) in values else ka
     ta, tw = values[ka] * mm, values[kw] * ww
-    parts = [(ek, tc)] if tc >= ta + tw else [(ka, ta), (kw, tw)]
+    if fl > max(tc, ta + tw):
+        parts = [("fixed", fl)]
+    else:
+        parts = [(ek, tc)] if tc >= ta + tw else [(ka, ta), (kw, tw)]
     return parts + ([(dk, values[dk])] if dk is not None else []) + ([("fixed", fx)] if fx else [])
 
 
 def node_times(values: dict, s: Sample) -> np.ndarray:
     """(N,) s: each node's predicted time, the call left out."""
     return np.array([sum(t for _, t in node_parts(values, *n))
-                     for n in zip(s.compute, s.memory, s.weights, s.eff_keys, s.mem_keys, s.dispatch_keys, s.fixed)])
+                     for n in zip(s.compute, s.memory, s.weights, s.eff_keys, s.mem_keys, s.dispatch_keys, s.fixed,
+                                  s.floor)])
 
 
 def waits_for(values: dict, s: Sample, schedule: str) -> np.ndarray:
@@ -152,14 +159,15 @@ def keep_nodes(s: Sample, keep: np.ndarray) -> Sample:
         return s
     pick = np.flatnonzero(keep)
     return Sample(s.m, s.y_s, s.compute[keep], s.memory[keep], s.weights[keep], [s.eff_keys[i] for i in pick],
-                  [s.mem_keys[i] for i in pick], [s.dispatch_keys[i] for i in pick], s.call_key, fixed=s.fixed[keep])
+                  [s.mem_keys[i] for i in pick], [s.dispatch_keys[i] for i in pick], s.call_key, fixed=s.fixed[keep],
+                  floor=s.floor[keep])
 
 
 def predict_terms(values: dict, s: Sample) -> dict:
     """key -> its part of the predicted time (s) of one call: node_parts of every node, + the
     call."""
     parts = {}
-    for n in zip(s.compute, s.memory, s.weights, s.eff_keys, s.mem_keys, s.dispatch_keys, s.fixed):
+    for n in zip(s.compute, s.memory, s.weights, s.eff_keys, s.mem_keys, s.dispatch_keys, s.fixed, s.floor):
         for k, t in node_parts(values, *n):
             parts[k] = parts.get(k, 0.0) + t
     parts[s.call_key] = parts.get(s.call_key, 0.0) + values[s.call_key]
@@ -329,6 +337,7 @@ def robust_log_fit(samples: list[Sample], keys: list, prior: dict, free: set, it
     di = np.array([index[k] for s in samples for k in s.dispatch_keys if k is not None], dtype=int)
     ci = np.array([index[s.call_key] for s in samples], dtype=int)
     fixed = np.bincount(sid, np.concatenate([s.fixed for s in samples]), len(samples))
+    FL = np.concatenate([s.floor for s in samples])
     S, K = len(samples), len(keys)
     y = np.log(np.array([s.y_s for s in samples]))
 
@@ -339,11 +348,14 @@ def robust_log_fit(samples: list[Sample], keys: list, prior: dict, free: set, it
         ta, tw = p[ka] * M, p[kw] * W
         comp = tc >= ta + tw
         node = np.where(comp, tc, ta + tw)
+        low = FL > node  # at its floor: no unknown scales it
+        node = np.maximum(node, FL)
         t = np.bincount(sid, node, S) + np.bincount(sid[dmask], p[di], S) + p[ci] + fixed
         J = np.zeros((S, K))
-        np.add.at(J, (sid[comp], ei[comp]), tc[comp])
-        np.add.at(J, (sid[~comp], ka[~comp]), ta[~comp])
-        np.add.at(J, (sid[~comp], kw[~comp]), tw[~comp])
+        c_, m_ = comp & ~low, ~comp & ~low
+        np.add.at(J, (sid[c_], ei[c_]), tc[c_])
+        np.add.at(J, (sid[m_], ka[m_]), ta[m_])
+        np.add.at(J, (sid[m_], kw[m_]), tw[m_])
         np.add.at(J, (sid[dmask], di), p[di])
         np.add.at(J, (np.arange(S), ci), p[ci])
         return t, J / t[:, None]

@@ -141,44 +141,68 @@ def measure_dispatch_us(chain: int = 400, runs: int = 15) -> tuple[float, float]
 
 
 CONV_DISPATCH_SHAPE = (16, 4, 4)  # channels, height, width: convolutions whose work is well under their set-up
+# (channels of a dense and of a depthwise convolution, and two output sizes): convolutions whose
+# MACs are well under their least time per output position
+PIXEL_FLOOR_CHANNELS = {"conv": 4, "depthwise_conv": 16}
+PIXEL_FLOOR_SIZES = ((64, 96), (8, 12))
+
+
+def conv_chain(n: int, precision: str, channels: int, group: int, h: int, w: int, rng) -> tuple[onnx.ModelProto, dict]:
+    """(graph, feeds): `n` chained 3 x 3 same-padded convolutions (Conv, at int8 QLinearConv
+    on uint8 activations and int8 weights) of (1, channels, h, w) tensors."""
+    q = precision == "int8"
+    et = TensorProto.UINT8 if q else TensorProto.FLOAT
+    inits, ops = [], []
+    if q:
+        inits = [helper.make_tensor("s", TensorProto.FLOAT, (), [0.05]), helper.make_tensor("z", TensorProto.UINT8, (), [128]),
+                 helper.make_tensor("ws", TensorProto.FLOAT, (), [0.01]), helper.make_tensor("wz", TensorProto.INT8, (), [0])]
+    wshape = (channels, channels // group, 3, 3)
+    for k in range(n):
+        wk = rng.integers(-20, 20, wshape).astype(np.int8) if q else rng.standard_normal(wshape).astype(np.float32) * 0.1
+        inits.append(onnx.numpy_helper.from_array(wk, f"W{k}"))
+        ins = [f"Y{k}", "s", "z", f"W{k}", "ws", "wz", "s", "z"] if q else [f"Y{k}", f"W{k}"]
+        ops.append(helper.make_node("QLinearConv" if q else "Conv", ins, [f"Y{k + 1}"], pads=[1, 1, 1, 1], group=group))
+    shape = (1, channels, h, w)
+    x = rng.integers(100, 156, shape).astype(np.uint8) if q else rng.random(shape, np.float32)
+    return _model(ops, [helper.make_tensor_value_info("Y0", et, shape)],
+                  [helper.make_tensor_value_info(f"Y{n}", et, shape)], inits), {"Y0": x}
+
+
+def _chain_per_node_s(precision, channels, group, h, w, runs, rng, long=64, short=16) -> float:
+    """Seconds per node of conv_chain: a chain of `long` against one of `short`, fastest runs."""
+    t = [fastest_run_s(session(m), feeds, runs, min_seconds=0.3)
+         for m, feeds in (conv_chain(n, precision, channels, group, h, w, rng) for n in (long, short))]
+    return (t[0] - t[1]) / (long - short)
 
 
 def measure_conv_dispatch_us(peaks: dict, runs: int = 15) -> dict:
     """{precision: {conv|depthwise_conv: us}}: the time a small convolution takes beyond its
-    FLOPs at `peaks` (ops/s by precision): chains of 16 and of 64 3 x 3 convolutions (Conv,
-    QLinearConv at int8) of CONV_DISPATCH_SHAPE tensors, the difference per node. ONNX
-    Runtime's convolutions set up far more per call than an Add (measure_dispatch_us)."""
+    FLOPs at `peaks` (ops/s by precision): chains of 16 and of 64 conv_chain convolutions of
+    CONV_DISPATCH_SHAPE tensors, the difference per node. ONNX Runtime's convolutions set up
+    far more per call than an Add (measure_dispatch_us)."""
     rng = np.random.default_rng(0)
     c, h, w = CONV_DISPATCH_SHAPE
     out = {}
     for p in MEASURED_PRECISIONS:
-        q = p == "int8"
-        et = TensorProto.UINT8 if q else TensorProto.FLOAT
         for cls, group in (("conv", 1), ("depthwise_conv", c)):
-            wshape = (c, c // group, 3, 3)
-
-            def chain(n):
-                inits, ops = [], []
-                if q:
-                    inits = [helper.make_tensor("s", TensorProto.FLOAT, (), [0.05]),
-                             helper.make_tensor("z", TensorProto.UINT8, (), [128]),
-                             helper.make_tensor("ws", TensorProto.FLOAT, (), [0.01]),
-                             helper.make_tensor("wz", TensorProto.INT8, (), [0])]
-                for k in range(n):
-                    wk = rng.integers(-20, 20, wshape).astype(np.int8) if q else (
-                        rng.standard_normal(wshape).astype(np.float32) * 0.1)
-                    inits.append(onnx.numpy_helper.from_array(wk, f"W{k}"))
-                    ins = [f"Y{k}", "s", "z", f"W{k}", "ws", "wz", "s", "z"] if q else [f"Y{k}", f"W{k}"]
-                    ops.append(helper.make_node("QLinearConv" if q else "Conv", ins, [f"Y{k + 1}"], pads=[1, 1, 1, 1],
-                                                group=group))
-                return _model(ops, [helper.make_tensor_value_info("Y0", et, (1, c, h, w))],
-                              [helper.make_tensor_value_info(f"Y{n}", et, (1, c, h, w))], inits)
-
-            x = rng.integers(100, 156, (1, c, h, w)).astype(np.uint8) if q else rng.random((1, c, h, w), np.float32)
-            per_node = (fastest_run_s(session(chain(64)), {"Y0": x}, runs, min_seconds=0.3)
-                        - fastest_run_s(session(chain(16)), {"Y0": x}, runs, min_seconds=0.3)) / 48
             work = 2 * c * (c // group) * 9 * h * w / peaks[p]
-            out.setdefault(p, {})[cls] = max(per_node - work, 0.0) * 1e6
+            out.setdefault(p, {})[cls] = max(_chain_per_node_s(p, c, group, h, w, runs, rng) - work, 0.0) * 1e6
+    return out
+
+
+def measure_pixel_floor_ns(runs: int = 7) -> dict:
+    """{precision: {conv|depthwise_conv: ns}}: the least time a convolution spends per output
+    position, however few its MACs (pixel_floor_ns): conv_chain convolutions of
+    PIXEL_FLOOR_CHANNELS channels at the two PIXEL_FLOOR_SIZES, the difference per position
+    (the set-up per node cancels)."""
+    rng = np.random.default_rng(0)
+    (h1, w1), (h0, w0) = PIXEL_FLOOR_SIZES
+    out = {}
+    for p in MEASURED_PRECISIONS:
+        for cls, c in PIXEL_FLOOR_CHANNELS.items():
+            group = 1 if cls == "conv" else c
+            big, small = (_chain_per_node_s(p, c, group, h, w, runs, rng, long=16, short=4) for h, w in ((h1, w1), (h0, w0)))
+            out.setdefault(p, {})[cls] = max(big - small, 0.0) / (h1 * w1 - h0 * w0) * 1e9
     return out
 
 
@@ -241,11 +265,12 @@ def micro_benchmarks() -> dict:
             "cache": measure_cache_bandwidth(bandwidth, (dispatch * 1e-6, call * 1e-6)),
             "grid": measure_grid_sample_eff(peaks["fp32"]),
             "restart": {p: measure_restart_ns(p) for p in MEASURED_PRECISIONS},
-            "conv_dispatch": measure_conv_dispatch_us(peaks), "scale_run": measure_scale_run_ns()}
+            "conv_dispatch": measure_conv_dispatch_us(peaks), "pixel_floor": measure_pixel_floor_ns(),
+            "scale_run": measure_scale_run_ns()}
 
 
 # micro-benchmark figures that are times (lower is faster); the others are rates
-_TIME_FIGURES = {"dispatch", "call", "restart", "conv_dispatch", "scale_run"}
+_TIME_FIGURES = {"dispatch", "call", "restart", "conv_dispatch", "pixel_floor", "scale_run"}
 
 
 def fastest_figures(passes: list[dict]) -> dict:
@@ -472,8 +497,9 @@ def calibrate_host(bundles: list[str | Path], out: str | Path | None = None, hel
         items = list(bundle_graphs(list(bundles) + list(held_out), log=log)) + list(zoo_graphs(zoo_dir, zoo_models))
         timed = time_graphs(items, probe=probe)
     mb = fastest_figures(passes)
-    peaks, peaks2, bandwidth, dispatch, call, cache, grid, restart, conv_dispatch, scale_run = (mb[k] for k in (
-        "peaks", "peaks2", "bandwidth", "dispatch", "call", "cache", "grid", "restart", "conv_dispatch", "scale_run"))
+    peaks, peaks2, bandwidth, dispatch, call, cache, grid, restart, conv_dispatch, pixel_floor, scale_run = (
+        mb[k] for k in ("peaks", "peaks2", "bandwidth", "dispatch", "call", "cache", "grid", "restart", "conv_dispatch",
+                        "pixel_floor", "scale_run"))
     log(f"micro-benchmarks, the fastest of {len(passes)} passes: peaks 1 thread: fp32 {peaks['fp32'] / 1e9:.1f} GFLOP/s, "
         f"int8 {peaks['int8'] / 1e9:.1f} GOP/s; 2 threads: fp32 {peaks2['fp32'] / 1e9:.1f}, int8 {peaks2['int8'] / 1e9:.1f}; "
         f"bandwidth {bandwidth / 1e9:.1f} GB/s; dispatch (Add chain) {dispatch:.2f} us/node, one-node call {call:.1f} us; "
@@ -481,7 +507,9 @@ def calibrate_host(bundles: list[str | Path], out: str | Path | None = None, hel
         + ", ".join(f"{p['bytes'] / 2 ** 20:g} MiB {p['gb_s']:.0f}" for p in cache)
         + " GB/s; broadcast restart " + ", ".join(f"{p} {v:.1f} ns" for p, v in restart.items())
         + f"; per-axis scale run {scale_run:.2f} ns; convolution dispatch "
-        + ", ".join(f"{p} {c} {v:.2f} us" for p, t in conv_dispatch.items() for c, v in t.items()))
+        + ", ".join(f"{p} {c} {v:.2f} us" for p, t in conv_dispatch.items() for c, v in t.items())
+        + "; convolution floor per output position "
+        + ", ".join(f"{p} {c} {v:.1f} ns" for p, t in pixel_floor.items() for c, v in t.items()))
     busy = [p for p in MEASURED_PRECISIONS if peaks2[p] < 1.3 * peaks[p]] if (os.cpu_count() or 1) > 1 else []
     if busy:
         log(f"warning: two threads gave under 1.3x one thread's {' and '.join(busy)} peak: another process "
@@ -514,6 +542,11 @@ def calibrate_host(bundles: list[str | Path], out: str | Path | None = None, hel
         "broadcast_restart_ns": {p: _fact(round(v, 2), "measured", (
             f"16 {'QLinearAdds and QLinearMuls' if p == 'int8' else 'Adds and Muls'} of (R, 1) with (R, 32768 / R), "
             f"R = 2048 against R = 64, fastest of 15 ({how})")) for p, v in restart.items()},
+        "pixel_floor_ns": {p: {c: _fact(round(v, 2), "measured", (
+            f"{'QLinearConvs' if p == 'int8' else 'Convs'} 3 x 3 of {PIXEL_FLOOR_CHANNELS[c]} channels "
+            f"({'depthwise' if c == 'depthwise_conv' else 'dense'}), chains of 16 against 4, at "
+            f"{' against '.join(f'{h} x {w}' for h, w in PIXEL_FLOOR_SIZES)}, per output position ({how})"))
+            for c, v in t.items()} for p, t in pixel_floor.items()},
         "scale_run_ns": {"int8": _fact(round(scale_run, 3), "measured", (
             "16 DequantizeLinears of a 64 x 512 int8 tensor, a scale per column against one for all, "
             f"per element, fastest of 15 ({how})"))},

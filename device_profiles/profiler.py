@@ -74,12 +74,18 @@ def unit_precision(unit, precision: str) -> str:
 
 
 def measured_apart_s(node, unit, precision: str) -> float:
-    """The part of a node's time its unit measured apart rather than fitted: its broadcast
-    restarts, its per-axis scale runs, and its op class's dispatch where the unit has one
-    (class_dispatch_us)."""
+    """The part of a node's time its unit measured apart rather than fitted, added to the
+    rest: its broadcast restarts, its per-axis scale runs, and its op class's dispatch where
+    the unit has one (class_dispatch_us)."""
     own = unit.class_dispatch(precision, node.op_class)
     return (node.restarts * unit.restart_s(precision) + node.scale_runs * unit.scale_run_s(precision)
             + (own.value * 1e-6 if own and not node.fused else 0.0))
+
+
+def floor_s(node, unit, precision: str) -> float:
+    """The least time of a node's work, however few its FLOPs and bytes (pixel_floor_ns):
+    a convolution's output positions at its class's floor; 0 for other nodes."""
+    return node.pixels * unit.pixel_floor_s(precision, node.op_class)
 
 
 def node_time_s(node, unit, bandwidth_b_s: float) -> tuple[float, str]:
@@ -97,6 +103,7 @@ def node_time_s(node, unit, bandwidth_b_s: float) -> tuple[float, str]:
         t = max(compute, memory)
     else:
         t = max(compute, memory) / unit.eff(node.op_class, p)
+    t = max(t, floor_s(node, unit, p))
     if not node.fused and not unit.class_dispatch(p, node.op_class):
         t += unit.dispatch_us(p) * 1e-6
     t += measured_apart_s(node, unit, p)

@@ -25,6 +25,12 @@ source: "..."}`. Layout (units in the key names):
         class_dispatch_us: {fp32: {<op class>: fact}}   optional: dispatch_overhead_us of one
                                                  op class, measured apart (a convolution sets up
                                                  more per call than an Add); the fit keeps it
+        pixel_floor_ns: {int8: {<op class>: fact}}   optional: the least ns a convolution of
+                                                 that class spends per output position
+                                                 (costs.output_pixels), however few its MACs: its
+                                                 time is at least positions x floor (ONNX
+                                                 Runtime's kernels on few channels); measured
+                                                 apart, the fit keeps it
         broadcast_restart_ns: {fp32: fact, int8: fact}   optional: ns a broadcasting
                                                  elementwise node spends each time it restarts an
                                                  operand (costs.broadcast_restarts), added to its
@@ -124,6 +130,7 @@ class ComputeUnit:
     broadcast_restart_ns: dict = None     # precision -> Fact (ns per operand restart)
     class_dispatch_us: dict = None        # precision -> {op class -> Fact}: measured apart, not fitted
     scale_run_ns: dict = None             # precision -> Fact (ns per run sharing one scale)
+    pixel_floor_ns: dict = None           # precision -> {op class -> Fact}: least ns per output position
 
     def memory_eff(self, op_class: str, precision: str):
         """The achieved share of the bandwidth of `op_class`'s activation traffic at
@@ -147,6 +154,11 @@ class ComputeUnit:
     def restart_s(self, precision: str) -> float:
         """Seconds per broadcast restart of an operand at `precision` (0 where not measured)."""
         f = (self.broadcast_restart_ns or {}).get(precision)
+        return f.value * 1e-9 if f else 0.0
+
+    def pixel_floor_s(self, precision: str, op_class: str) -> float:
+        """The least seconds per output position of an `op_class` convolution at `precision` (0 where not measured)."""
+        f = (self.pixel_floor_ns or {}).get(precision, {}).get(op_class)
         return f.value * 1e-9 if f else 0.0
 
     def scale_run_s(self, precision: str) -> float:
@@ -305,6 +317,7 @@ def _parse_unit(name, d, where) -> ComputeUnit:
     restart = _precision_facts(d, "broadcast_restart_ns", where, positive=False)
     cdispatch = _precision_tables(d, "class_dispatch_us", where, OP_CLASSES, "op class", positive=False)
     scale_run = _precision_facts(d, "scale_run_ns", where, positive=False)
+    pixel = _precision_tables(d, "pixel_floor_ns", where, OP_CLASSES, "op class", positive=False)
     schedule = "sequential"
     if d.get("schedule") is not None:
         rec = d["schedule"]
@@ -316,7 +329,7 @@ def _parse_unit(name, d, where) -> ComputeUnit:
             raise ProfileError(f"{where}.schedule.provenance: '{rec['provenance']}' is not one of {', '.join(PROVENANCES)}")
         schedule = rec["value"]
     return ComputeUnit(name, peak, eff, over, dispatch, inference, povers, memeff, wmemeff, band, fit, schedule,
-                       mclass, restart, cdispatch, scale_run)
+                       mclass, restart, cdispatch, scale_run, pixel)
 
 
 def parse_band(d, where: str) -> Band | None:

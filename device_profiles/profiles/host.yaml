@@ -13,128 +13,129 @@ compute_units:
   cpu:
     peak_ops_per_s:
       fp32:
-        value: 112376581822.33893
+        value: 112823528818.97115
         provenance: measured
-        source: MatMul fp32 768^3, fastest of 7 (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 21:31 UTC, load average 1.55
-          1.59 1.36 -> 1.14 1.45 1.33)
+        source: 'MatMul fp32 768^3, fastest of 7 (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 23:10 UTC, load average 0.74
+          0.83 0.94 -> 0.96 0.89 0.95; micro-benchmarks: the fastest of 6 passes, before the timing and after each round)'
       int8:
-        value: 441337924037.3461
+        value: 449272271447.92786
         provenance: measured
-        source: MatMulInteger u8 x s8 768^3, fastest of 7 (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 21:31 UTC, load average
-          1.55 1.59 1.36 -> 1.14 1.45 1.33)
+        source: 'MatMulInteger u8 x s8 768^3, fastest of 7 (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 23:10 UTC, load
+          average 0.74 0.83 0.94 -> 0.96 0.89 0.95; micro-benchmarks: the fastest of 6 passes, before the timing and after
+          each round)'
     efficiency:
       conv:
-        value: 0.8731
+        value: 0.7701
         provenance: measured
-        source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
+        source: 'fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
           (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
-          21:31 UTC, load average 1.55 1.59 1.36 -> 1.14 1.45 1.33; calibrate-host); 6 held-out models never in the fit; share
-          of a prediction up to 98%
+          23:10 UTC, load average 0.74 0.83 0.94 -> 0.96 0.89 0.95; micro-benchmarks: the fastest of 6 passes, before the
+          timing and after each round; calibrate-host); 6 held-out models never in the fit; share of a prediction up to 98%'
       depthwise_conv:
-        value: 1.007
+        value: 0.9926
         provenance: measured
-        source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
+        source: 'fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
           (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
-          21:31 UTC, load average 1.55 1.59 1.36 -> 1.14 1.45 1.33; calibrate-host); 6 held-out models never in the fit; share
-          of a prediction up to 10%
+          23:10 UTC, load average 0.74 0.83 0.94 -> 0.96 0.89 0.95; micro-benchmarks: the fastest of 6 passes, before the
+          timing and after each round; calibrate-host); 6 held-out models never in the fit; share of a prediction up to 10%'
       matmul:
-        value: 0.9882
+        value: 0.9504
         provenance: measured
-        source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
+        source: 'fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
           (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
-          21:31 UTC, load average 1.55 1.59 1.36 -> 1.14 1.45 1.33; calibrate-host); 6 held-out models never in the fit; share
-          of a prediction up to 87%
+          23:10 UTC, load average 0.74 0.83 0.94 -> 0.96 0.89 0.95; micro-benchmarks: the fastest of 6 passes, before the
+          timing and after each round; calibrate-host); 6 held-out models never in the fit; share of a prediction up to 86%'
       grid_sample:
-        value: 0.0131
+        value: 0.02227
         provenance: measured
-        source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
-          (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
-          21:31 UTC, load average 1.55 1.59 1.36 -> 1.14 1.45 1.33; calibrate-host); 6 held-out models never in the fit; share
-          of a prediction up to 2%
+        source: '24 bilinear GridSamples of 42 points from a 32 x 48 x 80 map less one (ONNX Runtime 1.32.0 CPU, 1 thread,
+          2026-12-21 23:10 UTC, load average 0.74 0.83 0.94 -> 0.96 0.89 0.95; micro-benchmarks: the fastest of 6 passes,
+          before the timing and after each round)'
       elementwise:
-        value: 0.1528
+        value: 0.1452
         provenance: measured
-        source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
+        source: 'fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
           (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
-          21:31 UTC, load average 1.55 1.59 1.36 -> 1.14 1.45 1.33; calibrate-host); 6 held-out models never in the fit; share
-          of a prediction up to 16%
+          23:10 UTC, load average 0.74 0.83 0.94 -> 0.96 0.89 0.95; micro-benchmarks: the fastest of 6 passes, before the
+          timing and after each round; calibrate-host); 6 held-out models never in the fit; share of a prediction up to 16%'
       reduction:
-        value: 0.03071
+        value: 0.02699
         provenance: measured
-        source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
+        source: 'fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
           (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
-          21:31 UTC, load average 1.55 1.59 1.36 -> 1.14 1.45 1.33; calibrate-host); 6 held-out models never in the fit; share
-          of a prediction up to 37%
+          23:10 UTC, load average 0.74 0.83 0.94 -> 0.96 0.89 0.95; micro-benchmarks: the fastest of 6 passes, before the
+          timing and after each round; calibrate-host); 6 held-out models never in the fit; share of a prediction up to 40%'
       data_movement:
-        value: 0.1643
+        value: 0.1603
         provenance: estimate
-        source: int8/data_movement x the median fp32/int8 ratio of conv, depthwise_conv, matmul, elementwise, reduction (fp32
+        source: 'int8/data_movement x the median fp32/int8 ratio of conv, depthwise_conv, matmul, elementwise, reduction (fp32
           data_movement not identified by the measurements); as used by the fit 2026-12-21 (host/cpu, graphs of bundle, paper_int8,
-          tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 21:31 UTC, load average 1.55 1.59 1.36
-          -> 1.14 1.45 1.33)
+          tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 23:10 UTC, load average 0.74 0.83 0.94
+          -> 0.96 0.89 0.95; micro-benchmarks: the fastest of 6 passes, before the timing and after each round)'
     precision_efficiency:
       int8:
         conv:
-          value: 0.8883
+          value: 0.8301
           provenance: measured
-          source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
-            (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
-            21:31 UTC, load average 1.55 1.59 1.36 -> 1.14 1.45 1.33; calibrate-host); 6 held-out models never in the fit;
-            share of a prediction up to 3%
+          source: 'fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34
+            models (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread,
+            2026-12-21 23:10 UTC, load average 0.74 0.83 0.94 -> 0.96 0.89 0.95; micro-benchmarks: the fastest of 6 passes,
+            before the timing and after each round; calibrate-host); 6 held-out models never in the fit; share of a prediction
+            up to 3%'
         depthwise_conv:
-          value: 1.02
+          value: 1.039
           provenance: estimate
           source: 'not identified by the measurements (share of a prediction up to 0%): set by its tie to fp32/depthwise_conv
             x the fitted int8/fp32 ratio; fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times
             on this machine of 34 models (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime
-            1.32.0 CPU, 1 thread, 2026-12-21 21:31 UTC, load average 1.55 1.59 1.36 -> 1.14 1.45 1.33; calibrate-host); 6
-            held-out models never in the fit'
+            1.32.0 CPU, 1 thread, 2026-12-21 23:10 UTC, load average 0.74 0.83 0.94 -> 0.96 0.89 0.95; micro-benchmarks: the
+            fastest of 6 passes, before the timing and after each round; calibrate-host); 6 held-out models never in the fit'
         matmul:
-          value: 0.9796
+          value: 0.9785
           provenance: measured
-          source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
-            (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
-            21:31 UTC, load average 1.55 1.59 1.36 -> 1.14 1.45 1.33; calibrate-host); 6 held-out models never in the fit;
-            share of a prediction up to 61%
+          source: 'fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34
+            models (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread,
+            2026-12-21 23:10 UTC, load average 0.74 0.83 0.94 -> 0.96 0.89 0.95; micro-benchmarks: the fastest of 6 passes,
+            before the timing and after each round; calibrate-host); 6 held-out models never in the fit; share of a prediction
+            up to 58%'
         elementwise:
-          value: 0.1541
+          value: 0.1533
           provenance: estimate
           source: 'not identified by the measurements (share of a prediction up to 0%): set by its tie to fp32/elementwise
             x the fitted int8/fp32 ratio; fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times
             on this machine of 34 models (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime
-            1.32.0 CPU, 1 thread, 2026-12-21 21:31 UTC, load average 1.55 1.59 1.36 -> 1.14 1.45 1.33; calibrate-host); 6
-            held-out models never in the fit'
+            1.32.0 CPU, 1 thread, 2026-12-21 23:10 UTC, load average 0.74 0.83 0.94 -> 0.96 0.89 0.95; micro-benchmarks: the
+            fastest of 6 passes, before the timing and after each round; calibrate-host); 6 held-out models never in the fit'
         reduction:
-          value: 0.03121
+          value: 0.02912
           provenance: estimate
           source: 'not identified by the measurements (share of a prediction up to 0%): set by its tie to fp32/reduction x
             the fitted int8/fp32 ratio; fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on
             this machine of 34 models (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0
-            CPU, 1 thread, 2026-12-21 21:31 UTC, load average 1.55 1.59 1.36 -> 1.14 1.45 1.33; calibrate-host); 6 held-out
-            models never in the fit'
+            CPU, 1 thread, 2026-12-21 23:10 UTC, load average 0.74 0.83 0.94 -> 0.96 0.89 0.95; micro-benchmarks: the fastest
+            of 6 passes, before the timing and after each round; calibrate-host); 6 held-out models never in the fit'
         data_movement:
-          value: 0.1662
+          value: 0.1682
           provenance: estimate
           source: 'not identified by the measurements (share of a prediction up to 0%): set by its tie to fp32/data_movement
             x the fitted int8/fp32 ratio; fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times
             on this machine of 34 models (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime
-            1.32.0 CPU, 1 thread, 2026-12-21 21:31 UTC, load average 1.55 1.59 1.36 -> 1.14 1.45 1.33; calibrate-host); 6
-            held-out models never in the fit'
+            1.32.0 CPU, 1 thread, 2026-12-21 23:10 UTC, load average 0.74 0.83 0.94 -> 0.96 0.89 0.95; micro-benchmarks: the
+            fastest of 6 passes, before the timing and after each round; calibrate-host); 6 held-out models never in the fit'
         grid_sample:
           value: 0.01328
           provenance: estimate
-          source: fp32/grid_sample x the median int8/fp32 ratio of conv, depthwise_conv, matmul, elementwise, reduction (int8
-            grid_sample not identified by the measurements); as used by the fit 2026-12-21 (host/cpu, graphs of bundle, paper_int8,
-            tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 21:31 UTC, load average 1.55 1.59 1.36
-            -> 1.14 1.45 1.33)
+          source: 'the prior (no measurement exercised it); as used by the fit 2026-12-21 (host/cpu, graphs of bundle, paper_int8,
+            tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 23:10 UTC, load average 0.74 0.83 0.94
+            -> 0.96 0.89 0.95; micro-benchmarks: the fastest of 6 passes, before the timing and after each round)'
     memory_efficiency:
       fp32:
-        value: 1.369
+        value: 1.306
         provenance: measured
-        source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
+        source: 'fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
           (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
-          21:31 UTC, load average 1.55 1.59 1.36 -> 1.14 1.45 1.33; calibrate-host); 6 held-out models never in the fit; share
-          of a prediction up to 23%
+          23:10 UTC, load average 0.74 0.83 0.94 -> 0.96 0.89 0.95; micro-benchmarks: the fastest of 6 passes, before the
+          timing and after each round; calibrate-host); 6 held-out models never in the fit; share of a prediction up to 15%'
       int8:
         value: 0.2748
         provenance: measured
@@ -145,157 +146,173 @@ compute_units:
     memory_class_efficiency:
       int8:
         conv:
-          value: 0.1008
+          value: 0.09579
           provenance: measured
-          source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
-            (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
-            21:31 UTC, load average 1.55 1.59 1.36 -> 1.14 1.45 1.33; calibrate-host); 6 held-out models never in the fit;
-            share of a prediction up to 20%
+          source: 'fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34
+            models (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread,
+            2026-12-21 23:10 UTC, load average 0.74 0.83 0.94 -> 0.96 0.89 0.95; micro-benchmarks: the fastest of 6 passes,
+            before the timing and after each round; calibrate-host); 6 held-out models never in the fit; share of a prediction
+            up to 19%'
         data_movement:
           value: 0.2748
           provenance: estimate
-          source: the prior (no measurement exercised it); as used by the fit 2026-12-21 (host/cpu, graphs of bundle, paper_int8,
-            tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 21:31 UTC, load average 1.55 1.59 1.36
-            -> 1.14 1.45 1.33)
+          source: 'the prior (no measurement exercised it); as used by the fit 2026-12-21 (host/cpu, graphs of bundle, paper_int8,
+            tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 23:10 UTC, load average 0.74 0.83 0.94
+            -> 0.96 0.89 0.95; micro-benchmarks: the fastest of 6 passes, before the timing and after each round)'
         depthwise_conv:
-          value: 0.1022
+          value: 0.09683
           provenance: measured
-          source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
-            (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
-            21:31 UTC, load average 1.55 1.59 1.36 -> 1.14 1.45 1.33; calibrate-host); 6 held-out models never in the fit;
-            share of a prediction up to 31%
+          source: 'fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34
+            models (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread,
+            2026-12-21 23:10 UTC, load average 0.74 0.83 0.94 -> 0.96 0.89 0.95; micro-benchmarks: the fastest of 6 passes,
+            before the timing and after each round; calibrate-host); 6 held-out models never in the fit; share of a prediction
+            up to 29%'
         elementwise:
-          value: 0.6184
+          value: 0.6754
           provenance: measured
-          source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
-            (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
-            21:31 UTC, load average 1.55 1.59 1.36 -> 1.14 1.45 1.33; calibrate-host); 6 held-out models never in the fit;
-            share of a prediction up to 70%
+          source: 'fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34
+            models (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread,
+            2026-12-21 23:10 UTC, load average 0.74 0.83 0.94 -> 0.96 0.89 0.95; micro-benchmarks: the fastest of 6 passes,
+            before the timing and after each round; calibrate-host); 6 held-out models never in the fit; share of a prediction
+            up to 62%'
         matmul:
-          value: 0.2982
+          value: 0.2964
           provenance: measured
-          source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
-            (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
-            21:31 UTC, load average 1.55 1.59 1.36 -> 1.14 1.45 1.33; calibrate-host); 6 held-out models never in the fit;
-            share of a prediction up to 7%
+          source: 'fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34
+            models (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread,
+            2026-12-21 23:10 UTC, load average 0.74 0.83 0.94 -> 0.96 0.89 0.95; micro-benchmarks: the fastest of 6 passes,
+            before the timing and after each round; calibrate-host); 6 held-out models never in the fit; share of a prediction
+            up to 7%'
         reduction:
           value: 0.2515
           provenance: estimate
-          source: the prior (no measurement exercised it); as used by the fit 2026-12-21 (host/cpu, graphs of bundle, paper_int8,
-            tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 21:31 UTC, load average 1.55 1.59 1.36
-            -> 1.14 1.45 1.33)
+          source: 'the prior (no measurement exercised it); as used by the fit 2026-12-21 (host/cpu, graphs of bundle, paper_int8,
+            tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 23:10 UTC, load average 0.74 0.83 0.94
+            -> 0.96 0.89 0.95; micro-benchmarks: the fastest of 6 passes, before the timing and after each round)'
     dispatch_overhead_us:
-      value: 0.4079
+      value: 0.4083
       provenance: measured
-      source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
+      source: 'fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
         (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
-        21:31 UTC, load average 1.55 1.59 1.36 -> 1.14 1.45 1.33; calibrate-host); 6 held-out models never in the fit; share
-        of a prediction up to 77%
+        23:10 UTC, load average 0.74 0.83 0.94 -> 0.96 0.89 0.95; micro-benchmarks: the fastest of 6 passes, before the timing
+        and after each round; calibrate-host); 6 held-out models never in the fit; share of a prediction up to 79%'
     inference_overhead_us:
-      value: 13.78
+      value: 5.656
       provenance: measured
-      source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
+      source: 'fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
         (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
-        21:31 UTC, load average 1.55 1.59 1.36 -> 1.14 1.45 1.33; calibrate-host); 6 held-out models never in the fit; share
-        of a prediction up to 35%
+        23:10 UTC, load average 0.74 0.83 0.94 -> 0.96 0.89 0.95; micro-benchmarks: the fastest of 6 passes, before the timing
+        and after each round; calibrate-host); 6 held-out models never in the fit; share of a prediction up to 13%'
     class_dispatch_us:
       fp32:
         conv:
-          value: 1.409
+          value: 0.585
           provenance: measured
-          source: chains of 64 against 16 3 x 3 Convs (dense) of 16 x 4 x 4 tensors, per node less its FLOPs at the peak,
-            fastest runs (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 21:31 UTC, load average 1.55 1.59 1.36 -> 1.14 1.45
-            1.33)
+          source: 'chains of 64 against 16 3 x 3 Convs (dense) of 16 x 4 x 4 tensors, per node less its FLOPs at the peak,
+            fastest runs (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 23:10 UTC, load average 0.74 0.83 0.94 -> 0.96 0.89
+            0.95; micro-benchmarks: the fastest of 6 passes, before the timing and after each round)'
         depthwise_conv:
-          value: 0.479
+          value: 0.476
           provenance: measured
-          source: chains of 64 against 16 3 x 3 Convs (depthwise) of 16 x 4 x 4 tensors, per node less its FLOPs at the peak,
-            fastest runs (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 21:31 UTC, load average 1.55 1.59 1.36 -> 1.14 1.45
-            1.33)
+          source: 'chains of 64 against 16 3 x 3 Convs (depthwise) of 16 x 4 x 4 tensors, per node less its FLOPs at the peak,
+            fastest runs (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 23:10 UTC, load average 0.74 0.83 0.94 -> 0.96 0.89
+            0.95; micro-benchmarks: the fastest of 6 passes, before the timing and after each round)'
       int8:
         conv:
-          value: 1.079
+          value: 1.019
           provenance: measured
-          source: chains of 64 against 16 3 x 3 QLinearConvs (dense) of 16 x 4 x 4 tensors, per node less its FLOPs at the
-            peak, fastest runs (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 21:31 UTC, load average 1.55 1.59 1.36 -> 1.14
-            1.45 1.33)
+          source: 'chains of 64 against 16 3 x 3 QLinearConvs (dense) of 16 x 4 x 4 tensors, per node less its FLOPs at the
+            peak, fastest runs (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 23:10 UTC, load average 0.74 0.83 0.94 -> 0.96
+            0.89 0.95; micro-benchmarks: the fastest of 6 passes, before the timing and after each round)'
         depthwise_conv:
-          value: 1.059
+          value: 1.017
           provenance: measured
-          source: chains of 64 against 16 3 x 3 QLinearConvs (depthwise) of 16 x 4 x 4 tensors, per node less its FLOPs at
-            the peak, fastest runs (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 21:31 UTC, load average 1.55 1.59 1.36 ->
-            1.14 1.45 1.33)
+          source: 'chains of 64 against 16 3 x 3 QLinearConvs (depthwise) of 16 x 4 x 4 tensors, per node less its FLOPs at
+            the peak, fastest runs (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 23:10 UTC, load average 0.74 0.83 0.94 ->
+            0.96 0.89 0.95; micro-benchmarks: the fastest of 6 passes, before the timing and after each round)'
     broadcast_restart_ns:
       fp32:
-        value: 16.07
+        value: 9.08
         provenance: measured
-        source: 16 Adds and Muls of (R, 1) with (R, 32768 / R), R = 2048 against R = 64, fastest of 15 (ONNX Runtime 1.32.0
-          CPU, 1 thread, 2026-12-21 21:31 UTC, load average 1.55 1.59 1.36 -> 1.14 1.45 1.33)
+        source: '16 Adds and Muls of (R, 1) with (R, 32768 / R), R = 2048 against R = 64, fastest of 15 (ONNX Runtime 1.32.0
+          CPU, 1 thread, 2026-12-21 23:10 UTC, load average 0.74 0.83 0.94 -> 0.96 0.89 0.95; micro-benchmarks: the fastest
+          of 6 passes, before the timing and after each round)'
       int8:
-        value: 27.37
+        value: 16.17
         provenance: measured
-        source: 16 QLinearAdds and QLinearMuls of (R, 1) with (R, 32768 / R), R = 2048 against R = 64, fastest of 15 (ONNX
-          Runtime 1.32.0 CPU, 1 thread, 2026-12-21 21:31 UTC, load average 1.55 1.59 1.36 -> 1.14 1.45 1.33)
+        source: '16 QLinearAdds and QLinearMuls of (R, 1) with (R, 32768 / R), R = 2048 against R = 64, fastest of 15 (ONNX
+          Runtime 1.32.0 CPU, 1 thread, 2026-12-21 23:10 UTC, load average 0.74 0.83 0.94 -> 0.96 0.89 0.95; micro-benchmarks:
+          the fastest of 6 passes, before the timing and after each round)'
+    scale_run_ns:
+      int8:
+        value: 1.536
+        provenance: measured
+        source: '16 DequantizeLinears of a 64 x 512 int8 tensor, a scale per column against one for all, per element, fastest
+          of 15 (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 23:10 UTC, load average 0.74 0.83 0.94 -> 0.96 0.89 0.95; micro-benchmarks:
+          the fastest of 6 passes, before the timing and after each round)'
     precision_overheads:
       int8:
         inference_overhead_us:
-          value: 21.49
+          value: 6.068
           provenance: measured
-          source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
-            (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
-            21:31 UTC, load average 1.55 1.59 1.36 -> 1.14 1.45 1.33; calibrate-host); 6 held-out models never in the fit;
-            share of a prediction up to 54%
+          source: 'fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34
+            models (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread,
+            2026-12-21 23:10 UTC, load average 0.74 0.83 0.94 -> 0.96 0.89 0.95; micro-benchmarks: the fastest of 6 passes,
+            before the timing and after each round; calibrate-host); 6 held-out models never in the fit; share of a prediction
+            up to 17%'
         dispatch_overhead_us:
-          value: 0.2837
+          value: 0.2506
           provenance: measured
-          source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
-            (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
-            21:31 UTC, load average 1.55 1.59 1.36 -> 1.14 1.45 1.33; calibrate-host); 6 held-out models never in the fit;
-            share of a prediction up to 13%
+          source: 'fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34
+            models (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread,
+            2026-12-21 23:10 UTC, load average 0.74 0.83 0.94 -> 0.96 0.89 0.95; micro-benchmarks: the fastest of 6 passes,
+            before the timing and after each round; calibrate-host); 6 held-out models never in the fit; share of a prediction
+            up to 14%'
     weight_memory_efficiency:
       fp32:
-        value: 1.897
+        value: 1.374
         provenance: measured
-        source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
+        source: 'fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
           (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
-          21:31 UTC, load average 1.55 1.59 1.36 -> 1.14 1.45 1.33; calibrate-host); 6 held-out models never in the fit; share
-          of a prediction up to 6%
+          23:10 UTC, load average 0.74 0.83 0.94 -> 0.96 0.89 0.95; micro-benchmarks: the fastest of 6 passes, before the
+          timing and after each round; calibrate-host); 6 held-out models never in the fit; share of a prediction up to 8%'
       int8:
-        value: 0.3174
+        value: 0.2788
         provenance: measured
-        source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
+        source: 'fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
           (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
-          21:31 UTC, load average 1.55 1.59 1.36 -> 1.14 1.45 1.33; calibrate-host); 6 held-out models never in the fit; share
-          of a prediction up to 24%
+          23:10 UTC, load average 0.74 0.83 0.94 -> 0.96 0.89 0.95; micro-benchmarks: the fastest of 6 passes, before the
+          timing and after each round; calibrate-host); 6 held-out models never in the fit; share of a prediction up to 26%'
     schedule:
       value: sequential
       provenance: estimate
-      source: the only schedule tried; fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on
+      source: 'the only schedule tried; fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on
         this machine of 34 models (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0
-        CPU, 1 thread, 2026-12-21 21:31 UTC, load average 1.55 1.59 1.36 -> 1.14 1.45 1.33; calibrate-host); 6 held-out models
-        never in the fit
+        CPU, 1 thread, 2026-12-21 23:10 UTC, load average 0.74 0.83 0.94 -> 0.96 0.89 0.95; micro-benchmarks: the fastest
+        of 6 passes, before the timing and after each round; calibrate-host); 6 held-out models never in the fit'
     latency_error_band:
       low:
         value: 0.9
         provenance: measured
         source: 'measured / predicted latency of the 6 held-out measurements (small_i8/fp32/backbone, small_i8/fp32/classifier,
           small_i8/fp32/refiner, small_i8/int8/backbone, small_i8/int8/classifier, small_i8/int8/refiner): median |error|
-          7.7 %, worst x1.17; at least +-10%'
+          7.5 %, worst x1.11; at least +-10%'
       high:
-        value: 2.132
+        value: 1.11
         provenance: measured
-        source: measured / predicted latency of 30 graphs (bundle, paper_int8, small_i8, tiny_int8) by `host-report`, 2026-12-21
-          21:41 UTC, AMD EPYC (family 25 model 17; features avx2 fma avx512f avx512_vnni avx512_bf16), load average 1.06 1.29
-          1.32
+        source: 'measured / predicted latency of the 6 held-out measurements (small_i8/fp32/backbone, small_i8/fp32/classifier,
+          small_i8/fp32/refiner, small_i8/int8/backbone, small_i8/int8/classifier, small_i8/int8/refiner): median |error|
+          7.5 %, worst x1.11; at least +-10%'
     fit:
       date: '2026-12-21'
       files:
       - calibrate-host
-      selection: host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
-        21:31 UTC, load average 1.55 1.59 1.36 -> 1.14 1.45 1.33
-      method: 'Huber IRLS Gauss-Newton on log latency, schedule sequential, huber 0.1, prior weight 0.001 (chosen by leave-one-model-out
-        over the training models: {''sequential 1e-05'': 0.1672, ''sequential 0.0001'': 0.1605, ''sequential 0.001'': 0.102,
-        ''sequential 0.01'': 0.1199}), tie weight 1.0; parameters under 2% of every prediction kept at the prior'
+      selection: 'host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
+        23:10 UTC, load average 0.74 0.83 0.94 -> 0.96 0.89 0.95; micro-benchmarks: the fastest of 6 passes, before the timing
+        and after each round'
+      method: 'Huber IRLS Gauss-Newton on log latency, schedule sequential, huber 0.1, prior weight 0.01 (chosen by leave-one-model-out
+        over the training models: {''sequential 1e-05'': 0.1217, ''sequential 0.0001'': 0.1057, ''sequential 0.001'': 0.0913,
+        ''sequential 0.01'': 0.0859}), tie weight 1.0; parameters under 2% of every prediction kept at the prior'
       train_models:
       - bundle/fp32/backbone
       - bundle/fp32/classifier
@@ -340,188 +357,189 @@ compute_units:
       - small_i8/int8/refiner
       not_identified:
       - fp32/data_movement
+      - fp32/grid_sample
       - memory int8/data_movement
       - memory int8/reduction
       train_error:
         n: 34
-        median_abs_error_pct: 3.693
-        max_abs_error_pct: 30.39
-        worst_factor: 1.437
+        median_abs_error_pct: 4.669
+        max_abs_error_pct: 41.72
+        worst_factor: 1.461
         within_1_5x: 34
         within_25pct: 32
-        band_low: 0.7741
-        band_high: 1.437
+        band_low: 0.7056
+        band_high: 1.461
       held_out_error:
         n: 6
-        median_abs_error_pct: 7.659
-        max_abs_error_pct: 14.44
-        worst_factor: 1.169
+        median_abs_error_pct: 7.496
+        max_abs_error_pct: 10.08
+        worst_factor: 1.112
         within_1_5x: 6
         within_25pct: 6
         band_low: 0.9
-        band_high: 1.169
+        band_high: 1.112
       held_out:
       - model: small_i8/fp32/backbone
         precision: fp32
         runtime: onnxruntime 1.32.0
-        predicted_ms: 4.66
-        measured_ms: 4.838345001189737
-        error_pct: -3.7
+        predicted_ms: 5.029
+        measured_ms: 5.549328001507092
+        error_pct: -9.4
       - model: small_i8/fp32/refiner
         precision: fp32
         runtime: onnxruntime 1.32.0
-        predicted_ms: 3.71
-        measured_ms: 3.4791320031217765
-        error_pct: 6.6
+        predicted_ms: 3.843
+        measured_ms: 4.192489002889488
+        error_pct: -8.3
       - model: small_i8/fp32/classifier
         precision: fp32
         runtime: onnxruntime 1.32.0
-        predicted_ms: 0.1639
-        measured_ms: 0.17953600035980344
-        error_pct: -8.7
+        predicted_ms: 0.1783
+        measured_ms: 0.18122800247510895
+        error_pct: -1.6
       - model: small_i8/int8/backbone
         precision: int8
         runtime: onnxruntime 1.32.0
-        predicted_ms: 7.587
-        measured_ms: 8.866739997756667
-        error_pct: -14.4
+        predicted_ms: 8.982
+        measured_ms: 9.62351099587977
+        error_pct: -6.7
       - model: small_i8/int8/refiner
         precision: int8
         runtime: onnxruntime 1.32.0
-        predicted_ms: 3.227
-        measured_ms: 3.058889000385534
-        error_pct: 5.5
+        predicted_ms: 3.331
+        measured_ms: 3.4037400037050247
+        error_pct: -2.1
       - model: small_i8/int8/classifier
         precision: int8
         runtime: onnxruntime 1.32.0
-        predicted_ms: 0.1019
-        measured_ms: 0.11703299969667569
-        error_pct: -12.9
+        predicted_ms: 0.106
+        measured_ms: 0.11785500100813806
+        error_pct: -10.1
   cpu_2t:
     peak_ops_per_s:
       fp32:
-        value: 204809213493.07123
+        value: 224844474507.17938
         provenance: measured
-        source: same micro-benchmark on 2 threads (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 21:31 UTC, load average 1.55
-          1.59 1.36 -> 1.14 1.45 1.33)
+        source: 'same micro-benchmark on 2 threads (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 23:10 UTC, load average
+          0.74 0.83 0.94 -> 0.96 0.89 0.95; micro-benchmarks: the fastest of 6 passes, before the timing and after each round)'
       int8:
-        value: 809090754542.7883
+        value: 895122566847.3418
         provenance: measured
-        source: same micro-benchmark on 2 threads (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 21:31 UTC, load average 1.55
-          1.59 1.36 -> 1.14 1.45 1.33)
+        source: 'same micro-benchmark on 2 threads (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 23:10 UTC, load average
+          0.74 0.83 0.94 -> 0.96 0.89 0.95; micro-benchmarks: the fastest of 6 passes, before the timing and after each round)'
     efficiency:
       conv:
-        value: 0.8731
+        value: 0.7701
         provenance: measured
-        source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
+        source: 'fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
           (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
-          21:31 UTC, load average 1.55 1.59 1.36 -> 1.14 1.45 1.33; calibrate-host); 6 held-out models never in the fit; share
-          of a prediction up to 98%
+          23:10 UTC, load average 0.74 0.83 0.94 -> 0.96 0.89 0.95; micro-benchmarks: the fastest of 6 passes, before the
+          timing and after each round; calibrate-host); 6 held-out models never in the fit; share of a prediction up to 98%'
       depthwise_conv:
-        value: 1.007
+        value: 0.9926
         provenance: measured
-        source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
+        source: 'fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
           (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
-          21:31 UTC, load average 1.55 1.59 1.36 -> 1.14 1.45 1.33; calibrate-host); 6 held-out models never in the fit; share
-          of a prediction up to 10%
+          23:10 UTC, load average 0.74 0.83 0.94 -> 0.96 0.89 0.95; micro-benchmarks: the fastest of 6 passes, before the
+          timing and after each round; calibrate-host); 6 held-out models never in the fit; share of a prediction up to 10%'
       matmul:
-        value: 0.9882
+        value: 0.9504
         provenance: measured
-        source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
+        source: 'fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
           (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
-          21:31 UTC, load average 1.55 1.59 1.36 -> 1.14 1.45 1.33; calibrate-host); 6 held-out models never in the fit; share
-          of a prediction up to 87%
+          23:10 UTC, load average 0.74 0.83 0.94 -> 0.96 0.89 0.95; micro-benchmarks: the fastest of 6 passes, before the
+          timing and after each round; calibrate-host); 6 held-out models never in the fit; share of a prediction up to 86%'
       grid_sample:
-        value: 0.0131
+        value: 0.02227
         provenance: measured
-        source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
-          (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
-          21:31 UTC, load average 1.55 1.59 1.36 -> 1.14 1.45 1.33; calibrate-host); 6 held-out models never in the fit; share
-          of a prediction up to 2%
+        source: '24 bilinear GridSamples of 42 points from a 32 x 48 x 80 map less one (ONNX Runtime 1.32.0 CPU, 1 thread,
+          2026-12-21 23:10 UTC, load average 0.74 0.83 0.94 -> 0.96 0.89 0.95; micro-benchmarks: the fastest of 6 passes,
+          before the timing and after each round)'
       elementwise:
-        value: 0.1528
+        value: 0.1452
         provenance: measured
-        source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
+        source: 'fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
           (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
-          21:31 UTC, load average 1.55 1.59 1.36 -> 1.14 1.45 1.33; calibrate-host); 6 held-out models never in the fit; share
-          of a prediction up to 16%
+          23:10 UTC, load average 0.74 0.83 0.94 -> 0.96 0.89 0.95; micro-benchmarks: the fastest of 6 passes, before the
+          timing and after each round; calibrate-host); 6 held-out models never in the fit; share of a prediction up to 16%'
       reduction:
-        value: 0.03071
+        value: 0.02699
         provenance: measured
-        source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
+        source: 'fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
           (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
-          21:31 UTC, load average 1.55 1.59 1.36 -> 1.14 1.45 1.33; calibrate-host); 6 held-out models never in the fit; share
-          of a prediction up to 37%
+          23:10 UTC, load average 0.74 0.83 0.94 -> 0.96 0.89 0.95; micro-benchmarks: the fastest of 6 passes, before the
+          timing and after each round; calibrate-host); 6 held-out models never in the fit; share of a prediction up to 40%'
       data_movement:
-        value: 0.1643
+        value: 0.1603
         provenance: estimate
-        source: int8/data_movement x the median fp32/int8 ratio of conv, depthwise_conv, matmul, elementwise, reduction (fp32
+        source: 'int8/data_movement x the median fp32/int8 ratio of conv, depthwise_conv, matmul, elementwise, reduction (fp32
           data_movement not identified by the measurements); as used by the fit 2026-12-21 (host/cpu, graphs of bundle, paper_int8,
-          tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 21:31 UTC, load average 1.55 1.59 1.36
-          -> 1.14 1.45 1.33)
+          tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 23:10 UTC, load average 0.74 0.83 0.94
+          -> 0.96 0.89 0.95; micro-benchmarks: the fastest of 6 passes, before the timing and after each round)'
     precision_efficiency:
       int8:
         conv:
-          value: 0.8883
+          value: 0.8301
           provenance: measured
-          source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
-            (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
-            21:31 UTC, load average 1.55 1.59 1.36 -> 1.14 1.45 1.33; calibrate-host); 6 held-out models never in the fit;
-            share of a prediction up to 3%
+          source: 'fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34
+            models (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread,
+            2026-12-21 23:10 UTC, load average 0.74 0.83 0.94 -> 0.96 0.89 0.95; micro-benchmarks: the fastest of 6 passes,
+            before the timing and after each round; calibrate-host); 6 held-out models never in the fit; share of a prediction
+            up to 3%'
         depthwise_conv:
-          value: 1.02
+          value: 1.039
           provenance: estimate
           source: 'not identified by the measurements (share of a prediction up to 0%): set by its tie to fp32/depthwise_conv
             x the fitted int8/fp32 ratio; fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times
             on this machine of 34 models (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime
-            1.32.0 CPU, 1 thread, 2026-12-21 21:31 UTC, load average 1.55 1.59 1.36 -> 1.14 1.45 1.33; calibrate-host); 6
-            held-out models never in the fit'
+            1.32.0 CPU, 1 thread, 2026-12-21 23:10 UTC, load average 0.74 0.83 0.94 -> 0.96 0.89 0.95; micro-benchmarks: the
+            fastest of 6 passes, before the timing and after each round; calibrate-host); 6 held-out models never in the fit'
         matmul:
-          value: 0.9796
+          value: 0.9785
           provenance: measured
-          source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
-            (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
-            21:31 UTC, load average 1.55 1.59 1.36 -> 1.14 1.45 1.33; calibrate-host); 6 held-out models never in the fit;
-            share of a prediction up to 61%
+          source: 'fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34
+            models (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread,
+            2026-12-21 23:10 UTC, load average 0.74 0.83 0.94 -> 0.96 0.89 0.95; micro-benchmarks: the fastest of 6 passes,
+            before the timing and after each round; calibrate-host); 6 held-out models never in the fit; share of a prediction
+            up to 58%'
         elementwise:
-          value: 0.1541
+          value: 0.1533
           provenance: estimate
           source: 'not identified by the measurements (share of a prediction up to 0%): set by its tie to fp32/elementwise
             x the fitted int8/fp32 ratio; fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times
             on this machine of 34 models (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime
-            1.32.0 CPU, 1 thread, 2026-12-21 21:31 UTC, load average 1.55 1.59 1.36 -> 1.14 1.45 1.33; calibrate-host); 6
-            held-out models never in the fit'
+            1.32.0 CPU, 1 thread, 2026-12-21 23:10 UTC, load average 0.74 0.83 0.94 -> 0.96 0.89 0.95; micro-benchmarks: the
+            fastest of 6 passes, before the timing and after each round; calibrate-host); 6 held-out models never in the fit'
         reduction:
-          value: 0.03121
+          value: 0.02912
           provenance: estimate
           source: 'not identified by the measurements (share of a prediction up to 0%): set by its tie to fp32/reduction x
             the fitted int8/fp32 ratio; fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on
             this machine of 34 models (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0
-            CPU, 1 thread, 2026-12-21 21:31 UTC, load average 1.55 1.59 1.36 -> 1.14 1.45 1.33; calibrate-host); 6 held-out
-            models never in the fit'
+            CPU, 1 thread, 2026-12-21 23:10 UTC, load average 0.74 0.83 0.94 -> 0.96 0.89 0.95; micro-benchmarks: the fastest
+            of 6 passes, before the timing and after each round; calibrate-host); 6 held-out models never in the fit'
         data_movement:
-          value: 0.1662
+          value: 0.1682
           provenance: estimate
           source: 'not identified by the measurements (share of a prediction up to 0%): set by its tie to fp32/data_movement
             x the fitted int8/fp32 ratio; fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times
             on this machine of 34 models (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime
-            1.32.0 CPU, 1 thread, 2026-12-21 21:31 UTC, load average 1.55 1.59 1.36 -> 1.14 1.45 1.33; calibrate-host); 6
-            held-out models never in the fit'
+            1.32.0 CPU, 1 thread, 2026-12-21 23:10 UTC, load average 0.74 0.83 0.94 -> 0.96 0.89 0.95; micro-benchmarks: the
+            fastest of 6 passes, before the timing and after each round; calibrate-host); 6 held-out models never in the fit'
         grid_sample:
           value: 0.01328
           provenance: estimate
-          source: fp32/grid_sample x the median int8/fp32 ratio of conv, depthwise_conv, matmul, elementwise, reduction (int8
-            grid_sample not identified by the measurements); as used by the fit 2026-12-21 (host/cpu, graphs of bundle, paper_int8,
-            tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 21:31 UTC, load average 1.55 1.59 1.36
-            -> 1.14 1.45 1.33)
+          source: 'the prior (no measurement exercised it); as used by the fit 2026-12-21 (host/cpu, graphs of bundle, paper_int8,
+            tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 23:10 UTC, load average 0.74 0.83 0.94
+            -> 0.96 0.89 0.95; micro-benchmarks: the fastest of 6 passes, before the timing and after each round)'
     memory_efficiency:
       fp32:
-        value: 1.369
+        value: 1.306
         provenance: measured
-        source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
+        source: 'fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
           (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
-          21:31 UTC, load average 1.55 1.59 1.36 -> 1.14 1.45 1.33; calibrate-host); 6 held-out models never in the fit; share
-          of a prediction up to 23%
+          23:10 UTC, load average 0.74 0.83 0.94 -> 0.96 0.89 0.95; micro-benchmarks: the fastest of 6 passes, before the
+          timing and after each round; calibrate-host); 6 held-out models never in the fit; share of a prediction up to 15%'
       int8:
         value: 0.2748
         provenance: measured
@@ -532,176 +550,191 @@ compute_units:
     memory_class_efficiency:
       int8:
         conv:
-          value: 0.1008
+          value: 0.09579
           provenance: measured
-          source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
-            (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
-            21:31 UTC, load average 1.55 1.59 1.36 -> 1.14 1.45 1.33; calibrate-host); 6 held-out models never in the fit;
-            share of a prediction up to 20%
+          source: 'fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34
+            models (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread,
+            2026-12-21 23:10 UTC, load average 0.74 0.83 0.94 -> 0.96 0.89 0.95; micro-benchmarks: the fastest of 6 passes,
+            before the timing and after each round; calibrate-host); 6 held-out models never in the fit; share of a prediction
+            up to 19%'
         data_movement:
           value: 0.2748
           provenance: estimate
-          source: the prior (no measurement exercised it); as used by the fit 2026-12-21 (host/cpu, graphs of bundle, paper_int8,
-            tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 21:31 UTC, load average 1.55 1.59 1.36
-            -> 1.14 1.45 1.33)
+          source: 'the prior (no measurement exercised it); as used by the fit 2026-12-21 (host/cpu, graphs of bundle, paper_int8,
+            tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 23:10 UTC, load average 0.74 0.83 0.94
+            -> 0.96 0.89 0.95; micro-benchmarks: the fastest of 6 passes, before the timing and after each round)'
         depthwise_conv:
-          value: 0.1022
+          value: 0.09683
           provenance: measured
-          source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
-            (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
-            21:31 UTC, load average 1.55 1.59 1.36 -> 1.14 1.45 1.33; calibrate-host); 6 held-out models never in the fit;
-            share of a prediction up to 31%
+          source: 'fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34
+            models (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread,
+            2026-12-21 23:10 UTC, load average 0.74 0.83 0.94 -> 0.96 0.89 0.95; micro-benchmarks: the fastest of 6 passes,
+            before the timing and after each round; calibrate-host); 6 held-out models never in the fit; share of a prediction
+            up to 29%'
         elementwise:
-          value: 0.6184
+          value: 0.6754
           provenance: measured
-          source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
-            (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
-            21:31 UTC, load average 1.55 1.59 1.36 -> 1.14 1.45 1.33; calibrate-host); 6 held-out models never in the fit;
-            share of a prediction up to 70%
+          source: 'fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34
+            models (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread,
+            2026-12-21 23:10 UTC, load average 0.74 0.83 0.94 -> 0.96 0.89 0.95; micro-benchmarks: the fastest of 6 passes,
+            before the timing and after each round; calibrate-host); 6 held-out models never in the fit; share of a prediction
+            up to 62%'
         matmul:
-          value: 0.2982
+          value: 0.2964
           provenance: measured
-          source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
-            (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
-            21:31 UTC, load average 1.55 1.59 1.36 -> 1.14 1.45 1.33; calibrate-host); 6 held-out models never in the fit;
-            share of a prediction up to 7%
+          source: 'fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34
+            models (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread,
+            2026-12-21 23:10 UTC, load average 0.74 0.83 0.94 -> 0.96 0.89 0.95; micro-benchmarks: the fastest of 6 passes,
+            before the timing and after each round; calibrate-host); 6 held-out models never in the fit; share of a prediction
+            up to 7%'
         reduction:
           value: 0.2515
           provenance: estimate
-          source: the prior (no measurement exercised it); as used by the fit 2026-12-21 (host/cpu, graphs of bundle, paper_int8,
-            tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 21:31 UTC, load average 1.55 1.59 1.36
-            -> 1.14 1.45 1.33)
+          source: 'the prior (no measurement exercised it); as used by the fit 2026-12-21 (host/cpu, graphs of bundle, paper_int8,
+            tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 23:10 UTC, load average 0.74 0.83 0.94
+            -> 0.96 0.89 0.95; micro-benchmarks: the fastest of 6 passes, before the timing and after each round)'
     dispatch_overhead_us:
-      value: 0.4079
+      value: 0.4083
       provenance: measured
-      source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
+      source: 'fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
         (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
-        21:31 UTC, load average 1.55 1.59 1.36 -> 1.14 1.45 1.33; calibrate-host); 6 held-out models never in the fit; share
-        of a prediction up to 77%
+        23:10 UTC, load average 0.74 0.83 0.94 -> 0.96 0.89 0.95; micro-benchmarks: the fastest of 6 passes, before the timing
+        and after each round; calibrate-host); 6 held-out models never in the fit; share of a prediction up to 79%'
     inference_overhead_us:
-      value: 13.78
+      value: 5.656
       provenance: measured
-      source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
+      source: 'fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
         (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
-        21:31 UTC, load average 1.55 1.59 1.36 -> 1.14 1.45 1.33; calibrate-host); 6 held-out models never in the fit; share
-        of a prediction up to 35%
+        23:10 UTC, load average 0.74 0.83 0.94 -> 0.96 0.89 0.95; micro-benchmarks: the fastest of 6 passes, before the timing
+        and after each round; calibrate-host); 6 held-out models never in the fit; share of a prediction up to 13%'
     class_dispatch_us:
       fp32:
         conv:
-          value: 1.409
+          value: 0.585
           provenance: measured
-          source: chains of 64 against 16 3 x 3 Convs (dense) of 16 x 4 x 4 tensors, per node less its FLOPs at the peak,
-            fastest runs (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 21:31 UTC, load average 1.55 1.59 1.36 -> 1.14 1.45
-            1.33)
+          source: 'chains of 64 against 16 3 x 3 Convs (dense) of 16 x 4 x 4 tensors, per node less its FLOPs at the peak,
+            fastest runs (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 23:10 UTC, load average 0.74 0.83 0.94 -> 0.96 0.89
+            0.95; micro-benchmarks: the fastest of 6 passes, before the timing and after each round)'
         depthwise_conv:
-          value: 0.479
+          value: 0.476
           provenance: measured
-          source: chains of 64 against 16 3 x 3 Convs (depthwise) of 16 x 4 x 4 tensors, per node less its FLOPs at the peak,
-            fastest runs (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 21:31 UTC, load average 1.55 1.59 1.36 -> 1.14 1.45
-            1.33)
+          source: 'chains of 64 against 16 3 x 3 Convs (depthwise) of 16 x 4 x 4 tensors, per node less its FLOPs at the peak,
+            fastest runs (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 23:10 UTC, load average 0.74 0.83 0.94 -> 0.96 0.89
+            0.95; micro-benchmarks: the fastest of 6 passes, before the timing and after each round)'
       int8:
         conv:
-          value: 1.079
+          value: 1.019
           provenance: measured
-          source: chains of 64 against 16 3 x 3 QLinearConvs (dense) of 16 x 4 x 4 tensors, per node less its FLOPs at the
-            peak, fastest runs (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 21:31 UTC, load average 1.55 1.59 1.36 -> 1.14
-            1.45 1.33)
+          source: 'chains of 64 against 16 3 x 3 QLinearConvs (dense) of 16 x 4 x 4 tensors, per node less its FLOPs at the
+            peak, fastest runs (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 23:10 UTC, load average 0.74 0.83 0.94 -> 0.96
+            0.89 0.95; micro-benchmarks: the fastest of 6 passes, before the timing and after each round)'
         depthwise_conv:
-          value: 1.059
+          value: 1.017
           provenance: measured
-          source: chains of 64 against 16 3 x 3 QLinearConvs (depthwise) of 16 x 4 x 4 tensors, per node less its FLOPs at
-            the peak, fastest runs (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 21:31 UTC, load average 1.55 1.59 1.36 ->
-            1.14 1.45 1.33)
+          source: 'chains of 64 against 16 3 x 3 QLinearConvs (depthwise) of 16 x 4 x 4 tensors, per node less its FLOPs at
+            the peak, fastest runs (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 23:10 UTC, load average 0.74 0.83 0.94 ->
+            0.96 0.89 0.95; micro-benchmarks: the fastest of 6 passes, before the timing and after each round)'
     broadcast_restart_ns:
       fp32:
-        value: 16.07
+        value: 9.08
         provenance: measured
-        source: 16 Adds and Muls of (R, 1) with (R, 32768 / R), R = 2048 against R = 64, fastest of 15 (ONNX Runtime 1.32.0
-          CPU, 1 thread, 2026-12-21 21:31 UTC, load average 1.55 1.59 1.36 -> 1.14 1.45 1.33)
+        source: '16 Adds and Muls of (R, 1) with (R, 32768 / R), R = 2048 against R = 64, fastest of 15 (ONNX Runtime 1.32.0
+          CPU, 1 thread, 2026-12-21 23:10 UTC, load average 0.74 0.83 0.94 -> 0.96 0.89 0.95; micro-benchmarks: the fastest
+          of 6 passes, before the timing and after each round)'
       int8:
-        value: 27.37
+        value: 16.17
         provenance: measured
-        source: 16 QLinearAdds and QLinearMuls of (R, 1) with (R, 32768 / R), R = 2048 against R = 64, fastest of 15 (ONNX
-          Runtime 1.32.0 CPU, 1 thread, 2026-12-21 21:31 UTC, load average 1.55 1.59 1.36 -> 1.14 1.45 1.33)
+        source: '16 QLinearAdds and QLinearMuls of (R, 1) with (R, 32768 / R), R = 2048 against R = 64, fastest of 15 (ONNX
+          Runtime 1.32.0 CPU, 1 thread, 2026-12-21 23:10 UTC, load average 0.74 0.83 0.94 -> 0.96 0.89 0.95; micro-benchmarks:
+          the fastest of 6 passes, before the timing and after each round)'
+    scale_run_ns:
+      int8:
+        value: 1.536
+        provenance: measured
+        source: '16 DequantizeLinears of a 64 x 512 int8 tensor, a scale per column against one for all, per element, fastest
+          of 15 (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 23:10 UTC, load average 0.74 0.83 0.94 -> 0.96 0.89 0.95; micro-benchmarks:
+          the fastest of 6 passes, before the timing and after each round)'
     precision_overheads:
       int8:
         inference_overhead_us:
-          value: 21.49
+          value: 6.068
           provenance: measured
-          source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
-            (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
-            21:31 UTC, load average 1.55 1.59 1.36 -> 1.14 1.45 1.33; calibrate-host); 6 held-out models never in the fit;
-            share of a prediction up to 54%
+          source: 'fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34
+            models (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread,
+            2026-12-21 23:10 UTC, load average 0.74 0.83 0.94 -> 0.96 0.89 0.95; micro-benchmarks: the fastest of 6 passes,
+            before the timing and after each round; calibrate-host); 6 held-out models never in the fit; share of a prediction
+            up to 17%'
         dispatch_overhead_us:
-          value: 0.2837
+          value: 0.2506
           provenance: measured
-          source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
-            (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
-            21:31 UTC, load average 1.55 1.59 1.36 -> 1.14 1.45 1.33; calibrate-host); 6 held-out models never in the fit;
-            share of a prediction up to 13%
+          source: 'fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34
+            models (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread,
+            2026-12-21 23:10 UTC, load average 0.74 0.83 0.94 -> 0.96 0.89 0.95; micro-benchmarks: the fastest of 6 passes,
+            before the timing and after each round; calibrate-host); 6 held-out models never in the fit; share of a prediction
+            up to 14%'
     weight_memory_efficiency:
       fp32:
-        value: 1.897
+        value: 1.374
         provenance: measured
-        source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
+        source: 'fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
           (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
-          21:31 UTC, load average 1.55 1.59 1.36 -> 1.14 1.45 1.33; calibrate-host); 6 held-out models never in the fit; share
-          of a prediction up to 6%
+          23:10 UTC, load average 0.74 0.83 0.94 -> 0.96 0.89 0.95; micro-benchmarks: the fastest of 6 passes, before the
+          timing and after each round; calibrate-host); 6 held-out models never in the fit; share of a prediction up to 8%'
       int8:
-        value: 0.3174
+        value: 0.2788
         provenance: measured
-        source: fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
+        source: 'fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
           (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
-          21:31 UTC, load average 1.55 1.59 1.36 -> 1.14 1.45 1.33; calibrate-host); 6 held-out models never in the fit; share
-          of a prediction up to 24%
+          23:10 UTC, load average 0.74 0.83 0.94 -> 0.96 0.89 0.95; micro-benchmarks: the fastest of 6 passes, before the
+          timing and after each round; calibrate-host); 6 held-out models never in the fit; share of a prediction up to 26%'
     schedule:
       value: sequential
       provenance: estimate
-      source: the only schedule tried; fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on
+      source: 'the only schedule tried; fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on
         this machine of 34 models (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0
-        CPU, 1 thread, 2026-12-21 21:31 UTC, load average 1.55 1.59 1.36 -> 1.14 1.45 1.33; calibrate-host); 6 held-out models
-        never in the fit
+        CPU, 1 thread, 2026-12-21 23:10 UTC, load average 0.74 0.83 0.94 -> 0.96 0.89 0.95; micro-benchmarks: the fastest
+        of 6 passes, before the timing and after each round; calibrate-host); 6 held-out models never in the fit'
     latency_error_band:
       low:
         value: 0.9
         provenance: measured
         source: 'measured / predicted latency of the 6 held-out measurements (small_i8/fp32/backbone, small_i8/fp32/classifier,
           small_i8/fp32/refiner, small_i8/int8/backbone, small_i8/int8/classifier, small_i8/int8/refiner): median |error|
-          7.7 %, worst x1.17; at least +-10%'
+          7.5 %, worst x1.11; at least +-10%'
       high:
-        value: 1.17
+        value: 1.11
         provenance: measured
         source: 'measured / predicted latency of the 6 held-out measurements (small_i8/fp32/backbone, small_i8/fp32/classifier,
           small_i8/fp32/refiner, small_i8/int8/backbone, small_i8/int8/classifier, small_i8/int8/refiner): median |error|
-          7.7 %, worst x1.17; at least +-10%'
+          7.5 %, worst x1.11; at least +-10%'
 default_unit:
   fp32: cpu
   int8: cpu
 memory_bandwidth_gb_s:
-  value: 22.612
+  value: 24.579
   provenance: measured
-  source: 64 MiB fp32 Add, 3 x 4 B per element (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 21:31 UTC, load average 1.55
-    1.59 1.36 -> 1.14 1.45 1.33)
+  source: '64 MiB fp32 Add, 3 x 4 B per element (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 23:10 UTC, load average 0.74
+    0.83 0.94 -> 0.96 0.89 0.95; micro-benchmarks: the fastest of 6 passes, before the timing and after each round)'
 cache_bandwidth:
   provenance: measured
   precisions:
   - fp32
   points:
   - bytes: 196608
-    gb_s: 82.277
+    gb_s: 83.238
   - bytes: 786432
-    gb_s: 82.331
+    gb_s: 83.86
   - bytes: 3145728
-    gb_s: 83.747
+    gb_s: 85.115
   - bytes: 12582912
-    gb_s: 42.23
+    gb_s: 73.065
   - bytes: 50331648
-    gb_s: 23.625
+    gb_s: 35.831
   - bytes: 201326592
-    gb_s: 22.612
-  source: chains of fp32 Adds of 64, 256, 1024, 4096, 16384 KiB arrays and one of 64 MiB (working set 3 arrays), per-node
-    and per-call overheads taken off, fastest of 9 runs (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 21:31 UTC, load average
-    1.55 1.59 1.36 -> 1.14 1.45 1.33)
+    gb_s: 24.579
+  source: 'chains of fp32 Adds of 64, 256, 1024, 4096, 16384 KiB arrays and one of 64 MiB (working set 3 arrays), per-node
+    and per-call overheads taken off, fastest of 9 runs (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 23:10 UTC, load average
+    0.74 0.83 0.94 -> 0.96 0.89 0.95; micro-benchmarks: the fastest of 6 passes, before the timing and after each round)'
 ram_for_model_mb:
   value: 1024.0
   provenance: estimate
