@@ -13,129 +13,129 @@ compute_units:
   cpu:
     peak_ops_per_s:
       fp32:
-        value: 112823528818.97115
+        value: 112575441240.91025
         provenance: measured
-        source: 'MatMul fp32 768^3, fastest of 7 (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 23:10 UTC, load average 0.74
-          0.83 0.94 -> 0.96 0.89 0.95; micro-benchmarks: the fastest of 6 passes, before the timing and after each round)'
+        source: 'MatMul fp32 768^3, fastest of 7 (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 23:29 UTC, load average 2.16
+          2.94 2.14 -> 1.11 2.21 1.98; micro-benchmarks: the fastest of 6 passes, before the timing and after each round)'
       int8:
-        value: 449272271447.92786
+        value: 448337365769.36584
         provenance: measured
-        source: 'MatMulInteger u8 x s8 768^3, fastest of 7 (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 23:10 UTC, load
-          average 0.74 0.83 0.94 -> 0.96 0.89 0.95; micro-benchmarks: the fastest of 6 passes, before the timing and after
+        source: 'MatMulInteger u8 x s8 768^3, fastest of 7 (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 23:29 UTC, load
+          average 2.16 2.94 2.14 -> 1.11 2.21 1.98; micro-benchmarks: the fastest of 6 passes, before the timing and after
           each round)'
     efficiency:
       conv:
-        value: 0.7701
+        value: 0.7779
         provenance: measured
         source: 'fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
           (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
-          23:10 UTC, load average 0.74 0.83 0.94 -> 0.96 0.89 0.95; micro-benchmarks: the fastest of 6 passes, before the
+          23:29 UTC, load average 2.16 2.94 2.14 -> 1.11 2.21 1.98; micro-benchmarks: the fastest of 6 passes, before the
           timing and after each round; calibrate-host); 6 held-out models never in the fit; share of a prediction up to 98%'
       depthwise_conv:
-        value: 0.9926
+        value: 1.002
         provenance: measured
         source: 'fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
           (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
-          23:10 UTC, load average 0.74 0.83 0.94 -> 0.96 0.89 0.95; micro-benchmarks: the fastest of 6 passes, before the
-          timing and after each round; calibrate-host); 6 held-out models never in the fit; share of a prediction up to 10%'
+          23:29 UTC, load average 2.16 2.94 2.14 -> 1.11 2.21 1.98; micro-benchmarks: the fastest of 6 passes, before the
+          timing and after each round; calibrate-host); 6 held-out models never in the fit; share of a prediction up to 8%'
       matmul:
-        value: 0.9504
+        value: 0.8389
         provenance: measured
         source: 'fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
           (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
-          23:10 UTC, load average 0.74 0.83 0.94 -> 0.96 0.89 0.95; micro-benchmarks: the fastest of 6 passes, before the
-          timing and after each round; calibrate-host); 6 held-out models never in the fit; share of a prediction up to 86%'
+          23:29 UTC, load average 2.16 2.94 2.14 -> 1.11 2.21 1.98; micro-benchmarks: the fastest of 6 passes, before the
+          timing and after each round; calibrate-host); 6 held-out models never in the fit; share of a prediction up to 87%'
       grid_sample:
-        value: 0.02227
+        value: 0.02138
         provenance: measured
         source: '24 bilinear GridSamples of 42 points from a 32 x 48 x 80 map less one (ONNX Runtime 1.32.0 CPU, 1 thread,
-          2026-12-21 23:10 UTC, load average 0.74 0.83 0.94 -> 0.96 0.89 0.95; micro-benchmarks: the fastest of 6 passes,
+          2026-12-21 23:29 UTC, load average 2.16 2.94 2.14 -> 1.11 2.21 1.98; micro-benchmarks: the fastest of 6 passes,
           before the timing and after each round)'
       elementwise:
-        value: 0.1452
+        value: 0.1296
         provenance: measured
         source: 'fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
           (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
-          23:10 UTC, load average 0.74 0.83 0.94 -> 0.96 0.89 0.95; micro-benchmarks: the fastest of 6 passes, before the
-          timing and after each round; calibrate-host); 6 held-out models never in the fit; share of a prediction up to 16%'
+          23:29 UTC, load average 2.16 2.94 2.14 -> 1.11 2.21 1.98; micro-benchmarks: the fastest of 6 passes, before the
+          timing and after each round; calibrate-host); 6 held-out models never in the fit; share of a prediction up to 18%'
       reduction:
-        value: 0.02699
+        value: 0.02772
         provenance: measured
         source: 'fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
           (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
-          23:10 UTC, load average 0.74 0.83 0.94 -> 0.96 0.89 0.95; micro-benchmarks: the fastest of 6 passes, before the
-          timing and after each round; calibrate-host); 6 held-out models never in the fit; share of a prediction up to 40%'
+          23:29 UTC, load average 2.16 2.94 2.14 -> 1.11 2.21 1.98; micro-benchmarks: the fastest of 6 passes, before the
+          timing and after each round; calibrate-host); 6 held-out models never in the fit; share of a prediction up to 37%'
       data_movement:
-        value: 0.1603
+        value: 0.1549
         provenance: estimate
         source: 'int8/data_movement x the median fp32/int8 ratio of conv, depthwise_conv, matmul, elementwise, reduction (fp32
           data_movement not identified by the measurements); as used by the fit 2026-12-21 (host/cpu, graphs of bundle, paper_int8,
-          tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 23:10 UTC, load average 0.74 0.83 0.94
-          -> 0.96 0.89 0.95; micro-benchmarks: the fastest of 6 passes, before the timing and after each round)'
+          tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 23:29 UTC, load average 2.16 2.94 2.14
+          -> 1.11 2.21 1.98; micro-benchmarks: the fastest of 6 passes, before the timing and after each round)'
     precision_efficiency:
       int8:
         conv:
-          value: 0.8301
-          provenance: measured
-          source: 'fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34
-            models (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread,
-            2026-12-21 23:10 UTC, load average 0.74 0.83 0.94 -> 0.96 0.89 0.95; micro-benchmarks: the fastest of 6 passes,
-            before the timing and after each round; calibrate-host); 6 held-out models never in the fit; share of a prediction
-            up to 3%'
+          value: 0.8743
+          provenance: estimate
+          source: 'not identified by the measurements (share of a prediction up to 2%): set by its tie to fp32/conv x the
+            fitted int8/fp32 ratio; fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this
+            machine of 34 models (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU,
+            1 thread, 2026-12-21 23:29 UTC, load average 2.16 2.94 2.14 -> 1.11 2.21 1.98; micro-benchmarks: the fastest of
+            6 passes, before the timing and after each round; calibrate-host); 6 held-out models never in the fit'
         depthwise_conv:
-          value: 1.039
+          value: 1.125
           provenance: estimate
           source: 'not identified by the measurements (share of a prediction up to 0%): set by its tie to fp32/depthwise_conv
             x the fitted int8/fp32 ratio; fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times
             on this machine of 34 models (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime
-            1.32.0 CPU, 1 thread, 2026-12-21 23:10 UTC, load average 0.74 0.83 0.94 -> 0.96 0.89 0.95; micro-benchmarks: the
+            1.32.0 CPU, 1 thread, 2026-12-21 23:29 UTC, load average 2.16 2.94 2.14 -> 1.11 2.21 1.98; micro-benchmarks: the
             fastest of 6 passes, before the timing and after each round; calibrate-host); 6 held-out models never in the fit'
         matmul:
-          value: 0.9785
+          value: 0.952
           provenance: measured
           source: 'fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34
             models (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread,
-            2026-12-21 23:10 UTC, load average 0.74 0.83 0.94 -> 0.96 0.89 0.95; micro-benchmarks: the fastest of 6 passes,
+            2026-12-21 23:29 UTC, load average 2.16 2.94 2.14 -> 1.11 2.21 1.98; micro-benchmarks: the fastest of 6 passes,
             before the timing and after each round; calibrate-host); 6 held-out models never in the fit; share of a prediction
             up to 58%'
         elementwise:
-          value: 0.1533
+          value: 0.1461
           provenance: estimate
           source: 'not identified by the measurements (share of a prediction up to 0%): set by its tie to fp32/elementwise
             x the fitted int8/fp32 ratio; fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times
             on this machine of 34 models (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime
-            1.32.0 CPU, 1 thread, 2026-12-21 23:10 UTC, load average 0.74 0.83 0.94 -> 0.96 0.89 0.95; micro-benchmarks: the
+            1.32.0 CPU, 1 thread, 2026-12-21 23:29 UTC, load average 2.16 2.94 2.14 -> 1.11 2.21 1.98; micro-benchmarks: the
             fastest of 6 passes, before the timing and after each round; calibrate-host); 6 held-out models never in the fit'
         reduction:
-          value: 0.02912
+          value: 0.03113
           provenance: estimate
           source: 'not identified by the measurements (share of a prediction up to 0%): set by its tie to fp32/reduction x
             the fitted int8/fp32 ratio; fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on
             this machine of 34 models (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0
-            CPU, 1 thread, 2026-12-21 23:10 UTC, load average 0.74 0.83 0.94 -> 0.96 0.89 0.95; micro-benchmarks: the fastest
+            CPU, 1 thread, 2026-12-21 23:29 UTC, load average 2.16 2.94 2.14 -> 1.11 2.21 1.98; micro-benchmarks: the fastest
             of 6 passes, before the timing and after each round; calibrate-host); 6 held-out models never in the fit'
         data_movement:
-          value: 0.1682
+          value: 0.1741
           provenance: estimate
           source: 'not identified by the measurements (share of a prediction up to 0%): set by its tie to fp32/data_movement
             x the fitted int8/fp32 ratio; fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times
             on this machine of 34 models (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime
-            1.32.0 CPU, 1 thread, 2026-12-21 23:10 UTC, load average 0.74 0.83 0.94 -> 0.96 0.89 0.95; micro-benchmarks: the
+            1.32.0 CPU, 1 thread, 2026-12-21 23:29 UTC, load average 2.16 2.94 2.14 -> 1.11 2.21 1.98; micro-benchmarks: the
             fastest of 6 passes, before the timing and after each round; calibrate-host); 6 held-out models never in the fit'
         grid_sample:
           value: 0.01328
           provenance: estimate
           source: 'the prior (no measurement exercised it); as used by the fit 2026-12-21 (host/cpu, graphs of bundle, paper_int8,
-            tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 23:10 UTC, load average 0.74 0.83 0.94
-            -> 0.96 0.89 0.95; micro-benchmarks: the fastest of 6 passes, before the timing and after each round)'
+            tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 23:29 UTC, load average 2.16 2.94 2.14
+            -> 1.11 2.21 1.98; micro-benchmarks: the fastest of 6 passes, before the timing and after each round)'
     memory_efficiency:
       fp32:
-        value: 1.306
+        value: 1.35
         provenance: measured
         source: 'fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
           (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
-          23:10 UTC, load average 0.74 0.83 0.94 -> 0.96 0.89 0.95; micro-benchmarks: the fastest of 6 passes, before the
-          timing and after each round; calibrate-host); 6 held-out models never in the fit; share of a prediction up to 15%'
+          23:29 UTC, load average 2.16 2.94 2.14 -> 1.11 2.21 1.98; micro-benchmarks: the fastest of 6 passes, before the
+          timing and after each round; calibrate-host); 6 held-out models never in the fit; share of a prediction up to 13%'
       int8:
         value: 0.2748
         provenance: measured
@@ -146,149 +146,176 @@ compute_units:
     memory_class_efficiency:
       int8:
         conv:
-          value: 0.09579
+          value: 0.09662
           provenance: measured
           source: 'fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34
             models (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread,
-            2026-12-21 23:10 UTC, load average 0.74 0.83 0.94 -> 0.96 0.89 0.95; micro-benchmarks: the fastest of 6 passes,
+            2026-12-21 23:29 UTC, load average 2.16 2.94 2.14 -> 1.11 2.21 1.98; micro-benchmarks: the fastest of 6 passes,
             before the timing and after each round; calibrate-host); 6 held-out models never in the fit; share of a prediction
-            up to 19%'
+            up to 18%'
         data_movement:
           value: 0.2748
           provenance: estimate
           source: 'the prior (no measurement exercised it); as used by the fit 2026-12-21 (host/cpu, graphs of bundle, paper_int8,
-            tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 23:10 UTC, load average 0.74 0.83 0.94
-            -> 0.96 0.89 0.95; micro-benchmarks: the fastest of 6 passes, before the timing and after each round)'
+            tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 23:29 UTC, load average 2.16 2.94 2.14
+            -> 1.11 2.21 1.98; micro-benchmarks: the fastest of 6 passes, before the timing and after each round)'
         depthwise_conv:
-          value: 0.09683
+          value: 0.1003
           provenance: measured
           source: 'fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34
             models (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread,
-            2026-12-21 23:10 UTC, load average 0.74 0.83 0.94 -> 0.96 0.89 0.95; micro-benchmarks: the fastest of 6 passes,
+            2026-12-21 23:29 UTC, load average 2.16 2.94 2.14 -> 1.11 2.21 1.98; micro-benchmarks: the fastest of 6 passes,
             before the timing and after each round; calibrate-host); 6 held-out models never in the fit; share of a prediction
-            up to 29%'
+            up to 30%'
         elementwise:
-          value: 0.6754
+          value: 0.852
           provenance: measured
           source: 'fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34
             models (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread,
-            2026-12-21 23:10 UTC, load average 0.74 0.83 0.94 -> 0.96 0.89 0.95; micro-benchmarks: the fastest of 6 passes,
+            2026-12-21 23:29 UTC, load average 2.16 2.94 2.14 -> 1.11 2.21 1.98; micro-benchmarks: the fastest of 6 passes,
             before the timing and after each round; calibrate-host); 6 held-out models never in the fit; share of a prediction
-            up to 62%'
+            up to 57%'
         matmul:
-          value: 0.2964
+          value: 0.2806
           provenance: measured
           source: 'fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34
             models (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread,
-            2026-12-21 23:10 UTC, load average 0.74 0.83 0.94 -> 0.96 0.89 0.95; micro-benchmarks: the fastest of 6 passes,
+            2026-12-21 23:29 UTC, load average 2.16 2.94 2.14 -> 1.11 2.21 1.98; micro-benchmarks: the fastest of 6 passes,
             before the timing and after each round; calibrate-host); 6 held-out models never in the fit; share of a prediction
-            up to 7%'
+            up to 8%'
         reduction:
           value: 0.2515
           provenance: estimate
           source: 'the prior (no measurement exercised it); as used by the fit 2026-12-21 (host/cpu, graphs of bundle, paper_int8,
-            tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 23:10 UTC, load average 0.74 0.83 0.94
-            -> 0.96 0.89 0.95; micro-benchmarks: the fastest of 6 passes, before the timing and after each round)'
+            tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 23:29 UTC, load average 2.16 2.94 2.14
+            -> 1.11 2.21 1.98; micro-benchmarks: the fastest of 6 passes, before the timing and after each round)'
     dispatch_overhead_us:
-      value: 0.4083
+      value: 0.4313
       provenance: measured
       source: 'fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
         (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
-        23:10 UTC, load average 0.74 0.83 0.94 -> 0.96 0.89 0.95; micro-benchmarks: the fastest of 6 passes, before the timing
-        and after each round; calibrate-host); 6 held-out models never in the fit; share of a prediction up to 79%'
+        23:29 UTC, load average 2.16 2.94 2.14 -> 1.11 2.21 1.98; micro-benchmarks: the fastest of 6 passes, before the timing
+        and after each round; calibrate-host); 6 held-out models never in the fit; share of a prediction up to 80%'
     inference_overhead_us:
-      value: 5.656
+      value: 4.711
       provenance: measured
       source: 'fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
         (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
-        23:10 UTC, load average 0.74 0.83 0.94 -> 0.96 0.89 0.95; micro-benchmarks: the fastest of 6 passes, before the timing
-        and after each round; calibrate-host); 6 held-out models never in the fit; share of a prediction up to 13%'
+        23:29 UTC, load average 2.16 2.94 2.14 -> 1.11 2.21 1.98; micro-benchmarks: the fastest of 6 passes, before the timing
+        and after each round; calibrate-host); 6 held-out models never in the fit; share of a prediction up to 11%'
     class_dispatch_us:
       fp32:
         conv:
-          value: 0.585
+          value: 0.597
           provenance: measured
           source: 'chains of 64 against 16 3 x 3 Convs (dense) of 16 x 4 x 4 tensors, per node less its FLOPs at the peak,
-            fastest runs (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 23:10 UTC, load average 0.74 0.83 0.94 -> 0.96 0.89
-            0.95; micro-benchmarks: the fastest of 6 passes, before the timing and after each round)'
+            fastest runs (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 23:29 UTC, load average 2.16 2.94 2.14 -> 1.11 2.21
+            1.98; micro-benchmarks: the fastest of 6 passes, before the timing and after each round)'
         depthwise_conv:
-          value: 0.476
+          value: 0.466
           provenance: measured
           source: 'chains of 64 against 16 3 x 3 Convs (depthwise) of 16 x 4 x 4 tensors, per node less its FLOPs at the peak,
-            fastest runs (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 23:10 UTC, load average 0.74 0.83 0.94 -> 0.96 0.89
-            0.95; micro-benchmarks: the fastest of 6 passes, before the timing and after each round)'
+            fastest runs (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 23:29 UTC, load average 2.16 2.94 2.14 -> 1.11 2.21
+            1.98; micro-benchmarks: the fastest of 6 passes, before the timing and after each round)'
       int8:
         conv:
-          value: 1.019
+          value: 1.058
           provenance: measured
           source: 'chains of 64 against 16 3 x 3 QLinearConvs (dense) of 16 x 4 x 4 tensors, per node less its FLOPs at the
-            peak, fastest runs (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 23:10 UTC, load average 0.74 0.83 0.94 -> 0.96
-            0.89 0.95; micro-benchmarks: the fastest of 6 passes, before the timing and after each round)'
+            peak, fastest runs (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 23:29 UTC, load average 2.16 2.94 2.14 -> 1.11
+            2.21 1.98; micro-benchmarks: the fastest of 6 passes, before the timing and after each round)'
         depthwise_conv:
-          value: 1.017
+          value: 1.058
           provenance: measured
           source: 'chains of 64 against 16 3 x 3 QLinearConvs (depthwise) of 16 x 4 x 4 tensors, per node less its FLOPs at
-            the peak, fastest runs (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 23:10 UTC, load average 0.74 0.83 0.94 ->
-            0.96 0.89 0.95; micro-benchmarks: the fastest of 6 passes, before the timing and after each round)'
+            the peak, fastest runs (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 23:29 UTC, load average 2.16 2.94 2.14 ->
+            1.11 2.21 1.98; micro-benchmarks: the fastest of 6 passes, before the timing and after each round)'
     broadcast_restart_ns:
       fp32:
-        value: 9.08
+        value: 8.92
         provenance: measured
         source: '16 Adds and Muls of (R, 1) with (R, 32768 / R), R = 2048 against R = 64, fastest of 15 (ONNX Runtime 1.32.0
-          CPU, 1 thread, 2026-12-21 23:10 UTC, load average 0.74 0.83 0.94 -> 0.96 0.89 0.95; micro-benchmarks: the fastest
+          CPU, 1 thread, 2026-12-21 23:29 UTC, load average 2.16 2.94 2.14 -> 1.11 2.21 1.98; micro-benchmarks: the fastest
           of 6 passes, before the timing and after each round)'
       int8:
-        value: 16.17
+        value: 16.31
         provenance: measured
         source: '16 QLinearAdds and QLinearMuls of (R, 1) with (R, 32768 / R), R = 2048 against R = 64, fastest of 15 (ONNX
-          Runtime 1.32.0 CPU, 1 thread, 2026-12-21 23:10 UTC, load average 0.74 0.83 0.94 -> 0.96 0.89 0.95; micro-benchmarks:
+          Runtime 1.32.0 CPU, 1 thread, 2026-12-21 23:29 UTC, load average 2.16 2.94 2.14 -> 1.11 2.21 1.98; micro-benchmarks:
           the fastest of 6 passes, before the timing and after each round)'
+    pixel_floor_ns:
+      fp32:
+        conv:
+          value: 10.75
+          provenance: measured
+          source: 'Convs 3 x 3 of 4 channels (dense), chains of 16 against 4, at 64 x 96 against 8 x 12, per output position
+            (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 23:29 UTC, load average 2.16 2.94 2.14 -> 1.11 2.21 1.98; micro-benchmarks:
+            the fastest of 6 passes, before the timing and after each round)'
+        depthwise_conv:
+          value: 3.3
+          provenance: measured
+          source: 'Convs 3 x 3 of 16 channels (depthwise), chains of 16 against 4, at 64 x 96 against 8 x 12, per output position
+            (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 23:29 UTC, load average 2.16 2.94 2.14 -> 1.11 2.21 1.98; micro-benchmarks:
+            the fastest of 6 passes, before the timing and after each round)'
+      int8:
+        conv:
+          value: 22.18
+          provenance: measured
+          source: 'QLinearConvs 3 x 3 of 4 channels (dense), chains of 16 against 4, at 64 x 96 against 8 x 12, per output
+            position (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 23:29 UTC, load average 2.16 2.94 2.14 -> 1.11 2.21 1.98;
+            micro-benchmarks: the fastest of 6 passes, before the timing and after each round)'
+        depthwise_conv:
+          value: 12.68
+          provenance: measured
+          source: 'QLinearConvs 3 x 3 of 16 channels (depthwise), chains of 16 against 4, at 64 x 96 against 8 x 12, per output
+            position (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 23:29 UTC, load average 2.16 2.94 2.14 -> 1.11 2.21 1.98;
+            micro-benchmarks: the fastest of 6 passes, before the timing and after each round)'
     scale_run_ns:
       int8:
-        value: 1.536
+        value: 1.541
         provenance: measured
         source: '16 DequantizeLinears of a 64 x 512 int8 tensor, a scale per column against one for all, per element, fastest
-          of 15 (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 23:10 UTC, load average 0.74 0.83 0.94 -> 0.96 0.89 0.95; micro-benchmarks:
+          of 15 (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 23:29 UTC, load average 2.16 2.94 2.14 -> 1.11 2.21 1.98; micro-benchmarks:
           the fastest of 6 passes, before the timing and after each round)'
     precision_overheads:
       int8:
         inference_overhead_us:
-          value: 6.068
+          value: 9.598
           provenance: measured
           source: 'fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34
             models (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread,
-            2026-12-21 23:10 UTC, load average 0.74 0.83 0.94 -> 0.96 0.89 0.95; micro-benchmarks: the fastest of 6 passes,
+            2026-12-21 23:29 UTC, load average 2.16 2.94 2.14 -> 1.11 2.21 1.98; micro-benchmarks: the fastest of 6 passes,
             before the timing and after each round; calibrate-host); 6 held-out models never in the fit; share of a prediction
-            up to 17%'
+            up to 24%'
         dispatch_overhead_us:
-          value: 0.2506
+          value: 0.2411
           provenance: measured
           source: 'fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34
             models (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread,
-            2026-12-21 23:10 UTC, load average 0.74 0.83 0.94 -> 0.96 0.89 0.95; micro-benchmarks: the fastest of 6 passes,
+            2026-12-21 23:29 UTC, load average 2.16 2.94 2.14 -> 1.11 2.21 1.98; micro-benchmarks: the fastest of 6 passes,
             before the timing and after each round; calibrate-host); 6 held-out models never in the fit; share of a prediction
-            up to 14%'
+            up to 13%'
     weight_memory_efficiency:
       fp32:
-        value: 1.374
+        value: 1.435
         provenance: measured
         source: 'fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
           (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
-          23:10 UTC, load average 0.74 0.83 0.94 -> 0.96 0.89 0.95; micro-benchmarks: the fastest of 6 passes, before the
-          timing and after each round; calibrate-host); 6 held-out models never in the fit; share of a prediction up to 8%'
+          23:29 UTC, load average 2.16 2.94 2.14 -> 1.11 2.21 1.98; micro-benchmarks: the fastest of 6 passes, before the
+          timing and after each round; calibrate-host); 6 held-out models never in the fit; share of a prediction up to 7%'
       int8:
-        value: 0.2788
+        value: 0.3255
         provenance: measured
         source: 'fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
           (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
-          23:10 UTC, load average 0.74 0.83 0.94 -> 0.96 0.89 0.95; micro-benchmarks: the fastest of 6 passes, before the
-          timing and after each round; calibrate-host); 6 held-out models never in the fit; share of a prediction up to 26%'
+          23:29 UTC, load average 2.16 2.94 2.14 -> 1.11 2.21 1.98; micro-benchmarks: the fastest of 6 passes, before the
+          timing and after each round; calibrate-host); 6 held-out models never in the fit; share of a prediction up to 25%'
     schedule:
       value: sequential
       provenance: estimate
       source: 'the only schedule tried; fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on
         this machine of 34 models (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0
-        CPU, 1 thread, 2026-12-21 23:10 UTC, load average 0.74 0.83 0.94 -> 0.96 0.89 0.95; micro-benchmarks: the fastest
+        CPU, 1 thread, 2026-12-21 23:29 UTC, load average 2.16 2.94 2.14 -> 1.11 2.21 1.98; micro-benchmarks: the fastest
         of 6 passes, before the timing and after each round; calibrate-host); 6 held-out models never in the fit'
     latency_error_band:
       low:
@@ -298,7 +325,7 @@ compute_units:
           small_i8/fp32/refiner, small_i8/int8/backbone, small_i8/int8/classifier, small_i8/int8/refiner): median |error|
           7.5 %, worst x1.11; at least +-10%'
       high:
-        value: 1.11
+        value: 1.1
         provenance: measured
         source: 'measured / predicted latency of the 6 held-out measurements (small_i8/fp32/backbone, small_i8/fp32/classifier,
           small_i8/fp32/refiner, small_i8/int8/backbone, small_i8/int8/classifier, small_i8/int8/refiner): median |error|
@@ -308,11 +335,11 @@ compute_units:
       files:
       - calibrate-host
       selection: 'host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
-        23:10 UTC, load average 0.74 0.83 0.94 -> 0.96 0.89 0.95; micro-benchmarks: the fastest of 6 passes, before the timing
+        23:29 UTC, load average 2.16 2.94 2.14 -> 1.11 2.21 1.98; micro-benchmarks: the fastest of 6 passes, before the timing
         and after each round'
-      method: 'Huber IRLS Gauss-Newton on log latency, schedule sequential, huber 0.1, prior weight 0.01 (chosen by leave-one-model-out
-        over the training models: {''sequential 1e-05'': 0.1217, ''sequential 0.0001'': 0.1057, ''sequential 0.001'': 0.0913,
-        ''sequential 0.01'': 0.0859}), tie weight 1.0; parameters under 2% of every prediction kept at the prior'
+      method: 'Huber IRLS Gauss-Newton on log latency, schedule sequential, huber 0.1, prior weight 0.001 (chosen by leave-one-model-out
+        over the training models: {''sequential 1e-05'': 0.1077, ''sequential 0.0001'': 0.0904, ''sequential 0.001'': 0.0769,
+        ''sequential 0.01'': 0.0771}), tie weight 1.0; parameters under 2% of every prediction kept at the prior'
       train_models:
       - bundle/fp32/backbone
       - bundle/fp32/classifier
@@ -362,184 +389,184 @@ compute_units:
       - memory int8/reduction
       train_error:
         n: 34
-        median_abs_error_pct: 4.669
-        max_abs_error_pct: 41.72
-        worst_factor: 1.461
+        median_abs_error_pct: 4.187
+        max_abs_error_pct: 37.62
+        worst_factor: 1.376
         within_1_5x: 34
-        within_25pct: 32
-        band_low: 0.7056
-        band_high: 1.461
+        within_25pct: 33
+        band_low: 0.7266
+        band_high: 1.171
       held_out_error:
         n: 6
-        median_abs_error_pct: 7.496
-        max_abs_error_pct: 10.08
-        worst_factor: 1.112
+        median_abs_error_pct: 7.455
+        max_abs_error_pct: 11.09
+        worst_factor: 1.111
         within_1_5x: 6
         within_25pct: 6
         band_low: 0.9
-        band_high: 1.112
+        band_high: 1.1
       held_out:
       - model: small_i8/fp32/backbone
         precision: fp32
         runtime: onnxruntime 1.32.0
-        predicted_ms: 5.029
-        measured_ms: 5.549328001507092
-        error_pct: -9.4
+        predicted_ms: 5.338
+        measured_ms: 5.235192998952698
+        error_pct: 2.0
       - model: small_i8/fp32/refiner
         precision: fp32
         runtime: onnxruntime 1.32.0
-        predicted_ms: 3.843
-        measured_ms: 4.192489002889488
-        error_pct: -8.3
+        predicted_ms: 4.096
+        measured_ms: 3.687030002765823
+        error_pct: 11.1
       - model: small_i8/fp32/classifier
         precision: fp32
         runtime: onnxruntime 1.32.0
-        predicted_ms: 0.1783
-        measured_ms: 0.18122800247510895
-        error_pct: -1.6
+        predicted_ms: 0.1911
+        measured_ms: 0.18108800577465445
+        error_pct: 5.5
       - model: small_i8/int8/backbone
         precision: int8
         runtime: onnxruntime 1.32.0
-        predicted_ms: 8.982
-        measured_ms: 9.62351099587977
-        error_pct: -6.7
+        predicted_ms: 10.33
+        measured_ms: 9.482302004471421
+        error_pct: 8.9
       - model: small_i8/int8/refiner
         precision: int8
         runtime: onnxruntime 1.32.0
-        predicted_ms: 3.331
-        measured_ms: 3.4037400037050247
-        error_pct: -2.1
+        predicted_ms: 3.494
+        measured_ms: 3.195281002263073
+        error_pct: 9.4
       - model: small_i8/int8/classifier
         precision: int8
         runtime: onnxruntime 1.32.0
-        predicted_ms: 0.106
-        measured_ms: 0.11785500100813806
-        error_pct: -10.1
+        predicted_ms: 0.1118
+        measured_ms: 0.1189559989143163
+        error_pct: -6.0
   cpu_2t:
     peak_ops_per_s:
       fp32:
-        value: 224844474507.17938
+        value: 222737452677.70593
         provenance: measured
-        source: 'same micro-benchmark on 2 threads (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 23:10 UTC, load average
-          0.74 0.83 0.94 -> 0.96 0.89 0.95; micro-benchmarks: the fastest of 6 passes, before the timing and after each round)'
+        source: 'same micro-benchmark on 2 threads (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 23:29 UTC, load average
+          2.16 2.94 2.14 -> 1.11 2.21 1.98; micro-benchmarks: the fastest of 6 passes, before the timing and after each round)'
       int8:
-        value: 895122566847.3418
+        value: 843570735814.4993
         provenance: measured
-        source: 'same micro-benchmark on 2 threads (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 23:10 UTC, load average
-          0.74 0.83 0.94 -> 0.96 0.89 0.95; micro-benchmarks: the fastest of 6 passes, before the timing and after each round)'
+        source: 'same micro-benchmark on 2 threads (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 23:29 UTC, load average
+          2.16 2.94 2.14 -> 1.11 2.21 1.98; micro-benchmarks: the fastest of 6 passes, before the timing and after each round)'
     efficiency:
       conv:
-        value: 0.7701
+        value: 0.7779
         provenance: measured
         source: 'fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
           (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
-          23:10 UTC, load average 0.74 0.83 0.94 -> 0.96 0.89 0.95; micro-benchmarks: the fastest of 6 passes, before the
+          23:29 UTC, load average 2.16 2.94 2.14 -> 1.11 2.21 1.98; micro-benchmarks: the fastest of 6 passes, before the
           timing and after each round; calibrate-host); 6 held-out models never in the fit; share of a prediction up to 98%'
       depthwise_conv:
-        value: 0.9926
+        value: 1.002
         provenance: measured
         source: 'fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
           (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
-          23:10 UTC, load average 0.74 0.83 0.94 -> 0.96 0.89 0.95; micro-benchmarks: the fastest of 6 passes, before the
-          timing and after each round; calibrate-host); 6 held-out models never in the fit; share of a prediction up to 10%'
+          23:29 UTC, load average 2.16 2.94 2.14 -> 1.11 2.21 1.98; micro-benchmarks: the fastest of 6 passes, before the
+          timing and after each round; calibrate-host); 6 held-out models never in the fit; share of a prediction up to 8%'
       matmul:
-        value: 0.9504
+        value: 0.8389
         provenance: measured
         source: 'fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
           (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
-          23:10 UTC, load average 0.74 0.83 0.94 -> 0.96 0.89 0.95; micro-benchmarks: the fastest of 6 passes, before the
-          timing and after each round; calibrate-host); 6 held-out models never in the fit; share of a prediction up to 86%'
+          23:29 UTC, load average 2.16 2.94 2.14 -> 1.11 2.21 1.98; micro-benchmarks: the fastest of 6 passes, before the
+          timing and after each round; calibrate-host); 6 held-out models never in the fit; share of a prediction up to 87%'
       grid_sample:
-        value: 0.02227
+        value: 0.02138
         provenance: measured
         source: '24 bilinear GridSamples of 42 points from a 32 x 48 x 80 map less one (ONNX Runtime 1.32.0 CPU, 1 thread,
-          2026-12-21 23:10 UTC, load average 0.74 0.83 0.94 -> 0.96 0.89 0.95; micro-benchmarks: the fastest of 6 passes,
+          2026-12-21 23:29 UTC, load average 2.16 2.94 2.14 -> 1.11 2.21 1.98; micro-benchmarks: the fastest of 6 passes,
           before the timing and after each round)'
       elementwise:
-        value: 0.1452
+        value: 0.1296
         provenance: measured
         source: 'fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
           (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
-          23:10 UTC, load average 0.74 0.83 0.94 -> 0.96 0.89 0.95; micro-benchmarks: the fastest of 6 passes, before the
-          timing and after each round; calibrate-host); 6 held-out models never in the fit; share of a prediction up to 16%'
+          23:29 UTC, load average 2.16 2.94 2.14 -> 1.11 2.21 1.98; micro-benchmarks: the fastest of 6 passes, before the
+          timing and after each round; calibrate-host); 6 held-out models never in the fit; share of a prediction up to 18%'
       reduction:
-        value: 0.02699
+        value: 0.02772
         provenance: measured
         source: 'fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
           (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
-          23:10 UTC, load average 0.74 0.83 0.94 -> 0.96 0.89 0.95; micro-benchmarks: the fastest of 6 passes, before the
-          timing and after each round; calibrate-host); 6 held-out models never in the fit; share of a prediction up to 40%'
+          23:29 UTC, load average 2.16 2.94 2.14 -> 1.11 2.21 1.98; micro-benchmarks: the fastest of 6 passes, before the
+          timing and after each round; calibrate-host); 6 held-out models never in the fit; share of a prediction up to 37%'
       data_movement:
-        value: 0.1603
+        value: 0.1549
         provenance: estimate
         source: 'int8/data_movement x the median fp32/int8 ratio of conv, depthwise_conv, matmul, elementwise, reduction (fp32
           data_movement not identified by the measurements); as used by the fit 2026-12-21 (host/cpu, graphs of bundle, paper_int8,
-          tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 23:10 UTC, load average 0.74 0.83 0.94
-          -> 0.96 0.89 0.95; micro-benchmarks: the fastest of 6 passes, before the timing and after each round)'
+          tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 23:29 UTC, load average 2.16 2.94 2.14
+          -> 1.11 2.21 1.98; micro-benchmarks: the fastest of 6 passes, before the timing and after each round)'
     precision_efficiency:
       int8:
         conv:
-          value: 0.8301
-          provenance: measured
-          source: 'fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34
-            models (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread,
-            2026-12-21 23:10 UTC, load average 0.74 0.83 0.94 -> 0.96 0.89 0.95; micro-benchmarks: the fastest of 6 passes,
-            before the timing and after each round; calibrate-host); 6 held-out models never in the fit; share of a prediction
-            up to 3%'
+          value: 0.8743
+          provenance: estimate
+          source: 'not identified by the measurements (share of a prediction up to 2%): set by its tie to fp32/conv x the
+            fitted int8/fp32 ratio; fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this
+            machine of 34 models (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU,
+            1 thread, 2026-12-21 23:29 UTC, load average 2.16 2.94 2.14 -> 1.11 2.21 1.98; micro-benchmarks: the fastest of
+            6 passes, before the timing and after each round; calibrate-host); 6 held-out models never in the fit'
         depthwise_conv:
-          value: 1.039
+          value: 1.125
           provenance: estimate
           source: 'not identified by the measurements (share of a prediction up to 0%): set by its tie to fp32/depthwise_conv
             x the fitted int8/fp32 ratio; fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times
             on this machine of 34 models (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime
-            1.32.0 CPU, 1 thread, 2026-12-21 23:10 UTC, load average 0.74 0.83 0.94 -> 0.96 0.89 0.95; micro-benchmarks: the
+            1.32.0 CPU, 1 thread, 2026-12-21 23:29 UTC, load average 2.16 2.94 2.14 -> 1.11 2.21 1.98; micro-benchmarks: the
             fastest of 6 passes, before the timing and after each round; calibrate-host); 6 held-out models never in the fit'
         matmul:
-          value: 0.9785
+          value: 0.952
           provenance: measured
           source: 'fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34
             models (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread,
-            2026-12-21 23:10 UTC, load average 0.74 0.83 0.94 -> 0.96 0.89 0.95; micro-benchmarks: the fastest of 6 passes,
+            2026-12-21 23:29 UTC, load average 2.16 2.94 2.14 -> 1.11 2.21 1.98; micro-benchmarks: the fastest of 6 passes,
             before the timing and after each round; calibrate-host); 6 held-out models never in the fit; share of a prediction
             up to 58%'
         elementwise:
-          value: 0.1533
+          value: 0.1461
           provenance: estimate
           source: 'not identified by the measurements (share of a prediction up to 0%): set by its tie to fp32/elementwise
             x the fitted int8/fp32 ratio; fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times
             on this machine of 34 models (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime
-            1.32.0 CPU, 1 thread, 2026-12-21 23:10 UTC, load average 0.74 0.83 0.94 -> 0.96 0.89 0.95; micro-benchmarks: the
+            1.32.0 CPU, 1 thread, 2026-12-21 23:29 UTC, load average 2.16 2.94 2.14 -> 1.11 2.21 1.98; micro-benchmarks: the
             fastest of 6 passes, before the timing and after each round; calibrate-host); 6 held-out models never in the fit'
         reduction:
-          value: 0.02912
+          value: 0.03113
           provenance: estimate
           source: 'not identified by the measurements (share of a prediction up to 0%): set by its tie to fp32/reduction x
             the fitted int8/fp32 ratio; fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on
             this machine of 34 models (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0
-            CPU, 1 thread, 2026-12-21 23:10 UTC, load average 0.74 0.83 0.94 -> 0.96 0.89 0.95; micro-benchmarks: the fastest
+            CPU, 1 thread, 2026-12-21 23:29 UTC, load average 2.16 2.94 2.14 -> 1.11 2.21 1.98; micro-benchmarks: the fastest
             of 6 passes, before the timing and after each round; calibrate-host); 6 held-out models never in the fit'
         data_movement:
-          value: 0.1682
+          value: 0.1741
           provenance: estimate
           source: 'not identified by the measurements (share of a prediction up to 0%): set by its tie to fp32/data_movement
             x the fitted int8/fp32 ratio; fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times
             on this machine of 34 models (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime
-            1.32.0 CPU, 1 thread, 2026-12-21 23:10 UTC, load average 0.74 0.83 0.94 -> 0.96 0.89 0.95; micro-benchmarks: the
+            1.32.0 CPU, 1 thread, 2026-12-21 23:29 UTC, load average 2.16 2.94 2.14 -> 1.11 2.21 1.98; micro-benchmarks: the
             fastest of 6 passes, before the timing and after each round; calibrate-host); 6 held-out models never in the fit'
         grid_sample:
           value: 0.01328
           provenance: estimate
           source: 'the prior (no measurement exercised it); as used by the fit 2026-12-21 (host/cpu, graphs of bundle, paper_int8,
-            tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 23:10 UTC, load average 0.74 0.83 0.94
-            -> 0.96 0.89 0.95; micro-benchmarks: the fastest of 6 passes, before the timing and after each round)'
+            tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 23:29 UTC, load average 2.16 2.94 2.14
+            -> 1.11 2.21 1.98; micro-benchmarks: the fastest of 6 passes, before the timing and after each round)'
     memory_efficiency:
       fp32:
-        value: 1.306
+        value: 1.35
         provenance: measured
         source: 'fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
           (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
-          23:10 UTC, load average 0.74 0.83 0.94 -> 0.96 0.89 0.95; micro-benchmarks: the fastest of 6 passes, before the
-          timing and after each round; calibrate-host); 6 held-out models never in the fit; share of a prediction up to 15%'
+          23:29 UTC, load average 2.16 2.94 2.14 -> 1.11 2.21 1.98; micro-benchmarks: the fastest of 6 passes, before the
+          timing and after each round; calibrate-host); 6 held-out models never in the fit; share of a prediction up to 13%'
       int8:
         value: 0.2748
         provenance: measured
@@ -550,149 +577,176 @@ compute_units:
     memory_class_efficiency:
       int8:
         conv:
-          value: 0.09579
+          value: 0.09662
           provenance: measured
           source: 'fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34
             models (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread,
-            2026-12-21 23:10 UTC, load average 0.74 0.83 0.94 -> 0.96 0.89 0.95; micro-benchmarks: the fastest of 6 passes,
+            2026-12-21 23:29 UTC, load average 2.16 2.94 2.14 -> 1.11 2.21 1.98; micro-benchmarks: the fastest of 6 passes,
             before the timing and after each round; calibrate-host); 6 held-out models never in the fit; share of a prediction
-            up to 19%'
+            up to 18%'
         data_movement:
           value: 0.2748
           provenance: estimate
           source: 'the prior (no measurement exercised it); as used by the fit 2026-12-21 (host/cpu, graphs of bundle, paper_int8,
-            tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 23:10 UTC, load average 0.74 0.83 0.94
-            -> 0.96 0.89 0.95; micro-benchmarks: the fastest of 6 passes, before the timing and after each round)'
+            tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 23:29 UTC, load average 2.16 2.94 2.14
+            -> 1.11 2.21 1.98; micro-benchmarks: the fastest of 6 passes, before the timing and after each round)'
         depthwise_conv:
-          value: 0.09683
+          value: 0.1003
           provenance: measured
           source: 'fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34
             models (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread,
-            2026-12-21 23:10 UTC, load average 0.74 0.83 0.94 -> 0.96 0.89 0.95; micro-benchmarks: the fastest of 6 passes,
+            2026-12-21 23:29 UTC, load average 2.16 2.94 2.14 -> 1.11 2.21 1.98; micro-benchmarks: the fastest of 6 passes,
             before the timing and after each round; calibrate-host); 6 held-out models never in the fit; share of a prediction
-            up to 29%'
+            up to 30%'
         elementwise:
-          value: 0.6754
+          value: 0.852
           provenance: measured
           source: 'fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34
             models (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread,
-            2026-12-21 23:10 UTC, load average 0.74 0.83 0.94 -> 0.96 0.89 0.95; micro-benchmarks: the fastest of 6 passes,
+            2026-12-21 23:29 UTC, load average 2.16 2.94 2.14 -> 1.11 2.21 1.98; micro-benchmarks: the fastest of 6 passes,
             before the timing and after each round; calibrate-host); 6 held-out models never in the fit; share of a prediction
-            up to 62%'
+            up to 57%'
         matmul:
-          value: 0.2964
+          value: 0.2806
           provenance: measured
           source: 'fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34
             models (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread,
-            2026-12-21 23:10 UTC, load average 0.74 0.83 0.94 -> 0.96 0.89 0.95; micro-benchmarks: the fastest of 6 passes,
+            2026-12-21 23:29 UTC, load average 2.16 2.94 2.14 -> 1.11 2.21 1.98; micro-benchmarks: the fastest of 6 passes,
             before the timing and after each round; calibrate-host); 6 held-out models never in the fit; share of a prediction
-            up to 7%'
+            up to 8%'
         reduction:
           value: 0.2515
           provenance: estimate
           source: 'the prior (no measurement exercised it); as used by the fit 2026-12-21 (host/cpu, graphs of bundle, paper_int8,
-            tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 23:10 UTC, load average 0.74 0.83 0.94
-            -> 0.96 0.89 0.95; micro-benchmarks: the fastest of 6 passes, before the timing and after each round)'
+            tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 23:29 UTC, load average 2.16 2.94 2.14
+            -> 1.11 2.21 1.98; micro-benchmarks: the fastest of 6 passes, before the timing and after each round)'
     dispatch_overhead_us:
-      value: 0.4083
+      value: 0.4313
       provenance: measured
       source: 'fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
         (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
-        23:10 UTC, load average 0.74 0.83 0.94 -> 0.96 0.89 0.95; micro-benchmarks: the fastest of 6 passes, before the timing
-        and after each round; calibrate-host); 6 held-out models never in the fit; share of a prediction up to 79%'
+        23:29 UTC, load average 2.16 2.94 2.14 -> 1.11 2.21 1.98; micro-benchmarks: the fastest of 6 passes, before the timing
+        and after each round; calibrate-host); 6 held-out models never in the fit; share of a prediction up to 80%'
     inference_overhead_us:
-      value: 5.656
+      value: 4.711
       provenance: measured
       source: 'fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
         (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
-        23:10 UTC, load average 0.74 0.83 0.94 -> 0.96 0.89 0.95; micro-benchmarks: the fastest of 6 passes, before the timing
-        and after each round; calibrate-host); 6 held-out models never in the fit; share of a prediction up to 13%'
+        23:29 UTC, load average 2.16 2.94 2.14 -> 1.11 2.21 1.98; micro-benchmarks: the fastest of 6 passes, before the timing
+        and after each round; calibrate-host); 6 held-out models never in the fit; share of a prediction up to 11%'
     class_dispatch_us:
       fp32:
         conv:
-          value: 0.585
+          value: 0.597
           provenance: measured
           source: 'chains of 64 against 16 3 x 3 Convs (dense) of 16 x 4 x 4 tensors, per node less its FLOPs at the peak,
-            fastest runs (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 23:10 UTC, load average 0.74 0.83 0.94 -> 0.96 0.89
-            0.95; micro-benchmarks: the fastest of 6 passes, before the timing and after each round)'
+            fastest runs (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 23:29 UTC, load average 2.16 2.94 2.14 -> 1.11 2.21
+            1.98; micro-benchmarks: the fastest of 6 passes, before the timing and after each round)'
         depthwise_conv:
-          value: 0.476
+          value: 0.466
           provenance: measured
           source: 'chains of 64 against 16 3 x 3 Convs (depthwise) of 16 x 4 x 4 tensors, per node less its FLOPs at the peak,
-            fastest runs (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 23:10 UTC, load average 0.74 0.83 0.94 -> 0.96 0.89
-            0.95; micro-benchmarks: the fastest of 6 passes, before the timing and after each round)'
+            fastest runs (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 23:29 UTC, load average 2.16 2.94 2.14 -> 1.11 2.21
+            1.98; micro-benchmarks: the fastest of 6 passes, before the timing and after each round)'
       int8:
         conv:
-          value: 1.019
+          value: 1.058
           provenance: measured
           source: 'chains of 64 against 16 3 x 3 QLinearConvs (dense) of 16 x 4 x 4 tensors, per node less its FLOPs at the
-            peak, fastest runs (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 23:10 UTC, load average 0.74 0.83 0.94 -> 0.96
-            0.89 0.95; micro-benchmarks: the fastest of 6 passes, before the timing and after each round)'
+            peak, fastest runs (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 23:29 UTC, load average 2.16 2.94 2.14 -> 1.11
+            2.21 1.98; micro-benchmarks: the fastest of 6 passes, before the timing and after each round)'
         depthwise_conv:
-          value: 1.017
+          value: 1.058
           provenance: measured
           source: 'chains of 64 against 16 3 x 3 QLinearConvs (depthwise) of 16 x 4 x 4 tensors, per node less its FLOPs at
-            the peak, fastest runs (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 23:10 UTC, load average 0.74 0.83 0.94 ->
-            0.96 0.89 0.95; micro-benchmarks: the fastest of 6 passes, before the timing and after each round)'
+            the peak, fastest runs (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 23:29 UTC, load average 2.16 2.94 2.14 ->
+            1.11 2.21 1.98; micro-benchmarks: the fastest of 6 passes, before the timing and after each round)'
     broadcast_restart_ns:
       fp32:
-        value: 9.08
+        value: 8.92
         provenance: measured
         source: '16 Adds and Muls of (R, 1) with (R, 32768 / R), R = 2048 against R = 64, fastest of 15 (ONNX Runtime 1.32.0
-          CPU, 1 thread, 2026-12-21 23:10 UTC, load average 0.74 0.83 0.94 -> 0.96 0.89 0.95; micro-benchmarks: the fastest
+          CPU, 1 thread, 2026-12-21 23:29 UTC, load average 2.16 2.94 2.14 -> 1.11 2.21 1.98; micro-benchmarks: the fastest
           of 6 passes, before the timing and after each round)'
       int8:
-        value: 16.17
+        value: 16.31
         provenance: measured
         source: '16 QLinearAdds and QLinearMuls of (R, 1) with (R, 32768 / R), R = 2048 against R = 64, fastest of 15 (ONNX
-          Runtime 1.32.0 CPU, 1 thread, 2026-12-21 23:10 UTC, load average 0.74 0.83 0.94 -> 0.96 0.89 0.95; micro-benchmarks:
+          Runtime 1.32.0 CPU, 1 thread, 2026-12-21 23:29 UTC, load average 2.16 2.94 2.14 -> 1.11 2.21 1.98; micro-benchmarks:
           the fastest of 6 passes, before the timing and after each round)'
+    pixel_floor_ns:
+      fp32:
+        conv:
+          value: 10.75
+          provenance: measured
+          source: 'Convs 3 x 3 of 4 channels (dense), chains of 16 against 4, at 64 x 96 against 8 x 12, per output position
+            (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 23:29 UTC, load average 2.16 2.94 2.14 -> 1.11 2.21 1.98; micro-benchmarks:
+            the fastest of 6 passes, before the timing and after each round)'
+        depthwise_conv:
+          value: 3.3
+          provenance: measured
+          source: 'Convs 3 x 3 of 16 channels (depthwise), chains of 16 against 4, at 64 x 96 against 8 x 12, per output position
+            (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 23:29 UTC, load average 2.16 2.94 2.14 -> 1.11 2.21 1.98; micro-benchmarks:
+            the fastest of 6 passes, before the timing and after each round)'
+      int8:
+        conv:
+          value: 22.18
+          provenance: measured
+          source: 'QLinearConvs 3 x 3 of 4 channels (dense), chains of 16 against 4, at 64 x 96 against 8 x 12, per output
+            position (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 23:29 UTC, load average 2.16 2.94 2.14 -> 1.11 2.21 1.98;
+            micro-benchmarks: the fastest of 6 passes, before the timing and after each round)'
+        depthwise_conv:
+          value: 12.68
+          provenance: measured
+          source: 'QLinearConvs 3 x 3 of 16 channels (depthwise), chains of 16 against 4, at 64 x 96 against 8 x 12, per output
+            position (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 23:29 UTC, load average 2.16 2.94 2.14 -> 1.11 2.21 1.98;
+            micro-benchmarks: the fastest of 6 passes, before the timing and after each round)'
     scale_run_ns:
       int8:
-        value: 1.536
+        value: 1.541
         provenance: measured
         source: '16 DequantizeLinears of a 64 x 512 int8 tensor, a scale per column against one for all, per element, fastest
-          of 15 (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 23:10 UTC, load average 0.74 0.83 0.94 -> 0.96 0.89 0.95; micro-benchmarks:
+          of 15 (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 23:29 UTC, load average 2.16 2.94 2.14 -> 1.11 2.21 1.98; micro-benchmarks:
           the fastest of 6 passes, before the timing and after each round)'
     precision_overheads:
       int8:
         inference_overhead_us:
-          value: 6.068
+          value: 9.598
           provenance: measured
           source: 'fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34
             models (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread,
-            2026-12-21 23:10 UTC, load average 0.74 0.83 0.94 -> 0.96 0.89 0.95; micro-benchmarks: the fastest of 6 passes,
+            2026-12-21 23:29 UTC, load average 2.16 2.94 2.14 -> 1.11 2.21 1.98; micro-benchmarks: the fastest of 6 passes,
             before the timing and after each round; calibrate-host); 6 held-out models never in the fit; share of a prediction
-            up to 17%'
+            up to 24%'
         dispatch_overhead_us:
-          value: 0.2506
+          value: 0.2411
           provenance: measured
           source: 'fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34
             models (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread,
-            2026-12-21 23:10 UTC, load average 0.74 0.83 0.94 -> 0.96 0.89 0.95; micro-benchmarks: the fastest of 6 passes,
+            2026-12-21 23:29 UTC, load average 2.16 2.94 2.14 -> 1.11 2.21 1.98; micro-benchmarks: the fastest of 6 passes,
             before the timing and after each round; calibrate-host); 6 held-out models never in the fit; share of a prediction
-            up to 14%'
+            up to 13%'
     weight_memory_efficiency:
       fp32:
-        value: 1.374
+        value: 1.435
         provenance: measured
         source: 'fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
           (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
-          23:10 UTC, load average 0.74 0.83 0.94 -> 0.96 0.89 0.95; micro-benchmarks: the fastest of 6 passes, before the
-          timing and after each round; calibrate-host); 6 held-out models never in the fit; share of a prediction up to 8%'
+          23:29 UTC, load average 2.16 2.94 2.14 -> 1.11 2.21 1.98; micro-benchmarks: the fastest of 6 passes, before the
+          timing and after each round; calibrate-host); 6 held-out models never in the fit; share of a prediction up to 7%'
       int8:
-        value: 0.2788
+        value: 0.3255
         provenance: measured
         source: 'fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on this machine of 34 models
           (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21
-          23:10 UTC, load average 0.74 0.83 0.94 -> 0.96 0.89 0.95; micro-benchmarks: the fastest of 6 passes, before the
-          timing and after each round; calibrate-host); 6 held-out models never in the fit; share of a prediction up to 26%'
+          23:29 UTC, load average 2.16 2.94 2.14 -> 1.11 2.21 1.98; micro-benchmarks: the fastest of 6 passes, before the
+          timing and after each round; calibrate-host); 6 held-out models never in the fit; share of a prediction up to 25%'
     schedule:
       value: sequential
       provenance: estimate
       source: 'the only schedule tried; fitted 2026-12-21 by `python -m device_profiles calibrate-host` to 34 wall times on
         this machine of 34 models (host/cpu, graphs of bundle, paper_int8, tiny_int8 and 10 zoo CNNs, ONNX Runtime 1.32.0
-        CPU, 1 thread, 2026-12-21 23:10 UTC, load average 0.74 0.83 0.94 -> 0.96 0.89 0.95; micro-benchmarks: the fastest
+        CPU, 1 thread, 2026-12-21 23:29 UTC, load average 2.16 2.94 2.14 -> 1.11 2.21 1.98; micro-benchmarks: the fastest
         of 6 passes, before the timing and after each round; calibrate-host); 6 held-out models never in the fit'
     latency_error_band:
       low:
@@ -702,7 +756,7 @@ compute_units:
           small_i8/fp32/refiner, small_i8/int8/backbone, small_i8/int8/classifier, small_i8/int8/refiner): median |error|
           7.5 %, worst x1.11; at least +-10%'
       high:
-        value: 1.11
+        value: 1.1
         provenance: measured
         source: 'measured / predicted latency of the 6 held-out measurements (small_i8/fp32/backbone, small_i8/fp32/classifier,
           small_i8/fp32/refiner, small_i8/int8/backbone, small_i8/int8/classifier, small_i8/int8/refiner): median |error|
@@ -711,30 +765,30 @@ default_unit:
   fp32: cpu
   int8: cpu
 memory_bandwidth_gb_s:
-  value: 24.579
+  value: 21.46
   provenance: measured
-  source: '64 MiB fp32 Add, 3 x 4 B per element (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 23:10 UTC, load average 0.74
-    0.83 0.94 -> 0.96 0.89 0.95; micro-benchmarks: the fastest of 6 passes, before the timing and after each round)'
+  source: '64 MiB fp32 Add, 3 x 4 B per element (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 23:29 UTC, load average 2.16
+    2.94 2.14 -> 1.11 2.21 1.98; micro-benchmarks: the fastest of 6 passes, before the timing and after each round)'
 cache_bandwidth:
   provenance: measured
   precisions:
   - fp32
   points:
   - bytes: 196608
-    gb_s: 83.238
+    gb_s: 88.835
   - bytes: 786432
-    gb_s: 83.86
+    gb_s: 84.096
   - bytes: 3145728
-    gb_s: 85.115
+    gb_s: 85.58
   - bytes: 12582912
-    gb_s: 73.065
+    gb_s: 72.918
   - bytes: 50331648
-    gb_s: 35.831
+    gb_s: 39.387
   - bytes: 201326592
-    gb_s: 24.579
+    gb_s: 21.46
   source: 'chains of fp32 Adds of 64, 256, 1024, 4096, 16384 KiB arrays and one of 64 MiB (working set 3 arrays), per-node
-    and per-call overheads taken off, fastest of 9 runs (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 23:10 UTC, load average
-    0.74 0.83 0.94 -> 0.96 0.89 0.95; micro-benchmarks: the fastest of 6 passes, before the timing and after each round)'
+    and per-call overheads taken off, fastest of 9 runs (ONNX Runtime 1.32.0 CPU, 1 thread, 2026-12-21 23:29 UTC, load average
+    2.16 2.94 2.14 -> 1.11 2.21 1.98; micro-benchmarks: the fastest of 6 passes, before the timing and after each round)'
 ram_for_model_mb:
   value: 1024.0
   provenance: estimate
