@@ -398,6 +398,7 @@ def test_host_band_is_written_and_only_widened(tmp_path):
 def test_host_fit_to_wall_times_recovers_the_machine(tmp_path):
     """calibrate-host's fit: graph wall times 'measured' on a known host are fitted back."""
     from device_profiles.host import fit_host, host_measurements
+    from device_profiles.profiler import floor_s, node_time_s
 
     truth = yaml.safe_load((PROFILE_DIR / "host.yaml").read_text())
     cpu = truth["compute_units"]["cpu"]
@@ -407,6 +408,8 @@ def test_host_fit_to_wall_times_recovers_the_machine(tmp_path):
     cpu["efficiency"]["conv"] = _fact(0.4)
     cpu["efficiency"]["matmul"] = _fact(0.7)
     cpu["dispatch_overhead_us"], cpu["inference_overhead_us"] = _fact(3.0), _fact(20.0)
+    # a floor that holds the few-channel convolutions of the small models up: the fit keeps it
+    cpu["pixel_floor_ns"] = {"fp32": {"conv": _fact(100.0)}}
     truth["compute_units"] = {"cpu": cpu}
     prof = parse_profile(truth, "truth.yaml")
     items = []
@@ -416,6 +419,9 @@ def test_host_fit_to_wall_times_recovers_the_machine(tmp_path):
         wall = estimate_graph(cost, prof, "cpu", "fp32").latency_s
         items.append({"bundle": f"b{k}", "variant": "fp32", "graph": "model", "precision": "fp32", "file": "model.onnx", "cost": cost,
                       "runs": [[wall * 1.3, wall * 2], [wall * 1.2, wall], [wall * 1.1]]})  # busy spells only slow runs
+    floored = [n for it in items for n in it["cost"].nodes if n.pixels and
+               floor_s(n, prof.units["cpu"], "fp32") > node_time_s(n, prof.units["cpu"], 1e30)[0] * 0.9]
+    assert floored and len(floored) < sum(n.op_class == "conv" for it in items for n in it["cost"].nodes)
     rows, costs = host_measurements(items, "test CPU", "synthetic")
     assert [r.latency_ms for r in rows] == pytest.approx([it["runs"][1][1] * 1e3 for it in items])
     guess = copy.deepcopy(truth)

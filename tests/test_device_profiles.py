@@ -207,6 +207,41 @@ def test_scale_runs_are_charged_where_measured():
         parse_profile(d, "h")
 
 
+def test_a_convolution_takes_at_least_its_output_positions_at_the_floor():
+    """pixel_floor_ns: a convolution's time is at least output positions x floor (NCHW, and
+    ONNX Runtime's NHWC kernels, whose channels are last); it does not add to a convolution
+    whose work takes longer; a bad class names its key."""
+    from device_profiles.costs import output_pixels
+
+    nhwc = helper.make_node("QLinearConv", list("xabwcdef"), ["y"], domain="com.microsoft", channels_last=1)
+    assert output_pixels(nhwc, {"y": [2, 8, 12, 16]}) == 2 * 8 * 12
+    assert output_pixels(helper.make_node("Relu", ["x"], ["y"]), {"y": [2, 8, 12, 16]}) == 0
+
+    def conv(cin, cout, size):
+        g = helper.make_graph([helper.make_node("Conv", ["x", "w"], ["y"], pads=[1, 1, 1, 1], strides=[2, 2])], "t",
+                              [helper.make_tensor_value_info("x", TensorProto.FLOAT, (1, cin, size, size))],
+                              [helper.make_tensor_value_info("y", TensorProto.FLOAT, None)],
+                              [numpy_helper.from_array(np.ones((cout, cin, 3, 3), np.float32), "w")])
+        return graph_cost(helper.make_model(g, opset_imports=[helper.make_opsetid("", 17)])).nodes[0]
+
+    few, many = conv(2, 4, 64), conv(256, 256, 8)
+    assert few.pixels == 32 * 32 and many.pixels == 16
+    d = yaml.safe_load((PROFILE_DIR / "host.yaml").read_text())
+    cpu = d["compute_units"]["cpu"]
+    cpu.pop("pixel_floor_ns", None)
+    plain = parse_profile(copy.deepcopy(d), "h").units["cpu"]
+    cpu["pixel_floor_ns"] = {"fp32": {"conv": {"value": 50.0, "provenance": "measured", "source": "t"}}}
+    unit = parse_profile(copy.deepcopy(d), "h").units["cpu"]
+    dispatch = plain.class_dispatch("fp32", "conv").value * 1e-6 if plain.class_dispatch("fp32", "conv") else (
+        plain.dispatch_us("fp32") * 1e-6)
+    assert node_time_s(few, plain, 1e10)[0] < 1024 * 50e-9
+    assert node_time_s(few, unit, 1e10)[0] == pytest.approx(1024 * 50e-9 + dispatch)
+    assert node_time_s(many, unit, 1e10)[0] == node_time_s(many, plain, 1e10)[0]
+    cpu["pixel_floor_ns"]["fp32"]["pool"] = cpu["pixel_floor_ns"]["fp32"]["conv"]
+    with pytest.raises(ProfileError, match=r"compute_units\.cpu\.pixel_floor_ns\.fp32\.pool: unknown op class"):
+        parse_profile(d, "h")
+
+
 def test_broadcast_restarts_are_charged_where_measured():
     """A profile's broadcast_restart_ns adds restarts x ns to a node, like its dispatch; a
     profile without it charges none; a bad value names its key."""
