@@ -20,6 +20,8 @@ Counting convention (what a node costs at run time):
   contiguous runs that share one scale (scale_runs); ONNX Runtime's CPU kernel pays a fixed
   time for each (per output element where the axis is the last), which a profile may charge
   (`scale_run_ns`).
+- Output positions: a convolution counts its output's batch x spatial positions
+  (output_pixels); a profile may give a least time per position (`pixel_floor_ns`).
 - Fused nodes cost their FLOPs but no bytes and no dispatch: an activation or
   constant-bias Add right after its only producer Conv/MatMul/Gemm, and Quantize/
   DequantizeLinear next to an INT8 compute node (they become QLinear kernels).

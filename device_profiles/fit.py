@@ -8,8 +8,10 @@ The profiler's model of one graph call on a unit (profiler.py) is linear in its 
 X_k = sum over runtime nodes of key k = (precision, op class) of max(FLOPs / peak, bytes /
 bandwidth) (the roofline time at efficiency 1, s), a_k = 1 / efficiency_k, N the dispatched
 (non-fused) nodes, d the dispatch overhead per node, o the per-call overhead, F the time
-the fit does not scale: broadcast restarts, and the dispatch of the op classes the unit
-measured apart (class_dispatch_us), at the unit's measured costs. The fit
+the fit does not scale: broadcast restarts, per-axis scale runs, and the dispatch of the op
+classes the unit measured apart (class_dispatch_us), at the unit's measured costs. A node
+whose floor (profiler.floor_s, measured apart) is longer than its scaled roofline time
+takes its floor, which no unknown scales either: t is linear in the unknowns piecewise. The fit
 minimises sum_i huber(log t_i - log y_i) over the training measurements y_i plus a weak
 pull of every log-parameter towards the profile's prior value (so that a parameter the
 data cannot see stays where it was), by iteratively reweighted Gauss-Newton on the log
@@ -76,8 +78,8 @@ class Sample:
     """One measurement and its graph's nodes as the profiler sees them on the unit: per
     runtime node its roofline compute and memory times at efficiency 1 (s) and the keys of
     the unknowns that scale them, its dispatch key (None when fused or measured apart), the
-    call key, and the time no unknown scales (its broadcast restarts, and its class's dispatch
-    where the unit measured that apart)."""
+    call key, the time no unknown scales (profiler.measured_apart_s), and its floor
+    (profiler.floor_s)."""
     m: Measurement
     y_s: float
     compute: np.ndarray

@@ -10,7 +10,9 @@ or, on a unit whose memory efficiency was measured apart (`fit`):
 precision the bytes are charged at, else its memory_bandwidth_gb_s; memory_efficiency[p,
 class]: the class's where memory_class_efficiency has it, else the precision's; fused nodes:
 compute only, no dispatch; folded nodes: nothing; the memory efficiencies are those of the
-precision a node's bytes are charged at, fp32 for integer kernels that give float tensors). A graph call takes the sum
+precision a node's bytes are charged at, fp32 for integer kernels that give float tensors).
+Where the unit measured them apart, t is at least the node's floor (floor_s) before the
+dispatch, and the time of measured_apart_s adds to it. A graph call takes the sum
 of its nodes' times, or on a unit with `schedule: critical_path` (independent branches run
 side by side) the sum along its longest chain of dependent nodes, plus the unit's per-call
 overhead. Nodes at a precision the unit lacks run at the nearest one it has
