@@ -692,7 +692,7 @@ def probe_host(seconds_budget: float = 3.0) -> dict:
     load0 = load_average()
     fp32 = measure_matmul_ops_s(512, "fp32", runs=5)
     int8 = measure_matmul_ops_s(512, "int8", runs=5)
-    bw = measure_bandwidth_b_s(32768, runs=5)
+    bw = measure_bandwidth_b_s(runs=5)  # the arrays of the profile's DRAM figure (measure_bandwidth_b_s)
     return {"cpu_model": cpu_model(), "fp32_ops_s": fp32, "int8_ops_s": int8, "bandwidth_b_s": bw,
             "cache_b_s": measure_cache_state_b_s(),
             "load_average": f"{load0} -> {load_average()}", "seconds": time.perf_counter() - t0,
@@ -737,7 +737,7 @@ def refit_host(check: dict, out: str | Path | None = None) -> dict:
     path = Path(out or check["path"])
     data = yaml.safe_load(Path(check["path"]).read_text())
     p = check["probe"]
-    how = (f"`profile --device host` probe: MatMul 512^3 and 32 MiB Add, fastest of 5, ONNX Runtime {p['onnxruntime']} "
+    how = (f"`profile --device host` probe: MatMul 512^3 and 64 MiB Add, fastest of 5, ONNX Runtime {p['onnxruntime']} "
            f"CPU, {p['when']}, load average {p['load_average']}")
     for name, u in data["compute_units"].items():
         for prec, key in (("fp32", "fp32_ops_s"), ("int8", "int8_ops_s")):
