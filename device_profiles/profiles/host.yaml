@@ -319,17 +319,17 @@ compute_units:
         of 6 passes, before the timing and after each round; calibrate-host); 6 held-out models never in the fit'
     latency_error_band:
       low:
-        value: 0.9
+        value: 0.846
         provenance: measured
-        source: 'measured / predicted latency of the 6 held-out measurements (small_i8/fp32/backbone, small_i8/fp32/classifier,
-          small_i8/fp32/refiner, small_i8/int8/backbone, small_i8/int8/classifier, small_i8/int8/refiner): median |error|
-          7.5 %, worst x1.11; at least +-10%'
+        source: measured / predicted latency of 30 graphs (bundle, paper_int8, small_i8, tiny_int8) by `host-report`, 2026-12-21
+          23:58 UTC, AMD EPYC (family 25 model 17; features avx2 fma avx512f avx512_vnni avx512_bf16), load average 0.94 1.27
+          1.38
       high:
-        value: 1.1
+        value: 1.144
         provenance: measured
-        source: 'measured / predicted latency of the 6 held-out measurements (small_i8/fp32/backbone, small_i8/fp32/classifier,
-          small_i8/fp32/refiner, small_i8/int8/backbone, small_i8/int8/classifier, small_i8/int8/refiner): median |error|
-          7.5 %, worst x1.11; at least +-10%'
+        source: measured / predicted latency of 30 graphs (bundle, paper_int8, small_i8, tiny_int8) by `host-report`, 2026-12-21
+          23:58 UTC, AMD EPYC (family 25 model 17; features avx2 fma avx512f avx512_vnni avx512_bf16), load average 0.94 1.27
+          1.38
     fit:
       date: '2026-12-21'
       files:
