@@ -169,6 +169,16 @@ def test_broadcast_restarts(shapes, restarts):
         assert graph_cost(helper.make_model(g, opset_imports=[helper.make_opsetid("", 17)])).nodes[0].restarts == restarts
 
 
+def host_units(field, table):
+    """(the host profile's cpu unit without `field`, the unit with `field` = table, the
+    profile mapping with it) for tests of one measured-apart cost."""
+    d = yaml.safe_load((PROFILE_DIR / "host.yaml").read_text())
+    d["compute_units"]["cpu"].pop(field, None)
+    plain = parse_profile(copy.deepcopy(d), "h").units["cpu"]
+    d["compute_units"]["cpu"][field] = table
+    return plain, parse_profile(copy.deepcopy(d), "h").units["cpu"], d
+
+
 @pytest.mark.parametrize("op, data, scale, axis, runs", [
     ("DequantizeLinear", (256, 128), (128,), 1, 256 * 128),   # a MatMul weight per column: a run per element
     ("DequantizeLinear", (16, 8, 3, 3), (16,), 0, 16),       # a conv weight per output channel
@@ -196,12 +206,8 @@ def test_scale_runs_are_charged_where_measured():
                           [helper.make_tensor_value_info("x", TensorProto.INT8, (32, 64))],
                           [helper.make_tensor_value_info("y", TensorProto.FLOAT, None)], inits)
     node = graph_cost(helper.make_model(g, opset_imports=[helper.make_opsetid("", 17)])).nodes[0]
-    d = yaml.safe_load((PROFILE_DIR / "host.yaml").read_text())
-    d["compute_units"]["cpu"].pop("scale_run_ns", None)
-    base = node_time_s(node, parse_profile(copy.deepcopy(d), "h").units["cpu"], 1e10)[0]
-    d["compute_units"]["cpu"]["scale_run_ns"] = {"int8": {"value": 1.5, "provenance": "measured", "source": "t"}}
-    unit = parse_profile(copy.deepcopy(d), "h").units["cpu"]
-    assert node_time_s(node, unit, 1e10)[0] == pytest.approx(base + 32 * 64 * 1.5e-9)
+    plain, unit, d = host_units("scale_run_ns", {"int8": {"value": 1.5, "provenance": "measured", "source": "t"}})
+    assert node_time_s(node, unit, 1e10)[0] == pytest.approx(node_time_s(node, plain, 1e10)[0] + 32 * 64 * 1.5e-9)
     d["compute_units"]["cpu"]["scale_run_ns"] = {"int8": {"value": "fast", "provenance": "measured", "source": "t"}}
     with pytest.raises(ProfileError, match=r"compute_units\.cpu\.scale_run_ns\.int8"):
         parse_profile(d, "h")
@@ -226,12 +232,8 @@ def test_a_convolution_takes_at_least_its_output_positions_at_the_floor():
 
     few, many = conv(2, 4, 64), conv(256, 256, 8)
     assert few.pixels == 32 * 32 and many.pixels == 16
-    d = yaml.safe_load((PROFILE_DIR / "host.yaml").read_text())
+    plain, unit, d = host_units("pixel_floor_ns", {"fp32": {"conv": {"value": 50.0, "provenance": "measured", "source": "t"}}})
     cpu = d["compute_units"]["cpu"]
-    cpu.pop("pixel_floor_ns", None)
-    plain = parse_profile(copy.deepcopy(d), "h").units["cpu"]
-    cpu["pixel_floor_ns"] = {"fp32": {"conv": {"value": 50.0, "provenance": "measured", "source": "t"}}}
-    unit = parse_profile(copy.deepcopy(d), "h").units["cpu"]
     dispatch = plain.class_dispatch("fp32", "conv").value * 1e-6 if plain.class_dispatch("fp32", "conv") else (
         plain.dispatch_us("fp32") * 1e-6)
     assert node_time_s(few, plain, 1e10)[0] < 1024 * 50e-9
@@ -249,13 +251,8 @@ def test_broadcast_restarts_are_charged_where_measured():
     g = helper.make_graph([helper.make_node("Add", ["a", "b"], ["y"])], "t", [a, b],
                           [helper.make_tensor_value_info("y", TensorProto.FLOAT, None)])
     cost = graph_cost(helper.make_model(g, opset_imports=[helper.make_opsetid("", 17)]))
-    d = yaml.safe_load((PROFILE_DIR / "host.yaml").read_text())
-    d["compute_units"]["cpu"].pop("broadcast_restart_ns", None)
-    unit = parse_profile(copy.deepcopy(d), "h").units["cpu"]
-    base = node_time_s(cost.nodes[0], unit, 1e10)[0]
-    d["compute_units"]["cpu"]["broadcast_restart_ns"] = {"fp32": {"value": 20.0, "provenance": "measured", "source": "t"}}
-    unit = parse_profile(copy.deepcopy(d), "h").units["cpu"]
-    assert node_time_s(cost.nodes[0], unit, 1e10)[0] == pytest.approx(base + 512 * 20e-9)
+    plain, unit, d = host_units("broadcast_restart_ns", {"fp32": {"value": 20.0, "provenance": "measured", "source": "t"}})
+    assert node_time_s(cost.nodes[0], unit, 1e10)[0] == pytest.approx(node_time_s(cost.nodes[0], plain, 1e10)[0] + 512 * 20e-9)
     d["compute_units"]["cpu"]["broadcast_restart_ns"] = {"fp64": {"value": 20.0, "provenance": "measured", "source": "t"}}
     with pytest.raises(ProfileError, match=r"compute_units\.cpu\.broadcast_restart_ns\.fp64: unknown precision"):
         parse_profile(d, "h")
@@ -273,12 +270,8 @@ def test_class_dispatch_is_measured_apart_and_kept_by_the_fit():
                           [helper.make_tensor_value_info("y", TensorProto.FLOAT, None)],
                           [numpy_helper.from_array(np.ones((4, 4, 3, 3), np.float32), "w")])
     cost = graph_cost(helper.make_model(g, opset_imports=[helper.make_opsetid("", 17)]))
-    d = yaml.safe_load((PROFILE_DIR / "host.yaml").read_text())
+    plain, unit, d = host_units("class_dispatch_us", {"fp32": {"conv": {"value": 5.0, "provenance": "measured", "source": "t"}}})
     cpu = d["compute_units"]["cpu"]
-    cpu.pop("class_dispatch_us", None)
-    plain = parse_profile(copy.deepcopy(d), "h").units["cpu"]
-    cpu["class_dispatch_us"] = {"fp32": {"conv": {"value": 5.0, "provenance": "measured", "source": "t"}}}
-    unit = parse_profile(copy.deepcopy(d), "h").units["cpu"]
     conv, add = cost.nodes[0], cost.nodes[2]
     assert node_time_s(conv, unit, 1e10)[0] - node_time_s(conv, plain, 1e10)[0] == pytest.approx(
         (5.0 - plain.dispatch_us("fp32")) * 1e-6)
