@@ -256,7 +256,7 @@ def measure_scale_run_ns(shape=(64, 512), nodes: int = 16, runs: int = 15) -> fl
 def micro_benchmarks() -> dict:
     """One pass of calibrate-host's micro-benchmarks (a few seconds): peaks (1 and 2 threads),
     DRAM bandwidth, dispatch and call, the cache curve, GridSample's efficiency, broadcast
-    restarts, per-axis scale runs and the convolutions' set-up."""
+    restarts, per-axis scale runs, and the convolutions' set-up and floors."""
     peaks = {p: measure_matmul_ops_s(precision=p) for p in MEASURED_PRECISIONS}
     bandwidth = measure_bandwidth_b_s()
     dispatch, call = measure_dispatch_us()
