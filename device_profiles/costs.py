@@ -476,12 +476,14 @@ def graph_cost(model: onnx.ModelProto | str | Path, name: str = "graph", *, bind
         if not folded:
             for o in n.output:
                 index[o] = len(nodes)
-        operands = BROADCAST_OPS.get(n.op_type, ())
-        restarts = 0 if folded else broadcast_restarts([shapes.get(n.input[k]) for k in operands if k < len(n.input)])
+        restarts = runs = pixels = 0
+        if not folded:
+            operands = BROADCAST_OPS.get(n.op_type, ())
+            restarts = broadcast_restarts([shapes.get(n.input[k]) for k in operands if k < len(n.input)])
+            runs, pixels = scale_runs(n, shapes), output_pixels(n, shapes)
         nodes.append(NodeCost(n.name or f"{n.op_type}_{len(nodes)}", n.op_type, cls, precision[id(n)], int(flops),
                               int(macs), int(w_bytes), int(a_bytes), folded=folded, fused=id(n) in fused, after=after,
-                              restarts=restarts, scale_runs=0 if folded else scale_runs(n, shapes),
-                              pixels=0 if folded else output_pixels(n, shapes)))
+                              restarts=restarts, scale_runs=runs, pixels=pixels))
     weight_bytes = sum(nbytes.get(i.name, 0) for i in graph.initializer) + sum(
         nbytes.get(n.output[0], 0) for n in graph.node if n.op_type == "Constant")
     return GraphCost(name, nodes, int(weight_bytes), peak_activation_bytes(model, nbytes, constant), bindings)

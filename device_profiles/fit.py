@@ -37,7 +37,7 @@ import yaml
 
 from .costs import OP_CLASSES, PRECISIONS, GraphCost, NodeCost, critical_path, graph_cost
 from .measured import Measurement
-from .profiler import floor_s, measured_apart_s, unit_precision
+from .profiler import floor_s, measured_apart_s, pays_unit_dispatch, unit_precision
 from .schema import PROFILE_DIR, SCHEDULES, DeviceProfile, parse_profile
 
 PATH_ROUNDS = 4          # refits at most, until the critical paths of a critical_path schedule stay put
@@ -115,7 +115,7 @@ def sample(m: Measurement, cost: GraphCost, unit, bandwidth_b_s, memory_classes=
         wts.append(w / bw)
         ek.append((p, n.op_class))
         mk.append(("memory", pt, n.op_class) if pt in split else ("memory", pt))
-        dk.append(None if n.fused or unit.class_dispatch(p, n.op_class) else ("dispatch", p))
+        dk.append(("dispatch", p) if pays_unit_dispatch(n, unit, p) else None)
         fixed.append(measured_apart_s(n, unit, p))
         floor.append(floor_s(n, unit, p))
     return Sample(m, m.latency_ms * 1e-3, np.array(comp), np.array(mem), np.array(wts), ek, mk, dk,

@@ -280,12 +280,11 @@ def fastest_figures(passes: list[dict]) -> dict:
     def best(key, values):
         if isinstance(values[0], dict):
             return {k: best(key, [v[k] for v in values]) for k in values[0]}
+        if isinstance(values[0], list):  # the cache curve, point by point (the same bytes in every pass)
+            return [best(key, list(point)) for point in zip(*values)]
         return (min if key in _TIME_FIGURES else max)(values)
 
-    out = {k: best(k, [p[k] for p in passes]) for k in passes[0] if k != "cache"}
-    out["cache"] = [{"bytes": pt["bytes"], "gb_s": max(p["cache"][i]["gb_s"] for p in passes)}
-                    for i, pt in enumerate(passes[0]["cache"])]
-    return out
+    return {k: best(k, [p[k] for p in passes]) for k in passes[0]}
 
 
 def measure_grid_sample_eff(peak_ops_s: float, nodes: int = 24, runs: int = 15) -> float:

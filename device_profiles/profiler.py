@@ -84,6 +84,12 @@ def measured_apart_s(node, unit, precision: str) -> float:
             + (own.value * 1e-6 if own and not node.fused else 0.0))
 
 
+def pays_unit_dispatch(node, unit, precision: str) -> bool:
+    """Whether a node pays the unit's per-node dispatch (fitted): not when fused, nor when its
+    op class has a dispatch measured apart (class_dispatch_us, in measured_apart_s)."""
+    return not node.fused and not unit.class_dispatch(precision, node.op_class)
+
+
 def floor_s(node, unit, precision: str) -> float:
     """The least time of a node's work, however few its FLOPs and bytes (pixel_floor_ns):
     a convolution's output positions at its class's floor; 0 for other nodes."""
@@ -106,7 +112,7 @@ def node_time_s(node, unit, bandwidth_b_s: float) -> tuple[float, str]:
     else:
         t = max(compute, memory) / unit.eff(node.op_class, p)
     t = max(t, floor_s(node, unit, p))
-    if not node.fused and not unit.class_dispatch(p, node.op_class):
+    if pays_unit_dispatch(node, unit, p):
         t += unit.dispatch_us(p) * 1e-6
     t += measured_apart_s(node, unit, p)
     return t, ("compute" if compute >= memory else "memory")

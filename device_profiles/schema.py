@@ -112,6 +112,11 @@ DEFAULT_BAND = Band(Fact(1 / 3, "estimate", "no measured band recorded for this 
                               "were off by 1.6x-4.7x on public models (DESIGN.md section 9), so x1/3-x3 is assumed"))
 
 
+def _ns_to_s(fact) -> float:
+    """A measured-apart time in ns (a Fact, or None where not measured) in seconds."""
+    return fact.value * 1e-9 if fact else 0.0
+
+
 @dataclass(frozen=True)
 class ComputeUnit:
     name: str
@@ -153,18 +158,15 @@ class ComputeUnit:
 
     def restart_s(self, precision: str) -> float:
         """Seconds per broadcast restart of an operand at `precision` (0 where not measured)."""
-        f = (self.broadcast_restart_ns or {}).get(precision)
-        return f.value * 1e-9 if f else 0.0
+        return _ns_to_s((self.broadcast_restart_ns or {}).get(precision))
 
     def pixel_floor_s(self, precision: str, op_class: str) -> float:
         """The least seconds per output position of an `op_class` convolution at `precision` (0 where not measured)."""
-        f = (self.pixel_floor_ns or {}).get(precision, {}).get(op_class)
-        return f.value * 1e-9 if f else 0.0
+        return _ns_to_s((self.pixel_floor_ns or {}).get(precision, {}).get(op_class))
 
     def scale_run_s(self, precision: str) -> float:
         """Seconds per run of a per-axis Quantize/DequantizeLinear at `precision` (0 where not measured)."""
-        f = (self.scale_run_ns or {}).get(precision)
-        return f.value * 1e-9 if f else 0.0
+        return _ns_to_s((self.scale_run_ns or {}).get(precision))
 
     def call_us(self, precision: str) -> float:
         f = (self.precision_overheads or {}).get(precision, {}).get("inference_overhead_us") or self.inference_overhead_us
