@@ -3,9 +3,9 @@ command-line helper and the CPU's description. Standard library only, so any pac
 import it."""
 from .atomic import atomic_path, atomic_write_bytes, atomic_write_text, file_sha256
 from .cli import UsageError, add_verb, make_parser, run_cli
-from .machine import cpu_model
+from .machine import cpu_flags, cpu_model
 
 __version__ = "0.1.0"
 
 __all__ = ["__version__", "UsageError", "add_verb", "atomic_path", "atomic_write_bytes", "atomic_write_text",
-           "cpu_model", "file_sha256", "make_parser", "run_cli"]
+           "cpu_flags", "cpu_model", "file_sha256", "make_parser", "run_cli"]

@@ -15,14 +15,28 @@ KERNEL_FEATURES = ("avx2", "fma", "avx512f", "avx512_vnni", "avx_vnni", "avx512_
                    "asimd", "asimddp", "i8mm", "sve", "sve2", "bf16")
 
 
+def _read_cpuinfo() -> str:
+    try:
+        return Path("/proc/cpuinfo").read_text(errors="replace")
+    except OSError:
+        return ""
+
+
+def cpu_flags(cpuinfo: str | None = None) -> set[str]:
+    """The first processor's x86 flags or ARM features from /proc/cpuinfo (or the text
+    given); empty where there is none."""
+    for line in (_read_cpuinfo() if cpuinfo is None else cpuinfo).splitlines():
+        key, _, value = line.partition(":")
+        if key.strip().lower() in ("flags", "features"):
+            return set(value.split())
+    return set()
+
+
 def cpu_model(cpuinfo: str | None = None) -> str:
     """'<model name> (family F model M; features ...)' from /proc/cpuinfo (or the text
     given), else platform's best guess. Only the first processor's entry is read."""
     if cpuinfo is None:
-        try:
-            cpuinfo = Path("/proc/cpuinfo").read_text(errors="replace")
-        except OSError:
-            cpuinfo = ""
+        cpuinfo = _read_cpuinfo()
     fields: dict[str, str] = {}
     for line in cpuinfo.splitlines():
         if not line.strip():

@@ -18,6 +18,11 @@ def _complexity(args) -> int:
 
 
 def _bench(args) -> int:
+    if args.train:
+        from .train_bench import run_train_bench
+
+        return run_train_bench(args.train_config, args.data, args.stages, steps=args.steps,
+                               sequences=args.sequences, device=args.device)
     from .bench import run_bench
 
     return run_bench(args.configs, repeat=args.repeat)
@@ -27,7 +32,7 @@ def _train(args) -> int:
     from .train import STAGES, Trainer, export_demo, load_train_config
 
     tcfg = load_train_config(args.config)
-    trainer = Trainer(tcfg, args.data, args.out)
+    trainer = Trainer(tcfg, args.data, args.out, device=args.device)
     final = trainer.run(args.stages or STAGES)
     if args.export and trainer.is_main:
         export_demo(final, args.export)
@@ -89,7 +94,7 @@ def _study(args) -> int:
 def main(argv=None) -> int:
     import torch
 
-    from .train import STAGES
+    from .train import DEVICES, STAGES
 
     parser, verbs = make_parser("python -m model", __doc__)
     p = add_verb(verbs, "complexity", _complexity, "parameters, MACs and FLOPs per module beside the paper's Table VI")
@@ -99,6 +104,15 @@ def main(argv=None) -> int:
     p = add_verb(verbs, "bench", _bench, "CPU latency of forward and forward+backward per config")
     p.add_argument("--configs", nargs="+", default=["tiny", "small"], help="configs to time (default: tiny small)")
     p.add_argument("--repeat", type=int, default=5)
+    p.add_argument("--train", action="store_true",
+                   help="training throughput instead: frames/s per stage, today's pipeline against the config's")
+    p.add_argument("--train-config", default="demo", help="with --train: the training config (default demo)")
+    p.add_argument("--data", default="data/synth", help="with --train: dataset root (default data/synth)")
+    p.add_argument("--stages", nargs="+", choices=STAGES, default=["pose_2d", "bev"],
+                   help="with --train: stages to time (default pose_2d bev)")
+    p.add_argument("--steps", type=int, default=20, help="with --train: timed steps per stage (default 20)")
+    p.add_argument("--sequences", type=int, default=96, help="with --train: training sequences loaded (default 96)")
+    p.add_argument("--device", default="cpu", choices=DEVICES, help="with --train: where to train (default cpu)")
     p = add_verb(verbs, "train", _train, "staged training (2D -> BEV -> classifier -> joint -> refit), resumable")
     p.add_argument("--config", default="demo", help="training config name (model/configs/train_<name>.yaml) or path")
     p.add_argument("--data", default="data/synth", help="dataset root in the sim/ layout (default data/synth)")
@@ -106,6 +120,8 @@ def main(argv=None) -> int:
     p.add_argument("--stages", nargs="+", choices=STAGES,
                    help="run only these stages (default: all, skipping completed ones)")
     p.add_argument("--export", help="also write a weights-only copy of the final checkpoint here")
+    p.add_argument("--device", default="auto", choices=DEVICES,
+                   help="auto (CUDA, then MPS, then CPU; the default), cpu, cuda or mps")
     p = add_verb(verbs, "evaluate", _evaluate, "metrics of a checkpoint on a split, per scenario and refinement stage")
     p.add_argument("--checkpoint", help="checkpoint to evaluate")
     p.add_argument("--data", default="data/synth", help="dataset root (default data/synth)")

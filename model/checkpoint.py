@@ -29,12 +29,14 @@ def atomic_write(path: str | Path, write, mode: str = "wb") -> None:
 
 
 def save_checkpoint(path: str | Path, model: EgoEVHandPose, *, optimizer: torch.optim.Optimizer | None = None,
-                    scheduler=None, step: int = 0, stage: str = "", split_hash: str = "", extra: dict | None = None) -> None:
-    """Write atomically: a temporary file in the same folder, then rename."""
+                    scheduler=None, step: int = 0, stage: str = "", split_hash: str = "", extra: dict | None = None,
+                    weights: dict | None = None) -> None:
+    """Write atomically: a temporary file in the same folder, then rename. `weights`: a
+    state dict to store instead of the model's own (a weight average)."""
     state = {
         "format_version": FORMAT_VERSION,
         "config": model.cfg.to_dict(),
-        "model": model.state_dict(),
+        "model": weights if weights is not None else model.state_dict(),
         "optimizer": optimizer.state_dict() if optimizer is not None else None,
         "scheduler": scheduler.state_dict() if scheduler is not None else None,
         "step": int(step),

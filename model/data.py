@@ -12,14 +12,19 @@ from __future__ import annotations
 
 import hashlib
 import json
+import os
+import shutil
+import tempfile
 from dataclasses import dataclass
+from pathlib import Path
 
 import numpy as np
 import torch
 from torch.utils.data import Dataset
 
 import events
-from dataset import STATUS_INVALID, load_dataset, load_sequence
+from common import file_sha256
+from dataset import STATUS_INVALID, load_dataset, load_sequence, sequence_files
 
 from .config import ModelConfig
 from .egoev import HEATMAP_STRIDE
@@ -141,6 +146,112 @@ class SequenceCache:
         self.lighting = int(lab["lighting"])
 
 
+# An LNES cell in "newest" mode is a function of one number: the age a = t_now - t of its
+# newest event. Stored for the longest window augmentation can draw (dT * (1 + jitter)),
+# the age gives the LNES of any shorter window dT' exactly, (dT' - a) / dT' where a <= dT'
+# and 0 elsewhere, in the float32 operations of events.lnes. One pass over the events
+# serves every jittered window of every epoch, and the gate's previous-frame LNES is the
+# previous frame's entry.
+INPUT_CACHE_VERSION = 1
+
+
+def newest_ages(ev: events.EventArray, t_now_us: int, dt_us: int) -> tuple[np.ndarray, np.ndarray]:
+    """The cells with an event in [t_now - dt, t_now): flat index into a (2, H, W) LNES
+    (uint32, ascending) and the age of each cell's newest event (int64 us, 1..dt)."""
+    win = ev.window(t_now_us - dt_us, t_now_us)
+    if not len(win):
+        return np.zeros(0, np.uint32), np.zeros(0, np.int64)
+    flat = (win.p.astype(np.int64) * ev.height + win.y) * ev.width + win.x
+    # Time-sorted, so a cell's newest event is its last one: its first in reverse order.
+    cells, first_reversed = np.unique(flat[::-1], return_index=True)
+    return cells.astype(np.uint32), t_now_us - win.t[len(win) - 1 - first_reversed].astype(np.int64)
+
+
+def lnes_from_ages(cells: np.ndarray, ages: np.ndarray, dt_us: int, out: np.ndarray) -> np.ndarray:
+    """The "newest" LNES of window dt_us into `out` (float32 (2, H, W), overwritten) from
+    `newest_ages` of a window at least as long; events.lnes's numbers bit for bit."""
+    out.fill(0.0)
+    keep = ages <= dt_us
+    out.reshape(-1)[cells[keep]] = np.multiply(dt_us - ages[keep].astype(np.int64), np.float32(1.0 / dt_us),
+                                               dtype=np.float32)
+    return out
+
+
+def dataset_files_hash(root, names: list[str]) -> str:
+    """sha256 over the named sequences' event and label files (name, role, bytes)."""
+    data = load_dataset(root)
+    digest = hashlib.sha256()
+    for name in sorted(names):
+        for role, path in sorted(sequence_files(data.path(name)).items()):
+            digest.update(f"{name}/{role}:{file_sha256(path)}".encode())
+    return digest.hexdigest()
+
+
+class InputCache:
+    """Newest-event ages of every frame and view of a StereoFrames, memory-mapped from
+    `<folder>`: cells.npy (uint32), ages.npy (uint16 or uint32 us) and offsets.npy (int64,
+    (2 * frames + 1,)); entry 2 * frame + view spans offsets[e]:offsets[e + 1]."""
+
+    def __init__(self, folder: Path):
+        self.folder = Path(folder)
+        self.cells = np.load(self.folder / "cells.npy", mmap_mode="r")
+        self.ages = np.load(self.folder / "ages.npy", mmap_mode="r")
+        self.offsets = np.load(self.folder / "offsets.npy")
+        self.max_dt_us = int(json.loads((self.folder / "meta.json").read_text())["max_dt_us"])
+
+    @staticmethod
+    def key(data_hash: str, width: int, height: int, max_dt_us: int) -> str:
+        """The folder name: the data, the model grid, the longest window and the format."""
+        spec = json.dumps([INPUT_CACHE_VERSION, data_hash, width, height, max_dt_us])
+        return hashlib.sha256(spec.encode()).hexdigest()[:20]
+
+    @classmethod
+    def open_or_build(cls, root: Path, data_hash: str, sequences: list["SequenceCache"], max_dt_us: int,
+                      log=print) -> "InputCache":
+        """The cache of `sequences` (whose files hash to `data_hash`) under `root`, computed
+        first where it is not there. The folder is written beside its place and renamed
+        into it, so an interrupted build leaves nothing that could be read."""
+        width, height = sequences[0].views[0].width, sequences[0].views[0].height
+        folder = Path(root) / cls.key(data_hash, width, height, max_dt_us)
+        if (folder / "meta.json").exists():
+            return cls(folder)
+        from tqdm import tqdm
+        cells, ages, counts = [], [], [0]
+        for seq in tqdm(sequences, desc="input cache", disable=log is None):
+            for t in seq.t_us:
+                for ev in seq.views:
+                    c, a = newest_ages(ev, int(t), max_dt_us)
+                    cells.append(c)
+                    ages.append(a)
+                    counts.append(len(c))
+        folder.parent.mkdir(parents=True, exist_ok=True)
+        tmp = Path(tempfile.mkdtemp(dir=folder.parent, prefix=f".{folder.name}."))
+        try:
+            np.save(tmp / "cells.npy", np.concatenate(cells))
+            np.save(tmp / "ages.npy", np.concatenate(ages).astype(np.uint16 if max_dt_us < 1 << 16 else np.uint32))
+            np.save(tmp / "offsets.npy", np.cumsum(counts, dtype=np.int64))
+            (tmp / "meta.json").write_text(json.dumps({"version": INPUT_CACHE_VERSION, "data_hash": data_hash,
+                                                       "width": width, "height": height, "max_dt_us": max_dt_us,
+                                                       "frames": sum(len(s.t_us) for s in sequences)}))
+            os.replace(tmp, folder)
+        except OSError:
+            shutil.rmtree(tmp, ignore_errors=True)
+            if not (folder / "meta.json").exists():  # not another process's build finishing first
+                raise
+        if log is not None:
+            log(f"input cache: {folder} ({sum(f.stat().st_size for f in folder.iterdir()) / 2**20:.0f} MiB)")
+        return cls(folder)
+
+    def lnes(self, frame: int, dt_us: int, out: np.ndarray) -> np.ndarray:
+        """Both views' LNES of window dt_us at `frame` into `out` (float32 (2, 2, H, W))."""
+        if dt_us > self.max_dt_us:
+            raise ValueError(f"{self.folder}: window {dt_us} us is longer than the cached {self.max_dt_us} us")
+        for v in range(2):
+            a, b = self.offsets[2 * frame + v], self.offsets[2 * frame + v + 1]
+            lnes_from_ages(self.cells[a:b], self.ages[a:b], dt_us, out[v])
+        return out
+
+
 class StereoFrames(Dataset):
     """Items: dict of tensors for one stereo frame (see `__getitem__`).
 
@@ -149,7 +260,7 @@ class StereoFrames(Dataset):
     """
 
     def __init__(self, root, names: list[str], cfg: ModelConfig, augment: Augment = Augment(),
-                 caches: list[SequenceCache] | None = None):
+                 caches: list[SequenceCache] | None = None, inputs: InputCache | None = None):
         # The LNES settings are the model config's, so training and every later stage agree.
         self.cfg, self.dt_us, self.mode, self.augment = cfg, cfg.input.lnes_dt_us, cfg.input.lnes_mode, augment
         h, w = cfg.input.height, cfg.input.width
@@ -160,6 +271,24 @@ class StereoFrames(Dataset):
                                                             for n in names]
         self.index = [(s, f) for s, seq in enumerate(self.sequences) for f in range(len(seq.t_us))]
         self.offsets = np.cumsum([0] + [len(seq.t_us) for seq in self.sequences])
+        self.inputs = None
+        if inputs is not None:
+            self.use_inputs(inputs)
+
+    @property
+    def max_window_us(self) -> int:
+        """The longest LNES window an item can draw (window jitter), microseconds."""
+        return int(self.dt_us * (1 + self.augment.window_jitter)) + 1
+
+    def use_inputs(self, inputs: InputCache) -> None:
+        """Take LNES from `inputs` (made from these sequences) instead of the events."""
+        if self.mode != "newest" or self.augment.changes_sensor:
+            raise ValueError(f"{inputs.folder}: the input cache holds 'newest' LNES of the recorded sensor; "
+                             f"this dataset draws mode {self.mode!r}"
+                             + (" with sensor augmentation" if self.augment.changes_sensor else ""))
+        if inputs.max_dt_us < self.max_window_us or len(inputs.offsets) != 2 * len(self.index) + 1:
+            raise ValueError(f"{inputs.folder}: made for other frames or a shorter window than this dataset's")
+        self.inputs = inputs
 
     def __len__(self) -> int:
         return len(self.index)
@@ -180,6 +309,12 @@ class StereoFrames(Dataset):
                 events.lnes(ev, t_us, dt_us, mode=self.mode, out=out[v])
         return out[:, ::-1].copy() if swap else out
 
+    def _cached_lnes(self, i: int | None, dt_us: int, swap: bool) -> np.ndarray:
+        out = np.zeros((2, 2, self.cfg.input.height, self.cfg.input.width), dtype=np.float32)
+        if i is not None:
+            self.inputs.lnes(i, dt_us, out)
+        return out[:, ::-1].copy() if swap else out
+
     def __getitem__(self, key) -> dict[str, torch.Tensor]:
         """lnes (2, 2, H, W), gate_buffer (2, 2, H, W), gate_mask (2, 1, h, w), joints_3d (42, 3) mm,
         joints_2d (2, 42, 2) px, valid_3d (42,), valid_2d (2, 42), masks (2, h, w) in [0, 1],
@@ -197,9 +332,14 @@ class StereoFrames(Dataset):
             sensors = tuple(draw_sensor(self.augment, ev.width, ev.height, rng) for ev in seq.views)
         prev_t = int(seq.t_us[f - 1]) if f > 0 else 0
         prev_mask = seq.masks[f - 1] if f > 0 else np.zeros_like(seq.masks[0])
+        if self.inputs is not None:
+            lnes, gate = self._cached_lnes(i, dt, swap), self._cached_lnes(i - 1 if f > 0 else None, dt, swap)
+        else:
+            lnes = self._lnes(seq, int(seq.t_us[f]), dt, swap, sensors, rng)
+            gate = self._lnes(seq, prev_t, dt, swap, sensors, rng)
         return {
-            "lnes": torch.from_numpy(self._lnes(seq, int(seq.t_us[f]), dt, swap, sensors, rng)),
-            "gate_buffer": torch.from_numpy(self._lnes(seq, prev_t, dt, swap, sensors, rng)),
+            "lnes": torch.from_numpy(lnes),
+            "gate_buffer": torch.from_numpy(gate),
             "gate_mask": torch.from_numpy(prev_mask[:, None].copy()),
             "joints_3d": torch.from_numpy(seq.joints_3d[f]),
             "joints_2d": torch.from_numpy(seq.joints_2d[f]),

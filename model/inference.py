@@ -18,16 +18,18 @@ KEEP_2D = ("keypoints_2d", "confidence", "joints_3d_init")
 
 @torch.no_grad()
 def infer_sequences(model: EgoEVHandPose, sequences: list, batch: int = 16, progress=None,
-                    refine: bool = True) -> list[dict[str, np.ndarray]]:
+                    refine: bool = True, device: torch.device | str | None = None) -> list[dict[str, np.ndarray]]:
     """sequences: indexable frame lists (e.g. StereoFrames.sequence_frames(s)), each item a dict
     with lnes (2 views, 2, H, W) and the rig at H x W: K (2, 3, 3) px, dist (2, 5), R (3, 3),
     T (3,) mm. Returns per sequence (F, ...) arrays of KEEP (px, [0, 1] and mm, camera-0 frame),
-    or with refine=False of KEEP_2D alone (the refiner not run).
+    or with refine=False of KEEP_2D alone (the refiner not run). Inputs go to `device`
+    (default: where the model's weights are).
 
     Side effects: puts `model` in eval mode with channels-last weights, and turns on
     torch's flush-denormal mode for the process."""
     model.eval().to(memory_format=torch.channels_last)  # faster CPU depthwise convolutions
     torch.set_flush_denormal(True)  # saturated sigmoids reach denormal floats, slow on CPUs
+    device = device or next(model.parameters()).device
     results = [None] * len(sequences)
     for first in range(0, len(sequences), batch):
         group = list(range(first, min(first + batch, len(sequences))))
@@ -38,14 +40,14 @@ def infer_sequences(model: EgoEVHandPose, sequences: list, batch: int = 16, prog
         for f in range(length):
             # A sequence that has ended repeats its last frame; its extra outputs are dropped.
             items = [sequences[s][min(f, len(sequences[s]) - 1)] for s in group]
-            stacked = {k: torch.stack([it[k] for it in items]) for k in ("lnes", "K", "dist", "R", "T")}
+            stacked = {k: torch.stack([it[k] for it in items]).to(device) for k in ("lnes", "K", "dist", "R", "T")}
             res = model(stacked["lnes"], stacked["K"], stacked["dist"], stacked["R"], stacked["T"], buffer, mask,
                         refine=refine)
             buffer, mask = res["gate_buffer"], res["gate_mask"]
             for i, s in enumerate(group):
                 if f < len(sequences[s]):
                     for k in keep:
-                        out[s][k].append(res[k][i].numpy())
+                        out[s][k].append(res[k][i].float().cpu().numpy())
         for s in group:
             results[s] = {k: np.stack(v) for k, v in out[s].items()}
         if progress is not None:

@@ -4,7 +4,8 @@ scored on the same held-out frames.
 A study is a YAML file (`model/configs/study_2d.yaml`): a `base` (training config and
 step count) and `rows`, each a name plus what it changes:
 
-    train: {key: value}     TrainConfig keys (loss, augmentation, seed, ...)
+    train: {key: value}     TrainConfig keys (loss, augmentation, seed, ...), and the 2D
+                            stage's schedule as {stages: {pose_2d: {key: value}}}
     model: {section: {key: value}}  ModelConfig keys over the base model's config
     steps: N                pose_2d steps instead of the base's
     data: f                 every (1/f)-th training sequence only (data volume)
@@ -106,8 +107,11 @@ def row_configs(base_train: str, row: Row, row_dir: Path) -> TrainConfig:
     row_dir.mkdir(parents=True, exist_ok=True)
     atomic_write_text(row_dir / "model.yaml", yaml.safe_dump(model_cfg, sort_keys=False))
     stages = {s: dataclasses.asdict(StageConfig(0)) for s in STAGES}
-    stages["pose_2d"] = {**dataclasses.asdict(base.stages.pose_2d), "steps": row.steps}
-    fields = {**dataclasses.asdict(base), **row.train, "model": str(row_dir / "model.yaml"), "stages": stages}
+    # A row may change the 2D stage's own settings (its schedule) but not its length.
+    changes = dict(row.train)
+    stage_changes = (changes.pop("stages", None) or {}).get("pose_2d", {})
+    stages["pose_2d"] = {**dataclasses.asdict(base.stages.pose_2d), **stage_changes, "steps": row.steps}
+    fields = {**dataclasses.asdict(base), **changes, "model": str(row_dir / "model.yaml"), "stages": stages}
     try:
         return build_dataclass(TrainConfig, fields)
     except ConfigError as err:
@@ -200,7 +204,9 @@ def _measure(row: Row, key: str, row_dir: Path, tcfg: TrainConfig, train_caches:
     stride = max(1, round(1 / row.data))
     log(f"[{row.name}] {row.steps} steps on {len(caches[::stride])} sequences at {w}x{h}")
     start = time.perf_counter()
-    trainer = Trainer(tcfg, train_caches.root, row_dir, log=log, sequences=caches[::stride])
+    # Rows on the same sequences share one input cache.
+    trainer = Trainer(tcfg, train_caches.root, row_dir, log=log, sequences=caches[::stride],
+                      cache_dir=row_dir.parent / "inputs")
     trainer.run(("pose_2d",))
     seconds = time.perf_counter() - start
     frames = StereoFrames(held_caches.root, held_caches.names, trainer.model.cfg, caches=held_caches.get(w, h))

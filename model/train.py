@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import dataclasses
 import hashlib
+import math
 import os
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -29,18 +30,22 @@ from torch.utils.data import DataLoader, Sampler
 from tqdm import tqdm
 
 from common.atomic import atomic_path
+from common.machine import cpu_flags
 from dataset import load_dataset
 
 from . import create_model
 from .checkpoint import load_checkpoint, read_checkpoint, save_checkpoint
 from .config import CONFIG_DIR, ConfigError, build_dataclass
-from .data import Augment, KeypointClips, SequenceCache, StereoFrames, split_hash
+from .data import Augment, InputCache, KeypointClips, SequenceCache, StereoFrames, dataset_files_hash, split_hash
 from .egoev import EgoEVHandPose, detect_2d, lift_3d
 from .inference import infer_sequences
 from .losses import (LossWeights, gaussian_heatmaps, heatmap_loss, refinement_loss, reprojection_loss,
                      segmentation_loss)
 
 STAGES = ("pose_2d", "bev", "classifier", "joint", "refit")
+PRECISIONS = ("fp32", "bf16", "fp16", "auto")
+SCHEDULES = ("step", "cosine")
+DEVICES = ("auto", "cpu", "cuda", "mps")
 CLASSIFIER_STAGES = ("classifier", "refit")  # trained on cached keypoint clips alone
 
 
@@ -52,6 +57,10 @@ class StageConfig:
     decay: float = 0.1
     weight_decay: float = 0.0  # AdamW's decoupled weight decay; 0 is the paper's Adam
     batch_size: int = 0  # 0 takes the training config's batch_size
+    # "step": x`decay` every `decay_every` steps; "cosine": half a cosine from lr to
+    # lr * `decay` over the stage; both after `warmup` steps rising linearly from 0.
+    schedule: str = "step"
+    warmup: int = 0
 
 
 @dataclass(frozen=True)
@@ -87,7 +96,26 @@ class TrainConfig:
     drop_pattern: float = 0.0
     noise_hz: float = 0.0
     hot_pixels: float = 0.0
+    # Exponential moving average of the weights (per-step decay; 0: off). Checkpoints then
+    # hold the average as their weights, the next stage starts from it and it is what ships.
+    ema_decay: float = 0.0
+    # Throughput settings: they change how fast a step runs, not what it computes, except
+    # precision (bf16 autocast; "auto" takes it where the device has native bf16).
+    input_cache: bool = True  # LNES from a precomputed cache of newest-event ages (model.data)
+    threads: int = 0  # torch intra-op threads; 0 keeps torch's default
+    precision: str = "fp32"  # "fp32", "bf16", "fp16" (CUDA, with a gradient scaler) or "auto"
+    compile: bool = False  # torch.compile the stage's loss module
     stages: StagesConfig = field(default_factory=StagesConfig)
+
+    def __post_init__(self):
+        if self.precision not in PRECISIONS:
+            raise ConfigError(f"precision: {self.precision!r} is not one of {PRECISIONS}")
+        if not 0.0 <= self.ema_decay < 1.0:
+            raise ConfigError(f"ema_decay: {self.ema_decay} is not in [0, 1)")
+        for name in STAGES:
+            scfg = getattr(self.stages, name)
+            if scfg.schedule not in SCHEDULES:
+                raise ConfigError(f"stages.{name}.schedule: {scfg.schedule!r} is not one of {SCHEDULES}")
 
 
 def load_train_config(name_or_path: str) -> TrainConfig:
@@ -211,28 +239,135 @@ def trainable(model: EgoEVHandPose, stage: str) -> list[torch.nn.Parameter]:
     return [p for p in model.parameters() if p.requires_grad]
 
 
+def resolve_device(name: str) -> torch.device:
+    """"auto" takes CUDA, then Apple's MPS, then the CPU; a device named but absent is an error."""
+    if name not in DEVICES:
+        raise ConfigError(f"device: {name!r} is not one of {DEVICES}")
+    cuda, mps = torch.cuda.is_available(), torch.backends.mps.is_available()
+    if name == "auto":
+        name = "cuda" if cuda else "mps" if mps else "cpu"
+    if (name == "cuda" and not cuda) or (name == "mps" and not mps):
+        raise ConfigError(f"device: {name} is not available on this machine (try --device cpu)")
+    if name == "cuda" and "LOCAL_RANK" in os.environ:
+        return torch.device("cuda", int(os.environ["LOCAL_RANK"]))
+    return torch.device(name)
+
+
+def cpu_has_native_bf16() -> bool:
+    """Whether the CPU computes bf16 in hardware (AVX-512 BF16 or AMX); elsewhere bf16 is
+    emulated and slower than fp32, so "auto" precision keeps fp32 there."""
+    return bool({"avx512_bf16", "amx_bf16"} & cpu_flags())
+
+
+def autocast_dtype(precision: str, device: torch.device) -> torch.dtype | None:
+    """The autocast dtype of a precision setting on `device` (None: plain fp32)."""
+    if precision == "fp16":
+        if device.type != "cuda":
+            raise ConfigError(f"precision: fp16 trains on CUDA only (device {device.type}); use bf16 or fp32")
+        return torch.float16
+    if precision == "auto":
+        native = (torch.cuda.is_bf16_supported() if device.type == "cuda"
+                  else cpu_has_native_bf16() if device.type == "cpu" else False)
+        return torch.bfloat16 if native else None
+    return torch.bfloat16 if precision == "bf16" else None
+
+
+def lr_factor(scfg: StageConfig, step: int) -> float:
+    """The learning rate of the update at `step` (0-based) as a fraction of scfg.lr."""
+    warm = min(1.0, (step + 1) / scfg.warmup) if scfg.warmup else 1.0
+    if scfg.schedule == "cosine":
+        span = max(1, scfg.steps - scfg.warmup)
+        progress = min(1.0, max(0.0, (step - scfg.warmup) / span))
+        return warm * (scfg.decay + (1.0 - scfg.decay) * 0.5 * (1.0 + math.cos(math.pi * progress)))
+    return warm * scfg.decay ** (step // scfg.decay_every) if scfg.decay_every else warm
+
+
+class WeightAverage:
+    """Exponential moving average of the floating-point state of the trained modules
+    (parameters and BatchNorm statistics); everything else is copied. The decay ramps up
+    as (1 + n) / (10 + n) over the first updates, so the average does not hold the
+    initial weights for thousands of steps."""
+
+    def __init__(self, model: nn.Module, decay: float, trained: tuple[str, ...]):
+        self.decay, self.trained, self.updates = decay, trained, 0
+        self.state = {k: v.detach().clone() for k, v in model.state_dict().items()}
+
+    def _averaged(self, name: str, value: torch.Tensor) -> bool:
+        return value.is_floating_point() and name.split(".")[0] in self.trained
+
+    @torch.no_grad()
+    def update(self, model: nn.Module) -> None:
+        d = min(self.decay, (1 + self.updates) / (10 + self.updates))
+        for name, value in model.state_dict().items():
+            if self._averaged(name, value):
+                self.state[name].lerp_(value.detach(), 1.0 - d)
+            else:
+                self.state[name].copy_(value)
+        self.updates += 1
+
+
+@dataclass
+class StageRun:
+    """A stage in progress: what `Trainer.train_step` advances and `Trainer.save` writes."""
+    stage: str
+    scfg: StageConfig
+    path: Path
+    net: nn.Module
+    optimizer: torch.optim.Optimizer
+    params: list
+    step: int
+    batches: object
+    clip_batches: object | None
+    average: WeightAverage | None
+    scaler: torch.amp.GradScaler | None
+    dtype: torch.dtype | None
+
+
 class Trainer:
     """Runs the stages of `tcfg` on the split's training sequences of `data_root`, or on
     `sequences` (SequenceCache of that dataset at the model's input size) when given, so that
-    several short runs can share one load of the data."""
+    several short runs can share one load of the data. `device`: see resolve_device; the
+    input cache goes to `cache_dir` (default `<out_dir>/inputs`)."""
 
     def __init__(self, tcfg: TrainConfig, data_root: str | Path, out_dir: str | Path, log=print,
-                 sequences: list[SequenceCache] | None = None):
+                 sequences: list[SequenceCache] | None = None, device: str = "cpu",
+                 cache_dir: str | Path | None = None):
         self.tcfg, self.out, self.log = tcfg, Path(out_dir), log
         self.world = int(os.environ.get("WORLD_SIZE", "1"))
         self.rank = int(os.environ.get("RANK", "0"))
+        self.device = resolve_device(device)
+        self.dtype = autocast_dtype(tcfg.precision, self.device)
+        if tcfg.threads:
+            torch.set_num_threads(tcfg.threads)
         if self.world > 1 and not dist.is_initialized():
-            dist.init_process_group("gloo")
+            dist.init_process_group("nccl" if self.device.type == "cuda" else "gloo")
+        if self.device.type == "cuda":
+            torch.cuda.set_device(self.device)
         torch.manual_seed(tcfg.seed)
         np.random.seed(tcfg.seed)
         self.train_names = ([c.name for c in sequences] if sequences is not None
                             else load_dataset(data_root).list(tcfg.split, "train"))
         self.split_hash = split_hash(self.train_names)
-        self.model = create_model(tcfg.model, seed=tcfg.seed).to(memory_format=torch.channels_last)
+        self.model = create_model(tcfg.model, seed=tcfg.seed).to(self.device, memory_format=torch.channels_last)
         augment = Augment(**{f.name: getattr(tcfg, f.name) for f in dataclasses.fields(Augment)})
         self.frames = StereoFrames(data_root, self.train_names, self.model.cfg, augment=augment, caches=sequences)
         self.plain_frames = StereoFrames(data_root, self.train_names, self.model.cfg, caches=self.frames.sequences)
         self.out.mkdir(parents=True, exist_ok=True)
+        if tcfg.input_cache and self.model.cfg.input.lnes_mode == "newest" and not augment.changes_sensor:
+            self._use_input_cache(data_root, Path(cache_dir) if cache_dir else self.out / "inputs")
+
+    def _use_input_cache(self, data_root, cache_dir: Path) -> None:
+        # One process builds it; the others open what it wrote.
+        inputs = None
+        for turn in (True, False):
+            if turn == self.is_main:
+                inputs = InputCache.open_or_build(cache_dir, dataset_files_hash(data_root, self.train_names),
+                                                  self.frames.sequences, self.frames.max_window_us,
+                                                  log=self.log if self.is_main else None)
+            if self.world > 1:
+                dist.barrier()
+        self.frames.use_inputs(inputs)
+        self.plain_frames.use_inputs(inputs)
 
     @property
     def is_main(self) -> bool:
@@ -255,7 +390,7 @@ class Trainer:
         sampler = StepBatches(len(dataset), batch_size, self.tcfg.seed, start_step, self.rank, self.world)
         collate = _stack if isinstance(dataset, StereoFrames) else None
         return DataLoader(dataset, batch_sampler=sampler, num_workers=self.tcfg.workers, collate_fn=collate,
-                          persistent_workers=False)
+                          persistent_workers=False, pin_memory=self.device.type == "cuda")
 
     def cached_clips(self, source: str) -> KeypointClips:
         """The current model's refined 2D keypoints and confidence on every training sequence, as
@@ -273,7 +408,7 @@ class Trainer:
         else:
             sequences = [self.plain_frames.sequence_frames(s) for s in range(n)]
             with tqdm(total=n, desc=f"cache keypoints ({source})", disable=not self.is_main) as bar:
-                results = infer_sequences(self.model, sequences, progress=bar)
+                results = infer_sequences(self.model, sequences, progress=bar, device=self.device)
             keypoints = [r["keypoints_2d_refined"] for r in results]
             confidence = [r["confidence"] for r in results]
             if self.is_main:
@@ -283,36 +418,43 @@ class Trainer:
         labels = [seq.gesture for seq in self.frames.sequences]
         return KeypointClips(keypoints, confidence, labels, self.tcfg.clip_frames, self.tcfg.clip_stride)
 
-    def run_stage(self, stage: str, previous: Path | None) -> None:
+    def start_stage(self, stage: str, previous: Path | None) -> StageRun | None:
+        """Set up `stage` from its own checkpoint (resume) or the previous stage's; None
+        when its checkpoint is complete (its weights are then loaded)."""
         scfg: StageConfig = getattr(self.tcfg.stages, stage)
         path = self.checkpoint_path(stage)
         state = read_checkpoint(path) if path.exists() else None
         if state is not None and state["step"] >= scfg.steps:
             self.model.load_state_dict(state["model"])
             self.log(f"[{stage}] complete at step {state['step']} ({path}), skipping")
-            return
+            return None
         source = state or (read_checkpoint(previous) if previous is not None and previous.exists() else None)
         if source is not None:
-            self.model.load_state_dict(source["model"])
+            # With an average, a checkpoint's weights are the average and the weights being
+            # trained are kept beside them.
+            self.model.load_state_dict(source["extra"].get("train_weights", source["model"]) if state
+                                       else source["model"])
         params = trainable(self.model, stage)
         optimizer = torch.optim.AdamW(params, lr=scfg.lr, weight_decay=scfg.weight_decay)
-        scheduler = torch.optim.lr_scheduler.StepLR(optimizer, step_size=scfg.decay_every or 10**9, gamma=scfg.decay)
+        parts = tuple(name for name, m in self.model.named_children() if any(p.requires_grad for p in m.parameters()))
+        average = WeightAverage(self.model, self.tcfg.ema_decay, parts) if self.tcfg.ema_decay else None
         step = 0
         # Each stage starts from its own seed, so its dropout draws do not depend on whether the
         # stages before it ran in this process or were loaded complete from their checkpoints.
         torch.manual_seed(self.tcfg.seed * 1000 + STAGES.index(stage))
         if state is not None:
             optimizer.load_state_dict(state["optimizer"])
-            scheduler.load_state_dict(state["scheduler"])
-            # The config, not the checkpoint, holds the schedule: a stage lengthened with a new
-            # decay resumes into the learning rates a straight run of the new config takes.
-            scheduler.step_size, scheduler.gamma = scfg.decay_every or 10**9, scfg.decay
             torch.set_rng_state(state["extra"]["torch_rng"])
             step = state["step"]
+            if average is not None and "train_weights" in state["extra"]:
+                average.state = {k: v.to(self.device) for k, v in state["model"].items()}
+                average.updates = int(state["extra"].get("average_updates", step))
             self.log(f"[{stage}] resuming at step {step} from {path}")
         net = StageLoss(self.model, stage, self.tcfg)
         if self.world > 1:
-            net = DistributedDataParallel(net)
+            net = DistributedDataParallel(net, device_ids=[self.device.index] if self.device.type == "cuda" else None)
+        if self.tcfg.compile:
+            net = torch.compile(net)
         # Before model.train(): computing the cache puts the model in eval mode.
         clips = None
         if stage in ("classifier", "joint"):
@@ -325,22 +467,68 @@ class Trainer:
         batch_size = scfg.batch_size or self.tcfg.batch_size
         batches = iter(self._loader(clips if stage in CLASSIFIER_STAGES else self.frames, step, batch_size))
         clip_batches = iter(self._loader(clips, step, batch_size)) if stage == "joint" else None
-        bar = tqdm(total=scfg.steps, initial=step, desc=stage, disable=not self.is_main, dynamic_ncols=True)
-        while step < scfg.steps:
-            loss, terms = net(next(batches), next(clip_batches) if clip_batches else None)
-            optimizer.zero_grad(set_to_none=True)
-            loss.backward()
-            torch.nn.utils.clip_grad_norm_(params, self.tcfg.grad_clip)
-            optimizer.step()
-            scheduler.step()
-            step += 1
+        scaler = torch.amp.GradScaler("cuda") if self.dtype == torch.float16 else None
+        return StageRun(stage, scfg, path, net, optimizer, params, step, batches, clip_batches, average, scaler,
+                        self.dtype)
+
+    def _on_device(self, batch):
+        if isinstance(batch, dict):
+            return {k: v.to(self.device, non_blocking=True) for k, v in batch.items()}
+        return type(batch)(v.to(self.device, non_blocking=True) for v in batch)
+
+    def train_step(self, run: StageRun, clock=None) -> tuple[torch.Tensor, dict]:
+        """One optimiser step of `run`. `clock(phase)`, when given, is called as each phase
+        ends: "data", "forward", "backward", "optimizer"."""
+        mark = clock or (lambda phase: None)
+        batch = self._on_device(next(run.batches))
+        clips = self._on_device(next(run.clip_batches)) if run.clip_batches else None
+        mark("data")
+        with torch.autocast(self.device.type, dtype=run.dtype or torch.float32, enabled=run.dtype is not None):
+            loss, terms = run.net(batch, clips)
+        mark("forward")
+        run.optimizer.zero_grad(set_to_none=True)
+        (run.scaler.scale(loss) if run.scaler else loss).backward()
+        mark("backward")
+        for group in run.optimizer.param_groups:
+            group["lr"] = run.scfg.lr * lr_factor(run.scfg, run.step)
+        if run.scaler:
+            run.scaler.unscale_(run.optimizer)
+        torch.nn.utils.clip_grad_norm_(run.params, self.tcfg.grad_clip)
+        if run.scaler:
+            run.scaler.step(run.optimizer)
+            run.scaler.update()
+        else:
+            run.optimizer.step()
+        if run.average is not None:
+            run.average.update(self.model)
+        run.step += 1
+        mark("optimizer")
+        return loss, terms
+
+    def save(self, run: StageRun) -> None:
+        """The stage's checkpoint at its current step (the average as its weights, if kept)."""
+        extra = {"torch_rng": torch.get_rng_state(), "clip_frames": self.tcfg.clip_frames}
+        weights = None
+        if run.average is not None:
+            weights = run.average.state
+            extra.update(train_weights=self.model.state_dict(), average_updates=run.average.updates)
+        save_checkpoint(run.path, self.model, optimizer=run.optimizer, step=run.step, stage=run.stage,
+                        split_hash=self.split_hash, extra=extra, weights=weights)
+
+    def run_stage(self, stage: str, previous: Path | None) -> None:
+        run = self.start_stage(stage, previous)
+        if run is None:
+            return
+        bar = tqdm(total=run.scfg.steps, initial=run.step, desc=stage, disable=not self.is_main, dynamic_ncols=True)
+        while run.step < run.scfg.steps:
+            loss, terms = self.train_step(run)
             bar.update(1)
             bar.set_postfix(loss=f"{loss.item():.4f}", **{k: f"{v.item():.3f}" for k, v in list(terms.items())[:3]})
-            if self.is_main and (step % self.tcfg.save_every == 0 or step == scfg.steps):
-                save_checkpoint(path, self.model, optimizer=optimizer, scheduler=scheduler, step=step, stage=stage,
-                                split_hash=self.split_hash,
-                                extra={"torch_rng": torch.get_rng_state(), "clip_frames": self.tcfg.clip_frames})
+            if self.is_main and (run.step % self.tcfg.save_every == 0 or run.step == run.scfg.steps):
+                self.save(run)
         bar.close()
+        if run.average is not None:  # the next stage starts from what this one ships
+            self.model.load_state_dict(run.average.state)
         if self.world > 1:
             dist.barrier()
 

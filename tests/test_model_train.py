@@ -54,7 +54,7 @@ def test_resumed_run_equals_a_straight_run(tiny_dataset, tmp_path):
     resumed.run_stage("pose_2d", None)
     a, b = read_checkpoint(tmp_path / "a" / "pose_2d.pt"), read_checkpoint(tmp_path / "b" / "pose_2d.pt")
     assert a["step"] == b["step"] == 4
-    assert a["scheduler"]["_last_lr"] == b["scheduler"]["_last_lr"] == pytest.approx([1e-4])
+    assert a["optimizer"]["param_groups"][0]["lr"] == b["optimizer"]["param_groups"][0]["lr"] == pytest.approx(1e-4)
     for k in a["model"]:
         assert torch.equal(a["model"][k], b["model"][k]), k
     assert a["split_hash"] == b["split_hash"] and len(a["split_hash"]) == 64
