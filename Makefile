@@ -8,7 +8,7 @@ TEST_SEED ?= 3
 TEST_DATA ?= data/heter_test_seed$(TEST_SEED)
 BUNDLES ?= out/bundles
 
-.PHONY: setup test fuzz bench complexity data test-data train evaluate quantize study demo clean
+.PHONY: setup test fuzz bench complexity data test-data train train-snapshot evaluate quantize study demo clean
 
 TRAIN_OUT ?= out/train
 DEMO_CHECKPOINT := checkpoints/demo_small.pt
@@ -40,6 +40,7 @@ fuzz: setup
 bench: setup $(BUNDLES)/small/manifest.json $(BUNDLES)/tiny/manifest.json $(BUNDLES)/paper/manifest.json $(TEST_DATA)/dataset.json
 	$(PY) -m events bench
 	$(PY) -m model bench
+	$(PY) -m model bench --train --data $(DATA)
 	$(PY) -m export bench
 	$(PY) -m runtime bench --bundle $(BUNDLES)/small --data $(TEST_DATA) --sequences 48
 	$(PY) -m runtime bench --bundle $(BUNDLES)/small --data $(TEST_DATA) --sequences 48 --rates 30 --config runtime/refine_on_speed.yaml
@@ -83,9 +84,18 @@ $(TEST_DATA)/dataset.json:
 	$(MAKE) test-data
 
 # The demo model (config small) in five resumable stages; the weights-only final
-# checkpoint lands in $(DEMO_CHECKPOINT). About 75 minutes on 2 cores.
-train: setup $(DATA)/dataset.json
-	$(PY) -m model train --config demo --data $(DATA) --out $(TRAIN_OUT) --export $(DEMO_CHECKPOINT)
+# checkpoint lands in $(DEMO_CHECKPOINT). The run continues from the state committed in
+# $(TRAIN_STATE) (`make train-snapshot` writes it) and records its learning curve on the
+# unseen seed in $(TRAIN_OUT)/curve.jsonl.
+TRAIN_STATE := checkpoints/train_state
+train: setup $(DATA)/dataset.json $(TEST_DATA)/dataset.json
+	$(PY) -m model train --config demo --data $(DATA) --out $(TRAIN_OUT) --resume-from $(TRAIN_STATE) \
+		--heldout $(TEST_DATA) --eval-every 3000 --export $(DEMO_CHECKPOINT)
+
+train-snapshot: setup
+	$(PY) -m model snapshot --out $(TRAIN_OUT) --state $(TRAIN_STATE)
+	$(PY) -m model curve $(TRAIN_STATE)/curve.jsonl --png docs/eval/learning_curve.png \
+		--reference $(TRAIN_STATE)/reference.json
 
 # On the unseen seed; `make evaluate TEST_DATA=$(DATA)` gives the figures on the training seed.
 evaluate: setup $(TEST_DATA)/dataset.json

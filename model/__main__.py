@@ -29,14 +29,58 @@ def _bench(args) -> int:
 
 
 def _train(args) -> int:
-    from .train import STAGES, Trainer, export_demo, load_train_config
+    from .train import STAGES, Trainer, copy_run_state, export_demo, load_train_config
 
     tcfg = load_train_config(args.config)
-    trainer = Trainer(tcfg, args.data, args.out, device=args.device)
+    if args.resume_from:
+        for path in copy_run_state(args.resume_from, args.out, only_missing=True):
+            print(f"resuming from {path} (copied from {args.resume_from})")
+    trainer = Trainer(tcfg, args.data, args.out, device=args.device, heldout=args.heldout, eval_every=args.eval_every)
     final = trainer.run(args.stages or STAGES)
     if args.export and trainer.is_main:
         export_demo(final, args.export)
         print(f"wrote {args.export} (weights only) from {final}")
+    return 0
+
+
+def _snapshot(args) -> int:
+    from .train import copy_run_state
+
+    written = copy_run_state(args.out, args.state, only_missing=False)
+    if not written:
+        raise UsageError(f"snapshot: {args.out} holds no stage checkpoint or curve")
+    for path in written:
+        print(f"wrote {path} ({path.stat().st_size / 2**20:.1f} MiB)")
+    return 0
+
+
+def _curve(args) -> int:
+    from .curve import HeldoutScorer, plot_curve, read_curve
+    from .train import STAGES
+
+    reference = None
+    if args.reference and args.reference.endswith(".json"):
+        reference = json.loads(Path(args.reference).read_text())
+    elif args.reference:
+        if not args.heldout:
+            raise UsageError("curve: --reference CHECKPOINT needs --heldout (the frames the curve was scored on)")
+        from common import atomic_write_text, file_sha256
+
+        from .checkpoint import load_checkpoint
+
+        model, _ = load_checkpoint(args.reference)
+        reference = HeldoutScorer(args.heldout, model.cfg).score(model, refine=True)
+        if args.save_reference:
+            atomic_write_text(args.save_reference, json.dumps(
+                {**reference, "checkpoint": args.reference, "sha256": file_sha256(args.reference),
+                 "heldout": args.heldout}, indent=1))
+    if reference:
+        print(f"{args.reference}: " + ", ".join(f"{k} {reference[k]:.2f}" for k in ("m2d_px", "init_mpjpe_mm", "mpjpe_mm")
+                                                 if k in reference))
+    points = read_curve(args.curve)
+    if not points:
+        raise UsageError(f"{args.curve}: no points")
+    print(f"wrote {plot_curve(points, args.png, STAGES, reference, Path(args.reference).name if args.reference else '')}")
     return 0
 
 
@@ -122,6 +166,21 @@ def main(argv=None) -> int:
     p.add_argument("--export", help="also write a weights-only copy of the final checkpoint here")
     p.add_argument("--device", default="auto", choices=DEVICES,
                    help="auto (CUDA, then MPS, then CPU; the default), cpu, cuda or mps")
+    p.add_argument("--heldout", help="dataset whose HETER test split (every 12th sequence) scores the learning curve")
+    p.add_argument("--eval-every", type=int, default=0, help="with --heldout: steps between curve points "
+                   "(default: at each stage's end only)")
+    p.add_argument("--resume-from", help="a run state folder (`model snapshot`): its files that --out lacks are "
+                   "copied there first, so the run continues from them")
+    p = add_verb(verbs, "snapshot", _snapshot, "copy a run's resumable state (stage checkpoints, curve) to a folder")
+    p.add_argument("--out", default="out/train", help="the run folder (default out/train)")
+    p.add_argument("--state", default="checkpoints/train_state", help="where to copy it (default checkpoints/train_state)")
+    p = add_verb(verbs, "curve", _curve, "plot a training run's learning curve (<out>/curve.jsonl)")
+    p.add_argument("curve", help="curve.jsonl of `model train --heldout`")
+    p.add_argument("--png", default="docs/eval/learning_curve.png", help="output plot")
+    p.add_argument("--reference", help="a checkpoint to mark, scored on the same held-out frames, or the JSON "
+                   "its scoring saved (--save-reference)")
+    p.add_argument("--heldout", help="with --reference CHECKPOINT: the dataset the curve was scored on")
+    p.add_argument("--save-reference", help="with --reference CHECKPOINT: also write its scores here as JSON")
     p = add_verb(verbs, "evaluate", _evaluate, "metrics of a checkpoint on a split, per scenario and refinement stage")
     p.add_argument("--checkpoint", help="checkpoint to evaluate")
     p.add_argument("--data", default="data/synth", help="dataset root (default data/synth)")

@@ -83,6 +83,28 @@ def predict(checkpoint: str | Path, data_root: str | Path, split: str = "heter",
     return out
 
 
+def heldout_errors(model, frames: StereoFrames, sensor_size: tuple[int, int],
+                   refine: bool = False) -> dict[str, np.ndarray]:
+    """Per held-out sequence (n,): sums of 2D joint errors (sensor px) over valid joints and
+    their count, of triangulated 3D errors (mm) and their count, and with `refine` of the
+    refined 3D errors (err_3d_refined, over the same joints)."""
+    results = infer_sequences(model, [frames.sequence_frames(s) for s in range(len(frames.sequences))],
+                              refine=refine)
+    sx, sy = frames.cfg.input.width / sensor_size[0], frames.cfg.input.height / sensor_size[1]
+    out = {k: [] for k in ("err_2d", "n_2d", "err_3d", "n_3d") + (("err_3d_refined",) if refine else ())}
+    for seq, res in zip(frames.sequences, results):
+        # A difference of model pixels scales to sensor pixels without the grids' half-pixel offset.
+        e2 = np.linalg.norm((res["keypoints_2d"] - seq.joints_2d) / np.array([sx, sy], np.float32), axis=-1)
+        e3 = np.linalg.norm(res["joints_3d_init"] - seq.joints_3d, axis=-1)
+        out["err_2d"].append(e2[seq.valid_2d].sum())
+        out["n_2d"].append(seq.valid_2d.sum())
+        out["err_3d"].append(e3[seq.valid_3d].sum())
+        out["n_3d"].append(seq.valid_3d.sum())
+        if refine:
+            out["err_3d_refined"].append(np.linalg.norm(res["joints_3d"] - seq.joints_3d, axis=-1)[seq.valid_3d].sum())
+    return {k: np.asarray(v, np.float64) for k, v in out.items()}
+
+
 def _hand_pa_mpjpe(pred, gt, valid) -> float:
     """PA-MPJPE with each hand aligned on its own; mean over valid joints of both hands."""
     errors, counts = 0.0, 0

@@ -37,7 +37,7 @@ from hands.stats import paired_mean_bounds
 from . import create_model
 from .config import CONFIG_DIR, ConfigError, build_dataclass, load_config
 from .data import SequenceCache, StereoFrames
-from .inference import infer_sequences
+from .evaluate import heldout_errors
 from .train import STAGES, StageConfig, TrainConfig, Trainer, load_train_config
 
 ROW_KEYS = {"name", "train", "model", "steps", "data"}
@@ -116,24 +116,6 @@ def row_configs(base_train: str, row: Row, row_dir: Path) -> TrainConfig:
         return build_dataclass(TrainConfig, fields)
     except ConfigError as err:
         raise ConfigError(f"row {row.name!r}: {err}") from None
-
-
-def heldout_errors(model, frames: StereoFrames, sensor_size: tuple[int, int]) -> dict[str, np.ndarray]:
-    """Per held-out sequence (n,): sums of 2D joint errors (sensor px) over valid joints and
-    their count, and of triangulated 3D errors (mm) and their count."""
-    results = infer_sequences(model, [frames.sequence_frames(s) for s in range(len(frames.sequences))],
-                              refine=False)
-    sx, sy = frames.cfg.input.width / sensor_size[0], frames.cfg.input.height / sensor_size[1]
-    out = {k: [] for k in ("err_2d", "n_2d", "err_3d", "n_3d")}
-    for seq, res in zip(frames.sequences, results):
-        # A difference of model pixels scales to sensor pixels without the grids' half-pixel offset.
-        e2 = np.linalg.norm((res["keypoints_2d"] - seq.joints_2d) / np.array([sx, sy], np.float32), axis=-1)
-        e3 = np.linalg.norm(res["joints_3d_init"] - seq.joints_3d, axis=-1)
-        out["err_2d"].append(e2[seq.valid_2d].sum())
-        out["n_2d"].append(seq.valid_2d.sum())
-        out["err_3d"].append(e3[seq.valid_3d].sum())
-        out["n_3d"].append(seq.valid_3d.sum())
-    return {k: np.asarray(v, np.float64) for k, v in out.items()}
 
 
 class _Caches:

@@ -17,6 +17,7 @@ import dataclasses
 import hashlib
 import math
 import os
+import time
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -36,6 +37,7 @@ from dataset import load_dataset
 from . import create_model
 from .checkpoint import load_checkpoint, read_checkpoint, save_checkpoint
 from .config import CONFIG_DIR, ConfigError, build_dataclass
+from .curve import CURVE_FILE, HeldoutScorer, append_point
 from .data import Augment, InputCache, KeypointClips, SequenceCache, StereoFrames, dataset_files_hash, split_hash
 from .egoev import EgoEVHandPose, detect_2d, lift_3d
 from .inference import infer_sequences
@@ -321,18 +323,22 @@ class StageRun:
     average: WeightAverage | None
     scaler: torch.amp.GradScaler | None
     dtype: torch.dtype | None
+    seconds: float = 0.0  # training time of the stage so far, over every resumed run
 
 
 class Trainer:
     """Runs the stages of `tcfg` on the split's training sequences of `data_root`, or on
     `sequences` (SequenceCache of that dataset at the model's input size) when given, so that
     several short runs can share one load of the data. `device`: see resolve_device; the
-    input cache goes to `cache_dir` (default `<out_dir>/inputs`)."""
+    input cache goes to `cache_dir` (default `<out_dir>/inputs`). With `heldout` (a
+    dataset folder) the pose stages append a learning-curve point to `<out>/curve.jsonl`
+    every `eval_every` steps and at their end (model.curve)."""
 
     def __init__(self, tcfg: TrainConfig, data_root: str | Path, out_dir: str | Path, log=print,
                  sequences: list[SequenceCache] | None = None, device: str = "cpu",
-                 cache_dir: str | Path | None = None):
+                 cache_dir: str | Path | None = None, heldout: str | Path | None = None, eval_every: int = 0):
         self.tcfg, self.out, self.log = tcfg, Path(out_dir), log
+        self.eval_every = eval_every
         self.world = int(os.environ.get("WORLD_SIZE", "1"))
         self.rank = int(os.environ.get("RANK", "0"))
         self.device = resolve_device(device)
@@ -355,6 +361,7 @@ class Trainer:
         self.out.mkdir(parents=True, exist_ok=True)
         if tcfg.input_cache and self.model.cfg.input.lnes_mode == "newest" and not augment.changes_sensor:
             self._use_input_cache(data_root, Path(cache_dir) if cache_dir else self.out / "inputs")
+        self.heldout = HeldoutScorer(heldout, self.model.cfg) if heldout is not None and self.is_main else None
 
     def _use_input_cache(self, data_root, cache_dir: Path) -> None:
         # One process builds it; the others open what it wrote.
@@ -438,7 +445,7 @@ class Trainer:
         optimizer = torch.optim.AdamW(params, lr=scfg.lr, weight_decay=scfg.weight_decay)
         parts = tuple(name for name, m in self.model.named_children() if any(p.requires_grad for p in m.parameters()))
         average = WeightAverage(self.model, self.tcfg.ema_decay, parts) if self.tcfg.ema_decay else None
-        step = 0
+        step, seconds = 0, 0.0
         # Each stage starts from its own seed, so its dropout draws do not depend on whether the
         # stages before it ran in this process or were loaded complete from their checkpoints.
         torch.manual_seed(self.tcfg.seed * 1000 + STAGES.index(stage))
@@ -446,6 +453,7 @@ class Trainer:
             optimizer.load_state_dict(state["optimizer"])
             torch.set_rng_state(state["extra"]["torch_rng"])
             step = state["step"]
+            seconds = float(state["extra"].get("train_seconds", 0.0))
             if average is not None and "train_weights" in state["extra"]:
                 average.state = {k: v.to(self.device) for k, v in state["model"].items()}
                 average.updates = int(state["extra"].get("average_updates", step))
@@ -469,7 +477,7 @@ class Trainer:
         clip_batches = iter(self._loader(clips, step, batch_size)) if stage == "joint" else None
         scaler = torch.amp.GradScaler("cuda") if self.dtype == torch.float16 else None
         return StageRun(stage, scfg, path, net, optimizer, params, step, batches, clip_batches, average, scaler,
-                        self.dtype)
+                        self.dtype, seconds)
 
     def _on_device(self, batch):
         if isinstance(batch, dict):
@@ -507,7 +515,8 @@ class Trainer:
 
     def save(self, run: StageRun) -> None:
         """The stage's checkpoint at its current step (the average as its weights, if kept)."""
-        extra = {"torch_rng": torch.get_rng_state(), "clip_frames": self.tcfg.clip_frames}
+        extra = {"torch_rng": torch.get_rng_state(), "clip_frames": self.tcfg.clip_frames,
+                 "train_seconds": run.seconds}
         weights = None
         if run.average is not None:
             weights = run.average.state
@@ -515,22 +524,57 @@ class Trainer:
         save_checkpoint(run.path, self.model, optimizer=run.optimizer, step=run.step, stage=run.stage,
                         split_hash=self.split_hash, extra=extra, weights=weights)
 
+    def record_point(self, run: StageRun) -> dict:
+        """Score the weights the stage would ship now on the held-out frames; append the point."""
+        point = {"stage": run.stage, "step": run.step, "stage_seconds": round(run.seconds, 3),
+                 "cores": torch.get_num_threads() * self.world,
+                 **self.heldout.score(self.model, run.average.state if run.average else None,
+                                      refine=run.stage != "pose_2d")}
+        append_point(self.out / CURVE_FILE, point)
+        self.log(f"[{run.stage}] step {run.step}: held-out " + ", ".join(
+            f"{k} {v:.2f}" for k, v in point.items() if k.endswith(("_px", "_mm"))))
+        return point
+
     def run_stage(self, stage: str, previous: Path | None) -> None:
         run = self.start_stage(stage, previous)
         if run is None:
             return
         bar = tqdm(total=run.scfg.steps, initial=run.step, desc=stage, disable=not self.is_main, dynamic_ncols=True)
+        last = time.perf_counter()
         while run.step < run.scfg.steps:
             loss, terms = self.train_step(run)
             bar.update(1)
             bar.set_postfix(loss=f"{loss.item():.4f}", **{k: f"{v.item():.3f}" for k, v in list(terms.items())[:3]})
-            if self.is_main and (run.step % self.tcfg.save_every == 0 or run.step == run.scfg.steps):
+            now = time.perf_counter()
+            run.seconds, last = run.seconds + now - last, now
+            end = run.step == run.scfg.steps
+            if self.is_main and (run.step % self.tcfg.save_every == 0 or end):
                 self.save(run)
+            if self.heldout is not None and stage not in CLASSIFIER_STAGES and (
+                    end or (self.eval_every and run.step % self.eval_every == 0)):
+                self.record_point(run)
+                last = time.perf_counter()  # scoring is not training time
         bar.close()
         if run.average is not None:  # the next stage starts from what this one ships
             self.model.load_state_dict(run.average.state)
         if self.world > 1:
             dist.barrier()
+
+
+def copy_run_state(src: str | Path, dst: str | Path, only_missing: bool) -> list[Path]:
+    """Copy what resumes a run (the stage checkpoints and the learning curve) from run
+    folder `src` to `dst`, each file atomically; with `only_missing`, files `dst` has
+    are kept. Returns the files written."""
+    src, dst = Path(src), Path(dst)
+    if dst.exists() and src.exists() and src.samefile(dst):
+        raise ValueError(f"{dst}: the run state would be copied onto itself")
+    written = []
+    for name in [f"{stage}.pt" for stage in STAGES] + [CURVE_FILE]:
+        if (src / name).is_file() and not (only_missing and (dst / name).exists()):
+            with atomic_path(dst / name) as tmp:
+                tmp.write_bytes((src / name).read_bytes())
+            written.append(dst / name)
+    return written
 
 
 def export_demo(checkpoint: str | Path, out: str | Path) -> None:

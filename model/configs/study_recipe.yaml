@@ -12,3 +12,5 @@ rows:
     train: {heatmap_weight: 0.0, stages: {pose_2d: {schedule: cosine, decay: 0.02, warmup: 30}}}
   - name: soft-argmax alone, cosine schedule, weight average
     train: {heatmap_weight: 0.0, ema_decay: 0.99, stages: {pose_2d: {schedule: cosine, decay: 0.02, warmup: 30}}}
+  - name: soft-argmax alone, weight average
+    train: {heatmap_weight: 0.0, ema_decay: 0.99}
