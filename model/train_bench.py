@@ -30,7 +30,7 @@ BEFORE = {"input_cache": False, "workers": 1, "precision": "fp32", "compile": Fa
 PHASES = ("data", "forward", "backward", "optimizer")
 
 
-def conv_peak_flops(repeat: int = 5) -> float:
+def conv_peak_flops(repeat: int = 20) -> float:
     """FLOP/s of torch's best case on this CPU at the current thread count: a dense 3 x 3
     convolution, 64 to 64 channels on (8, 64, 90, 160), channels-last fp32, forward."""
     conv = torch.nn.Conv2d(64, 64, 3, padding=1, bias=False).to(memory_format=torch.channels_last)
@@ -47,16 +47,22 @@ def conv_peak_flops(repeat: int = 5) -> float:
 
 
 def step_flops(trainer: Trainer, run) -> int:
-    """FLOPs of one forward and backward of the stage's loss (torch's counter: matrix
-    products and convolutions, 2 per multiply-accumulate; elementwise work is not counted)."""
+    """FLOPs of one training step: the forward pass counted by torch's counter (matrix
+    products and convolutions, 2 per multiply-accumulate; elementwise work not counted),
+    with each trained module's counted three times (forward, and the gradients of its
+    inputs and of its weights). The counter's own backward count treats depthwise
+    convolutions as dense, so it is not used."""
     batch = trainer._on_device(next(run.batches))
     clips = trainer._on_device(next(run.clip_batches)) if run.clip_batches else None
     counter = FlopCounterMode(display=False)
-    with counter:
-        loss, _ = run.net(batch, clips)
-        loss.backward()
-    run.optimizer.zero_grad(set_to_none=True)
-    return counter.get_total_flops()
+    with counter, torch.no_grad():
+        run.net(batch, clips)
+    counts = {name.split(".")[-1]: sum(ops.values()) for name, ops in counter.get_flop_counts().items()}
+    trained = {name for name, module in trainer.model.named_children()
+               if any(p.requires_grad for p in module.parameters())}
+    parts = {name: counts.get(name, 0) for name, _ in trainer.model.named_children()}
+    rest = counter.get_total_flops() - sum(parts.values())
+    return rest + sum(flops * (3 if name in trained else 1) for name, flops in parts.items())
 
 
 def time_stage(tcfg: TrainConfig, stage: str, data: Path, sequences: list[SequenceCache], steps: int,
