@@ -111,6 +111,15 @@ def validate(m: dict, path: Path) -> dict:
     return m
 
 
+def is_bundle(folder: str | Path) -> bool:
+    """Whether `folder` holds a bundle whose manifest validates: one this toolchain may replace."""
+    try:
+        read_manifest(folder)
+    except (ValueError, OSError):
+        return False
+    return True
+
+
 def read_manifest(root: str | Path) -> dict:
     """The validated schema-2 manifest of a bundle folder (schema 1 upgraded in memory)."""
     path = Path(root) / MANIFEST

@@ -59,10 +59,12 @@ class Agreement:
 
 def agreement(got, expected, tolerance) -> Agreement:
     """got, expected: arrays of one shape; tolerance: a scalar or an array of that shape.
-    A non-finite error (NaN or inf where the reference is finite) counts as infinite."""
-    err = np.abs(np.asarray(got, np.float64) - np.asarray(expected, np.float64))
-    both_nan = np.isnan(np.asarray(got, np.float64)) & np.isnan(np.asarray(expected, np.float64))
-    err = np.where(both_nan, 0.0, np.where(np.isfinite(err), err, np.inf))
+    NaN or infinity on either side is an infinite error: a graph that computes NaN fails,
+    even against a reference that holds NaN too."""
+    got, expected = np.asarray(got, np.float64), np.asarray(expected, np.float64)
+    with np.errstate(invalid="ignore"):  # inf - inf: replaced by the line below
+        err = np.abs(got - expected)
+    err = np.where(np.isfinite(got) & np.isfinite(expected), err, np.inf)
     tol = np.broadcast_to(np.asarray(tolerance, np.float64), err.shape)
     if not err.size:
         return Agreement(0.0, float(np.max(tol, initial=0.0)), 0.0)

@@ -16,6 +16,7 @@ import sys
 from pathlib import Path
 
 from common.cli import UsageError, add_verb, make_parser, resolution_arg, run_cli
+from common.outputs import check_output_file
 
 from .errors import CalibrationError
 from .formats import FORMATS
@@ -30,6 +31,10 @@ def _out_format(path: str, explicit: str | None) -> str:
     if p.is_dir() or path.endswith("/"):
         return "ros"
     return "kalibr"
+
+
+def _is_folder(path: str) -> bool:
+    return Path(path).is_dir() or path.endswith(("/", "\\"))
 
 
 def _cameras(text: str):
@@ -71,11 +76,17 @@ def _print_notes(found) -> None:
 # --------------------------------------------------------------------------- convert
 
 def _convert(args) -> int:
-    from .formats import save_rig
+    from .formats import ros_paths, save_rig
 
     found = _read(args, args.inputs, args.source_format)
+    out_format = _out_format(args.output, args.to)
+    # A ROS pair named by its left file is read from both files; each target written is
+    # checked against every file read, so a forgotten output cannot land on an input.
+    targets = ros_paths(args.output) if out_format == "ros" and not _is_folder(args.output) else [args.output]
+    for target in targets:
+        check_output_file(target, [*found.files, *args.inputs], option="output")
     _print_notes(found)
-    written = save_rig(found.rig, args.output, _out_format(args.output, args.to))
+    written = save_rig(found.rig, args.output, out_format)
     for p in written:
         print(p)
     return 0

@@ -352,6 +352,7 @@ def read_rig(path, format: str | None = None, *, resolution=None, cameras=None,
             rig = _load_opencv(paths, res, notes)
         elif fmt == "ros":
             rig = _load_ros(paths if len(paths) == 2 else os.fspath(path), notes)
+            paths = paths if len(paths) == 2 else tuple(ros_paths(path))  # both files were read
         elif fmt == "json":
             rig = _load_json(paths[0])
         else:

@@ -4,8 +4,10 @@ import it."""
 from .atomic import atomic_path, atomic_write_bytes, atomic_write_text, file_sha256
 from .cli import UsageError, add_verb, make_parser, run_cli
 from .machine import cpu_flags, cpu_model
+from .outputs import OutputError, check_output_file, check_output_folder, folder_output, same_file
 
 __version__ = "0.1.0"
 
 __all__ = ["__version__", "UsageError", "add_verb", "atomic_path", "atomic_write_bytes", "atomic_write_text",
-           "cpu_flags", "cpu_model", "file_sha256", "make_parser", "run_cli"]
+           "check_output_file", "check_output_folder",
+           "cpu_flags", "cpu_model", "file_sha256", "folder_output", "make_parser", "OutputError", "run_cli", "same_file"]

@@ -8,14 +8,16 @@
 A verb's function takes the parsed arguments and returns its exit code (None is 0).
 Exit codes: 0 done; 1 the command ran and its check failed (a FAIL verdict); 2 bad input
 or usage, printed as one line `error: ...` naming the file or option, no traceback;
-130 interrupted (Ctrl-C).
+130 interrupted (Ctrl-C); 141 the reader of its output went away (a closed pipe).
 """
 from __future__ import annotations
 
 import argparse
+import math
+import os
 import sys
 
-EXIT_OK, EXIT_FAILED, EXIT_USAGE, EXIT_INTERRUPTED = 0, 1, 2, 130
+EXIT_OK, EXIT_FAILED, EXIT_USAGE, EXIT_INTERRUPTED, EXIT_PIPE = 0, 1, 2, 130, 141
 
 
 class UsageError(ValueError):
@@ -52,15 +54,30 @@ def one_line(err: BaseException) -> str:
     return " | ".join(line.strip() for line in text.splitlines() if line.strip())
 
 
+def check_finite(args: argparse.Namespace) -> None:
+    """The number rule for options: every float given is finite (no option documents an
+    infinity); the first that is not is named."""
+    for name, value in vars(args).items():
+        for v in value if isinstance(value, (list, tuple)) else (value,):
+            if isinstance(v, float) and not math.isfinite(v):
+                raise UsageError(f"--{name.replace('_', '-')}: {v} is not a finite number")
+
+
 def run_cli(parser: argparse.ArgumentParser, argv=None, errors: tuple = (ValueError, OSError)) -> int:
     """Parse, run the chosen verb, and turn ordinary mistakes (`errors`: ValueError, which
-    every project error derives from, and OSError) into `error: ...` and exit 2."""
+    every project error derives from, and OSError) into `error: ...` and exit 2. A reader
+    that closes the pipe early (`| head`) ends the command quietly with exit 141."""
     args = parser.parse_args(argv)
     try:
+        check_finite(args)
         code = args.run(args)
     except KeyboardInterrupt:
         print("interrupted", file=sys.stderr)
         return EXIT_INTERRUPTED
+    except BrokenPipeError:
+        # Python would report the pipe again when it flushes stdout at exit.
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        return EXIT_PIPE
     except errors as err:
         print(f"error: {one_line(err)}", file=sys.stderr)
         return EXIT_USAGE

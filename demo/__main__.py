@@ -20,7 +20,8 @@ import numpy as np
 import events
 from bundle import read_manifest
 from common.atomic import atomic_write_text
-from common.cli import EXIT_FAILED, make_parser, run_cli
+from common.cli import EXIT_FAILED, UsageError, make_parser, run_cli
+from common.outputs import check_output_folder, mark_folder
 
 from .report import budget_figure, device_rows, read_jsonl, skeleton_figure, timeline_figure, variant_rows
 from .steps import Plan, StepError, bench_step, build_plan, profile_steps, run_step, run_steps
@@ -132,11 +133,21 @@ def write_report(plan: Plan, steps: list, started: float, manifest: dict, summar
     return atomic_write_text(out / "report.md", "\n".join(lines) + "\n")
 
 
+def _is_old_demo(folder: Path) -> bool:
+    """A demo folder written before folders carried their marker: a report and its logs."""
+    return (folder / "report.md").is_file() and (folder / "logs").is_dir()
+
+
 def _demo(args) -> int:
     started = time.perf_counter()
     out = Path(args.out)
+    if not Path(args.checkpoint).is_file():
+        raise UsageError(f"{args.checkpoint}: --checkpoint: no such file")
+    check_output_folder(out, "demo", inputs=(args.checkpoint,), recognise=_is_old_demo)
     if out.exists():
         shutil.rmtree(out)
+    out.mkdir(parents=True)
+    mark_folder(out, "demo")
     plan = build_plan(out, Path(args.checkpoint), args.devices or device_names(), args.gate_sequences)
     done = []
     try:

@@ -8,13 +8,13 @@ quantization of the MatMuls for the refiner and the classifier.
 from __future__ import annotations
 
 import shutil
-import tempfile
 from pathlib import Path
 
 import numpy as np
 from onnxruntime.quantization import CalibrationDataReader, QuantFormat, QuantType, quantize_dynamic, quantize_static
 
 import bundle as fmt
+from common.outputs import folder_output
 
 from .profiler import conformance_feeds, load_manifest
 
@@ -43,9 +43,7 @@ def make_int8_bundle(bundle: str | Path, out: str | Path, samples: int = 4) -> P
     `out`. Replaces `out` atomically."""
     bundle, out = Path(bundle), Path(out)
     manifest = load_manifest(bundle)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    tmp = Path(tempfile.mkdtemp(dir=out.parent, prefix=f".{out.name}.partial-"))
-    try:
+    with folder_output(out, "bundle", inputs=(bundle,), recognise=fmt.is_bundle, mark=False) as tmp:
         shutil.copytree(bundle, tmp, dirs_exist_ok=True)
         shutil.rmtree(tmp / "int8", ignore_errors=True)
         (tmp / "int8").mkdir()
@@ -61,10 +59,4 @@ def make_int8_bundle(bundle: str | Path, out: str | Path, samples: int = 4) -> P
             "graphs": {g: {"file": f"int8/{g}.onnx", "precision": "int8", "sha256": ""} for g in fmt.GRAPHS},
             "method": "scratch: static QDQ u8/s8 (backbone, random calibration), dynamic s8 (refiner, classifier)"}
         fmt.write_manifest(tmp, manifest)
-        if out.exists():
-            shutil.rmtree(out)
-        tmp.rename(out)
-        return out
-    except BaseException:
-        shutil.rmtree(tmp, ignore_errors=True)
-        raise
+    return out

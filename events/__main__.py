@@ -21,7 +21,8 @@ import sys
 
 import numpy as np
 
-from common.cli import add_verb, make_parser, resolution_arg, run_cli
+from common.cli import UsageError, add_verb, make_parser, resolution_arg, run_cli
+from common.outputs import check_output_file
 
 
 def _bench(args) -> int:
@@ -58,6 +59,8 @@ def _info(args) -> int:
     from .formats import DESCRIPTIONS
     from .io import EventReader
 
+    if args.peak_bin_us < 1:
+        raise UsageError(f"--peak-bin-us: {args.peak_bin_us}; the bin is at least 1 us")
     with EventReader(args.file, format=args.format, resolution=args.resolution) as r:
         summary = _summarise(r, args.peak_bin_us)
         summary.update(file=args.file, format=r.format, description=DESCRIPTIONS[r.format],
@@ -161,6 +164,7 @@ def _convert(args) -> int:
     from .formats import RAW_FORMATS, TRIGGER_FORMATS, normalize_format
     from .io import _write_format, read_recording, write_events
 
+    check_output_file(args.output, [args.input])
     out_fmt = _write_format(args.output, args.to)
     rec = read_recording(args.input, args.from_format, resolution=args.resolution)
     if rec.stats.anomalies:

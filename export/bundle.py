@@ -21,10 +21,7 @@ interrupted export leaves no half bundle.
 """
 from __future__ import annotations
 
-import os
 import platform
-import shutil
-import tempfile
 from pathlib import Path
 
 import numpy as np
@@ -36,6 +33,7 @@ import bundle as fmt
 import calibration
 import events
 from common.atomic import atomic_path, file_sha256
+from common.outputs import check_output_folder, folder_output
 from hands import FRAME_FEATURES
 from model.egoev import EgoEVHandPose
 
@@ -123,18 +121,17 @@ def write_bundle(model: EgoEVHandPose, rig: "calibration.StereoRig", out_dir: st
     recording: optional (left EventArray, right EventArray, frame end times (F,) us) at the
     rig's sensor resolution. Raises ParityError (nothing written) when a graph fails the gate.
     """
-    out_dir = Path(out_dir)
-    _check_replaceable(out_dir)
+    out_dir = check_output_folder(out_dir, "bundle", inputs=(checkpoint,), recognise=fmt.is_bundle)
+    for name, tensor in model.state_dict().items():
+        if tensor.is_floating_point() and not torch.isfinite(tensor).all():
+            raise ValueError(f"{checkpoint or 'model'}: weight '{name}' holds NaN or infinity; not exported")
     cfg = model.cfg
     pre = preprocessing(model)
     h, w = pre.height, pre.width
     if (rig.cam0.resolution[0], rig.cam0.resolution[1]) != (rig.cam1.resolution[0], rig.cam1.resolution[1]):
         raise ValueError("calibration: both cameras must have the same resolution")
     rig_in = rig_tensors(rig, h, w)
-    out_dir.parent.mkdir(parents=True, exist_ok=True)
-    tmp = Path(tempfile.mkdtemp(dir=out_dir.parent, prefix=f".{out_dir.name}.partial-"))
-    try:
-        os.chmod(tmp, 0o777 & ~_umask())  # mkdtemp makes 0700; a bundle is an ordinary folder
+    with folder_output(out_dir, "bundle", inputs=(checkpoint,), recognise=fmt.is_bundle, mark=False) as tmp:
         (tmp / "conformance").mkdir()
         lnes_frames = None
         if recording is not None:
@@ -194,33 +191,7 @@ def write_bundle(model: EgoEVHandPose, rig: "calibration.StereoRig", out_dir: st
             "files": {},
         }
         manifest = fmt.write_manifest(tmp, manifest)
-        if out_dir.exists():
-            old = out_dir.with_name(f".{out_dir.name}.old-{os.getpid()}")
-            os.replace(out_dir, old)
-            os.replace(tmp, out_dir)
-            shutil.rmtree(old)
-        else:
-            os.replace(tmp, out_dir)
-        return manifest
-    except BaseException:
-        shutil.rmtree(tmp, ignore_errors=True)
-        raise
-
-
-def _umask() -> int:
-    mask = os.umask(0)
-    os.umask(mask)
-    return mask
-
-
-def _check_replaceable(out_dir: Path) -> None:
-    """Only a bundle (a folder with a manifest.json) or an empty folder may be replaced:
-    anything else is a user's folder, whose files the replacement would delete."""
-    if out_dir.exists() and not out_dir.is_dir():
-        raise fmt.BundleError(f"{out_dir}: exists and is not a folder; not replaced")
-    if out_dir.is_dir() and any(out_dir.iterdir()) and not (out_dir / fmt.MANIFEST).is_file():
-        raise fmt.BundleError(f"{out_dir}: a non-empty folder without {fmt.MANIFEST} (not a bundle); "
-                              "not replaced, choose another --out")
+    return manifest
 
 
 def _write_recording(model, rig_in, recording, folder: Path) -> dict:

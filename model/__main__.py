@@ -88,14 +88,18 @@ def _evaluate(args) -> int:
     import numpy as np
 
     from .checkpoint import atomic_write
-    from .evaluate import format_report, metrics, predict, save_json, write_plots
+    from common.outputs import check_output_file
+
+    from .evaluate import format_report, metrics, predict, read_predictions, save_json, write_plots
 
     if args.predictions and Path(args.predictions).exists() and not args.checkpoint:
-        with np.load(args.predictions) as z:
-            preds = {k: z[k] for k in z.files}
+        preds = read_predictions(args.predictions)
     else:
         if not args.checkpoint:
             raise UsageError("evaluate: give --checkpoint (or --predictions of an earlier run)")
+        for out in (args.predictions, args.json):
+            if out:
+                check_output_file(out, [args.checkpoint])
         preds = predict(args.checkpoint, args.data, args.split, args.part)
         if args.predictions:
             # a file object, so the name is kept as given (np.savez would append .npz)
@@ -111,15 +115,9 @@ def _evaluate(args) -> int:
 
 
 def _compare(args) -> int:
-    import numpy as np
+    from .evaluate import compare, format_comparison, read_predictions, save_json
 
-    from .evaluate import compare, format_comparison, save_json
-
-    preds = []
-    for path in args.predictions:
-        with np.load(path) as z:
-            preds.append({k: z[k] for k in z.files})
-    result = compare(*preds)
+    result = compare(*(read_predictions(path) for path in args.predictions))
     print(format_comparison(result))
     if args.json:
         save_json(result, args.json)

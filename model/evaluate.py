@@ -12,6 +12,7 @@ of its T-frame windows.
 from __future__ import annotations
 
 import json
+import sys
 from pathlib import Path
 
 import numpy as np
@@ -45,6 +46,10 @@ def predict(checkpoint: str | Path, data_root: str | Path, split: str = "heter",
     from tqdm import tqdm
 
     model, state = load_checkpoint(checkpoint)
+    bad = [k for k, v in state["model"].items() if v.is_floating_point() and not torch.isfinite(v).all()]
+    if bad:
+        print(f"warning: {checkpoint}: {len(bad)} weight tensors hold NaN or infinity (first: '{bad[0]}'); "
+              "its figures are not a model's", file=sys.stderr)
     clip_frames = clip_frames or int(state.get("extra", {}).get("clip_frames", 24))
     dataset = load_dataset(data_root)
     names = dataset.list(split, part)
@@ -103,6 +108,23 @@ def heldout_errors(model, frames: StereoFrames, sensor_size: tuple[int, int],
         if refine:
             out["err_3d_refined"].append(np.linalg.norm(res["joints_3d"] - seq.joints_3d, axis=-1)[seq.valid_3d].sum())
     return {k: np.asarray(v, np.float64) for k, v in out.items()}
+
+
+PREDICTION_KEYS = ("joints_3d", "joints_3d_init", "joints_3d_iters", "keypoints_2d", "gt_joints_3d", "gt_joints_2d",
+                   "valid_3d", "valid_2d", "sequence", "seq_logits", "seq_gesture", "seq_lighting", "seq_group")
+
+
+def read_predictions(path: str | Path) -> dict[str, np.ndarray]:
+    """A predictions file of `evaluate --predictions`; another kind of file is named."""
+    try:
+        with np.load(path, allow_pickle=False) as z:
+            preds = {k: z[k] for k in z.files}
+    except (OSError, ValueError, EOFError) as err:
+        raise ValueError(f"{path}: not a predictions .npz ({type(err).__name__}: {err})") from None
+    missing = [k for k in PREDICTION_KEYS if k not in preds]
+    if missing:
+        raise ValueError(f"{path}: not a predictions file of `model evaluate` (no array '{missing[0]}')")
+    return preds
 
 
 def _hand_pa_mpjpe(pred, gt, valid) -> float:

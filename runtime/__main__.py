@@ -22,6 +22,7 @@ from __future__ import annotations
 import json
 import logging
 import sys
+from pathlib import Path
 
 from common.cli import UsageError, add_verb, make_parser, resolution_arg, run_cli
 
@@ -40,6 +41,25 @@ def _conformance(args) -> int:
     return 0 if all(r.passed for r in rows) else 1
 
 
+def _check_two_views(left: str, right: str, force: bool) -> None:
+    """Both views from one camera triangulate to nonsense with no error of their own: refused
+    (a warning with --force) when the two files are one, or hold the same bytes."""
+    from common import file_sha256, same_file
+
+    why = None
+    if same_file(left, right):
+        why = "are the same file"
+    elif Path(left).is_file() and Path(right).is_file() and Path(left).stat().st_size == Path(right).stat().st_size \
+            and file_sha256(left) == file_sha256(right):
+        why = "hold identical events"
+    if why is None:
+        return
+    message = f"{right}: --left {left} and --right {right} {why}; the 3D joints would be meaningless"
+    if not force:
+        raise UsageError(message + " (--force runs anyway)")
+    print(f"warning: {message}", file=sys.stderr)
+
+
 def _run(args) -> int:
     import signal
 
@@ -51,6 +71,7 @@ def _run(args) -> int:
     from .sinks import SinkSet, open_sinks
     from .sources import FileSource
 
+    _check_two_views(args.left, args.right, args.force)
     over = {"threads": args.threads} if args.threads else {}
     if args.rate is not None:
         if not args.rate > 0:
@@ -152,6 +173,7 @@ def main(argv=None) -> int:
     p.add_argument("--bundle", required=True)
     p.add_argument("--left", required=True, help="camera-0 event file (any events/ format)")
     p.add_argument("--right", required=True, help="camera-1 event file")
+    p.add_argument("--force", action="store_true", help="run even when both views are one file or hold identical events")
     _bundle_options(p, "graphs to run: a variant name, or auto (the manifest's choice for the provider's unit); "
                        "default fp32")
     p.add_argument("--providers", default="cpu",

@@ -6,6 +6,7 @@ Every error is a :class:`ConfigError` naming the offending dotted key, e.g.
 from __future__ import annotations
 
 import copy
+import math
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -29,6 +30,8 @@ def _num(v, key, lo=None, hi=None, integer=False, lo_open=False, src=None):
     ok_type = isinstance(v, int) if integer else isinstance(v, (int, float))
     if isinstance(v, bool) or not ok_type:
         raise ConfigError(key, f"expected {'an integer' if integer else 'a number'}, got {v!r}", src)
+    if not math.isfinite(v):
+        raise ConfigError(key, f"expected a finite number, got {v!r}", src)
     if lo is not None and (v <= lo if lo_open else v < lo):
         raise ConfigError(key, f"expected a value {'>' if lo_open else '>='} {lo}, got {v!r}", src)
     if hi is not None and v > hi:

@@ -2,7 +2,8 @@
 
 Each is a context manager with ``write(record)`` for a frame record (see
 :func:`frame_record`) and ``close()``. JSONL and CSV flush every record, so a run that
-stops (a crash, a truncated input) leaves every frame written so far.
+stops (a crash, a truncated input) leaves every frame written so far, and create their
+file at the first record, so a run that produces none leaves the old file.
 A :class:`SinkSet` fans records out and isolates failures: a sink whose ``write`` raises
 has its errors counted (``errors``, ``last_error``) and the other sinks carry on.
 :func:`open_sinks` opens a run's sinks so that a failing one loses nothing: every target
@@ -17,6 +18,8 @@ from abc import ABC, abstractmethod
 from pathlib import Path
 
 import numpy as np
+
+from common.outputs import check_output_file, same_file
 
 from . import can_codec
 from .util import Closing
@@ -48,22 +51,38 @@ class Sink(Closing, ABC):
     def write(self, record: dict) -> None: ...
 
 
-class JsonlSink(Sink):
-    """One JSON object per line, flushed per record."""
-
-    name = "jsonl"
+class FileSink(Sink):
+    """A file output flushed per record. The file is created (or truncated) at the first
+    record, not before: a run that produces no frame leaves an earlier run's file as it was."""
 
     def __init__(self, path: str | Path):
         self.path = Path(path)
-        self._f = open(self.path, "w", encoding="utf-8")
+        self._f = None
+
+    def _open(self):
+        return open(self.path, "w", encoding="utf-8", newline="")
+
+    @abstractmethod
+    def _write(self, record: dict) -> None: ...
 
     def write(self, record: dict) -> None:
-        self._f.write(json.dumps(record, separators=(",", ":")) + "\n")
+        if self._f is None:
+            self._f = self._open()
+        self._write(record)
         self._f.flush()
 
     def close(self) -> None:
-        if not self._f.closed:
+        if self._f is not None and not self._f.closed:
             self._f.close()
+
+
+class JsonlSink(FileSink):
+    """One JSON object per line."""
+
+    name = "jsonl"
+
+    def _write(self, record: dict) -> None:
+        self._f.write(json.dumps(record, separators=(",", ":")) + "\n")
 
 
 def csv_header() -> list[str]:
@@ -75,30 +94,24 @@ def csv_header() -> list[str]:
     return cols
 
 
-class CsvSink(Sink):
-    """One row per frame (columns from :func:`csv_header`), flushed per record."""
+class CsvSink(FileSink):
+    """One row per frame (columns from :func:`csv_header`) under a header row."""
 
     name = "csv"
 
-    def __init__(self, path: str | Path):
-        self.path = Path(path)
-        self._f = open(self.path, "w", newline="", encoding="utf-8")
-        self._w = csv.writer(self._f)
+    def _open(self):
+        f = super()._open()
+        self._w = csv.writer(f)
         self._w.writerow(csv_header())
-        self._f.flush()
+        return f
 
-    def write(self, record: dict) -> None:
+    def _write(self, record: dict) -> None:
         flat = lambda a: ["" if v is None else v for v in np.asarray(a, dtype=object).ravel().tolist()]  # noqa: E731
         row = [record["t_us"], record["tier"], record["latency_ms"], int(record["degraded"]), int(record["live"][0]),
                int(record["live"][1]), *record["dropped"], record["speed_mm_s"],
                ";".join(f"{g['kind']}:{g['gesture']}:{g['confidence']}" for g in record["gestures"])]
         row += flat(record["joints_3d"]) + flat(record["keypoints_2d"]) + flat(record["confidence"])
         self._w.writerow(row)
-        self._f.flush()
-
-    def close(self) -> None:
-        if not self._f.closed:
-            self._f.close()
 
 
 class CanSink(Sink):
@@ -172,16 +185,9 @@ def make_sink(kind: str, target, **kw) -> Sink:
 
 
 def check_file_target(path: str | Path, inputs=()) -> Path:
-    """A file sink's path, refused (SinkError naming it) when it is a folder, resolves to
-    one of `inputs`, or cannot be written; a missing parent folder is created."""
-    path = Path(path)
-    resolved = path.resolve()
-    for i in inputs:
-        if resolved == Path(i).resolve():
-            raise SinkError(f"{path}: output is the input {i}; refusing to overwrite a recording")
-    if path.is_dir():
-        raise SinkError(f"{path}: is a folder, not an output file")
-    path.parent.mkdir(parents=True, exist_ok=True)
+    """A file sink's path, refused (an error naming it) when it is a folder, the same file
+    as one of `inputs` (common.outputs), or cannot be written."""
+    path = check_output_file(path, inputs)
     if not os.access(path.parent, os.W_OK) or (path.exists() and not os.access(path, os.W_OK)):
         raise SinkError(f"{path}: not writable")
     return path
@@ -193,7 +199,7 @@ def open_sinks(targets: list[tuple[str, object]], inputs=()) -> list[Sink]:
     opened: list[Sink] = []
     try:
         files = [(k, check_file_target(t, inputs)) for k, t in targets if k in FILE_SINKS]
-        if len({p.resolve() for _, p in files}) < len(files):
+        if any(same_file(a, b) for i, (_, a) in enumerate(files) for _, b in files[i + 1:]):
             raise SinkError(f"{files[0][1]}: the same file given to two outputs")
         opened += [make_sink(k, t) for k, t in targets if k not in FILE_SINKS]
         opened += [make_sink(k, p) for k, p in files]

@@ -8,6 +8,7 @@ import sys
 from pathlib import Path
 
 from common.cli import UsageError, add_verb, make_parser, run_cli
+from common.outputs import check_output_folder, mark_folder
 
 
 def _int_list(option: str, text: str, upper: int | None = None, names: dict | None = None) -> list[int]:
@@ -20,6 +21,8 @@ def _int_list(option: str, text: str, upper: int | None = None, names: dict | No
             continue
         if names is not None and part in names:
             out.append(names[part])
+        elif part.startswith("-") and part[1:].isdigit():
+            raise UsageError(f"{option}: {part} is negative; ids start at 0")
         elif "-" in part and part.replace("-", "").isdigit():
             a, b = (int(v) for v in part.split("-", 1))
             if b < a:
@@ -52,6 +55,11 @@ def _cmd_generate(args) -> int:
     from .hand import NUM_PARTICIPANTS
     from .rig import parse_resolution
 
+    if args.seed < 0:
+        raise UsageError(f"--seed: {args.seed} is negative; seeds are integers >= 0")
+    if args.workers < 1:
+        raise UsageError(f"--workers: {args.workers}; at least 1")
+    check_output_folder(args.out, "dataset", inputs=(args.calibration,), recognise=is_dataset)
     preset = PRESETS[args.preset]
     names = {g.name: g.index for g in GESTURES}
     participants = (_int_list("--participants", args.participants, NUM_PARTICIPANTS) if args.participants
@@ -85,10 +93,22 @@ def _cmd_generate(args) -> int:
         from calibration import load_rig
 
         rig = load_rig(args.calibration)
+    Path(args.out).mkdir(parents=True, exist_ok=True)
+    mark_folder(args.out, "dataset")
     generate_dataset(args.out, participants, gestures, reps, settings, seed=args.seed,
                      lighting=args.lighting, event_format=args.format, workers=args.workers,
                      progress=not args.no_progress, rig=rig, log=sys.stdout)
     return 0
+
+
+def is_dataset(folder: Path) -> bool:
+    """A dataset this generator wrote before folders carried their marker: its
+    dataset.json names the generator and lists the sequences."""
+    try:
+        info = json.loads((Path(folder) / "dataset.json").read_text())
+    except (OSError, ValueError):
+        return False
+    return isinstance(info, dict) and "generator" in info and isinstance(info.get("sequences"), list)
 
 
 def _cmd_info(args) -> int:

@@ -11,6 +11,8 @@ import numpy as np
 import onnx
 import pytest
 
+from common.outputs import OutputError
+
 import bundle as fmt
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -211,7 +213,9 @@ def test_tolerance_rule_and_agreement():
     a = fmt.agreement(np.array([1.0, 2.0, np.nan]), np.array([1.0, 2.1, 3.0]), 0.2)
     assert not a.passed and a.ratio == np.inf  # NaN where the reference is finite fails
     b = fmt.agreement(np.array([1.0, np.nan]), np.array([1.05, np.nan]), np.array([0.1, 0.1]))
-    assert b.passed and b.max_abs == pytest.approx(0.05)
+    assert not b.passed  # NaN on both sides is no agreement: a graph computing NaN fails
+    c = fmt.agreement(np.array([1.0, 2.0]), np.array([1.05, 2.0]), np.array([0.1, 0.1]))
+    assert c.passed and c.max_abs == pytest.approx(0.05)
 
 
 def test_export_refuses_to_replace_a_folder_that_is_not_a_bundle(tmp_path, tiny_rig):
@@ -221,6 +225,6 @@ def test_export_refuses_to_replace_a_folder_that_is_not_a_bundle(tmp_path, tiny_
     target = tmp_path / "mine"
     target.mkdir()
     (target / "thesis.tex").write_text("years of work")
-    with pytest.raises(fmt.BundleError, match="not a bundle"):
+    with pytest.raises(OutputError, match="not a bundle"):
         write_bundle(create_model("tiny", seed=0).eval(), tiny_rig, target, samples=2, log=lambda *_: None)
     assert (target / "thesis.tex").read_text() == "years of work"

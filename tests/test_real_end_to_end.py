@@ -41,7 +41,9 @@ def test_real_recording_through_a_real_calibration(dsec_bundle, tmp_path):
     with events.EventReader(EVT2) as r:  # the header names the camera, not its size
         assert (r.width, r.height) == (640, 480) and r.resolution_source.kind == "sensor"
     out = tmp_path / "poses.jsonl"
-    result = _run("--bundle", bundle, "--left", EVT2, "--right", EVT2, "--out", out, "--rate", "200")
+    # One real recording for both views: the runtime warns that the 3D joints mean nothing.
+    result = _run("--bundle", bundle, "--left", EVT2, "--right", EVT2, "--force", "--out", out, "--rate", "200")
+    assert "are the same file" in result.stderr
     assert result.returncode == 0, result.stderr[-2000:]
     summary = json.loads(result.stdout)
     lines = [json.loads(line) for line in out.read_text().splitlines()]
@@ -63,9 +65,9 @@ def test_a_recording_of_another_sensor_size_is_refused_or_rescaled_on_request(ds
     hd = rig.scaled(1280, 960)
     bundle = tmp_path / "hd"
     write_bundle(create_model("tiny", seed=0).eval(), hd, bundle, samples=2, log=lambda *_: None)
-    refused = _run("--bundle", bundle, "--left", EVT2, "--right", EVT2)
+    refused = _run("--bundle", bundle, "--left", EVT2, "--right", EVT2, "--force")
     assert refused.returncode == 2
     assert "640x480 (from the sensor table" in refused.stderr and "calibration is 1280x960" in refused.stderr
-    rescaled = _run("--bundle", bundle, "--left", EVT2, "--right", EVT2, "--rescale-events", "--rate", "200")
+    rescaled = _run("--bundle", bundle, "--left", EVT2, "--right", EVT2, "--force", "--rescale-events", "--rate", "200")
     assert rescaled.returncode == 0, rescaled.stderr[-2000:]
     assert json.loads(rescaled.stdout)["frames"] > 10

@@ -50,7 +50,7 @@ def test_an_output_that_is_an_input_is_refused(rec, tmp_path):
     copy = tmp_path / "L.raw"
     copy.write_bytes(left.read_bytes())
     result = _run("--bundle", b, "--left", copy, "--right", right, "--out", tmp_path / "." / "L.raw", "--quiet")
-    assert result.returncode == 2 and "output is the input" in result.stderr
+    assert result.returncode == 2 and "is the same file as the input" in result.stderr
     assert copy.read_bytes() == left.read_bytes()
 
 
