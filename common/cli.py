@@ -63,6 +63,31 @@ def check_finite(args: argparse.Namespace) -> None:
                 raise UsageError(f"--{name.replace('_', '-')}: {v} is not a finite number")
 
 
+# Options that name a file a verb writes; every other option or argument naming an existing
+# file is an input it may read.
+OUTPUT_OPTIONS = ("out", "output", "json", "csv", "report", "png", "predictions", "export", "save_reference")
+
+
+def check_outputs(args: argparse.Namespace) -> None:
+    """The output rule for every verb (common.outputs): a file an output option names may
+    not be the same file as any other argument that names an existing file. Folders are
+    left to the verb, which knows what it may replace."""
+    from .outputs import same_file
+
+    values = vars(args)
+    inputs = [(k, v) for k, value in values.items() if k not in OUTPUT_OPTIONS
+              for v in (value if isinstance(value, (list, tuple)) else (value,))
+              if isinstance(v, str) and os.path.isfile(v)]
+    for option in OUTPUT_OPTIONS:
+        out = values.get(option)
+        if isinstance(out, str) and not os.path.isdir(out):
+            for name, given in inputs:
+                if same_file(out, given):
+                    flag = "" if name in ("input", "inputs", "file", "files") else f"--{name.replace('_', '-')} "
+                    raise UsageError(f"{out}: --{option.replace('_', '-')} is the same file as the input "
+                                     f"{flag}{given}; refusing to overwrite it")
+
+
 def run_cli(parser: argparse.ArgumentParser, argv=None, errors: tuple = (ValueError, OSError)) -> int:
     """Parse, run the chosen verb, and turn ordinary mistakes (`errors`: ValueError, which
     every project error derives from, and OSError) into `error: ...` and exit 2. A reader
@@ -70,6 +95,7 @@ def run_cli(parser: argparse.ArgumentParser, argv=None, errors: tuple = (ValueEr
     args = parser.parse_args(argv)
     try:
         check_finite(args)
+        check_outputs(args)
         code = args.run(args)
     except KeyboardInterrupt:
         print("interrupted", file=sys.stderr)

@@ -22,7 +22,6 @@ import sys
 import numpy as np
 
 from common.cli import UsageError, add_verb, make_parser, resolution_arg, run_cli
-from common.outputs import check_output_file
 
 
 def _bench(args) -> int:
@@ -164,7 +163,6 @@ def _convert(args) -> int:
     from .formats import RAW_FORMATS, TRIGGER_FORMATS, normalize_format
     from .io import _write_format, read_recording, write_events
 
-    check_output_file(args.output, [args.input])
     out_fmt = _write_format(args.output, args.to)
     rec = read_recording(args.input, args.from_format, resolution=args.resolution)
     if rec.stats.anomalies:

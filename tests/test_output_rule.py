@@ -164,6 +164,22 @@ def test_a_run_with_no_frame_leaves_the_earlier_outputs(tmp_path, tiny_bundle):
     assert out.read_text() == '{"earlier": "run"}\n' and csv.read_text() == "earlier,run\n"
 
 
+def test_every_verb_refuses_an_output_option_naming_one_of_its_inputs(tmp_path, tiny_dataset):
+    import argparse
+
+    from common.cli import UsageError, check_outputs
+
+    ckpt = tmp_path / "model.pt"
+    ckpt.write_bytes(b"weights")
+    os.symlink(ckpt, tmp_path / "alias.json")
+    with pytest.raises(UsageError, match="alias.json: --json is the same file as the input --checkpoint"):
+        check_outputs(argparse.Namespace(checkpoint=str(ckpt), json=str(tmp_path / "alias.json")))
+    check_outputs(argparse.Namespace(checkpoint=str(ckpt), json=str(tmp_path / "new.json")))
+    refused(cli("model", "evaluate", "--checkpoint", ckpt, "--data", tiny_dataset, "--predictions", ckpt),
+            "--predictions is the same file as the input --checkpoint")
+    assert ckpt.read_bytes() == b"weights"
+
+
 # --------------------------------------------------------------------------- silent wrong results
 
 def test_nan_weights_are_refused_by_export_fail_conformance_and_warn_in_evaluate(tmp_path, tiny_bundle, tiny_dataset):
