@@ -8,7 +8,7 @@ TEST_SEED ?= 3
 TEST_DATA ?= data/heter_test_seed$(TEST_SEED)
 BUNDLES ?= out/bundles
 
-.PHONY: setup test fuzz bench complexity data test-data train train-snapshot evaluate quantize study demo clean
+.PHONY: setup test fuzz bench complexity data test-data train train-snapshot evaluate quantize study demo docs-check clean
 
 TRAIN_OUT ?= out/train
 DEMO_CHECKPOINT := checkpoints/demo_small.pt
@@ -63,6 +63,10 @@ quantize: setup $(BUNDLES)/small/manifest.json $(TEST_DATA)/dataset.json
 # The whole toolchain on the embedded default, ending in out/demo/report.md.
 demo: setup
 	$(PY) -m demo --out out/demo
+
+# The README's three recipes, as written (docs/run_recipes.py): a few minutes on 2 cores.
+docs-check: setup
+	$(PY) docs/run_recipes.py README.md
 
 complexity: setup
 	$(PY) -m model complexity --config paper
