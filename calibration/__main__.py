@@ -223,8 +223,16 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
+# One example command line per verb, shown by its --help.
+EXAMPLES = {
+    'convert': 'python -m calibration convert camchain.yaml rig.json',
+    'check': 'python -m calibration check camchain.yaml --events left.raw right.raw',
+    'from-events': 'python -m calibration from-events left.raw right.raw --board 9x6 --square 25 --out rig.yaml',
+}
+
+
 def main(argv=None) -> int:
-    return run_cli(build_parser(), argv)
+    return run_cli(build_parser(), argv, examples=EXAMPLES)
 
 
 if __name__ == "__main__":

@@ -88,10 +88,29 @@ def check_outputs(args: argparse.Namespace) -> None:
                                      f"{flag}{given}; refusing to overwrite it")
 
 
-def run_cli(parser: argparse.ArgumentParser, argv=None, errors: tuple = (ValueError, OSError)) -> int:
+def verb_parsers(parser: argparse.ArgumentParser) -> dict[str, argparse.ArgumentParser]:
+    """The verbs' sub-parsers by name ({"": parser} for a command without verbs)."""
+    for action in parser._actions:
+        if isinstance(action, argparse._SubParsersAction):
+            return dict(action.choices)
+    return {"": parser}
+
+
+def set_examples(parser: argparse.ArgumentParser, examples: dict[str, str]) -> None:
+    """Give each verb's --help its example line (key "" for a command without verbs)."""
+    for name, sub in verb_parsers(parser).items():
+        if name in examples:
+            sub.epilog = f"example:\n  {examples[name]}"
+            sub.formatter_class = argparse.RawDescriptionHelpFormatter
+
+
+def run_cli(parser: argparse.ArgumentParser, argv=None, errors: tuple = (ValueError, OSError),
+            examples: dict[str, str] | None = None) -> int:
     """Parse, run the chosen verb, and turn ordinary mistakes (`errors`: ValueError, which
     every project error derives from, and OSError) into `error: ...` and exit 2. A reader
-    that closes the pipe early (`| head`) ends the command quietly with exit 141."""
+    that closes the pipe early (`| head`) ends the command quietly with exit 141.
+    `examples`: verb -> one example command line, shown by its --help."""
+    set_examples(parser, examples or {})
     args = parser.parse_args(argv)
     try:
         check_finite(args)

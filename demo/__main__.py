@@ -172,6 +172,12 @@ def _demo(args) -> int:
     return 0
 
 
+# One example command line per verb, shown by its --help.
+EXAMPLES = {
+    '': 'python -m demo --out out/demo',
+}
+
+
 def main(argv=None) -> int:
     parser, _ = make_parser("python -m demo", __doc__, verbs=False)
     parser.add_argument("--out", default="out/demo", help="demo folder (replaced; default out/demo)")
@@ -179,7 +185,7 @@ def main(argv=None) -> int:
     parser.add_argument("--devices", nargs="*", help="device profiles (default: every profile)")
     parser.add_argument("--gate-sequences", type=int, default=76, help="held-out sequences for the quantize gate (all 76 of the demo data)")
     parser.set_defaults(run=_demo)
-    return run_cli(parser, argv)
+    return run_cli(parser, argv, examples=EXAMPLES)
 
 
 if __name__ == "__main__":

@@ -197,6 +197,18 @@ def _make_int8(args) -> int:
     return 0
 
 
+# One example command line per verb, shown by its --help.
+EXAMPLES = {
+    'list': 'python -m device_profiles list',
+    'profile': 'python -m device_profiles profile out/demo/bundle --device xr2_gen2 --duty-cycle 0.1667,0.1667',
+    'fit': 'python -m device_profiles fit --device xr2_gen2 --json out/fit.json',
+    'zoo': 'python -m device_profiles zoo',
+    'calibrate-host': 'python -m device_profiles calibrate-host --bundles out/bundles/tiny_int8 out/demo/bundle',
+    'host-report': 'python -m device_profiles host-report --bundles out/bundles/tiny_int8 out/demo/bundle',
+    'make-int8': 'python -m device_profiles make-int8 out/bundles/tiny --out out/bundles/tiny_int8',
+}
+
+
 def main(argv=None) -> int:
     parser, sub = make_parser("python -m device_profiles", __doc__)
     add_verb(sub, "list", _list, "every profile with its key figures and their provenance")
@@ -266,7 +278,7 @@ def main(argv=None) -> int:
     p = add_verb(sub, "make-int8", _make_int8, "copy a bundle and add scratch int8/ graphs (static QDQ / dynamic)")
     p.add_argument("bundle")
     p.add_argument("--out", required=True)
-    return run_cli(parser, argv)
+    return run_cli(parser, argv, examples=EXAMPLES)
 
 
 if __name__ == "__main__":

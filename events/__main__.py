@@ -206,8 +206,16 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
+# One example command line per verb, shown by its --help.
+EXAMPLES = {
+    'bench': 'python -m events bench',
+    'info': 'python -m events info rec.raw',
+    'convert': 'python -m events convert rec.raw rec.dat',
+}
+
+
 def main(argv=None) -> int:
-    return run_cli(build_parser(), argv)
+    return run_cli(build_parser(), argv, examples=EXAMPLES)
 
 
 if __name__ == "__main__":

@@ -67,6 +67,15 @@ def _bench(args) -> int:
     return run_bench(args.configs, repeat=args.repeat, threads=args.threads)
 
 
+# One example command line per verb, shown by its --help.
+EXAMPLES = {
+    'bundle': 'python -m export bundle --checkpoint checkpoints/demo_small.pt --calibration rig.yaml --out out/mine',
+    'verify': 'python -m export verify out/mine',
+    'mobile': 'python -m export mobile out/mine',
+    'bench': 'python -m export bench --configs tiny',
+}
+
+
 def main(argv=None) -> int:
     parser, verbs = make_parser("python -m export", __doc__)
     p = add_verb(verbs, "bundle", _bundle, "export the graphs, prove parity and write a deployment bundle")
@@ -90,7 +99,7 @@ def main(argv=None) -> int:
     p.add_argument("--configs", nargs="+", default=["tiny", "paper"])
     p.add_argument("--repeat", type=int, default=20)
     p.add_argument("--threads", type=int, default=2)
-    return run_cli(parser, argv)
+    return run_cli(parser, argv, examples=EXAMPLES)
 
 
 if __name__ == "__main__":

@@ -30,12 +30,19 @@ def _print_gestures(group: str | None) -> None:
     print(f"{len(rows)} gestures")
 
 
+# One example command line per verb, shown by its --help.
+EXAMPLES = {
+    'skeleton': 'python -m hands skeleton',
+    'gestures': 'python -m hands gestures',
+}
+
+
 def main(argv: list[str] | None = None) -> int:
     parser, verbs = make_parser("python -m hands", __doc__)
     add_verb(verbs, "skeleton", lambda args: _print_skeleton(), "print the 42 joints and 40 bones")
     g = add_verb(verbs, "gestures", lambda args: _print_gestures(args.group), "print the 38-gesture vocabulary")
     g.add_argument("--group", choices=GROUPS, help="only this group")
-    return run_cli(parser, argv)
+    return run_cli(parser, argv, examples=EXAMPLES)
 
 
 if __name__ == "__main__":

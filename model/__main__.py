@@ -133,6 +133,19 @@ def _study(args) -> int:
     return 0
 
 
+# One example command line per verb, shown by its --help.
+EXAMPLES = {
+    'complexity': 'python -m model complexity --config paper',
+    'bench': 'python -m model bench --train --data data/synth --stages pose_2d',
+    'train': 'python -m model train --config demo --data data/synth --out out/train --heldout data/heter_test_seed3 --eval-every 3000',
+    'snapshot': 'python -m model snapshot --out out/train --state checkpoints/train_state',
+    'curve': 'python -m model curve out/train/curve.jsonl --png docs/eval/learning_curve.png --reference checkpoints/train_state/reference.json',
+    'evaluate': 'python -m model evaluate --checkpoint checkpoints/demo_small.pt --data data/heter_test_seed3 --split heter --json out/eval.json',
+    'compare': 'python -m model compare out/previous.npz out/current.npz',
+    'study': 'python -m model study --spec recipe --data data/synth --heldout data/heter_test_seed3 --out out/study_recipe',
+}
+
+
 def main(argv=None) -> int:
     import torch
 
@@ -201,7 +214,7 @@ def main(argv=None) -> int:
     # Decaying recurrent state and saturated sigmoids reach denormal floats, which slow
     # CPU convolutions by an order of magnitude; flushing them changes nothing visible.
     torch.set_flush_denormal(True)
-    return run_cli(parser, argv)
+    return run_cli(parser, argv, examples=EXAMPLES)
 
 
 if __name__ == "__main__":

@@ -35,6 +35,12 @@ def _quantize(a) -> int:
     return 0
 
 
+# One example command line per verb, shown by its --help.
+EXAMPLES = {
+    '': 'python -m quantize out/demo/bundle --precision all --data data/heter_test_seed3 --split heter',
+}
+
+
 def main(argv=None) -> int:
     from .core import PRECISIONS
     from .variants import METHODS
@@ -79,7 +85,7 @@ def main(argv=None) -> int:
     p.add_argument("--runs", type=int, default=50, help="timed runs per graph after warm-up (>= 50)")
     p.add_argument("--no-progress", action="store_true")
     p.set_defaults(run=_quantize)
-    return run_cli(p, argv)
+    return run_cli(p, argv, examples=EXAMPLES)
 
 
 if __name__ == "__main__":

@@ -160,6 +160,17 @@ def _bundle_options(p, variant_help: str) -> None:
     p.add_argument("--no-verify", action="store_true", help="skip the sha256 check of the bundle's files (warns)")
 
 
+# One example command line per verb, shown by its --help.
+EXAMPLES = {
+    'conformance': 'python -m runtime conformance out/demo/bundle --json out/conformance.json',
+    'run': 'python -m runtime run --bundle out/demo/bundle --left left.raw --right right.raw --out poses.jsonl --csv poses.csv',
+    'replay': 'python -m runtime replay out/demo/bundle',
+    'bench': 'python -m runtime bench --bundle out/bundles/small --data data/heter_test_seed3 --sequences 48 --rates 30,60',
+    'sweep': 'python -m runtime sweep --bundle out/bundles/small --data data/synth --grid runtime/sweep.yaml --split train',
+    'dbc': 'python -m runtime dbc --out egoev.dbc',
+}
+
+
 def main(argv=None) -> int:
     logging.basicConfig(format="warning: %(message)s", level=logging.WARNING)
     parser, verbs = make_parser("python -m runtime", __doc__)
@@ -221,7 +232,7 @@ def main(argv=None) -> int:
 
     p = add_verb(verbs, "dbc", _dbc, "write the DBC describing the CAN output")
     p.add_argument("--out")
-    return run_cli(parser, argv)
+    return run_cli(parser, argv, examples=EXAMPLES)
 
 
 if __name__ == "__main__":

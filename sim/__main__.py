@@ -179,6 +179,14 @@ def _cmd_preview(args) -> int:
     return 0
 
 
+# One example command line per verb, shown by its --help.
+EXAMPLES = {
+    'generate': 'python -m sim generate --out data/synth --preset default --seed 0 --workers 2',
+    'info': 'python -m sim info data/synth',
+    'preview': 'python -m sim preview data/synth/sequences/<name> --out preview.png',
+}
+
+
 def main(argv=None) -> int:
     parser, sub = make_parser("python -m sim", __doc__)
     g = add_verb(sub, "generate", _cmd_generate, "write a synthetic dataset")
@@ -215,7 +223,7 @@ def main(argv=None) -> int:
     p.add_argument("seq", help="a sequence folder")
     p.add_argument("--out", default="preview.png")
     p.add_argument("--frame", type=int, default=-1, help="frame index (default: middle)")
-    return run_cli(parser, argv)
+    return run_cli(parser, argv, examples=EXAMPLES)
 
 
 if __name__ == "__main__":

@@ -62,3 +62,37 @@ def test_every_command_the_readme_shows_parses(module, verb, capsys):
     with pytest.raises(SystemExit) as done:
         main(([verb] if verb else []) + ["--help"])
     assert done.value.code == 0 and "usage:" in capsys.readouterr().out
+
+
+STAGES = ("hands", "events", "calibration", "sim", "model", "export", "quantize", "device_profiles", "runtime",
+          "demo")
+
+
+@pytest.mark.parametrize("stage", STAGES)
+def test_every_verb_has_an_example_that_parses(stage):
+    import importlib
+    import shlex
+
+    from common.cli import set_examples, verb_parsers
+
+    module = importlib.import_module(f"{stage}.__main__")
+    parsers = {}
+
+    def capture(parser, argv=None, errors=None, examples=None):
+        parsers["top"] = parser
+        return 0
+
+    real = module.run_cli
+    module.run_cli = capture
+    try:
+        module.main([])
+    finally:
+        module.run_cli = real
+    top = parsers["top"]
+    assert set(verb_parsers(top)) == set(module.EXAMPLES), stage
+    set_examples(top, module.EXAMPLES)
+    for verb, example in module.EXAMPLES.items():
+        words = shlex.split(example)
+        assert words[:3] == ["python", "-m", stage] and (verb == "" or words[3] == verb), example
+        top.parse_args(words[3:])  # argparse exits (SystemExit 2) on an example that does not parse
+        assert "example:" in verb_parsers(top)[verb].format_help()
