@@ -29,7 +29,7 @@ def make_parser(prog: str, doc: str | None, *, verbs: bool = True):
 
     A command without verbs (``verbs=False``, e.g. ``python -m demo``) gets ``(parser, None)``
     and sets its function with ``parser.set_defaults(run=...)``."""
-    from . import __version__
+    from .version import __version__
 
     parser = argparse.ArgumentParser(prog=prog, description=doc, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--version", action="version", version=f"%(prog)s {__version__}")

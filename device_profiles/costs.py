@@ -531,3 +531,24 @@ def peak_activation_bytes(model: onnx.ModelProto, nbytes: dict[str, int], consta
         for t in [t for t in live if last_use.get(t, -1) <= k]:
             current -= live.pop(t)
     return int(peak)
+
+
+# Bytes per element of each precision a graph is costed at.
+BYTES = {"fp32": 4, "fp16": 2, "int8": 1}
+
+
+def as_precision(cost: GraphCost, precision: str) -> GraphCost:
+    """The cost of an fp32 graph compiled at `precision` (what a device compiler does with a
+    float graph given fp16 or w8a8 settings): every fp32 node becomes `precision`, its bytes
+    scaled by the element size. Nodes already at another precision stay as they are."""
+    if precision not in PRECISIONS:
+        raise ValueError(f"unknown precision '{precision}' (use {', '.join(PRECISIONS)})")
+    if precision == "fp32":
+        return cost
+    f = BYTES[precision] / 4
+    nodes = [NodeCost(n.name, n.op_type, n.op_class, precision if n.precision == "fp32" else n.precision, n.flops,
+                      n.macs, int(n.weight_bytes * f) if n.precision == "fp32" else n.weight_bytes,
+                      int(n.activation_bytes * f) if n.precision == "fp32" else n.activation_bytes, n.folded, n.fused,
+                      n.after)
+             for n in cost.nodes]
+    return GraphCost(cost.name, nodes, int(cost.weight_bytes * f), int(cost.peak_activation_bytes * f), cost.bindings)

@@ -35,7 +35,7 @@ from pathlib import Path
 import numpy as np
 import yaml
 
-from .costs import OP_CLASSES, PRECISIONS, GraphCost, NodeCost, critical_path, graph_cost
+from .costs import OP_CLASSES, PRECISIONS, GraphCost, as_precision, critical_path, graph_cost
 from .measured import Measurement
 from .profiler import floor_s, measured_apart_s, pays_unit_dispatch, unit_precision
 from .schema import PROFILE_DIR, SCHEDULES, DeviceProfile, parse_profile
@@ -49,28 +49,10 @@ MEMORY_PRIOR = 0.3       # prior 1 / memory efficiency (start compute-bound: the
 TIE_WEIGHT = 1.0         # pull of an efficiency towards (base precision's, same class) x the precisions' ratio
 DEFAULT_CALL_US = 100.0  # prior per-call overhead where a unit has none
 BAND_FLOOR = 0.10        # a band is at least +-10 % (run-to-run and release-to-release spread)
-BYTES = {"fp32": 4, "fp16": 2, "int8": 1}
 
 
 class FitError(ValueError):
     """Measurements that cannot be fitted (none for the device, no graph for a model, ...)."""
-
-
-def as_precision(cost: GraphCost, precision: str) -> GraphCost:
-    """The cost of an fp32 graph compiled at `precision` (what a device compiler does with a
-    float graph given fp16 or w8a8 settings): every fp32 node becomes `precision`, its bytes
-    scaled by the element size. Nodes already at another precision stay as they are."""
-    if precision not in PRECISIONS:
-        raise ValueError(f"unknown precision '{precision}' (use {', '.join(PRECISIONS)})")
-    if precision == "fp32":
-        return cost
-    f = BYTES[precision] / 4
-    nodes = [NodeCost(n.name, n.op_type, n.op_class, precision if n.precision == "fp32" else n.precision, n.flops,
-                      n.macs, int(n.weight_bytes * f) if n.precision == "fp32" else n.weight_bytes,
-                      int(n.activation_bytes * f) if n.precision == "fp32" else n.activation_bytes, n.folded, n.fused,
-                      n.after)
-             for n in cost.nodes]
-    return GraphCost(cost.name, nodes, int(cost.weight_bytes * f), int(cost.peak_activation_bytes * f), cost.bindings)
 
 
 @dataclass

@@ -239,8 +239,7 @@ def cost_model(path: str | Path, precision: str | None = None, dims: dict | None
     Errors (GraphCostError) name the file."""
     import onnx
 
-    from .costs import GraphCostError, _symbolic_dims, bind_dims
-    from .fit import as_precision
+    from .costs import GraphCostError, _symbolic_dims, as_precision, bind_dims
 
     path = Path(path)
     if not path.exists():
