@@ -1,5 +1,6 @@
 """Fit a profile's compute unit to measured latencies: per-op-class efficiencies, per-node
 dispatch and per-call overhead, robustly in log space, judged on held-out whole models.
+(Over 600 lines as one concern: the fit, its held-out judgement and its report.)
 
 The profiler's model of one graph call on a unit (profiler.py) is linear in its unknowns:
 

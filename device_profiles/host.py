@@ -1,6 +1,7 @@
 """The `host` profile from measurement: micro-benchmarks for peaks, bandwidth and dispatch,
 wall times of bundle graphs fitted as `fit` fits a device to published latencies, and the
 report of predicted against measured latency.
+(Over 600 lines as one concern: measuring this machine; the fitting itself is fit.py's.)
 
 All measurements: ONNX Runtime CPU, intra_op_num_threads=1 (unless named), all graph
 optimisations on, the fastest of repeated runs after warm-up runs (measured_s says why).

@@ -1,4 +1,5 @@
 """Public architectures rebuilt as ONNX graphs with onnx.helper + numpy (no torch).
+(Over 600 lines as one concern: one builder per architecture, each short, kept in one catalogue.)
 
 The measurements database (device_profiles/measurements/) holds published on-device
 latencies of public models; to cost those models the profiler needs their graphs, and

@@ -1,4 +1,6 @@
 """Reading and writing event files: the public entry points.
+(Over 600 lines as one concern: the dispatch between formats, streaming readers and the atomic writers; each
+format's codec lives in events/formats/.)
 
 ================ ========================== ======= ======= ========
 format           files                      read    write   triggers

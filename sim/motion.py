@@ -1,4 +1,5 @@
 """Motion programs for the 38 gestures, their time warping, and head ego-motion.
+(Over 600 lines as one concern: a table of 38 small gesture programs that read best side by side.)
 
 A gesture program maps a *progress* ``u`` in [0, 1] to the pose of both hands (see
 :mod:`sim.hand` for the parameters). Time enters only through the time warp, which holds

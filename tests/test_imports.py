@@ -89,3 +89,11 @@ def test_no_import_cycle():
     graph = import_graph()
     assert "device_profiles.profiler" in graph["device_profiles.fit"]
     assert cycles(graph) == []
+
+
+def test_a_module_over_600_lines_says_why_at_its_top():
+    for path in module_files().values():
+        text = path.read_text(encoding="utf-8")
+        if len(text.splitlines()) > 600:
+            head = "\n".join(text.splitlines()[:6])
+            assert "Over 600 lines as one concern" in head, f"{path.relative_to(ROOT)}: over 600 lines, no reason"

@@ -163,7 +163,8 @@ def test_impossible_gate_fails_with_figures(tiny_bundle, tiny_dataset, tmp_path)
 def test_unattainable_top1_allowance_is_said_and_not_repaired(tmp_path):
     """76 held-out sequences cannot show a 1-point Top-1 drop: nothing is mended (no layer can
     help), and the failure message says how many sequences it would take."""
-    from quantize.core import _gate_and_fix, _gate_message
+    from quantize.record import _gate_message
+    from quantize.repair import _gate_and_fix
 
     w2 = np.eye(4, dtype=np.float32)
     fp32 = {g: _chain(tmp_path / f"{g}.onnx", w2) for g in ("backbone", "refiner", "classifier")}
@@ -184,7 +185,7 @@ def test_unattainable_top1_allowance_is_said_and_not_repaired(tmp_path):
 def test_inconclusive_without_harm_is_not_mended(tmp_path):
     """Top-1 inconclusive with its mean drop inside the allowance (the flips of a fragile
     classifier), MPJPE within its allowance: not mended, more sequences would decide."""
-    from quantize.core import _gate_and_fix
+    from quantize.repair import _gate_and_fix
 
     w2 = np.eye(4, dtype=np.float32)
     fp32 = {g: _chain(tmp_path / f"{g}.onnx", w2) for g in ("backbone", "refiner", "classifier")}
@@ -359,7 +360,7 @@ class _FakeEvaluator:
 
 
 def test_attribution_blames_only_the_graph_that_breaks_the_gate(tmp_path):
-    from quantize.core import _gate_and_fix
+    from quantize.repair import _gate_and_fix
 
     w2 = np.eye(4, dtype=np.float32)
     fp32 = {g: _chain(tmp_path / f"{g}.onnx", w2) for g in ("backbone", "refiner", "classifier")}
@@ -383,7 +384,7 @@ def test_attribution_blames_only_the_graph_that_breaks_the_gate(tmp_path):
 def test_attribution_mends_graphs_that_only_fail_together(tmp_path):
     """Backbone and refiner each cost 0.6 mm alone (pass) and 1.2 mm together (fail): one of
     them goes back to FP32, the classifier (harmless) stays quantized."""
-    from quantize.core import _gate_and_fix
+    from quantize.repair import _gate_and_fix
 
     w2 = np.eye(4, dtype=np.float32)
     fp32 = {g: _chain(tmp_path / f"{g}.onnx", w2) for g in ("backbone", "refiner", "classifier")}
@@ -404,7 +405,7 @@ def tiny_evaluator(tiny_bundle, tiny_dataset):
     Top-1 may drop 60 points (6 sequences with no flip bound the drop at 55 points)."""
     from bundle import open_bundle
     from dataset import load_dataset
-    from quantize.core import Evaluator, gate_order
+    from quantize.evaluation import Evaluator, gate_order
     from quantize.pipeline import load_recording
 
     fp32 = open_bundle(tiny_bundle[0])

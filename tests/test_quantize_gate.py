@@ -165,7 +165,7 @@ def test_gate_is_inconclusive_between_and_refuses_unpaired_figures():
 
 def test_sequential_looks_resolve_an_inconclusive_verdict():
     """The evaluator's looks: inconclusive on 8 sequences, decided on 16, at alpha / 4 per look."""
-    from quantize.core import Evaluator
+    from quantize.evaluation import Evaluator
 
     n = 64
     fp32 = _figures(n, 60.0, np.ones(n, bool))
