@@ -64,9 +64,10 @@ quantize: setup $(BUNDLES)/small/manifest.json $(TEST_DATA)/dataset.json
 demo: setup
 	$(PY) -m demo --out out/demo
 
-# The README's three recipes, as written (docs/run_recipes.py): a few minutes on 2 cores.
+# The README's three recipes and docs/bring-your-own.md, as written (docs/run_recipes.py):
+# a few minutes on 2 cores.
 docs-check: setup
-	$(PY) docs/run_recipes.py README.md
+	$(PY) docs/run_recipes.py README.md docs/bring-your-own.md
 
 complexity: setup
 	$(PY) -m model complexity --config paper

@@ -96,3 +96,15 @@ def test_every_verb_has_an_example_that_parses(stage):
         assert words[:3] == ["python", "-m", stage] and (verb == "" or words[3] == verb), example
         top.parse_args(words[3:])  # argparse exits (SystemExit 2) on an example that does not parse
         assert "example:" in verb_parsers(top)[verb].format_help()
+
+
+def test_the_bring_your_own_examples_run_as_written():
+    import subprocess
+    import sys
+
+    result = subprocess.run([sys.executable, "docs/run_recipes.py", "docs/bring-your-own.md"], cwd=ROOT,
+                            capture_output=True, text=True, timeout=900)
+    assert result.returncode == 0, (result.stdout[-2000:], result.stderr[-3000:])
+    assert "4 recipes, all succeeded" in result.stdout
+    poses = (ROOT / "out" / "byo" / "poses.jsonl").read_text().splitlines()
+    assert poses and all('"joints_3d"' in line for line in poses)
