@@ -62,6 +62,18 @@ def bench_rows(bench: dict | None) -> list[str]:
     return [f"`runtime bench` on {bench['sequences']} HETER test sequences, the variants interleaved:", "", *rows]
 
 
+def step_warnings(steps: list) -> list[str]:
+    """Every `warning:` line a step printed (its log and its output), under its step's name,
+    so that no warning stays in a log file only."""
+    found = []
+    for s in steps:
+        for path in (s.log, s.stdout):
+            if path is not None and Path(path).exists():
+                found += [f"- {s.name}: {line.strip()}" for line in Path(path).read_text(errors="replace").splitlines()
+                          if line.strip().startswith("warning:")]
+    return (["Warnings the steps gave:", "", *dict.fromkeys(found), ""] if found else [])
+
+
 def write_report(plan: Plan, steps: list, started: float, manifest: dict, summary: dict,
                  bench: dict | None = None) -> Path:
     """Write <out>/report.md (and its figures) from the steps' outputs; `manifest` is the
@@ -97,6 +109,7 @@ def write_report(plan: Plan, steps: list, started: float, manifest: dict, summar
         f"(load average at the end {os.getloadavg()[0]:.2f}).", "",
         "## Steps", "", "| step | command | exit | s |", "|---|---|---|---|",
         *[f"| {s.name} | `{s.command}` | {s.code} | {s.seconds:.1f} |" for s in steps], "",
+        *step_warnings(steps),
         "## Bundle and quantization", "",
         f"Graphs: {graph_list}; the refiner's "
         f"{manifest['graphs']['refiner']['iterations']} iterations unrolled. All {len(manifest['parity'])} graph "

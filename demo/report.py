@@ -157,7 +157,9 @@ def device_rows(reports: dict[str, dict]) -> list[str]:
         bands = (f"latency x{lb['low']:.2f}-x{lb['high']:.2f} {lb['provenance']}; power x{pb['low']:.2g}-x{pb['high']:.2g} "
                  f"{pb['provenance']}") if lb and pb else "none"
         rows.append(f"| {r['display_name']} | {r['precision']} | " + " | ".join(cells) + f" | {bands} |")
-    return rows
+    notes = [f"- **{r['display_name']}, {r['precision']}**: warning: {w}" for r in reports.values()
+             for w in r.get("warnings", [])]
+    return rows + ([""] + notes if notes else [])
 
 
 def variant_rows(manifest: dict) -> list[str]:

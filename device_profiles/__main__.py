@@ -50,7 +50,7 @@ def _profile(args) -> int:
 
     from .charts import write_charts
     from .costs import graph_cost
-    from .profiler import cost_bundle, cost_model, format_report, profile_pipeline
+    from .profiler import cost_bundle, cost_model, format_report, mark_unknown, profile_pipeline
     from .schema import load_profile
 
     profile = load_profile(args.device)  # an unknown device fails first, naming it
@@ -58,15 +58,21 @@ def _profile(args) -> int:
     dims = {}
     for d in args.dims or []:
         dims.update(d)
+    warnings, unknown = [], None
     if args.device == "host" and not args.no_host_check:
         from .host import check_host, format_check, refit_host
 
         check = check_host(profile.path)
-        print(format_check(check))
+        lines = format_check(check).splitlines()
+        # Its warnings travel in the report, beside the verdicts they concern.
+        print("\n".join(line for line in lines if not line.startswith("warning: ")))
+        warnings = [line.removeprefix("warning: ") for line in lines if line.startswith("warning: ")]
         if check["differs"] and args.refit_host:
             refit_host(check)
             print(f"refitted {profile.path} from the probe")
             profile = load_profile(args.device)
+        elif check["differs"]:
+            unknown = "the host profile describes another machine (" + "; ".join(check["differs"]) + ")"
     cost_fn = graph_cost
     if profile.kind == "host":  # a host profile is fitted to the graphs ONNX Runtime runs here
         from .host import ort_cost as cost_fn
@@ -85,6 +91,9 @@ def _profile(args) -> int:
                               classifier_stride=args.classifier_stride)
     report[kind] = str(target)
     report["files"] = {g: f for g, (_, f) in costs.items()}
+    report["warnings"] = warnings
+    if unknown:
+        mark_unknown(report, unknown)
     print(format_report(report))
     if args.json:
         atomic_write_text(args.json, json.dumps(report, indent=2) + "\n")

@@ -227,6 +227,18 @@ def verdict(name: str, value: float, budget: float, unit: str, higher_is_better:
             "headroom_pct": headroom, "band": [lo, hi], "band_source": band_source}
 
 
+def mark_unknown(report: dict, why: str, metrics=("latency", "fps", "power")) -> dict:
+    """Set the time-based verdicts of `report` to UNKNOWN: its profile does not describe the
+    machine (`why`), so neither the estimate nor its band can be relied on. Memory, counted
+    from the graphs, keeps its verdict."""
+    for v in report["verdicts"]:
+        if v["metric"] in metrics:
+            v["status"] = "UNKNOWN"
+            v["band_source"] = f"unknown: {why}"
+    report.setdefault("warnings", []).append(f"latency, FPS and power verdicts UNKNOWN: {why}")
+    return report
+
+
 PLAIN = "model"  # the graph name of a plain ONNX file
 
 
@@ -370,6 +382,7 @@ def format_report(report: dict) -> str:
         band = f"{v['band'][0]:.3g}-{v['band'][1]:.3g}" if v["band"][0] != v["band"][1] else "exact (counted)"
         lines.append(f"{v['metric']:<9}{v['value']:>12.3f}  {band:<21}{v['budget']:>10.3f}{v['unit']:>6}"
                      f"{v['headroom_pct']:>+10.1f}%  {v['status']}")
+    lines += [f"warning: {w}" for w in report.get("warnings", [])]
     lines += ["", f"latency band x{lb['low']:.2f}-x{lb['high']:.2f} ({lb['provenance']}): {lb['source']}"]
     worst = max((lb.get("no_overlap") or {"": 1.0}).values())
     if worst > lb["high"]:

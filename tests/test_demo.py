@@ -128,3 +128,25 @@ def test_the_variant_run_beside_fp32_is_the_npu_choice_else_the_cpu_choice_else_
     rows = bench_rows(bench)
     assert sum("| int8_static |" in r for r in rows) == 2 and sum("| fp32 |" in r for r in rows) == 2
     assert "FP32 only" in bench_rows(None)[0]
+
+
+def test_a_profile_of_another_machine_reads_unknown_and_its_warnings_reach_the_report(tiny_bundle, tmp_path):
+    from demo.__main__ import step_warnings
+    from device_profiles import cost_bundle, load_profile, profile_pipeline
+    from device_profiles.profiler import format_report, mark_unknown
+
+    report = profile_pipeline(cost_bundle(tiny_bundle[0]), load_profile("host"), duty_cycle=(0.3, 0.2))
+    report["warnings"] = ["the host profile describes another machine: CPU 'X' is not the profile's"]
+    mark_unknown(report, "the host profile describes another machine")
+    status = {v["metric"]: v["status"] for v in report["verdicts"]}
+    assert status["latency"] == status["fps"] == status["power"] == "UNKNOWN" and status["memory"] != "UNKNOWN"
+    assert "warning: latency, FPS and power verdicts UNKNOWN" in format_report(report)
+    rows = device_rows({"host": report})
+    assert rows[2].count("UNKNOWN") == 3 and any("describes another machine" in r for r in rows[3:])
+    assert budget_figure({"host": report}, tmp_path / "budgets.png").read_bytes()[:8] == PNG
+
+    step = run_step(Step("profile:host", [sys.executable, "-c", "import sys; print('warning: slow spell'); "
+                                          "print('warning: another machine', file=sys.stderr)"]),
+                    tmp_path, echo=lambda *_: None)
+    lines = step_warnings([step])
+    assert "- profile:host: warning: another machine" in lines and "- profile:host: warning: slow spell" in lines
