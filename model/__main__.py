@@ -80,7 +80,8 @@ def _curve(args) -> int:
     points = read_curve(args.curve)
     if not points:
         raise UsageError(f"{args.curve}: no points")
-    print(f"wrote {plot_curve(points, args.png, STAGES, reference, Path(args.reference).name if args.reference else '')}")
+    label = Path(str((reference or {}).get("checkpoint") or args.reference or "")).name
+    print(f"wrote {plot_curve(points, args.png, STAGES, reference, label)}")
     return 0
 
 

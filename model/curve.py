@@ -88,6 +88,7 @@ def plot_curve(points: list[dict], out_png: str | Path, stages: tuple[str, ...],
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
+    import matplotlib.ticker
 
     hours = core_hours(points, stages)
     fig, axes = plt.subplots(2, 2, figsize=(10, 7))
@@ -110,6 +111,8 @@ def plot_curve(points: list[dict], out_png: str | Path, stages: tuple[str, ...],
                 ax.axhline(reference["mpjpe_mm"], ls=":", c="k", lw=1, label=f"{reference_label} (refined)")
             ax.set(xlabel=xlabel, ylabel=label)
             ax.set_yscale("log")
+            ax.yaxis.set_major_formatter(matplotlib.ticker.ScalarFormatter())
+            ax.yaxis.set_minor_formatter(matplotlib.ticker.ScalarFormatter())
             ax.grid(alpha=0.3)
             ax.legend(fontsize=7)
     fig.tight_layout()
