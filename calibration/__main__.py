@@ -25,10 +25,9 @@ from .formats import FORMATS
 def _out_format(path: str, explicit: str | None) -> str:
     if explicit:
         return explicit
-    p = Path(path)
-    if p.suffix.lower() == ".json":
+    if Path(path).suffix.lower() == ".json":
         return "json"
-    if p.is_dir() or path.endswith("/"):
+    if _is_folder(path):
         return "ros"
     return "kalibr"
 

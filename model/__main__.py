@@ -89,8 +89,6 @@ def _evaluate(args) -> int:
     import numpy as np
 
     from .checkpoint import atomic_write
-    from common.outputs import check_output_file
-
     from .evaluate import format_report, metrics, predict, read_predictions, save_json, write_plots
 
     if args.predictions and Path(args.predictions).exists() and not args.checkpoint:
@@ -98,9 +96,6 @@ def _evaluate(args) -> int:
     else:
         if not args.checkpoint:
             raise UsageError("evaluate: give --checkpoint (or --predictions of an earlier run)")
-        for out in (args.predictions, args.json):
-            if out:
-                check_output_file(out, [args.checkpoint])
         preds = predict(args.checkpoint, args.data, args.split, args.part)
         if args.predictions:
             # a file object, so the name is kept as given (np.savez would append .npz)
