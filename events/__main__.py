@@ -9,7 +9,8 @@ Verbs: ``bench`` (LNES and EVT 3.0 decode throughput), ``info FILE``
 (format, resolution and where it came from, events, pixel extent, duration,
 mean / peak rate, anomalies),
 ``convert IN OUT`` (any readable format to any writable one; the output
-format from the extension or ``--to``). Errors in a file print
+format from the extension or ``--to``), ``play REC --to SPEC`` (a recording as a
+live stream, with faults: :mod:`events.play`). Errors in a file print
 ``error: <file>: byte <offset>: ...`` and exit 2.
 """
 
@@ -196,7 +197,46 @@ def _register_convert(sub) -> None:
                         "or implies")
 
 
-COMMANDS = {"bench": _register_bench, "info": _register_info, "convert": _register_convert}
+def _play(args) -> int:
+    from .play import Faults, parse_fault, play
+
+    try:
+        faults = Faults(*([parse_fault(kind, v) for v in getattr(args, kind) or []]
+                          for kind in ("stall", "disconnect", "burst", "corrupt")))
+    except ValueError as err:
+        raise UsageError(str(err)) from None
+    if args.loops < 1:
+        raise UsageError(f"--loops {args.loops}: must be >= 1")
+    # The summary goes to stderr: with `--to -` standard output carries the stream.
+    sent = play(args.recording, args.to, args.speed, packet_bytes=args.packet_bytes, header=not args.no_header,
+                loops=args.loops, faults=faults, seed=args.seed)
+    print(json.dumps(sent), file=sys.stderr)
+    return 0
+
+
+def _register_play(sub) -> None:
+    p = add_verb(sub, "play", _play, "send a RAW / DAT recording as a live stream, at recording speed or "
+                                     "N times it, with optional faults")
+    p.add_argument("recording")
+    p.add_argument("--to", required=True,
+                   help="tcp://HOST:PORT (connect to a listening reader), tcp-listen://HOST:PORT (wait for the "
+                        "reader to connect), fifo:PATH, or - (standard output)")
+    p.add_argument("--speed", type=float, default=1.0, help="x recording speed (default 1)")
+    p.add_argument("--packet-bytes", type=int, default=1024,
+                   help="bytes per packet (default 1024; a size that is no whole number of words splits words)")
+    p.add_argument("--no-header", action="store_true", help="send the data without the %% header")
+    p.add_argument("--loops", type=int, default=1,
+                   help="play the events this many times, each pass after the last (EVT 3.0 re-encoded)")
+    p.add_argument("--stall", action="append", metavar="AT_S:MS", help="no bytes for MS ms at AT_S s (repeatable)")
+    p.add_argument("--disconnect", action="append", metavar="AT_S:MS",
+                   help="close the connection for MS ms at AT_S s; what was due meanwhile is lost (TCP)")
+    p.add_argument("--burst", action="append", metavar="AT_S:MS:FACTOR",
+                   help="send each packet FACTOR times for MS ms of stream time from AT_S s")
+    p.add_argument("--corrupt", action="append", metavar="AT_S", help="replace the packet due at AT_S s by random bytes")
+    p.add_argument("--seed", type=int, default=0, help="seed of the corrupt bytes")
+
+
+COMMANDS = {"bench": _register_bench, "info": _register_info, "convert": _register_convert, "play": _register_play}
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -211,6 +251,7 @@ EXAMPLES = {
     'bench': 'python -m events bench',
     'info': 'python -m events info rec.raw',
     'convert': 'python -m events convert rec.raw rec.dat',
+    'play': 'python -m events play left.raw --to tcp-listen://127.0.0.1:5000 --speed 1 --stall 2:300',
 }
 
 

@@ -294,6 +294,8 @@ class EventReader:
         if fmt == "dat":
             self._read_dat_type(header.end)
         self._decoder = make_decoder(fmt)
+        self._pending = b""
+        self.data_offset = self._offset  # where the events start (after the header)
         self._filter = RowFilter(self.width, self.height, self.stats)
         self._check_strict()
 
@@ -395,31 +397,56 @@ class EventReader:
         yield from self._stream_h5() if self._h5 is not None else self._stream()
 
     def _stream(self) -> Iterator[EventArray]:
-        wb = self._decoder.word_bytes
-        pending = b""
         while True:
             chunk = self._f.read(self.chunk_bytes)
             if not chunk:
                 break
-            self.stats.bytes_read += len(chunk)
-            data = pending + chunk if pending else chunk
-            n = len(data) - len(data) % wb
-            pending = data[n:]
-            view = memoryview(data)
-            # Decode in pieces small enough for the CPU cache: the decoders
-            # make a dozen temporaries per word, and numpy passes over
-            # cache-resident arrays run ~1.5x faster than over RAM.
-            piece = max(wb, _PIECE_BYTES - _PIECE_BYTES % wb)
-            for start in range(0, n, piece):
-                stop = min(n, start + piece)
-                events = self._decode(view[start:stop], self._offset)
-                self._offset += stop - start
-                self._check_strict()
-                if len(events):
-                    yield events
-        if pending:
-            self.stats.note("truncated_bytes", len(pending), self._offset)
+            yield from self.feed(chunk)
+        self.drop_partial_word()
+
+    def feed(self, chunk: bytes) -> Iterator[EventArray]:
+        """Decode bytes that follow those fed before (a RAW / DAT stream arriving in
+        packets of any size): a word split across packets is reassembled, and the decoder
+        state carries over. Yields the non-empty chunks of events they complete."""
+        wb = self._decoder.word_bytes
+        self.stats.bytes_read += len(chunk)
+        data = self._pending + chunk if self._pending else chunk
+        n = len(data) - len(data) % wb
+        self._pending = data[n:]
+        view = memoryview(data)
+        # Decode in pieces small enough for the CPU cache: the decoders
+        # make a dozen temporaries per word, and numpy passes over
+        # cache-resident arrays run ~1.5x faster than over RAM.
+        piece = max(wb, _PIECE_BYTES - _PIECE_BYTES % wb)
+        for start in range(0, n, piece):
+            stop = min(n, start + piece)
+            events = self._decode(view[start:stop], self._offset)
+            self._offset += stop - start
             self._check_strict()
+            if len(events):
+                yield events
+
+    def drop_partial_word(self) -> None:
+        """End of the bytes (or a break in them, such as a reconnect): a word left
+        incomplete is counted as ``truncated_bytes`` and dropped."""
+        if self._pending:
+            self.stats.note("truncated_bytes", len(self._pending), self._offset)
+            self._offset += len(self._pending)
+            self._pending = b""
+            self._check_strict()
+
+    def reset_clock(self, t_us: int) -> None:
+        """Compare later events with t_us (us, the stream's clock) rather than the running
+        maximum: after a corrupt time word made the clock leap ahead, and the caller set
+        the events of the leap aside, the events that follow keep their own times."""
+        self._filter.last_t = int(t_us) - self._base
+
+    def restart_decoder(self) -> None:
+        """Forget the decoder's carried state (time, row, vector base) after a break in
+        the stream: until the stream states them again, its events count as orphans
+        rather than take stale values. The running maximum time is kept."""
+        self.drop_partial_word()
+        self._decoder = make_decoder(self.format)
 
     def _decode(self, data, offset: int) -> EventArray:
         dec, cols = self._decoder, self._columns

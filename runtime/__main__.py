@@ -3,6 +3,8 @@
     python -m runtime conformance DIR [--json OUT]
     python -m runtime run --bundle DIR --left L --right R [--variant NAME|auto] [--mode keyframe|full]
                           [--out poses.jsonl] [--csv poses.csv] [--can INTERFACE:CHANNEL] [--config YAML]
+                          (L, R: event files, or live inputs: fifo:PATH, -, tcp://HOST:PORT,
+                           tcp-listen://HOST:PORT, follow:PATH; see runtime/live.py)
     python -m runtime replay DIR          # the bundle's recording in ALWAYS-FULL mode against expected.npz
     python -m runtime bench --bundle DIR --data DIR [--sequences N] [--rates 30,60] [--variant NAME|auto]
     python -m runtime sweep --bundle DIR --data DIR --grid YAML [--split train] [--sequences N] [--rates 30,60]
@@ -70,8 +72,17 @@ def _run(args) -> int:
     from .runner import input_warnings, run_stream
     from .sinks import SinkSet, open_sinks
     from .sources import FileSource
+    from events.transports import is_live
 
-    _check_two_views(args.left, args.right, args.force)
+    live = [is_live(v) for v in (args.left, args.right)]
+    if live[0] != live[1]:
+        raise UsageError(f"--left {args.left} --right {args.right}: both views must be files, or both live inputs")
+    if not live[0]:
+        _check_two_views(args.left, args.right, args.force)
+    elif args.left == args.right and args.left != "-" and not args.force:
+        raise UsageError(f"{args.right}: --left and --right name the same input (--force runs anyway)")
+    elif args.left == args.right == "-":
+        raise UsageError("--left - --right -: standard input can carry one view only")
     over = {"threads": args.threads} if args.threads else {}
     if args.rate is not None:
         if not args.rate > 0:
@@ -82,13 +93,23 @@ def _run(args) -> int:
                          verify_files=not args.no_verify)
     pipe = Pipeline(bundle, cfg, args.mode)
     targets = [(k, t) for k, t in (("jsonl", args.out), ("csv", args.csv), ("can", args.can)) if t]
-    source = FileSource(args.left, args.right, bundle.width, bundle.height, pipe.dt_us,
-                        resolution=tuple(bundle.rig.cam0.resolution), file_resolution=args.resolution,
-                        rescale=args.rescale_events, rate_hz=cfg.rate_hz,
-                        time_offset_us=bundle.rig.time_offset_us, max_events_per_view=cfg.load["max_events_per_view"],
-                        silent_us=cfg.load["silent_us"], realtime=args.realtime)
+    common = dict(rate_hz=cfg.rate_hz, time_offset_us=bundle.rig.time_offset_us,
+                  max_events_per_view=cfg.load["max_events_per_view"], silent_us=cfg.load["silent_us"])
+    if live[0]:
+        from .live import LiveSource
+
+        settings = cfg.live if args.idle_timeout is None else {**cfg.live, "idle_timeout_s": args.idle_timeout}
+        source = LiveSource(args.left, args.right, bundle.width, bundle.height, pipe.dt_us, format=args.format,
+                            resolution=args.resolution or tuple(bundle.rig.cam0.resolution), live=settings, **common)
+    else:
+        source = FileSource(args.left, args.right, bundle.width, bundle.height, pipe.dt_us,
+                            resolution=tuple(bundle.rig.cam0.resolution), file_resolution=args.resolution,
+                            rescale=args.rescale_events, realtime=args.realtime, **common)
     with source:
-        sinks = open_sinks(targets, inputs=(args.left, args.right))
+        # An output may not overwrite an input: the files read, pipes and followed files included.
+        files = tuple(v.partition(":")[2] if v.startswith(("fifo:", "follow:")) else v for v in (args.left, args.right)
+                      if v != "-" and not v.startswith(("tcp://", "tcp-listen://")))
+        sinks = open_sinks(targets, inputs=files)
         # Ctrl-C ends the run at the next frame: every sink flushed and closed, the summary printed.
         interrupted = []
         previous = signal.signal(signal.SIGINT, lambda *_: interrupted.append(True))
@@ -182,8 +203,14 @@ def main(argv=None) -> int:
 
     p = add_verb(verbs, "run", _run, "poses from a stereo pair of event files")
     p.add_argument("--bundle", required=True)
-    p.add_argument("--left", required=True, help="camera-0 event file (any events/ format)")
-    p.add_argument("--right", required=True, help="camera-1 event file")
+    p.add_argument("--left", required=True,
+                   help="camera-0 events: a file (any events/ format), or a live input: fifo:PATH, - (stdin), "
+                        "tcp://HOST:PORT, tcp-listen://HOST:PORT, follow:PATH")
+    p.add_argument("--right", required=True, help="camera-1 events, as --left")
+    p.add_argument("--format", choices=("evt3", "evt2", "evt21", "evt21_legacy", "dat"),
+                   help="live inputs: the encoding of a stream that comes without a %% header")
+    p.add_argument("--idle-timeout", type=float, metavar="S",
+                   help="live inputs: end when no bytes came for S seconds (default: the config's live.idle_timeout_s)")
     p.add_argument("--force", action="store_true", help="run even when both views are one file or hold identical events")
     _bundle_options(p, "graphs to run: a variant name, or auto (the manifest's choice for the provider's unit); "
                        "default fp32")

@@ -86,6 +86,15 @@ _SCHEMA = {
         "max_events_per_view": ("i", 1, None, False),
         "silent_us": ("i", 1, None, False),
     },
+    "live": {
+        "stall_ms": ("f", 0, None, True),
+        "degrade_after_ms": ("f", 0, None, False),
+        "drop_after_ms": ("f", 0, None, False),
+        "max_held_events": ("i", 1, None, False),
+        "max_leap_ms": ("f", 0, None, True),
+        "leap_confirm_ms": ("f", 0, None, False),
+        "idle_timeout_s": ("f", 0, None, True),
+    },
 }
 
 
@@ -146,6 +155,7 @@ class RuntimeConfig:
     tracker: dict
     classifier: dict
     load: dict
+    live: dict
 
     def as_dict(self) -> dict:
         return {k: copy.deepcopy(getattr(self, k)) for k in _SCHEMA}

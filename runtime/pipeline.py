@@ -63,6 +63,8 @@ class FrameResult:
     probs: np.ndarray | None = None
     model: dict = field(default_factory=dict)      # raw graph outputs of this frame (model tiers)
     reason: str = ""                               # why the scheduler chose `tier`, with the figures it compared
+    late: bool = False                             # a model tier skipped: the frame was behind the stream
+    arrival_latency_ms: float | None = None        # live sources: from its data's arrival to publication
 
 
 def to_sensor_px(uv: np.ndarray, model_wh: tuple[int, int], sensor_wh: tuple[int, int]) -> np.ndarray:
@@ -166,6 +168,7 @@ class Pipeline:
         self.sched = cfg.scheduler
         self.counts = dict.fromkeys(TIERS, 0)
         self.degraded_frames = 0
+        self.late_frames = 0       # frames a live source marked late whose model tier was skipped
         self._pose = self._tri_prev = self._conf2d = self._uv = None
         self._quality = None
         self._bias = np.zeros((42, 3))
@@ -293,7 +296,10 @@ class Pipeline:
         speed = self._motion(window, dt_s) if self._estimate_speed else float("nan")
         images = np.stack([tracking_image(lnes[v]) for v in range(2)]) if self._lk else None
         tracked = None
-        if not run_backbone and self._pose is not None and (self.tracker.ready or not self._lk):
+        # A frame that waited past its deadline (a live source behind the stream) takes the
+        # cheapest tier there is: tracking, once there is a pose to track.
+        late = bool(window.late) and self._pose is not None
+        if (not run_backbone or late) and self._pose is not None and (self.tracker.ready or not self._lk):
             if self._lk:
                 uv, quality = self.tracker.track(images, lnes, live)
             else:
@@ -316,6 +322,11 @@ class Pipeline:
             if not degraded:
                 # Hold has no measurement of its own: its staleness is bounded by the intervals.
                 run_backbone, run_refine, reason = self._schedule(t, float(quality.mean()) if self._lk else None)
+        late = late and tracked is not None and run_backbone
+        if late:
+            run_backbone = run_refine = False
+            reason = f"late (behind the stream): tracked instead of {reason}"
+            self.late_frames += 1
         if run_backbone:
             # The gate's mask is the last backbone run's, however old (resetting stale state
             # was measured worse on train sequences); its buffer see `_gate_buffer`.
@@ -373,4 +384,4 @@ class Pipeline:
             probs, gest = self.gestures.update(t, uv, conf, model_frame=tier != TRACK)
         latency = (time.perf_counter() - start) * 1e3
         return FrameResult(t, pose, uv, conf, tier, latency, degraded, live, tuple(window.dropped), speed,
-                           gest, probs, model_out, reason)
+                           gest, probs, model_out, reason, late)

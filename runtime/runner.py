@@ -11,12 +11,24 @@ from .sinks import SinkSet, frame_record
 
 
 def status_line(frames: int, elapsed_s: float, counts: dict, latencies: list[float], degraded: int,
-                dropped: int, sink_errors: int) -> str:
+                dropped: int, sink_errors: int, live: dict | None = None) -> str:
+    """The live status line; live: the frames due / dropped / late counts of a live source."""
     fps = frames / max(elapsed_s, 1e-9)
     lat = np.asarray(latencies[-300:]) if latencies else np.zeros(1)
+    p50, p95, p99 = np.percentile(lat, [50, 95, 99])
     tiers = " ".join(f"{k[0]}{counts[k]}" for k in TIERS)
-    return (f"{frames} frames {fps:6.1f} fps | {tiers} | latency p50 {np.percentile(lat, 50):5.1f} "
-            f"p99 {np.percentile(lat, 99):5.1f} ms | degraded {degraded} dropped {dropped} sink errors {sink_errors}")
+    line = f"{frames} frames {fps:6.1f} fps | {tiers} | latency p50 {p50:5.1f} p95 {p95:5.1f} p99 {p99:5.1f} ms"
+    if live is not None:
+        line += f" | due {live['frames_due']} late {live['late_frames']} dropped {live['frames_dropped']}"
+    return line + f" | degraded {degraded} dropped events {dropped} sink errors {sink_errors}"
+
+
+def latency_summary(latencies_ms) -> dict:
+    """p50 / p95 / p99 / max of frame latencies, ms (zeros for no frame)."""
+    lat = np.asarray(latencies_ms, np.float64) if len(latencies_ms) else np.zeros(1)
+    p50, p95, p99 = np.percentile(lat, [50, 95, 99])
+    return {"p50": round(float(p50), 3), "p95": round(float(p95), 3), "p99": round(float(p99), 3),
+            "max": round(float(lat.max()), 3)}
 
 
 def run_stream(pipeline: Pipeline, source, sinks: SinkSet, *, status=None, status_every_s: float = 0.5,
@@ -24,51 +36,63 @@ def run_stream(pipeline: Pipeline, source, sinks: SinkSet, *, status=None, statu
     """Process every window of `source`; write each frame to `sinks`; return a summary.
 
     status: a text stream for the live status line (None: quiet). on_frame(result): an
-    optional callback (bench, tests). stop(): checked before each frame; when it returns
-    True the run ends there (`ended_by: "interrupted"`). Sink failures are counted, never
-    raised.
+    optional callback (bench, soak, tests). stop(): checked before
+    each frame; when it returns True the run ends there (`ended_by: "interrupted"`). Sink
+    failures are counted, never raised. A frame's latency runs from the arrival of its
+    data (live sources) or is its compute time (files).
     """
     model_wh = (pipeline.w, pipeline.h)
     sensor_wh = tuple(int(v) for v in pipeline.bundle.rig.cam0.resolution)
     latencies, frames = [], 0
     t0 = last = time.perf_counter()
     interrupted = False
+    live = source.stats if "frames_due" in source.stats else None
+
+    def line(now):
+        return status_line(frames, now - t0, pipeline.counts, latencies, pipeline.degraded_frames,
+                           sum(source.stats["dropped"]), sum(sinks.error_counts().values()), live)
+
     for window in source.windows():
         if stop is not None and stop():
             interrupted = True
             break
         result = pipeline.process(window)
-        latencies.append(result.latency_ms)
         frames += 1
+        latency = result.latency_ms
+        if window.arrival_s is not None:
+            latency = result.arrival_latency_ms = (time.perf_counter() - window.arrival_s) * 1e3
         if sinks.sinks:  # a record nobody reads is not built (the bench runs without sinks)
-            sinks.write(frame_record(result, model_wh, sensor_wh))
+            sinks.write(frame_record(result, model_wh, sensor_wh, window, latency))
+        latencies.append(latency)
         if on_frame is not None:
             on_frame(result)
         now = time.perf_counter()
         if status is not None and now - last >= status_every_s:
             last = now
-            status.write("\r" + status_line(frames, now - t0, pipeline.counts, latencies, pipeline.degraded_frames,
-                                            sum(source.stats["dropped"]), sum(sinks.error_counts().values())))
+            status.write("\r" + line(now))
             status.flush()
     elapsed = time.perf_counter() - t0
-    lat = np.asarray(latencies) if latencies else np.zeros(1)
     summary = {
         **pipeline.bundle.describe(), "mode": pipeline.mode,
         "frames": frames, "elapsed_s": round(elapsed, 3), "fps": round(frames / max(elapsed, 1e-9), 2),
         "tiers": dict(pipeline.counts), "degraded_frames": pipeline.degraded_frames,
-        "latency_ms": {"p50": round(float(np.percentile(lat, 50)), 3), "p99": round(float(np.percentile(lat, 99)), 3),
-                       "max": round(float(lat.max()), 3)},
+        "latency_ms": latency_summary(latencies),
         "dropped_events": list(source.stats["dropped"]), "events": list(source.stats["events"]),
         "input_error": source.stats["error"], "ended_by": "interrupted" if interrupted else source.stats["ended_by"],
         "sink_errors": sinks.error_counts(), "sink_last_error": dict(sinks.last_error),
     }
+    if live is not None:
+        summary["live"] = {"frames_due": live["frames_due"], "frames_published": frames,
+                           "frames_dropped": live["frames_dropped"], "late_frames": pipeline.late_frames,
+                           "stalled_frames": list(live["stalled_frames"]), "breaks": list(live["breaks"]),
+                           "overflow_events": list(live["overflow"]), "implausible_events": list(live["implausible"]),
+                           "notes": list(live["notes"])}
     if hasattr(source, "decode_stats"):
         stats = source.decode_stats
         summary["decode"] = [{k: v for k, v in d.items() if v and k != "first_offset"} for d in stats]
-        summary["decode_first_offset"] = [d["first_offset"] for d in stats]
+        summary["decode_first_offset"] = [d.get("first_offset", {}) for d in stats]
     if status is not None:
-        status.write("\r" + status_line(frames, elapsed, pipeline.counts, latencies, pipeline.degraded_frames,
-                                        sum(source.stats["dropped"]), sum(sinks.error_counts().values())) + "\n")
+        status.write("\r" + line(time.perf_counter()) + "\n")
         status.flush()
     return summary
 

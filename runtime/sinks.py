@@ -25,8 +25,13 @@ from . import can_codec
 from .util import Closing
 
 
-def frame_record(result, model_wh, sensor_wh) -> dict:
-    """The plain-JSON record of a FrameResult; 2D joints in sensor px, NaN as null."""
+def frame_record(result, model_wh, sensor_wh, window=None, latency_ms: float | None = None) -> dict:
+    """The plain-JSON record of a FrameResult; 2D joints in sensor px, NaN as null.
+
+    latency_ms: from the arrival of the window's last event to publication (live
+    sources); else the frame's compute time. compute_ms is always the pipeline's time.
+    From the window (a StereoWindow): `seq` on the due grid (null for files), `late`,
+    `frames_dropped` just before this frame, `notes` on breaks in the streams."""
     from .pipeline import to_sensor_px
 
     def arr(a, nd=2):
@@ -34,7 +39,11 @@ def frame_record(result, model_wh, sensor_wh) -> dict:
         return np.where(np.isfinite(a), a, None).tolist()
 
     rec = {"t_us": int(result.t_us), "tier": result.tier, "reason": result.reason,
-           "latency_ms": round(float(result.latency_ms), 3),
+           "latency_ms": round(float(result.latency_ms if latency_ms is None else latency_ms), 3),
+           "compute_ms": round(float(result.latency_ms), 3),
+           "seq": None if window is None or window.seq is None else int(window.seq),
+           "late": bool(result.late), "frames_dropped": 0 if window is None else int(window.frames_dropped),
+           "notes": [] if window is None else list(window.notes),
            "degraded": bool(result.degraded), "live": [bool(v) for v in result.live],
            "dropped": [int(d) for d in result.dropped], "speed_mm_s": arr(result.speed_mm_s, 1),
            "joints_3d": arr(result.joints_3d), "keypoints_2d": arr(to_sensor_px(result.keypoints_2d, model_wh, sensor_wh)),
@@ -87,7 +96,7 @@ class JsonlSink(FileSink):
 
 def csv_header() -> list[str]:
     cols = ["t_us", "tier", "latency_ms", "degraded", "left_live", "right_live", "dropped_left", "dropped_right",
-            "speed_mm_s", "gestures"]
+            "speed_mm_s", "gestures", "seq", "compute_ms", "late", "frames_dropped", "notes"]
     cols += [f"j{j:02d}_{a}_mm" for j in range(42) for a in "xyz"]
     cols += [f"v{v}_j{j:02d}_{a}_px" for v in range(2) for j in range(42) for a in "uv"]
     cols += [f"v{v}_j{j:02d}_conf" for v in range(2) for j in range(42)]
@@ -109,7 +118,9 @@ class CsvSink(FileSink):
         flat = lambda a: ["" if v is None else v for v in np.asarray(a, dtype=object).ravel().tolist()]  # noqa: E731
         row = [record["t_us"], record["tier"], record["latency_ms"], int(record["degraded"]), int(record["live"][0]),
                int(record["live"][1]), *record["dropped"], record["speed_mm_s"],
-               ";".join(f"{g['kind']}:{g['gesture']}:{g['confidence']}" for g in record["gestures"])]
+               ";".join(f"{g['kind']}:{g['gesture']}:{g['confidence']}" for g in record["gestures"]),
+               "" if record["seq"] is None else record["seq"], record["compute_ms"], int(record["late"]),
+               record["frames_dropped"], "; ".join(record["notes"])]
         row += flat(record["joints_3d"]) + flat(record["keypoints_2d"]) + flat(record["confidence"])
         self._w.writerow(row)
 

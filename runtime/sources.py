@@ -33,13 +33,23 @@ class StereoWindow:
     """One output frame's input: t_end_us (camera-0 clock), events of [t_end - dT, t_end)
     of each view at model resolution, events dropped by the load policy, silent views;
     `before`: each view's events of the window one dT earlier, [t_end - 2 dT, t_end - dT)
-    (what the backbone's gate saw as its previous frame in training)."""
+    (what the backbone's gate saw as its previous frame in training).
+
+    Live sources (:mod:`runtime.live`) also say: `seq`, the frame's index on the due grid;
+    `arrival_s`, the perf_counter time its data completed; `late`, whether it waited long
+    enough that the pipeline should take its cheapest tier; `frames_dropped`, the frames
+    skipped just before it; `notes`, breaks in the streams since the last frame."""
 
     t_end_us: int
     views: tuple[EventArray, EventArray]
     dropped: tuple[int, int]
     silent: tuple[bool, bool]
     before: tuple[EventArray, EventArray] | None = None
+    seq: int | None = None
+    arrival_s: float | None = None
+    late: bool = False
+    frames_dropped: int = 0
+    notes: tuple[str, ...] = ()
 
 
 class _ViewStream:
@@ -127,8 +137,12 @@ class Source(Closing, ABC):
             start = 0 if first < 1_000_000 else first
         k = 1
         while True:
-            yield start + int(round(k * 1e6 / self.rate_hz))
+            yield self.frame_time(start, k)
             k += 1
+
+    def frame_time(self, start: int, k: int) -> int:
+        """The end (us) of frame k >= 1 of the output grid that starts at `start`."""
+        return start + int(round(k * 1e6 / self.rate_hz))
 
     def _cut(self, stream: _ViewStream, t_end: int) -> tuple[EventArray, int, bool, EventArray]:
         """(window, events dropped from it, silent, the window one dT earlier)."""
