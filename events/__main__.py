@@ -208,8 +208,15 @@ def _play(args) -> int:
     if args.loops < 1:
         raise UsageError(f"--loops {args.loops}: must be >= 1")
     # The summary goes to stderr: with `--to -` standard output carries the stream.
+    speed_at = []
+    for text in args.speed_at or []:
+        at, _, v = text.partition(":")
+        try:
+            speed_at.append((float(at), float(v)))
+        except ValueError:
+            raise UsageError(f"--speed-at {text}: expected AT_S:SPEED") from None
     sent = play(args.recording, args.to, args.speed, packet_bytes=args.packet_bytes, header=not args.no_header,
-                loops=args.loops, faults=faults, seed=args.seed)
+                loops=args.loops, faults=faults, seed=args.seed, speed_at=speed_at)
     print(json.dumps(sent), file=sys.stderr)
     return 0
 
@@ -222,6 +229,8 @@ def _register_play(sub) -> None:
                    help="tcp://HOST:PORT (connect to a listening reader), tcp-listen://HOST:PORT (wait for the "
                         "reader to connect), fifo:PATH, or - (standard output)")
     p.add_argument("--speed", type=float, default=1.0, help="x recording speed (default 1)")
+    p.add_argument("--speed-at", action="append", metavar="AT_S:SPEED",
+                   help="from AT_S s of stream time on, play at SPEED (repeatable)")
     p.add_argument("--packet-bytes", type=int, default=1024,
                    help="bytes per packet (default 1024; a size that is no whole number of words splits words)")
     p.add_argument("--no-header", action="store_true", help="send the data without the %% header")

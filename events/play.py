@@ -109,11 +109,14 @@ def looped_packets(path, loops: int, packet_us: int = 1000) -> tuple[bytes, Iter
 
 def play(path, to: str, speed: float = 1.0, *, packet_bytes: int = 1024, header: bool = True,
          loops: int = 1, faults: Faults | None = None, seed: int = 0, sender: Sender | None = None,
-         log=None) -> dict:
+         speed_at=(), log=None) -> dict:
     """Send `path` to the transport `to` (or an open `sender`); returns what was sent:
-    packets, bytes, the faults injected, seconds taken."""
-    if not speed > 0 or not np.isfinite(speed):
-        raise ValueError(f"--speed {speed}: must be a finite number > 0")
+    packets, bytes, the faults injected, seconds taken. speed_at: (at_s, speed) pairs, the
+    speed from that stream time on."""
+    for v in [speed] + [x for _, x in speed_at]:
+        if not v > 0 or not np.isfinite(v):
+            raise ValueError(f"--speed {v}: must be a finite number > 0")
+    changes = sorted(speed_at)
     if packet_bytes < 1:
         raise ValueError(f"--packet-bytes {packet_bytes}: must be >= 1")
     faults = faults or Faults()
@@ -133,6 +136,7 @@ def play(path, to: str, speed: float = 1.0, *, packet_bytes: int = 1024, header:
     own = sender is None
     sender = sender or Sender(to)
     wall0 = t_first = None
+    anchor_s = 0.0  # stream time (s from the first event) at which wall0 holds
     lost_until = None
     begun = time.perf_counter()
     try:
@@ -142,7 +146,10 @@ def play(path, to: str, speed: float = 1.0, *, packet_bytes: int = 1024, header:
             if t_first is None:
                 t_first, wall0 = t, time.perf_counter()
             rel_s = (t - t_first) / 1e6
-            delay = wall0 + rel_s / speed - time.perf_counter()
+            while changes and rel_s >= changes[0][0]:
+                at, new = changes.pop(0)
+                wall0, anchor_s, speed = wall0 + (at - anchor_s) / speed, at, new
+            delay = wall0 + (rel_s - anchor_s) / speed - time.perf_counter()
             if delay > 0:
                 time.sleep(delay)
             if stalls and rel_s >= stalls[0][0]:

@@ -8,6 +8,7 @@
     python -m runtime replay DIR          # the bundle's recording in ALWAYS-FULL mode against expected.npz
     python -m runtime bench --bundle DIR --data DIR [--sequences N] [--rates 30,60] [--variant NAME|auto]
     python -m runtime sweep --bundle DIR --data DIR --grid YAML [--split train] [--sequences N] [--rates 30,60]
+    python -m runtime soak --bundle DIR --sequence SEQ [--minutes 60] [--speed 2] [--realtime-from MIN]
     python -m runtime dbc [--out FILE]    # write the CAN description (runtime/egoev_hands.dbc)
 
 Every verb that opens a bundle checks each file's sha256 against the manifest first and
@@ -167,6 +168,21 @@ def _sweep(args) -> int:
     return 0
 
 
+def _soak(args) -> int:
+    from bundle import open_bundle
+
+    from .soak import run_soak
+
+    bundle = open_bundle(args.bundle, args.variant, threads=args.threads, verify_files=not args.no_verify)
+    report = run_soak(bundle, Path(args.sequence), args.minutes, args.speed, args.realtime_from, Path(args.out),
+                      config=args.config, mode=args.mode, bucket_s=args.bucket_s,
+                      progress=lambda line: print(line, file=sys.stderr))
+    v = report["verdict"]
+    print(f"RSS growth {v['rss_growth_mb']:+.2f} MiB, p99 last/first x{v['p99_last_over_first']}, "
+          f"frames unaccounted {v['frames_unaccounted']}; wrote {args.out}/report.md")
+    return 0 if v["rss_ok"] and v["p99_ok"] and v["frames_ok"] else 1
+
+
 def _dbc(args) -> int:
     from .can_codec import DBC_PATH, dbc_text
     from .util import atomic_write_text
@@ -188,6 +204,7 @@ EXAMPLES = {
     'replay': 'python -m runtime replay out/demo/bundle',
     'bench': 'python -m runtime bench --bundle out/bundles/small --data data/heter_test_seed3 --sequences 48 --rates 30,60',
     'sweep': 'python -m runtime sweep --bundle out/bundles/small --data data/synth --grid runtime/sweep.yaml --split train',
+    'soak': 'python -m runtime soak --bundle out/bundles/small --sequence data/heter_test_seed3/sequences/p01_g00_r0_low --minutes 60',
     'dbc': 'python -m runtime dbc --out egoev.dbc',
 }
 
@@ -256,6 +273,20 @@ def main(argv=None) -> int:
     p.add_argument("--threads", type=int, default=1)
     p.add_argument("--split", choices=("test", "train"), default="train", help="HETER split (default train: tune there)")
     p.add_argument("--json", help="also write the results as JSON here")
+
+    p = add_verb(verbs, "soak", _soak, "the runtime on a long live stream (looped over loopback TCP): RSS and "
+                                       "latency against stream time")
+    p.add_argument("--bundle", required=True)
+    p.add_argument("--sequence", required=True, help="a sequence folder (left.raw, right.raw) to loop")
+    p.add_argument("--minutes", type=float, default=60.0, help="stream time to play, minutes (default 60)")
+    p.add_argument("--speed", type=float, default=2.0, help="x recording speed (default 2)")
+    p.add_argument("--realtime-from", type=float, metavar="MIN", help="play at x1 from this minute of stream time on")
+    p.add_argument("--bucket-s", type=float, default=60.0, help="stream seconds per row of the report (default 60)")
+    p.add_argument("--out", default="out/soak", help="report folder (default out/soak)")
+    p.add_argument("--config", help="YAML overriding runtime/default.yaml")
+    p.add_argument("--mode", choices=("keyframe", "full"), default=None)
+    p.add_argument("--threads", type=int, default=1)
+    _bundle_options(p, "graphs to run (default fp32)")
 
     p = add_verb(verbs, "dbc", _dbc, "write the DBC describing the CAN output")
     p.add_argument("--out")

@@ -63,7 +63,7 @@ def _run_sequence(bundle, seq_dir, mode: str, cfg) -> dict:
                     resolution=tuple(bundle.rig.cam0.resolution), rate_hz=cfg.rate_hz,
                     time_offset_us=bundle.rig.time_offset_us) as src:
         summary = run_stream(pipe, src, SinkSet([]), on_frame=res.append)
-    logits = np.mean(pipe.gestures.logits, axis=0) if pipe.gestures.logits else None
+    logits = pipe.gestures.mean_logits
     return {"res": res, "summary": summary, "labels": lab, "logits": logits}
 
 

@@ -89,7 +89,15 @@ class GestureRunner:
         self.history: deque = deque()
         self.frames = 0
         self.hysteresis = Hysteresis(self.cfg["enter"], self.cfg["exit"], self.cfg["hold"])
-        self.logits: list[np.ndarray] = []
+        # The sequence's mean logits (what the bench scores), kept as a sum: a run of hours
+        # must not hold every classifier output.
+        self._logit_sum: np.ndarray | None = None
+        self.runs = 0
+
+    @property
+    def mean_logits(self) -> np.ndarray | None:
+        """(38,) the mean of every classifier output so far (None before the first)."""
+        return None if self._logit_sum is None else self._logit_sum / self.runs
 
     def _window(self, t_now: int) -> np.ndarray | None:
         """(T, 188) frame features sampled back from t_now (the newest kept frame held up to
@@ -118,6 +126,7 @@ class GestureRunner:
         if window is None:
             return None, []
         logits = self.session.run(None, {"window": window[None]})[0][0]
-        self.logits.append(logits)
+        self._logit_sum = logits.astype(np.float64) if self._logit_sum is None else self._logit_sum + logits
+        self.runs += 1
         probs = softmax(logits.astype(np.float64))
         return probs, self.hysteresis.update(int(t_us), probs)

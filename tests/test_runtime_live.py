@@ -193,3 +193,22 @@ def test_injected_faults_are_survived_and_reported(bundle, recordings, tmp_path)
     assert sum(summary["dropped_events"]) > 0 or max(len(r["notes"]) for r in records) > 0
     assert summary["decode"][0], "the corrupt packet left no trace in the decode counters"
     assert records[-1]["t_us"] > 700_000                # the run went on to the end
+
+
+def test_soak_runs_the_live_path_and_judges_it(bundle, recordings, tmp_path):
+    from runtime.soak import run_soak
+
+    seq = tmp_path / "seq"
+    seq.mkdir()
+    for v in ("left", "right"):
+        (seq / f"{v}.raw").write_bytes((recordings / f"{v}.raw").read_bytes())
+    report = run_soak(bundle, seq, minutes=6 / 60, speed=2.0, realtime_from_min=4 / 60, out=tmp_path / "soak",
+                      bucket_s=0.5)
+    v, live = report["verdict"], report["summary"]["live"]
+    assert v["frames_unaccounted"] == 0 and live["frames_due"] == live["frames_published"] + live["frames_dropped"]
+    assert report["summary"]["frames"] > 250            # ~6 s of stream at 60 Hz
+    rows = report["buckets"]
+    assert len(rows) >= 10 and all(r["rss_mb"] > 0 and r["frames"] > 0 for r in rows)
+    assert all(p["packets"] > 0 for p in report["players"])
+    text = (tmp_path / "soak" / "report.md").read_text()
+    assert "RSS growth" in text and (tmp_path / "soak" / "soak.png").stat().st_size > 1000
