@@ -8,7 +8,7 @@ TEST_SEED ?= 3
 TEST_DATA ?= data/heter_test_seed$(TEST_SEED)
 BUNDLES ?= out/bundles
 
-.PHONY: setup test fuzz bench complexity data test-data train train-snapshot evaluate quantize study demo docs-check clean
+.PHONY: setup test fuzz bench soak complexity data test-data train train-snapshot evaluate quantize study demo docs-check clean
 
 TRAIN_OUT ?= out/train
 DEMO_CHECKPOINT := checkpoints/demo_small.pt
@@ -54,6 +54,13 @@ $(BUNDLES)/small/manifest.json: $(DEMO_CHECKPOINT) $(DATA)/dataset.json
 
 $(BUNDLES)/%/manifest.json: $(DATA)/dataset.json
 	$(PY) -m export bundle --config $* --calibration $(DATA)/calibration.yaml --out $(BUNDLES)/$* --samples 2 --recording-frames 2
+
+# An hour of stream time through the live path (a test sequence looped over loopback TCP, x2,
+# x1 for minutes 25 to 30): RSS and latency against stream time in out/soak/report.md.
+# About 35 minutes on 2 cores.
+soak: setup $(BUNDLES)/small/manifest.json $(TEST_DATA)/dataset.json
+	$(PY) -m runtime soak --bundle $(BUNDLES)/small --sequence $(TEST_DATA)/sequences/p01_g00_r0_low \
+		--minutes 60 --speed 2 --realtime 25:30 --out out/soak
 
 # INT8 / FP16 variants of the demo bundle behind the task-accuracy gate (HETER test split
 # of the unseen seed).

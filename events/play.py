@@ -87,23 +87,33 @@ def file_packets(path, packet_bytes: int = 1024, header: bool = True) -> tuple[b
 
 def looped_packets(path, loops: int, packet_us: int = 1000) -> tuple[bytes, Iterator[tuple[int, bytes]]]:
     """(EVT 3.0 header, packets) of the recording's events played `loops` times, each pass
-    shifted to start one packet after the last ended; packets of `packet_us` stream time."""
+    starting after the last ended; packets of `packet_us` stream time.
+
+    The first pass is encoded once. A pass shifted by a whole number of TIME_HIGH ticks
+    (4096 us) differs from it only in the TIME_HIGH words, so each later pass is the
+    first with those words moved on: a soak of hours costs the player almost nothing."""
     ev = read_events(path)
     if not len(ev):
         raise ValueError(f"{path}: no events to play")
-    t0 = int(ev.t[0])
-    span = int(ev.t[-1]) - t0 + packet_us
+    t = ev.t.astype(np.int64)
+    span = -(-(int(t[-1]) - int(t[0]) + packet_us) // 4096) * 4096
     head = f"% evt 3.0\n% format EVT3;height={ev.height};width={ev.width}\n% end\n".encode()
+    edges = np.arange(int(t[0]), int(t[-1]) + packet_us + 1, packet_us)
+    cuts = np.searchsorted(t, edges)
+    parts = [(int(t[b - 1]), encode_evt3(t[a:b], ev.x[a:b], ev.y[a:b], ev.p[a:b]))
+             for a, b in zip(cuts[:-1], cuts[1:]) if b > a]
+    times = np.array([pt for pt, _ in parts], np.int64)
+    words = np.concatenate([w for _, w in parts])
+    bounds = np.cumsum([0] + [len(w) for _, w in parts])
+    is_high = (words & 0xF000) == 0x8000
 
     def packets():
         for k in range(loops):
-            t = ev.t.astype(np.int64) - t0 + k * span + t0
-            edges = np.arange(int(t[0]), int(t[-1]) + packet_us + 1, packet_us)
-            cuts = np.searchsorted(t, edges)
-            for a, b in zip(cuts[:-1], cuts[1:]):
-                if b > a:
-                    words = encode_evt3(t[a:b], ev.x[a:b], ev.y[a:b], ev.p[a:b])
-                    yield int(t[b - 1]), words.astype("<u2").tobytes()
+            shifted = words.copy()
+            shifted[is_high] = 0x8000 | ((words[is_high] + k * (span >> 12)) & 0xFFF)
+            data = shifted.astype("<u2").tobytes()
+            for i, pt in enumerate(times + k * span):
+                yield int(pt), data[2 * bounds[i]:2 * bounds[i + 1]]
     return head, packets()
 
 

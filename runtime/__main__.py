@@ -8,7 +8,7 @@
     python -m runtime replay DIR          # the bundle's recording in ALWAYS-FULL mode against expected.npz
     python -m runtime bench --bundle DIR --data DIR [--sequences N] [--rates 30,60] [--variant NAME|auto]
     python -m runtime sweep --bundle DIR --data DIR --grid YAML [--split train] [--sequences N] [--rates 30,60]
-    python -m runtime soak --bundle DIR --sequence SEQ [--minutes 60] [--speed 2] [--realtime-from MIN]
+    python -m runtime soak --bundle DIR --sequence SEQ [--minutes 60] [--speed 2] [--realtime FROM:TO]
     python -m runtime dbc [--out FILE]    # write the CAN description (runtime/egoev_hands.dbc)
 
 Every verb that opens a bundle checks each file's sha256 against the manifest first and
@@ -174,7 +174,14 @@ def _soak(args) -> int:
     from .soak import run_soak
 
     bundle = open_bundle(args.bundle, args.variant, threads=args.threads, verify_files=not args.no_verify)
-    report = run_soak(bundle, Path(args.sequence), args.minutes, args.speed, args.realtime_from, Path(args.out),
+    realtime = None
+    if args.realtime:
+        a, _, b = args.realtime.partition(":")
+        try:
+            realtime = (float(a), float(b))
+        except ValueError:
+            raise UsageError(f"--realtime {args.realtime}: expected FROM_MIN:TO_MIN") from None
+    report = run_soak(bundle, Path(args.sequence), args.minutes, args.speed, realtime, Path(args.out),
                       config=args.config, mode=args.mode, bucket_s=args.bucket_s,
                       progress=lambda line: print(line, file=sys.stderr))
     v = report["verdict"]
@@ -280,7 +287,7 @@ def main(argv=None) -> int:
     p.add_argument("--sequence", required=True, help="a sequence folder (left.raw, right.raw) to loop")
     p.add_argument("--minutes", type=float, default=60.0, help="stream time to play, minutes (default 60)")
     p.add_argument("--speed", type=float, default=2.0, help="x recording speed (default 2)")
-    p.add_argument("--realtime-from", type=float, metavar="MIN", help="play at x1 from this minute of stream time on")
+    p.add_argument("--realtime", metavar="FROM:TO", help="play at x1 between these minutes of stream time")
     p.add_argument("--bucket-s", type=float, default=60.0, help="stream seconds per row of the report (default 60)")
     p.add_argument("--out", default="out/soak", help="report folder (default out/soak)")
     p.add_argument("--config", help="YAML overriding runtime/default.yaml")

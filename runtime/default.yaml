@@ -76,7 +76,7 @@ live:                            # live inputs (fifo:, tcp://, follow:; see runt
   stall_ms: 50.0                 # a view with no bytes this long (wall clock) is not waited for
   degrade_after_ms: 8.0          # a frame that waited longer since its data arrived takes the cheapest tier
   drop_after_ms: 20.0            # ... longer than this, and a newer frame is ready: it is dropped
-  max_held_events: 2000000       # per view; beyond it the oldest held events go (counted)
+  max_held_events: 1000000       # per view; beyond it the oldest held events go (counted)
   max_leap_ms: 1000.0            # events further ahead of the view's clock are set aside (a corrupt time word)
   leap_confirm_ms: 250.0         # ... unless the leap lasts this long (wall clock): then it is the new time
   idle_timeout_s: 10.0           # a TCP / followed input with no bytes this long has ended

@@ -2,7 +2,7 @@
 
 A test sequence's two recordings are played by two ``python -m events play`` processes
 over loopback TCP, looped to `minutes` of stream time, at `speed` x the recording, and at
-x1 from `realtime_from_min` on. The runtime (this process) reads them as a live source in
+x1 for the stream minutes `realtime` = (from, to). The runtime (this process) reads them as a live source in
 its configured mode. Every `bucket_s` of stream time (a minute) it records its resident
 memory and the latencies of that bucket's frames; the report (`report.md`, `soak.json`,
 `soak.png` in the `out` folder) judges RSS growth after the warm-up buckets, the p99
@@ -48,7 +48,7 @@ def _free_port() -> int:
         return s.getsockname()[1]
 
 
-def run_soak(bundle, sequence: Path, minutes: float, speed: float, realtime_from_min: float | None, out: Path,
+def run_soak(bundle, sequence: Path, minutes: float, speed: float, realtime: tuple | None, out: Path,
              config=None, mode: str | None = None, progress=None, bucket_s: float = 60.0) -> dict:
     """Run the soak (module docstring); returns the report dict (also written under `out`)."""
     from events import read_events
@@ -59,7 +59,8 @@ def run_soak(bundle, sequence: Path, minutes: float, speed: float, realtime_from
     span_s = max(float(read_events(sequence / "left.raw").duration_us), 1.0) / 1e6
     loops = int(np.ceil(minutes * 60 / span_s))
     ports = [_free_port(), _free_port()]
-    speed_at = [] if realtime_from_min is None else ["--speed-at", f"{realtime_from_min * 60:g}:1"]
+    speed_at = [] if realtime is None else ["--speed-at", f"{realtime[0] * 60:g}:1",
+                                            "--speed-at", f"{realtime[1] * 60:g}:{speed:g}"]
     players = [subprocess.Popen([sys.executable, "-m", "events", "play", str(sequence / f"{v}.raw"),
                                  "--to", f"tcp-listen://127.0.0.1:{p}", "--loops", str(loops), "--speed", f"{speed:g}",
                                  *speed_at], stderr=subprocess.PIPE, text=True)
@@ -96,7 +97,7 @@ def run_soak(bundle, sequence: Path, minutes: float, speed: float, realtime_from
             p.wait(timeout=30) if p.poll() is None else None
     sent = [json.loads((p.stderr.read() or "{}").strip().splitlines()[-1] or "{}") for p in players]
     return write_report(out, summary, rows, sent, {"minutes": minutes, "speed": speed,
-                                                          "realtime_from_min": realtime_from_min,
+                                                          "realtime_min": realtime,
                                                           "sequence": str(sequence), "mode": pipe.mode,
                                                           "bucket_s": bucket_s})
 
@@ -132,8 +133,8 @@ def _markdown(settings: dict, verdict: dict, summary: dict) -> str:
     lines = [
         "# Soak", "",
         f"{settings['minutes']:g} minutes of stream time of `{settings['sequence']}` (looped), played over loopback "
-        f"TCP at x{settings['speed']:g}" + (f", x1 from minute {settings['realtime_from_min']:g}"
-                                          if settings["realtime_from_min"] is not None else "")
+        f"TCP at x{settings['speed']:g}" + (f", x1 from minute {settings['realtime_min'][0]:g} to "
+                                          f"{settings['realtime_min'][1]:g}" if settings["realtime_min"] else "")
         + f"; runtime mode {settings['mode']}; {summary['elapsed_s']:.0f} s of wall clock.", "",
         "| check | measured | limit | result |", "|---|---|---|---|",
         f"| RSS growth after bucket {WARMUP_BUCKETS} ({settings['bucket_s']:g} s each) | "

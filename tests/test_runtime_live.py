@@ -202,7 +202,7 @@ def test_soak_runs_the_live_path_and_judges_it(bundle, recordings, tmp_path):
     seq.mkdir()
     for v in ("left", "right"):
         (seq / f"{v}.raw").write_bytes((recordings / f"{v}.raw").read_bytes())
-    report = run_soak(bundle, seq, minutes=6 / 60, speed=2.0, realtime_from_min=4 / 60, out=tmp_path / "soak",
+    report = run_soak(bundle, seq, minutes=6 / 60, speed=2.0, realtime=(2 / 60, 4 / 60), out=tmp_path / "soak",
                       bucket_s=0.5)
     v, live = report["verdict"], report["summary"]["live"]
     assert v["frames_unaccounted"] == 0 and live["frames_due"] == live["frames_published"] + live["frames_dropped"]
