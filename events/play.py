@@ -106,11 +106,13 @@ def looped_packets(path, loops: int, packet_us: int = 1000) -> tuple[bytes, Iter
     words = np.concatenate([w for _, w in parts])
     bounds = np.cumsum([0] + [len(w) for _, w in parts])
     is_high = (words & 0xF000) == 0x8000
+    high = words[is_high] & 0xFFF
 
     def packets():
         for k in range(loops):
             shifted = words.copy()
-            shifted[is_high] = 0x8000 | ((words[is_high] + k * (span >> 12)) & 0xFFF)
+            ticks = np.uint16((k * (span >> 12)) & 0xFFF)  # the 12-bit counter wraps
+            shifted[is_high] = 0x8000 | ((high + ticks) & 0xFFF)
             data = shifted.astype("<u2").tobytes()
             for i, pt in enumerate(times + k * span):
                 yield int(pt), data[2 * bounds[i]:2 * bounds[i + 1]]

@@ -95,7 +95,13 @@ def run_soak(bundle, sequence: Path, minutes: float, speed: float, realtime: tup
     finally:
         for p in players:
             p.wait(timeout=30) if p.poll() is None else None
-    sent = [json.loads((p.stderr.read() or "{}").strip().splitlines()[-1] or "{}") for p in players]
+    sent = []
+    for p in players:
+        lines = (p.stderr.read() or "").strip().splitlines()
+        if p.returncode != 0 or not lines or not lines[-1].startswith("{"):
+            raise RuntimeError(f"player {' '.join(p.args[3:6])} failed (exit {p.returncode}): "
+                               + (lines[-1] if lines else "no output"))
+        sent.append(json.loads(lines[-1]))
     return write_report(out, summary, rows, sent, {"minutes": minutes, "speed": speed,
                                                           "realtime_min": realtime,
                                                           "sequence": str(sequence), "mode": pipe.mode,

@@ -212,3 +212,26 @@ def test_soak_runs_the_live_path_and_judges_it(bundle, recordings, tmp_path):
     assert all(p["packets"] > 0 for p in report["players"])
     text = (tmp_path / "soak" / "report.md").read_text()
     assert "RSS growth" in text and (tmp_path / "soak" / "soak.png").stat().st_size > 1000
+
+
+def test_looped_player_keeps_time_across_counter_wraps(tmp_path):
+    """300 passes of 0.1 s: past the 12-bit TIME_HIGH counter's wrap (16.8 s) and past
+    uint16 sums of the shifted words."""
+    from events.play import looped_packets
+
+    ev = blob_events(100_000, rate_per_s=20_000, seed=6)
+    events.write_events(tmp_path / "rec.raw", ev)
+    head, packets = looped_packets(tmp_path / "rec.raw", 300)
+    dec = StreamDecoder()
+    parts = dec.feed(head)
+    times = []
+    for t, data in packets:
+        parts += dec.feed(data)
+        times.append(t)
+    got = events.concatenate(parts)
+    n = len(ev)
+    assert len(got) == 300 * n and dec.stats.anomalies == 0 and (np.diff(times) > 0).all()
+    span = int(got.t[n] - got.t[0])
+    assert span % 4096 == 0 and got.t[-1] > 25_000_000
+    np.testing.assert_array_equal(got.t[-n:] - 299 * span, ev.t)
+    np.testing.assert_array_equal(got.x[-n:], ev.x)
