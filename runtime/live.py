@@ -4,7 +4,8 @@ bytes arrive, cut into frames due on the stream's clock, in real time.
 Each view is read by a thread: packets -> :class:`events.stream.StreamDecoder` -> events
 at model resolution on camera 0's clock, held with the wall time they arrived. Memory is
 bounded: a view holds at most ``max_held_events`` (the oldest go first, counted as
-``overflow``), and what frames no longer need is let go after each frame.
+``overflow``), what frames no longer need is let go after each frame, and freed arrays
+go back to the system (:func:`runtime.util.fix_heap_growth`).
 
 Frames are due every ``1 / rate`` s of stream time from the first event. Frame k is
 *ready* when each view has an event at or after its end, has ended, or has stalled (no
@@ -40,6 +41,7 @@ from events.stream import StreamDecoder
 from events.transports import Break, open_transport
 
 from .sources import Source, StereoWindow
+from .util import fix_heap_growth
 
 
 class _LiveView(threading.Thread):
@@ -181,6 +183,7 @@ class LiveSource(Source):
         self.stats.update(frames_due=0, frames_dropped=0, late_frames=0, overflow=[0, 0], implausible=[0, 0],
                           breaks=[0, 0], stalled_frames=[0, 0], notes=[])
         self.views: list[_LiveView] = []
+        fix_heap_growth()  # a live run lasts hours
 
     def _chunks(self, view: int):  # the live path cuts frames itself (windows)
         raise NotImplementedError
