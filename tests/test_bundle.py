@@ -155,7 +155,7 @@ def test_a_variant_runs_and_auto_follows_the_choice(tiny_bundle, tmp_path):
         summary = json.loads(result.stdout)
         assert summary["variant"] == ("copy" if variant == "auto" else "fp32")
         assert summary["execution_providers"] == ["CPUExecutionProvider"] and summary["unit"] == "cpu"
-        outs[variant] = [{k: v for k, v in json.loads(line).items() if k != "latency_ms"}
+        outs[variant] = [{k: v for k, v in json.loads(line).items() if k not in ("latency_ms", "compute_ms")}
                          for line in out.read_text().splitlines()]
     assert outs["fp32"] and outs["auto"] == outs["fp32"]
     result = _runtime("conformance", b)
