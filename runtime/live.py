@@ -276,7 +276,8 @@ class LiveSource(Source):
                 self.views[0].cond.wait(0.01)
 
     def _view_state(self, v: _LiveView, t_end: int, now: float, stall_s: float):
-        """('ready', arrival) | ('gone', None) (ended or stalled) | ('wait', None)."""
+        """('ready', the wall time frame t_end's data completed), or ('gone' (ended) |
+        'stalled' (no bytes for stall_s, or none yet) | 'wait', None)."""
         with v.cond:
             if v.last_t is not None and v.last_t >= t_end:
                 return "ready", v.arrival_at(t_end)

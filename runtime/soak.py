@@ -110,17 +110,20 @@ def run_soak(bundle, sequence: Path, minutes: float, speed: float, realtime: tup
 
 def judge(summary: dict, rows: list[dict]) -> dict:
     """The soak's three checks from its per-bucket rows: RSS growth after the warm-up
-    buckets (< 20 MiB); the median p99 latency of the last ten buckets within 10 % of the
-    first ten; frames due = published + dropped."""
+    buckets (< 20 MiB); the median p99 latency of the last ten buckets no more than 10 %
+    above the first ten's (a run that slows down; the spread of the buckets' p99 is given
+    beside it, as the noise the ratio is read against); frames due = published + dropped."""
     after = [r for r in rows if r["bucket"] >= WARMUP_BUCKETS]
     growth = after[-1]["rss_mb"] - after[0]["rss_mb"] if len(after) > 1 else float("nan")
     first = [r["latency_p99"] for r in after[:COMPARE_BUCKETS]]
     last = [r["latency_p99"] for r in after[-COMPARE_BUCKETS:]]
     ratio = float(np.median(last) / np.median(first)) if first and last else float("nan")
+    p99s = [r["latency_p99"] for r in after]
     live = summary.get("live", {})
     unaccounted = live.get("frames_due", 0) - live.get("frames_published", 0) - live.get("frames_dropped", 0)
     return {"rss_growth_mb": round(growth, 2), "rss_ok": bool(growth < 20.0),
-            "p99_last_over_first": round(ratio, 3), "p99_ok": bool(abs(ratio - 1) <= 0.10),
+            "p99_last_over_first": round(ratio, 3), "p99_ok": bool(ratio <= 1.10),
+            "p99_bucket_range_ms": [round(min(p99s), 3), round(max(p99s), 3)] if p99s else None,
             "frames_unaccounted": int(unaccounted), "frames_ok": unaccounted == 0}
 
 
@@ -147,7 +150,8 @@ def _markdown(settings: dict, verdict: dict, summary: dict) -> str:
         f"{verdict['rss_growth_mb']:+.2f} MiB | < 20 MiB | "
         f"{'PASS' if verdict['rss_ok'] else 'FAIL'} |",
         f"| median p99 latency, last {COMPARE_BUCKETS} buckets / first {COMPARE_BUCKETS} | "
-        f"x{verdict['p99_last_over_first']:.3f} | within 10 % | "
+        f"x{verdict['p99_last_over_first']:.3f} (buckets' p99 {verdict['p99_bucket_range_ms'][0]:g} to "
+        f"{verdict['p99_bucket_range_ms'][1]:g} ms) | <= x1.10 | "
         f"{'PASS' if verdict['p99_ok'] else 'FAIL'} |",
         f"| frames unaccounted (due - published - dropped) | {verdict['frames_unaccounted']} | 0 | "
         f"{'PASS' if verdict['frames_ok'] else 'FAIL'} |", "",
