@@ -210,6 +210,7 @@ class LiveSource(Source):
         for v in self.views:
             v.start()
         stall_s, degrade_s, drop_s = L["stall_ms"] / 1e3, L["degrade_after_ms"] / 1e3, L["drop_after_ms"] / 1e3
+        self._grace_us = int(round(1e6 / self.rate_hz))
         keep = max(2 * self.dt_us, self.silent_us)
         try:
             start = self._first_time(stall_s)
@@ -282,6 +283,10 @@ class LiveSource(Source):
             if v.last_t is not None and v.last_t >= t_end:
                 return "ready", v.arrival_at(t_end)
             if v.ended:
+                # As from a file: a stream that ended less than a frame before t_end still
+                # speaks for that frame.
+                if v.last_t is not None and v.chunks and v.last_t + self._grace_us >= t_end:
+                    return "ready", v.chunks[-1][2]
                 return "gone", None
             if v.last_bytes_s is not None and now - v.last_bytes_s > stall_s:
                 return "stalled", None

@@ -126,10 +126,8 @@ def test_tcp_at_recording_speed_gives_the_file_run_poses(bundle, recordings):
     live = summary["live"]
     assert live["frames_dropped"] == 0 and live["late_frames"] == 0
     assert live["frames_due"] == live["frames_published"] == len(got)
-    # The stream's last frame may end where the file's last frame did not: compare the common ones.
-    n = min(len(ref), len(got))
-    assert n >= len(ref) - 1 and n > 40
-    for a, b in zip(ref[:n], got[:n]):
+    assert len(got) == len(ref) > 40
+    for a, b in zip(ref, got):
         assert a.t_us == b.t_us and a.tier == b.tier
         np.testing.assert_allclose(b.joints_3d, a.joints_3d, rtol=0, atol=1e-4, equal_nan=True)
     assert all(r.arrival_latency_ms is not None and r.arrival_latency_ms >= 0 for r in got)
