@@ -233,3 +233,37 @@ def test_looped_player_keeps_time_across_counter_wraps(tmp_path):
     assert span % 4096 == 0 and got.t[-1] > 25_000_000
     np.testing.assert_array_equal(got.t[-n:] - 299 * span, ev.t)
     np.testing.assert_array_equal(got.x[-n:], ev.x)
+
+
+def test_cli_live_run_from_fifos_never_imports_torch(tiny_bundle, recordings, tmp_path):
+    """`events play` into two FIFOs, `runtime run` reading them: the command lines end to end."""
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    root = Path(__file__).resolve().parents[1]
+    fifos = [tmp_path / "l.fifo", tmp_path / "r.fifo"]
+    for f in fifos:
+        os.mkfifo(f)
+    env = {"OMP_NUM_THREADS": "1", "PATH": "/usr/bin:/bin"}
+    config = tmp_path / "patient.yaml"
+    config.write_text("live:\n" + "".join(f"  {k}: {v}\n" for k, v in PATIENT.items()))
+    players = [subprocess.Popen([sys.executable, "-m", "events", "play", str(recordings / f"{v}.raw"), "--to",
+                                 f"fifo:{f}", "--speed", "4", "--packet-bytes", "777"], cwd=root, env=env,
+                                stderr=subprocess.PIPE, text=True)
+               for v, f in zip(("left", "right"), fifos)]
+    code = ("import sys, runtime.__main__ as m\n"
+            f"rc = m.main(['run', '--bundle', {str(tiny_bundle[0])!r}, '--left', 'fifo:{fifos[0]}',"
+            f" '--right', 'fifo:{fifos[1]}', '--out', {str(tmp_path / 'p.jsonl')!r}, '--quiet', '--mode', 'full',"
+            f" '--config', {str(config)!r}])\n"
+            "assert rc == 0, rc\n"
+            "assert 'torch' not in sys.modules, 'torch was imported'\n")
+    out = subprocess.run([sys.executable, "-c", code], cwd=root, capture_output=True, text=True, env=env, timeout=120)
+    for p in players:
+        p.wait(timeout=30)
+        assert p.returncode == 0 and json.loads(p.stderr.read().strip().splitlines()[-1])["packets"] > 0
+    assert out.returncode == 0, out.stderr[-2000:]
+    live = json.loads(out.stdout)["live"]
+    records = [json.loads(line) for line in (tmp_path / "p.jsonl").read_text().splitlines()]
+    assert len(records) == live["frames_published"] > 20
+    assert live["frames_due"] == live["frames_published"] + live["frames_dropped"]
