@@ -14,10 +14,12 @@ stalled is marked silent for that frame (the pipeline then runs on the live view
 never waited for. The frame's *arrival* is the wall time its data completed.
 
 Real time. A frame that waited longer than ``degrade_after_ms`` since its arrival is
-*late*: the pipeline takes its cheapest tier. A frame that waited longer than
+*late*: the pipeline takes its cheapest tier (tracking). A frame that waited longer than
 ``drop_after_ms`` is *dropped* when a newer frame is ready, and counted; so is every
 frame skipped to reach the newest that is still in time. Frames due = published +
-dropped, always.
+dropped, always. For a second of stream after a late or dropped frame the pipeline runs
+the backbone without the refiner where it would have refined (``pressure``): the
+refiner's cost is what would make the next frames late.
 
 Breaks. A reconnect or a replaced file restarts the view's decoder and marks the next
 frame (``notes``). A corrupt time word can make a view's clock leap ahead: events more
@@ -42,6 +44,8 @@ from events.transports import Break, open_transport
 
 from .sources import Source, StereoWindow
 from .util import fix_heap_growth
+
+PRESSURE_US = 1_000_000  # after a late or dropped frame, this much stream time runs without the refiner
 
 
 class _LiveView(threading.Thread):
@@ -212,6 +216,7 @@ class LiveSource(Source):
         stall_s, degrade_s, drop_s = L["stall_ms"] / 1e3, L["degrade_after_ms"] / 1e3, L["drop_after_ms"] / 1e3
         self._grace_us = int(round(1e6 / self.rate_hz))
         keep = max(2 * self.dt_us, self.silent_us)
+        behind_until = -1  # stream time until which the runtime counts as behind
         try:
             start = self._first_time(stall_s)
             if start is None:
@@ -236,7 +241,9 @@ class LiveSource(Source):
                     t_end, (arrival, silent) = t_next, nxt
                 k += skipped
                 late = now - arrival > degrade_s
-                win = self._window(t_end, silent, arrival, k, skipped, late)
+                if late or skipped:
+                    behind_until = t_end + PRESSURE_US
+                win = self._window(t_end, silent, arrival, k, skipped, late, t_end < behind_until)
                 self.stats["frames_due"] += 1 + skipped
                 self.stats["frames_dropped"] += skipped
                 self.stats["late_frames"] += late
@@ -323,7 +330,8 @@ class LiveSource(Source):
             with self.views[0].cond:
                 self.views[0].cond.wait(0.002)
 
-    def _window(self, t_end: int, silent, arrival: float, seq: int, skipped: int, late: bool) -> StereoWindow:
+    def _window(self, t_end: int, silent, arrival: float, seq: int, skipped: int, late: bool,
+                pressure: bool) -> StereoWindow:
         views, before, dropped, quiet, notes = [], [], [], [], []
         for v in self.views:
             with v.cond:
@@ -341,7 +349,8 @@ class LiveSource(Source):
             self.stats["dropped"][i] += dropped[i]
         self.stats["notes"] += notes
         return StereoWindow(t_end, tuple(views), tuple(dropped), tuple(silent), tuple(before), seq=seq,
-                            arrival_s=arrival, late=late, frames_dropped=skipped, notes=tuple(notes))
+                            arrival_s=arrival, late=late, frames_dropped=skipped, pressure=pressure,
+                            notes=tuple(notes))
 
     def _note_errors(self) -> None:
         errors = [v.error for v in self.views if v.error]

@@ -169,6 +169,7 @@ class Pipeline:
         self.counts = dict.fromkeys(TIERS, 0)
         self.degraded_frames = 0
         self.late_frames = 0       # frames a live source marked late whose model tier was skipped
+        self.eased_frames = 0      # REFINE frames run as KEYFRAME while a live source was behind
         self._pose = self._tri_prev = self._conf2d = self._uv = None
         self._quality = None
         self._bias = np.zeros((42, 3))
@@ -327,13 +328,20 @@ class Pipeline:
             run_backbone = run_refine = False
             reason = f"late (behind the stream): tracked instead of {reason}"
             self.late_frames += 1
+        elif window.pressure and run_refine and tracked is not None and self._bias_from is not None:
+            # Frames were late or dropped a moment ago: the backbone alone, with the last
+            # refinement's correction, costs a fraction of a REFINE.
+            run_refine = False
+            reason = f"behind the stream a moment ago: KEYFRAME instead of {reason}"
+            self.eased_frames += 1
+        pressure_keyframe = run_backbone and not run_refine and window.pressure
         if run_backbone:
             # The gate's mask is the last backbone run's, however old (resetting stale state
             # was measured worse on train sequences); its buffer see `_gate_buffer`.
             bb = self.engine.backbone(lnes if lnes is not None else self._lnes(window), self._gate_buffer(window, t))
             model_out.update(keypoints_2d=bb["keypoints_2d"], confidence=bb["confidence"])
             conf = bb["confidence"].astype(np.float64)
-            if not run_refine and self._pose is not None:
+            if not run_refine and self._pose is not None and not pressure_keyframe:
                 mean_conf = hand_confidence(conf)
                 run_refine = mean_conf < self.sched["refine_confidence_min"]
                 if run_refine:

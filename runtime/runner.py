@@ -116,6 +116,7 @@ def run_stream(pipeline: Pipeline, source, sinks: SinkSet, *, status=None, statu
     if live is not None:
         summary["live"] = {"frames_due": live["frames_due"], "frames_published": frames,
                            "frames_dropped": live["frames_dropped"], "late_frames": pipeline.late_frames,
+                           "eased_frames": pipeline.eased_frames,
                            "stalled_frames": list(live["stalled_frames"]), "breaks": list(live["breaks"]),
                            "overflow_events": list(live["overflow"]), "implausible_events": list(live["implausible"]),
                            "notes": list(live["notes"])}

@@ -38,7 +38,9 @@ class StereoWindow:
     Live sources (:mod:`runtime.live`) also say: `seq`, the frame's index on the due grid;
     `arrival_s`, the perf_counter time its data completed; `late`, whether it waited long
     enough that the pipeline should take its cheapest tier; `frames_dropped`, the frames
-    skipped just before it; `notes`, breaks in the streams since the last frame."""
+    skipped just before it; `pressure`, whether a frame was late or dropped within the
+    last second of stream (the pipeline then runs no refiner); `notes`, breaks in the
+    streams since the last frame."""
 
     t_end_us: int
     views: tuple[EventArray, EventArray]
@@ -49,6 +51,7 @@ class StereoWindow:
     arrival_s: float | None = None
     late: bool = False
     frames_dropped: int = 0
+    pressure: bool = False
     notes: tuple[str, ...] = ()
 
 

@@ -267,3 +267,26 @@ def test_cli_live_run_from_fifos_never_imports_torch(tiny_bundle, recordings, tm
     records = [json.loads(line) for line in (tmp_path / "p.jsonl").read_text().splitlines()]
     assert len(records) == live["frames_published"] > 20
     assert live["frames_due"] == live["frames_published"] + live["frames_dropped"]
+
+
+def test_a_frame_behind_the_stream_gets_a_cheaper_tier(bundle):
+    """late -> tracking; pressure (a late or dropped frame a moment ago) -> no refiner."""
+    import dataclasses
+
+    from runtime import ArraySource
+
+    ev = blob_events(1_000_000, seed=7)
+    windows = list(ArraySource(ev, ev, bundle.width, bundle.height, bundle.lnes_dt_us, rate_hz=60).windows())
+
+    def tiers(change):
+        pipe = Pipeline(bundle, load_config(threads=1, scheduler={"max_refine_interval_ms": 1.0}))
+        return [pipe.process(change(w) if i >= 20 else w) for i, w in enumerate(windows)], pipe
+
+    calm, _ = tiers(lambda w: w)
+    pressed, pipe = tiers(lambda w: dataclasses.replace(w, pressure=True))
+    late, pipe_late = tiers(lambda w: dataclasses.replace(w, late=True))
+    assert {r.tier for r in calm[20:]} == {"TRACK", "REFINE"}
+    assert {r.tier for r in pressed[20:]} == {"TRACK", "KEYFRAME"} and pipe.eased_frames > 0
+    assert all("instead of" in r.reason for r in pressed[20:] if r.tier == "KEYFRAME")
+    assert {r.tier for r in late[20:]} == {"TRACK"} and any(r.late for r in late[20:])
+    assert pipe_late.late_frames == sum(r.late for r in late)
