@@ -96,7 +96,11 @@ class Bundle:
 
     @cached_property
     def classifier_window(self) -> int:
-        """The classifier's T as exported: its conformance windows' length, else max_frames."""
+        """The classifier's T as exported: its static input length; for bundles whose T was
+        a dynamic axis, the conformance windows' length, else max_frames."""
+        t = self.manifest["graphs"]["classifier"]["inputs"][0]["shape"][1]
+        if isinstance(t, int):
+            return t
         entry = graph_entry(self.manifest, FP32, "classifier").get("conformance") or {}
         path = self.root / entry.get("file", "")
         if entry.get("file") and path.is_file():

@@ -236,7 +236,7 @@ def main(argv=None) -> int:
     p.add_argument("--duty-cycle", type=_duty, default=(1.0, 1.0), metavar="KEYFRAME,REFINE",
                    help="fractions of frames running the backbone and the refiner (default 1.0,1.0; bundles)")
     p.add_argument("--classifier-stride", type=int, default=8, help="classifier runs every S frames (default 8)")
-    p.add_argument("--frames", type=int, help="classifier window T (default: the conformance vectors' T)")
+    p.add_argument("--frames", type=int, help="classifier window T, for bundles whose T is a dynamic axis (default: the conformance vectors' T)")
     p.add_argument("--json", help="write the report as JSON")
     p.add_argument("--charts", help="folder for latency_by_op.png and budgets.png")
     p.add_argument("--strict", action="store_true", help="exit 1 when any verdict is not PASS")

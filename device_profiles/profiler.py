@@ -190,8 +190,8 @@ def conformance_feeds(bundle: str | Path, manifest: dict, graph: str) -> dict[st
 def cost_bundle(bundle: str | Path, precision: str = "fp32", frames: int | None = None,
                 variant: str | None = None, cost_fn=graph_cost) -> dict[str, tuple]:
     """graph -> (GraphCost, file) for every graph of a bundle at `precision` (from `variant`
-    when given). frames binds the classifier's dynamic axis; default: the T of its
-    conformance vectors. cost_fn(graph, name, bindings=, feeds=): the costing (default the
+    when given). frames binds the classifier's dynamic axis (bundles whose T is not static);
+    default: the T of its conformance vectors. cost_fn(graph, name, bindings=, feeds=): the costing (default the
     graph as stored; host.ort_cost: as ONNX Runtime runs it here)."""
     manifest = load_manifest(bundle)
     out = {}
@@ -199,7 +199,11 @@ def cost_bundle(bundle: str | Path, precision: str = "fp32", frames: int | None 
         path = graph_file(bundle, manifest, g, precision, variant)
         feeds = conformance_feeds(bundle, manifest, g)
         bindings = {}
-        if g == "classifier":
+        static_t = manifest["graphs"]["classifier"]["inputs"][0]["shape"][1]
+        if g == "classifier" and isinstance(static_t, int):
+            if frames not in (None, static_t):
+                raise BundleError(f"{bundle}: --frames {frames}: the classifier takes windows of {static_t} frames")
+        elif g == "classifier":
             t = frames or (feeds["window"].shape[1] if "window" in feeds else None)
             if t is None:
                 raise BundleError(f"{bundle}: classifier window length unknown: pass --frames")

@@ -88,7 +88,7 @@ def main(argv=None) -> int:
                                        "(default: a short synthetic recording through the rig)")
     p.add_argument("--recording-frames", type=int, default=10, help="frames of the recording to keep (default 10)")
     p.add_argument("--samples", type=int, default=8, help="parity and conformance samples per graph (default 8)")
-    p.add_argument("--frames", type=int, default=16, help="classifier window length T (default 16)")
+    p.add_argument("--frames", type=int, default=24, help="classifier window length T, at most the model's max_frames (default 24)")
     p = add_verb(verbs, "verify", _verify, "check a bundle's schema and file hashes")
     p.add_argument("bundle")
     p = add_verb(verbs, "mobile", _mobile, "package variants for ONNX Runtime Mobile: .ort files, the operator "

@@ -115,7 +115,7 @@ def _write_vectors(path: Path, specs: dict, inputs: list[tuple], outputs: list[l
 
 def write_bundle(model: EgoEVHandPose, rig: "calibration.StereoRig", out_dir: str | Path, *,
                  checkpoint: str | Path | None = None, recording: tuple | None = None, samples: int = 8,
-                 window_frames: int = 16, seed: int = 0, log=print) -> dict:
+                 window_frames: int = 24, seed: int = 0, log=print) -> dict:
     """Export, prove parity, write vectors and the manifest; return the manifest.
 
     recording: optional (left EventArray, right EventArray, frame end times (F,) us) at the
@@ -155,7 +155,6 @@ def write_bundle(model: EgoEVHandPose, rig: "calibration.StereoRig", out_dir: st
                             "outputs": [s.as_dict() for s in spec["outputs"]], "nodes": len(ops)}
             if name == "refiner":
                 graphs[name]["iterations"] = cfg.refiner.iterations
-                graphs[name]["grid_sample_nodes"] = ops.count("GridSample")
             vectors = {"file": f"conformance/{name}.npz", "samples": len(inputs[name]), "tolerances": tolerances}
             if per_element is not None:
                 vectors["tolerance_rule"] = {"per_element": "tol.<output>", **fmt.TOLERANCE_RULE}

@@ -3,10 +3,14 @@
 - backbone:   both views as one batch of 2 (index 0 = left, 1 = right), gate state in and out.
 - refiner:    triangulation + KeypointBEV with its iterations unrolled; the rig is an input.
 - classifier: a (1, T, 188) window of frame features (`model.classifier.frame_features`:
-  normalised keypoints and hand placement) -> 38 logits; T is a dynamic axis.
+  normalised keypoints and hand placement) -> 38 logits; T is fixed at export (`--frames`).
 
 Each wrapper holds the submodule under the model's own attribute name, so ONNX node
 names read `/backbone/stages.1/...`, the module path in the PyTorch model.
+
+Every tensor of an exported graph has a static shape, and the graphs use only operators
+that mobile accelerators take (NNAPI, CoreML ML Program): see `export.portable`. The
+parity gate compares the result with the original PyTorch module.
 """
 from __future__ import annotations
 
@@ -20,6 +24,8 @@ from torch import nn
 
 from model.classifier import FRAME_FEATURES
 from model.egoev import HEATMAP_STRIDE, EgoEVHandPose, detect_2d, lift_3d
+
+from .portable import fold_constants, mobile_forms, rewrite_for_mobile, static_shape
 
 OPSET = 17
 
@@ -71,7 +77,7 @@ class ClassifierGraph(nn.Module):
         return self.classifier(window)
 
 
-def graph_specs(model: EgoEVHandPose, window_frames: int = 16) -> dict[str, dict]:
+def graph_specs(model: EgoEVHandPose, window_frames: int = 24) -> dict[str, dict]:
     """Per graph: module, example-input builder, input and output TensorSpecs."""
     cfg = model.cfg
     h, w, c = cfg.input.height, cfg.input.width, cfg.input.channels
@@ -107,8 +113,8 @@ def graph_specs(model: EgoEVHandPose, window_frames: int = 16) -> dict[str, dict
         },
         "classifier": {
             "module": ClassifierGraph(model),
-            "inputs": [TensorSpec("window", (1, "frames", FRAME_FEATURES),
-                                  f"frame features (hands.frame_features); frames <= {cfg.classifier.max_frames}")],
+            "inputs": [TensorSpec("window", (1, min(window_frames, cfg.classifier.max_frames), FRAME_FEATURES),
+                                  "frame features (hands.frame_features), oldest first")],
             "outputs": [TensorSpec("logits", (1, cfg.classifier.num_classes), "gesture logits")],
             "example_frames": window_frames,
         },
@@ -117,17 +123,23 @@ def graph_specs(model: EgoEVHandPose, window_frames: int = 16) -> dict[str, dict
 
 def export_graph(module: nn.Module, args: tuple, inputs: list[TensorSpec], outputs: list[TensorSpec],
                  path: str | Path) -> onnx.ModelProto:
-    """Export with the TorchScript exporter at static shapes (dynamic only where a spec says so),
-    then run the full checker and strict shape inference."""
-    dynamic = {s.name: {i: d for i, d in enumerate(s.shape) if isinstance(d, str)} for s in inputs + outputs}
-    dynamic = {k: v for k, v in dynamic.items() if v}
-    module.eval()
+    """Export the module's mobile forms with the TorchScript exporter at static shapes, fold
+    the constants, spell the operators mobile accelerators lack with ones they take
+    (`export.portable`), then run the full checker and strict shape inference."""
+    dynamic = [s.name for s in inputs + outputs if any(isinstance(d, str) for d in s.shape)]
+    if dynamic:
+        raise ValueError(f"export: tensors {dynamic} have dynamic axes; every exported shape is static")
+    module = mobile_forms(module).eval()
     with warnings.catch_warnings():  # the TorchScript exporter's deprecation notice
         warnings.simplefilter("ignore")
         torch.onnx.export(module, args, str(path), opset_version=OPSET, dynamo=False,
                           input_names=[s.name for s in inputs], output_names=[s.name for s in outputs],
-                          dynamic_axes=dynamic or None, do_constant_folding=True)
-    proto = onnx.load(str(path))
+                          do_constant_folding=True)
+    proto = rewrite_for_mobile(fold_constants(onnx.load(str(path))))
     onnx.checker.check_model(proto, full_check=True)
-    onnx.shape_inference.infer_shapes(proto, check_type=True, strict_mode=True)
+    inferred = onnx.shape_inference.infer_shapes(proto, check_type=True, strict_mode=True)
+    loose = [vi.name for vi in inferred.graph.value_info if static_shape(vi) is None]
+    if loose:
+        raise ValueError(f"export: {len(loose)} tensors without a static shape, e.g. {loose[:3]}")
+    onnx.save(proto, str(path))
     return proto

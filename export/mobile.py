@@ -47,10 +47,17 @@ def read_operator_config(path: Path) -> dict[str, list[str]]:
     return ops
 
 
-def _partitions(info) -> dict:
+def _partitions(info, graph) -> dict:
+    """The checker's figures, and each node it leaves to the CPU with the reason."""
+    taken = {id(n) for group in info.supported_groups for n in group}
+    cpu_nodes = [{"node": n.name, "op": n.op_type,
+                  "why": (f"{n.op_type} is not in the provider's operator list (or not with these attributes)"
+                          if not info.supported_ops_checker.is_op_supported(n)
+                          else "an input without a static shape, or of a rank the provider does not take")}
+                 for n in graph.node if id(n) not in taken]
     return {"nodes": int(info.num_nodes), "supported_nodes": int(info.num_supported_nodes),
             "partitions": int(info.num_partitions), "cpu_ops": sorted(info.unsupported_ops),
-            "suitability": info.suitability().name}
+            "cpu_nodes": cpu_nodes, "suitability": info.suitability().name}
 
 
 def mobile_usability(path: Path) -> dict:
@@ -63,9 +70,9 @@ def mobile_usability(path: Path) -> dict:
         opt = Path(tmp) / Path(path).name
         optimize_model(Path(path), opt, use_external_initializers=True)
         model = ModelProtoWithShapeInfo(opt).model_with_shape_info
-        return {"nnapi": _partitions(uc.check_nnapi_partitions(model, require_fixed_input_sizes=True)),
+        return {"nnapi": _partitions(uc.check_nnapi_partitions(model, require_fixed_input_sizes=True), model.graph),
                 "coreml_mlprogram": _partitions(uc.check_coreml_partitions(
-                    model, True, "coreml_supported_mlprogram_ops.md"))}
+                    model, True, "coreml_supported_mlprogram_ops.md"), model.graph)}
 
 
 def _convert(sources: dict[str, Path], out_dir: Path) -> None:
@@ -117,6 +124,9 @@ def package_mobile(root: str | Path, variants: list[str] | None = None, log=prin
                 f"{m['nnapi']['partitions']} partition(s) ({m['nnapi']['suitability']}), CoreML "
                 f"{m['coreml_mlprogram']['supported_nodes']} in {m['coreml_mlprogram']['partitions']} "
                 f"({m['coreml_mlprogram']['suitability']})")
+            for ep in ("nnapi", "coreml_mlprogram"):
+                for n in m[ep]["cpu_nodes"]:
+                    log(f"  {name}/{g}: {ep} leaves {n['node']} ({n['op']}) to the CPU: {n['why']}")
         ops = read_operator_config(root / rel_dir / CONFIG)
         v["ort"] = {"graphs": graphs, "required_operators": f"{rel_dir}/{CONFIG}", "operators": ops,
                     "operator_count": sum(len(o) for o in ops.values()),

@@ -93,7 +93,7 @@ def _random_hands(batch: int, joints: int, generator: torch.Generator) -> torch.
 
 
 def parity_inputs(model: EgoEVHandPose, rig: tuple[torch.Tensor, ...], samples: int = 8, seed: int = 0,
-                  window_frames: int = 16, lnes_frames: list[torch.Tensor] | None = None) -> dict[str, list[tuple]]:
+                  window_frames: int = 24, lnes_frames: list[torch.Tensor] | None = None) -> dict[str, list[tuple]]:
     """Inputs for each graph, as tuples of float32 tensors in the graph's input order.
 
     Backbone inputs are LNES frames (given ones first, e.g. from a recording, then random
@@ -101,6 +101,7 @@ def parity_inputs(model: EgoEVHandPose, rig: tuple[torch.Tensor, ...], samples: 
     feeds it. Refiner inputs use the backbone's real features; half take its keypoints,
     half the reprojection of random hands (so triangulation sees plausible geometry).
     """
+    window_frames = min(window_frames, model.cfg.classifier.max_frames)  # the graph's T (graphs.graph_specs)
     cfg = model.cfg
     g = torch.Generator().manual_seed(seed)
     h, w, c = cfg.input.height, cfg.input.width, cfg.input.channels

@@ -54,7 +54,10 @@ class BlazeBlock(nn.Module):
         y = self.bn(self.pw(self.dw_col(self.dw_row(x))))
         shortcut = self.pool(x)
         if self.extra_channels:
-            shortcut = F.pad(shortcut, (0, 0, 0, 0, 0, self.extra_channels))
+            # The zero-padded shortcut added as a slice: the same sum without a Pad node,
+            # which mobile accelerators (CoreML ML Program) do not take.
+            c = shortcut.shape[1]
+            return F.relu(torch.cat([y[:, :c] + shortcut, y[:, c:]], 1))
         return F.relu(y + shortcut)
 
 

@@ -82,4 +82,4 @@ class GestureClassifier(nn.Module):
             raise ValueError(f"frames: T={t} exceeds classifier.max_frames={self.cfg.max_frames}")
         x = torch.cat([self.cls_token.expand(b, -1, -1), self.embed(frames)], dim=1)
         x = self.layers(x + self.pos_embed[:, : t + 1])
-        return self.head(self.norm(x[:, 0]))
+        return self.head(self.norm(x[:, :1].squeeze(1)))  # the CLS output (a slice: ML Program has no Gather)

@@ -39,7 +39,11 @@ class ConfidenceGate(nn.Module):
         conf = torch.sigmoid(prev_mask * self.cnn(prev_mask))
         conf = F.interpolate(conf, size=lnes.shape[-2:], mode="nearest")
         out = buffer * conf + lnes
-        return torch.where(out > self.floor, out, torch.zeros_like(out))
+        # out * [out > floor] without a comparison (mobile accelerators lack Greater and
+        # Where): in float32 out - floor is 0 or at least 1e-10 away from it, so the clip
+        # is exactly 0 or 1. The scale stays finite in half precision (no 0 * inf).
+        scale = min(2.0 ** 40, torch.finfo(out.dtype).max)
+        return out * ((out - self.floor) * scale).clamp(0.0, 1.0)
 
 
 class UpBlock(nn.Module):

@@ -130,11 +130,15 @@ def soft_argmax_2d(heatmaps: Tensor, temperature: float = 1.0) -> tuple[Tensor, 
     p = torch.softmax(logits, dim=-1).unflatten(-1, (H, W))  # (..., C, H, W)
     xs = torch.arange(W, dtype=heatmaps.dtype, device=heatmaps.device)
     ys = torch.arange(H, dtype=heatmaps.dtype, device=heatmaps.device)
-    u = (p.sum(-2) * xs).sum(-1)
-    v = (p.sum(-1) * ys).sum(-1)
-    wx = (2.0 - (xs - u.unsqueeze(-1)).abs()).clamp(0.0, 1.0)  # (..., C, W)
-    wy = (2.0 - (ys - v.unsqueeze(-1)).abs()).clamp(0.0, 1.0)  # (..., C, H)
-    conf = (p * wy.unsqueeze(-1) * wx.unsqueeze(-2)).sum((-2, -1))
+    # Sums as matrix products and |d| as max(d, -1 * d): operators every mobile accelerator
+    # takes (NNAPI has no ReduceSum, CoreML's ML Program no Abs or Neg). The marginals come
+    # first, so that few terms carry a coordinate's magnitude (float32 rounding).
+    u = ((xs.new_ones(1, H) @ p) @ xs.unsqueeze(-1)).flatten(-3)  # (..., C)
+    v = (ys.unsqueeze(0) @ (p @ xs.new_ones(W, 1))).flatten(-3)
+    du, dv = xs - u.unsqueeze(-1), ys - v.unsqueeze(-1)
+    wx = (2.0 - torch.maximum(du, du * -1.0)).clamp(0.0, 1.0)  # (..., C, W)
+    wy = (2.0 - torch.maximum(dv, dv * -1.0)).clamp(0.0, 1.0)  # (..., C, H)
+    conf = (wy.unsqueeze(-2) @ p @ wx.unsqueeze(-1)).flatten(-3)  # (..., C)
     return torch.stack([u, v], dim=-1), conf
 
 

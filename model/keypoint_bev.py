@@ -48,6 +48,14 @@ def sample_views(features: torch.Tensor, uv: torch.Tensor, image_size: tuple[int
     return sampled.squeeze(-1).transpose(1, 2).reshape(b, v, -1, c)
 
 
+class ViewSampler(nn.Module):
+    """`sample_views` as a module (no weights), so that an export can swap in another
+    form of the same sampling (`export.portable.BilinearSampleByMatmul`)."""
+
+    def forward(self, features: torch.Tensor, uv: torch.Tensor, image_size: tuple[int, int]) -> torch.Tensor:
+        return sample_views(features, uv, image_size)
+
+
 def average_pool_to(x: torch.Tensor, size: tuple[int, int]) -> torch.Tensor:
     """(N, C, h, w) -> (N, C, *size) by non-overlapping average pooling (h, w must divide evenly)."""
     h, w = x.shape[-2:]
@@ -78,6 +86,7 @@ class KeypointBEV(nn.Module):
         nn.init.normal_(self.head[1].weight, std=1e-3)  # start near the triangulated pose
         nn.init.zeros_(self.head[1].bias)
         self.register_buffer("pose_center", torch.tensor(cfg.pose_center_mm), persistent=False)
+        self.sample = ViewSampler()
 
     def memory(self, features: torch.Tensor) -> torch.Tensor:
         """(B, 2, C, h, w) -> (B, 2 * tokens, D) memory tokens of both views."""
@@ -109,7 +118,7 @@ class KeypointBEV(nn.Module):
         uv = project_stereo(points, K, dist, R, T)
         points_iters, uv_iters = [], []
         for k in range(self.cfg.iterations):
-            sampled = self.feature_proj(sample_views(features, uv, image_size))  # (B, 2, J, D)
+            sampled = self.feature_proj(self.sample(features, uv, image_size))  # (B, 2, J, D)
             vis = self.vis_proj(torch.cat([sampled[:, 0], sampled[:, 1]], dim=-1))
             x = queries + vis + self.spatial_descriptor(points, k)
             for layer, kv in zip(self.layers, memory_kv):

@@ -1,7 +1,8 @@
 """Building quantized graphs: pre-processing, the operations kept float, static / dynamic INT8, FP16.
 
 Kept float on purpose, whatever the precision:
-- GridSample (bilinear sampling at sub-pixel positions; ONNX Runtime has no INT8 kernel);
+- bilinear sampling at sub-pixel positions (GridSample, which has no INT8 kernel in ONNX
+  Runtime, or the two MatMuls that replace it in exported graphs, `/refiner/sample/`);
 - everything outside the graph's own module scope (`/backbone/...`, `/refiner/...`,
   `/classifier/...`): the soft-argmax in the backbone graph, the undistortion and
   triangulation in the refiner graph, where 8 bits over a metre-sized range would cost
@@ -52,8 +53,8 @@ def float_kept_nodes(model: onnx.ModelProto, graph: str, precision: str = "int8"
     for node in model.graph.node:
         if node.op_type == "Constant":
             continue
-        if node.op_type == "GridSample":
-            kept[node.name] = "GridSample: sub-pixel sampling, no INT8 kernel in ONNX Runtime"
+        if node.op_type == "GridSample" or node.name.startswith("/refiner/sample/"):
+            kept[node.name] = "bilinear sampling at sub-pixel positions (GridSample, or its MatMul form)"
         elif not node.name.startswith(scope):
             kept[node.name] = {"backbone": "soft-argmax (heatmap -> px coordinates)",
                                "refiner": "undistortion + triangulation (px -> mm)"}.get(graph, "outside the network")

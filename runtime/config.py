@@ -74,7 +74,7 @@ _SCHEMA = {
         "decay": ("f", 0, 1, False),
     },
     "classifier": {
-        "window": ("i", 1, None, False),
+        "window": ("i?", 1, None, False),
         "every": ("i", 1, None, False),
         "sample_hz": ("f", 0, None, True),
         "enter": ("f", 0, 1, False),

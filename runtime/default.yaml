@@ -62,7 +62,7 @@ tracker:
   density_events: 4        # events in the neighbourhood for full density confidence
   decay: 0.92              # confidence carried per tracked frame
 classifier:
-  window: 24               # T: frames of the window, sampled at `sample_hz`
+  window: null             # T: frames of the window, sampled at `sample_hz`; null = the bundle's (export --frames)
   every: 8                 # S: run every S output frames
   sample_hz: 30.0          # the label rate the classifier was trained at
   enter: 0.6               # probability to start a gesture event (hysteresis high)

@@ -81,10 +81,13 @@ class GestureRunner:
     keeps every frame. Keypoints are px in the model's `image_size` (width, height).
     """
 
-    def __init__(self, session, cfg: dict, max_frames: int, image_size: tuple[int, int]):
-        # A graph built for shorter windows (the tiny config) caps T at its max_frames.
+    def __init__(self, session, cfg: dict, frames: int, image_size: tuple[int, int]):
+        """frames: the T the classifier graph takes (its input is static)."""
+        if cfg.get("window") not in (None, frames):
+            raise ValueError(f"classifier.window {cfg['window']}: this bundle's classifier takes windows of "
+                             f"{frames} frames (export --frames); set it to {frames} or null")
         self.image_size = image_size
-        self.session, self.cfg = session, {**cfg, "window": min(int(cfg["window"]), int(max_frames))}
+        self.session, self.cfg = session, {**cfg, "window": int(frames)}
         self.step_us = 1e6 / self.cfg["sample_hz"]
         self.history: deque = deque()
         self.frames = 0

@@ -163,7 +163,7 @@ class Pipeline:
         self.rig = bundle.model_rig
         self.engine = Engine(bundle)
         self.tracker = KeypointTracker(cfg.tracker)
-        self.gestures = GestureRunner(bundle.sessions["classifier"], cfg.classifier, bundle.classifier_max_frames,
+        self.gestures = GestureRunner(bundle.sessions["classifier"], cfg.classifier, bundle.classifier_window,
                                       (self.w, self.h))
         self.sched = cfg.scheduler
         self.counts = dict.fromkeys(TIERS, 0)

@@ -499,15 +499,18 @@ def tiny_costs(tiny_bundle):
 
 
 def test_onnx_macs_match_torch_counts(tiny_bundle, tiny_costs):
-    """The backbone graph runs both views: twice model/complexity.py's per-view MACs."""
+    """The backbone graph runs both views: twice model/complexity.py's per-view MACs (its
+    layers; the soft-argmax after them is a few small MatMuls the torch counter leaves out)."""
     import torch  # noqa: F401  (test side only)
     from model import create_model
     from model.complexity import complexity_report
 
     report = complexity_report(create_model("tiny", seed=0), frames=16)
-    assert tiny_costs["backbone"][0].macs == report["modules"]["egoblaze_stereo"]["macs"]
+    backbone = tiny_costs["backbone"][0]
+    assert sum(n.macs for n in backbone.nodes if n.name.startswith("/backbone/")) == report["modules"]["egoblaze_stereo"]["macs"]
+    assert 0 < backbone.macs - report["modules"]["egoblaze_stereo"]["macs"] < 0.1 * backbone.macs
     cls = tiny_costs["classifier"][0]
-    assert cls.bindings == {"frames": 16}
+    assert cls.bindings == {}  # a static window: nothing to bind
     # the ONNX count is a little higher: it also counts attention's score and value products
     # as MatMuls (about 2 T^2 D), which the torch-side counter scores differently
     assert report["modules"]["classifier"]["macs"] <= cls.macs <= 1.1 * report["modules"]["classifier"]["macs"]

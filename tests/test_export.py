@@ -52,8 +52,9 @@ def test_graphs_pass_the_checker_and_keep_module_paths(exported):
         assert proto.opset_import[0].version >= 17
         # Layers with weights sit under their module path; the geometry between modules
         # (triangulation) is plain functions and may sit at the top level.
-        weighted = [n for n in proto.graph.node if n.op_type in ("Conv", "Gemm", "GridSample")
-                    or (n.op_type == "MatMul" and any(i.startswith(f"{name}.") for i in n.input))]
+        weights = {t.name for t in proto.graph.initializer if len(t.dims) == 2 and min(t.dims) > 3}
+        weighted = [n for n in proto.graph.node if n.op_type in ("Conv", "Gemm")
+                    or (n.op_type == "MatMul" and any(i in weights for i in n.input))]
         assert weighted
         prefix = f"/{name}/"
         assert all(n.name.startswith(prefix) for n in weighted), [n.name for n in weighted if not n.name.startswith(prefix)][:3]
@@ -64,8 +65,10 @@ def test_refiner_is_unrolled(exported, tiny):
     _, protos, _ = exported
     ops = [n.op_type for n in protos["refiner"].graph.node]
     assert not {"Loop", "If", "Scan"} & set(ops)
-    # One GridSample (both views at once) per refinement iteration: the loop is in the graph N times.
-    assert ops.count("GridSample") == tiny.cfg.refiner.iterations
+    # Sampling is two MatMuls (no GridSample); each iteration's Fourier encoding (sin and
+    # cos, both as Sin) is in the graph once per iteration: the loop is in the graph N times.
+    assert "GridSample" not in ops
+    assert ops.count("Sin") == 2 * tiny.cfg.refiner.iterations
     outputs = {o.name: [d.dim_value for d in o.type.tensor_type.shape.dim] for o in protos["refiner"].graph.output}
     assert outputs["joints_3d_iters"][1] == tiny.cfg.refiner.iterations
 
@@ -86,14 +89,23 @@ def test_parity_on_eight_inputs_for_every_output(exported, tiny):
                     assert np.abs(e[k][:, it] - g[k][:, it]).max() < 0.05
 
 
-def test_classifier_window_length_is_dynamic(exported, tiny):
+def test_every_exported_tensor_has_a_static_shape(exported, tiny):
     folder, _, _ = exported
+    for name in ("backbone", "refiner", "classifier"):
+        proto = onnx.shape_inference.infer_shapes(onnx.load(folder / f"{name}.onnx"), strict_mode=True)
+        g = proto.graph
+        for vi in list(g.input) + list(g.output) + list(g.value_info):
+            dims = vi.type.tensor_type.shape.dim
+            assert all(d.HasField("dim_value") for d in dims), (name, vi.name, dims)
     session = onnx_session(folder / "classifier.onnx")
-    for frames in (4, 16, tiny.cfg.classifier.max_frames):
-        window = np.random.default_rng(frames).normal(size=(1, frames, FRAME_FEATURES)).astype(np.float32)
-        with torch.no_grad():
-            want = tiny.classifier(torch.from_numpy(window)).numpy()
-        np.testing.assert_allclose(session.run(None, {"window": window})[0], want, atol=1e-4)
+    frames = session.get_inputs()[0].shape[1]
+    assert frames == min(24, tiny.cfg.classifier.max_frames)
+    window = np.random.default_rng(frames).normal(size=(1, frames, FRAME_FEATURES)).astype(np.float32)
+    with torch.no_grad():
+        want = tiny.classifier(torch.from_numpy(window)).numpy()
+    np.testing.assert_allclose(session.run(None, {"window": window})[0], want, atol=1e-4)
+    with pytest.raises(Exception):
+        session.run(None, {"window": window[:, :4]})
 
 
 def test_bundle_manifest_verify_and_conformance(bundle):
@@ -158,7 +170,7 @@ def test_a_perturbed_weight_fails_conformance(bundle, tmp_path):
     out, _ = bundle
     b = _copy(out, tmp_path)
     proto = onnx.load(str(b / "refiner.onnx"))
-    init = max(proto.graph.initializer, key=lambda t: len(t.raw_data))
+    init = max((t for t in proto.graph.initializer if t.name.startswith("refiner.")), key=lambda t: len(t.raw_data))
     w = onnx.numpy_helper.to_array(init).copy()
     w.flat[0] += 0.5
     init.CopyFrom(onnx.numpy_helper.from_array(w, init.name))

@@ -90,7 +90,7 @@ def test_manifest_records_variants_gate_kept_float_and_latency(quantized):
         assert set(v["graphs"]) == {"backbone", "refiner", "classifier"}
         assert v["size_bytes"] == sum((out / g["file"]).stat().st_size for g in v["graphs"].values())
         refiner_kept = v["graphs"]["refiner"]["kept_float"]
-        assert any("GridSample" in reason for reason in refiner_kept)
+        assert any("bilinear sampling" in reason for reason in refiner_kept)
         assert any("triangulation" in reason for reason in refiner_kept)
         assert any("soft-argmax" in reason for reason in v["graphs"]["backbone"]["kept_float"])
         assert v["graphs"]["backbone"]["precision"] == "int8"

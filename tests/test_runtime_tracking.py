@@ -79,7 +79,7 @@ class RecordingSession:
 def _runner(frames, window=4, every=1):
     cfg = {**load_config().classifier, "window": window, "every": every, "sample_hz": 30.0, "frames": frames}
     session = RecordingSession()
-    return GestureRunner(session, cfg, max_frames=24, image_size=(96, 64)), session
+    return GestureRunner(session, cfg, frames=window, image_size=(96, 64)), session
 
 
 def test_model_frames_only_window_is_resampled_from_model_frames():
