@@ -94,6 +94,11 @@ class Bundle:
     def classifier_max_frames(self) -> int:
         return int(self.manifest["model"]["config"]["classifier"]["max_frames"])
 
+    @property
+    def classifier_window_fixed(self) -> bool:
+        """Whether the classifier graph's T is static (bundles since static export)."""
+        return isinstance(self.manifest["graphs"]["classifier"]["inputs"][0]["shape"][1], int)
+
     @cached_property
     def classifier_window(self) -> int:
         """The classifier's T as exported: its static input length; for bundles whose T was

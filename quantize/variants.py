@@ -22,6 +22,7 @@ from __future__ import annotations
 import re
 from pathlib import Path
 
+import numpy as np
 import onnx
 
 from bundle import BundleError, make_session
@@ -338,6 +339,24 @@ def drop_fp16_round_trips(model: onnx.ModelProto) -> int:
 _NO_KERNEL = re.compile(r"Could not find an implementation for (\w+)\(")
 
 
+def _empty_resize_inputs_as_float32(model: onnx.ModelProto) -> None:
+    """Resize's roi / scales given as empty tensors (export.portable) come out of the float16
+    converter as a Cast of an empty float16 tensor, which ONNX Runtime's shape inference
+    takes for scales given beside sizes: point them back at an empty float32 tensor."""
+    g = model.graph
+    empty = {i.name for i in g.initializer if 0 in i.dims}
+    casts = {n.output[0]: n.input[0] for n in g.node if n.op_type == "Cast"}
+    name = "resize_empty_float32"
+    for node in g.node:
+        if node.op_type != "Resize":
+            continue
+        for k in (1, 2):
+            if k < len(node.input) and (node.input[k] in empty or casts.get(node.input[k]) in empty):
+                node.input[k] = name
+    if any(name in n.input for n in g.node) and name not in {i.name for i in g.initializer}:
+        g.initializer.append(onnx.numpy_helper.from_array(np.zeros(0, np.float32), name))
+
+
 def fp16(src: Path, dst: Path, exclude: set[str], max_tries: int = 40) -> list[str]:
     """FP16 weights and compute, float32 inputs / outputs; returns the op types kept float
     because ONNX Runtime's CPU provider has no FP16 kernel for them (found by trying)."""
@@ -350,9 +369,10 @@ def fp16(src: Path, dst: Path, exclude: set[str], max_tries: int = 40) -> list[s
     for _ in range(max_tries):
         model = onnx.load(str(src))
         half = convert_float_to_float16(model, keep_io_types=True,
-                                        op_block_list=list(DEFAULT_OP_BLOCK_LIST) + ["GridSample"] + blocked,
+                                        op_block_list=list(DEFAULT_OP_BLOCK_LIST) + ["GridSample", "Softmax"] + blocked,
                                         node_block_list=sorted(exclude))
         drop_fp16_round_trips(half)
+        _empty_resize_inputs_as_float32(half)
         onnx.save(half, str(dst))
         try:
             make_session(dst)

@@ -81,9 +81,12 @@ class GestureRunner:
     keeps every frame. Keypoints are px in the model's `image_size` (width, height).
     """
 
-    def __init__(self, session, cfg: dict, frames: int, image_size: tuple[int, int]):
-        """frames: the T the classifier graph takes (its input is static)."""
-        if cfg.get("window") not in (None, frames):
+    def __init__(self, session, cfg: dict, frames: int, image_size: tuple[int, int], max_frames: int | None = None):
+        """frames: the T the classifier graph takes. max_frames: only for graphs whose T is a
+        dynamic axis (older bundles): then `cfg["window"]` may ask for any T up to it."""
+        if max_frames is not None:
+            frames = min(int(cfg.get("window") or frames), int(max_frames))
+        elif cfg.get("window") not in (None, frames):
             raise ValueError(f"classifier.window {cfg['window']}: this bundle's classifier takes windows of "
                              f"{frames} frames (export --frames); set it to {frames} or null")
         self.image_size = image_size

@@ -164,7 +164,8 @@ class Pipeline:
         self.engine = Engine(bundle)
         self.tracker = KeypointTracker(cfg.tracker)
         self.gestures = GestureRunner(bundle.sessions["classifier"], cfg.classifier, bundle.classifier_window,
-                                      (self.w, self.h))
+                                      (self.w, self.h),
+                                      None if bundle.classifier_window_fixed else bundle.classifier_max_frames)
         self.sched = cfg.scheduler
         self.counts = dict.fromkeys(TIERS, 0)
         self.degraded_frames = 0

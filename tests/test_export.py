@@ -61,6 +61,21 @@ def test_graphs_pass_the_checker_and_keep_module_paths(exported):
     assert any(n.name.startswith("/backbone/stages.1/") for n in protos["backbone"].graph.node)
 
 
+def test_graphs_run_whole_on_mobile_accelerators(exported, tmp_path):
+    """ONNX Runtime's usability checker: NNAPI and CoreML ML Program take every node of each
+    graph in one partition, in float32 and after the FP16 conversion the quantize stage makes."""
+    from export.mobile import mobile_usability
+    from quantize.variants import float_kept_nodes, fp16
+
+    folder, protos, _ = exported
+    for name in protos:
+        half = tmp_path / f"{name}_fp16.onnx"
+        fp16(folder / f"{name}.onnx", half, set(float_kept_nodes(protos[name], name, "fp16")))
+        for path in (folder / f"{name}.onnx", half):
+            for ep, m in mobile_usability(path).items():
+                assert (m["partitions"], m["suitability"], m["cpu_nodes"]) == (1, "YES", []), (path.name, ep, m)
+
+
 def test_refiner_is_unrolled(exported, tiny):
     _, protos, _ = exported
     ops = [n.op_type for n in protos["refiner"].graph.node]

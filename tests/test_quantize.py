@@ -469,6 +469,9 @@ def test_mobile_package_ort_files_reproduce_the_vectors(quantized, tmp_path):
             for ep in ("nnapi", "coreml_mlprogram"):
                 assert 0 <= mobile[ep]["supported_nodes"] <= mobile[ep]["nodes"]
                 assert mobile[ep]["suitability"] in ("YES", "MAYBE", "NO")
+                assert len(mobile[ep]["cpu_nodes"]) == mobile[ep]["nodes"] - mobile[ep]["supported_nodes"]
+                if name == "fp32":  # the export's graphs run whole on either accelerator
+                    assert (mobile[ep]["partitions"], mobile[ep]["suitability"]) == (1, "YES"), (g, ep, mobile[ep])
     assert any("QLinear" in op or "Integer" in op
                for o in m["variants"]["int8_static"]["ort"]["operators"].values() for op in o)
     rows = run_conformance(b)
