@@ -274,5 +274,8 @@ def rewrite_for_mobile(proto: onnx.ModelProto) -> onnx.ModelProto:
         nodes.extend(b.nodes)
     del g.node[:]
     g.node.extend(nodes)
-    g.initializer.extend(consts.values())
+    used = {i for n in nodes for i in n.input} | {o.name for o in g.output}
+    kept = [i for i in g.initializer if i.name in used] + list(consts.values())
+    del g.initializer[:]
+    g.initializer.extend(kept)
     return proto
