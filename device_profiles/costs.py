@@ -24,7 +24,11 @@ Counting convention (what a node costs at run time):
   (output_pixels); a profile may give a least time per position (`pixel_floor_ns`).
 - Fused nodes cost their FLOPs but no bytes and no dispatch: an activation or
   constant-bias Add right after its only producer Conv/MatMul/Gemm, and Quantize/
-  DequantizeLinear next to an INT8 compute node (they become QLinear kernels).
+  DequantizeLinear next to an INT8 compute node (they become QLinear kernels). So in a
+  QDQ graph an INT8 node reads the integer tensors behind its DequantizeLinear inputs
+  (a weight's per-channel scales are free) and, where its output only feeds fused
+  QuantizeLinear nodes, writes the integer tensor: a QDQ graph costs what the same float
+  graph costs at int8.
 - Precision of a node: int8 for integer/QLinear ops and for any node fed by a
   DequantizeLinear of an int8/uint8 tensor (except GridSample, which has no integer
   kernel); fp16 when a float16 tensor goes in or out; fp32 otherwise.
@@ -447,6 +451,15 @@ def graph_cost(model: onnx.ModelProto | str | Path, name: str = "graph", *, bind
             return nbytes.get(src, 0)
         return nbytes.get(t, 0)
 
+    def out_width_bytes(t, writer):
+        """An integer kernel whose output only feeds fused QuantizeLinear nodes writes the
+        quantized tensor (the QuantizeLinear runs inside it), not floats."""
+        quantizers = consumers.get(t, [])
+        if (is_int8_compute(writer) and quantizers
+                and all(c.op_type == "QuantizeLinear" and id(c) in fused for c in quantizers)):
+            return nbytes.get(quantizers[0].output[0], 0)
+        return nbytes.get(t, 0)
+
     nodes, index = [], {}
     for n in graph.node:
         folded = (n.name or id(n)) in folded_nodes
@@ -458,7 +471,7 @@ def graph_cost(model: onnx.ModelProto | str | Path, name: str = "graph", *, bind
             raise GraphCostError(f"{name}: node '{n.name}' ({n.op_type}): no shape for {err}") from None
         w_bytes = a_bytes = 0
         if not folded and n.op_type not in VIEW_OPS:
-            out_bytes = sum(nbytes.get(o, 0) for o in n.output if o)
+            out_bytes = sum(out_width_bytes(o, n) for o in n.output if o)
             cap = picked_bytes(n, out_bytes)
             for k, i in enumerate(n.input):
                 if not i:

@@ -11,8 +11,8 @@ import yaml
 from onnx import TensorProto, helper, numpy_helper
 
 from bundle import BundleError
-from device_profiles import (ProfileError, cost_bundle, graph_cost, load_all, load_profile, parse_profile,
-                             profile_pipeline)
+from device_profiles import (ProfileError, cost_bundle, cost_model, estimate_graph, graph_cost, load_all, load_profile,
+                             parse_profile, profile_pipeline)
 from device_profiles.__main__ import main
 from device_profiles.costs import broadcast_restarts
 from device_profiles.profiler import node_time_s
@@ -627,3 +627,52 @@ def test_precision_finds_the_variant_the_quantize_stage_chose():
     assert variant_name(manifest, "fp32") == "fp32"
     with pytest.raises(BundleError, match="no int8 variant"):
         variant_name({"variants": {"fp32": {}}}, "int8")
+
+
+def test_a_qdq_graph_costs_what_its_float_graph_costs_at_int8(tmp_path):
+    """quantize_static's QDQ form of a small CNN (residual Add, Sigmoid) against the float
+    graph profiled at int8: the Quantize/DequantizeLinear pairs fold into their neighbours,
+    so latency and bytes agree within a few percent (they differed ~2x in bytes when an
+    integer kernel's output was charged as float)."""
+    import torch
+    from onnxruntime.quantization import CalibrationDataReader, QuantFormat, QuantType, quantize_static
+    from onnxruntime.quantization.shape_inference import quant_pre_process
+    from torch import nn
+
+    class Residual(nn.Module):
+        def __init__(self, c):
+            super().__init__()
+            self.a, self.b = nn.Conv2d(c, c, 3, 1, 1), nn.Conv2d(c, c, 3, 1, 1, groups=c)
+
+        def forward(self, x):
+            return torch.relu(x + self.b(torch.relu(self.a(x))))
+
+    def block(i, o):
+        return nn.Sequential(nn.Conv2d(i, o, 3, 2, 1), nn.BatchNorm2d(o), nn.ReLU())
+
+    torch.manual_seed(0)
+    net = nn.Sequential(block(3, 32), Residual(32), block(32, 64), Residual(64), nn.Conv2d(64, 8, 1), nn.Sigmoid()).eval()
+    size = 128
+    fp32, pre, qdq = tmp_path / "m.onnx", tmp_path / "m_pre.onnx", tmp_path / "m_qdq.onnx"
+    torch.onnx.export(net, (torch.randn(1, 3, size, size),), str(fp32), opset_version=17, dynamo=False,
+                      input_names=["x"], output_names=["y"])
+    quant_pre_process(str(fp32), str(pre), skip_symbolic_shape=True)
+
+    class Reader(CalibrationDataReader):
+        def __init__(self):
+            rng = np.random.default_rng(0)
+            self.feeds = iter([{"x": rng.normal(size=(1, 3, size, size)).astype(np.float32)} for _ in range(3)])
+
+        def get_next(self):
+            return next(self.feeds, None)
+
+    quantize_static(str(pre), str(qdq), Reader(), quant_format=QuantFormat.QDQ, per_channel=True,
+                    activation_type=QuantType.QUInt8, weight_type=QuantType.QInt8)
+    prof = load_profile("xr2_gen2")
+    as_int8 = cost_model(fp32, precision="int8")["model"][0]
+    quantized = cost_model(qdq)["model"][0]
+    assert quantized.precision == "int8"
+    t_float, t_qdq = (estimate_graph(c, prof, "npu", "int8").latency_s for c in (as_int8, quantized))
+    assert t_qdq == pytest.approx(t_float, rel=0.05)
+    # the QDQ form moves the graph input's quantization on top (float read, int8 write)
+    assert quantized.total("bytes") == pytest.approx(as_int8.total("bytes"), rel=0.15)
