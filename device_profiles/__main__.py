@@ -110,7 +110,7 @@ def _fit(args) -> int:
     import yaml
 
     from . import measured
-    from .fit import cross_validate, error_summary, fit_profile, format_fit, select
+    from .fit import cross_validate, error_summary, fit_profile, format_fit, format_groups, select
     from .schema import PROFILE_DIR, load_profile
 
     if args.measurements is None and not args.ort_profile:
@@ -140,14 +140,19 @@ def _fit(args) -> int:
                               "train": f.rows_train, "held_out_error": error_summary(f.rows_held),
                               "train_error": error_summary(f.rows_train)}
     if args.cv:
+        from .zoo import family
+
         sel = select(rows, args.device, args.unit, args.runtime, log=lambda *_: None)
         for u in fits:
-            cv = cross_validate(sel[u], prof0, u, fits[u].prior_weight, fits[u].schedule)
-            e = error_summary(cv)
-            report["units"][u]["leave_one_model_out"] = {"rows": cv, "error": e}
-            print(f"{args.device}/{u} leave-one-model-out ({fits[u].schedule}): {e['n']} measurements, median |error| "
-                  f"{e['median_abs_error_pct']:.1f} %, worst x{e['worst_factor']:.2f}, {e['within_1_5x']}/{e['n']} within "
-                  f"1.5x, {e['within_25pct']}/{e['n']} within 25 %")
+            for by, group in (("model", None), ("family", family)):
+                cv = cross_validate(sel[u], prof0, u, fits[u].prior_weight, fits[u].schedule, group=group)
+                e = error_summary(cv)
+                report["units"][u][f"leave_one_{by}_out"] = {"rows": cv, "error": e}
+                print(f"{args.device}/{u} leave-one-{by}-out ({fits[u].schedule}): {e['n']} measurements, median "
+                      f"|error| {e['median_abs_error_pct']:.1f} %, worst x{e['worst_factor']:.2f}, {e['within_1_5x']}/"
+                      f"{e['n']} within 1.5x, {e['within_25pct']}/{e['n']} within 25 %")
+                if by == "family":
+                    print(format_groups(cv))
     if not args.dry_run:
         header = (f"# {data['display_name']}: device profile (see device_profiles/schema.py for the layout).\n"
                   f"# Units {', '.join(fits)} fitted by `python -m device_profiles fit` to {', '.join(files)}.\n")
@@ -254,7 +259,8 @@ def main(argv=None) -> int:
     p.add_argument("--holdout", help="comma-separated model names to hold out (default: a seeded hash split)")
     p.add_argument("--holdout-fraction", type=float, default=0.3, help="share of models held out (default 0.3)")
     p.add_argument("--seed", type=int, default=0, help="seed of the hash split (default 0)")
-    p.add_argument("--cv", action="store_true", help="also report leave-one-model-out cross-validation over every "
+    p.add_argument("--cv", action="store_true", help="also report leave-one-model-out and leave-one-family-out "
+                                                        "(device_profiles/zoo.py FAMILIES) cross-validation over every "
                                                         "model (held-out ones included), at the chosen prior weight")
     p.add_argument("--no-tune", action="store_true", help="skip choosing the prior weight and the schedule by "
                                                            "leave-one-model-out over the training models (faster; the "

@@ -701,14 +701,34 @@ def format_fit(device: str, fits: dict[str, UnitFit]) -> str:
 
 
 def cross_validate(measurements: list[Measurement], profile: DeviceProfile, unit_name: str,
-                   prior_weight: float = PRIOR_WEIGHT, schedule: str | None = None) -> list[dict]:
-    """Leave-one-model-out: for every model, fit on all the others and predict it. Returns
-    the prediction rows (as UnitFit.rows_held) of every model."""
-    rows = []
+                   prior_weight: float = PRIOR_WEIGHT, schedule: str | None = None, group=None) -> list[dict]:
+    """Leave-one-group-out: for every group of models (default: each model alone; e.g.
+    `zoo.family` leaves a whole architecture family out), fit on all the others and predict
+    the group. Returns the prediction rows (as UnitFit.rows_held), each with its `group`."""
+    group = group or (lambda model: model)
+    groups: dict[str, list[str]] = {}
     for model in sorted({m.key for m in measurements}):
-        f = fit_unit(measurements, profile, unit_name, holdout=[model], prior_weight=prior_weight, schedule=schedule)
-        rows += f.rows_held
+        groups.setdefault(group(model), []).append(model)
+    rows = []
+    for name, models in sorted(groups.items()):
+        if len(models) == len({m.key for m in measurements}):
+            raise FitError(f"leave-one-group-out: group '{name}' holds every model; nothing left to fit")
+        f = fit_unit(measurements, profile, unit_name, holdout=models, prior_weight=prior_weight, schedule=schedule)
+        rows += [{**r, "group": name} for r in f.rows_held]
     return rows
+
+
+def format_groups(rows: list[dict]) -> str:
+    """A table of cross_validate rows per group: measurements, median |error|, worst factor."""
+    lines = ["| held-out family | models | measurements | median abs error | worst | within 1.5x |",
+             "|---|---|---|---|---|---|"]
+    for name in sorted({r["group"] for r in rows}):
+        part = [r for r in rows if r["group"] == name]
+        e = error_summary(part)
+        models = ", ".join(sorted({r["model"] for r in part}))
+        lines.append(f"| {name} | {models} | {e['n']} | {e['median_abs_error_pct']:.1f} % | x{e['worst_factor']:.2f} | "
+                     f"{e['within_1_5x']}/{e['n']} |")
+    return "\n".join(lines)
 
 
 def compare_power(measurements: list[Measurement], device: str, profile: DeviceProfile) -> list[dict]:

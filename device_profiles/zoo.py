@@ -687,6 +687,32 @@ MODELS = {
 }
 
 
+# Architecture families, for held-out evaluation that leaves a whole family out (`fit --cv`):
+# a family shares its block design, so a model of it says much about its siblings. Every
+# zoo model is an ImageNet classifier: by task there is one family.
+FAMILIES = {
+    "resnet": ("resnet18", "resnet50", "resnet101", "resnext50", "resnext101", "wideresnet50",
+               "ncnn_resnet18", "ncnn_resnet50"),
+    "mobilenet": ("mobilenet_v2", "mobilenet_v3_large", "mobilenet_v3_small", "ncnn_mobilenet", "ncnn_mobilenet_v2"),
+    "efficientnet": ("efficientnet_b0", "efficientnet_b4", "efficientnet_v2_s", "ncnn_efficientnet_b0"),
+    "mnasnet": ("mnasnet05", "ncnn_mnasnet"),
+    "shufflenet": ("shufflenet_v2", "ncnn_shufflenet_v2"),
+    "squeezenet": ("squeezenet1_1", "ncnn_squeezenet"),
+    "inception": ("googlenet", "inception_v3", "ncnn_googlenet"),
+    "regnet": ("regnet", "regnet_y_800mf"),
+    "convnext": ("convnext_tiny", "convnext_base"),
+    "vit": ("vit",),
+    "densenet": ("densenet121",),
+    "plain_cnn": ("ncnn_alexnet", "ncnn_vgg16"),
+}
+_FAMILY_OF = {m: f for f, models in FAMILIES.items() for m in models}
+
+
+def family(name: str) -> str:
+    """The architecture family of a zoo model; a model outside the zoo is its own family."""
+    return _FAMILY_OF.get(name, name)
+
+
 def build(name: str, weights: bool = False, input_size: int | None = None, seed: int = 0) -> onnx.ModelProto:
     """The model `name` of MODELS as an ONNX graph, batch 1, 3 x input x input float image."""
     if name not in MODELS:

@@ -13,6 +13,7 @@ from onnx import TensorProto, helper
 from device_profiles import measured, zoo
 from device_profiles.__main__ import main
 from device_profiles.fit import (
+    FitError,
     as_precision,
     fit_profile,
     fit_unit,
@@ -138,6 +139,37 @@ def test_held_out_models_never_enter_the_fit(synthetic, tmp_path):
     train, out = split_models([f"m{k}" for k in range(10)], 0.3, seed=0)
     assert len(out) == 3 and not set(train) & set(out)
     assert split_models([f"m{k}" for k in range(10)], 0.3, seed=0) == (train, out)  # deterministic
+
+
+def test_leave_one_family_out_holds_each_family_out_whole(synthetic):
+    """Grouped cross-validation: each group's models are predicted by a fit that saw none of
+    them (a wrong figure inside a group moves no other group's predictions), per-group table."""
+    from device_profiles.fit import cross_validate, format_groups
+
+    _, table, guess = synthetic
+    rows = measured.read(table)
+    for m in rows:
+        m.file = str(table)
+    prof = parse_profile(yaml.safe_load(guess.read_text()), str(guess))
+    family = {f"m{k}": ("small", "small", "mid", "mid", "mid", "big", "big", "mid", "big", "small")[k] for k in range(10)}
+    cv = cross_validate(rows, prof, "npu", group=family.get)
+    assert sorted(r["model"] for r in cv) == sorted(m.model for m in rows)
+    assert all(r["group"] == family[r["model"]] for r in cv)
+    for m in rows:
+        if family[m.model] == "big":
+            m.latency_ms *= 50
+    spoiled = cross_validate(rows, prof, "npu", group=family.get)
+    for a, b in zip(cv, spoiled):
+        assert a["model"] == b["model"]
+        if a["group"] != "big":  # fitted on the spoiled family: these move
+            continue
+        assert b["predicted_ms"] == pytest.approx(a["predicted_ms"], rel=1e-9)  # never saw its own figures
+    assert any(b["predicted_ms"] != pytest.approx(a["predicted_ms"], rel=1e-6)
+               for a, b in zip(cv, spoiled) if a["group"] != "big")  # the others did see them
+    table_md = format_groups(cv)
+    assert table_md.count("\n") == 1 + 3 and "| big | m5, m6, m8 | 3 |" in table_md
+    with pytest.raises(FitError, match="holds every model"):
+        cross_validate(rows, prof, "npu", group=lambda model: "all")
 
 
 def test_marginal_when_the_budget_lies_in_the_band():
