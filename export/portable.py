@@ -234,7 +234,7 @@ def _gather_as_slice(b, data, index, *, out, known, shapes):
     """Gather of one constant index (a scalar: the axis drops) as Slice (+ Squeeze)."""
     idx = known.get(index)
     shape = shapes.get(data)
-    if idx is None or idx.size != 1 or shape is None:
+    if idx is None or idx.size != 1 or idx.ndim > 1 or shape is None:
         raise _Keep
     axis = _attr(b.node, "axis", 0) % len(shape)
     i = int(idx.reshape(())) % shape[axis]
