@@ -273,3 +273,39 @@ def _umask() -> int:
     mask = os.umask(0)
     os.umask(mask)
     return mask
+
+
+def test_each_mobile_rewrite_computes_the_operator_it_replaces():
+    """export.portable.rewrite_for_mobile, operator by operator, against ONNX Runtime's own
+    kernel of the original on values from -30 to 30 (0 included): within float32 rounding,
+    and none of the replaced operators left."""
+    from onnx import TensorProto, helper, numpy_helper
+
+    from export.portable import REWRITES, rewrite_for_mobile
+
+    x = np.concatenate([np.linspace(-30, 30, 601), [0.0, 1e-8, -1e-8]]).astype(np.float32).reshape(4, -1)
+    cases = {op: helper.make_node(op, ["x"], ["y"], name=f"/{op}") for op in ("Reciprocal", "Neg", "Abs", "Cos", "Softplus", "Erf")}
+    cases["Min"] = helper.make_node("Min", ["x", "c"], ["y"], name="/Min")
+    cases["LayerNormalization"] = helper.make_node("LayerNormalization", ["x", "scale", "bias"], ["y"], name="/LN", axis=-1,
+                                                   epsilon=1e-5)
+    cases["Gather"] = helper.make_node("Gather", ["x", "index"], ["y"], name="/Gather", axis=1)
+    assert set(REWRITES) <= set(cases)
+    inits = [numpy_helper.from_array(np.float32(0.25) * np.ones((1, x.shape[1]), np.float32), "c"),
+             numpy_helper.from_array(np.linspace(0.5, 2, x.shape[1]).astype(np.float32), "scale"),
+             numpy_helper.from_array(np.linspace(-1, 1, x.shape[1]).astype(np.float32), "bias"),
+             numpy_helper.from_array(np.array(-3, np.int64), "index")]
+    for op, node in cases.items():
+        out_shape = [4] if op == "Gather" else list(x.shape)
+        graph = helper.make_graph([node], op, [helper.make_tensor_value_info("x", TensorProto.FLOAT, list(x.shape))],
+                                  [helper.make_tensor_value_info("y", TensorProto.FLOAT, out_shape)],
+                                  initializer=[i for i in inits if i.name in node.input])
+        model = helper.make_model(graph, opset_imports=[helper.make_opsetid("", 17)])
+        want = onnx_session(model.SerializeToString()).run(None, {"x": x})[0]
+        rewritten = rewrite_for_mobile(onnx.ModelProto.FromString(model.SerializeToString()))
+        onnx.checker.check_model(rewritten, full_check=True)
+        assert op not in {n.op_type for n in rewritten.graph.node}, op
+        got = onnx_session(rewritten.SerializeToString()).run(None, {"x": x})[0]
+        # cos(x) = sin(x + pi/2) rounds the sum: up to half a float32 step of |x| <= 30; a
+        # layer norm's outputs reach ~3 and sum their rounding over the row's mean and variance
+        atol = {"Cos": 30 * 2.0 ** -23, "LayerNormalization": 1e-6}.get(op, 3e-7)
+        np.testing.assert_allclose(got, want, rtol=2e-6, atol=atol, err_msg=op)
