@@ -87,6 +87,7 @@ def _profile(args) -> int:
         costs = cost_model(target, args.precision, dims, cost_fn)
         precision = args.precision or next(iter(costs.values()))[0].precision
         kind = "model"
+    profile = profile.for_runtime(args.runtime)
     report = profile_pipeline(costs, profile, unit=args.unit, precision=precision, duty_cycle=args.duty_cycle,
                               classifier_stride=args.classifier_stride)
     report[kind] = str(target)
@@ -235,6 +236,8 @@ def main(argv=None) -> int:
                         "this precision (fp16, or int8 = w8a8; default: the graph's own)")
     p.add_argument("--dims", type=_dims, action="append", metavar="NAME=VALUE[,...]",
                    help="sizes of symbolic input dims (ONNX file), e.g. --dims batch=1,frames=16")
+    p.add_argument("--runtime", help="the runtime you deploy with, where a unit has numbers for several (e.g. tflite; "
+                                     "default: each unit's own, named in the report)")
     p.add_argument("--variant", help="bundle variant to read the graphs from (e.g. int8_dynamic; default: the "
                                      "variant of --precision the quantize stage chose for the CPU, else the first)")
     p.add_argument("--unit", help="compute unit (default: the profile's unit for the precision)")

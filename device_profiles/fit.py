@@ -26,6 +26,7 @@ their prediction errors give the profile's error band.
 """
 from __future__ import annotations
 
+import copy
 import hashlib
 import math
 import statistics
@@ -661,10 +662,21 @@ def fit_profile(device: str, measurements: list[Measurement], files: list[str], 
         if u not in profile.units:
             log(f"{device}: {len(rows)} measurements for unit '{u}', which the profile lacks: left out")
             continue
-        f = fit_unit(rows, profile, u, fraction=fraction, seed=seed, holdout=holdout, tune=tune, log=log)
-        where = (f"{device}/{u}, runtime {rows[0].runtime}, precisions "
+        rt = rows[0].runtime
+        unit_d = data["compute_units"][u]
+        unit_d.setdefault("runtime", rt)  # the first fit names the runtime the unit's numbers describe
+        own = unit_d["runtime"] == rt
+        # another runtime on the same unit: fitted from its own numbers (else the unit's) and
+        # written under runtimes.<rt>, the unit's own numbers untouched
+        target = unit_d if own else copy.deepcopy({**{k: v for k, v in unit_d.items() if k not in ("runtime", "runtimes")},
+                                                   **(unit_d.get("runtimes") or {}).get(rt, {})})
+        prior = profile if own or rt not in (profile.units[u].runtimes or {}) else profile.for_runtime(rt)
+        f = fit_unit(rows, prior, u, fraction=fraction, seed=seed, holdout=holdout, tune=tune, log=log)
+        where = (f"{device}/{u}, runtime {rt}, precisions "
                  f"{', '.join(sorted({m.precision for m in rows}))}, devices {', '.join(sorted({m.device for m in rows}))}")
-        apply_fit(data, f, files, where)
+        apply_fit({"compute_units": {u: target}}, f, files, where)
+        if not own:
+            unit_d.setdefault("runtimes", {})[rt] = target
         fits[u] = f
     if not fits:
         raise FitError(f"{device}: nothing fitted")

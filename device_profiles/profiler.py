@@ -345,6 +345,8 @@ def profile_pipeline(costs: dict[str, tuple], profile: DeviceProfile, *, unit: s
         "device": profile.name, "display_name": profile.display_name, "precision": precision,
         "duty_cycle": {"keyframe": kf, "refine": rf}, "classifier_stride": classifier_stride,
         "sustained_thermal_factor": sustained,
+        # the runtime each unit's numbers describe (`--runtime` picks among a unit's runtimes)
+        "runtimes": {u: profile.units[u].runtime for u in sorted({e.unit for e in est.values()})},
         "latency_band": {"low": lo, "high": hi, "provenance": prov, "source": src, "no_overlap": serial},
         "power_band": {"low": pb.low.value, "high": pb.high.value, "provenance": pb.high.provenance,
                        "source": pb.high.source},
@@ -369,8 +371,9 @@ def format_report(report: dict) -> str:
                f"{report['duty_cycle']['refine']:.2f}, classifier every {report['classifier_stride']} frames")
     else:
         how = "every graph once per frame"
+    runtimes = ", ".join(f"{u} {r or 'unnamed'}" for u, r in (report.get("runtimes") or {}).items())
     lines = [f"{report['display_name']} ({report['device']}), precision {report['precision']}, {how}, sustained factor "
-             f"{report['sustained_thermal_factor']:.2f}", "",
+             f"{report['sustained_thermal_factor']:.2f}" + (f"; runtime: {runtimes}" if runtimes else ""), "",
              f"{'graph':<11}{'unit':<7}{'prec':<6}{'GFLOPs':>9}{'MB moved':>10}{'lat ms':>9}{'mJ':>8}{'weights MiB':>12}"
              f"{'peak act MiB':>13}"]
     for g, e in report["graphs"].items():

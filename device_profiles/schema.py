@@ -46,6 +46,11 @@ source: "..."}`. Layout (units in the key names):
         latency_error_band: {low: fact, high: fact}   optional: measured / predicted latency of
                                                  held-out models (written by `fit`)
         fit: {...}                               optional: the record `fit` writes (free form)
+        runtime: name                            optional: the runtime (e.g. qnn_dlc) the unit's
+                                                 own numbers describe (written by `fit`)
+        runtimes: {name: {fields of a unit}}     optional: another runtime's numbers on the same
+                                                 silicon (`fit --runtime`), each replacing the
+                                                 unit's field of that name (`profile --runtime`)
     default_unit: {fp32: unit, fp16: unit, int8: unit}
     memory_bandwidth_gb_s, ram_for_model_mb, power_budget_w, target_pose_rate_hz,
     latency_budget_ms, sustained_thermal_factor (0-1]: facts
@@ -68,6 +73,7 @@ L x high. Profiles without one get DEFAULT_BAND (an estimate).
 from __future__ import annotations
 
 import bisect
+import dataclasses
 import math
 from dataclasses import dataclass
 from pathlib import Path
@@ -136,6 +142,8 @@ class ComputeUnit:
     class_dispatch_us: dict = None        # precision -> {op class -> Fact}: measured apart, not fitted
     scale_run_ns: dict = None             # precision -> Fact (ns per run sharing one scale)
     pixel_floor_ns: dict = None           # precision -> {op class -> Fact}: least ns per output position
+    runtime: str | None = None            # the runtime these numbers describe
+    runtimes: dict = None                 # runtime name -> ComputeUnit of that runtime
 
     def memory_eff(self, op_class: str, precision: str):
         """The achieved share of the bandwidth of `op_class`'s activation traffic at
@@ -227,6 +235,23 @@ class DeviceProfile:
     def fact(self, key: str) -> float:
         return self.facts[key].value
 
+    def runtimes(self) -> dict[str, list[str]]:
+        """unit name -> the runtimes it has numbers for (its own first)."""
+        return {n: ([u.runtime] if u.runtime else []) + sorted(u.runtimes or {}) for n, u in self.units.items()}
+
+    def for_runtime(self, runtime: str | None) -> "DeviceProfile":
+        """The profile as deployed with `runtime`: each unit with numbers for it takes them
+        (the others keep their own). None: the profile as it is."""
+        if runtime is None:
+            return self
+        known = self.runtimes()
+        if not any(runtime in r for r in known.values()):
+            have = "; ".join(f"{n}: {', '.join(r) or 'unnamed'}" for n, r in known.items())
+            raise ProfileError(f"{self.name}: no numbers for runtime '{runtime}' (units have {have})")
+        units = {n: u if u.runtime == runtime or runtime not in (u.runtimes or {}) else u.runtimes[runtime]
+                 for n, u in self.units.items()}
+        return dataclasses.replace(self, units=units)
+
     def unit_for(self, precision: str, unit: str | None = None) -> ComputeUnit:
         name = unit or self.default_unit.get(precision)
         if name is None:
@@ -293,6 +318,26 @@ def _precision_tables(d, key, where, names, what, **fact_kw) -> dict:
 
 
 def _parse_unit(name, d, where) -> ComputeUnit:
+    unit = _parse_unit_numbers(name, d, where)
+    rt = d.get("runtime")
+    if rt is not None and not isinstance(rt, str):
+        raise ProfileError(f"{where}.runtime: expected a runtime name")
+    others = d.get("runtimes") or {}
+    if not isinstance(others, dict):
+        raise ProfileError(f"{where}.runtimes: expected a mapping runtime name -> unit fields")
+    base = {k: v for k, v in d.items() if k not in ("runtime", "runtimes")}
+    runtimes = {}
+    for r, fields in others.items():
+        if not isinstance(fields, dict):
+            raise ProfileError(f"{where}.runtimes.{r}: expected a mapping of unit fields")
+        if r == rt:
+            raise ProfileError(f"{where}.runtimes.{r}: the unit's own runtime; its numbers are the unit's")
+        other = _parse_unit_numbers(name, {**base, **fields}, f"{where}.runtimes.{r}")
+        runtimes[r] = dataclasses.replace(other, runtime=r, runtimes={})
+    return dataclasses.replace(unit, runtime=rt, runtimes=runtimes)
+
+
+def _parse_unit_numbers(name, d, where) -> ComputeUnit:
     peaks = _need(d, "peak_ops_per_s", where)
     if not isinstance(peaks, dict) or not peaks:
         raise ProfileError(f"{where}.peak_ops_per_s: expected at least one of {', '.join(PRECISIONS)}")

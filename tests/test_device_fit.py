@@ -54,7 +54,7 @@ def npu_profile(truth: bool) -> dict:
     d = yaml.safe_load((PROFILE_DIR / "xr2_gen2.yaml").read_text())
     u = d["compute_units"]["npu"]
     for k in ("memory_efficiency", "weight_memory_efficiency", "precision_overheads", "precision_efficiency",
-              "latency_error_band", "fit", "inference_overhead_us", "schedule"):
+              "latency_error_band", "fit", "inference_overhead_us", "schedule", "runtime", "runtimes"):
         u.pop(k, None)
     for c in u["efficiency"]:
         u["efficiency"][c] = _fact(0.25)
@@ -170,6 +170,45 @@ def test_leave_one_family_out_holds_each_family_out_whole(synthetic):
     assert table_md.count("\n") == 1 + 3 and "| big | m5, m6, m8 | 3 |" in table_md
     with pytest.raises(FitError, match="holds every model"):
         cross_validate(rows, prof, "npu", group=lambda model: "all")
+
+
+def test_a_second_runtime_is_fitted_apart_and_chosen_by_name(synthetic, tmp_path):
+    """`fit --runtime` on rows of another runtime writes units.<u>.runtimes.<name>, leaving
+    the unit's own numbers as they were; `for_runtime` (profile --runtime) predicts with them."""
+    from device_profiles.schema import ProfileError
+
+    _, table, guess = synthetic
+    first, _ = fit_profile("xr2_gen2", measured.read(table), [str(table)], fraction=0, profile_path=guess,
+                           log=lambda *_: None)
+    assert first["compute_units"]["npu"]["runtime"] == "test"
+    path = tmp_path / "fitted.yaml"
+    path.write_text(yaml.safe_dump(first, sort_keys=False))
+    slower = measured.read(table)
+    for m in slower:
+        m.runtime, m.latency_ms = "other", m.latency_ms * 2
+        m.file = str(table)
+    both, _ = fit_profile("xr2_gen2", slower, [str(table)], runtime="other", fraction=0, profile_path=path,
+                          log=lambda *_: None)
+    npu = both["compute_units"]["npu"]
+    assert set(npu["runtimes"]) == {"other"} and npu["runtime"] == "test"
+    assert {k: v for k, v in npu.items() if k != "runtimes"} == first["compute_units"]["npu"]
+    prof = parse_profile(both, "both.yaml")
+    assert prof.runtimes()["npu"] == ["test", "other"]
+    cost = measurement_cost(slower[0])
+    t_own = estimate_graph(cost, prof, "npu", "fp16").latency_s
+    t_other = estimate_graph(cost, prof.for_runtime("other"), "npu", "fp16").latency_s
+    assert t_other == pytest.approx(2 * t_own, rel=0.05)
+    assert prof.for_runtime("test") is not prof and estimate_graph(cost, prof.for_runtime("test"), "npu",
+                                                                   "fp16").latency_s == t_own
+    with pytest.raises(ProfileError, match="no numbers for runtime 'tflite'.*npu: test, other"):
+        prof.for_runtime("tflite")
+    # the shipped XR2 Gen 2 profile: `profile --runtime` names the runtime in its report
+    root = synthetic[0]
+    for runtime in ("tflite", "qnn_dlc"):
+        out = tmp_path / f"{runtime}.json"
+        assert main(["profile", str(root / "m1.onnx"), "--device", "xr2_gen2", "--unit", "npu", "--precision", "fp16",
+                     "--runtime", runtime, "--json", str(out)]) == 0
+        assert json.loads(out.read_text())["runtimes"] == {"npu": runtime}
 
 
 def test_marginal_when_the_budget_lies_in_the_band():

@@ -110,6 +110,7 @@ compute_units:
       provenance: estimate
       source: per-kernel launch and synchronisation on a mobile GPU
   npu:
+    runtime: qnn_dlc
     peak_ops_per_s:
       int8:
         value: 29600000000000.0
@@ -402,6 +403,301 @@ compute_units:
         0.113); fitted 2026-12-21 by `python -m device_profiles fit` to 26 published measurements of 16 models (xr2_gen2/npu,
         runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
         7 held-out models never in the fit'
+    runtimes:
+      tflite:
+        peak_ops_per_s:
+          int8:
+            value: 29600000000000.0
+            provenance: estimate
+            source: Qualcomm claims '8x the AI performance of XR2 Gen 1' (press, no TOPS published); 8 x ~3.7 TOPS estimated
+              for XR2 Gen 1's Hexagon tensor accelerator
+          fp16:
+            value: 14800000000000.0
+            provenance: estimate
+            source: int8 / 2 (Hexagon fp16 at half the int8 MAC rate)
+        efficiency:
+          conv:
+            value: 0.6668
+            provenance: measured
+            source: fitted 2026-12-24 by `python -m device_profiles fit` to 27 published measurements of 16 models (xr2_gen2/npu,
+              runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
+              7 held-out models never in the fit; share of a prediction up to 8%
+          depthwise_conv:
+            value: 0.1431
+            provenance: estimate
+            source: int8/depthwise_conv x the median fp16/int8 ratio of conv, matmul (fp16 depthwise_conv not identified by
+              the measurements); as used by the fit 2026-12-24 (xr2_gen2/npu, runtime tflite, precisions fp16, int8, devices
+              QCS8450 (Proxy))
+          matmul:
+            value: 0.2162
+            provenance: measured
+            source: fitted 2026-12-24 by `python -m device_profiles fit` to 27 published measurements of 16 models (xr2_gen2/npu,
+              runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
+              7 held-out models never in the fit; share of a prediction up to 61%
+          grid_sample:
+            value: 0.02
+            provenance: estimate
+            source: the prior (no measurement exercised it); as used by the fit 2026-12-21 (xr2_gen2/npu, runtime qnn_dlc,
+              precisions fp16, int8, devices QCS8450 (Proxy))
+          elementwise:
+            value: 0.284
+            provenance: estimate
+            source: int8/elementwise x the median fp16/int8 ratio of conv, matmul (fp16 elementwise not identified by the
+              measurements); as used by the fit 2026-12-24 (xr2_gen2/npu, runtime tflite, precisions fp16, int8, devices QCS8450
+              (Proxy))
+          reduction:
+            value: 0.1908
+            provenance: estimate
+            source: int8/reduction x the median fp16/int8 ratio of conv, matmul (fp16 reduction not identified by the measurements);
+              as used by the fit 2026-12-24 (xr2_gen2/npu, runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy))
+          data_movement:
+            value: 0.2862
+            provenance: estimate
+            source: int8/data_movement x the median fp16/int8 ratio of conv, matmul (fp16 data_movement not identified by
+              the measurements); as used by the fit 2026-12-24 (xr2_gen2/npu, runtime tflite, precisions fp16, int8, devices
+              QCS8450 (Proxy))
+        dispatch_overhead_us:
+          value: 2.076
+          provenance: measured
+          source: fitted 2026-12-24 by `python -m device_profiles fit` to 27 published measurements of 16 models (xr2_gen2/npu,
+            runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
+            7 held-out models never in the fit; share of a prediction up to 18%
+        inference_overhead_us:
+          value: 1005.0
+          provenance: measured
+          source: fitted 2026-12-24 by `python -m device_profiles fit` to 27 published measurements of 16 models (xr2_gen2/npu,
+            runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
+            7 held-out models never in the fit; share of a prediction up to 72%
+        precision_overheads:
+          int8:
+            inference_overhead_us:
+              value: 219.2
+              provenance: measured
+              source: fitted 2026-12-24 by `python -m device_profiles fit` to 27 published measurements of 16 models (xr2_gen2/npu,
+                runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
+                7 held-out models never in the fit; share of a prediction up to 57%
+            dispatch_overhead_us:
+              value: 1.807
+              provenance: measured
+              source: fitted 2026-12-24 by `python -m device_profiles fit` to 27 published measurements of 16 models (xr2_gen2/npu,
+                runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
+                7 held-out models never in the fit; share of a prediction up to 45%
+        precision_efficiency:
+          int8:
+            conv:
+              value: 0.7472
+              provenance: measured
+              source: fitted 2026-12-24 by `python -m device_profiles fit` to 27 published measurements of 16 models (xr2_gen2/npu,
+                runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
+                7 held-out models never in the fit; share of a prediction up to 16%
+            data_movement:
+              value: 0.319
+              provenance: estimate
+              source: 'not identified by the measurements (share of a prediction up to 0%): set by its tie to fp16/data_movement
+                x the fitted int8/fp16 ratio; fitted 2026-12-24 by `python -m device_profiles fit` to 27 published measurements
+                of 16 models (xr2_gen2/npu, runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
+                7 held-out models never in the fit'
+            depthwise_conv:
+              value: 0.1595
+              provenance: estimate
+              source: 'not identified by the measurements (share of a prediction up to 0%): set by its tie to fp16/depthwise_conv
+                x the fitted int8/fp16 ratio; fitted 2026-12-24 by `python -m device_profiles fit` to 27 published measurements
+                of 16 models (xr2_gen2/npu, runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
+                7 held-out models never in the fit'
+            elementwise:
+              value: 0.3165
+              provenance: estimate
+              source: 'not identified by the measurements (share of a prediction up to 0%): set by its tie to fp16/elementwise
+                x the fitted int8/fp16 ratio; fitted 2026-12-24 by `python -m device_profiles fit` to 27 published measurements
+                of 16 models (xr2_gen2/npu, runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
+                7 held-out models never in the fit'
+            grid_sample:
+              value: 0.02
+              provenance: estimate
+              source: the prior (no measurement exercised it); as used by the fit 2026-12-24 (xr2_gen2/npu, runtime tflite,
+                precisions fp16, int8, devices QCS8450 (Proxy))
+            matmul:
+              value: 0.2288
+              provenance: measured
+              source: fitted 2026-12-24 by `python -m device_profiles fit` to 27 published measurements of 16 models (xr2_gen2/npu,
+                runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
+                7 held-out models never in the fit; share of a prediction up to 70%
+            reduction:
+              value: 0.2127
+              provenance: estimate
+              source: 'not identified by the measurements (share of a prediction up to 0%): set by its tie to fp16/reduction
+                x the fitted int8/fp16 ratio; fitted 2026-12-24 by `python -m device_profiles fit` to 27 published measurements
+                of 16 models (xr2_gen2/npu, runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
+                7 held-out models never in the fit'
+        memory_efficiency:
+          fp16:
+            value: 1.293
+            provenance: measured
+            source: fitted 2026-12-24 by `python -m device_profiles fit` to 27 published measurements of 16 models (xr2_gen2/npu,
+              runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
+              7 held-out models never in the fit; share of a prediction up to 58%
+          int8:
+            value: 1.985
+            provenance: measured
+            source: fitted 2026-12-24 by `python -m device_profiles fit` to 27 published measurements of 16 models (xr2_gen2/npu,
+              runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
+              7 held-out models never in the fit; share of a prediction up to 44%
+        weight_memory_efficiency:
+          fp16:
+            value: 0.7549
+            provenance: measured
+            source: fitted 2026-12-24 by `python -m device_profiles fit` to 27 published measurements of 16 models (xr2_gen2/npu,
+              runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
+              7 held-out models never in the fit; share of a prediction up to 36%
+          int8:
+            value: 1.265
+            provenance: measured
+            source: fitted 2026-12-24 by `python -m device_profiles fit` to 27 published measurements of 16 models (xr2_gen2/npu,
+              runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
+              7 held-out models never in the fit; share of a prediction up to 29%
+        latency_error_band:
+          low:
+            value: 0.855
+            provenance: measured
+            source: 'measured / predicted latency of the 11 held-out measurements (convnext_base, convnext_tiny, efficientnet_b0,
+              googlenet, resnet18, resnext101, wideresnet50): median |error| 8.1 %, worst x1.30; at least +-10%'
+          high:
+            value: 1.3
+            provenance: measured
+            source: 'measured / predicted latency of the 11 held-out measurements (convnext_base, convnext_tiny, efficientnet_b0,
+              googlenet, resnet18, resnext101, wideresnet50): median |error| 8.1 %, worst x1.30; at least +-10%'
+        fit:
+          date: '2026-12-24'
+          files:
+          - device_profiles/measurements/aihub_v0.46.1.csv
+          selection: xr2_gen2/npu, runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy)
+          method: 'Huber IRLS Gauss-Newton on log latency, schedule critical_path, huber 0.1, prior weight 0.01 (chosen by
+            leave-one-model-out over the training models: {''sequential 1e-05'': 0.1419, ''sequential 0.0001'': 0.1728, ''sequential
+            0.001'': 0.1563, ''sequential 0.01'': 0.1401, ''critical_path 1e-05'': 0.2378, ''critical_path 0.0001'': 0.1839,
+            ''critical_path 0.001'': 0.1499, ''critical_path 0.01'': 0.1351}), tie weight 1.0; parameters under 2% of every
+            prediction kept at the prior'
+          train_models:
+          - densenet121
+          - efficientnet_b4
+          - efficientnet_v2_s
+          - inception_v3
+          - mnasnet05
+          - mobilenet_v2
+          - mobilenet_v3_large
+          - mobilenet_v3_small
+          - regnet
+          - regnet_y_800mf
+          - resnet101
+          - resnet50
+          - resnext50
+          - shufflenet_v2
+          - squeezenet1_1
+          - vit
+          held_out_models:
+          - convnext_base
+          - convnext_tiny
+          - efficientnet_b0
+          - googlenet
+          - resnet18
+          - resnext101
+          - wideresnet50
+          not_identified:
+          - fp16/data_movement
+          - fp16/depthwise_conv
+          - fp16/elementwise
+          - fp16/reduction
+          train_error:
+            n: 27
+            median_abs_error_pct: 8.686
+            max_abs_error_pct: 45.79
+            worst_factor: 1.461
+            within_1_5x: 27
+            within_25pct: 23
+            band_low: 0.6859
+            band_high: 1.461
+          held_out_error:
+            n: 11
+            median_abs_error_pct: 8.107
+            max_abs_error_pct: 23.06
+            worst_factor: 1.3
+            within_1_5x: 11
+            within_25pct: 11
+            band_low: 0.855
+            band_high: 1.3
+          held_out:
+          - model: resnet18
+            precision: fp16
+            runtime: tflite
+            predicted_ms: 2.037
+            measured_ms: 2.478
+            error_pct: -17.8
+          - model: resnet18
+            precision: int8
+            runtime: tflite
+            predicted_ms: 0.6072
+            measured_ms: 0.609
+            error_pct: -0.3
+          - model: resnext101
+            precision: fp16
+            runtime: tflite
+            predicted_ms: 9.042
+            measured_ms: 9.84
+            error_pct: -8.1
+          - model: resnext101
+            precision: int8
+            runtime: tflite
+            predicted_ms: 2.98
+            measured_ms: 3.873
+            error_pct: -23.1
+          - model: wideresnet50
+            precision: fp16
+            runtime: tflite
+            predicted_ms: 6.63
+            measured_ms: 8.173
+            error_pct: -18.9
+          - model: wideresnet50
+            precision: int8
+            runtime: tflite
+            predicted_ms: 2.175
+            measured_ms: 2.398
+            error_pct: -9.3
+          - model: efficientnet_b0
+            precision: fp16
+            runtime: tflite
+            predicted_ms: 3.334
+            measured_ms: 3.616
+            error_pct: -7.8
+          - model: googlenet
+            precision: fp16
+            runtime: tflite
+            predicted_ms: 1.695
+            measured_ms: 1.766
+            error_pct: -4.0
+          - model: googlenet
+            precision: int8
+            runtime: tflite
+            predicted_ms: 0.4983
+            measured_ms: 0.426
+            error_pct: 17.0
+          - model: convnext_tiny
+            precision: fp16
+            runtime: tflite
+            predicted_ms: 8.516
+            measured_ms: 8.877
+            error_pct: -4.1
+          - model: convnext_base
+            precision: fp16
+            runtime: tflite
+            predicted_ms: 20.41
+            measured_ms: 19.73
+            error_pct: 3.4
+        schedule:
+          value: critical_path
+          provenance: measured
+          source: 'chosen by leave-one-model-out over the training models (best mean |log error|: sequential 0.140, critical_path
+            0.135); fitted 2026-12-24 by `python -m device_profiles fit` to 27 published measurements of 16 models (xr2_gen2/npu,
+            runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
+            7 held-out models never in the fit'
 default_unit:
   fp32: gpu
   fp16: npu
