@@ -358,9 +358,11 @@ def test_zoo_graph_with_weights_runs():
 
 # --- the committed fits --------------------------------------------------------------------------
 def test_fitted_profiles_reproduce_their_held_out_record():
-    for name, unit in (("xr2_gen2", "npu"), ("raspberry_pi_5", "cpu"), ("jetson_orin_nano_8gb", "cpu")):
-        prof = load_profile(name)
+    for name, unit, runtime in (("xr2_gen2", "npu", None), ("xr2_gen2", "npu", "tflite"), ("raspberry_pi_5", "cpu", None),
+                                ("jetson_orin_nano_8gb", "cpu", None)):
+        prof = load_profile(name).for_runtime(runtime)
         u = prof.units[unit]
+        assert runtime is None or (u.runtime == runtime and u.fit["selection"].startswith(f"{name}/{unit}, runtime {runtime}"))
         assert u.fit and u.latency_error_band and u.latency_error_band.high.provenance == "measured"
         rec = u.fit["held_out"]
         assert rec and not set(u.fit["held_out_models"]) & set(u.fit["train_models"])
