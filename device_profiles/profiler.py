@@ -66,6 +66,8 @@ class GraphEstimate:
     by_op_s: dict
     bound: dict = field(default_factory=dict)  # "compute" / "memory" -> node count
     serial_latency_s: float = 0.0  # the call if no branches overlap (= latency_s on a sequential unit)
+    partitions: int = 1            # runs of consecutive nodes on the unit (graph order)
+    cpu_nodes: dict = field(default_factory=dict)  # op type -> nodes the unit does not run (on the CPU unit)
 
 
 def unit_precision(unit, precision: str) -> str:
@@ -128,12 +130,22 @@ def estimate_graph(cost: GraphCost, profile: DeviceProfile, unit_name: str | Non
     bound = {"compute": 0, "memory": 0}
     energy = 0.0
     times = np.zeros(len(cost.nodes))
+    # A unit that lists its operators runs only those; the rest run on the CPU unit, and
+    # each further run of nodes back on the unit is another call of it (its per-call time).
+    fallback = profile.cpu_unit if unit.operators is not None and not unit.name.startswith("cpu") else None
+    cpu_nodes, partitions, on_unit = {}, 0, False
     for i, n in enumerate(cost.nodes):
         if not n.runtime:
             continue
-        times[i], b = node_time_s(n, unit, profile.bandwidth_b_s(n.bytes, unit_precision(unit, n.traffic)))
+        here = unit
+        if fallback is not None and n.op_type not in unit.operators:
+            here = fallback
+            cpu_nodes[n.op_type] = cpu_nodes.get(n.op_type, 0) + 1
+        partitions += here is unit and not on_unit
+        on_unit = here is unit
+        times[i], b = node_time_s(n, here, profile.bandwidth_b_s(n.bytes, unit_precision(here, n.traffic)))
         bound[b] += 1
-        p = unit_precision(unit, n.precision)
+        p = unit_precision(here, n.precision)
         energy += n.flops * profile.energy_per_op_pj[p].value * 1e-12 + n.bytes * profile.energy_per_byte_pj.value * 1e-12
     # every node runs (and spends energy); the call waits only for its longest chain where branches overlap
     timed = critical_path([n.after for n in cost.nodes], times) if unit.schedule == "critical_path" else times > 0
@@ -141,11 +153,12 @@ def estimate_graph(cost: GraphCost, profile: DeviceProfile, unit_name: str | Non
         if on:
             by_class[n.op_class] += t
             by_op[n.op_type] = by_op.get(n.op_type, 0.0) + t
-    call = unit.call_us(unit_precision(unit, cost.precision)) * 1e-6
+    call = unit.call_us(unit_precision(unit, cost.precision)) * 1e-6 * max(partitions, 1)
     latency = sum(by_class.values()) + call
     serial = float(times.sum()) + call if unit.schedule == "critical_path" else latency
     return GraphEstimate(cost.name, file, precision, unit.name, latency, energy, cost.total("flops"), cost.macs,
-                         cost.total("bytes"), cost.weight_bytes, cost.peak_activation_bytes, by_class, by_op, bound, serial)
+                         cost.total("bytes"), cost.weight_bytes, cost.peak_activation_bytes, by_class, by_op, bound, serial,
+                         max(partitions, 1), cpu_nodes)
 
 
 def load_manifest(bundle: str | Path) -> dict:
@@ -358,7 +371,8 @@ def profile_pipeline(costs: dict[str, tuple], profile: DeviceProfile, *, unit: s
                        "peak_activation_mib": e.peak_activation_bytes / 2**20,
                        "latency_ms_by_class": {k: v * 1e3 for k, v in e.by_class_s.items()},
                        "latency_ms_by_op": {k: v * 1e3 for k, v in sorted(e.by_op_s.items(), key=lambda kv: -kv[1])},
-                       "nodes_bound": e.bound} for g, e in est.items()},
+                       "nodes_bound": e.bound, "partitions": e.partitions, "cpu_nodes": e.cpu_nodes}
+                   for g, e in est.items()},
         "pipeline": {"time_per_frame_ms": frame_s * 1e3, "latency_ms": latency_ms, "fps": fps,
                      "energy_per_frame_mj": energy * 1e3, "power_w": power, "ram_mib": ram_mb},
         "verdicts": verdicts,
@@ -389,6 +403,10 @@ def format_report(report: dict) -> str:
         band = f"{v['band'][0]:.3g}-{v['band'][1]:.3g}" if v["band"][0] != v["band"][1] else "exact (counted)"
         lines.append(f"{v['metric']:<9}{v['value']:>12.3f}  {band:<21}{v['budget']:>10.3f}{v['unit']:>6}"
                      f"{v['headroom_pct']:>+10.1f}%  {v['status']}")
+    for g, e in report["graphs"].items():
+        if e.get("cpu_nodes"):
+            lines.append(f"partitions: {g} runs in {e['partitions']} partition(s) on {e['unit']}; on the CPU: "
+                         + ", ".join(f"{op} x{k}" for op, k in sorted(e["cpu_nodes"].items())))
     lines += [f"warning: {w}" for w in report.get("warnings", [])]
     lines += ["", f"latency band x{lb['low']:.2f}-x{lb['high']:.2f} ({lb['provenance']}): {lb['source']}"]
     worst = max((lb.get("no_overlap") or {"": 1.0}).values())

@@ -46,6 +46,10 @@ source: "..."}`. Layout (units in the key names):
         latency_error_band: {low: fact, high: fact}   optional: measured / predicted latency of
                                                  held-out models (written by `fit`)
         fit: {...}                               optional: the record `fit` writes (free form)
+        operators: {source: "where the list is published", ops: [OpType, ...]}   optional: the
+                                                 ONNX operators the unit runs; `profile` puts
+                                                 every other node on the profile's CPU unit and
+                                                 charges one more call per extra partition
         runtime: name                            optional: the runtime (e.g. qnn_dlc) the unit's
                                                  own numbers describe (written by `fit`)
         runtimes: {name: {fields of a unit}}     optional: another runtime's numbers on the same
@@ -142,6 +146,8 @@ class ComputeUnit:
     class_dispatch_us: dict = None        # precision -> {op class -> Fact}: measured apart, not fitted
     scale_run_ns: dict = None             # precision -> Fact (ns per run sharing one scale)
     pixel_floor_ns: dict = None           # precision -> {op class -> Fact}: least ns per output position
+    operators: frozenset | None = None     # the ONNX op types the unit runs (None: every one)
+    operators_source: str = ""
     runtime: str | None = None            # the runtime these numbers describe
     runtimes: dict = None                 # runtime name -> ComputeUnit of that runtime
 
@@ -252,6 +258,14 @@ class DeviceProfile:
                  for n, u in self.units.items()}
         return dataclasses.replace(self, units=units)
 
+    @property
+    def cpu_unit(self) -> ComputeUnit:
+        """Where nodes an accelerator does not run go (the first unit named cpu...)."""
+        for name, u in self.units.items():
+            if name.startswith("cpu"):
+                return u
+        raise ProfileError(f"{self.name}: a unit lists its operators but the profile has no cpu unit for the rest")
+
     def unit_for(self, precision: str, unit: str | None = None) -> ComputeUnit:
         name = unit or self.default_unit.get(precision)
         if name is None:
@@ -325,7 +339,7 @@ def _parse_unit(name, d, where) -> ComputeUnit:
     others = d.get("runtimes") or {}
     if not isinstance(others, dict):
         raise ProfileError(f"{where}.runtimes: expected a mapping runtime name -> unit fields")
-    base = {k: v for k, v in d.items() if k not in ("runtime", "runtimes")}
+    base = {k: v for k, v in d.items() if k not in ("runtime", "runtimes", "operators")}
     runtimes = {}
     for r, fields in others.items():
         if not isinstance(fields, dict):
@@ -333,8 +347,19 @@ def _parse_unit(name, d, where) -> ComputeUnit:
         if r == rt:
             raise ProfileError(f"{where}.runtimes.{r}: the unit's own runtime; its numbers are the unit's")
         other = _parse_unit_numbers(name, {**base, **fields}, f"{where}.runtimes.{r}")
-        runtimes[r] = dataclasses.replace(other, runtime=r, runtimes={})
-    return dataclasses.replace(unit, runtime=rt, runtimes=runtimes)
+        # a runtime's operators are its own: another runtime's list says nothing of it
+        runtimes[r] = dataclasses.replace(other, runtime=r, runtimes={},
+                                          **_operators(fields.get("operators"), f"{where}.runtimes.{r}.operators"))
+    return dataclasses.replace(unit, runtime=rt, runtimes=runtimes, **_operators(d.get("operators"), f"{where}.operators"))
+
+
+def _operators(ops, where) -> dict:
+    if ops is None:
+        return {}
+    if not isinstance(ops, dict) or not isinstance(ops.get("source"), str) or not ops["source"].strip() \
+            or not isinstance(ops.get("ops"), list) or not all(isinstance(o, str) for o in ops["ops"]):
+        raise ProfileError(f"{where}: expected {{source: text, ops: [OpType, ...]}}")
+    return {"operators": frozenset(ops["ops"]), "operators_source": ops["source"].strip()}
 
 
 def _parse_unit_numbers(name, d, where) -> ComputeUnit:

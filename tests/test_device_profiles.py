@@ -15,7 +15,7 @@ from device_profiles import (ProfileError, cost_bundle, cost_model, estimate_gra
                              parse_profile, profile_pipeline)
 from device_profiles.__main__ import main
 from device_profiles.costs import broadcast_restarts
-from device_profiles.profiler import node_time_s
+from device_profiles.profiler import format_report, node_time_s
 from device_profiles.schema import PROFILE_DIR
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -676,3 +676,39 @@ def test_a_qdq_graph_costs_what_its_float_graph_costs_at_int8(tmp_path):
     assert t_qdq == pytest.approx(t_float, rel=0.05)
     # the QDQ form moves the graph input's quantization on top (float read, int8 write)
     assert quantized.total("bytes") == pytest.approx(as_int8.total("bytes"), rel=0.15)
+
+
+def test_nodes_a_unit_does_not_list_run_on_the_cpu_with_one_more_call_per_partition():
+    """A unit's `operators`: the rest go to the CPU unit, and coming back costs the unit
+    another call; the report names the partitions and the CPU's nodes."""
+    from device_profiles.profiler import unit_precision
+
+    x = helper.make_tensor_value_info("x", TensorProto.FLOAT, [1, 8, 32, 32])
+    y = helper.make_tensor_value_info("y", TensorProto.FLOAT, [1, 8, 32, 32])
+    w = numpy_helper.from_array(np.full((8, 8, 3, 3), 0.01, np.float32), "w")
+    nodes = [helper.make_node("Conv", ["x", "w"], ["a"], name="c1", pads=[1, 1, 1, 1]),
+             helper.make_node("Sigmoid", ["a"], ["b"], name="s"),
+             helper.make_node("Conv", ["b", "w"], ["c"], name="c2", pads=[1, 1, 1, 1]),
+             helper.make_node("Relu", ["c"], ["y"], name="r")]
+    model = helper.make_model(helper.make_graph(nodes, "g", [x], [y], initializer=[w]),
+                              opset_imports=[helper.make_opsetid("", 17)])
+    cost = graph_cost(model)
+    data = yaml.safe_load((PROFILE_DIR / "xr2_gen2.yaml").read_text())
+    npu = data["compute_units"]["npu"]
+    npu["operators"] = {"source": "test", "ops": sorted(set(npu["operators"]["ops"]) - {"Sigmoid"})}
+    cut = parse_profile(data, "cut.yaml")
+    whole = load_profile("xr2_gen2")
+    a, b = (estimate_graph(cost, p, "npu", "fp16") for p in (whole, cut))
+    assert (a.partitions, a.cpu_nodes) == (1, {}) and (b.partitions, b.cpu_nodes) == (2, {"Sigmoid": 1})
+    sig = next(n for n in cost.nodes if n.op_type == "Sigmoid")
+    on = {}
+    for name, unit in (("npu", cut.units["npu"]), ("cpu", cut.cpu_unit)):
+        on[name] = node_time_s(sig, unit, cut.bandwidth_b_s(sig.bytes, unit_precision(unit, sig.traffic)))[0]
+    call = cut.units["npu"].call_us("fp16") * 1e-6
+    assert b.latency_s - a.latency_s == pytest.approx(on["cpu"] - on["npu"] + call, rel=1e-6)
+    report = profile_pipeline({"model": (cost, "g.onnx")}, cut, unit="npu", precision="fp16")
+    assert report["graphs"]["model"]["partitions"] == 2 and report["graphs"]["model"]["cpu_nodes"] == {"Sigmoid": 1}
+    assert "on the CPU: Sigmoid x1" in format_report(report)
+    data["compute_units"]["npu"]["operators"] = {"ops": ["Conv"]}
+    with pytest.raises(ProfileError, match=r"compute_units\.npu\.operators: expected"):
+        parse_profile(data, "bad.yaml")

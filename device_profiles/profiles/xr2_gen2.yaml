@@ -111,6 +111,127 @@ compute_units:
       source: per-kernel launch and synchronisation on a mobile GPU
   npu:
     runtime: qnn_dlc
+    operators:
+      source: ONNX Runtime QNN Execution Provider, 'Supported ONNX operators' (github.com/onnxruntime/onnxruntime-qnn docs/execution_providers/QNN-ExecutionProvider.md
+        @ 0131740f31800af002800abb7886dfba60d5febe), ai.onnx and com.microsoft names; plus Erf, which the EP runs inside its GELU
+        decomposition fusion ([Div/Mul(sqrt 2)] -> Erf -> Add(1) -> Mul), the only Erf the zoo's graphs hold
+      ops:
+      - Abs
+      - Add
+      - And
+      - ArgMax
+      - ArgMin
+      - Asin
+      - Atan
+      - AveragePool
+      - BatchNormalization
+      - Cast
+      - Ceil
+      - Clip
+      - Concat
+      - Conv
+      - ConvInteger
+      - ConvTranspose
+      - Cos
+      - CumSum
+      - DepthToSpace
+      - DequantizeLinear
+      - Div
+      - DynamicQuantizeLinear
+      - Einsum
+      - Elu
+      - Equal
+      - Erf
+      - Exp
+      - Expand
+      - Flatten
+      - Floor
+      - FusedMatMul
+      - Gather
+      - GatherElements
+      - GatherND
+      - Gelu
+      - Gemm
+      - GlobalAveragePool
+      - GlobalMaxPool
+      - Greater
+      - GreaterOrEqual
+      - GridSample
+      - GroupNormalization
+      - HardSigmoid
+      - HardSwish
+      - Identity
+      - InstanceNormalization
+      - Inverse
+      - IsNaN
+      - LRN
+      - LSTM
+      - LayerNormalization
+      - LeakyRelu
+      - Less
+      - LessOrEqual
+      - Log
+      - LogSoftmax
+      - LpNormalization
+      - MatMul
+      - MatMulInteger
+      - MatMulNBits
+      - Max
+      - MaxPool
+      - Mean
+      - Min
+      - Mod
+      - Mul
+      - Neg
+      - NonZero
+      - Not
+      - Or
+      - PRelu
+      - Pad
+      - Pow
+      - QuantizeLinear
+      - QuickGelu
+      - RMSNormalization
+      - RandomNormalLike
+      - RandomUniformLike
+      - Reciprocal
+      - ReduceL2
+      - ReduceMax
+      - ReduceMean
+      - ReduceMin
+      - ReduceProd
+      - ReduceSum
+      - Relu
+      - Reshape
+      - Resize
+      - RoiAlign
+      - RotaryEmbedding
+      - Round
+      - STFT
+      - ScatterElements
+      - ScatterND
+      - Sigmoid
+      - Sign
+      - SimplifiedLayerNormalization
+      - Sin
+      - Slice
+      - Softmax
+      - Softplus
+      - SpaceToDepth
+      - Split
+      - Sqrt
+      - Squeeze
+      - Sub
+      - Sum
+      - Tan
+      - Tanh
+      - ThresholdedRelu
+      - Tile
+      - TopK
+      - Transpose
+      - Unsqueeze
+      - Upsample
+      - Where
     peak_ops_per_s:
       int8:
         value: 29600000000000.0
