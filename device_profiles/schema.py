@@ -46,7 +46,8 @@ source: "..."}`. Layout (units in the key names):
         latency_error_band: {low: fact, high: fact}   optional: measured / predicted latency of
                                                  held-out models (written by `fit`)
         fit: {...}                               optional: the record `fit` writes (free form)
-        operators: {source: "where the list is published", ops: [OpType, ...]}   optional: the
+        operators: {source: "where the list is published", ops: [OpType, ...]} or the name of
+                                                 such a list in device_profiles/operators/   optional: the
                                                  ONNX operators the unit runs; `profile` puts
                                                  every other node on the profile's CPU unit and
                                                  charges one more call per extra partition
@@ -353,9 +354,19 @@ def _parse_unit(name, d, where) -> ComputeUnit:
     return dataclasses.replace(unit, runtime=rt, runtimes=runtimes, **_operators(d.get("operators"), f"{where}.operators"))
 
 
+OPERATOR_DIR = Path(__file__).parent / "operators"
+
+
 def _operators(ops, where) -> dict:
+    """A unit's `operators`: inline {source, ops}, or the name of a list in OPERATOR_DIR."""
     if ops is None:
         return {}
+    if isinstance(ops, str):
+        path = OPERATOR_DIR / f"{ops}.yaml"
+        if not path.is_file():
+            known = ", ".join(sorted(f.stem for f in OPERATOR_DIR.glob("*.yaml")))
+            raise ProfileError(f"{where}: no operator list '{ops}' (known: {known})")
+        ops, where = yaml.safe_load(path.read_text()), str(path)
     if not isinstance(ops, dict) or not isinstance(ops.get("source"), str) or not ops["source"].strip() \
             or not isinstance(ops.get("ops"), list) or not all(isinstance(o, str) for o in ops["ops"]):
         raise ProfileError(f"{where}: expected {{source: text, ops: [OpType, ...]}}")

@@ -16,7 +16,7 @@ from device_profiles import (ProfileError, cost_bundle, cost_model, estimate_gra
 from device_profiles.__main__ import main
 from device_profiles.costs import broadcast_restarts
 from device_profiles.profiler import format_report, node_time_s
-from device_profiles.schema import PROFILE_DIR
+from device_profiles.schema import OPERATOR_DIR, PROFILE_DIR
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -695,7 +695,9 @@ def test_nodes_a_unit_does_not_list_run_on_the_cpu_with_one_more_call_per_partit
     cost = graph_cost(model)
     data = yaml.safe_load((PROFILE_DIR / "xr2_gen2.yaml").read_text())
     npu = data["compute_units"]["npu"]
-    npu["operators"] = {"source": "test", "ops": sorted(set(npu["operators"]["ops"]) - {"Sigmoid"})}
+    assert npu["operators"] == "qnn_ep"  # a shared list, device_profiles/operators/qnn_ep.yaml
+    qnn = yaml.safe_load((OPERATOR_DIR / "qnn_ep.yaml").read_text())["ops"]
+    npu["operators"] = {"source": "test", "ops": sorted(set(qnn) - {"Sigmoid"})}
     cut = parse_profile(data, "cut.yaml")
     whole = load_profile("xr2_gen2")
     a, b = (estimate_graph(cost, p, "npu", "fp16") for p in (whole, cut))
@@ -711,4 +713,7 @@ def test_nodes_a_unit_does_not_list_run_on_the_cpu_with_one_more_call_per_partit
     assert "on the CPU: Sigmoid x1" in format_report(report)
     data["compute_units"]["npu"]["operators"] = {"ops": ["Conv"]}
     with pytest.raises(ProfileError, match=r"compute_units\.npu\.operators: expected"):
+        parse_profile(data, "bad.yaml")
+    data["compute_units"]["npu"]["operators"] = "qnn"
+    with pytest.raises(ProfileError, match=r"no operator list 'qnn' \(known: coreml_mlprogram, qnn_ep\)"):
         parse_profile(data, "bad.yaml")

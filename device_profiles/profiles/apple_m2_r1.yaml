@@ -108,6 +108,7 @@ compute_units:
       provenance: estimate
       source: per-kernel launch and synchronisation on a mobile GPU
   npu:
+    operators: coreml_mlprogram
     peak_ops_per_s:
       fp16:
         value: 15800000000000.0

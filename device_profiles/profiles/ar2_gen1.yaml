@@ -58,6 +58,7 @@ compute_units:
       provenance: estimate
       source: per-kernel dispatch of an interpreter runtime (ONNX Runtime-like)
   npu:
+    operators: qnn_ep
     peak_ops_per_s:
       int8:
         value: 4000000000000.0

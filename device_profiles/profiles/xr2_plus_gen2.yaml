@@ -108,6 +108,7 @@ compute_units:
       provenance: estimate
       source: per-kernel launch and synchronisation on a mobile GPU
   npu:
+    operators: qnn_ep
     peak_ops_per_s:
       int8:
         value: 29600000000000.0
