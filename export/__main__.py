@@ -32,7 +32,7 @@ def _bundle(args) -> int:
     recording = load_recording(args.recording, rig, frames=args.recording_frames)
     try:
         manifest = write_bundle(model, rig, args.out, checkpoint=args.checkpoint, recording=recording,
-                                samples=args.samples, window_frames=args.frames)
+                                samples=args.samples, window_frames=args.frames, target=args.target)
     except ParityError as err:
         print(f"FAIL: {err}", file=sys.stderr)
         return 1
@@ -88,6 +88,9 @@ def main(argv=None) -> int:
                                        "(default: a short synthetic recording through the rig)")
     p.add_argument("--recording-frames", type=int, default=10, help="frames of the recording to keep (default 10)")
     p.add_argument("--samples", type=int, default=8, help="parity and conformance samples per graph (default 8)")
+    p.add_argument("--target", default="mobile",
+                   help="operators to spell out: mobile (every one NNAPI or CoreML ML Program lacks; default), or "
+                        "only those an accelerator's list lacks: qnn_ep, coreml_mlprogram (device_profiles/operators/)")
     p.add_argument("--frames", type=int, default=24, help="classifier window length T, at most the model's max_frames (default 24)")
     p = add_verb(verbs, "verify", _verify, "check a bundle's schema and file hashes")
     p.add_argument("bundle")

@@ -115,7 +115,7 @@ def _write_vectors(path: Path, specs: dict, inputs: list[tuple], outputs: list[l
 
 def write_bundle(model: EgoEVHandPose, rig: "calibration.StereoRig", out_dir: str | Path, *,
                  checkpoint: str | Path | None = None, recording: tuple | None = None, samples: int = 8,
-                 window_frames: int = 24, seed: int = 0, log=print) -> dict:
+                 window_frames: int = 24, seed: int = 0, target: str = "mobile", log=print) -> dict:
     """Export, prove parity, write vectors and the manifest; return the manifest.
 
     recording: optional (left EventArray, right EventArray, frame end times (F,) us) at the
@@ -142,7 +142,8 @@ def write_bundle(model: EgoEVHandPose, rig: "calibration.StereoRig", out_dir: st
         graphs, parity, fp32 = {}, [], {}
         for name, spec in specs.items():
             log(f"export {name} ...")
-            proto = export_graph(spec["module"], inputs[name][0], spec["inputs"], spec["outputs"], tmp / f"{name}.onnx")
+            proto = export_graph(spec["module"], inputs[name][0], spec["inputs"], spec["outputs"], tmp / f"{name}.onnx",
+                                 target)
             expected = run_torch(spec["module"], inputs[name])
             per_element = (sensitivity_tolerances(spec["module"], spec["outputs"], inputs[name], expected)
                            if name == "refiner" else None)
@@ -176,6 +177,7 @@ def write_bundle(model: EgoEVHandPose, rig: "calibration.StereoRig", out_dir: st
                       "lnes": {"mode": pre.lnes_mode, "dt_us": pre.lnes_dt_us},
                       "frame_features": {"size": FRAME_FEATURES, "function": "hands.frame_features"}},
             "opset": OPSET,
+            "export_target": target,
             "versions": {"onnx": onnx.__version__, "onnxruntime": onnxruntime.__version__,
                          "torch": torch.__version__, "numpy": np.__version__, "python": platform.python_version()},
             "graphs": graphs,

@@ -25,7 +25,7 @@ from torch import nn
 from model.classifier import FRAME_FEATURES
 from model.egoev import HEATMAP_STRIDE, EgoEVHandPose, detect_2d, lift_3d
 
-from .portable import fold_constants, mobile_forms, rewrite_for_mobile, static_shape
+from .portable import fold_constants, mobile_forms, rewrite_for_mobile, static_shape, target_operators
 
 OPSET = 17
 
@@ -122,20 +122,22 @@ def graph_specs(model: EgoEVHandPose, window_frames: int = 24) -> dict[str, dict
 
 
 def export_graph(module: nn.Module, args: tuple, inputs: list[TensorSpec], outputs: list[TensorSpec],
-                 path: str | Path) -> onnx.ModelProto:
+                 path: str | Path, target: str = "mobile") -> onnx.ModelProto:
     """Export the module's mobile forms with the TorchScript exporter at static shapes, fold
     the constants, spell the operators mobile accelerators lack with ones they take
-    (`export.portable`), then run the full checker and strict shape inference."""
+    (`export.portable`; `target` keeps native what a named accelerator runs), then run the
+    full checker and strict shape inference."""
     dynamic = [s.name for s in inputs + outputs if any(isinstance(d, str) for d in s.shape)]
     if dynamic:
         raise ValueError(f"export: tensors {dynamic} have dynamic axes; every exported shape is static")
-    module = mobile_forms(module).eval()
+    native = target_operators(target)
+    module = mobile_forms(module, native).eval()
     with warnings.catch_warnings():  # the TorchScript exporter's deprecation notice
         warnings.simplefilter("ignore")
         torch.onnx.export(module, args, str(path), opset_version=OPSET, dynamo=False,
                           input_names=[s.name for s in inputs], output_names=[s.name for s in outputs],
                           do_constant_folding=True)
-    proto = rewrite_for_mobile(fold_constants(onnx.load(str(path))))
+    proto = rewrite_for_mobile(fold_constants(onnx.load(str(path))), native)
     onnx.checker.check_model(proto, full_check=True)
     inferred = onnx.shape_inference.infer_shapes(proto, check_type=True, strict_mode=True)
     loose = [vi.name for vi in inferred.graph.value_info if static_shape(vi) is None]

@@ -27,7 +27,27 @@ import torch
 from onnx import helper, numpy_helper
 from torch import nn
 
-__all__ = ["mobile_forms", "fold_constants", "rewrite_for_mobile", "static_shape", "BilinearSampleByMatmul"]
+__all__ = ["mobile_forms", "fold_constants", "rewrite_for_mobile", "static_shape", "BilinearSampleByMatmul",
+           "target_operators", "TARGETS"]
+
+# `export bundle --target`: `mobile` spells out every operator NNAPI or ML Program lacks;
+# another target names an operator list of device_profiles/operators/ and keeps native each
+# operator on it (a QNN NPU runs GridSample, LayerNormalization or Erf's GELU itself, and the
+# spelled-out forms only add nodes there).
+TARGETS = ("mobile", "qnn_ep", "coreml_mlprogram")
+
+
+def target_operators(target: str) -> frozenset:
+    """The op types a target runs natively (empty for `mobile`: rewrite all it can)."""
+    if target not in TARGETS:
+        raise ValueError(f"export target '{target}': expected one of {', '.join(TARGETS)}")
+    if target == "mobile":
+        return frozenset()
+    import yaml
+
+    from device_profiles.schema import OPERATOR_DIR
+
+    return frozenset(yaml.safe_load((OPERATOR_DIR / f"{target}.yaml").read_text())["ops"])
 
 
 # ---------------------------------------------------------------------------- torch forms
@@ -56,11 +76,14 @@ class BilinearSampleByMatmul(nn.Module):
         return sampled.reshape(b, v, -1, c)
 
 
-def mobile_forms(module: nn.Module) -> nn.Module:
-    """A copy of `module` with each ViewSampler replaced by its GridSample-free form."""
+def mobile_forms(module: nn.Module, native: frozenset = frozenset()) -> nn.Module:
+    """A copy of `module` with each ViewSampler replaced by its GridSample-free form
+    (unless GridSample is in `native`)."""
     from model.keypoint_bev import ViewSampler
 
     module = copy.deepcopy(module)
+    if "GridSample" in native:
+        return module
     for child in list(module.modules()):
         for attr, sub in list(child.named_children()):
             if isinstance(sub, ViewSampler):
@@ -244,11 +267,11 @@ def _gather_as_slice(b, data, index, *, out, known, shapes):
         b.op("Squeeze", sliced, b.const([axis], np.int64), out=out)
 
 
-def rewrite_for_mobile(proto: onnx.ModelProto) -> onnx.ModelProto:
+def rewrite_for_mobile(proto: onnx.ModelProto, native: frozenset = frozenset()) -> onnx.ModelProto:
     """Each node in `REWRITES` (and each Gather of one constant index) spelled with
     operators both NNAPI and ML Program take. Omitted optional inputs are given (Resize's
     roi and scales as empty tensors, Clip's bounds as -inf / inf): ONNX Runtime's mobile
-    checker counts an unnamed input as a dynamic shape."""
+    checker counts an unnamed input as a dynamic shape. Op types in `native` stay as they are."""
     g = proto.graph
     inferred = onnx.shape_inference.infer_shapes(proto)
     shapes = {vi.name: static_shape(vi) for vi in list(inferred.graph.value_info) + list(g.input) + list(g.output)}
@@ -257,6 +280,8 @@ def rewrite_for_mobile(proto: onnx.ModelProto) -> onnx.ModelProto:
     for node in g.node:
         b = _Builder(node, consts)
         try:
+            if node.op_type in native:
+                raise _Keep
             if node.op_type in REWRITES and node.domain in ("", "ai.onnx"):
                 REWRITES[node.op_type](b, *node.input, out=node.output[0])
             elif node.op_type == "Gather":

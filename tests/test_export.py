@@ -309,3 +309,26 @@ def test_each_mobile_rewrite_computes_the_operator_it_replaces():
         # layer norm's outputs reach ~3 and sum their rounding over the row's mean and variance
         atol = {"Cos": 30 * 2.0 ** -23, "LayerNormalization": 1e-6}.get(op, 3e-7)
         np.testing.assert_allclose(got, want, rtol=2e-6, atol=atol, err_msg=op)
+
+
+def test_an_accelerator_target_keeps_its_native_operators(tiny, exported, tmp_path):
+    """`--target qnn_ep`: the operators on QNN's list stay as they are (GridSample,
+    LayerNormalization, Erf), every node is on the list, and the graph still equals PyTorch."""
+    import yaml
+
+    from device_profiles.schema import OPERATOR_DIR
+
+    _, _, inputs = exported
+    qnn = set(yaml.safe_load((OPERATOR_DIR / "qnn_ep.yaml").read_text())["ops"])
+    for name in ("refiner", "classifier"):
+        spec = graph_specs(tiny)[name]
+        proto = export_graph(spec["module"], inputs[name][0], spec["inputs"], spec["outputs"], tmp_path / f"{name}.onnx",
+                             target="qnn_ep")
+        ops = {n.op_type for n in proto.graph.node}
+        assert ops <= qnn, ops - qnn
+        assert ({"GridSample", "LayerNormalization", "Softplus"} if name == "refiner" else {"Erf"}) <= ops
+        rows = compare(name, spec["outputs"], run_torch(spec["module"], inputs[name]),
+                       run_onnx(onnx_session(tmp_path / f"{name}.onnx"), inputs[name]))
+        assert all(r.passed for r in rows), rows
+    with pytest.raises(ValueError, match="export target 'nnapi': expected one of mobile, qnn_ep, coreml_mlprogram"):
+        export_graph(spec["module"], inputs[name][0], spec["inputs"], spec["outputs"], tmp_path / "x.onnx", target="nnapi")
