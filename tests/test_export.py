@@ -218,8 +218,8 @@ def test_failed_parity_leaves_no_bundle(tiny, tmp_path, monkeypatch):
 
     real = bundle_module.export_graph
 
-    def broken(module, args, inputs, outputs, path):
-        proto = real(module, args, inputs, outputs, path)
+    def broken(module, args, inputs, outputs, path, target="mobile"):
+        proto = real(module, args, inputs, outputs, path, target)
         if Path(path).stem == "classifier":  # scale every weight matrix: the graph no longer matches
             for init in proto.graph.initializer:
                 w = onnx.numpy_helper.to_array(init)
