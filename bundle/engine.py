@@ -21,7 +21,7 @@ import calibration
 import events
 from hands import frame_features
 
-from .manifest import FP32, GRAPHS, BundleError, graph_entry, read_manifest, resolve_variant, verify_unless
+from .manifest import FP32, GRAPHS, BundleError, classifier_frames, graph_entry, read_manifest, resolve_variant, verify_unless
 from .session import make_session, provider_unit, resolve_providers
 
 BACKBONE_OUTPUTS = ("heatmaps", "mask", "features", "keypoints_2d", "confidence", "gate_buffer_out")
@@ -97,15 +97,14 @@ class Bundle:
     @property
     def classifier_window_fixed(self) -> bool:
         """Whether the classifier graph's T is static (bundles since static export)."""
-        return isinstance(self.manifest["graphs"]["classifier"]["inputs"][0]["shape"][1], int)
+        return classifier_frames(self.manifest) is not None
 
     @cached_property
     def classifier_window(self) -> int:
         """The classifier's T as exported: its static input length; for bundles whose T was
         a dynamic axis, the conformance windows' length, else max_frames."""
-        t = self.manifest["graphs"]["classifier"]["inputs"][0]["shape"][1]
-        if isinstance(t, int):
-            return t
+        if self.classifier_window_fixed:
+            return classifier_frames(self.manifest)
         entry = graph_entry(self.manifest, FP32, "classifier").get("conformance") or {}
         path = self.root / entry.get("file", "")
         if entry.get("file") and path.is_file():

@@ -229,6 +229,13 @@ def resolve_variant(manifest: dict, name: str, unit: str = "cpu", where: str = M
     return name
 
 
+def classifier_frames(manifest: dict) -> int | None:
+    """The T of the classifier's (1, T, 188) input when the export fixed it, else None (older
+    bundles exported T as a dynamic axis)."""
+    t = manifest["graphs"]["classifier"]["inputs"][0]["shape"][1]
+    return t if isinstance(t, int) else None
+
+
 def graph_entry(manifest: dict, variant: str, graph: str) -> dict:
     """variants.<variant>.graphs.<graph>: file, precision, sha256, conformance."""
     return manifest["variants"][variant]["graphs"][graph]

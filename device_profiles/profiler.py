@@ -212,8 +212,8 @@ def cost_bundle(bundle: str | Path, precision: str = "fp32", frames: int | None 
         path = graph_file(bundle, manifest, g, precision, variant)
         feeds = conformance_feeds(bundle, manifest, g)
         bindings = {}
-        static_t = manifest["graphs"]["classifier"]["inputs"][0]["shape"][1]
-        if g == "classifier" and isinstance(static_t, int):
+        static_t = fmt.classifier_frames(manifest)
+        if g == "classifier" and static_t is not None:
             if frames not in (None, static_t):
                 raise BundleError(f"{bundle}: --frames {frames}: the classifier takes windows of {static_t} frames")
         elif g == "classifier":

@@ -177,12 +177,6 @@ class _Builder:
         self.nodes.append(helper.make_node(op_type, list(inputs), [out], name=f"{self.node.name}/mobile_{op_type}_{self.k}", **attrs))
         return out
 
-    def neg(self, x: str) -> str:
-        return self.op("Mul", x, self.const(-1.0))
-
-    def abs(self, x: str) -> str:
-        return self.op("Max", x, self.neg(x))
-
     def poly(self, t: str, coefs) -> str:
         """sum_k coefs[k] t^k by Horner's rule."""
         acc = self.const(coefs[-1])
@@ -202,16 +196,16 @@ def _reciprocal(b, x, *, out):
     b.op("Div", b.const(1.0), x, out=out)
 
 
-def _neg(b, x, *, out):
-    b.op("Mul", x, b.const(-1.0), out=out)
+def _neg(b, x, *, out=None):
+    return b.op("Mul", x, b.const(-1.0), out=out)
 
 
-def _abs(b, x, *, out):
-    b.op("Max", x, b.neg(x), out=out)
+def _abs(b, x, *, out=None):
+    return b.op("Max", x, _neg(b, x), out=out)
 
 
 def _min(b, *xs, out):
-    b.op("Mul", b.op("Max", *[b.neg(x) for x in xs]), b.const(-1.0), out=out)
+    _neg(b, b.op("Max", *[_neg(b, x) for x in xs]), out=out)
 
 
 def _cos(b, x, *, out):
@@ -219,14 +213,14 @@ def _cos(b, x, *, out):
 
 
 def _softplus(b, x, *, out):
-    tail = b.poly(b.op("Exp", b.neg(b.abs(x))), LOG1P_POLY)
+    tail = b.poly(b.op("Exp", _neg(b, _abs(b, x))), LOG1P_POLY)
     b.op("Add", b.op("Relu", x), tail, out=out)
 
 
 def _erf(b, z, *, out):
-    a = b.abs(z)
+    a = _abs(b, z)
     t = b.op("Div", b.const(1.0), b.op("Add", b.const(1.0), b.op("Mul", a, b.const(ERF_P))))
-    tail = b.op("Mul", b.op("Mul", t, b.poly(t, ERF_A)), b.op("Exp", b.neg(b.op("Mul", a, a))))
+    tail = b.op("Mul", b.op("Mul", t, b.poly(t, ERF_A)), b.op("Exp", _neg(b, b.op("Mul", a, a))))
     sign = b.op("Clip", b.op("Mul", z, b.const(_SIGN_SCALE)), b.const(-1.0), b.const(1.0))
     b.op("Mul", sign, b.op("Sub", b.const(1.0), tail), out=out)
 

@@ -335,14 +335,13 @@ class Pipeline:
             run_refine = False
             reason = f"behind the stream a moment ago: KEYFRAME instead of {reason}"
             self.eased_frames += 1
-        pressure_keyframe = run_backbone and not run_refine and window.pressure
         if run_backbone:
             # The gate's mask is the last backbone run's, however old (resetting stale state
             # was measured worse on train sequences); its buffer see `_gate_buffer`.
             bb = self.engine.backbone(lnes if lnes is not None else self._lnes(window), self._gate_buffer(window, t))
             model_out.update(keypoints_2d=bb["keypoints_2d"], confidence=bb["confidence"])
             conf = bb["confidence"].astype(np.float64)
-            if not run_refine and self._pose is not None and not pressure_keyframe:
+            if not run_refine and self._pose is not None and not window.pressure:
                 mean_conf = hand_confidence(conf)
                 run_refine = mean_conf < self.sched["refine_confidence_min"]
                 if run_refine:
