@@ -165,6 +165,34 @@ def write_manifest(root: str | Path, manifest: dict) -> dict:
     return m
 
 
+PLAN_CONFIG = "runtime.yaml"  # the runtime config a plan chose (`device_profiles plan --write`)
+
+
+def record_plan(root: str | Path, plan: dict, unit: str, variant: str, config_text: str) -> dict:
+    """Record a plan's choice in the bundle: its runtime config as runtime.yaml (which the
+    runtime then uses when given no --config), `choice.<unit>` = variant, and `plan` (what
+    was chosen, for which device and budgets, with its accuracy). Returns the manifest."""
+    root = Path(root)
+    m = read_manifest(root)
+    _check(unit in UNITS, root / MANIFEST, f"choice.{unit}", f"unknown unit (units: {', '.join(UNITS)})")
+    _check(variant in m["variants"], root / MANIFEST, "plan.variant", f"the bundle has no variant {variant!r}")
+    atomic_write_text(root / PLAN_CONFIG, config_text)
+    m["choice"][unit] = variant
+    m["plan"] = {**plan, "runtime_config": PLAN_CONFIG}
+    return write_manifest(root, m)
+
+
+def planned_config(root: str | Path) -> Path | None:
+    """The runtime config a plan recorded in the bundle, else None."""
+    try:
+        m = json.loads((Path(root) / MANIFEST).read_text())
+    except (OSError, ValueError):
+        return None
+    rel = (m.get("plan") or {}).get("runtime_config") if isinstance(m, dict) else None
+    path = Path(root) / rel if isinstance(rel, str) and _inside(Path(root), rel) else None
+    return path if path is not None and path.is_file() else None
+
+
 def _inside(root: Path, relative: str) -> bool:
     return (root / relative).resolve().is_relative_to(root.resolve())
 

@@ -1,4 +1,4 @@
-"""Command line: `python -m device_profiles {list,profile,fit,calibrate-host,host-report,make-int8}`."""
+"""Command line: `python -m device_profiles {list,profile,fit,plan,zoo,calibrate-host,host-report,make-int8}`."""
 from __future__ import annotations
 
 import argparse
@@ -165,6 +165,47 @@ def _fit(args) -> int:
     return 0
 
 
+def _rates(text: str) -> tuple[float, ...]:
+    try:
+        rates = tuple(float(x) for x in text.split(",") if x.strip())
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"--rate expects HZ[,HZ...], got '{text}'") from None
+    if not rates or any(not r > 0 for r in rates):
+        raise argparse.ArgumentTypeError(f"--rate expects positive rates, got '{text}'")
+    return rates
+
+
+def _plan(args) -> int:
+    from pathlib import Path
+
+    from common.outputs import folder_output
+
+    from .plan import format_plan, make_plan, write_plot
+
+    budgets = {"latency": args.latency_ms, "power": args.power_w, "fps": args.fps, "memory": args.memory_mb}
+    grid = None
+    if args.grid:
+        from runtime.bench import load_grid
+
+        grid = load_grid(args.grid)
+    with folder_output(args.out, "plan", inputs=[args.bundle, args.data]) as out:
+        plan = make_plan(args.bundle, args.data, args.device, rates=args.rate, budgets=budgets, grid=grid,
+                         sequences=args.sequences, split=args.split, threads=args.threads)
+        text = format_plan(plan)
+        print(text)
+        atomic_write_text(Path(out) / "plan.json", json.dumps(plan, indent=2, default=float) + "\n")
+        atomic_write_text(Path(out) / "plan.txt", text + "\n")
+        write_plot(plan, Path(out) / "frontier.png")
+    print(f"wrote {args.out}/plan.json, plan.txt, frontier.png")
+    if args.write:
+        from .plan import write_choice
+
+        for line in write_choice(args.bundle, plan, args.write):
+            print(line)
+    missed = [d for d, p in plan["devices"].items() if p["choice"]["status"] == "MISS"]
+    return EXIT_FAILED if missed else 0
+
+
 def _zoo(args) -> int:
     import onnx
 
@@ -218,6 +259,8 @@ EXAMPLES = {
     'profile': 'python -m device_profiles profile out/demo/bundle --device xr2_gen2 --duty-cycle 0.1667,0.1667',
     'fit': 'python -m device_profiles fit --device xr2_gen2 --json out/fit.json',
     'zoo': 'python -m device_profiles zoo',
+    'plan': 'python -m device_profiles plan out/bundles/small --data data/heter_test_seed3 --device xr2_gen2 '
+            '--device raspberry_pi_5 --rate 60 --power-w 0.4',
     'calibrate-host': 'python -m device_profiles calibrate-host --bundles out/bundles/tiny_int8 out/demo/bundle',
     'host-report': 'python -m device_profiles host-report --bundles out/bundles/tiny_int8 out/demo/bundle',
     'make-int8': 'python -m device_profiles make-int8 out/bundles/tiny --out out/bundles/tiny_int8',
@@ -277,6 +320,25 @@ def main(argv=None) -> int:
     p.add_argument("--ort-unit", help="the unit those traces ran on (cpu, gpu, npu, ...)")
     p.add_argument("--ort-precision", choices=("fp32", "fp16", "int8"), help="the precision they ran at")
     p.add_argument("--ort-device-label", help="the device's name for the traces' rows (default: --device)")
+    p = add_verb(sub, "plan", _plan, "choose what to ship for a device's budgets: variant x unit x scheduler setting "
+                 "x rate, accuracy measured by the runtime, verdicts with their bands")
+    p.add_argument("bundle", help="bundle folder (its variants are the candidates)")
+    p.add_argument("--data", required=True, help="dataset whose HETER sequences the runtime runs (an unseen seed)")
+    p.add_argument("--device", action="append", required=True, help="device profile (repeat for several)")
+    p.add_argument("--rate", type=_rates, default=(60.0,), metavar="HZ[,HZ...]", help="output rates (default 60)")
+    p.add_argument("--latency-ms", type=float, help="latency budget (default: the profile's)")
+    p.add_argument("--power-w", type=float, help="power budget (default: the profile's)")
+    p.add_argument("--fps", type=float, help="least frames/s (default: the rate)")
+    p.add_argument("--memory-mb", type=float, help="memory budget, MiB (default: the profile's)")
+    p.add_argument("--sequences", type=int, default=24,
+                   help="HETER sequences the runtime runs per candidate (default 24; the plan prints the interval "
+                        "widths they buy)")
+    p.add_argument("--split", default="test", help="HETER split (default test)")
+    p.add_argument("--grid", help="scheduler settings YAML (default runtime/plan.yaml)")
+    p.add_argument("--threads", type=int, default=1, help="ONNX Runtime threads of the runtime runs")
+    p.add_argument("--out", default="out/plan", help="folder for plan.json, plan.txt, frontier.png (default out/plan)")
+    p.add_argument("--write", metavar="DEVICE", help="record DEVICE's choice in the bundle (manifest `plan`, "
+                   "`choice` of its unit, and runtime.yaml the runtime then uses by default)")
     p = add_verb(sub, "zoo", _zoo, "list the rebuilt public architectures, or write one as ONNX (random weights)")
     p.add_argument("name", nargs="?")
     p.add_argument("--out", help="ONNX file to write")

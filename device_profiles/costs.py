@@ -137,6 +137,7 @@ class GraphCost:
     weight_bytes: int
     peak_activation_bytes: int
     bindings: dict = field(default_factory=dict)
+    input_bytes: int = 0   # the graph's inputs as the caller hands them over (B)
 
     def total(self, what: str = "flops", precision: str | None = None) -> int:
         return sum(getattr(n, what) for n in self.nodes if n.runtime and (precision is None or n.precision == precision))
@@ -499,7 +500,9 @@ def graph_cost(model: onnx.ModelProto | str | Path, name: str = "graph", *, bind
                               restarts=restarts, scale_runs=runs, pixels=pixels))
     weight_bytes = sum(nbytes.get(i.name, 0) for i in graph.initializer) + sum(
         nbytes.get(n.output[0], 0) for n in graph.node if n.op_type == "Constant")
-    return GraphCost(name, nodes, int(weight_bytes), peak_activation_bytes(model, nbytes, constant), bindings)
+    input_bytes = sum(nbytes.get(v.name, 0) for v in graph.input if v.name not in constant)
+    return GraphCost(name, nodes, int(weight_bytes), peak_activation_bytes(model, nbytes, constant), bindings,
+                     int(input_bytes))
 
 
 def critical_path(after, times) -> np.ndarray:
@@ -564,4 +567,6 @@ def as_precision(cost: GraphCost, precision: str) -> GraphCost:
                       int(n.activation_bytes * f) if n.precision == "fp32" else n.activation_bytes, n.folded, n.fused,
                       n.after)
              for n in cost.nodes]
-    return GraphCost(cost.name, nodes, int(cost.weight_bytes * f), int(cost.peak_activation_bytes * f), cost.bindings)
+    # the caller's tensors keep their type: the compiled graph converts them at its boundary
+    return GraphCost(cost.name, nodes, int(cost.weight_bytes * f), int(cost.peak_activation_bytes * f), cost.bindings,
+                     cost.input_bytes)

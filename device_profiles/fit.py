@@ -50,7 +50,10 @@ PRIOR_WEIGHTS = (1e-5, 1e-4, 1e-3, 1e-2)  # candidates of --tune (inner leave-on
 MEMORY_PRIOR = 0.3       # prior 1 / memory efficiency (start compute-bound: the peak estimates are guesses)
 TIE_WEIGHT = 1.0         # pull of an efficiency towards (base precision's, same class) x the precisions' ratio
 DEFAULT_CALL_US = 100.0  # prior per-call overhead where a unit has none
+DEFAULT_INPUT_NS = 0.01  # prior ns per input byte where a unit has none: ~free unless the data says not
 BAND_FLOOR = 0.10        # a band is at least +-10 % (run-to-run and release-to-release spread)
+NOISE_FLOOR = 0.05       # least sd of a measurement's log latency in the intervals (two AI Hub releases' figures
+                         # of one model differ by up to ~12 %)
 
 
 class FitError(ValueError):
@@ -76,6 +79,11 @@ class Sample:
     after: list = field(default_factory=list)   # per node, the indices of the nodes it reads from
     fixed: np.ndarray | None = None             # per node, s the fit does not scale (measured apart)
     floor: np.ndarray | None = None             # per node, the least s of its work (profiler.floor_s)
+    inputs: float = 0.0                         # the call's input bytes x 1e-9 (s per ns/B)
+
+    @property
+    def input_key(self) -> tuple:
+        return ("input", self.call_key[1])
 
 
 def sample(m: Measurement, cost: GraphCost, unit, bandwidth_b_s, memory_classes=()) -> Sample:
@@ -103,7 +111,9 @@ def sample(m: Measurement, cost: GraphCost, unit, bandwidth_b_s, memory_classes=
         fixed.append(measured_apart_s(n, unit, p))
         floor.append(floor_s(n, unit, p))
     return Sample(m, m.latency_ms * 1e-3, np.array(comp), np.array(mem), np.array(wts), ek, mk, dk,
-                  ("call", unit_precision(unit, cost.precision)), after, np.array(fixed), np.array(floor))
+                  ("call", unit_precision(unit, cost.precision)), after, np.array(fixed), np.array(floor),
+                  # a unit whose profile has an input term (an accelerator the inputs are handed to) fits it
+                  cost.input_bytes * 1e-9 if unit.input_ns_per_byte else 0.0)
 
 
 def node_parts(values: dict, c, mm, ww, ek, mk, dk, fx=0.0, fl=0.0) -> list:
@@ -146,7 +156,7 @@ def keep_nodes(s: Sample, keep: np.ndarray) -> Sample:
     pick = np.flatnonzero(keep)
     return Sample(s.m, s.y_s, s.compute[keep], s.memory[keep], s.weights[keep], [s.eff_keys[i] for i in pick],
                   [s.mem_keys[i] for i in pick], [s.dispatch_keys[i] for i in pick], s.call_key, fixed=s.fixed[keep],
-                  floor=s.floor[keep])
+                  floor=s.floor[keep], inputs=s.inputs)
 
 
 def predict_terms(values: dict, s: Sample) -> dict:
@@ -157,17 +167,20 @@ def predict_terms(values: dict, s: Sample) -> dict:
         for k, t in node_parts(values, *n):
             parts[k] = parts.get(k, 0.0) + t
     parts[s.call_key] = parts.get(s.call_key, 0.0) + values[s.call_key]
+    if s.inputs:
+        parts[s.input_key] = parts.get(s.input_key, 0.0) + values[s.input_key] * s.inputs
     return parts
 
 
 def used_keys(s: Sample) -> set:
     return (set(s.eff_keys) | set(s.mem_keys) | {("weights", k[1]) for k, w in zip(s.mem_keys, s.weights) if w > 0}
-            | {k for k in s.dispatch_keys if k is not None} | {s.call_key})
+            | {k for k in s.dispatch_keys if k is not None} | {s.call_key} | ({s.input_key} if s.inputs else set()))
 
 
 def kind(key) -> str:
-    """'eff' for an efficiency (precision, class), else 'memory', 'dispatch', 'call' or 'ratio'
-    (the tie between two precisions' efficiencies, in no prediction)."""
+    """'eff' for an efficiency (precision, class), else 'memory', 'weights', 'dispatch',
+    'call', 'input' (ns per byte of the call's inputs) or 'ratio' (the tie between
+    two precisions' efficiencies, in no prediction)."""
     return "eff" if key[0] in PRECISIONS else key[0]
 
 
@@ -257,6 +270,30 @@ class UnitFit:
     schedule: str = "sequential"                    # how a call adds up its nodes (schema.SCHEDULES)
     tuning: dict = field(default_factory=dict)       # "schedule prior-weight" -> inner leave-one-model-out score
     schedule_scores: dict = field(default_factory=dict)  # schedule tried -> its best inner score
+    covariance: tuple = ((), None)                  # (keys, matrix) of the fitted log values (robust_log_fit)
+
+    def x95(self, key) -> float | None:
+        """The 95 % interval of a fitted value as a factor (value / f to value x f)."""
+        keys, cov = self.covariance
+        if key not in keys or not self.fitted.get(key):
+            return None
+        i = keys.index(key)
+        return math.exp(1.96 * math.sqrt(max(cov[i, i], 0.0)))
+
+    def uncertainty_record(self) -> dict:
+        """The fitted log values' spread for the profile: per term its 95 % factor, and the
+        correlations (a prediction's interval needs them: two terms the data trade against
+        each other are each loose while their sum is tight)."""
+        keys, cov = self.covariance
+        pick = [i for i, k in enumerate(keys) if kind(k) != "ratio" and self.fitted.get(k)]
+        if not pick:
+            return {}
+        c = cov[np.ix_(pick, pick)]
+        sd = np.sqrt(np.maximum(np.diag(c), 0.0))
+        corr = c / np.maximum(np.outer(sd, sd), 1e-300)
+        return {"terms": [key_name(keys[i]) for i in pick], "sd_log": [_sig(v, 3) for v in sd],
+                "x95": [_sig(math.exp(1.96 * v), 3) for v in sd],
+                "correlation": [[round(float(v), 3) for v in row] for row in corr]}
 
     def predict_s(self, s: Sample) -> float:
         return sum(predict_terms(self.values, s).values())
@@ -289,6 +326,8 @@ def prior_values(unit, keys) -> dict:
             v[k] = max(unit.dispatch_us(k[1]), 0.01) * 1e-6
         elif kind(k) == "call":
             v[k] = max(unit.call_us(k[1]) or DEFAULT_CALL_US, 1.0) * 1e-6
+        elif kind(k) == "input":
+            v[k] = max(unit.input_s(k[1]) * 1e9, DEFAULT_INPUT_NS)
         elif kind(k) == "ratio":
             v[k] = 1.0
         elif kind(k) == "memory":  # ("memory", precision[, class])
@@ -310,7 +349,9 @@ def robust_log_fit(samples: list[Sample], keys: list, prior: dict, free: set, it
     others stay at their prior. ties: (a, b, r) key triples adding tie_weight/2 x (log a -
     log b - log r)^2: an efficiency of one precision pulled towards the same class's at the
     base precision times a shared ratio r (itself a parameter, in no prediction). Returns
-    (values, iterations, final loss); `start`: initial values (default the prior)."""
+    (values, iterations, final loss, covariance); `start`: initial values (default the prior).
+    covariance: (free keys, matrix) of their log values, Gauss-Newton at the solution with
+    the residual variance over the rows less the free parameters (at least NOISE_FLOOR^2)."""
     index = {k: i for i, k in enumerate(keys)}
     sid = np.concatenate([np.full(len(s.compute), i) for i, s in enumerate(samples)]).astype(int)
     C = np.concatenate([s.compute for s in samples])
@@ -322,6 +363,8 @@ def robust_log_fit(samples: list[Sample], keys: list, prior: dict, free: set, it
     dmask = np.array([k is not None for s in samples for k in s.dispatch_keys])
     di = np.array([index[k] for s in samples for k in s.dispatch_keys if k is not None], dtype=int)
     ci = np.array([index[s.call_key] for s in samples], dtype=int)
+    IN = np.array([s.inputs for s in samples])
+    ii = np.array([index.get(s.input_key, 0) for s in samples], dtype=int)
     fixed = np.bincount(sid, np.concatenate([s.fixed for s in samples]), len(samples))
     FL = np.concatenate([s.floor for s in samples])
     S, K = len(samples), len(keys)
@@ -336,7 +379,7 @@ def robust_log_fit(samples: list[Sample], keys: list, prior: dict, free: set, it
         node = np.where(comp, tc, ta + tw)
         low = FL > node  # at its floor: no unknown scales it
         node = np.maximum(node, FL)
-        t = np.bincount(sid, node, S) + np.bincount(sid[dmask], p[di], S) + p[ci] + fixed
+        t = np.bincount(sid, node, S) + np.bincount(sid[dmask], p[di], S) + p[ci] + p[ii] * IN + fixed
         J = np.zeros((S, K))
         c_, m_ = comp & ~low, ~comp & ~low
         np.add.at(J, (sid[c_], ei[c_]), tc[c_])
@@ -344,6 +387,7 @@ def robust_log_fit(samples: list[Sample], keys: list, prior: dict, free: set, it
         np.add.at(J, (sid[m_], kw[m_]), tw[m_])
         np.add.at(J, (sid[dmask], di), p[di])
         np.add.at(J, (np.arange(S), ci), p[ci])
+        np.add.at(J, (np.arange(S), ii), p[ii] * IN)
         return t, J / t[:, None]
 
     th0 = np.log(np.array([prior[k] for k in keys]))
@@ -351,6 +395,11 @@ def robust_log_fit(samples: list[Sample], keys: list, prior: dict, free: set, it
     mask_fixed = np.array([k not in free for k in keys])
     th[mask_fixed] = th0[mask_fixed]
     mask = np.array([k in free for k in keys])
+    # a call's fixed and per-input-byte times are not pulled towards their priors: only
+    # graphs small enough for them to matter can tell them apart, and a pull towards the
+    # last fit's value would let the many large graphs outvote those few (the data alone
+    # keep or drop them, MIN_SHARE)
+    pull = mask & np.array([kind(k) not in ("input", "call") for k in keys])
     lo, hi = np.log(0.1), np.log(1e6)   # efficiency at most 10 (the schema's bound), at least 1e-6
     V = np.zeros((len(ties), len(keys)))
     for row, (a, b, rk) in enumerate(ties):
@@ -360,7 +409,7 @@ def robust_log_fit(samples: list[Sample], keys: list, prior: dict, free: set, it
         t, _ = predict(th)
         r = np.log(t) - y
         hub = np.where(np.abs(r) <= huber, 0.5 * r ** 2, huber * (np.abs(r) - 0.5 * huber))
-        return (hub.sum() + 0.5 * prior_weight * len(y) * np.sum(((th - th0) * mask) ** 2)
+        return (hub.sum() + 0.5 * prior_weight * len(y) * np.sum(((th - th0) * pull) ** 2)
                 + 0.5 * tie_weight * np.sum((V @ th) ** 2))
 
     lam, cur, it = 1e-2, loss(th), 0
@@ -369,7 +418,7 @@ def robust_log_fit(samples: list[Sample], keys: list, prior: dict, free: set, it
         r = np.log(t) - y
         w = np.where(np.abs(r) <= huber, 1.0, huber / np.maximum(np.abs(r), 1e-12))
         J[:, ~mask] = 0.0
-        reg = prior_weight * len(y) * mask
+        reg = prior_weight * len(y) * pull
         H = J.T @ (w[:, None] * J) + np.diag(reg) + tie_weight * (V.T @ V) * np.outer(mask, mask)
         g = J.T @ (w * r) + reg * (th - th0) + tie_weight * (V.T @ (V @ th)) * mask
         improved = False
@@ -389,7 +438,19 @@ def robust_log_fit(samples: list[Sample], keys: list, prior: dict, free: set, it
             cur = min(cur, new)
             break
         cur = new
-    return {k: float(v) for k, v in zip(keys, np.exp(th))}, it, float(cur)
+    t, J = predict(th)
+    r = np.log(t) - y
+    w = np.where(np.abs(r) <= huber, 1.0, huber / np.maximum(np.abs(r), 1e-12))
+    J[:, ~mask] = 0.0
+    reg = prior_weight * len(y) * pull
+    H = J.T @ (w[:, None] * J) + np.diag(reg) + tie_weight * (V.T @ V) * np.outer(mask, mask)
+    # the residual variance, but never under NOISE_FLOOR^2: with as many parameters as rows
+    # the fit interpolates, and zero residuals say nothing about the figures' own spread
+    dof = len(y) - int(mask.sum())
+    sigma2 = max(float(np.sum(w * r ** 2)) / dof if dof > 0 else 0.0, NOISE_FLOOR ** 2)
+    free_ix = np.flatnonzero(mask)
+    cov = np.linalg.pinv(H[np.ix_(free_ix, free_ix)]) * sigma2
+    return {k: float(v) for k, v in zip(keys, np.exp(th))}, it, float(cur), ([keys[i] for i in free_ix], cov)
 
 
 def samples_for(measurements: list[Measurement], profile: DeviceProfile, unit_name: str,
@@ -469,20 +530,24 @@ def _fit_samples(samples: list[Sample], full: list[Sample], unit, train_m, held_
     base = max(precs, key=lambda p: (counts[p], p)) if precs else None
     ties = [((p, c), (base, c), ("ratio", p)) for p in precs if p != base for c in OP_CLASSES
             if (p, c) in keys and (base, c) in keys]
-    ratio_keys = sorted({t[2] for t in ties})
-    keys += ratio_keys
+    ratinput_keys = sorted({t[2] for t in ties})
+    keys += ratinput_keys
     prior = prior_values(unit, keys)
-    for rk in ratio_keys:  # the median prior ratio
+    for rk in ratinput_keys:  # the median prior ratio
         prior[rk] = statistics.median(prior[a] / prior[b] for a, b, r in ties if r == rk)
     free = set(keys)
     derived = {}
     for _ in range(len(keys)):  # drop parameters the data cannot see, refit
-        # two starts (the max() makes the loss non-convex): the prior, and a compute-bound one
-        # (memory 10 x faster, compute 4 x slower than the prior); the lower loss wins
+        # three starts (the max() makes the loss non-convex, and a term too small to matter has
+        # no gradient in log space): the prior, a compute-bound one (memory 10 x faster,
+        # compute 4 x slower than the prior), and one where a call's time is its inputs rather
+        # than its fixed overhead; the lower loss wins
         slow = {k: (v * 4 if kind(k) == "eff" else v / 10 if kind(k) in ("memory", "weights") else v)
                 for k, v in prior.items()}
-        values, iters, _ = min((robust_log_fit(train, keys, prior, free, ties=ties, start=st, prior_weight=prior_weight)
-                                for st in (prior, slow)), key=lambda r: r[2])
+        boundary = {k: (1.0 if kind(k) == "input" else v / 10 if kind(k) == "call" else v) for k, v in prior.items()}
+        starts = (prior, slow, boundary) if any(kind(k) == "input" for k in free) else (prior, slow)
+        values, iters, _, covariance = min((robust_log_fit(train, keys, prior, free, ties=ties, start=st,
+                                                       prior_weight=prior_weight) for st in starts), key=lambda r: r[2])
         fit = UnitFit(unit.name, keys, values, {k: k in free for k in keys}, {}, train_m, held_m, iterations=iters,
                       derived=derived, prior_weight=prior_weight, base=base)
         share = {}
@@ -496,8 +561,13 @@ def _fit_samples(samples: list[Sample], full: list[Sample], unit, train_m, held_
         free -= weak
         fit.fitted = {k: k in free for k in keys}
         for k in weak:  # not identified: the value another precision implies, else the prior
-            prior[k], fit.derived[k] = derive(fit, k, prior[k])
+            if kind(k) in ("call", "input"):  # too small to matter anywhere: it stays as small as fitted
+                prior[k] = values[k]
+                fit.derived[k] = f"fitted, under {MIN_SHARE:.0%} of every prediction (not identified)"
+            else:
+                prior[k], fit.derived[k] = derive(fit, k, prior[k])
     fit.share = share
+    fit.covariance = covariance
     fit.fitted = {k: k in free for k in keys}
     fit.derived = {k: v for k, v in fit.derived.items() if k not in free}
     needed = set().union(*(used_keys(s) for s in full)) | {(p, c) for p in {k[0] for k in keys if kind(k) == "eff"}
@@ -580,6 +650,8 @@ def apply_fit(data: dict, fit: UnitFit, files: list[str], where: str, *,
         elif kind(k) in ("memory", "weights"):
             name = "memory_efficiency" if kind(k) == "memory" else "weight_memory_efficiency"
             unit.setdefault(name, {})[k[1]] = fact_for(k, _sig(1.0 / fit.values[k]))
+        elif kind(k) == "input":
+            unit.setdefault("input_ns_per_byte", {})[k[1]] = fact_for(k, _sig(fit.values[k]))
         else:
             field_name = {"dispatch": "dispatch_overhead_us", "call": "inference_overhead_us"}[kind(k)]
             f = fact_for(k, _sig(fit.values[k] * 1e6))
@@ -602,6 +674,9 @@ def apply_fit(data: dict, fit: UnitFit, files: list[str], where: str, *,
         + f", tie weight {TIE_WEIGHT}; parameters under {MIN_SHARE:.0%} of every prediction kept at the prior",
         "train_models": list(fit.train), "held_out_models": list(fit.held_out),
         "not_identified": [key_name(k) for k in fit.keys if not fit.fitted[k]],
+        # 95 % intervals of the fitted values (Gauss-Newton covariance at the solution), as
+        # factors: `profile` says which terms of a prediction the measurements do not pin down
+        "uncertainty": fit.uncertainty_record(),
         "train_error": {k: (v if isinstance(v, int) else _sig(v, 4)) for k, v in trained.items()},
         "held_out_error": {k: (v if isinstance(v, int) else _sig(v, 4)) for k, v in held.items()},
         "held_out": [{"model": r["model"], "precision": r["precision"], "runtime": r["runtime"],
@@ -695,9 +770,11 @@ def format_fit(device: str, fits: dict[str, UnitFit]) -> str:
         for k in f.keys:
             name = key_name(k)
             val = (f"efficiency {f.efficiency(k):.3f}" if kind(k) in ("eff", "memory", "weights") else
-                   f"x{f.values[k]:.3f} of base time" if kind(k) == "ratio" else f"{f.values[k] * 1e6:.2f} us")
+                   f"x{f.values[k]:.3f} of base time" if kind(k) == "ratio" else
+                   f"{f.values[k]:.3f} ns/B" if kind(k) == "input" else f"{f.values[k] * 1e6:.2f} us")
+            x95 = f.x95(k)
             lines.append(f"    {name:<22}{val:<22}{'fitted' if f.fitted[k] else 'prior (not identified)':<24}"
-                         f"share up to {f.share[k]:.0%}")
+                         f"share up to {f.share[k]:>4.0%}" + (f"   95 % x/{x95:.2f}" if x95 else ""))
         lines.append(f"    {'model':<20}{'prec':<6}{'predicted ms':>13}{'measured ms':>13}{'error':>9}  split")
         for rows, tag in ((f.rows_train, "train"), (f.rows_held, "HELD-OUT")):
             for r in sorted(rows, key=lambda r: (r["model"], r["precision"])):

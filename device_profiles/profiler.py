@@ -33,6 +33,7 @@ estimate of a few kFLOPs of 2D updates, negligible here).
 """
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -68,6 +69,7 @@ class GraphEstimate:
     serial_latency_s: float = 0.0  # the call if no branches overlap (= latency_s on a sequential unit)
     partitions: int = 1            # runs of consecutive nodes on the unit (graph order)
     cpu_nodes: dict = field(default_factory=dict)  # op type -> nodes the unit does not run (on the CPU unit)
+    terms_s: dict = field(default_factory=dict)    # fitted term (fit.key_name) -> its part of latency_s
 
 
 def unit_precision(unit, precision: str) -> str:
@@ -134,6 +136,7 @@ def estimate_graph(cost: GraphCost, profile: DeviceProfile, unit_name: str | Non
     # each further run of nodes back on the unit is another call of it (its per-call time).
     fallback = profile.cpu_unit if unit.operators is not None and not unit.name.startswith("cpu") else None
     cpu_nodes, partitions, on_unit = {}, 0, False
+    ran_on, bounds = [unit] * len(cost.nodes), [""] * len(cost.nodes)
     for i, n in enumerate(cost.nodes):
         if not n.runtime:
             continue
@@ -143,22 +146,74 @@ def estimate_graph(cost: GraphCost, profile: DeviceProfile, unit_name: str | Non
             cpu_nodes[n.op_type] = cpu_nodes.get(n.op_type, 0) + 1
         partitions += here is unit and not on_unit
         on_unit = here is unit
+        ran_on[i] = here
         times[i], b = node_time_s(n, here, profile.bandwidth_b_s(n.bytes, unit_precision(here, n.traffic)))
         bound[b] += 1
+        bounds[i] = b
         p = unit_precision(here, n.precision)
         energy += n.flops * profile.energy_per_op_pj[p].value * 1e-12 + n.bytes * profile.energy_per_byte_pj.value * 1e-12
     # every node runs (and spends energy); the call waits only for its longest chain where branches overlap
     timed = critical_path([n.after for n in cost.nodes], times) if unit.schedule == "critical_path" else times > 0
-    for n, t, on in zip(cost.nodes, times, timed):
+    terms = {}
+    for n, t, on, here, b in zip(cost.nodes, times, timed, ran_on, bounds):
         if on:
             by_class[n.op_class] += t
             by_op[n.op_type] = by_op.get(n.op_type, 0.0) + t
-    call = unit.call_us(unit_precision(unit, cost.precision)) * 1e-6 * max(partitions, 1)
+            if here is not unit:
+                terms[f"on {here.name}"] = terms.get(f"on {here.name}", 0.0) + t
+                continue
+            p = unit_precision(unit, n.precision)
+            d = unit.dispatch_us(p) * 1e-6 if pays_unit_dispatch(n, unit, p) else 0.0
+            key = f"{p}/{n.op_class}" if b == "compute" else f"memory {unit_precision(unit, n.traffic)}"
+            terms[key] = terms.get(key, 0.0) + t - d
+            terms[f"dispatch {p}"] = terms.get(f"dispatch {p}", 0.0) + d
+    p = unit_precision(unit, cost.precision)
+    terms[f"call {p}"] = unit.call_us(p) * 1e-6 * max(partitions, 1)
+    terms[f"input {p}"] = cost.input_bytes * unit.input_s(p)
+    call = terms[f"call {p}"] + terms[f"input {p}"]
     latency = sum(by_class.values()) + call
     serial = float(times.sum()) + call if unit.schedule == "critical_path" else latency
     return GraphEstimate(cost.name, file, precision, unit.name, latency, energy, cost.total("flops"), cost.macs,
                          cost.total("bytes"), cost.weight_bytes, cost.peak_activation_bytes, by_class, by_op, bound, serial,
-                         max(partitions, 1), cpu_nodes)
+                         max(partitions, 1), cpu_nodes, {k: v for k, v in terms.items() if v > 0})
+
+
+PINNED_X95 = 2.0   # a fitted term whose 95 % interval reaches beyond x2 either way is not pinned down
+TERM_SHARE = 0.10  # terms under this share of a graph's time are not reported
+NO_FIT = "the unit has no fit record"
+
+
+def term_uncertainty(e: GraphEstimate, unit) -> dict:
+    """How sure the fit makes `e`'s predicted time on `unit`: `x95`, the 95 % interval of
+    the prediction as a factor (its terms' shares against the fitted covariance, in log
+    space; None without a fit record), and `terms`, those carrying at least TERM_SHARE of
+    the time, each with its own factor. A term is not pinned down where the fit kept it at
+    its prior, or where its factor and the prediction's both exceed PINNED_X95 (two terms the
+    data trade against each other are each loose while their sum is tight)."""
+    fit = unit.fit or {}
+    rec, weak = fit.get("uncertainty") or {}, set(fit.get("not_identified") or [])
+    index = {t: i for i, t in enumerate(rec.get("terms", []))}
+    shares = {t: v / e.latency_s for t, v in e.terms_s.items() if e.latency_s and not t.startswith("on ")}
+    x95 = None
+    if index:
+        g = np.zeros(len(index))
+        for t, sh in shares.items():
+            if t in index:
+                g[index[t]] = sh
+        sd, corr = np.array(rec["sd_log"]), np.array(rec["correlation"])
+        x95 = float(math.exp(1.96 * math.sqrt(max(float((g * sd) @ corr @ (g * sd)), 0.0))))
+    terms = []
+    for t, sh in sorted(shares.items(), key=lambda kv: -kv[1]):
+        if sh < TERM_SHARE:
+            continue
+        own = rec["x95"][index[t]] if t in index else None
+        why = (NO_FIT if not fit else
+               "kept at its prior: not identified by the measurements" if t in weak else
+               "the fit record has no interval for it" if own is None else
+               f"95 % interval x{1 / own:.2f} to x{own:.2f} of it" if x95 is not None and x95 > PINNED_X95 and
+               own > PINNED_X95 else "")
+        terms.append({"term": t, "ms": e.terms_s[t] * 1e3, "share": sh, "x95": own, "pinned": not why, "why": why})
+    return {"x95": x95, "terms": terms}
 
 
 def load_manifest(bundle: str | Path) -> dict:
@@ -371,7 +426,8 @@ def profile_pipeline(costs: dict[str, tuple], profile: DeviceProfile, *, unit: s
                        "peak_activation_mib": e.peak_activation_bytes / 2**20,
                        "latency_ms_by_class": {k: v * 1e3 for k, v in e.by_class_s.items()},
                        "latency_ms_by_op": {k: v * 1e3 for k, v in sorted(e.by_op_s.items(), key=lambda kv: -kv[1])},
-                       "nodes_bound": e.bound, "partitions": e.partitions, "cpu_nodes": e.cpu_nodes}
+                       "nodes_bound": e.bound, "partitions": e.partitions, "cpu_nodes": e.cpu_nodes,
+                       "fit_uncertainty": term_uncertainty(e, profile.units[e.unit])}
                    for g, e in est.items()},
         "pipeline": {"time_per_frame_ms": frame_s * 1e3, "latency_ms": latency_ms, "fps": fps,
                      "energy_per_frame_mj": energy * 1e3, "power_w": power, "ram_mib": ram_mb},
@@ -407,6 +463,20 @@ def format_report(report: dict) -> str:
         if e.get("cpu_nodes"):
             lines.append(f"partitions: {g} runs in {e['partitions']} partition(s) on {e['unit']}; on the CPU: "
                          + ", ".join(f"{op} x{k}" for op, k in sorted(e["cpu_nodes"].items())))
+    unfitted = sorted({e["unit"] for e in report["graphs"].values()
+                       if any(t["why"] == NO_FIT for t in (e.get("fit_uncertainty") or {}).get("terms", []))})
+    if unfitted:
+        lines.append(f"uncertain: {', '.join(unfitted)}: no fit record, so no term of its predictions is pinned down "
+                     "by measurements (the latency band says how far off it may be)")
+    for g, e in report["graphs"].items():
+        u = e.get("fit_uncertainty") or {}
+        if u.get("x95"):
+            lines.append(f"fit: {g} on {e['unit']} within x{1 / u['x95']:.2f}-x{u['x95']:.2f} of the prediction "
+                         f"(95 %, from the fitted terms' covariance; the latency band adds the held-out error)")
+        for t in u.get("terms", []):
+            if not t["pinned"] and t["why"] != NO_FIT:
+                lines.append(f"uncertain: {g}: the term '{t['term']}' carries {t['share']:.0%} of its time "
+                             f"({t['ms']:.3f} ms) and the measurements do not pin it down ({t['why']})")
     lines += [f"warning: {w}" for w in report.get("warnings", [])]
     lines += ["", f"latency band x{lb['low']:.2f}-x{lb['high']:.2f} ({lb['provenance']}): {lb['source']}"]
     worst = max((lb.get("no_overlap") or {"": 1.0}).values())

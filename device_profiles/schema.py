@@ -35,6 +35,11 @@ source: "..."}`. Layout (units in the key names):
                                                  elementwise node spends each time it restarts an
                                                  operand (costs.broadcast_restarts), added to its
                                                  time like the dispatch (ONNX Runtime's CPU kernels)
+        input_ns_per_byte: {fp16: fact}          optional: ns per byte of the graph's inputs
+                                                 (costs.GraphCost.input_bytes) a call spends
+                                                 taking them over and converting them to the
+                                                 unit's precision and layout, added to the call;
+                                                 `fit` fits it only for a unit that has it
         scale_run_ns: {int8: fact}               optional: ns a per-axis Quantize/DequantizeLinear
                                                  spends on each run of elements sharing one scale
                                                  (costs.scale_runs), added the same way
@@ -151,6 +156,7 @@ class ComputeUnit:
     operators_source: str = ""
     runtime: str | None = None            # the runtime these numbers describe
     runtimes: dict = None                 # runtime name -> ComputeUnit of that runtime
+    input_ns_per_byte: dict = None        # precision -> Fact (ns per byte of the graph's inputs)
 
     def memory_eff(self, op_class: str, precision: str):
         """The achieved share of the bandwidth of `op_class`'s activation traffic at
@@ -182,6 +188,10 @@ class ComputeUnit:
     def scale_run_s(self, precision: str) -> float:
         """Seconds per run of a per-axis Quantize/DequantizeLinear at `precision` (0 where not measured)."""
         return _ns_to_s((self.scale_run_ns or {}).get(precision))
+
+    def input_s(self, precision: str) -> float:
+        """Seconds per byte of a call's inputs at `precision` (0 where not measured)."""
+        return _ns_to_s((self.input_ns_per_byte or {}).get(precision))
 
     def call_us(self, precision: str) -> float:
         f = (self.precision_overheads or {}).get(precision, {}).get("inference_overhead_us") or self.inference_overhead_us
@@ -412,7 +422,8 @@ def _parse_unit_numbers(name, d, where) -> ComputeUnit:
             raise ProfileError(f"{where}.schedule.provenance: '{rec['provenance']}' is not one of {', '.join(PROVENANCES)}")
         schedule = rec["value"]
     return ComputeUnit(name, peak, eff, over, dispatch, inference, povers, memeff, wmemeff, band, fit, schedule,
-                       mclass, restart, cdispatch, scale_run, pixel)
+                       mclass, restart, cdispatch, scale_run, pixel,
+                       input_ns_per_byte=_precision_facts(d, "input_ns_per_byte", where, positive=False))
 
 
 def parse_band(d, where: str) -> Band | None:

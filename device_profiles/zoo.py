@@ -43,9 +43,8 @@ class Net:
         self.params = 0
         self.bn = True  # convolutions carry a folded BatchNorm unless a builder says otherwise
         self._k = 0
-        self.input = helper.make_tensor_value_info("image", TensorProto.FLOAT, list(shape))
-        self.shapes["image"] = tuple(shape[1:])
-        x = "image"
+        self.inputs = []
+        x = self.add_input("image", shape)
         if normalize:  # torchvision-style (x - mean) / std on the image
             c = shape[1]
             x = self.op("Sub", [x, self.const((1, c, 1, 1))], self.shapes[x])
@@ -53,6 +52,12 @@ class Net:
         self.x0 = x
 
     # --- plumbing -------------------------------------------------------------------------
+    def add_input(self, name: str, shape: tuple[int, ...]) -> str:
+        """A float graph input of `shape` (batch first)."""
+        self.inputs.append(helper.make_tensor_value_info(name, TensorProto.FLOAT, list(shape)))
+        self.shapes[name] = tuple(shape[1:])
+        return name
+
     def uid(self, prefix: str) -> str:
         self._k += 1
         return f"{prefix}_{self._k}"
@@ -82,10 +87,10 @@ class Net:
         self.shapes[out] = tuple(shape) if shape is not None else None
         return out
 
-    def model(self, output: str) -> onnx.ModelProto:
-        shape = [1, *self.shapes[output]] if self.shapes.get(output) is not None else None
-        g = helper.make_graph(self.nodes, self.name, [self.input],
-                              [helper.make_tensor_value_info(output, TensorProto.FLOAT, shape)], self.inits)
+    def model(self, outputs: str | tuple[str, ...]) -> onnx.ModelProto:
+        outs = [helper.make_tensor_value_info(o, TensorProto.FLOAT, [1, *self.shapes[o]] if self.shapes.get(o) is not None
+                                              else None) for o in ((outputs,) if isinstance(outputs, str) else outputs)]
+        g = helper.make_graph(self.nodes, self.name, self.inputs, outs, self.inits)
         m = helper.make_model(g, opset_imports=[helper.make_opsetid("", OPSET)], producer_name="device_profiles.zoo")
         m.ir_version = 8
         return m
@@ -99,15 +104,16 @@ class Net:
         sh, sw = (s, s) if isinstance(s, int) else s
         if p is None:
             p = ((kh - 1) // 2 * dilation, (kw - 1) // 2 * dilation)
-        ph, pw = (p, p) if isinstance(p, int) else p
-        ho = (h + 2 * ph - dilation * (kh - 1) - 1) // sh + 1
-        wo = (w + 2 * pw - dilation * (kw - 1) - 1) // sw + 1
+        p = (p, p) if isinstance(p, int) else p
+        pads = list(p) + list(p) if len(p) == 2 else list(p)  # ONNX order: top, left, bottom, right
+        ho = (h + pads[0] + pads[2] - dilation * (kh - 1) - 1) // sh + 1
+        wo = (w + pads[1] + pads[3] - dilation * (kw - 1) - 1) // sw + 1
         ins = [x, self.const((cout, c // groups, kh, kw), count=True)]
         if bias:  # folded BatchNorm or a real bias
             ins.append(self.const((cout,), count=True))
             if self.bn if bn is None else bn:
                 self.params += cout
-        y = self.op("Conv", ins, (cout, ho, wo), kernel_shape=[kh, kw], strides=[sh, sw], pads=[ph, pw, ph, pw],
+        y = self.op("Conv", ins, (cout, ho, wo), kernel_shape=[kh, kw], strides=[sh, sw], pads=pads,
                     group=groups, dilations=[dilation, dilation])
         return self.act(y, act)
 
@@ -173,6 +179,14 @@ class Net:
             if bias:
                 y = self.op("Add", [y, self.const((cout,), count=True)], self.shapes[y])
         return self.act(y, act)
+
+    def batchnorm(self, x) -> str:
+        """An inference BatchNormalization left standing (its input feeds something else too, so
+        it cannot fold into the producer): scale and shift counted, running statistics not."""
+        c = self.shapes[x][0]
+        ins = [x, self.const((c,), count=True), self.const((c,), count=True), self.const((c,), value=np.zeros(c)),
+               self.const((c,), value=np.ones(c))]  # running mean and variance (a variance must be positive)
+        return self.op("BatchNormalization", ins, self.shapes[x], epsilon=1e-3)
 
     def se(self, x, squeeze, act="relu", gate="sigmoid") -> str:
         """Squeeze-and-excitation: pool, 1x1 conv down (act), 1x1 conv up (gate), scale."""
@@ -630,6 +644,67 @@ def vit(n: Net, patch=16, dim=768, layers=12, heads=12, mlp=3072) -> str:
     return n.linear(x, 1000)
 
 
+# (expansion, out channels, kernel, stride) per inverted-residual block of the MediaPipe hand
+# landmark model (the "full" HandLandmarkDetector of the gesture recogniser); a block whose
+# stride is 1 and whose width is kept adds its input
+HAND_LANDMARK_BLOCKS = ((4, 24, 3, 2), (6, 24, 3, 1), (6, 40, 5, 2), (6, 40, 5, 1), (6, 80, 3, 2), (6, 80, 3, 1),
+                        (6, 80, 3, 1), (6, 112, 5, 1), (6, 112, 5, 1), (6, 112, 5, 1), (6, 192, 5, 2),
+                        (6, 192, 5, 1), (6, 192, 5, 1), (6, 192, 5, 1))
+
+
+def same_pads(k: int, s: int) -> tuple[int, int, int, int]:
+    """TensorFlow 'SAME' padding of an even-sized input (top, left, bottom, right): a
+    stride-2 window puts the extra row and column after the input."""
+    if s == 1:
+        return (k // 2,) * 4
+    lo, hi = (k - 2) // 2, k - 2 - (k - 2) // 2
+    return lo, lo, hi, hi
+
+
+def hand_landmarks(n: Net):
+    """Outputs: 63 image-space coordinates, hand presence, handedness, 63 world coordinates.
+    The exported graph pads explicitly before each convolution; deployment compilers fold a
+    constant Pad into the convolution's pads, as here. No BatchNorm: every convolution has
+    its own bias."""
+    n.bn = False
+    x = n.conv(n.x0, 24, 3, 2, p=same_pads(3, 2), act="relu6")
+    x = n.conv(n.conv(x, 24, 3, p=1, groups=24, act="relu6"), 16, 1, act=None)
+    for e, c, k, s in HAND_LANDMARK_BLOCKS:
+        cin = n.shapes[x][0]
+        y = n.conv(x, cin * e, 1, act="relu6")
+        y = n.conv(y, cin * e, k, s, p=same_pads(k, s), groups=cin * e, act="relu6")
+        y = n.conv(y, c, 1, act=None)
+        x = n.add(y, x) if s == 1 and c == cin else y
+    x = n.conv(n.conv(x, 1152, 1, act="relu6"), 1152, 3, p=1, groups=1152, act="relu6")
+    f = n.op("ReduceMean", [x], (1152,), axes=[2, 3], keepdims=0)
+    presence, handed = (n.act(n.linear(f, 1), "sigmoid") for _ in range(2))
+    return n.linear(f, 63), presence, handed, n.linear(f, 63)
+
+
+def gesture_mlp(n: Net, classes: int = 8, width: int = 128, blocks: int = 7):
+    """MediaPipe's canned gesture classifier: one residual MLP (a dense layer, then `blocks`
+    pre-activation residual dense layers, BatchNorm and SiLU before each) run on the hand's
+    64 landmark features and on their mirror image, the two summed, embedded, scaled and
+    classified. Both inputs share the MLP's weights."""
+    mirrored = n.add_input("mirrored_hand", (1, 64))
+
+    def mlp(x):
+        z = n.linear(x, width)
+        s = n.add(z, n.linear(n.act(n.batchnorm(z), "silu"), width))
+        for _ in range(blocks - 1):
+            s = n.add(s, n.linear(n.act(n.batchnorm(s), "silu"), width))
+        return s
+
+    a = mlp(n.x0)
+    params = n.params
+    b = mlp(mirrored)
+    n.params = params  # the weights are shared: counted once (each branch still reads them)
+    emb = n.linear(n.act(n.batchnorm(n.add(a, b)), "silu"), width)
+    scaled = n.add(n.mul(emb, n.const((width,), count=True)), n.const((width,), count=True))
+    logits = n.linear(n.act(scaled, "relu"), classes)
+    return n.op("Softmax", [logits], (classes,), axis=-1)
+
+
 def _spec(build, params, reference, **extra) -> dict:
     return {"build": build, "params": params, "reference": reference, **extra}
 
@@ -666,6 +741,12 @@ MODELS = {
     "efficientnet_v2_s": _spec(lambda n: efficientnet_v2(n, EFFNET_V2_S), params=21458488, reference=TV),
     "convnext_base": _spec(lambda n: convnext(n, (3, 3, 27, 3), (128, 256, 512, 1024)), params=88591464,
                           reference=TV),
+    # MediaPipe's gesture recogniser as Qualcomm AI Hub exports it (qai_hub_models/models/
+    # mediapipe_hand_gesture/model.py; parameter counts: its info.yaml, 2.72M and 143K)
+    "mediapipe_hand_landmarks": _spec(hand_landmarks, params=2.72e6, normalize=False,
+                                      reference="MediaPipe HandLandmarkDetector (gesture recogniser), 224x224"),
+    "mediapipe_gesture_mlp": _spec(gesture_mlp, params=143752, shape=(1, 64), normalize=False,
+                                   reference="MediaPipe CannedGestureClassifier: 2 x (1, 64) landmark features"),
     # the ncnn benchmark's networks (Tencent/ncnn benchmark/models/*.param layer lists)
     "ncnn_squeezenet": _spec(squeezenet1_1, params=1.235e6, input=227, normalize=False,
                             reference="SqueezeNet v1.1 (the ncnn benchmark's squeezenet), 227x227"),
@@ -688,8 +769,9 @@ MODELS = {
 
 
 # Architecture families, for held-out evaluation that leaves a whole family out (`fit --cv`):
-# a family shares its block design, so a model of it says much about its siblings. Every
-# zoo model is an ImageNet classifier: by task there is one family.
+# a family shares its block design, so a model of it says much about its siblings. The zoo's
+# models are ImageNet classifiers but for MediaPipe's hand models (landmarks, gestures), a
+# family by task as well.
 FAMILIES = {
     "resnet": ("resnet18", "resnet50", "resnet101", "resnext50", "resnext101", "wideresnet50",
                "ncnn_resnet18", "ncnn_resnet50"),
@@ -704,6 +786,7 @@ FAMILIES = {
     "vit": ("vit",),
     "densenet": ("densenet121",),
     "plain_cnn": ("ncnn_alexnet", "ncnn_vgg16"),
+    "mediapipe_hands": ("mediapipe_hand_landmarks", "mediapipe_gesture_mlp"),
 }
 _FAMILY_OF = {m: f for f, models in FAMILIES.items() for m in models}
 
@@ -714,12 +797,13 @@ def family(name: str) -> str:
 
 
 def build(name: str, weights: bool = False, input_size: int | None = None, seed: int = 0) -> onnx.ModelProto:
-    """The model `name` of MODELS as an ONNX graph, batch 1, 3 x input x input float image."""
+    """The model `name` of MODELS as an ONNX graph, batch 1: a 3 x input x input float image,
+    or the input `shape` its spec gives."""
     if name not in MODELS:
         raise KeyError(f"no zoo model '{name}' (known: {', '.join(sorted(MODELS))})")
     spec = MODELS[name]
     size = input_size or spec.get("input", 224)
-    n = Net(name, (1, 3, size, size), weights=weights, seed=seed, normalize=spec.get("normalize", True))
+    n = Net(name, spec.get("shape", (1, 3, size, size)), weights=weights, seed=seed, normalize=spec.get("normalize", True))
     out = spec["build"](n)
     m = n.model(out)
     m.doc_string = f"{name}: {spec['reference']}; {n.params} parameters; random weights" if weights else \

@@ -89,7 +89,14 @@ def _run(args) -> int:
         if not args.rate > 0:
             raise UsageError(f"--rate {args.rate}: must be > 0 Hz")
         over["rate_hz"] = args.rate
-    cfg = load_config(args.config, **over)
+    config = args.config
+    if config is None:  # a plan recorded in the bundle (`device_profiles plan --write`) is its default
+        from bundle import planned_config
+
+        config = planned_config(args.bundle)
+        if config is not None:
+            print(f"config: {config} (the plan recorded in the bundle; --config overrides it)", file=sys.stderr)
+    cfg = load_config(config, **over)
     bundle = open_bundle(args.bundle, args.variant, threads=cfg.threads, providers=_providers(args),
                          verify_files=not args.no_verify)
     pipe = Pipeline(bundle, cfg, args.mode)

@@ -54,7 +54,7 @@ def _gt_speed(labels: dict) -> np.ndarray:
     return v
 
 
-def _run_sequence(bundle, seq_dir, mode: str, cfg) -> dict:
+def run_sequence(bundle, seq_dir, mode: str, cfg) -> dict:
     """One sequence through a fresh pipeline: its frames, summary, labels and classifier logits."""
     lab = load_labels(seq_dir / "labels.npz")
     pipe = Pipeline(bundle, cfg, mode)
@@ -67,7 +67,7 @@ def _run_sequence(bundle, seq_dir, mode: str, cfg) -> dict:
     return {"res": res, "summary": summary, "labels": lab, "logits": logits}
 
 
-def _aggregate(mode: str, runs: list[dict]) -> dict:
+def aggregate(mode: str, runs: list[dict]) -> dict:
     pred, gt, valid, lat, logits, labels_g, tiers_at, speed_at, est_at = [], [], [], [], [], [], [], [], []
     frames, elapsed, counts = 0, 0.0, dict.fromkeys(TIERS, 0)
     per_seq = {"error_sum_mm": [], "joints": [], "correct": []}
@@ -148,7 +148,7 @@ def judge(full: dict, key: dict, rate_hz: float) -> dict:
     }
 
 
-def _interleaved(names: list[str], keys: list, run) -> tuple[dict, dict]:
+def interleaved(names: list[str], keys: list, run) -> tuple[dict, dict]:
     """run(key, name) for every key on every sequence name, sequence by sequence with the
     order of the keys rotating, so that load from other processes on a shared host hits
     every key alike. Returns ({key: [results in name order]}, 1-min load average summary)."""
@@ -163,19 +163,19 @@ def _interleaved(names: list[str], keys: list, run) -> tuple[dict, dict]:
 
 def bench_rate(bundles: dict, dataset, names, rate_hz: float, threads: int, config=None) -> dict:
     """Both modes of every opened bundle variant (name -> Bundle, FP32 first) on every
-    sequence, interleaved (`_interleaved`)."""
+    sequence, interleaved (`interleaved`)."""
     cfg = load_config(config, threads=threads, rate_hz=rate_hz)
     keys = [(v, mode) for v in bundles for mode in ("full", "keyframe")]
-    runs, load = _interleaved(names, keys, lambda k, name: _run_sequence(bundles[k[0]], dataset.path(name), k[1], cfg))
+    runs, load = interleaved(names, keys, lambda k, name: run_sequence(bundles[k[0]], dataset.path(name), k[1], cfg))
     out = {"variants": {}, "load_average_1min": load}
     for v in bundles:
-        full, key = _aggregate("full", runs[(v, "full")]), _aggregate("keyframe", runs[(v, "keyframe")])
+        full, key = aggregate("full", runs[(v, "full")]), aggregate("keyframe", runs[(v, "keyframe")])
         out["variants"][v] = {"full": full, "keyframe": key, **judge(full, key, rate_hz)}
     out.update(out["variants"][fmt.FP32])  # FP32's figures at the top, as the report reads them
     return out
 
 
-def _spread(names: list[str], count: int | None) -> list[str]:
+def spread_names(names: list[str], count: int | None) -> list[str]:
     """`count` names spread over the split (participants, gestures, lighting), not its first ones."""
     if not count:
         return names
@@ -211,7 +211,7 @@ def run_sweep(bundle_dir, data_root, grid: dict, sequences: int | None = 48, rat
     run of the defaults, on the same sequences, interleaved per sequence with the order
     rotating: how the scheduler's settings are chosen (tune on train, report on test)."""
     dataset = load_dataset(data_root)
-    names = _spread(dataset.list("heter", split), sequences)
+    names = spread_names(dataset.list("heter", split), sequences)
     b = fmt.open_bundle(bundle_dir, fmt.FP32, threads=threads)
     out = {"bundle": str(bundle_dir), "split": split, "sequences": len(names), "threads": threads,
            "grid": grid, "load_average_before": list(os.getloadavg()), "rates": {}}
@@ -219,12 +219,12 @@ def run_sweep(bundle_dir, data_root, grid: dict, sequences: int | None = 48, rat
     for rate in rates:
         cfgs = {"full": load_config(threads=threads, rate_hz=rate)}
         cfgs |= {k: load_config(threads=threads, rate_hz=rate, **over) for k, over in grid.items()}
-        runs, load = _interleaved(names, list(cfgs), lambda k, name: _run_sequence(
+        runs, load = interleaved(names, list(cfgs), lambda k, name: run_sequence(
             b, dataset.path(name), "full" if k == "full" else "keyframe", cfgs[k]))
-        full = _aggregate("full", runs["full"])
+        full = aggregate("full", runs["full"])
         rows = {}
         for k in grid:
-            key = _aggregate("keyframe", runs[k])
+            key = aggregate("keyframe", runs[k])
             rows[k] = {"keyframe": {m: key[m] for m in ("mpjpe_mm", "top1", "fps", "tiers")}, **judge(full, key, rate)}
         out["rates"][f"{rate:g}"] = {"full": {k: full[k] for k in ("mpjpe_mm", "top1", "fps")}, "settings": rows,
                                      "load_average_1min": load}
@@ -258,7 +258,7 @@ def run_bench(bundle_dir, data_root, sequences: int | None = 24, rates=(30.0, 60
     "auto" picks one for the CPU) that variant beside it; config: a runtime YAML overriding
     runtime/default.yaml; split: the HETER split (tune the scheduler on "train", report "test")."""
     dataset = load_dataset(data_root)
-    names = _spread(dataset.list("heter", split), sequences)
+    names = spread_names(dataset.list("heter", split), sequences)
     bundles = {fmt.FP32: fmt.open_bundle(bundle_dir, fmt.FP32, threads=threads, verify_files=verify_files)}
     chosen = fmt.resolve_variant(bundles[fmt.FP32].manifest, variant, "cpu", str(bundle_dir))
     if chosen != fmt.FP32:

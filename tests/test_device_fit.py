@@ -14,6 +14,7 @@ from device_profiles import measured, zoo
 from device_profiles.__main__ import main
 from device_profiles.fit import (
     FitError,
+    apply_fit,
     as_precision,
     fit_profile,
     fit_unit,
@@ -24,6 +25,7 @@ from device_profiles.fit import (
 from device_profiles.profiler import (
     cost_model,
     estimate_graph,
+    format_report,
     profile_pipeline,
     verdict,
 )
@@ -54,7 +56,8 @@ def npu_profile(truth: bool) -> dict:
     d = yaml.safe_load((PROFILE_DIR / "xr2_gen2.yaml").read_text())
     u = d["compute_units"]["npu"]
     for k in ("memory_efficiency", "weight_memory_efficiency", "precision_overheads", "precision_efficiency",
-              "latency_error_band", "fit", "inference_overhead_us", "schedule", "runtime", "runtimes"):
+              "latency_error_band", "fit", "inference_overhead_us", "schedule", "runtime", "runtimes",
+              "input_ns_per_byte"):
         u.pop(k, None)
     for c in u["efficiency"]:
         u["efficiency"][c] = _fact(0.25)
@@ -139,6 +142,48 @@ def test_held_out_models_never_enter_the_fit(synthetic, tmp_path):
     train, out = split_models([f"m{k}" for k in range(10)], 0.3, seed=0)
     assert len(out) == 3 and not set(train) & set(out)
     assert split_models([f"m{k}" for k in range(10)], 0.3, seed=0) == (train, out)  # deterministic
+
+
+def _noisy_rows(table, keep=None):
+    """The synthetic rows with a deterministic +-5 % disturbance (a fit to exact figures has
+    no residual, so no spread), only the models of `keep` when given."""
+    rows = [m for m in measured.read(table) if keep is None or m.model in keep]
+    for k, m in enumerate(rows):
+        m.file = str(table)
+        m.latency_ms *= 1.05 if k % 2 else 0.95
+    return rows
+
+
+def test_fit_reports_each_terms_interval_and_profile_names_what_the_data_leave_loose(synthetic):
+    _, table, guess = synthetic
+    prof = parse_profile(yaml.safe_load(guess.read_text()), str(guess))
+    rows = measured.read(table)
+    small = min(rows, key=lambda m: m.latency_ms)
+    costs = cost_model(table.parent / small.onnx, "fp16")
+
+    def profile_small(fit):
+        data = apply_fit(yaml.safe_load(guess.read_text()), fit, [str(table)], "synthetic")
+        fitted = parse_profile(data, "fitted.yaml")
+        report = profile_pipeline(costs, fitted, unit="npu", precision="fp16")
+        return report["graphs"]["model"]["fit_uncertainty"], format_report(report)
+
+    every = fit_unit(_noisy_rows(table), prof, "npu", fraction=0)
+    call = ("call", "fp16")
+    assert every.fitted[call] and 1.0 < every.x95(call) < 2.0  # the small models pin the per-call time
+    record = every.uncertainty_record()
+    n = len(record["terms"])
+    assert len(record["x95"]) == n and len(record["correlation"]) == n
+    assert all(record["correlation"][i][i] == pytest.approx(1.0, abs=1e-3) for i in range(n))
+    u, text = profile_small(every)
+    assert u["x95"] is not None and u["x95"] < 2.0 and "uncertain:" not in text
+
+    # without the fast models the per-call and per-node times trade against each other
+    slow = sorted(rows, key=lambda m: m.latency_ms)[-4:]
+    loose = fit_unit(_noisy_rows(table, {m.model for m in slow}), prof, "npu", fraction=0)
+    u, text = profile_small(loose)
+    flagged = [t for t in u["terms"] if not t["pinned"]]
+    assert flagged and "uncertain: model: the term" in text
+    assert all(t["term"].startswith(("call", "dispatch")) or "prior" in t["why"] for t in flagged)
 
 
 def test_leave_one_family_out_holds_each_family_out_whole(synthetic):
@@ -354,6 +399,26 @@ def test_zoo_graph_with_weights_runs():
         sess = ort.InferenceSession(m.SerializeToString(), providers=["CPUExecutionProvider"])
         (y,) = sess.run(None, {"image": np.random.default_rng(0).random((1, 3, size, size), np.float32)})
         assert y.shape == (1, 1000) and np.isfinite(y).all(), name
+
+
+def test_mediapipe_hand_graphs_run_and_come_near_their_published_layer_counts():
+    import onnxruntime as ort
+
+    rng = np.random.default_rng(0)
+    lm = zoo.build("mediapipe_hand_landmarks", weights=True)
+    outs = ort.InferenceSession(lm.SerializeToString(), providers=["CPUExecutionProvider"]).run(
+        None, {"image": rng.random((1, 3, 224, 224), np.float32)})
+    assert [o.shape for o in outs] == [(1, 63), (1, 1), (1, 1), (1, 63)]
+    # AI Hub's TFLite export of it has 63 layers, activations fused into their convolutions
+    cost = graph_cost_of(zoo.build("mediapipe_hand_landmarks"))
+    assert abs(sum(n.runtime and not n.fused for n in cost.nodes) - 63) <= 3
+    assert cost.input_bytes == 3 * 224 * 224 * 4
+    g = zoo.build("mediapipe_gesture_mlp", weights=True)
+    (p,) = ort.InferenceSession(g.SerializeToString(), providers=["CPUExecutionProvider"]).run(
+        None, {"image": rng.random((1, 64), np.float32), "mirrored_hand": rng.random((1, 64), np.float32)})
+    assert p.shape == (1, 8) and p.sum() == pytest.approx(1.0, abs=1e-5)
+    assert abs(len(g.graph.node) - 83) <= 3  # its QNN export: 83 layers
+    assert zoo.family("mediapipe_gesture_mlp") == zoo.family("mediapipe_hand_landmarks")
 
 
 # --- the committed fits --------------------------------------------------------------------------
