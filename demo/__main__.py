@@ -2,8 +2,9 @@
 a report a person can read (`<out>/report.md` with PNG figures).
 
 Steps (each a stage's own command line, logged under <out>/logs):
-data -> bundle -> quantize -> conformance -> replay -> runtime (KEYFRAME, JSONL + virtual
-CAN) -> evaluate -> one profile per device -> report.
+data -> bundle -> quantize -> mobile -> conformance -> replay -> plan (the headset and a CPU
+board; the headset's choice recorded in the bundle) -> runtime (the planned configuration,
+JSONL + virtual CAN) -> evaluate -> one profile per device -> report.
 """
 from __future__ import annotations
 
@@ -74,6 +75,19 @@ def step_warnings(steps: list) -> list[str]:
     return (["Warnings the steps gave:", "", *dict.fromkeys(found), ""] if found else [])
 
 
+def plan_rows(folder: Path) -> list[str]:
+    """Markdown: each planned device's choice and its candidates, from `device_profiles plan`."""
+    text = folder / "plan.txt"
+    if not text.is_file():
+        return []
+    if (folder / "frontier.png").is_file():
+        (folder.parent / "figures").mkdir(exist_ok=True)
+        shutil.copyfile(folder / "frontier.png", folder.parent / "figures" / "plan_frontier.png")
+    return ["## Plan", "", "`device_profiles plan`: accuracy measured by the runtime on each candidate, verdicts at "
+            "the duty cycle it measured (the bands are the profiles'):", "", "```", text.read_text().rstrip(), "```", "",
+            "![plan frontier](figures/plan_frontier.png)", ""]
+
+
 def write_report(plan: Plan, steps: list, started: float, manifest: dict, summary: dict,
                  bench: dict | None = None) -> Path:
     """Write <out>/report.md (and its figures) from the steps' outputs; `manifest` is the
@@ -117,7 +131,8 @@ def write_report(plan: Plan, steps: list, started: float, manifest: dict, summar
         *variant_rows(manifest), "",
         f"CPU conformance: {passed_rows} of {len(conformance['rows'])} outputs within tolerance "
         f"({'PASS' if conformance['passed'] else 'FAIL'}).", "",
-        "## Runtime (KEYFRAME mode)", "",
+        *plan_rows(out / "plan"),
+        "## Runtime (the configuration planned for the headset)", "",
         f"Recording `{rec.name}`: {summary['frames']} frames at {summary['fps']:.0f} frames/s on this host, latency p50 "
         f"{summary['latency_ms']['p50']:.2f} ms, p99 {summary['latency_ms']['p99']:.2f} ms. Tiers: "
         + ", ".join(f"{t} {n}" for t, n in summary["tiers"].items())

@@ -25,6 +25,10 @@ DATA_SEED = 3
 # pass there. The demo allows what its sequences can decide; `make quantize` gates the full
 # split at the default 1 point.
 DEMO_TOP1_ALLOWANCE_POINTS = 10.0
+# The plan: the headset's NPU and a CPU-only board, on this many HETER test sequences (the
+# plan prints the interval widths they buy); the headset's choice is what the runtime runs.
+PLAN_DEVICES = ("xr2_gen2", "raspberry_pi_5")
+PLAN_SEQUENCES = 8
 
 
 @dataclass
@@ -97,11 +101,18 @@ def build_plan(out: Path, checkpoint: Path, device_names: list[str], gate_sequen
              why="every conformance vector, FP32 and variants, on ONNX Runtime CPU"))
     add(Step("replay", [py, "-m", "runtime", "replay", str(bundle)],
              why="the bundle's recording frame by frame in ALWAYS-FULL mode against PyTorch"))
+    devices = [a for d in PLAN_DEVICES for a in ("--device", d)]
+    add(Step("plan", [py, "-m", "device_profiles", "plan", str(bundle), "--data", str(data), *devices, "--rate", "60",
+                      "--sequences", str(PLAN_SEQUENCES), "--out", str(out / "plan"), "--write", PLAN_DEVICES[0]],
+             allowed_codes=(0, 1),
+             why=f"the most accurate variant, unit and scheduler setting within each device's budgets, recorded in "
+                 f"the bundle for {PLAN_DEVICES[0]}; exit 1 means a device has nothing that fits"))
     rec = plan.recording()
     add(Step("runtime", [py, "-m", "runtime", "run", "--bundle", str(bundle), "--left", str(rec / "left.raw"),
-                         "--right", str(rec / "right.raw"), "--mode", "keyframe", "--out", str(out / "poses.jsonl"),
+                         "--right", str(rec / "right.raw"), "--out", str(out / "poses.jsonl"),
                          "--can", "virtual:demo", "--quiet"],
-             why="KEYFRAME mode with JSONL and virtual-CAN outputs"))
+             why=f"the configuration planned for {PLAN_DEVICES[0]} (the bundle's runtime.yaml), with JSONL and "
+                 "virtual-CAN outputs"))
     add(Step("evaluate", [py, "-m", "model", "evaluate", "--checkpoint", str(checkpoint), "--data", str(data),
                           "--split", "heter", "--json", str(out / "eval.json"), "--plots", str(out / "figures")],
              why="PCK curve and gesture confusion of the checkpoint on the unseen participant"))

@@ -197,12 +197,16 @@ def _plan(args) -> int:
         atomic_write_text(Path(out) / "plan.txt", text + "\n")
         write_plot(plan, Path(out) / "frontier.png")
     print(f"wrote {args.out}/plan.json, plan.txt, frontier.png")
-    if args.write:
-        from .plan import write_choice
-
-        for line in write_choice(args.bundle, plan, args.write):
-            print(line)
     missed = [d for d, p in plan["devices"].items() if p["choice"]["status"] == "MISS"]
+    if args.write:
+        from .plan import PlanError, write_choice
+
+        try:
+            for line in write_choice(args.bundle, plan, args.write):
+                print(line)
+        except PlanError as err:  # nothing fits that device: the plan has said so, nothing is recorded
+            print(f"error: {err}", file=sys.stderr)
+            return EXIT_FAILED
     return EXIT_FAILED if missed else 0
 
 

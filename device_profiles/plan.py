@@ -20,7 +20,9 @@ The choice, among the candidates whose every verdict PASSes: first those that ke
 ALWAYS-FULL's Top-1 (a drop within runtime.bench's goal, or not significantly worse), then
 the lowest MPJPE, then the lowest power. Where none PASSes, the best whose verdicts are all
 PASS or MARGINAL is chosen and called MARGINAL; where none is, the closest miss is named
-(the candidate whose worst budget it misses by the least) and the plan fails (exit 1).
+(the candidate whose worst budget it misses by the least) and the plan fails (exit 1). The
+host profile on another machine gives UNKNOWN time verdicts (as `profile` does): its plan
+is UNKNOWN, the most accurate candidate named but not judged.
 """
 from __future__ import annotations
 
@@ -34,7 +36,7 @@ import bundle as fmt
 from hands import stats
 
 from .costs import graph_cost
-from .profiler import cost_bundle, profile_pipeline, verdict
+from .profiler import cost_bundle, mark_unknown, profile_pipeline, verdict
 from .schema import DeviceProfile, load_profile
 
 DEFAULT_GRID = Path(__file__).resolve().parents[1] / "runtime" / "plan.yaml"
@@ -70,7 +72,7 @@ class Measured:
 
 
 def measure(bundle_dir, data_root, grid: dict, rates, *, variants=None, sequences: int | None = 24,
-            split: str = "test", threads: int = 1, progress: bool = True) -> list[Measured]:
+            split: str = "test", threads: int = 1, progress: bool = True, offset: int = 0) -> list[Measured]:
     """Every (variant, setting, rate) through the runtime on `sequences` HETER sequences of
     `split` spread over the split, sequence by sequence with the order rotating (so that
     a shared host's load hits every key alike). variants: default every variant of the
@@ -84,7 +86,7 @@ def measure(bundle_dir, data_root, grid: dict, rates, *, variants=None, sequence
     manifest = fmt.read_manifest(bundle_dir)
     variants = list(variants or manifest["variants"])
     dataset = load_dataset(data_root)
-    names = spread_names(dataset.list("heter", split), sequences)
+    names = spread_names(dataset.list("heter", split), sequences, offset)
     if not names:
         raise PlanError(f"{data_root}: no HETER {split} sequences")
     bundles = {v: fmt.open_bundle(bundle_dir, v, threads=threads, verify_files=v == fmt.FP32) for v in variants}
@@ -149,6 +151,12 @@ def evaluate_device(profile: DeviceProfile, bundle_dir, measured: list[Measured]
     costs = costs if costs is not None else {}
     out = []
     how = "host" if profile.kind == "host" else "graph"  # a host profile costs the graphs ONNX Runtime runs here
+    unknown = None
+    if how == "host":  # the profile describes one machine: on another its time verdicts are UNKNOWN
+        from .host import check_host
+
+        differs = check_host(profile.path)["differs"]
+        unknown = "the host profile describes another machine (" + "; ".join(differs) + ")" if differs else None
     for m in measured:
         precision = manifest["variants"][m.variant]["precision"]
         if (m.variant, how) not in costs:
@@ -163,16 +171,20 @@ def evaluate_device(profile: DeviceProfile, bundle_dir, measured: list[Measured]
                     over[key] = float(budgets[metric])
             rep = profile_pipeline(costs[(m.variant, how)], profile, unit=unit, precision=precision,
                                    duty_cycle=m.duty_cycle, classifier_stride=m.classifier_stride, overrides=over)
+            if unknown:
+                mark_unknown(rep, unknown)
             verdicts = {v["metric"]: v for v in rep["verdicts"]}
             if budgets.get("fps") is not None:  # a frame-rate budget apart from the output rate
                 f = verdicts["fps"]
                 verdicts["fps"] = verdict("fps", f["value"], float(budgets["fps"]), "Hz", higher_is_better=True,
                                           band=tuple(f["band"]), band_source=f["band_source"])
             statuses = {v["status"] for v in verdicts.values()}
-            status = "PASS" if statuses == {"PASS"} else "FAIL" if statuses & {"FAIL", "UNKNOWN"} else "MARGINAL"
+            status = ("PASS" if statuses == {"PASS"} else "FAIL" if "FAIL" in statuses else
+                      "UNKNOWN" if "UNKNOWN" in statuses else "MARGINAL")
             out.append({"device": profile.name, "unit": unit, "precision": precision, "runtime":
                         profile.units[unit].runtime, "status": status, "miss": max(_miss(v) for v in verdicts.values()),
-                        "verdicts": verdicts, "pipeline": rep["pipeline"], **asdict(m)})
+                        "verdicts": verdicts, "pipeline": rep["pipeline"], "warnings": rep.get("warnings", []),
+                        **asdict(m)})
     return out
 
 
@@ -195,7 +207,11 @@ def frontier(cands: list[dict], cost: str) -> list[dict]:
 
 
 def choose(cands: list[dict]) -> dict:
-    """{'status': PASS|MARGINAL|MISS, 'choice': candidate, 'why': ...} for one device."""
+    """{'status': PASS|MARGINAL|UNKNOWN|MISS, 'choice': candidate, 'why': ...} for one device."""
+    if cands and all(c["status"] == "UNKNOWN" for c in cands):
+        return {"status": "UNKNOWN", "choice": min(cands, key=accuracy_key),
+                "why": f"no verdict on time can be given: {cands[0]['warnings'][-1]}; the most accurate candidate "
+                       "is named, unjudged"}
     for status in ("PASS", "MARGINAL"):
         ok = [c for c in cands if c["status"] == "PASS" or (status == "MARGINAL" and c["status"] == "MARGINAL")]
         if ok:

@@ -156,7 +156,7 @@ def _bench(args) -> int:
 
     rates = tuple(float(r) for r in args.rates.split(","))
     report = run_bench(args.bundle, args.data, args.sequences, rates, args.threads, args.config, args.split,
-                       variant=args.variant, verify_files=not args.no_verify)
+                       variant=args.variant, verify_files=not args.no_verify, offset=args.sequence_offset)
     print(format_bench(report))
     if args.json:
         atomic_write_text(args.json, json.dumps(report, indent=2, default=float) + "\n")
@@ -270,6 +270,8 @@ def main(argv=None) -> int:
     p.add_argument("--bundle", required=True)
     p.add_argument("--data", required=True)
     p.add_argument("--sequences", type=int, default=48, help="HETER test sequences, spread over the split (0: all)")
+    p.add_argument("--sequence-offset", type=int, default=0,
+                   help="shift the spread picks this many sequences on (other sequences than another run's)")
     p.add_argument("--rates", default="30,60", help="output rates, Hz, comma-separated")
     p.add_argument("--threads", type=int, default=1)
     p.add_argument("--config", help="YAML overriding runtime/default.yaml (both modes)")

@@ -175,11 +175,14 @@ def bench_rate(bundles: dict, dataset, names, rate_hz: float, threads: int, conf
     return out
 
 
-def spread_names(names: list[str], count: int | None) -> list[str]:
-    """`count` names spread over the split (participants, gestures, lighting), not its first ones."""
+def spread_names(names: list[str], count: int | None, offset: int = 0) -> list[str]:
+    """`count` names spread over the split (participants, gestures, lighting), not its first
+    ones; `offset` shifts every pick that many names on (wrapping), so that two runs with
+    offsets under the spacing see different sequences."""
     if not count:
         return names
-    return [names[i] for i in np.linspace(0, len(names) - 1, min(count, len(names))).round().astype(int)]
+    picks = np.linspace(0, len(names) - 1, min(count, len(names))).round().astype(int)
+    return [names[i] for i in dict.fromkeys((picks + offset) % len(names))]
 
 
 def load_grid(path) -> dict:
@@ -253,18 +256,21 @@ def format_sweep(report: dict) -> str:
 
 
 def run_bench(bundle_dir, data_root, sequences: int | None = 24, rates=(30.0, 60.0), threads: int = 1,
-              config=None, split: str = "test", variant: str = fmt.FP32, verify_files: bool = True) -> dict:
+              config=None, split: str = "test", variant: str = fmt.FP32, verify_files: bool = True,
+              offset: int = 0) -> dict:
     """Both modes at each output rate, for FP32 and (when `variant` names another, or
     "auto" picks one for the CPU) that variant beside it; config: a runtime YAML overriding
-    runtime/default.yaml; split: the HETER split (tune the scheduler on "train", report "test")."""
+    runtime/default.yaml; split: the HETER split (tune the scheduler on "train", report "test");
+    offset: as spread_names'."""
     dataset = load_dataset(data_root)
-    names = spread_names(dataset.list("heter", split), sequences)
+    names = spread_names(dataset.list("heter", split), sequences, offset)
     bundles = {fmt.FP32: fmt.open_bundle(bundle_dir, fmt.FP32, threads=threads, verify_files=verify_files)}
     chosen = fmt.resolve_variant(bundles[fmt.FP32].manifest, variant, "cpu", str(bundle_dir))
     if chosen != fmt.FP32:
         bundles[chosen] = fmt.open_bundle(bundle_dir, chosen, threads=threads, verify_files=False)
     t0 = time.perf_counter()
-    out = {"bundle": str(bundle_dir), "sequences": len(names), "split": split, "threads": threads,
+    out = {"bundle": str(bundle_dir), "sequences": len(names), "sequence_names": names, "split": split,
+           "threads": threads,
            "variants": list(bundles), "execution_providers": bundles[fmt.FP32].providers,
            "default_rate_hz": load_config().rate_hz, "config": str(config) if config else None,
            "cpu_count": os.cpu_count(),
