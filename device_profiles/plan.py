@@ -18,7 +18,9 @@ latency, FPS, power and memory come with the profile's bands.
 
 The choice, among the candidates whose every verdict PASSes: first those that keep
 ALWAYS-FULL's Top-1 (a drop within runtime.bench's goal, or not significantly worse), then
-the lowest MPJPE, then the lowest power. Where none PASSes, the best whose verdicts are all
+the lowest MPJPE, then the lowest power; and of the candidates the sequences cannot tell
+from that one (paired: MPJPE ratio interval holding 1, Top-1 not significantly worse), the
+one with the least power. Where none PASSes, the best whose verdicts are all
 PASS or MARGINAL is chosen and called MARGINAL; where none is, the closest miss is named
 (the candidate whose worst budget it misses by the least) and the plan fails (exit 1). The
 host profile on another machine gives UNKNOWN time verdicts (as `profile` does): its plan
@@ -65,10 +67,7 @@ class Measured:
     classifier_stride: int
     host_fps: float             # frames/s on this host, one thread (for reference only)
     paired: dict = field(default_factory=dict)  # runtime.bench.judge against ALWAYS-FULL FP32
-
-    @property
-    def keeps_top1(self) -> bool:
-        return self.paired.get("top1") == "PASS"
+    per_sequence: dict = field(default_factory=dict)  # error_sum_mm, joints, correct: for pairing candidates
 
 
 def measure(bundle_dir, data_root, grid: dict, rates, *, variants=None, sequences: int | None = 24,
@@ -118,7 +117,7 @@ def measure(bundle_dir, data_root, grid: dict, rates, *, variants=None, sequence
                 correct / n, (stats.clopper_pearson_lower(correct, n, ALPHA / 2),
                             stats.clopper_pearson_upper(correct, n, ALPHA / 2)),
                 (tiers["KEYFRAME"] + tiers["REFINE"], tiers["REFINE"]), int(cfgs[s].classifier["every"]),
-                a["fps"], judge(ref, a, rate)))
+                a["fps"], judge(ref, a, rate), {k: list(ps[k]) for k in ("error_sum_mm", "joints", "correct")}))
     if bar is not None:
         bar.close()
     return out
@@ -206,6 +205,16 @@ def frontier(cands: list[dict], cost: str) -> list[dict]:
     return out
 
 
+def indistinguishable(c: dict, best: dict) -> bool:
+    """Whether the plan's sequences cannot tell candidate `c` from `best` (paired, the same
+    sequences): the 95 % interval of its MPJPE ratio holds 1 and its Top-1 is not
+    significantly worse (McNemar, one-sided)."""
+    a, b = c["per_sequence"], best["per_sequence"]
+    lo, hi = stats.bootstrap_ratio_bounds(a["error_sum_mm"], b["error_sum_mm"], ALPHA)
+    lost, gained = stats.flips(b["correct"], a["correct"])
+    return lo <= 1.0 <= hi and stats.mcnemar_exact(lost, gained)["p_worse"] >= ALPHA
+
+
 def choose(cands: list[dict]) -> dict:
     """{'status': PASS|MARGINAL|UNKNOWN|MISS, 'choice': candidate, 'why': ...} for one device."""
     if cands and all(c["status"] == "UNKNOWN" for c in cands):
@@ -216,10 +225,16 @@ def choose(cands: list[dict]) -> dict:
         ok = [c for c in cands if c["status"] == "PASS" or (status == "MARGINAL" and c["status"] == "MARGINAL")]
         if ok:
             best = min(ok, key=accuracy_key)
+            # what the sequences cannot tell from the most accurate is as accurate: the cheapest of those
+            peers = [c for c in ok if accuracy_key(c)[0] == accuracy_key(best)[0] and indistinguishable(c, best)]
+            pick = min(peers, key=lambda c: (c["pipeline"]["power_w"], c["pipeline"]["latency_ms"]))
             why = ("the most accurate candidate whose every verdict PASSes" if status == "PASS" else
                    "no candidate PASSes every budget; this, the most accurate without a FAIL, is MARGINAL: "
                    "a budget lies inside its band")
-            return {"status": status, "choice": best, "why": why}
+            if pick is not best:
+                why += (f" (the least power of the {len(peers)} the sequences cannot tell from the most accurate, "
+                        f"{_label(best)} at {best['mpjpe_mm']:.2f} mm)")
+            return {"status": status, "choice": pick, "why": why}
     best = min(cands, key=lambda c: (c["miss"], accuracy_key(c)))
     worst = max(best["verdicts"].values(), key=_miss)
     return {"status": "MISS", "choice": best,

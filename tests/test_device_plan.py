@@ -81,10 +81,14 @@ def test_plan_command_names_the_closest_miss_and_writes_the_choice(tiny_bundle, 
     plan = json.loads((tmp_path / "plan" / "plan.json").read_text())
     assert plan["devices"]["starved"]["choice"]["status"] == "MISS"
     assert (tmp_path / "plan" / "frontier.png").stat().st_size > 1000
-    # a roomy budget: the most accurate candidate, paired against ALWAYS-FULL, keeps its Top-1
+    # a roomy budget: the most accurate candidate that keeps ALWAYS-FULL's Top-1, or the one of
+    # least power among those the sequences cannot tell from it
+    cands = plan["devices"]["roomy"]["candidates"]
     roomy = plan["devices"]["roomy"]["choice"]["choice"]
-    assert roomy["paired"]["top1"] == "PASS" and roomy["mpjpe_mm"] == min(
-        c["mpjpe_mm"] for c in plan["devices"]["roomy"]["candidates"] if c["paired"]["top1"] == "PASS")
+    best = min((c for c in cands if c["paired"]["top1"] == "PASS"), key=lambda c: c["mpjpe_mm"])
+    assert roomy["paired"]["top1"] == "PASS" and P.indistinguishable(roomy, best)
+    assert roomy["pipeline"]["power_w"] == min(c["pipeline"]["power_w"] for c in cands
+                                                if c["paired"]["top1"] == "PASS" and P.indistinguishable(c, best))
 
     with pytest.raises(P.PlanError, match="nothing fits"):
         P.write_choice(bundle_dir, plan, "starved")

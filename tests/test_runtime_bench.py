@@ -74,3 +74,12 @@ def test_sweep_judges_each_setting_against_one_full_run(tiny_bundle, tiny_datase
     grid_file.write_text("bad:\n  scheduler: {refine_speed_mm_s: -1}\n")
     with pytest.raises(ConfigError, match=r"grid.yaml: bad\.scheduler\.refine_speed_mm_s: expected a value > 0"):
         load_grid(grid_file)
+
+
+def test_spread_picks_with_an_offset_under_the_spacing_are_other_sequences():
+    from runtime.bench import spread_names
+
+    names = [f"s{i:03d}" for i in range(456)]
+    a, b = spread_names(names, 24), spread_names(names, 24, offset=10)
+    assert len(a) == len(b) == 24 and not set(a) & set(b)
+    assert spread_names(names, 0) == names and spread_names(names[:5], 24, offset=3) == names[3:5] + names[:3]
