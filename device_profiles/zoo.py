@@ -705,6 +705,27 @@ def gesture_mlp(n: Net, classes: int = 8, width: int = 128, blocks: int = 7):
     return n.op("Softmax", [logits], (classes,), axis=-1)
 
 
+def face_3dmm(n: Net):
+    """Qualcomm AI Hub's FaceMap 3DMM: the image scaled by 255, a 1x1 convolution to one grey
+    channel, then a ResNet-18 at half width (its last unit at full width, 512) on 128x128,
+    regressing 265 face-model parameters. The exported graph pads before its stem's max
+    pool; the compiler folds that into the pool's pads, as here."""
+    x = n.mul(n.x0, n.const((), value=255.0))
+    x = n.conv(x, 1, 1, act=None, bn=False)
+    x = n.conv(x, 32, 7, 2, p=3)
+    c, h, w = n.shapes[x]
+    x = n.op("MaxPool", [x], (c, (h + 1 - 3) // 2 + 1, (w + 1 - 3) // 2 + 1), kernel_shape=[3, 3], strides=[2, 2],
+             pads=[0, 0, 1, 1])
+    for stage, widths in enumerate(((32, 32), (64, 64), (128, 128), (256, 512))):
+        for unit, cout in enumerate(widths):
+            s = 2 if unit == 0 and stage else 1
+            identity = x if (n.shapes[x][0] == cout and s == 1) else n.conv(x, cout, 1, s, act=None)
+            y = n.conv(n.conv(x, cout, 3, s), cout, 3, act=None)
+            x = n.act(n.add(y, identity), "relu")
+    x = n.op("AveragePool", [x], (n.shapes[x][0], 1, 1), kernel_shape=[4, 4], strides=[1, 1])
+    return n.linear(n.flatten(x), 265)
+
+
 def _spec(build, params, reference, **extra) -> dict:
     return {"build": build, "params": params, "reference": reference, **extra}
 
@@ -747,6 +768,9 @@ MODELS = {
                                       reference="MediaPipe HandLandmarkDetector (gesture recogniser), 224x224"),
     "mediapipe_gesture_mlp": _spec(gesture_mlp, params=143752, shape=(1, 64), normalize=False,
                                    reference="MediaPipe CannedGestureClassifier: 2 x (1, 64) landmark features"),
+    # qai_hub_models/models/facemap_3dmm (model.py, resnet_score_rgb.py; 5.42M parameters: its info.yaml)
+    "facemap_3dmm": _spec(face_3dmm, params=5.42e6, input=128, normalize=False,
+                          reference="FaceMap 3DMM: ResNet-18 at half width on a grey 128x128 face"),
     # the ncnn benchmark's networks (Tencent/ncnn benchmark/models/*.param layer lists)
     "ncnn_squeezenet": _spec(squeezenet1_1, params=1.235e6, input=227, normalize=False,
                             reference="SqueezeNet v1.1 (the ncnn benchmark's squeezenet), 227x227"),
@@ -774,7 +798,7 @@ MODELS = {
 # family by task as well.
 FAMILIES = {
     "resnet": ("resnet18", "resnet50", "resnet101", "resnext50", "resnext101", "wideresnet50",
-               "ncnn_resnet18", "ncnn_resnet50"),
+               "ncnn_resnet18", "ncnn_resnet50", "facemap_3dmm"),
     "mobilenet": ("mobilenet_v2", "mobilenet_v3_large", "mobilenet_v3_small", "ncnn_mobilenet", "ncnn_mobilenet_v2"),
     "efficientnet": ("efficientnet_b0", "efficientnet_b4", "efficientnet_v2_s", "ncnn_efficientnet_b0"),
     "mnasnet": ("mnasnet05", "ncnn_mnasnet"),

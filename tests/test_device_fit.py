@@ -401,7 +401,7 @@ def test_zoo_graph_with_weights_runs():
         assert y.shape == (1, 1000) and np.isfinite(y).all(), name
 
 
-def test_mediapipe_hand_graphs_run_and_come_near_their_published_layer_counts():
+def test_small_published_graphs_run_and_come_near_their_published_layer_counts():
     import onnxruntime as ort
 
     rng = np.random.default_rng(0)
@@ -419,6 +419,10 @@ def test_mediapipe_hand_graphs_run_and_come_near_their_published_layer_counts():
     assert p.shape == (1, 8) and p.sum() == pytest.approx(1.0, abs=1e-5)
     assert abs(len(g.graph.node) - 83) <= 3  # its QNN export: 83 layers
     assert zoo.family("mediapipe_gesture_mlp") == zoo.family("mediapipe_hand_landmarks")
+    face = zoo.build("facemap_3dmm", weights=True)
+    (y,) = ort.InferenceSession(face.SerializeToString(), providers=["CPUExecutionProvider"]).run(
+        None, {"image": rng.random((1, 3, 128, 128), np.float32)})
+    assert y.shape == (1, 265) and np.isfinite(y).all()
 
 
 # --- the committed fits --------------------------------------------------------------------------

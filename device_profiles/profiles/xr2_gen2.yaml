@@ -124,21 +124,21 @@ compute_units:
         source: int8 / 2 (Hexagon fp16 at half the int8 MAC rate)
     efficiency:
       conv:
-        value: 0.672
+        value: 0.6824
         provenance: measured
-        source: fitted 2026-12-24 by `python -m device_profiles fit` to 28 published measurements of 17 models (xr2_gen2/npu,
+        source: fitted 2026-12-24 by `python -m device_profiles fit` to 30 published measurements of 18 models (xr2_gen2/npu,
           runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
           8 held-out models never in the fit; share of a prediction up to 8%
       depthwise_conv:
-        value: 0.1374
+        value: 0.1373
         provenance: estimate
         source: int8/depthwise_conv x the median fp16/int8 ratio of conv, matmul (fp16 depthwise_conv not identified by the
           measurements); as used by the fit 2026-12-24 (xr2_gen2/npu, runtime qnn_dlc, precisions fp16, int8, devices QCS8450
           (Proxy))
       matmul:
-        value: 0.1771
+        value: 0.1761
         provenance: measured
-        source: fitted 2026-12-24 by `python -m device_profiles fit` to 28 published measurements of 17 models (xr2_gen2/npu,
+        source: fitted 2026-12-24 by `python -m device_profiles fit` to 30 published measurements of 18 models (xr2_gen2/npu,
           runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
           8 held-out models never in the fit; share of a prediction up to 71%
       grid_sample:
@@ -147,25 +147,25 @@ compute_units:
         source: the prior (no measurement exercised it); as used by the fit 2026-12-21 (xr2_gen2/npu, runtime qnn_dlc, precisions
           fp16, int8, devices QCS8450 (Proxy))
       elementwise:
-        value: 0.2722
+        value: 0.272
         provenance: estimate
         source: int8/elementwise x the median fp16/int8 ratio of conv, matmul (fp16 elementwise not identified by the measurements);
           as used by the fit 2026-12-24 (xr2_gen2/npu, runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy))
       reduction:
-        value: 0.1832
+        value: 0.1831
         provenance: estimate
         source: int8/reduction x the median fp16/int8 ratio of conv, matmul (fp16 reduction not identified by the measurements);
           as used by the fit 2026-12-24 (xr2_gen2/npu, runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy))
       data_movement:
-        value: 0.2748
+        value: 0.2747
         provenance: estimate
         source: int8/data_movement x the median fp16/int8 ratio of conv, matmul (fp16 data_movement not identified by the
           measurements); as used by the fit 2026-12-24 (xr2_gen2/npu, runtime qnn_dlc, precisions fp16, int8, devices QCS8450
           (Proxy))
     dispatch_overhead_us:
-      value: 1.972
+      value: 1.969
       provenance: measured
-      source: fitted 2026-12-24 by `python -m device_profiles fit` to 28 published measurements of 17 models (xr2_gen2/npu,
+      source: fitted 2026-12-24 by `python -m device_profiles fit` to 30 published measurements of 18 models (xr2_gen2/npu,
         runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
         8 held-out models never in the fit; share of a prediction up to 90%
     inference_overhead_us:
@@ -176,45 +176,45 @@ compute_units:
     precision_overheads:
       int8:
         inference_overhead_us:
-          value: 18.05
+          value: 12.88
           provenance: measured
-          source: fitted 2026-12-24 by `python -m device_profiles fit` to 28 published measurements of 17 models (xr2_gen2/npu,
+          source: fitted 2026-12-24 by `python -m device_profiles fit` to 30 published measurements of 18 models (xr2_gen2/npu,
             runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
-            8 held-out models never in the fit; share of a prediction up to 16%
+            8 held-out models never in the fit; share of a prediction up to 12%
         dispatch_overhead_us:
-          value: 2.03
+          value: 2.091
           provenance: measured
-          source: fitted 2026-12-24 by `python -m device_profiles fit` to 28 published measurements of 17 models (xr2_gen2/npu,
+          source: fitted 2026-12-24 by `python -m device_profiles fit` to 30 published measurements of 18 models (xr2_gen2/npu,
             runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
-            8 held-out models never in the fit; share of a prediction up to 82%
+            8 held-out models never in the fit; share of a prediction up to 86%
     precision_efficiency:
       int8:
         conv:
-          value: 0.775
+          value: 0.7917
           provenance: measured
-          source: fitted 2026-12-24 by `python -m device_profiles fit` to 28 published measurements of 17 models (xr2_gen2/npu,
+          source: fitted 2026-12-24 by `python -m device_profiles fit` to 30 published measurements of 18 models (xr2_gen2/npu,
             runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
             8 held-out models never in the fit; share of a prediction up to 13%
         data_movement:
           value: 0.3192
           provenance: estimate
           source: 'not identified by the measurements (share of a prediction up to 0%): set by its tie to fp16/data_movement
-            x the fitted int8/fp16 ratio; fitted 2026-12-24 by `python -m device_profiles fit` to 28 published measurements
-            of 17 models (xr2_gen2/npu, runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
+            x the fitted int8/fp16 ratio; fitted 2026-12-24 by `python -m device_profiles fit` to 30 published measurements
+            of 18 models (xr2_gen2/npu, runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
             8 held-out models never in the fit'
         depthwise_conv:
           value: 0.1596
           provenance: estimate
           source: 'not identified by the measurements (share of a prediction up to 0%): set by its tie to fp16/depthwise_conv
-            x the fitted int8/fp16 ratio; fitted 2026-12-24 by `python -m device_profiles fit` to 28 published measurements
-            of 17 models (xr2_gen2/npu, runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
+            x the fitted int8/fp16 ratio; fitted 2026-12-24 by `python -m device_profiles fit` to 30 published measurements
+            of 18 models (xr2_gen2/npu, runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
             8 held-out models never in the fit'
         elementwise:
           value: 0.3161
           provenance: estimate
           source: 'not identified by the measurements (share of a prediction up to 0%): set by its tie to fp16/elementwise
-            x the fitted int8/fp16 ratio; fitted 2026-12-24 by `python -m device_profiles fit` to 28 published measurements
-            of 17 models (xr2_gen2/npu, runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
+            x the fitted int8/fp16 ratio; fitted 2026-12-24 by `python -m device_profiles fit` to 30 published measurements
+            of 18 models (xr2_gen2/npu, runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
             8 held-out models never in the fit'
         grid_sample:
           value: 0.02
@@ -222,71 +222,72 @@ compute_units:
           source: the prior (no measurement exercised it); as used by the fit 2026-12-24 (xr2_gen2/npu, runtime qnn_dlc, precisions
             fp16, int8, devices QCS8450 (Proxy))
         matmul:
-          value: 0.2067
+          value: 0.2052
           provenance: estimate
           source: 'not identified by the measurements (share of a prediction up to 0%): set by its tie to fp16/matmul x the
-            fitted int8/fp16 ratio; fitted 2026-12-24 by `python -m device_profiles fit` to 28 published measurements of 17
+            fitted int8/fp16 ratio; fitted 2026-12-24 by `python -m device_profiles fit` to 30 published measurements of 18
             models (xr2_gen2/npu, runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
             8 held-out models never in the fit'
         reduction:
           value: 0.2128
           provenance: estimate
           source: 'not identified by the measurements (share of a prediction up to 0%): set by its tie to fp16/reduction x
-            the fitted int8/fp16 ratio; fitted 2026-12-24 by `python -m device_profiles fit` to 28 published measurements
-            of 17 models (xr2_gen2/npu, runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
+            the fitted int8/fp16 ratio; fitted 2026-12-24 by `python -m device_profiles fit` to 30 published measurements
+            of 18 models (xr2_gen2/npu, runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
             8 held-out models never in the fit'
     memory_efficiency:
       fp16:
-        value: 1.465
+        value: 1.434
         provenance: measured
-        source: fitted 2026-12-24 by `python -m device_profiles fit` to 28 published measurements of 17 models (xr2_gen2/npu,
+        source: fitted 2026-12-24 by `python -m device_profiles fit` to 30 published measurements of 18 models (xr2_gen2/npu,
           runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
-          8 held-out models never in the fit; share of a prediction up to 54%
+          8 held-out models never in the fit; share of a prediction up to 55%
       int8:
-        value: 1.559
+        value: 1.503
         provenance: measured
-        source: fitted 2026-12-24 by `python -m device_profiles fit` to 28 published measurements of 17 models (xr2_gen2/npu,
+        source: fitted 2026-12-24 by `python -m device_profiles fit` to 30 published measurements of 18 models (xr2_gen2/npu,
           runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
-          8 held-out models never in the fit; share of a prediction up to 49%
+          8 held-out models never in the fit; share of a prediction up to 50%
     weight_memory_efficiency:
       fp16:
-        value: 0.6289
+        value: 0.6516
         provenance: measured
-        source: fitted 2026-12-24 by `python -m device_profiles fit` to 28 published measurements of 17 models (xr2_gen2/npu,
+        source: fitted 2026-12-24 by `python -m device_profiles fit` to 30 published measurements of 18 models (xr2_gen2/npu,
           runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
-          8 held-out models never in the fit; share of a prediction up to 42%
+          8 held-out models never in the fit; share of a prediction up to 41%
       int8:
-        value: 1.306
+        value: 1.371
         provenance: measured
-        source: fitted 2026-12-24 by `python -m device_profiles fit` to 28 published measurements of 17 models (xr2_gen2/npu,
+        source: fitted 2026-12-24 by `python -m device_profiles fit` to 30 published measurements of 18 models (xr2_gen2/npu,
           runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
-          8 held-out models never in the fit; share of a prediction up to 26%
+          8 held-out models never in the fit; share of a prediction up to 29%
     latency_error_band:
       low:
-        value: 0.593
+        value: 0.597
         provenance: measured
         source: 'measured / predicted latency of the 13 held-out measurements (convnext_base, convnext_tiny, efficientnet_b0,
-          googlenet, mediapipe_hand_landmarks, resnet18, resnext101, wideresnet50): median |error| 12.7 %, worst x1.69; at
+          googlenet, mediapipe_hand_landmarks, resnet18, resnext101, wideresnet50): median |error| 14.1 %, worst x1.68; at
           least +-10%'
       high:
-        value: 1.29
+        value: 1.32
         provenance: measured
         source: 'measured / predicted latency of the 13 held-out measurements (convnext_base, convnext_tiny, efficientnet_b0,
-          googlenet, mediapipe_hand_landmarks, resnet18, resnext101, wideresnet50): median |error| 12.7 %, worst x1.69; at
+          googlenet, mediapipe_hand_landmarks, resnet18, resnext101, wideresnet50): median |error| 14.1 %, worst x1.68; at
           least +-10%'
     fit:
       date: '2026-12-24'
       files:
       - device_profiles/measurements/aihub_v0.46.1.csv
       selection: xr2_gen2/npu, runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy)
-      method: 'Huber IRLS Gauss-Newton on log latency, schedule critical_path, huber 0.1, prior weight 0.001 (chosen by leave-one-model-out
-        over the training models: {''sequential 1e-05'': 0.2702, ''sequential 0.0001'': 0.2125, ''sequential 0.001'': 0.1906,
-        ''sequential 0.01'': 0.2478, ''critical_path 1e-05'': 0.2574, ''critical_path 0.0001'': 0.178, ''critical_path 0.001'':
-        0.153, ''critical_path 0.01'': 0.1577}), tie weight 1.0; parameters under 2% of every prediction kept at the prior'
+      method: 'Huber IRLS Gauss-Newton on log latency, schedule critical_path, huber 0.1, prior weight 0.01 (chosen by leave-one-model-out
+        over the training models: {''sequential 1e-05'': 0.191, ''sequential 0.0001'': 0.1465, ''sequential 0.001'': 0.1492,
+        ''sequential 0.01'': 0.1448, ''critical_path 1e-05'': 0.1866, ''critical_path 0.0001'': 0.1497, ''critical_path 0.001'':
+        0.1253, ''critical_path 0.01'': 0.1075}), tie weight 1.0; parameters under 2% of every prediction kept at the prior'
       train_models:
       - densenet121
       - efficientnet_b4
       - efficientnet_v2_s
+      - facemap_3dmm
       - inception_v3
       - mediapipe_gesture_mlp
       - mnasnet05
@@ -336,433 +337,433 @@ compute_units:
         - weights fp16
         - weights int8
         sd_log:
-        - 2.1
-        - 0.15
-        - 0.369
-        - 0.546
-        - 0.195
-        - 0.101
-        - 0.251
-        - 0.539
-        - 0.343
-        - 0.343
-        - 0.343
-        - 0.379
-        - 0.343
-        - 0.244
-        - 0.307
-        - 0.285
-        - 0.527
+        - 1.9
+        - 0.13
+        - 0.208
+        - 0.193
+        - 0.14
+        - 0.0973
+        - 0.23
+        - 0.192
+        - 0.148
+        - 0.148
+        - 0.148
+        - 0.174
+        - 0.148
+        - 0.157
+        - 0.168
+        - 0.177
+        - 0.216
         x95:
-        - 61.0
+        - 41.7
+        - 1.29
+        - 1.5
+        - 1.46
+        - 1.32
+        - 1.21
+        - 1.57
+        - 1.46
         - 1.34
-        - 2.06
-        - 2.92
-        - 1.47
-        - 1.22
-        - 1.64
-        - 2.88
-        - 1.96
-        - 1.96
-        - 1.96
-        - 2.1
-        - 1.96
-        - 1.61
-        - 1.82
-        - 1.75
-        - 2.81
+        - 1.34
+        - 1.34
+        - 1.41
+        - 1.34
+        - 1.36
+        - 1.39
+        - 1.42
+        - 1.53
         correlation:
         - - 1.0
+          - 0.0
+          - -0.791
+          - 0.007
           - -0.0
-          - -0.91
+          - 0.0
+          - -0.09
+          - 0.01
+          - 0.001
+          - 0.001
+          - 0.002
+          - 0.001
+          - 0.001
+          - -0.0
+          - 0.18
+          - -0.0
+          - -0.092
+        - - 0.0
+          - 1.0
+          - -0.0
+          - 0.004
+          - -0.007
+          - -0.155
+          - 0.0
+          - 0.003
+          - 0.0
+          - 0.0
+          - 0.0
+          - -0.004
+          - 0.0
+          - -0.049
+          - -0.0
+          - -0.098
+          - -0.0
+        - - -0.791
+          - -0.0
+          - 1.0
           - -0.005
           - 0.0
           - -0.0
-          - 0.096
+          - -0.169
           - -0.007
-          - -0.002
-          - -0.002
-          - -0.002
-          - -0.002
-          - -0.002
+          - -0.001
+          - -0.001
+          - -0.001
+          - -0.001
+          - -0.001
+          - 0.0
+          - -0.172
+          - 0.0
+          - 0.025
+        - - 0.007
+          - 0.004
+          - -0.005
+          - 1.0
+          - 0.049
+          - 0.005
+          - 0.004
+          - 0.653
+          - -0.146
+          - -0.146
+          - -0.146
+          - -0.094
+          - -0.146
+          - -0.024
+          - -0.044
+          - -0.055
+          - -0.026
+        - - -0.0
+          - -0.007
+          - 0.0
+          - 0.049
+          - 1.0
+          - 0.032
           - -0.0
-          - 0.207
-          - 0.001
-          - -0.013
-        - - -0.0
-          - 1.0
-          - 0.0
-          - 0.032
-          - -0.021
-          - -0.145
-          - 0.001
-          - 0.027
-          - -0.008
-          - -0.008
-          - -0.008
-          - -0.017
-          - -0.008
-          - -0.004
-          - -0.001
-          - -0.136
-          - -0.006
-        - - -0.91
-          - 0.0
-          - 1.0
-          - 0.011
-          - -0.001
-          - 0.0
-          - -0.235
-          - 0.015
-          - 0.004
-          - 0.004
-          - 0.004
-          - 0.003
-          - 0.004
-          - 0.001
-          - -0.206
-          - -0.002
-          - -0.018
-        - - -0.005
-          - 0.032
-          - 0.011
-          - 1.0
-          - 0.015
-          - 0.025
-          - 0.034
-          - 0.797
-          - -0.284
-          - -0.284
-          - -0.284
-          - -0.25
-          - -0.284
-          - 0.031
           - -0.043
-          - -0.205
-          - -0.165
+          - -0.106
+          - -0.106
+          - -0.106
+          - 0.529
+          - -0.106
+          - -0.154
+          - 0.003
+          - 0.078
+          - 0.002
         - - 0.0
-          - -0.021
-          - -0.001
-          - 0.015
+          - -0.155
+          - -0.0
+          - 0.005
+          - 0.032
           - 1.0
-          - 0.057
-          - -0.001
-          - -0.035
-          - -0.079
-          - -0.079
-          - -0.079
-          - 0.429
-          - -0.079
-          - -0.311
-          - 0.002
-          - 0.228
-          - 0.007
-        - - -0.0
-          - -0.145
           - 0.0
-          - 0.025
-          - 0.057
-          - 1.0
           - 0.001
-          - 0.017
-          - -0.011
-          - -0.011
-          - -0.011
-          - 0.018
-          - -0.011
-          - -0.261
-          - -0.001
-          - -0.192
           - -0.004
-        - - 0.096
-          - 0.001
-          - -0.235
-          - 0.034
-          - -0.001
-          - 0.001
-          - 1.0
-          - 0.042
-          - 0.009
-          - 0.009
-          - 0.009
-          - 0.008
-          - 0.009
-          - 0.002
-          - -0.447
-          - -0.007
-          - 0.034
-        - - -0.007
-          - 0.027
-          - 0.015
-          - 0.797
-          - -0.035
+          - -0.004
+          - -0.004
           - 0.017
-          - 0.042
-          - 1.0
-          - 0.254
-          - 0.254
-          - 0.254
-          - 0.213
-          - 0.254
-          - 0.039
-          - -0.054
-          - -0.174
-          - -0.207
-        - - -0.002
-          - -0.008
+          - -0.004
+          - -0.327
+          - -0.0
+          - -0.269
+          - -0.0
+        - - -0.09
+          - 0.0
+          - -0.169
           - 0.004
-          - -0.284
-          - -0.079
-          - -0.011
-          - 0.009
-          - 0.254
+          - -0.0
+          - 0.0
           - 1.0
-          - 0.844
-          - 0.844
-          - 0.725
-          - 0.844
-          - 0.015
-          - -0.015
-          - 0.041
-          - -0.053
-        - - -0.002
-          - -0.008
-          - 0.004
-          - -0.284
-          - -0.079
-          - -0.011
-          - 0.009
-          - 0.254
-          - 0.844
-          - 1.0
-          - 0.844
-          - 0.725
-          - 0.844
-          - 0.015
-          - -0.015
-          - 0.041
-          - -0.053
-        - - -0.002
-          - -0.008
-          - 0.004
-          - -0.284
-          - -0.079
-          - -0.011
-          - 0.009
-          - 0.254
-          - 0.844
-          - 0.844
-          - 1.0
-          - 0.725
-          - 0.844
-          - 0.015
-          - -0.015
-          - 0.041
-          - -0.053
-        - - -0.002
-          - -0.017
+          - 0.005
+          - 0.0
+          - 0.0
+          - -0.0
+          - 0.0
+          - 0.0
+          - -0.0
+          - -0.48
+          - -0.0
+          - -0.168
+        - - 0.01
           - 0.003
-          - -0.25
-          - 0.429
-          - 0.018
-          - 0.008
-          - 0.213
-          - 0.725
-          - 0.725
-          - 0.725
-          - 1.0
-          - 0.725
-          - -0.143
-          - -0.012
-          - 0.151
-          - -0.044
-        - - -0.002
-          - -0.008
-          - 0.004
-          - -0.284
-          - -0.079
-          - -0.011
-          - 0.009
-          - 0.254
-          - 0.844
-          - 0.844
-          - 0.844
-          - 0.725
-          - 1.0
-          - 0.015
-          - -0.015
-          - 0.041
-          - -0.053
-        - - -0.0
-          - -0.004
-          - 0.001
-          - 0.031
-          - -0.311
-          - -0.261
-          - 0.002
-          - 0.039
-          - 0.015
-          - 0.015
-          - 0.015
-          - -0.143
-          - 0.015
-          - 1.0
-          - -0.002
-          - -0.708
-          - -0.008
-        - - 0.207
-          - -0.001
-          - -0.206
-          - -0.043
-          - 0.002
-          - -0.001
-          - -0.447
-          - -0.054
-          - -0.015
-          - -0.015
-          - -0.015
-          - -0.012
-          - -0.015
-          - -0.002
-          - 1.0
-          - 0.009
-          - -0.664
-        - - 0.001
-          - -0.136
-          - -0.002
-          - -0.205
-          - 0.228
-          - -0.192
           - -0.007
-          - -0.174
-          - 0.041
-          - 0.041
-          - 0.041
-          - 0.151
-          - 0.041
-          - -0.708
-          - 0.009
+          - 0.653
+          - -0.043
+          - 0.001
+          - 0.005
           - 1.0
-          - 0.036
-        - - -0.013
-          - -0.006
-          - -0.018
-          - -0.165
-          - 0.007
+          - 0.143
+          - 0.143
+          - 0.143
+          - 0.095
+          - 0.143
           - -0.004
-          - 0.034
-          - -0.207
-          - -0.053
-          - -0.053
-          - -0.053
+          - -0.067
+          - -0.042
+          - -0.04
+        - - 0.001
+          - 0.0
+          - -0.001
+          - -0.146
+          - -0.106
+          - -0.004
+          - 0.0
+          - 0.143
+          - 1.0
+          - 0.334
+          - 0.334
+          - 0.219
+          - 0.334
+          - 0.019
+          - -0.01
+          - 0.0
+          - -0.006
+        - - 0.001
+          - 0.0
+          - -0.001
+          - -0.146
+          - -0.106
+          - -0.004
+          - 0.0
+          - 0.143
+          - 0.334
+          - 1.0
+          - 0.334
+          - 0.219
+          - 0.334
+          - 0.019
+          - -0.01
+          - 0.0
+          - -0.006
+        - - 0.002
+          - 0.0
+          - -0.001
+          - -0.146
+          - -0.106
+          - -0.004
+          - -0.0
+          - 0.143
+          - 0.334
+          - 0.334
+          - 1.0
+          - 0.219
+          - 0.334
+          - 0.019
+          - -0.01
+          - 0.0
+          - -0.006
+        - - 0.001
+          - -0.004
+          - -0.001
+          - -0.094
+          - 0.529
+          - 0.017
+          - 0.0
+          - 0.095
+          - 0.219
+          - 0.219
+          - 0.219
+          - 1.0
+          - 0.219
+          - -0.08
+          - -0.007
+          - 0.048
+          - -0.004
+        - - 0.001
+          - 0.0
+          - -0.001
+          - -0.146
+          - -0.106
+          - -0.004
+          - 0.0
+          - 0.143
+          - 0.334
+          - 0.334
+          - 0.334
+          - 0.219
+          - 1.0
+          - 0.019
+          - -0.01
+          - 0.0
+          - -0.006
+        - - -0.0
+          - -0.049
+          - 0.0
+          - -0.024
+          - -0.154
+          - -0.327
+          - -0.0
+          - -0.004
+          - 0.019
+          - 0.019
+          - 0.019
+          - -0.08
+          - 0.019
+          - 1.0
+          - 0.0
+          - -0.46
+          - 0.0
+        - - 0.18
+          - -0.0
+          - -0.172
           - -0.044
-          - -0.053
-          - -0.008
-          - -0.664
-          - 0.036
+          - 0.003
+          - -0.0
+          - -0.48
+          - -0.067
+          - -0.01
+          - -0.01
+          - -0.01
+          - -0.007
+          - -0.01
+          - 0.0
+          - 1.0
+          - 0.003
+          - -0.26
+        - - -0.0
+          - -0.098
+          - 0.0
+          - -0.055
+          - 0.078
+          - -0.269
+          - -0.0
+          - -0.042
+          - 0.0
+          - 0.0
+          - 0.0
+          - 0.048
+          - 0.0
+          - -0.46
+          - 0.003
+          - 1.0
+          - 0.002
+        - - -0.092
+          - -0.0
+          - 0.025
+          - -0.026
+          - 0.002
+          - -0.0
+          - -0.168
+          - -0.04
+          - -0.006
+          - -0.006
+          - -0.006
+          - -0.004
+          - -0.006
+          - 0.0
+          - -0.26
+          - 0.002
           - 1.0
       train_error:
-        n: 28
-        median_abs_error_pct: 4.806
-        max_abs_error_pct: 36.87
-        worst_factor: 1.396
-        within_1_5x: 28
-        within_25pct: 26
-        band_low: 0.7306
-        band_high: 1.396
+        n: 30
+        median_abs_error_pct: 5.642
+        max_abs_error_pct: 38.57
+        worst_factor: 1.386
+        within_1_5x: 30
+        within_25pct: 27
+        band_low: 0.7217
+        band_high: 1.374
       held_out_error:
         n: 13
-        median_abs_error_pct: 12.72
-        max_abs_error_pct: 68.59
-        worst_factor: 1.686
+        median_abs_error_pct: 14.08
+        max_abs_error_pct: 67.58
+        worst_factor: 1.676
         within_1_5x: 12
         within_25pct: 10
-        band_low: 0.5932
-        band_high: 1.295
+        band_low: 0.5967
+        band_high: 1.319
       held_out:
       - model: resnet18
         precision: fp16
         runtime: qnn_dlc
-        predicted_ms: 2.123
+        predicted_ms: 2.09
         measured_ms: 2.432
-        error_pct: -12.7
+        error_pct: -14.1
       - model: resnet18
         precision: int8
         runtime: qnn_dlc
-        predicted_ms: 0.6464
+        predicted_ms: 0.6281
         measured_ms: 0.743
-        error_pct: -13.0
+        error_pct: -15.5
       - model: resnext101
         precision: fp16
         runtime: qnn_dlc
-        predicted_ms: 9.55
+        predicted_ms: 9.406
         measured_ms: 9.874
-        error_pct: -3.3
+        error_pct: -4.7
       - model: resnext101
         precision: int8
         runtime: qnn_dlc
-        predicted_ms: 3.24
+        predicted_ms: 3.217
         measured_ms: 3.877
-        error_pct: -16.4
+        error_pct: -17.0
       - model: wideresnet50
         precision: fp16
         runtime: qnn_dlc
-        predicted_ms: 7.099
+        predicted_ms: 6.969
         measured_ms: 9.191
-        error_pct: -22.8
+        error_pct: -24.2
       - model: wideresnet50
         precision: int8
         runtime: qnn_dlc
-        predicted_ms: 2.289
+        predicted_ms: 2.255
         measured_ms: 2.537
-        error_pct: -9.8
+        error_pct: -11.1
       - model: efficientnet_b0
         precision: fp16
         runtime: qnn_dlc
-        predicted_ms: 3.183
+        predicted_ms: 3.19
         measured_ms: 3.601
-        error_pct: -11.6
+        error_pct: -11.4
       - model: googlenet
         precision: fp16
         runtime: qnn_dlc
-        predicted_ms: 1.709
+        predicted_ms: 1.692
         measured_ms: 1.766
-        error_pct: -3.2
+        error_pct: -4.2
       - model: googlenet
         precision: int8
         runtime: qnn_dlc
-        predicted_ms: 0.5466
+        predicted_ms: 0.5336
         measured_ms: 0.415
-        error_pct: 31.7
+        error_pct: 28.6
       - model: convnext_tiny
         precision: fp16
         runtime: qnn_dlc
-        predicted_ms: 8.685
+        predicted_ms: 8.727
         measured_ms: 9.628
-        error_pct: -9.8
+        error_pct: -9.4
       - model: convnext_base
         precision: fp16
         runtime: qnn_dlc
-        predicted_ms: 21.56
+        predicted_ms: 21.7
         measured_ms: 20.603
-        error_pct: 4.7
+        error_pct: 5.3
       - model: mediapipe_hand_landmarks
         precision: fp16
         runtime: qnn_dlc
-        predicted_ms: 1.629
+        predicted_ms: 1.619
         measured_ms: 0.966
-        error_pct: 68.6
+        error_pct: 67.6
       - model: mediapipe_hand_landmarks
         precision: int8
         runtime: qnn_dlc
-        predicted_ms: 0.5586
+        predicted_ms: 0.551
         measured_ms: 0.398
-        error_pct: 40.4
+        error_pct: 38.4
     schedule:
       value: critical_path
       provenance: measured
-      source: 'chosen by leave-one-model-out over the training models (best mean |log error|: sequential 0.191, critical_path
-        0.153); fitted 2026-12-24 by `python -m device_profiles fit` to 28 published measurements of 17 models (xr2_gen2/npu,
+      source: 'chosen by leave-one-model-out over the training models (best mean |log error|: sequential 0.145, critical_path
+        0.107); fitted 2026-12-24 by `python -m device_profiles fit` to 30 published measurements of 18 models (xr2_gen2/npu,
         runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
         8 held-out models never in the fit'
     runtimes:
@@ -780,21 +781,21 @@ compute_units:
             source: int8 / 2 (Hexagon fp16 at half the int8 MAC rate)
         efficiency:
           conv:
-            value: 0.7037
+            value: 0.7399
             provenance: measured
-            source: fitted 2026-12-24 by `python -m device_profiles fit` to 29 published measurements of 17 models (xr2_gen2/npu,
+            source: fitted 2026-12-24 by `python -m device_profiles fit` to 31 published measurements of 18 models (xr2_gen2/npu,
               runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
               8 held-out models never in the fit; share of a prediction up to 7%
           depthwise_conv:
-            value: 0.1514
+            value: 0.1599
             provenance: estimate
             source: int8/depthwise_conv x the median fp16/int8 ratio of conv, matmul (fp16 depthwise_conv not identified by
               the measurements); as used by the fit 2026-12-24 (xr2_gen2/npu, runtime tflite, precisions fp16, int8, devices
               QCS8450 (Proxy))
           matmul:
-            value: 0.2219
+            value: 0.2273
             provenance: measured
-            source: fitted 2026-12-24 by `python -m device_profiles fit` to 29 published measurements of 17 models (xr2_gen2/npu,
+            source: fitted 2026-12-24 by `python -m device_profiles fit` to 31 published measurements of 18 models (xr2_gen2/npu,
               runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
               8 held-out models never in the fit; share of a prediction up to 62%
           grid_sample:
@@ -803,28 +804,28 @@ compute_units:
             source: the prior (no measurement exercised it); as used by the fit 2026-12-21 (xr2_gen2/npu, runtime qnn_dlc,
               precisions fp16, int8, devices QCS8450 (Proxy))
           elementwise:
-            value: 0.3004
+            value: 0.317
             provenance: estimate
             source: int8/elementwise x the median fp16/int8 ratio of conv, matmul (fp16 elementwise not identified by the
               measurements); as used by the fit 2026-12-24 (xr2_gen2/npu, runtime tflite, precisions fp16, int8, devices QCS8450
               (Proxy))
           reduction:
-            value: 0.2019
+            value: 0.2132
             provenance: estimate
             source: int8/reduction x the median fp16/int8 ratio of conv, matmul (fp16 reduction not identified by the measurements);
               as used by the fit 2026-12-24 (xr2_gen2/npu, runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy))
           data_movement:
-            value: 0.3029
+            value: 0.3198
             provenance: estimate
             source: int8/data_movement x the median fp16/int8 ratio of conv, matmul (fp16 data_movement not identified by
               the measurements); as used by the fit 2026-12-24 (xr2_gen2/npu, runtime tflite, precisions fp16, int8, devices
               QCS8450 (Proxy))
         dispatch_overhead_us:
-          value: 2.005
+          value: 1.982
           provenance: measured
-          source: fitted 2026-12-24 by `python -m device_profiles fit` to 29 published measurements of 17 models (xr2_gen2/npu,
+          source: fitted 2026-12-24 by `python -m device_profiles fit` to 31 published measurements of 18 models (xr2_gen2/npu,
             runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
-            8 held-out models never in the fit; share of a prediction up to 91%
+            8 held-out models never in the fit; share of a prediction up to 90%
         inference_overhead_us:
           value: 0.001
           provenance: estimate
@@ -833,45 +834,44 @@ compute_units:
         precision_overheads:
           int8:
             inference_overhead_us:
-              value: 10.54
-              provenance: measured
-              source: fitted 2026-12-24 by `python -m device_profiles fit` to 29 published measurements of 17 models (xr2_gen2/npu,
-                runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
-                8 held-out models never in the fit; share of a prediction up to 10%
+              value: 0.001
+              provenance: estimate
+              source: fitted, under 2% of every prediction (not identified); as used by the fit 2026-12-24 (xr2_gen2/npu,
+                runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy))
             dispatch_overhead_us:
-              value: 2.107
+              value: 2.366
               provenance: measured
-              source: fitted 2026-12-24 by `python -m device_profiles fit` to 29 published measurements of 17 models (xr2_gen2/npu,
+              source: fitted 2026-12-24 by `python -m device_profiles fit` to 31 published measurements of 18 models (xr2_gen2/npu,
                 runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
-                8 held-out models never in the fit; share of a prediction up to 88%
+                8 held-out models never in the fit; share of a prediction up to 98%
         precision_efficiency:
           int8:
             conv:
-              value: 0.7338
+              value: 0.721
               provenance: measured
-              source: fitted 2026-12-24 by `python -m device_profiles fit` to 29 published measurements of 17 models (xr2_gen2/npu,
+              source: fitted 2026-12-24 by `python -m device_profiles fit` to 31 published measurements of 18 models (xr2_gen2/npu,
                 runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
                 8 held-out models never in the fit; share of a prediction up to 16%
             data_movement:
-              value: 0.3136
+              value: 0.309
               provenance: estimate
               source: 'not identified by the measurements (share of a prediction up to 0%): set by its tie to fp16/data_movement
-                x the fitted int8/fp16 ratio; fitted 2026-12-24 by `python -m device_profiles fit` to 29 published measurements
-                of 17 models (xr2_gen2/npu, runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
+                x the fitted int8/fp16 ratio; fitted 2026-12-24 by `python -m device_profiles fit` to 31 published measurements
+                of 18 models (xr2_gen2/npu, runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
                 8 held-out models never in the fit'
             depthwise_conv:
-              value: 0.1568
+              value: 0.1545
               provenance: estimate
               source: 'not identified by the measurements (share of a prediction up to 0%): set by its tie to fp16/depthwise_conv
-                x the fitted int8/fp16 ratio; fitted 2026-12-24 by `python -m device_profiles fit` to 29 published measurements
-                of 17 models (xr2_gen2/npu, runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
+                x the fitted int8/fp16 ratio; fitted 2026-12-24 by `python -m device_profiles fit` to 31 published measurements
+                of 18 models (xr2_gen2/npu, runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
                 8 held-out models never in the fit'
             elementwise:
-              value: 0.311
+              value: 0.3063
               provenance: estimate
               source: 'not identified by the measurements (share of a prediction up to 0%): set by its tie to fp16/elementwise
-                x the fitted int8/fp16 ratio; fitted 2026-12-24 by `python -m device_profiles fit` to 29 published measurements
-                of 17 models (xr2_gen2/npu, runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
+                x the fitted int8/fp16 ratio; fitted 2026-12-24 by `python -m device_profiles fit` to 31 published measurements
+                of 18 models (xr2_gen2/npu, runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
                 8 held-out models never in the fit'
             grid_sample:
               value: 0.02
@@ -879,56 +879,56 @@ compute_units:
               source: the prior (no measurement exercised it); as used by the fit 2026-12-24 (xr2_gen2/npu, runtime tflite,
                 precisions fp16, int8, devices QCS8450 (Proxy))
             matmul:
-              value: 0.2165
+              value: 0.2071
               provenance: measured
-              source: fitted 2026-12-24 by `python -m device_profiles fit` to 29 published measurements of 17 models (xr2_gen2/npu,
+              source: fitted 2026-12-24 by `python -m device_profiles fit` to 31 published measurements of 18 models (xr2_gen2/npu,
                 runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
                 8 held-out models never in the fit; share of a prediction up to 71%
             reduction:
-              value: 0.2091
+              value: 0.206
               provenance: estimate
               source: 'not identified by the measurements (share of a prediction up to 0%): set by its tie to fp16/reduction
-                x the fitted int8/fp16 ratio; fitted 2026-12-24 by `python -m device_profiles fit` to 29 published measurements
-                of 17 models (xr2_gen2/npu, runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
+                x the fitted int8/fp16 ratio; fitted 2026-12-24 by `python -m device_profiles fit` to 31 published measurements
+                of 18 models (xr2_gen2/npu, runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
                 8 held-out models never in the fit'
         memory_efficiency:
           fp16:
-            value: 1.392
+            value: 1.419
             provenance: measured
-            source: fitted 2026-12-24 by `python -m device_profiles fit` to 29 published measurements of 17 models (xr2_gen2/npu,
+            source: fitted 2026-12-24 by `python -m device_profiles fit` to 31 published measurements of 18 models (xr2_gen2/npu,
               runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
-              8 held-out models never in the fit; share of a prediction up to 56%
+              8 held-out models never in the fit; share of a prediction up to 55%
           int8:
-            value: 1.881
+            value: 1.848
             provenance: measured
-            source: fitted 2026-12-24 by `python -m device_profiles fit` to 29 published measurements of 17 models (xr2_gen2/npu,
+            source: fitted 2026-12-24 by `python -m device_profiles fit` to 31 published measurements of 18 models (xr2_gen2/npu,
               runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
-              8 held-out models never in the fit; share of a prediction up to 45%
+              8 held-out models never in the fit; share of a prediction up to 44%
         weight_memory_efficiency:
           fp16:
-            value: 0.6858
+            value: 0.6744
             provenance: measured
-            source: fitted 2026-12-24 by `python -m device_profiles fit` to 29 published measurements of 17 models (xr2_gen2/npu,
+            source: fitted 2026-12-24 by `python -m device_profiles fit` to 31 published measurements of 18 models (xr2_gen2/npu,
               runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
-              8 held-out models never in the fit; share of a prediction up to 40%
+              8 held-out models never in the fit; share of a prediction up to 41%
           int8:
-            value: 1.241
+            value: 1.199
             provenance: measured
-            source: fitted 2026-12-24 by `python -m device_profiles fit` to 29 published measurements of 17 models (xr2_gen2/npu,
+            source: fitted 2026-12-24 by `python -m device_profiles fit` to 31 published measurements of 18 models (xr2_gen2/npu,
               runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
-              8 held-out models never in the fit; share of a prediction up to 31%
+              8 held-out models never in the fit; share of a prediction up to 36%
         latency_error_band:
           low:
-            value: 0.606
+            value: 0.612
             provenance: measured
             source: 'measured / predicted latency of the 13 held-out measurements (convnext_base, convnext_tiny, efficientnet_b0,
-              googlenet, mediapipe_hand_landmarks, resnet18, resnext101, wideresnet50): median |error| 9.1 %, worst x1.65;
+              googlenet, mediapipe_hand_landmarks, resnet18, resnext101, wideresnet50): median |error| 8.3 %, worst x1.63;
               at least +-10%'
           high:
-            value: 1.27
+            value: 1.24
             provenance: measured
             source: 'measured / predicted latency of the 13 held-out measurements (convnext_base, convnext_tiny, efficientnet_b0,
-              googlenet, mediapipe_hand_landmarks, resnet18, resnext101, wideresnet50): median |error| 9.1 %, worst x1.65;
+              googlenet, mediapipe_hand_landmarks, resnet18, resnext101, wideresnet50): median |error| 8.3 %, worst x1.63;
               at least +-10%'
         fit:
           date: '2026-12-24'
@@ -936,14 +936,15 @@ compute_units:
           - device_profiles/measurements/aihub_v0.46.1.csv
           selection: xr2_gen2/npu, runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy)
           method: 'Huber IRLS Gauss-Newton on log latency, schedule critical_path, huber 0.1, prior weight 0.01 (chosen by
-            leave-one-model-out over the training models: {''sequential 1e-05'': 0.3227, ''sequential 0.0001'': 0.261, ''sequential
-            0.001'': 0.257, ''sequential 0.01'': 0.2333, ''critical_path 1e-05'': 0.2976, ''critical_path 0.0001'': 0.2221,
-            ''critical_path 0.001'': 0.206, ''critical_path 0.01'': 0.2059}), tie weight 1.0; parameters under 2% of every
+            leave-one-model-out over the training models: {''sequential 1e-05'': 0.2674, ''sequential 0.0001'': 0.1853, ''sequential
+            0.001'': 0.1942, ''sequential 0.01'': 0.1876, ''critical_path 1e-05'': 0.2371, ''critical_path 0.0001'': 0.1768,
+            ''critical_path 0.001'': 0.1508, ''critical_path 0.01'': 0.1359}), tie weight 1.0; parameters under 2% of every
             prediction kept at the prior'
           train_models:
           - densenet121
           - efficientnet_b4
           - efficientnet_v2_s
+          - facemap_3dmm
           - inception_v3
           - mediapipe_gesture_mlp
           - mnasnet05
@@ -969,13 +970,13 @@ compute_units:
           - wideresnet50
           not_identified:
           - call fp16
+          - call int8
           - fp16/data_movement
           - fp16/depthwise_conv
           - fp16/elementwise
           - fp16/reduction
           uncertainty:
             terms:
-            - call int8
             - dispatch fp16
             - dispatch int8
             - fp16/conv
@@ -993,461 +994,426 @@ compute_units:
             - weights fp16
             - weights int8
             sd_log:
-            - 2.72
-            - 0.146
-            - 0.237
-            - 0.22
-            - 0.173
-            - 0.109
-            - 0.397
-            - 0.219
-            - 0.168
-            - 0.168
-            - 0.168
+            - 0.137
+            - 0.121
+            - 0.202
+            - 0.155
+            - 0.103
+            - 0.402
+            - 0.2
+            - 0.155
+            - 0.155
+            - 0.155
+            - 0.142
+            - 0.155
             - 0.164
-            - 0.168
-            - 0.176
-            - 0.216
-            - 0.213
-            - 0.254
+            - 0.189
+            - 0.19
+            - 0.211
             x95:
-            - 206.0
-            - 1.33
-            - 1.59
-            - 1.54
-            - 1.4
-            - 1.24
-            - 2.18
-            - 1.53
-            - 1.39
-            - 1.39
-            - 1.39
+            - 1.31
+            - 1.27
+            - 1.48
+            - 1.36
+            - 1.22
+            - 2.2
+            - 1.48
+            - 1.36
+            - 1.36
+            - 1.36
+            - 1.32
+            - 1.36
             - 1.38
-            - 1.39
-            - 1.41
-            - 1.53
-            - 1.52
-            - 1.64
+            - 1.45
+            - 1.45
+            - 1.51
             correlation:
             - - 1.0
+              - 0.0
+              - 0.003
+              - -0.004
+              - -0.156
               - -0.0
-              - -0.802
+              - 0.002
               - 0.0
-              - 0.012
               - 0.0
-              - 0.064
+              - 0.0
+              - -0.002
+              - 0.0
+              - -0.051
+              - 0.0
+              - -0.094
+              - -0.0
+            - - 0.0
+              - 1.0
               - 0.004
-              - 0.004
-              - 0.004
-              - 0.004
-              - 0.024
-              - 0.004
+              - -0.013
+              - -0.0
+              - -0.444
+              - 0.002
+              - -0.003
+              - -0.003
+              - -0.003
+              - -0.026
+              - -0.003
+              - 0.002
+              - -0.048
               - -0.001
-              - 0.091
+              - -0.101
+            - - 0.003
+              - 0.004
+              - 1.0
+              - 0.089
+              - 0.004
+              - 0.01
+              - 0.65
+              - -0.14
+              - -0.14
+              - -0.14
+              - -0.051
+              - -0.14
+              - -0.026
+              - -0.059
+              - -0.042
+              - -0.056
+            - - -0.004
+              - -0.013
+              - 0.089
+              - 1.0
+              - 0.03
+              - 0.029
+              - -0.069
+              - -0.183
+              - -0.183
+              - -0.183
+              - 0.466
+              - -0.183
+              - -0.129
+              - -0.061
+              - 0.061
+              - 0.028
+            - - -0.156
+              - -0.0
+              - 0.004
+              - 0.03
+              - 1.0
               - 0.001
-              - 0.006
+              - -0.001
+              - -0.006
+              - -0.006
+              - -0.006
+              - 0.014
+              - -0.006
+              - -0.337
+              - -0.002
+              - -0.259
+              - 0.001
             - - -0.0
-              - 1.0
-              - 0.0
-              - 0.003
-              - -0.003
-              - -0.157
-              - -0.0
-              - 0.003
-              - 0.0
-              - 0.0
-              - 0.0
-              - -0.002
-              - 0.0
-              - -0.051
-              - 0.0
-              - -0.093
-              - -0.0
-            - - -0.802
-              - 0.0
-              - 1.0
-              - 0.001
-              - -0.015
-              - -0.0
-              - -0.308
-              - -0.003
-              - -0.005
-              - -0.005
-              - -0.005
-              - -0.031
-              - -0.005
-              - 0.002
-              - -0.105
-              - -0.001
-              - -0.033
-            - - 0.0
-              - 0.003
-              - 0.001
-              - 1.0
-              - 0.086
-              - 0.004
-              - 0.009
-              - 0.658
-              - -0.146
-              - -0.146
-              - -0.146
-              - -0.057
-              - -0.146
-              - -0.023
-              - -0.057
-              - -0.047
-              - -0.061
-            - - 0.012
-              - -0.003
-              - -0.015
-              - 0.086
-              - 1.0
-              - 0.029
-              - 0.028
-              - -0.068
-              - -0.181
-              - -0.181
-              - -0.181
-              - 0.498
-              - -0.181
-              - -0.121
-              - -0.055
-              - 0.059
-              - 0.031
-            - - 0.0
-              - -0.157
-              - -0.0
-              - 0.004
-              - 0.029
-              - 1.0
-              - 0.001
-              - -0.001
-              - -0.005
-              - -0.005
-              - -0.005
-              - 0.014
-              - -0.005
-              - -0.342
-              - -0.002
-              - -0.235
-              - 0.001
-            - - 0.064
-              - -0.0
-              - -0.308
-              - 0.009
-              - 0.028
-              - 0.001
-              - 1.0
-              - 0.023
-              - 0.011
-              - 0.011
+              - -0.444
               - 0.01
-              - 0.06
-              - 0.011
-              - -0.003
-              - -0.448
+              - 0.029
               - 0.001
-              - -0.128
-            - - 0.004
-              - 0.003
-              - -0.003
-              - 0.658
-              - -0.068
-              - -0.001
-              - 0.023
               - 1.0
-              - 0.142
-              - 0.142
-              - 0.142
-              - 0.079
-              - 0.142
-              - -0.0
-              - -0.108
-              - -0.039
-              - -0.084
-            - - 0.004
-              - 0.0
-              - -0.005
-              - -0.146
-              - -0.181
-              - -0.005
+              - 0.026
+              - 0.012
+              - 0.012
               - 0.011
-              - 0.142
-              - 1.0
-              - 0.335
-              - 0.335
-              - 0.155
-              - 0.335
-              - 0.024
-              - -0.033
+              - 0.066
+              - 0.012
               - -0.004
-              - -0.005
-            - - 0.004
-              - 0.0
-              - -0.005
-              - -0.146
-              - -0.181
-              - -0.005
-              - 0.011
-              - 0.142
-              - 0.335
-              - 1.0
-              - 0.335
-              - 0.155
-              - 0.335
-              - 0.024
-              - -0.033
-              - -0.004
-              - -0.005
-            - - 0.004
-              - 0.0
-              - -0.005
-              - -0.146
-              - -0.181
-              - -0.005
-              - 0.01
-              - 0.142
-              - 0.335
-              - 0.335
-              - 1.0
-              - 0.155
-              - 0.335
-              - 0.024
-              - -0.034
-              - -0.004
-              - -0.005
-            - - 0.024
-              - -0.002
-              - -0.031
-              - -0.057
-              - 0.498
-              - 0.014
-              - 0.06
-              - 0.079
-              - 0.155
-              - 0.155
-              - 0.155
-              - 1.0
-              - 0.155
-              - -0.059
-              - -0.132
-              - 0.035
-              - 0.043
-            - - 0.004
-              - 0.0
-              - -0.005
-              - -0.146
-              - -0.181
-              - -0.005
-              - 0.011
-              - 0.142
-              - 0.335
-              - 0.335
-              - 0.335
-              - 0.155
-              - 1.0
-              - 0.024
-              - -0.033
-              - -0.004
-              - -0.005
-            - - -0.001
-              - -0.051
+              - -0.429
+              - 0.001
+              - -0.206
+            - - 0.002
               - 0.002
-              - -0.023
-              - -0.121
-              - -0.342
+              - 0.65
+              - -0.069
+              - -0.001
+              - 0.026
+              - 1.0
+              - 0.137
+              - 0.137
+              - 0.138
+              - 0.078
+              - 0.137
+              - -0.001
+              - -0.114
+              - -0.035
+              - -0.079
+            - - 0.0
               - -0.003
-              - -0.0
-              - 0.024
-              - 0.024
-              - 0.024
+              - -0.14
+              - -0.183
+              - -0.006
+              - 0.012
+              - 0.137
+              - 1.0
+              - 0.318
+              - 0.318
+              - 0.144
+              - 0.318
+              - 0.025
+              - -0.036
+              - -0.005
+              - -0.005
+            - - 0.0
+              - -0.003
+              - -0.14
+              - -0.183
+              - -0.006
+              - 0.012
+              - 0.137
+              - 0.318
+              - 1.0
+              - 0.318
+              - 0.144
+              - 0.318
+              - 0.025
+              - -0.036
+              - -0.005
+              - -0.005
+            - - 0.0
+              - -0.003
+              - -0.14
+              - -0.183
+              - -0.006
+              - 0.011
+              - 0.138
+              - 0.318
+              - 0.318
+              - 1.0
+              - 0.144
+              - 0.318
+              - 0.025
+              - -0.036
+              - -0.005
+              - -0.005
+            - - -0.002
+              - -0.026
+              - -0.051
+              - 0.466
+              - 0.014
+              - 0.066
+              - 0.078
+              - 0.144
+              - 0.144
+              - 0.144
+              - 1.0
+              - 0.144
               - -0.059
-              - 0.024
-              - 1.0
-              - 0.007
-              - -0.48
+              - -0.155
+              - 0.033
+              - 0.041
+            - - 0.0
               - -0.003
-            - - 0.091
-              - 0.0
-              - -0.105
-              - -0.057
-              - -0.055
-              - -0.002
-              - -0.448
-              - -0.108
-              - -0.033
-              - -0.033
-              - -0.034
-              - -0.132
-              - -0.033
-              - 0.007
+              - -0.14
+              - -0.183
+              - -0.006
+              - 0.012
+              - 0.137
+              - 0.318
+              - 0.318
+              - 0.318
+              - 0.144
               - 1.0
+              - 0.025
+              - -0.036
+              - -0.005
+              - -0.005
+            - - -0.051
+              - 0.002
+              - -0.026
+              - -0.129
+              - -0.337
+              - -0.004
               - -0.001
-              - -0.323
-            - - 0.001
-              - -0.093
-              - -0.001
-              - -0.047
-              - 0.059
-              - -0.235
-              - 0.001
-              - -0.039
-              - -0.004
-              - -0.004
-              - -0.004
-              - 0.035
-              - -0.004
-              - -0.48
-              - -0.001
+              - 0.025
+              - 0.025
+              - 0.025
+              - -0.059
+              - 0.025
               - 1.0
-              - 0.005
-            - - 0.006
-              - -0.0
-              - -0.033
+              - 0.009
+              - -0.456
+              - -0.003
+            - - 0.0
+              - -0.048
+              - -0.059
               - -0.061
-              - 0.031
+              - -0.002
+              - -0.429
+              - -0.114
+              - -0.036
+              - -0.036
+              - -0.036
+              - -0.155
+              - -0.036
+              - 0.009
+              - 1.0
+              - -0.001
+              - -0.236
+            - - -0.094
+              - -0.001
+              - -0.042
+              - 0.061
+              - -0.259
               - 0.001
-              - -0.128
-              - -0.084
+              - -0.035
               - -0.005
               - -0.005
               - -0.005
-              - 0.043
+              - 0.033
+              - -0.005
+              - -0.456
+              - -0.001
+              - 1.0
+              - 0.004
+            - - -0.0
+              - -0.101
+              - -0.056
+              - 0.028
+              - 0.001
+              - -0.206
+              - -0.079
+              - -0.005
+              - -0.005
+              - -0.005
+              - 0.041
               - -0.005
               - -0.003
-              - -0.323
-              - 0.005
+              - -0.236
+              - 0.004
               - 1.0
           train_error:
-            n: 29
-            median_abs_error_pct: 7.41
-            max_abs_error_pct: 37.57
-            worst_factor: 1.425
-            within_1_5x: 29
-            within_25pct: 25
-            band_low: 0.7269
-            band_high: 1.425
+            n: 31
+            median_abs_error_pct: 7.755
+            max_abs_error_pct: 55.99
+            worst_factor: 1.56
+            within_1_5x: 30
+            within_25pct: 27
+            band_low: 0.6411
+            band_high: 1.437
           held_out_error:
             n: 13
-            median_abs_error_pct: 9.096
-            max_abs_error_pct: 65.11
-            worst_factor: 1.651
+            median_abs_error_pct: 8.29
+            max_abs_error_pct: 63.49
+            worst_factor: 1.635
             within_1_5x: 12
             within_25pct: 12
-            band_low: 0.6057
-            band_high: 1.274
+            band_low: 0.6117
+            band_high: 1.242
           held_out:
           - model: resnet18
             precision: fp16
             runtime: tflite
-            predicted_ms: 2.078
+            predicted_ms: 2.065
             measured_ms: 2.478
-            error_pct: -16.2
+            error_pct: -16.7
           - model: resnet18
             precision: int8
             runtime: tflite
-            predicted_ms: 0.5576
+            predicted_ms: 0.5436
             measured_ms: 0.609
-            error_pct: -8.4
+            error_pct: -10.7
           - model: resnext101
             precision: fp16
             runtime: tflite
-            predicted_ms: 9.245
+            predicted_ms: 9.239
             measured_ms: 9.84
-            error_pct: -6.0
+            error_pct: -6.1
           - model: resnext101
             precision: int8
             runtime: tflite
-            predicted_ms: 3.039
+            predicted_ms: 3.119
             measured_ms: 3.873
-            error_pct: -21.5
+            error_pct: -19.5
           - model: wideresnet50
             precision: fp16
             runtime: tflite
-            predicted_ms: 6.821
+            predicted_ms: 6.811
             measured_ms: 8.173
-            error_pct: -16.5
+            error_pct: -16.7
           - model: wideresnet50
             precision: int8
             runtime: tflite
-            predicted_ms: 2.18
+            predicted_ms: 2.216
             measured_ms: 2.398
-            error_pct: -9.1
+            error_pct: -7.6
           - model: efficientnet_b0
             precision: fp16
             runtime: tflite
-            predicted_ms: 3.243
+            predicted_ms: 3.205
             measured_ms: 3.616
-            error_pct: -10.3
+            error_pct: -11.4
           - model: googlenet
             precision: fp16
             runtime: tflite
-            predicted_ms: 1.701
+            predicted_ms: 1.684
             measured_ms: 1.766
-            error_pct: -3.7
+            error_pct: -4.6
           - model: googlenet
             precision: int8
             runtime: tflite
-            predicted_ms: 0.4473
+            predicted_ms: 0.4299
             measured_ms: 0.426
-            error_pct: 5.0
+            error_pct: 0.9
           - model: convnext_tiny
             precision: fp16
             runtime: tflite
-            predicted_ms: 8.261
+            predicted_ms: 8.141
             measured_ms: 8.877
-            error_pct: -6.9
+            error_pct: -8.3
           - model: convnext_base
             precision: fp16
             runtime: tflite
-            predicted_ms: 19.73
+            predicted_ms: 19.39
             measured_ms: 19.73
-            error_pct: -0.0
+            error_pct: -1.7
           - model: mediapipe_hand_landmarks
             precision: fp16
             runtime: tflite
-            predicted_ms: 1.641
+            predicted_ms: 1.625
             measured_ms: 0.994
-            error_pct: 65.1
+            error_pct: 63.5
           - model: mediapipe_hand_landmarks
             precision: int8
             runtime: tflite
-            predicted_ms: 0.4467
+            predicted_ms: 0.4332
             measured_ms: 0.403
-            error_pct: 10.8
+            error_pct: 7.5
         schedule:
           value: critical_path
           provenance: measured
-          source: 'chosen by leave-one-model-out over the training models (best mean |log error|: sequential 0.233, critical_path
-            0.206); fitted 2026-12-24 by `python -m device_profiles fit` to 29 published measurements of 17 models (xr2_gen2/npu,
+          source: 'chosen by leave-one-model-out over the training models (best mean |log error|: sequential 0.185, critical_path
+            0.136); fitted 2026-12-24 by `python -m device_profiles fit` to 31 published measurements of 18 models (xr2_gen2/npu,
             runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
             8 held-out models never in the fit'
         input_ns_per_byte:
           fp16:
-            value: 1.687
+            value: 1.67
             provenance: measured
-            source: fitted 2026-12-24 by `python -m device_profiles fit` to 29 published measurements of 17 models (xr2_gen2/npu,
+            source: fitted 2026-12-24 by `python -m device_profiles fit` to 31 published measurements of 18 models (xr2_gen2/npu,
               runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
               8 held-out models never in the fit; share of a prediction up to 73%
           int8:
-            value: 0.2316
+            value: 0.1954
             provenance: measured
-            source: fitted 2026-12-24 by `python -m device_profiles fit` to 29 published measurements of 17 models (xr2_gen2/npu,
+            source: fitted 2026-12-24 by `python -m device_profiles fit` to 31 published measurements of 18 models (xr2_gen2/npu,
               runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
-              8 held-out models never in the fit; share of a prediction up to 42%
+              8 held-out models never in the fit; share of a prediction up to 38%
     input_ns_per_byte:
       fp16:
-        value: 1.675
+        value: 1.657
         provenance: measured
-        source: fitted 2026-12-24 by `python -m device_profiles fit` to 28 published measurements of 17 models (xr2_gen2/npu,
+        source: fitted 2026-12-24 by `python -m device_profiles fit` to 30 published measurements of 18 models (xr2_gen2/npu,
           runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
           8 held-out models never in the fit; share of a prediction up to 73%
       int8:
-        value: 0.3705
+        value: 0.3539
         provenance: measured
-        source: fitted 2026-12-24 by `python -m device_profiles fit` to 28 published measurements of 17 models (xr2_gen2/npu,
+        source: fitted 2026-12-24 by `python -m device_profiles fit` to 30 published measurements of 18 models (xr2_gen2/npu,
           runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
-          8 held-out models never in the fit; share of a prediction up to 51%
+          8 held-out models never in the fit; share of a prediction up to 50%
 default_unit:
   fp32: gpu
   fp16: npu
