@@ -123,7 +123,7 @@ def measure(bundle_dir, data_root, grid: dict, rates, *, variants=None, sequence
     return out
 
 
-def unit_precisions(profile: DeviceProfile, precision: str) -> list[str]:
+def units_running(profile: DeviceProfile, precision: str) -> list[str]:
     """The compute units of `profile` that run graphs of `precision`: those with a peak at
     it (a float graph also runs on a unit with an fp16 peak, compiled there at fp16)."""
     ok = {"fp32": ("fp32", "fp16"), "fp16": ("fp16",), "int8": ("int8",)}[precision]
@@ -163,7 +163,7 @@ def evaluate_device(profile: DeviceProfile, bundle_dir, measured: list[Measured]
             if how == "host":
                 from .host import ort_cost as cost_fn
             costs[(m.variant, how)] = cost_bundle(bundle_dir, precision, variant=m.variant, cost_fn=cost_fn)
-        for unit in unit_precisions(profile, precision):
+        for unit in units_running(profile, precision):
             over = {"target_pose_rate_hz": m.rate_hz}
             for metric, key in BUDGET_KEYS.items():
                 if budgets.get(metric) is not None:
