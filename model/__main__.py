@@ -164,7 +164,7 @@ def main(argv=None) -> int:
     p.add_argument("--steps", type=int, default=20, help="with --train: timed steps per stage (default 20)")
     p.add_argument("--sequences", type=int, default=96, help="with --train: training sequences loaded (default 96)")
     p.add_argument("--device", default="cpu", choices=DEVICES, help="with --train: where to train (default cpu)")
-    p = add_verb(verbs, "train", _train, "staged training (2D -> BEV -> classifier -> joint -> refit), resumable")
+    p = add_verb(verbs, "train", _train, "staged training (2D -> BEV -> classifier -> joint -> refit -> deployed), resumable")
     p.add_argument("--config", default="demo", help="training config name (model/configs/train_<name>.yaml) or path")
     p.add_argument("--data", default="data/synth", help="dataset root in the sim/ layout (default data/synth)")
     p.add_argument("--out", default="out/train", help="folder for the stage checkpoints (default out/train)")

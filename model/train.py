@@ -1,9 +1,13 @@
 """Staged training as in the paper (Sec. III-D): 2D pretraining -> KeypointBEV with the backbone
-frozen -> classifier on cached keypoint sequences -> joint fine-tuning, then one stage the
-paper does not have: `refit`, the classifier fine-tuned on keypoints cached from the jointly
-fine-tuned model. The joint stage moves the backbone and refiner, so the keypoints the
-deployed classifier sees are no longer those it was trained on; on the demo model that shift
-cost about 10 points of Top-1.
+frozen -> classifier on cached keypoint sequences -> joint fine-tuning, then two stages the
+paper does not have:
+- `refit`, the classifier fine-tuned on keypoints cached from the jointly fine-tuned model.
+  The joint stage moves the backbone and refiner, so the keypoints the deployed classifier
+  sees are no longer those it was trained on; on the demo model that shift cost about 10
+  points of Top-1.
+- `deployed`, the classifier fine-tuned on what the runtime feeds it (model.deployed): the
+  refit clips mixed with clips of the runtime's own keypoints (held and tracked frames
+  between model frames) at each of the stage's `feeds`.
 
 Each stage writes `<out>/<stage>.pt` every `save_every` steps and at its end, and resumes
 from it: the batch order and the augmentation of every step are functions of the seed
@@ -38,17 +42,18 @@ from . import create_model
 from .checkpoint import load_checkpoint, read_checkpoint, save_checkpoint
 from .config import CONFIG_DIR, ConfigError, build_dataclass
 from .curve import CURVE_FILE, HeldoutScorer, append_point
+from .deployed import feeds_key, parse_feed, runtime_keypoints
 from .data import Augment, InputCache, KeypointClips, SequenceCache, StereoFrames, dataset_files_hash, split_hash
 from .egoev import EgoEVHandPose, detect_2d, lift_3d
 from .inference import infer_sequences
 from .losses import (LossWeights, gaussian_heatmaps, heatmap_loss, refinement_loss, reprojection_loss,
                      segmentation_loss)
 
-STAGES = ("pose_2d", "bev", "classifier", "joint", "refit")
+STAGES = ("pose_2d", "bev", "classifier", "joint", "refit", "deployed")
 PRECISIONS = ("fp32", "bf16", "fp16", "auto")
 SCHEDULES = ("step", "cosine")
 DEVICES = ("auto", "cpu", "cuda", "mps")
-CLASSIFIER_STAGES = ("classifier", "refit")  # trained on cached keypoint clips alone
+CLASSIFIER_STAGES = ("classifier", "refit", "deployed")  # trained on cached keypoint clips alone
 
 
 @dataclass(frozen=True)
@@ -63,6 +68,10 @@ class StageConfig:
     # lr * `decay` over the stage; both after `warmup` steps rising linearly from 0.
     schedule: str = "step"
     warmup: int = 0
+    # The deployed stage only: the runtime modes and rates whose keypoints it trains on
+    # ("keyframe@60"; model.deployed), under this runtime config ("": runtime/default.yaml).
+    feeds: tuple[str, ...] = ()
+    runtime_config: str = ""
 
 
 @dataclass(frozen=True)
@@ -72,6 +81,7 @@ class StagesConfig:
     classifier: StageConfig = field(default_factory=lambda: StageConfig(1000, 1e-4))
     joint: StageConfig = field(default_factory=lambda: StageConfig(1000, 5e-5, 400, 0.1))
     refit: StageConfig = field(default_factory=lambda: StageConfig(0, 1e-4))  # 0 steps: the paper's recipe
+    deployed: StageConfig = field(default_factory=lambda: StageConfig(0, 1e-4))
 
 
 @dataclass(frozen=True)
@@ -118,6 +128,16 @@ class TrainConfig:
             scfg = getattr(self.stages, name)
             if scfg.schedule not in SCHEDULES:
                 raise ConfigError(f"stages.{name}.schedule: {scfg.schedule!r} is not one of {SCHEDULES}")
+            if (scfg.feeds or scfg.runtime_config) and name != "deployed":
+                raise ConfigError(f"stages.{name}: feeds and runtime_config belong to the deployed stage only")
+        deployed = self.stages.deployed
+        if deployed.steps and not deployed.feeds:
+            raise ConfigError("stages.deployed.feeds: the stage needs at least one, for example [keyframe@60]")
+        for feed in deployed.feeds:
+            try:
+                parse_feed(feed)
+            except ValueError as err:
+                raise ConfigError(f"stages.deployed.feeds: {err}") from None
 
 
 def load_train_config(name_or_path: str) -> TrainConfig:
@@ -203,11 +223,12 @@ def classifier_loss(model: EgoEVHandPose, batch, label_smoothing: float = 0.0) -
                                              label_smoothing=label_smoothing)
 
 
-def pose_weights_hash(model: EgoEVHandPose) -> str:
-    """sha256 of the backbone and refiner weights and buffers: what cached keypoints depend on."""
+def pose_weights_hash(model: EgoEVHandPose, classifier: bool = False) -> str:
+    """sha256 of the backbone and refiner weights and buffers (what cached keypoints depend
+    on), and with `classifier` of the classifier's too (the runtime's scheduler may ask it)."""
     digest = hashlib.sha256()
     for name, tensor in model.state_dict().items():
-        if not name.startswith("classifier."):
+        if classifier or not name.startswith("classifier."):
             digest.update(name.encode())
             digest.update(tensor.detach().cpu().contiguous().numpy().tobytes())
     return digest.hexdigest()
@@ -235,7 +256,8 @@ class StageLoss(nn.Module):
 def trainable(model: EgoEVHandPose, stage: str) -> list[torch.nn.Parameter]:
     """Freeze what the stage does not train; return the parameters it does."""
     parts = {"pose_2d": ["backbone"], "bev": ["refiner"], "classifier": ["classifier"],
-             "joint": ["backbone", "refiner", "classifier"], "refit": ["classifier"]}[stage]
+             "joint": ["backbone", "refiner", "classifier"], "refit": ["classifier"],
+             "deployed": ["classifier"]}[stage]
     for name, module in model.named_children():
         module.requires_grad_(name in parts)
     return [p for p in model.parameters() if p.requires_grad]
@@ -337,7 +359,7 @@ class Trainer:
     def __init__(self, tcfg: TrainConfig, data_root: str | Path, out_dir: str | Path, log=print,
                  sequences: list[SequenceCache] | None = None, device: str = "cpu",
                  cache_dir: str | Path | None = None, heldout: str | Path | None = None, eval_every: int = 0):
-        self.tcfg, self.out, self.log = tcfg, Path(out_dir), log
+        self.tcfg, self.out, self.log, self.data_root = tcfg, Path(out_dir), log, Path(data_root)
         self.eval_every = eval_every
         self.world = int(os.environ.get("WORLD_SIZE", "1"))
         self.rank = int(os.environ.get("RANK", "0"))
@@ -403,6 +425,12 @@ class Trainer:
         """The current model's refined 2D keypoints and confidence on every training sequence, as
         clips; cached in `<out>/keypoints_<source>.npz`, `source` naming the stage whose weights
         the model holds. A cache made by other backbone or refiner weights is made again."""
+        keypoints, confidence = self.cached_keypoints(source)
+        labels = [seq.gesture for seq in self.frames.sequences]
+        return KeypointClips(keypoints, confidence, labels, self.tcfg.clip_frames, self.tcfg.clip_stride)
+
+    def cached_keypoints(self, source: str) -> tuple[list[np.ndarray], list[np.ndarray]]:
+        """cached_clips' keypoints (F, 2, 42, 2) px and confidence (F, 2, 42), per sequence."""
         path = self.out / f"keypoints_{source}.npz"
         n = len(self.frames.sequences)
         weights = pose_weights_hash(self.model)
@@ -422,8 +450,52 @@ class Trainer:
                 with atomic_path(path) as tmp:
                     np.savez(tmp, weights=np.array(weights), **{f"kp{i}": k for i, k in enumerate(keypoints)},
                              **{f"conf{i}": c for i, c in enumerate(confidence)})
-        labels = [seq.gesture for seq in self.frames.sequences]
+        return keypoints, confidence
+
+    def deployed_clips(self, scfg: StageConfig) -> KeypointClips:
+        """The refit stage's clips (ALWAYS-FULL keypoints of the model as it stands) and, per
+        feed, the runtime's keypoints on the same sequences (model.deployed), from a bundle of
+        the current weights in `<out>/deployed_bundle`; the runtime's are cached in
+        `<out>/keypoints_deployed.npz`, keyed by the weights, the feeds and the runtime settings."""
+        keypoints, confidence = self.cached_keypoints("joint")
+        n = len(self.frames.sequences)
+        key = pose_weights_hash(self.model, classifier=True) + feeds_key(scfg.feeds, scfg.runtime_config or None)
+        path = self.out / "keypoints_deployed.npz"
+        cached = {}
+        if path.exists():
+            with np.load(path) as z:
+                cached = dict(z)
+        if str(cached.get("key", "")) != key:
+            if self.is_main:
+                self._runtime_keypoints(scfg, key, path)
+            if self.world > 1:
+                dist.barrier()
+            with np.load(path) as z:
+                cached = dict(z)
+        for f in range(len(scfg.feeds)):
+            keypoints += [cached[f"kp{f}_{i}"] for i in range(n)]
+            confidence += [cached[f"conf{f}_{i}"] for i in range(n)]
+        labels = [seq.gesture for seq in self.frames.sequences] * (1 + len(scfg.feeds))
         return KeypointClips(keypoints, confidence, labels, self.tcfg.clip_frames, self.tcfg.clip_stride)
+
+    def _runtime_keypoints(self, scfg: StageConfig, key: str, path: Path) -> None:
+        import copy
+
+        from export.bundle import write_bundle
+
+        bundle_dir = self.out / "deployed_bundle"
+        self.log(f"[deployed] exporting the current weights to {bundle_dir}")
+        model = copy.deepcopy(self.model).cpu().eval()
+        write_bundle(model, load_dataset(self.data_root).rig, bundle_dir, samples=2,
+                     window_frames=self.tcfg.clip_frames, log=lambda *_: None)
+        arrays = {}
+        for f, feed in enumerate(scfg.feeds):
+            with tqdm(total=len(self.train_names), desc=f"runtime keypoints ({feed})") as bar:
+                kp, conf, _ = runtime_keypoints(bundle_dir, self.data_root, self.train_names, feed,
+                                             scfg.runtime_config or None, progress=bar)
+            arrays |= {f"kp{f}_{i}": k for i, k in enumerate(kp)} | {f"conf{f}_{i}": c for i, c in enumerate(conf)}
+        with atomic_path(path) as tmp:
+            np.savez(tmp, key=np.array(key), **arrays)
 
     def start_stage(self, stage: str, previous: Path | None) -> StageRun | None:
         """Set up `stage` from its own checkpoint (resume) or the previous stage's; None
@@ -469,6 +541,8 @@ class Trainer:
             clips = self.cached_clips("bev")
         elif stage == "refit":
             clips = self.cached_clips("joint")
+        elif stage == "deployed":
+            clips = self.deployed_clips(scfg)
         self.model.train()
         if stage == "bev":
             self.model.backbone.eval()  # frozen: its BatchNorm statistics stay as pretrained

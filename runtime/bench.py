@@ -54,17 +54,24 @@ def _gt_speed(labels: dict) -> np.ndarray:
     return v
 
 
-def run_sequence(bundle, seq_dir, mode: str, cfg) -> dict:
-    """One sequence through a fresh pipeline: its frames, summary, labels and classifier logits."""
+def run_sequence(bundle, seq_dir, mode: str, cfg, keep_history: bool = False) -> dict:
+    """One sequence through a fresh pipeline: its frames, summary, labels and classifier logits;
+    with `keep_history`, also what the gesture classifier sampled its windows from
+    ("history": GestureRunner.kept)."""
     lab = load_labels(seq_dir / "labels.npz")
     pipe = Pipeline(bundle, cfg, mode)
+    if keep_history:
+        pipe.gestures.kept = []
     res = []
     with FileSource(seq_dir / "left.raw", seq_dir / "right.raw", bundle.width, bundle.height, pipe.dt_us,
                     resolution=tuple(bundle.rig.cam0.resolution), rate_hz=cfg.rate_hz,
                     time_offset_us=bundle.rig.time_offset_us) as src:
         summary = run_stream(pipe, src, SinkSet([]), on_frame=res.append)
     logits = pipe.gestures.mean_logits
-    return {"res": res, "summary": summary, "labels": lab, "logits": logits}
+    out = {"res": res, "summary": summary, "labels": lab, "logits": logits}
+    if keep_history:
+        out["history"] = pipe.gestures.kept
+    return out
 
 
 def aggregate(mode: str, runs: list[dict]) -> dict:

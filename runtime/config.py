@@ -54,6 +54,7 @@ _SCHEMA = {
         "refine_displacement_mm": ("f?", 0, None, True),
         "refine_confidence_min": ("f", 0, 1, False),
         "max_refine_interval_ms": ("f", 0, None, True),
+        "refine_gesture_margin": ("f?", 0, 1, False),
         "speed_smoothing_ms": ("f", 0, None, True),
         "refresh_gate": ("bool",),
     },

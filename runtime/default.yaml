@@ -35,6 +35,9 @@ scheduler:
   # With both null the speed is not estimated (reported as null); the interval bounds staleness.
   refine_confidence_min: 0.25  # mean 2D confidence of a KEYFRAME below this -> REFINE
   max_refine_interval_ms: 100.0    # a REFINE at least this often (while still, the pose is refreshed this often)
+  # The classifier's last top-1 minus top-2 probability below this -> REFINE: an unsure
+  # gesture gets fresh keypoints rather than held ones (null: off).
+  refine_gesture_margin: null
   speed_smoothing_ms: 50.0     # time constant of the speed estimate's exponential smoothing
   # The backbone's gate was trained with the previous frame's LNES (one LNES window, 33 ms,
   # earlier). true: after TRACK frames, feed it the LNES of the window before this one

@@ -71,6 +71,15 @@ def resample(times_us: np.ndarray, values: np.ndarray, want_us: np.ndarray) -> n
     return values[i] * (1 - w) + values[i + 1] * w
 
 
+def sample_kept(kept, want_us: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Kept frames [(t_us, keypoints (2, 42, 2) px, confidence (2, 42)), ...] in time order,
+    linearly interpolated at want_us (M,) and held beyond the ends: the classifier's view of
+    them -> keypoints (M, 2, 42, 2) px, confidence (M, 2, 42)."""
+    times = np.array([t for t, _, _ in kept], np.float64)
+    return (resample(times, np.stack([k[1] for k in kept]), want_us),
+            resample(times, np.stack([k[2] for k in kept]), want_us))
+
+
 class GestureRunner:
     """Keeps the keypoints of recent frames; every `every` frames samples `window` of them
     at `sample_hz` back from now and runs the classifier session.
@@ -99,6 +108,10 @@ class GestureRunner:
         # must not hold every classifier output.
         self._logit_sum: np.ndarray | None = None
         self.runs = 0
+        self.margin: float | None = None  # the last run's top-1 minus top-2 probability
+        # A list to record every (t_us, keypoints, confidence) the window samples from, as
+        # it is kept: what training clips "as deployed" are cut from. None records nothing.
+        self.kept: list | None = None
 
     @property
     def mean_logits(self) -> np.ndarray | None:
@@ -108,13 +121,10 @@ class GestureRunner:
     def _window(self, t_now: int) -> np.ndarray | None:
         """(T, 188) frame features sampled back from t_now (the newest kept frame held up to
         t_now), or None before T samples of history."""
-        times = np.array([t for t, _, _ in self.history], np.float64)
         want = t_now - self.step_us * np.arange(self.cfg["window"] - 1, -1, -1)
-        if want[0] < times[0] - self.step_us / 2:
+        if want[0] < self.history[0][0] - self.step_us / 2:
             return None
-        uv = resample(times, np.stack([h[1] for h in self.history]), want)
-        conf = resample(times, np.stack([h[2] for h in self.history]), want)
-        return frame_features(uv, conf, *self.image_size)
+        return frame_features(*sample_kept(self.history, want), *self.image_size)
 
     def update(self, t_us: int, keypoints_2d: np.ndarray, confidence: np.ndarray, model_frame: bool = True
                ) -> tuple[np.ndarray | None, list[GestureEvent]]:
@@ -122,6 +132,8 @@ class GestureRunner:
         made them); returns (probabilities or None, events)."""
         if model_frame or self.cfg["frames"] == "all":
             self.history.append((int(t_us), np.asarray(keypoints_2d, np.float64), np.asarray(confidence, np.float64)))
+            if self.kept is not None:
+                self.kept.append(self.history[-1])
         horizon = self.step_us * (self.cfg["window"] + 1)
         while len(self.history) > 1 and self.history[1][0] < t_us - horizon:
             self.history.popleft()
@@ -135,4 +147,6 @@ class GestureRunner:
         self._logit_sum = logits.astype(np.float64) if self._logit_sum is None else self._logit_sum + logits
         self.runs += 1
         probs = softmax(logits.astype(np.float64))
+        top2 = np.sort(probs)[-2:]
+        self.margin = float(top2[-1] - top2[0]) if len(top2) == 2 else 1.0
         return probs, self.hysteresis.update(int(t_us), probs)

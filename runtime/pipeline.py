@@ -18,7 +18,8 @@ nothing uses it and it is not estimated (NaN). No model tier runs before
 held pose lives on). Once `model_interval_ms` has passed since the last model tier (the
 backbone's trained cadence), REFINE runs when the smoothed speed exceeds
 `refine_speed_mm_s`, the travel exceeds `refine_displacement_mm`, or
-`max_refine_interval_ms` passed; KEYFRAME runs when tracking confidence is low (LK) or
+`max_refine_interval_ms` passed, or the classifier's last top-2 margin is under
+`refine_gesture_margin`; KEYFRAME runs when tracking confidence is low (LK) or
 `max_keyframe_interval_ms` passed, and is promoted to REFINE when its 2D confidence is
 below `refine_confidence_min`.
 
@@ -257,6 +258,9 @@ class Pipeline:
             return True, True, f"travel {self._travel:.1f} mm > {s['refine_displacement_mm']:g}"
         if ms(self._refine_t) + 0.5 >= s["max_refine_interval_ms"]:
             return True, True, f"no REFINE for {s['max_refine_interval_ms']:g} ms"
+        margin = self.gestures.margin
+        if s["refine_gesture_margin"] is not None and margin is not None and margin < s["refine_gesture_margin"]:
+            return True, True, f"gesture margin {margin:.2f} < {s['refine_gesture_margin']:g}"
         if track_confidence is not None and track_confidence < s["track_confidence_min"]:
             return True, False, f"track confidence {track_confidence:.2f} < {s['track_confidence_min']:g}"
         if ms(self._key_t) + 0.5 >= s["max_keyframe_interval_ms"]:

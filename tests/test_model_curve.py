@@ -16,7 +16,8 @@ ROOT = Path(__file__).resolve().parents[1]
 def test_training_records_heldout_points_and_the_plot_marks_a_reference(tiny_dataset, tmp_path):
     tcfg = load_train_config("tiny")
     tcfg = dataclasses.replace(tcfg, stages=dataclasses.replace(tcfg.stages, classifier=StageConfig(0),
-                                                                joint=StageConfig(0), refit=StageConfig(0)))
+                                                                joint=StageConfig(0), refit=StageConfig(0),
+                                                                deployed=StageConfig(0)))
     trainer = Trainer(tcfg, tiny_dataset, tmp_path, heldout=tiny_dataset, eval_every=2)
     trainer.run()
     points = read_curve(tmp_path / CURVE_FILE)

@@ -72,8 +72,15 @@ def test_all_stages_and_evaluation_cli(tiny_dataset, tmp_path):
     bev, joint = np.load(out / "keypoints_bev.npz"), np.load(out / "keypoints_joint.npz")
     assert sorted(bev.files) == sorted(joint.files) and "conf0" in bev.files
     assert not np.array_equal(bev["kp0"], joint["kp0"])
-    final, refit = read_checkpoint(out / "final.pt"), read_checkpoint(out / "refit.pt")
-    assert all(torch.equal(final["model"][k], refit["model"][k]) for k in refit["model"])
+    # deployed trains on those and on the runtime's keypoints of the same sequences, from a
+    # bundle of the weights refit left
+    runtime = np.load(out / "keypoints_deployed.npz")
+    assert sorted(f for f in runtime.files if f.startswith("kp0_")) == sorted(f"kp0_{k[2:]}" for k in joint.files
+                                                                            if k.startswith("kp"))
+    assert not np.array_equal(runtime["kp0_0"], joint["kp0"])
+    final, last = read_checkpoint(out / "final.pt"), read_checkpoint(out / f"{STAGES[-1]}.pt")
+    assert STAGES[-1] == "deployed" and (out / "deployed_bundle" / "manifest.json").is_file()
+    assert all(torch.equal(final["model"][k], last["model"][k]) for k in last["model"])
     assert read_checkpoint(out / "final.pt")["optimizer"] is None
     evaluate = subprocess.run([sys.executable, "-m", "model", "evaluate", "--checkpoint", str(out / "final.pt"),
                                "--data", str(tiny_dataset), "--json", str(tmp_path / "r.json"),

@@ -9,7 +9,8 @@
 # - the weights are averaged (ema_decay) and the average ships: -10 mm of triangulation
 #   after 600 steps, M-2D unchanged; a cosine schedule lost 1.4 px there and is not used;
 # - the gesture classifier: AdamW with weight decay and label smoothing on its cached-clip
-#   stages, and the `refit` stage (model/train.py).
+#   stages, the `refit` stage, and the `deployed` stage on the runtime's own keypoints
+#   (model/train.py).
 model: small
 split: heter
 batch_size: 8
@@ -28,3 +29,7 @@ stages:
   joint: {steps: 1000, lr: 5.0e-5, decay_every: 400, decay: 0.1}
   # The classifier again, on keypoints of the jointly fine-tuned model (what it sees deployed).
   refit: {steps: 6000, lr: 2.5e-4, batch_size: 32, weight_decay: 0.05, decay_every: 4000}
+  # The classifier again, on the refit clips and the runtime's KEYFRAME keypoints at 30 and
+  # 60 Hz (model/deployed.py): held and tracked frames, as the deployed classifier sees them.
+  deployed: {steps: 3000, lr: 1.0e-4, batch_size: 32, weight_decay: 0.05, decay_every: 2000,
+             feeds: [keyframe@30, keyframe@60]}

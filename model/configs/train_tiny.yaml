@@ -12,3 +12,4 @@ stages:
   classifier: {steps: 3, lr: 1.0e-3}
   joint: {steps: 2, lr: 5.0e-5, decay_every: 1, decay: 0.1}
   refit: {steps: 2, lr: 1.0e-3, batch_size: 4, weight_decay: 0.05}
+  deployed: {steps: 2, lr: 1.0e-3, batch_size: 4, feeds: [keyframe@60]}
