@@ -42,8 +42,8 @@ from . import create_model
 from .checkpoint import load_checkpoint, read_checkpoint, save_checkpoint
 from .config import CONFIG_DIR, ConfigError, build_dataclass
 from .curve import CURVE_FILE, HeldoutScorer, append_point
-from .deployed import feeds_key, parse_feed, runtime_keypoints
 from .data import Augment, InputCache, KeypointClips, SequenceCache, StereoFrames, dataset_files_hash, split_hash
+from .deployed import feeds_key, parse_feed, runtime_keypoints
 from .egoev import EgoEVHandPose, detect_2d, lift_3d
 from .inference import infer_sequences
 from .losses import (LossWeights, gaussian_heatmaps, heatmap_loss, refinement_loss, reprojection_loss,
@@ -590,7 +590,7 @@ class Trainer:
     def save(self, run: StageRun) -> None:
         """The stage's checkpoint at its current step (the average as its weights, if kept)."""
         extra = {"torch_rng": torch.get_rng_state(), "clip_frames": self.tcfg.clip_frames,
-                 "train_seconds": run.seconds}
+                 "train_seconds": run.seconds, "stage_steps": run.scfg.steps}
         weights = None
         if run.average is not None:
             weights = run.average.state
@@ -638,17 +638,30 @@ class Trainer:
 def copy_run_state(src: str | Path, dst: str | Path, only_missing: bool) -> list[Path]:
     """Copy what resumes a run (the stage checkpoints and the learning curve) from run
     folder `src` to `dst`, each file atomically; with `only_missing`, files `dst` has
-    are kept. Returns the files written."""
+    are kept. A stage that is complete and followed by another is copied as its weights
+    alone (`finished_stage`): resuming only loads them. Returns the files written."""
     src, dst = Path(src), Path(dst)
     if dst.exists() and src.exists() and src.samefile(dst):
         raise ValueError(f"{dst}: the run state would be copied onto itself")
+    present = [stage for stage in STAGES if (src / f"{stage}.pt").is_file()]
     written = []
-    for name in [f"{stage}.pt" for stage in STAGES] + [CURVE_FILE]:
+    for name in [f"{stage}.pt" for stage in present] + [CURVE_FILE]:
         if (src / name).is_file() and not (only_missing and (dst / name).exists()):
+            state = read_checkpoint(src / name) if name[:-3] in present[:-1] else None
             with atomic_path(dst / name) as tmp:
-                tmp.write_bytes((src / name).read_bytes())
+                if state is not None and state["step"] >= state["extra"].get("stage_steps", math.inf):
+                    torch.save(finished_stage(state), tmp)
+                else:
+                    tmp.write_bytes((src / name).read_bytes())
             written.append(dst / name)
     return written
+
+
+def finished_stage(state: dict) -> dict:
+    """A complete stage's checkpoint without what only resuming it needs (optimiser state,
+    the weights trained beside an average, the RNG state)."""
+    extra = {k: v for k, v in state["extra"].items() if k not in ("train_weights", "torch_rng")}
+    return {**state, "optimizer": None, "scheduler": None, "extra": extra}
 
 
 def export_demo(checkpoint: str | Path, out: str | Path) -> None:

@@ -6,7 +6,9 @@ import sys
 from pathlib import Path
 
 import pytest
+import torch
 
+from model.checkpoint import read_checkpoint
 from model.curve import CURVE_FILE, HeldoutScorer, core_hours, read_curve
 from model.train import STAGES, StageConfig, Trainer, load_train_config
 
@@ -49,21 +51,28 @@ def test_training_records_heldout_points_and_the_plot_marks_a_reference(tiny_dat
 def test_snapshot_and_resume_from_copy_the_run_state(tiny_dataset, tmp_path):
     run, state = tmp_path / "run", tmp_path / "state"
     tcfg = load_train_config("tiny")
-    half = dataclasses.replace(tcfg, stages=dataclasses.replace(tcfg.stages, pose_2d=StageConfig(2, 1e-3)))
-    Trainer(half, tiny_dataset, run).run_stage("pose_2d", None)
+    half = dataclasses.replace(tcfg, stages=dataclasses.replace(tcfg.stages, bev=StageConfig(2, 1e-3)))
+    trainer = Trainer(half, tiny_dataset, run)
+    trainer.run_stage("pose_2d", None)
+    trainer.run_stage("bev", run / "pose_2d.pt")
     snap = subprocess.run([sys.executable, "-m", "model", "snapshot", "--out", str(run), "--state", str(state)],
                           cwd=ROOT, capture_output=True, text=True, timeout=300)
     assert snap.returncode == 0, snap.stderr[-2000:]
-    assert (state / "pose_2d.pt").read_bytes() == (run / "pose_2d.pt").read_bytes()
+    # The stage in progress as it is; the finished one as weights alone.
+    assert (state / "bev.pt").read_bytes() == (run / "bev.pt").read_bytes()
+    finished, full = read_checkpoint(state / "pose_2d.pt"), read_checkpoint(run / "pose_2d.pt")
+    assert finished["optimizer"] is None and full["optimizer"] is not None
+    assert all(torch.equal(finished["model"][k], full["model"][k]) for k in full["model"])
+    assert (state / "pose_2d.pt").stat().st_size < 0.7 * (run / "pose_2d.pt").stat().st_size
     onto_itself = subprocess.run([sys.executable, "-m", "model", "snapshot", "--out", str(run), "--state", str(run)],
                                  cwd=ROOT, capture_output=True, text=True, timeout=300)
     assert onto_itself.returncode != 0 and "copied onto itself" in onto_itself.stderr
     fresh = tmp_path / "fresh"
     train = subprocess.run([sys.executable, "-m", "model", "train", "--config", "tiny", "--data", str(tiny_dataset),
-                            "--out", str(fresh), "--resume-from", str(state), "--stages", "pose_2d", "--device", "cpu"],
-                           cwd=ROOT, capture_output=True, text=True, timeout=600)
+                            "--out", str(fresh), "--resume-from", str(state), "--stages", "pose_2d", "bev",
+                            "--device", "cpu"], cwd=ROOT, capture_output=True, text=True, timeout=600)
     assert train.returncode == 0, train.stderr[-2000:]
-    assert "resuming at step 2" in train.stdout
+    assert "[pose_2d] complete at step 4" in train.stdout and "[bev] resuming at step 2" in train.stdout
 
 
 def test_a_resumed_point_replaces_the_earlier_one_and_bad_lines_are_named(tmp_path):
