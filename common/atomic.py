@@ -53,6 +53,19 @@ def atomic_write_text(path: str | Path, text: str) -> Path:
     return Path(path)
 
 
+def atomic_save_figure(fig, path: str | Path, dpi: int = 100, tight: bool = True) -> Path:
+    """Write a matplotlib figure as a PNG atomically (a reader never sees half of one) and
+    close it, whether or not the write succeeds."""
+    try:
+        with atomic_path(path) as tmp:
+            fig.savefig(tmp, format="png", dpi=dpi, bbox_inches="tight" if tight else None)
+    finally:
+        import matplotlib.pyplot as plt  # lazily: only a caller with a figure has matplotlib
+
+        plt.close(fig)
+    return Path(path)
+
+
 def file_sha256(path: str | Path) -> str:
     """Hex sha256 of a file's bytes, read in 1 MiB blocks."""
     digest = hashlib.sha256()

@@ -16,21 +16,11 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 import events  # noqa: E402
-from common.atomic import atomic_path  # noqa: E402
+from common.atomic import atomic_save_figure  # noqa: E402
 from hands.skeleton import BONES  # noqa: E402
 
 TIERS = ("TRACK", "KEYFRAME", "REFINE")
 TIER_COLOURS = {"TRACK": "#9db4c0", "KEYFRAME": "#f2a541", "REFINE": "#c0392b"}
-
-
-def save_figure(fig, path: Path) -> Path:
-    """Write a figure atomically (a reader never sees half a PNG)."""
-    try:
-        with atomic_path(path) as tmp:  # keeps the .png suffix savefig picks the format from
-            fig.savefig(tmp, dpi=110, bbox_inches="tight")
-    finally:
-        plt.close(fig)
-    return path
 
 
 def read_jsonl(path: Path) -> list[dict]:
@@ -80,7 +70,7 @@ def timeline_figure(records: list[dict], labels: dict, path: Path) -> Path:
     strip.set_yticks([])
     strip.set_xlabel("time, s")
     strip.legend(loc="upper center", bbox_to_anchor=(0.5, -0.6), ncol=3, fontsize=8, frameon=False)
-    return save_figure(fig, path)
+    return atomic_save_figure(fig, path, dpi=110)
 
 
 def nearest_records(records: list[dict], t_us: np.ndarray) -> list[int]:
@@ -119,7 +109,7 @@ def skeleton_figure(records: list[dict], labels: dict, left: "events.EventArray"
             ax.set_title(f"{'left' if view == 0 else 'right'} view, t = {(labels['t_us'][f] - labels['t_us'][0]) / 1e6:.2f} s",
                          fontsize=9)
         axes[row, 1].legend(loc="lower right", fontsize=7)
-    return save_figure(fig, path)
+    return atomic_save_figure(fig, path, dpi=110)
 
 
 def budget_figure(reports: dict[str, dict], path: Path) -> Path:
@@ -136,7 +126,7 @@ def budget_figure(reports: dict[str, dict], path: Path) -> Path:
     ax.set_yticks(range(len(devices)), [f"{reports[d]['display_name']} ({reports[d]['precision']})" for d in devices],
                   fontsize=8)
     ax.set_title("Budget headroom per device (positive: room left)")
-    return save_figure(fig, path)
+    return atomic_save_figure(fig, path, dpi=110)
 
 
 def _band_cell(v: dict) -> str:

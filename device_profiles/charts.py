@@ -1,16 +1,9 @@
 """PNG charts of a profile report (matplotlib, Agg backend), written atomically."""
 from __future__ import annotations
 
-import io
 from pathlib import Path
 
-from common.atomic import atomic_write_bytes
-
-
-def _save(fig, path: Path) -> None:
-    buf = io.BytesIO()
-    fig.savefig(buf, format="png", dpi=110, bbox_inches="tight")
-    atomic_write_bytes(path, buf.getvalue())
+from common.atomic import atomic_save_figure
 
 
 def write_charts(report: dict, out_dir: str | Path, top: int = 12) -> list[Path]:
@@ -32,8 +25,7 @@ def write_charts(report: dict, out_dir: str | Path, top: int = 12) -> list[Path]
         ax.set_xlabel("predicted latency (ms)")
     fig.suptitle(f"{report['display_name']}: latency by op type")
     paths = [out_dir / "latency_by_op.png"]
-    _save(fig, paths[0])
-    plt.close(fig)
+    atomic_save_figure(fig, paths[0], dpi=110)
 
     fig, ax = plt.subplots(figsize=(7.5, 3.8))
     names, share, colors, lo_err, hi_err = [], [], [], [], []
@@ -57,6 +49,5 @@ def write_charts(report: dict, out_dir: str | Path, top: int = 12) -> list[Path]
     ax.set_xlabel("% of budget used (fps: target / achieved); line = budget; whiskers = error band")
     ax.set_title(f"{report['display_name']}, {report['precision']}")
     paths.append(out_dir / "budgets.png")
-    _save(fig, paths[1])
-    plt.close(fig)
+    atomic_save_figure(fig, paths[1], dpi=110)
     return paths

@@ -316,14 +316,12 @@ def format_plan(plan: dict) -> str:
 def write_plot(plan: dict, path) -> Path:
     """frontier.png: per device, MPJPE against power and against latency, every candidate
     (PASS green, MARGINAL orange, FAIL grey), the frontier joined, the choice starred."""
-    import io
-
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    from common.atomic import atomic_write_bytes
+    from common.atomic import atomic_save_figure
 
     devs = plan["devices"]
     fig, axes = plt.subplots(len(devs), 2, figsize=(10, 3.6 * len(devs)), squeeze=False)
@@ -343,11 +341,7 @@ def write_plot(plan: dict, path) -> Path:
             ax.set_ylabel("MPJPE (mm)")
             ax.set_title(f"{name}: MPJPE against {cost}", fontsize=9)
     fig.tight_layout()
-    buf = io.BytesIO()
-    fig.savefig(buf, format="png", dpi=100)
-    plt.close(fig)
-    atomic_write_bytes(path, buf.getvalue())
-    return Path(path)
+    return atomic_save_figure(fig, path, tight=False)
 
 
 def write_choice(bundle_dir, plan: dict, device: str) -> list[str]:

@@ -15,7 +15,7 @@ from pathlib import Path
 
 import numpy as np
 
-from common.atomic import atomic_path
+from common.atomic import atomic_save_figure
 from dataset import load_dataset
 
 from .data import StereoFrames
@@ -116,7 +116,4 @@ def plot_curve(points: list[dict], out_png: str | Path, stages: tuple[str, ...],
             ax.grid(alpha=0.3)
             ax.legend(fontsize=7)
     fig.tight_layout()
-    with atomic_path(out_png) as tmp:
-        fig.savefig(tmp, dpi=100, format="png")
-    plt.close(fig)
-    return Path(out_png)
+    return atomic_save_figure(fig, out_png, tight=False)

@@ -19,6 +19,7 @@ import numpy as np
 import torch
 from torch.utils.data import default_collate
 
+from common.atomic import atomic_save_figure
 from dataset import load_dataset
 from hands import metrics as M
 from hands import stats
@@ -264,15 +265,13 @@ def write_plots(report: dict, out_dir: str | Path) -> list[Path]:
     ax.set(xlabel="threshold (mm)", ylabel="PCK", ylim=(0, 1), title="3D PCK")
     ax.legend()
     paths.append(out_dir / "pck_curve.png")
-    fig.savefig(paths[-1], dpi=100, bbox_inches="tight")
-    plt.close(fig)
+    atomic_save_figure(fig, paths[-1])
     stages = report["mpjpe_per_stage_mm"]
     fig, ax = plt.subplots(figsize=(5, 4))
     ax.plot(list(stages), list(stages.values()), "o-")
     ax.set(ylabel="MPJPE (mm)", title="MPJPE per refinement stage")
     paths.append(out_dir / "mpjpe_per_stage.png")
-    fig.savefig(paths[-1], dpi=100, bbox_inches="tight")
-    plt.close(fig)
+    atomic_save_figure(fig, paths[-1])
     confusion = np.array(report["confusion"], dtype=float)
     rows = confusion.sum(1, keepdims=True)
     fig, ax = plt.subplots(figsize=(7, 6))
@@ -280,8 +279,7 @@ def write_plots(report: dict, out_dir: str | Path) -> list[Path]:
     ax.set(xlabel="predicted gesture", ylabel="true gesture", title="Gesture confusion (row-normalised)")
     fig.colorbar(im, ax=ax)
     paths.append(out_dir / "confusion.png")
-    fig.savefig(paths[-1], dpi=100, bbox_inches="tight")
-    plt.close(fig)
+    atomic_save_figure(fig, paths[-1])
     return paths
 
 

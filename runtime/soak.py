@@ -27,6 +27,7 @@ from .live import LiveSource
 from .pipeline import Pipeline
 from .runner import LatencyStats, run_stream
 from .sinks import SinkSet
+from common.atomic import atomic_save_figure
 from common.outputs import check_output_folder, folder_output
 
 WARMUP_BUCKETS = 2
@@ -180,5 +181,4 @@ def _plot(path: Path, rows: list[dict]) -> None:
     b.set_xlabel("stream time, buckets")
     b.legend()
     fig.tight_layout()
-    fig.savefig(path, format="png", dpi=100)
-    plt.close(fig)
+    atomic_save_figure(fig, path, tight=False)
