@@ -9,7 +9,7 @@ from .engine import (BACKBONE_OUTPUTS, REFINER_OUTPUTS, Bundle, Engine, Preproce
                      open_bundle, run_full, sequence_logits)
 from .manifest import (FP32, GRAPHS, MANIFEST, PLAN_CONFIG, SCHEMA_VERSION, UNITS, BundleError, bundle_files,
                        classifier_frames, graph_entry, is_bundle, planned_config, read_manifest, record_plan,
-                       resolve_variant, validate, verify, verify_unless, write_manifest)
+                       resolve_variant, unit_kind, validate, verify, verify_unless, write_manifest)
 from .session import PROVIDERS, make_session, provider_unit, resolve_providers
 from .vectors import (MM_TOLERANCE, NORMALIZED_TOLERANCE, PERTURB_CONF, PERTURB_PX, SENSITIVITY_SAFETY,
                       TOLERANCE_RULE, Agreement, agreement, check_graph_vectors, feeds, output_tolerance, read_vectors, write_vectors)
@@ -17,7 +17,7 @@ from .vectors import (MM_TOLERANCE, NORMALIZED_TOLERANCE, PERTURB_CONF, PERTURB_
 __all__ = ["BACKBONE_OUTPUTS", "REFINER_OUTPUTS", "Bundle", "Engine", "Preprocessing", "SequenceRun", "clip_windows",
            "open_bundle", "run_full", "sequence_logits", "FP32", "GRAPHS", "MANIFEST", "SCHEMA_VERSION", "UNITS",
            "BundleError", "bundle_files", "classifier_frames", "graph_entry", "is_bundle", "PLAN_CONFIG", "planned_config",
-           "read_manifest", "record_plan", "resolve_variant", "validate", "verify",
+           "read_manifest", "record_plan", "resolve_variant", "unit_kind", "validate", "verify",
            "verify_unless", "write_manifest", "PROVIDERS", "make_session", "provider_unit", "resolve_providers", "MM_TOLERANCE",
            "NORMALIZED_TOLERANCE", "PERTURB_CONF", "PERTURB_PX", "SENSITIVITY_SAFETY", "TOLERANCE_RULE", "Agreement",
            "agreement", "check_graph_vectors", "feeds", "output_tolerance", "read_vectors", "write_vectors"]

@@ -245,6 +245,15 @@ def _check_external_data(root: Path, rel: str, files: dict) -> None:
             raise BundleError(f"{root / rel}: external data '{location}' is not listed in {MANIFEST}")
 
 
+def unit_kind(unit: str) -> str:
+    """The manifest's unit ("cpu", "npu", "gpu") of a device profile's unit name, which may
+    carry a suffix (cpu_2t, gpu_vulkan)."""
+    for kind in UNITS:
+        if unit == kind or unit.startswith(kind + "_"):
+            return kind
+    raise BundleError(f"unit {unit!r}: not one of {', '.join(UNITS)} (or one of them with a _suffix)")
+
+
 def resolve_variant(manifest: dict, name: str, unit: str = "cpu", where: str = MANIFEST) -> str:
     """A variant name: `name` itself, or with "auto" the manifest's choice for `unit`
     (FP32 where quantization chose nothing for it)."""

@@ -140,13 +140,14 @@ def _miss(v: dict) -> float:
 
 
 def evaluate_device(profile: DeviceProfile, bundle_dir, measured: list[Measured], budgets: dict | None = None,
-                    costs: dict | None = None) -> list[dict]:
+                    costs: dict | None = None, manifest: dict | None = None) -> list[dict]:
     """Every candidate on `profile`: each measured (variant, setting, rate) on each unit
     that runs the variant's precision, with the four verdicts at its duty cycle and rate.
     budgets: latency_ms, power_w, memory_mb, fps replacing the profile's (fps defaults to
-    the rate). costs: (variant, how) -> cost_bundle(...) already made (shared across devices)."""
+    the rate). costs: (variant, how) -> cost_bundle(...) already made, and manifest: the
+    bundle's, already read (both shared across devices)."""
     budgets = budgets or {}
-    manifest = fmt.read_manifest(bundle_dir)
+    manifest = manifest or fmt.read_manifest(bundle_dir)
     costs = costs if costs is not None else {}
     out = []
     how = "host" if profile.kind == "host" else "graph"  # a host profile costs the graphs ONNX Runtime runs here
@@ -255,12 +256,12 @@ def make_plan(bundle_dir, data_root, devices: list[str], *, rates=(60.0,), budge
     measured = measure(bundle_dir, data_root, grid, rates, variants=variants, sequences=sequences, split=split,
                        threads=threads, progress=progress)
     t_measure = time.perf_counter() - t0
-    costs = {}
+    costs, manifest = {}, fmt.read_manifest(bundle_dir)
     plan = {"bundle": str(bundle_dir), "data": str(data_root), "split": split, "rates": list(rates),
             "grid": grid, "budgets": budgets or {}, "load_average": list(os.getloadavg()),
             "measured": [asdict(m) for m in measured], "devices": {}}
     for p in profiles:
-        cands = evaluate_device(p, bundle_dir, measured, budgets, costs)
+        cands = evaluate_device(p, bundle_dir, measured, budgets, costs, manifest)
         choice = choose(cands)
         plan["devices"][p.name] = {
             "display_name": p.display_name, "candidates": cands, "choice": choice,
@@ -356,7 +357,7 @@ def write_choice(bundle_dir, plan: dict, device: str) -> list[str]:
     if ch["status"] == "MISS":
         raise PlanError(f"--write {device}: nothing fits its budgets ({ch['why']}); nothing recorded")
     c = ch["choice"]
-    kind = next(k for k in fmt.UNITS if c["unit"].startswith(k))
+    kind = fmt.unit_kind(c["unit"])
     text = (f"# The runtime config `python -m device_profiles plan --write {device}` chose for {device}/{c['unit']}\n"
             f"# ({c['setting']} at {c['rate_hz']:g} Hz, variant {c['variant']}, {ch['status']}); the runtime uses it\n"
             "# when given no --config.\n" + yaml.safe_dump({"rate_hz": c["rate_hz"], **plan["grid"][c["setting"]]},

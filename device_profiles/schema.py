@@ -90,11 +90,12 @@ from pathlib import Path
 
 import yaml
 
+from bundle import BundleError, unit_kind
+
 from .costs import OP_CLASSES, PRECISIONS
 
 PROFILE_DIR = Path(__file__).with_name("profiles")
 PROVENANCES = ("official", "press", "estimate", "measured")
-UNIT_KINDS = ("cpu", "gpu", "npu")
 SCHEDULES = ("sequential", "critical_path")
 FACT_KEYS = ("process_node_nm", "memory_bandwidth_gb_s", "ram_for_model_mb", "power_budget_w",
              "target_pose_rate_hz", "latency_budget_ms", "sustained_thermal_factor")
@@ -481,8 +482,10 @@ def parse_profile(data: dict, path: str = "<profile>") -> DeviceProfile:
         raise ProfileError(f"{path}: compute_units: expected at least one unit")
     units = {}
     for name, u in units_d.items():
-        if not any(name.startswith(k) for k in UNIT_KINDS):
-            raise ProfileError(f"{path}: compute_units.{name}: unit names start with cpu, gpu or npu")
+        try:
+            unit_kind(name)
+        except BundleError as err:
+            raise ProfileError(f"{path}: compute_units.{name}: {err}") from None
         units[name] = _parse_unit(name, u, f"{path}: compute_units.{name}")
     defaults = _need(data, "default_unit", path)
     if not isinstance(defaults, dict):

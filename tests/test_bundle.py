@@ -228,3 +228,9 @@ def test_export_refuses_to_replace_a_folder_that_is_not_a_bundle(tmp_path, tiny_
     with pytest.raises(OutputError, match="not a bundle"):
         write_bundle(create_model("tiny", seed=0).eval(), tiny_rig, target, samples=2, log=lambda *_: None)
     assert (target / "thesis.tex").read_text() == "years of work"
+
+
+def test_a_profile_unit_names_its_manifest_unit():
+    assert [fmt.unit_kind(u) for u in ("cpu", "cpu_2t", "gpu_vulkan", "npu")] == ["cpu", "cpu", "gpu", "npu"]
+    with pytest.raises(fmt.BundleError, match="'npux': not one of cpu, npu, gpu"):
+        fmt.unit_kind("npux")
