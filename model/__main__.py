@@ -29,7 +29,8 @@ def _bench(args) -> int:
 
 
 def _train(args) -> int:
-    from .train import STAGES, Trainer, copy_run_state, export_demo, load_train_config
+    from .run_state import copy_run_state, export_demo
+    from .train import STAGES, Trainer, load_train_config
 
     tcfg = load_train_config(args.config)
     if args.resume_from:
@@ -44,7 +45,7 @@ def _train(args) -> int:
 
 
 def _snapshot(args) -> int:
-    from .train import copy_run_state
+    from .run_state import copy_run_state
 
     written = copy_run_state(args.out, args.state, only_missing=False)
     if not written:
@@ -145,7 +146,8 @@ EXAMPLES = {
 def main(argv=None) -> int:
     import torch
 
-    from .train import DEVICES, STAGES
+    from .devices import DEVICES
+    from .train import STAGES
 
     parser, verbs = make_parser("python -m model", __doc__)
     p = add_verb(verbs, "complexity", _complexity, "parameters, MACs and FLOPs per module beside the paper's Table VI")

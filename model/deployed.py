@@ -82,3 +82,29 @@ def runtime_keypoints(bundle_dir: str | Path, data_root: str | Path, names: list
         if progress is not None:
             progress.update(1)
     return keypoints, confidence, times
+
+
+def write_runtime_keypoints(path: str | Path, key: str, model, data_root, names: list[str], feeds,
+                            runtime_config, window_frames: int, log=print) -> None:
+    """Export `model` (torch, left as it is) to `<path's folder>/deployed_bundle`, run every
+    feed over the sequences `names` and write their runtime_keypoints to `path` (.npz:
+    kp<feed>_<sequence>, conf<feed>_<sequence> and `key`)."""
+    import copy
+
+    from tqdm import tqdm
+
+    from common.atomic import atomic_path
+    from dataset import load_dataset
+    from export.bundle import write_bundle
+
+    bundle_dir = Path(path).parent / "deployed_bundle"
+    log(f"[deployed] exporting the current weights to {bundle_dir}")
+    write_bundle(copy.deepcopy(model).cpu().eval(), load_dataset(data_root).rig, bundle_dir, samples=2,
+                 window_frames=window_frames, log=lambda *_: None)
+    arrays = {}
+    for f, feed in enumerate(feeds):
+        with tqdm(total=len(names), desc=f"runtime keypoints ({feed})") as bar:
+            kp, conf, _ = runtime_keypoints(bundle_dir, data_root, names, feed, runtime_config, progress=bar)
+        arrays |= {f"kp{f}_{i}": k for i, k in enumerate(kp)} | {f"conf{f}_{i}": c for i, c in enumerate(conf)}
+    with atomic_path(path) as tmp:
+        np.savez(tmp, key=np.array(key), **arrays)

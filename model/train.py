@@ -35,15 +35,15 @@ from torch.utils.data import DataLoader, Sampler
 from tqdm import tqdm
 
 from common.atomic import atomic_path
-from common.machine import cpu_flags
 from dataset import load_dataset
 
 from . import create_model
-from .checkpoint import load_checkpoint, read_checkpoint, save_checkpoint
+from .checkpoint import read_checkpoint, save_checkpoint
 from .config import CONFIG_DIR, ConfigError, build_dataclass
 from .curve import CURVE_FILE, HeldoutScorer, append_point
 from .data import Augment, InputCache, KeypointClips, SequenceCache, StereoFrames, dataset_files_hash, split_hash
-from .deployed import feeds_key, parse_feed, runtime_keypoints
+from .deployed import feeds_key, parse_feed, write_runtime_keypoints
+from .devices import autocast_dtype, resolve_device
 from .egoev import EgoEVHandPose, detect_2d, lift_3d
 from .inference import infer_sequences
 from .losses import (LossWeights, gaussian_heatmaps, heatmap_loss, refinement_loss, reprojection_loss,
@@ -52,7 +52,6 @@ from .losses import (LossWeights, gaussian_heatmaps, heatmap_loss, refinement_lo
 STAGES = ("pose_2d", "bev", "classifier", "joint", "refit", "deployed")
 PRECISIONS = ("fp32", "bf16", "fp16", "auto")
 SCHEDULES = ("step", "cosine")
-DEVICES = ("auto", "cpu", "cuda", "mps")
 CLASSIFIER_STAGES = ("classifier", "refit", "deployed")  # trained on cached keypoint clips alone
 
 
@@ -263,39 +262,6 @@ def trainable(model: EgoEVHandPose, stage: str) -> list[torch.nn.Parameter]:
     return [p for p in model.parameters() if p.requires_grad]
 
 
-def resolve_device(name: str) -> torch.device:
-    """"auto" takes CUDA, then Apple's MPS, then the CPU; a device named but absent is an error."""
-    if name not in DEVICES:
-        raise ConfigError(f"device: {name!r} is not one of {DEVICES}")
-    cuda, mps = torch.cuda.is_available(), torch.backends.mps.is_available()
-    if name == "auto":
-        name = "cuda" if cuda else "mps" if mps else "cpu"
-    if (name == "cuda" and not cuda) or (name == "mps" and not mps):
-        raise ConfigError(f"device: {name} is not available on this machine (try --device cpu)")
-    if name == "cuda" and "LOCAL_RANK" in os.environ:
-        return torch.device("cuda", int(os.environ["LOCAL_RANK"]))
-    return torch.device(name)
-
-
-def cpu_has_native_bf16() -> bool:
-    """Whether the CPU computes bf16 in hardware (AVX-512 BF16 or AMX); elsewhere bf16 is
-    emulated and slower than fp32, so "auto" precision keeps fp32 there."""
-    return bool({"avx512_bf16", "amx_bf16"} & cpu_flags())
-
-
-def autocast_dtype(precision: str, device: torch.device) -> torch.dtype | None:
-    """The autocast dtype of a precision setting on `device` (None: plain fp32)."""
-    if precision == "fp16":
-        if device.type != "cuda":
-            raise ConfigError(f"precision: fp16 trains on CUDA only (device {device.type}); use bf16 or fp32")
-        return torch.float16
-    if precision == "auto":
-        native = (torch.cuda.is_bf16_supported() if device.type == "cuda"
-                  else cpu_has_native_bf16() if device.type == "cpu" else False)
-        return torch.bfloat16 if native else None
-    return torch.bfloat16 if precision == "bf16" else None
-
-
 def lr_factor(scfg: StageConfig, step: int) -> float:
     """The learning rate of the update at `step` (0-based) as a fraction of scfg.lr."""
     warm = min(1.0, (step + 1) / scfg.warmup) if scfg.warmup else 1.0
@@ -467,7 +433,8 @@ class Trainer:
                 cached = dict(z)
         if str(cached.get("key", "")) != key:
             if self.is_main:
-                self._runtime_keypoints(scfg, key, path)
+                write_runtime_keypoints(path, key, self.model, self.data_root, self.train_names, scfg.feeds,
+                                        scfg.runtime_config or None, self.tcfg.clip_frames, self.log)
             if self.world > 1:
                 dist.barrier()
             with np.load(path) as z:
@@ -477,25 +444,6 @@ class Trainer:
             confidence += [cached[f"conf{f}_{i}"] for i in range(n)]
         labels = [seq.gesture for seq in self.frames.sequences] * (1 + len(scfg.feeds))
         return KeypointClips(keypoints, confidence, labels, self.tcfg.clip_frames, self.tcfg.clip_stride)
-
-    def _runtime_keypoints(self, scfg: StageConfig, key: str, path: Path) -> None:
-        import copy
-
-        from export.bundle import write_bundle
-
-        bundle_dir = self.out / "deployed_bundle"
-        self.log(f"[deployed] exporting the current weights to {bundle_dir}")
-        model = copy.deepcopy(self.model).cpu().eval()
-        write_bundle(model, load_dataset(self.data_root).rig, bundle_dir, samples=2,
-                     window_frames=self.tcfg.clip_frames, log=lambda *_: None)
-        arrays = {}
-        for f, feed in enumerate(scfg.feeds):
-            with tqdm(total=len(self.train_names), desc=f"runtime keypoints ({feed})") as bar:
-                kp, conf, _ = runtime_keypoints(bundle_dir, self.data_root, self.train_names, feed,
-                                             scfg.runtime_config or None, progress=bar)
-            arrays |= {f"kp{f}_{i}": k for i, k in enumerate(kp)} | {f"conf{f}_{i}": c for i, c in enumerate(conf)}
-        with atomic_path(path) as tmp:
-            np.savez(tmp, key=np.array(key), **arrays)
 
     def start_stage(self, stage: str, previous: Path | None) -> StageRun | None:
         """Set up `stage` from its own checkpoint (resume) or the previous stage's; None
@@ -633,39 +581,3 @@ class Trainer:
             self.model.load_state_dict(run.average.state)
         if self.world > 1:
             dist.barrier()
-
-
-def copy_run_state(src: str | Path, dst: str | Path, only_missing: bool) -> list[Path]:
-    """Copy what resumes a run (the stage checkpoints and the learning curve) from run
-    folder `src` to `dst`, each file atomically; with `only_missing`, files `dst` has
-    are kept. A stage that is complete and followed by another is copied as its weights
-    alone (`finished_stage`): resuming only loads them. Returns the files written."""
-    src, dst = Path(src), Path(dst)
-    if dst.exists() and src.exists() and src.samefile(dst):
-        raise ValueError(f"{dst}: the run state would be copied onto itself")
-    present = [stage for stage in STAGES if (src / f"{stage}.pt").is_file()]
-    written = []
-    for name in [f"{stage}.pt" for stage in present] + [CURVE_FILE]:
-        if (src / name).is_file() and not (only_missing and (dst / name).exists()):
-            state = read_checkpoint(src / name) if name[:-3] in present[:-1] else None
-            with atomic_path(dst / name) as tmp:
-                if state is not None and state["step"] >= state["extra"].get("stage_steps", math.inf):
-                    torch.save(finished_stage(state), tmp)
-                else:
-                    tmp.write_bytes((src / name).read_bytes())
-            written.append(dst / name)
-    return written
-
-
-def finished_stage(state: dict) -> dict:
-    """A complete stage's checkpoint without what only resuming it needs (optimiser state,
-    the weights trained beside an average, the RNG state)."""
-    extra = {k: v for k, v in state["extra"].items() if k not in ("train_weights", "torch_rng")}
-    return {**state, "optimizer": None, "scheduler": None, "extra": extra}
-
-
-def export_demo(checkpoint: str | Path, out: str | Path) -> None:
-    """A weights-only copy (no optimiser state) for committing: config, weights, step, split hash."""
-    model, state = load_checkpoint(checkpoint)
-    save_checkpoint(out, model, step=state["step"], stage=state.get("stage", ""), split_hash=state.get("split_hash", ""),
-                    extra={"clip_frames": state.get("extra", {}).get("clip_frames", 24)})

@@ -13,7 +13,8 @@ import events
 from model.checkpoint import read_checkpoint
 from model.config import ConfigError, build_dataclass
 from model.data import Augment, InputCache, StereoFrames, dataset_files_hash, lnes_from_ages, newest_ages
-from model.train import StageConfig, TrainConfig, Trainer, autocast_dtype, load_train_config, lr_factor, resolve_device
+from model.devices import autocast_dtype, resolve_device
+from model.train import StageConfig, TrainConfig, Trainer, load_train_config, lr_factor
 
 ROOT = Path(__file__).resolve().parents[1]
 
