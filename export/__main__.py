@@ -4,6 +4,8 @@
     python -m export verify B                                              # schema and sha256 of every file
     python -m export mobile B [--variant NAME ...]                        # .ort files, operator list, NNAPI / CoreML
     python -m export bench                                                 # ONNX Runtime against PyTorch
+    python -m export deployed-clips --checkpoint C --data D --feeds keyframe@60 --out K.npz
+                                                  # the runtime's own keypoints, for the deployed stage
 
 Exit codes: 0 done; 1 parity or verification failed; 2 bad input (one `error:` line).
 """
@@ -61,6 +63,13 @@ def _mobile(args) -> int:
     return 0
 
 
+def _deployed_clips(args) -> int:
+    from .deployed import write_runtime_clips
+
+    write_runtime_clips(args.checkpoint, args.data, args.split, args.feeds, args.runtime_config, args.frames, args.out)
+    return 0
+
+
 def _bench(args) -> int:
     from .bench import run_bench
 
@@ -73,6 +82,8 @@ EXAMPLES = {
     'verify': 'python -m export verify out/mine',
     'mobile': 'python -m export mobile out/mine',
     'bench': 'python -m export bench --configs tiny',
+    'deployed-clips': 'python -m export deployed-clips --checkpoint out/train/refit.pt --data data/synth '
+                      '--feeds keyframe@30 keyframe@60 --out out/train/keypoints_deployed.npz',
 }
 
 
@@ -102,6 +113,15 @@ def main(argv=None) -> int:
     p.add_argument("--configs", nargs="+", default=["tiny", "paper"])
     p.add_argument("--repeat", type=int, default=20)
     p.add_argument("--threads", type=int, default=2)
+    p = add_verb(verbs, "deployed-clips", _deployed_clips, "the runtime's keypoints on the training sequences, as "
+                                                                "its classifier samples them (the deployed stage's clips)")
+    p.add_argument("--checkpoint", required=True, help="the weights to export and run (.pt)")
+    p.add_argument("--data", required=True, help="dataset folder")
+    p.add_argument("--split", default="heter", help="split whose training sequences to run (default heter)")
+    p.add_argument("--feeds", nargs="+", required=True, help="runtime modes at output rates: keyframe@60 full@30 ...")
+    p.add_argument("--runtime-config", help="runtime YAML over runtime/default.yaml")
+    p.add_argument("--frames", type=int, default=24, help="classifier window length T of the bundle (default 24)")
+    p.add_argument("--out", required=True, help=".npz to write (kept when made from the same weights and settings)")
     return run_cli(parser, argv, examples=EXAMPLES)
 
 

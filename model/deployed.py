@@ -1,23 +1,24 @@
-"""Classifier inputs as deployed: the keypoints the runtime's gesture classifier samples on
-training sequences, produced by the runtime itself.
+"""The `deployed` stage's inputs: classifier clips cut from the keypoints the runtime itself
+produces on the training sequences.
 
-The `deployed` training stage fine-tunes the classifier on these. A bundle of the current
-weights runs each training sequence through `runtime.Pipeline` at each *feed* (a runtime
-mode at an output rate, "keyframe@60"), and what its gesture runner kept (held and
-tracked frames, confidence decayed as the runtime decays it) is sampled at the classifier's
-rate on the grid of the runtime's own classifier runs, so every window the runtime ran is
-one of the clips. No part of the scheduler is re-implemented here, so the clips follow the
-runtime as it changes.
+The model package does not run the runtime (it never imports `runtime` or `export`): the
+stage asks `python -m export deployed-clips` for them, which exports the stage's starting
+weights to a bundle, runs each *feed* (a runtime mode at an output rate, "keyframe@60") over
+the training sequences and writes what the runtime's gesture runner kept, sampled on the
+grid of its classifier windows (export/deployed.py). That command keeps the file when it
+was made from the same weights, feeds, sequences and runtime settings.
 """
 from __future__ import annotations
 
-import hashlib
 import json
+import subprocess
+import sys
 from pathlib import Path
 
 import numpy as np
 
 FEED_MODES = ("full", "keyframe")
+CLIPS_FILE = "keypoints_deployed.npz"
 
 
 def parse_feed(feed: str) -> tuple[str, float]:
@@ -33,78 +34,27 @@ def parse_feed(feed: str) -> tuple[str, float]:
     return mode, rate_hz
 
 
-def feeds_key(feeds, runtime_config) -> str:
-    """sha256 of the feeds and every runtime setting they run under: with the weights, what
-    runtime keypoints depend on."""
-    from runtime import load_config
-
-    settings = [load_config(runtime_config, rate_hz=parse_feed(f)[1], threads=1).as_dict() for f in feeds]
-    return hashlib.sha256(json.dumps([list(feeds), settings], sort_keys=True).encode()).hexdigest()
-
-
-def runtime_keypoints(bundle_dir: str | Path, data_root: str | Path, names: list[str], feed: str,
-                      runtime_config: str | Path | None = None, progress=None
-                      ) -> tuple[list[np.ndarray], list[np.ndarray], list[np.ndarray]]:
-    """Per sequence of `names` (of the dataset at data_root): keypoints (F, 2, 42, 2) model
-    px and confidence (F, 2, 42) as the classifier samples them, at times (F,) us, with the
-    bundle's FP32 graphs run as `feed` ("keyframe@60") under `runtime_config`
-    (runtime/default.yaml when None). The F times are the label times moved onto the grid
-    of the runtime's first classifier window (its phase depends on the frames before the
-    first pose; later windows lie on it to the rounding of frame times, under 1 us); a
-    sequence on which the runtime kept no frame gets zero confidence.
-    `progress`: a tqdm-like bar updated per sequence."""
-    import bundle as fmt
-    from dataset import load_dataset
-    from runtime import load_config
-    from runtime.bench import run_sequence
-    from runtime.gestures import sample_kept
-
-    mode, rate_hz = parse_feed(feed)
-    cfg = load_config(runtime_config, rate_hz=rate_hz, threads=1)
-    opened = fmt.open_bundle(bundle_dir, fmt.FP32, threads=1)
-    dataset = load_dataset(data_root)
-    step_us = 1e6 / cfg.classifier["sample_hz"]
-    keypoints, confidence, times = [], [], []
-    for name in names:
-        run = run_sequence(opened, dataset.path(name), mode, cfg, keep_history=True)
-        want = run["labels"]["t_us"].astype(np.float64)
-        ran = [r.t_us for r in run["res"] if r.probs is not None]
-        if ran:  # the grid of the first run's window, as GestureRunner computes it
-            back = np.floor((ran[0] - want[0]) / step_us + 1e-9) - np.arange(len(want))
-            want = ran[0] - step_us * back
-        if run["history"]:
-            kp, conf = sample_kept(run["history"], want)
-        else:
-            kp, conf = np.zeros((len(want), 2, 42, 2)), np.zeros((len(want), 2, 42))
-        keypoints.append(kp.astype(np.float32))
-        confidence.append(conf.astype(np.float32))
-        times.append(want)
-        if progress is not None:
-            progress.update(1)
-    return keypoints, confidence, times
+def read_runtime_clips(path: str | Path, weights: str, feeds, names: list[str]) -> dict | None:
+    """The arrays of a runtime-keypoints file (kp<feed>_<sequence>, conf<feed>_<sequence>)
+    when it was made from `weights` (pose_weights_hash with the classifier) for `feeds`
+    on the sequences `names`; None otherwise (or when there is none)."""
+    path = Path(path)
+    if not path.is_file():
+        return None
+    with np.load(path) as z:
+        arrays = dict(z)
+    made_for = (str(arrays.get("weights", "")), json.loads(str(arrays.get("feeds", "[]"))),
+                json.loads(str(arrays.get("names", "[]"))))
+    return arrays if made_for == (weights, list(feeds), list(names)) else None
 
 
-def write_runtime_keypoints(path: str | Path, key: str, model, data_root, names: list[str], feeds,
-                            runtime_config, window_frames: int, log=print) -> None:
-    """Export `model` (torch, left as it is) to `<path's folder>/deployed_bundle`, run every
-    feed over the sequences `names` and write their runtime_keypoints to `path` (.npz:
-    kp<feed>_<sequence>, conf<feed>_<sequence> and `key`)."""
-    import copy
-
-    from tqdm import tqdm
-
-    from common.atomic import atomic_path
-    from dataset import load_dataset
-    from export.bundle import write_bundle
-
-    bundle_dir = Path(path).parent / "deployed_bundle"
-    log(f"[deployed] exporting the current weights to {bundle_dir}")
-    write_bundle(copy.deepcopy(model).cpu().eval(), load_dataset(data_root).rig, bundle_dir, samples=2,
-                 window_frames=window_frames, log=lambda *_: None)
-    arrays = {}
-    for f, feed in enumerate(feeds):
-        with tqdm(total=len(names), desc=f"runtime keypoints ({feed})") as bar:
-            kp, conf, _ = runtime_keypoints(bundle_dir, data_root, names, feed, runtime_config, progress=bar)
-        arrays |= {f"kp{f}_{i}": k for i, k in enumerate(kp)} | {f"conf{f}_{i}": c for i, c in enumerate(conf)}
-    with atomic_path(path) as tmp:
-        np.savez(tmp, key=np.array(key), **arrays)
+def make_runtime_clips(checkpoint: str | Path, data_root: str | Path, split: str, feeds, runtime_config: str,
+                       window_frames: int, out: str | Path) -> None:
+    """Run `python -m export deployed-clips` on `checkpoint` (a subprocess: see the module
+    docstring); its progress goes to this process's stderr. Raises RuntimeError if it fails."""
+    cmd = [sys.executable, "-m", "export", "deployed-clips", "--checkpoint", str(checkpoint), "--data", str(data_root),
+           "--split", split, "--feeds", *feeds, "--frames", str(window_frames), "--out", str(out)]
+    if runtime_config:
+        cmd += ["--runtime-config", runtime_config]
+    if subprocess.run(cmd, cwd=Path(__file__).resolve().parents[1]).returncode != 0:
+        raise RuntimeError(f"[deployed] {' '.join(cmd[1:])} failed (its error is above)")

@@ -42,7 +42,7 @@ from .checkpoint import read_checkpoint, save_checkpoint
 from .config import CONFIG_DIR, ConfigError, build_dataclass
 from .curve import CURVE_FILE, HeldoutScorer, append_point
 from .data import Augment, InputCache, KeypointClips, SequenceCache, StereoFrames, dataset_files_hash, split_hash
-from .deployed import feeds_key, parse_feed, write_runtime_keypoints
+from .deployed import CLIPS_FILE, make_runtime_clips, parse_feed, read_runtime_clips
 from .devices import autocast_dtype, resolve_device
 from .egoev import EgoEVHandPose, detect_2d, lift_3d
 from .inference import infer_sequences
@@ -222,11 +222,13 @@ def classifier_loss(model: EgoEVHandPose, batch, label_smoothing: float = 0.0) -
                                              label_smoothing=label_smoothing)
 
 
-def pose_weights_hash(model: EgoEVHandPose, classifier: bool = False) -> str:
-    """sha256 of the backbone and refiner weights and buffers (what cached keypoints depend
-    on), and with `classifier` of the classifier's too (the runtime's scheduler may ask it)."""
+def pose_weights_hash(model: EgoEVHandPose | dict, classifier: bool = False) -> str:
+    """sha256 of the backbone and refiner weights and buffers of a model or state dict (what
+    cached keypoints depend on), and with `classifier` of the classifier's too (the
+    runtime's scheduler may ask it)."""
     digest = hashlib.sha256()
-    for name, tensor in model.state_dict().items():
+    state = model.state_dict() if isinstance(model, nn.Module) else model
+    for name, tensor in state.items():
         if classifier or not name.startswith("classifier."):
             digest.update(name.encode())
             digest.update(tensor.detach().cpu().contiguous().numpy().tobytes())
@@ -418,30 +420,28 @@ class Trainer:
                              **{f"conf{i}": c for i, c in enumerate(confidence)})
         return keypoints, confidence
 
-    def deployed_clips(self, scfg: StageConfig) -> KeypointClips:
+    def deployed_clips(self, scfg: StageConfig, previous: Path | None) -> KeypointClips:
         """The refit stage's clips (ALWAYS-FULL keypoints of the model as it stands) and, per
-        feed, the runtime's keypoints on the same sequences (model.deployed), from a bundle of
-        the current weights in `<out>/deployed_bundle`; the runtime's are cached in
-        `<out>/keypoints_deployed.npz`, keyed by the weights, the feeds and the runtime settings."""
+        feed, the runtime's keypoints on the same sequences, made from `previous` (the
+        checkpoint the stage starts from) by `python -m export deployed-clips`
+        (model.deployed) into `<out>/keypoints_deployed.npz`."""
+        if previous is None or not previous.exists():
+            raise ConfigError("stages.deployed: needs the checkpoint of the stage before it (refit, or joint)")
         keypoints, confidence = self.cached_keypoints("joint")
+        path = self.out / CLIPS_FILE
+        if self.is_main:
+            make_runtime_clips(previous, self.data_root, self.tcfg.split, scfg.feeds, scfg.runtime_config,
+                               self.tcfg.clip_frames, path)
+        if self.world > 1:
+            dist.barrier()
+        weights = pose_weights_hash(read_checkpoint(previous)["model"], classifier=True)
+        arrays = read_runtime_clips(path, weights, scfg.feeds, self.train_names)
+        if arrays is None:
+            raise RuntimeError(f"{path}: not made from {previous} for feeds {list(scfg.feeds)}")
         n = len(self.frames.sequences)
-        key = pose_weights_hash(self.model, classifier=True) + feeds_key(scfg.feeds, scfg.runtime_config or None)
-        path = self.out / "keypoints_deployed.npz"
-        cached = {}
-        if path.exists():
-            with np.load(path) as z:
-                cached = dict(z)
-        if str(cached.get("key", "")) != key:
-            if self.is_main:
-                write_runtime_keypoints(path, key, self.model, self.data_root, self.train_names, scfg.feeds,
-                                        scfg.runtime_config or None, self.tcfg.clip_frames, self.log)
-            if self.world > 1:
-                dist.barrier()
-            with np.load(path) as z:
-                cached = dict(z)
         for f in range(len(scfg.feeds)):
-            keypoints += [cached[f"kp{f}_{i}"] for i in range(n)]
-            confidence += [cached[f"conf{f}_{i}"] for i in range(n)]
+            keypoints += [arrays[f"kp{f}_{i}"] for i in range(n)]
+            confidence += [arrays[f"conf{f}_{i}"] for i in range(n)]
         labels = [seq.gesture for seq in self.frames.sequences] * (1 + len(scfg.feeds))
         return KeypointClips(keypoints, confidence, labels, self.tcfg.clip_frames, self.tcfg.clip_stride)
 
@@ -490,7 +490,7 @@ class Trainer:
         elif stage == "refit":
             clips = self.cached_clips("joint")
         elif stage == "deployed":
-            clips = self.deployed_clips(scfg)
+            clips = self.deployed_clips(scfg, previous)
         self.model.train()
         if stage == "bev":
             self.model.backbone.eval()  # frozen: its BatchNorm statistics stay as pretrained

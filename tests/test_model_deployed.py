@@ -6,7 +6,8 @@ import pytest
 import bundle as fmt
 from dataset import load_dataset
 from hands import frame_features
-from model.deployed import parse_feed, runtime_keypoints
+from export.deployed import runtime_keypoints
+from model.deployed import parse_feed
 from runtime import load_config
 from runtime.bench import run_sequence
 
