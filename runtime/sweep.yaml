@@ -25,3 +25,15 @@ refine_every_133ms:
   scheduler: {max_refine_interval_ms: 133.0}
 refine_every_67ms:
   scheduler: {max_refine_interval_ms: 67.0}
+# Gesture-aware: REFINE also while the classifier's top-2 margin is under the threshold.
+gesture_margin_02:
+  scheduler: {refine_gesture_margin: 0.2}
+gesture_margin_04:
+  scheduler: {refine_gesture_margin: 0.4}
+every_133ms_gesture_margin_03:
+  scheduler: {max_refine_interval_ms: 133.0, refine_gesture_margin: 0.3}
+# Fewer model frames while the hands are still, every model frame while they move.
+speed_600_every_200ms:
+  scheduler: {refine_speed_mm_s: 600.0, max_refine_interval_ms: 200.0}
+speed_400_every_200ms:
+  scheduler: {refine_speed_mm_s: 400.0, max_refine_interval_ms: 200.0}
