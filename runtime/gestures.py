@@ -147,6 +147,6 @@ class GestureRunner:
         self._logit_sum = logits.astype(np.float64) if self._logit_sum is None else self._logit_sum + logits
         self.runs += 1
         probs = softmax(logits.astype(np.float64))
-        top2 = np.sort(probs)[-2:]
-        self.margin = float(top2[-1] - top2[0]) if len(top2) == 2 else 1.0
+        second, first = np.sort(probs)[-2:]
+        self.margin = float(first - second)
         return probs, self.hysteresis.update(int(t_us), probs)
