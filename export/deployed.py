@@ -80,13 +80,11 @@ def write_runtime_clips(checkpoint: str | Path, data_root: str | Path, split: st
     from .bundle import write_bundle
 
     check_output_file(out, inputs=(checkpoint,), option="--out")
-    for feed in feeds:
-        parse_feed(feed)
+    settings = [load_config(runtime_config, rate_hz=parse_feed(f)[1], threads=1).as_dict() for f in feeds]
     model, _ = load_checkpoint(checkpoint)
     dataset = load_dataset(data_root)
     names = dataset.list(split, "train")
     weights = pose_weights_hash(model, classifier=True)
-    settings = [load_config(runtime_config, rate_hz=parse_feed(f)[1], threads=1).as_dict() for f in feeds]
     held = read_runtime_clips(out, weights, feeds, names)
     if held is not None and json.loads(str(held["settings"])) == settings:
         log(f"{out}: already holds the runtime's keypoints of these weights, feeds and settings")
