@@ -95,7 +95,7 @@ test-data: setup
 $(TEST_DATA)/dataset.json:
 	$(MAKE) test-data
 
-# The demo model (config small) in five resumable stages; the weights-only final
+# The demo model (config small) in six resumable stages; the weights-only final
 # checkpoint lands in $(DEMO_CHECKPOINT). The run continues from the state committed in
 # $(TRAIN_STATE) (`make train-snapshot` writes it) and records its learning curve on the
 # unseen seed in $(TRAIN_OUT)/curve.jsonl.
