@@ -15,6 +15,10 @@ from torch import nn
 from .blocks import BlazeBlock, ConvBNReLU, SSMBlock
 from .config import BackboneConfig
 
+# Heatmaps, features and the gate's mask are at 1/HEATMAP_STRIDE of the input: the stem and
+# the first stage each halve it, and the decoder climbs back to the first stage's scale.
+HEATMAP_STRIDE = 4
+
 
 class ConfidenceGate(nn.Module):
     """Recurrent gate on the input: keeps last frame's evidence where last frame saw a hand.
@@ -94,9 +98,9 @@ class EgoBlaze(nn.Module):
         self.seg_head = nn.Conv2d(cfg.seg_channels[-1], 1, 1)
 
     def initial_state(self, batch: int, height: int, width: int, device=None) -> tuple[torch.Tensor, torch.Tensor]:
-        """Zero gate state: (buffer (B, 2, H, W), mask (B, 1, H/4, W/4))."""
+        """Zero gate state: (buffer (B, 2, H, W), mask (B, 1, H/S, W/S)), S = HEATMAP_STRIDE."""
         return (torch.zeros(batch, self.stem[0].in_channels, height, width, device=device),
-                torch.zeros(batch, 1, height // 4, width // 4, device=device))
+                torch.zeros(batch, 1, height // HEATMAP_STRIDE, width // HEATMAP_STRIDE, device=device))
 
     def forward(self, lnes: torch.Tensor, buffer: torch.Tensor | None = None,
                 prev_mask: torch.Tensor | None = None) -> dict[str, torch.Tensor]:

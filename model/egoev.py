@@ -11,11 +11,9 @@ from torch import nn
 
 from .classifier import GestureClassifier, frame_features
 from .config import ModelConfig, load_config
-from .egoblaze import EgoBlaze
+from .egoblaze import HEATMAP_STRIDE, EgoBlaze
 from .geometry import heatmap_to_image_coords, soft_argmax_2d, triangulate_pixels
 from .keypoint_bev import KeypointBEV
-
-HEATMAP_STRIDE = 4
 
 
 def detect_2d(backbone: EgoBlaze, lnes: torch.Tensor, gate_buffer: torch.Tensor | None,

@@ -11,7 +11,7 @@ from dataclasses import dataclass
 import torch
 import torch.nn.functional as F
 
-HEATMAP_STRIDE = 4
+from .egoblaze import HEATMAP_STRIDE
 
 
 @dataclass(frozen=True)
