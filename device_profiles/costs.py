@@ -43,7 +43,7 @@ Counting convention (what a node costs at run time):
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 
 import numpy as np
@@ -562,10 +562,8 @@ def as_precision(cost: GraphCost, precision: str) -> GraphCost:
     if precision == "fp32":
         return cost
     f = BYTES[precision] / 4
-    nodes = [NodeCost(n.name, n.op_type, n.op_class, precision if n.precision == "fp32" else n.precision, n.flops,
-                      n.macs, int(n.weight_bytes * f) if n.precision == "fp32" else n.weight_bytes,
-                      int(n.activation_bytes * f) if n.precision == "fp32" else n.activation_bytes, n.folded, n.fused,
-                      n.after)
+    nodes = [replace(n, precision=precision, weight_bytes=int(n.weight_bytes * f),
+                     activation_bytes=int(n.activation_bytes * f)) if n.precision == "fp32" else n
              for n in cost.nodes]
     # the caller's tensors keep their type: the compiled graph converts them at its boundary
     return GraphCost(cost.name, nodes, int(cost.weight_bytes * f), int(cost.peak_activation_bytes * f), cost.bindings,

@@ -694,3 +694,16 @@ def test_micro_benchmarks_are_taken_at_their_fastest_pass():
     assert host.fastest_figures([a, b]) == {
         "peaks": {"fp32": 120.0}, "dispatch": 0.25, "restart": {"int8": 30.0}, "scale_run": 1.5,
         "conv_dispatch": {"int8": {"conv": 1.0}}, "cache": [{"bytes": 1, "gb_s": 80.0}, {"bytes": 9, "gb_s": 20.0}]}
+
+
+def test_a_graph_compiled_at_another_precision_keeps_its_shape_counts():
+    # the pixel floor and broadcast terms of the latency model read these counts: a float
+    # graph profiled at fp16 or int8 must be charged them as at fp32
+    base = graph_cost_of(two_branch_net(64, 4))
+    for precision in ("fp16", "int8"):
+        cost = as_precision(base, precision)
+        assert [n.pixels for n in cost.nodes] == [n.pixels for n in base.nodes]
+        assert [n.restarts for n in cost.nodes] == [n.restarts for n in base.nodes]
+        assert sum(n.pixels for n in cost.nodes) > 0
+        assert {n.precision for n in cost.nodes} == {precision}
+        assert cost.total("activation_bytes") < base.total("activation_bytes")
