@@ -108,6 +108,8 @@ def write_report(plan: Plan, steps: list, started: float, manifest: dict, summar
     conformance = json.loads((out / "conformance.json").read_text())
     evaluation = json.loads((out / "eval.json").read_text())["overall"]
     precision, variant = chosen_precision(manifest)
+    # profile_steps left out the devices with no unit for the variant's precision
+    skipped = [d for d in plan.device_names if variant and f"{d}@{variant}" not in reports]
     op_chart = next((out / "profiles" / n / "latency_by_op.png" for n in reports
                      if reports[n]["precision"] == precision and (out / "profiles" / n / "latency_by_op.png").exists()),
                     None)
@@ -145,6 +147,8 @@ def write_report(plan: Plan, steps: list, started: float, manifest: dict, summar
         f"Duty cycle from the runtime run above (backbone {kf:.2f}, refiner {rf:.2f}). Each cell: estimate / budget, "
         "verdict (headroom).", "",
         *device_rows(reports), "",
+        *([f"Not profiled at {precision} (no compute unit of theirs runs it): {', '.join(skipped)}.", ""]
+          if skipped else []),
         "![budgets](figures/device_budgets.png)", "",
     ]
     if op_chart is not None:

@@ -130,13 +130,23 @@ def bench_step(plan: Plan, variant: str) -> Step:
                 why=f"MPJPE, Top-1 and frames/s of FP32 and {variant} in the runtime, interleaved")
 
 
+def runs_precision(device: str, precision: str) -> bool:
+    """Whether the device profile names a compute unit for `precision` (a CPU-only host has
+    none for fp16: `profile` would refuse it)."""
+    from device_profiles import load_profile
+
+    return load_profile(device).default_unit.get(precision) is not None
+
+
 def profile_steps(plan: Plan, keyframe_fraction: float, refine_fraction: float, variant: str | None = None,
                   precision: str = "fp32") -> list[Step]:
-    """One profiler step per device, at the duty cycle the runtime measured, on the FP32
-    graphs or on a quantized variant's."""
+    """One profiler step per device that runs `precision`, at the duty cycle the runtime
+    measured, on the FP32 graphs or on a quantized variant's."""
     py, out = sys.executable, plan.out
     steps = []
     for name in plan.device_names:
+        if not runs_precision(name, precision):
+            continue
         tag = f"{name}@{variant}" if variant else name
         argv = [py, "-m", "device_profiles", "profile", str(plan.bundle), "--device", name,
                 "--duty-cycle", f"{keyframe_fraction:.4f},{refine_fraction:.4f}", "--precision", precision,

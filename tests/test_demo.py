@@ -130,6 +130,18 @@ def test_the_variant_run_beside_fp32_is_the_npu_choice_else_the_cpu_choice_else_
     assert "FP32 only" in bench_rows(None)[0]
 
 
+def test_devices_with_no_unit_for_the_variants_precision_are_not_profiled_at_it(tmp_path):
+    # the quantize stage may choose fp16 for the NPU: the CPU-only host has no unit for it,
+    # and `profile` refuses such a call (exit 2), which would end the demo
+    from demo.steps import Plan, profile_steps
+
+    plan = Plan(tmp_path, tmp_path / "c.pt", ["host", "xr2_gen2"])
+    assert [s.name for s in profile_steps(plan, 0.2, 0.2)] == ["profile:host", "profile:xr2_gen2"]
+    assert [s.name for s in profile_steps(plan, 0.2, 0.2, variant="fp16", precision="fp16")] == \
+        ["profile:xr2_gen2@fp16"]
+    assert len(profile_steps(plan, 0.2, 0.2, variant="npu_qdq", precision="int8")) == 2
+
+
 def test_a_profile_of_another_machine_reads_unknown_and_its_warnings_reach_the_report(tiny_bundle, tmp_path):
     from demo.__main__ import step_warnings
     from device_profiles import cost_bundle, load_profile, profile_pipeline
