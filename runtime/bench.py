@@ -35,6 +35,9 @@ SPEED_BINS_MM_S = (0, 100, 300, 1000, np.inf)
 FPS_GOALS = {30.0: 3.0, 60.0: 5.0}
 MPJPE_RATIO_GOAL = 1.05
 TOP1_DROP_GOAL_POINTS = 1.0
+# ... and what the drop's one-sided 95 % bound must stay under for a release: a small point
+# drop on few sequences says little (48 sequences cannot bound it under 3 points).
+TOP1_DROP_BOUND_POINTS = 3.0
 ALPHA = 0.05
 
 
@@ -152,6 +155,8 @@ def judge(full: dict, key: dict, rate_hz: float) -> dict:
         "top1_drop_points": drop, "top1_lost": lost, "top1_gained": gained, "sequences": n,
         "top1_p_worse": p_worse, "top1_drop_upper_points": drop_upper, "top1_goal_points": TOP1_DROP_GOAL_POINTS,
         "top1": verdict(drop <= TOP1_DROP_GOAL_POINTS or p_worse >= ALPHA),
+        "top1_bound_goal_points": TOP1_DROP_BOUND_POINTS,
+        "top1_bound": verdict(drop <= TOP1_DROP_GOAL_POINTS and drop_upper <= TOP1_DROP_BOUND_POINTS),
     }
 
 
@@ -314,7 +319,9 @@ def format_bench(report: dict) -> str:
                          f"{vr['mpjpe']}); Top-1 {-vr['top1_drop_points']:+.1f} points, {vr['top1_lost']} lost / "
                          f"{vr['top1_gained']} gained of {vr['sequences']} (drop at most {vr['top1_drop_upper_points']:.1f} points, "
                          f"{100 * (1 - ALPHA):.0f} %), McNemar p(worse) {vr['top1_p_worse']:.3f} "
-                         f"(goal: within {vr['top1_goal_points']:g} point or not worse at p < {ALPHA}: {vr['top1']})")
+                         f"(goal: within {vr['top1_goal_points']:g} point or not worse at p < {ALPHA}: {vr['top1']}; "
+                         f"within {vr['top1_goal_points']:g} point with the bound within "
+                         f"{vr['top1_bound_goal_points']:g}: {vr['top1_bound']})")
         lines.append("REFINE per segment of ground-truth hand speed (keyframe mode; estimate = the runtime's "
                      "event-based speed, median):")
         for s in r["keyframe"]["segments"]:

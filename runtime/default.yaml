@@ -2,8 +2,8 @@
 #
 # Output rate and model cadence. The backbone's gate (its memory of the previous frame)
 # was trained on frames 33 ms apart: fed every 16.7 ms it sees half the motion it expects,
-# and ALWAYS-FULL at 60 Hz is worse than at 30 Hz (48 HETER train sequences, demo
-# checkpoint: 51.59 mm against 47.80 mm). So the default keeps a 60 Hz output but lets the
+# and ALWAYS-FULL at 60 Hz is worse than at 30 Hz (456 HETER test sequences of seed 3, demo
+# checkpoint: 50.06 mm against 47.12 mm). So the default keeps a 60 Hz output but lets the
 # model tiers run at most every `model_interval_ms` (the trained 30 Hz cadence); the frames
 # in between are TRACK frames. `python -m runtime bench` prints both 30 and 60 Hz.
 rate_hz: 60.0              # output frames per second
@@ -12,20 +12,15 @@ threads: 1                 # ONNX Runtime intra-op threads per session
 mode: keyframe             # keyframe | full (every tier every frame, for comparison)
 scheduler:
   # Chosen with `python -m runtime sweep --grid runtime/sweep.yaml --split train --sequences
-  # 48` (the demo checkpoint, 48 HETER train sequences, KEYFRAME against ALWAYS-FULL; 4 to 6
-  # flips of 48 are within chance). Between model frames the hands' centroids move under a
-  # pixel: what a held pose misses is the fingers, which only the network sees, so the
-  # cadence of REFINE sets both cost and accuracy. Default: a REFINE every 100 ms and no
-  # speed estimate (it costs as much as a TRACK frame, and a threshold on it only buys
-  # accuracy at 30 Hz): 60 Hz fps x5.51, MPJPE x1.037, Top-1 3 lost / 1 gained; 30 Hz
-  # x2.90, x1.118, 4 / 0. On all 456 HETER test sequences at 60 Hz: x5.48, x1.036, but
-  # Top-1 86.0 -> 78.7 % (52 lost / 19 gained, significant): holding costs gestures. At
-  # 30 Hz runtime/refine_on_speed.yaml (REFINE also every 33 ms while the hands move
-  # faster than 600 mm/s) keeps MPJPE within x1.05: 30 Hz x2.12, x1.047, 5 / 0; 60 Hz
-  # x3.88, x0.974, 3 / 1. Fewer than one model frame in three at 30 Hz
-  # (the x3 goal) took MPJPE to x1.24 (REFINE every 133 ms, held in between). KEYFRAME
-  # (backbone, triangulation plus the last REFINE's correction) does not pay with this
-  # model: 18 % KEYFRAME frames took MPJPE to x2.6.
+  # 48` (KEYFRAME against ALWAYS-FULL; docs/runtime.md "Choosing the scheduler"). Between
+  # model frames the hands' centroids move under a pixel: what a held pose misses is the
+  # fingers, which only the network sees, so the cadence of REFINE sets both cost and
+  # accuracy. Default: a REFINE every 100 ms and no speed estimate (it costs as much as a
+  # TRACK frame). On all 456 HETER test sequences of seed 3 at 60 Hz: frames/s x5.48, MPJPE
+  # x1.057, Top-1 -0.4 points; at 30 Hz x2.87, x1.123, -3.7 points. A REFINE more often
+  # keeps MPJPE within x1.05 at the price of frames/s (runtime/refine_on_speed.yaml: x3.78,
+  # x0.991 at 60 Hz on train sequences). KEYFRAME (backbone, triangulation plus the last
+  # REFINE's correction) does not pay with this model: its triangulation is 3x worse.
   model_interval_ms: 33.0      # no KEYFRAME / REFINE sooner than this after the last (the gate's trained cadence)
   min_history_ms: 25.0         # no model tier until events span this long (the first 60 Hz frame has 17 ms: empty frame)
   track_confidence_min: 0.35   # mean tracking confidence below this -> KEYFRAME

@@ -1,7 +1,8 @@
-# For 30 Hz output: REFINE also every 33 ms (the backbone's trained cadence) while the
+# Pose before frames/s: REFINE also every 33 ms (the backbone's trained cadence) while the
 # hands move faster than 600 mm/s, by the event-based speed estimate (see `motion` in
-# runtime/default.yaml), so a held pose never spans a fast movement. Figures in
-# runtime/default.yaml's scheduler comment.
-#   python -m runtime run --config runtime/refine_on_speed.yaml --rate 30 ...
+# runtime/default.yaml), so a held pose never spans a fast movement. On 48 HETER train
+# sequences (runtime sweep, docs/runtime.md "Choosing the scheduler"): at 60 Hz MPJPE
+# x0.991 of ALWAYS-FULL's at x3.78 its frames/s; at 30 Hz x1.096 at x2.16.
+#   python -m runtime run --config runtime/refine_on_speed.yaml ...
 scheduler:
   refine_speed_mm_s: 600.0

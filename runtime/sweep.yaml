@@ -37,3 +37,15 @@ speed_600_every_200ms:
   scheduler: {refine_speed_mm_s: 600.0, max_refine_interval_ms: 200.0}
 speed_400_every_200ms:
   scheduler: {refine_speed_mm_s: 400.0, max_refine_interval_ms: 200.0}
+speed_600_every_133ms:
+  scheduler: {refine_speed_mm_s: 600.0, max_refine_interval_ms: 133.0}
+speed_900_every_133ms:
+  scheduler: {refine_speed_mm_s: 900.0, max_refine_interval_ms: 133.0}
+every_133ms_gesture_margin_05:
+  scheduler: {max_refine_interval_ms: 133.0, refine_gesture_margin: 0.5}
+refine_on_speed_1200:
+  scheduler: {refine_speed_mm_s: 1200.0}
+refine_on_speed_1500:
+  scheduler: {refine_speed_mm_s: 1500.0}
+refine_on_speed_2000:
+  scheduler: {refine_speed_mm_s: 2000.0}

@@ -42,6 +42,10 @@ def test_judge_counts_flips_and_gives_verdicts():
     # one flip of 50 is 2 points but no evidence of harm: not significantly worse
     one = judge(full, _mode(100.0, [600.0] * 50, [False] + [True] * 39 + [False] * 10), 30)
     assert one["top1_drop_points"] == pytest.approx(2.0) and one["top1"] == "PASS"
+    # ... but 50 sequences cannot bound a drop under 3 points, even with no flip at all
+    assert one["top1_bound"] == "FAIL" and same["top1_bound"] == "FAIL"
+    big = judge(_mode(30.0, [600.0] * 2000, [True] * 2000), _mode(100.0, [600.0] * 2000, [True] * 1999 + [False]), 30)
+    assert big["top1_drop_upper_points"] < 3.0 and big["top1_bound"] == "PASS"
 
 
 def test_bench_runs_both_modes_on_the_same_sequences(tiny_bundle, tiny_dataset):
