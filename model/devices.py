@@ -5,8 +5,6 @@ import os
 
 import torch
 
-from common.machine import cpu_flags
-
 from .config import ConfigError
 
 DEVICES = ("auto", "cpu", "cuda", "mps")
@@ -26,12 +24,6 @@ def resolve_device(name: str) -> torch.device:
     return torch.device(name)
 
 
-def cpu_has_native_bf16() -> bool:
-    """Whether the CPU computes bf16 in hardware (AVX-512 BF16 or AMX); elsewhere bf16 is
-    emulated and slower than fp32, so "auto" precision keeps fp32 there."""
-    return bool({"avx512_bf16", "amx_bf16"} & cpu_flags())
-
-
 def autocast_dtype(precision: str, device: torch.device) -> torch.dtype | None:
     """The autocast dtype of a precision setting on `device` (None: plain fp32)."""
     if precision == "fp16":
@@ -39,7 +31,8 @@ def autocast_dtype(precision: str, device: torch.device) -> torch.dtype | None:
             raise ConfigError(f"precision: fp16 trains on CUDA only (device {device.type}); use bf16 or fp32")
         return torch.float16
     if precision == "auto":
-        native = (torch.cuda.is_bf16_supported() if device.type == "cuda"
-                  else cpu_has_native_bf16() if device.type == "cpu" else False)
+        # On CPUs bf16 autocast slowed the 2D stage even with native AVX-512 BF16 (its
+        # backward is depthwise and elementwise work), and emulated bf16 more so: fp32 there.
+        native = device.type == "cuda" and torch.cuda.is_bf16_supported()
         return torch.bfloat16 if native else None
     return torch.bfloat16 if precision == "bf16" else None

@@ -115,7 +115,7 @@ def test_devices_and_precisions():
         resolve_device("tpu")
     cpu = torch.device("cpu")
     assert autocast_dtype("fp32", cpu) is None and autocast_dtype("bf16", cpu) is torch.bfloat16
-    assert autocast_dtype("auto", cpu) in (None, torch.bfloat16)
+    assert autocast_dtype("auto", cpu) is None  # bf16 measured slower on CPUs
     with pytest.raises(ConfigError, match="fp16 trains on CUDA only"):
         autocast_dtype("fp16", cpu)
 
