@@ -81,7 +81,9 @@ def _curve(args) -> int:
     points = read_curve(args.curve)
     if not points:
         raise UsageError(f"{args.curve}: no points")
-    label = Path(str((reference or {}).get("checkpoint") or args.reference or "")).name
+    # a saved reference may name itself (the checkpoint file it scored has since been replaced)
+    reference_file = Path(str((reference or {}).get("checkpoint") or args.reference or "")).name
+    label = (reference or {}).get("label") or reference_file
     print(f"wrote {plot_curve(points, args.png, STAGES, reference, label)}")
     return 0
 
