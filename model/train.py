@@ -111,7 +111,7 @@ class TrainConfig:
     # hold the average as their weights, the next stage starts from it and it is what ships.
     ema_decay: float = 0.0
     # Throughput settings: they change how fast a step runs, not what it computes, except
-    # precision (bf16 autocast; "auto" takes it where the device has native bf16).
+    # precision (bf16 autocast; "auto" takes it on CUDA with bf16, fp32 on CPUs).
     input_cache: bool = True  # LNES from a precomputed cache of newest-event ages (model.data)
     threads: int = 0  # torch intra-op threads; 0 keeps torch's default
     precision: str = "fp32"  # "fp32", "bf16", "fp16" (CUDA, with a gradient scaler) or "auto"

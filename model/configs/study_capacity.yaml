@@ -3,7 +3,8 @@
 # recipe from scratch with one change, scored against the first on the same held-out
 # frames. `python -m model study --spec capacity` runs it. The model's input must divide the
 # sensor, so the input row runs on data drawn at 640 x 360 (`sim generate --resolution
-# 640x360`, training and held-out alike) with `--rows "input 640 x 360"`, into its own --out; it needs more than 24 GiB of memory.
+# 640x360`, training and held-out alike) with `--rows "input 640 x 360"`, into its own
+# --out; it needs more than 24 GiB of memory.
 base:
   train: demo
   steps: 2400
