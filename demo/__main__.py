@@ -25,7 +25,7 @@ from common.cli import EXIT_FAILED, UsageError, make_parser, run_cli
 from common.outputs import check_output_folder, mark_folder
 
 from .report import budget_figure, device_rows, read_jsonl, skeleton_figure, timeline_figure, variant_rows
-from .steps import Plan, StepError, bench_step, build_plan, profile_steps, run_step, run_steps
+from .steps import Plan, StepError, bench_step, build_plan, profile_steps, run_step, run_steps, runs_precision
 
 
 def device_names() -> list[str]:
@@ -108,8 +108,8 @@ def write_report(plan: Plan, steps: list, started: float, manifest: dict, summar
     conformance = json.loads((out / "conformance.json").read_text())
     evaluation = json.loads((out / "eval.json").read_text())["overall"]
     precision, variant = chosen_precision(manifest)
-    # profile_steps left out the devices with no unit for the variant's precision
-    skipped = [d for d in plan.device_names if variant and f"{d}@{variant}" not in reports]
+    # the devices profile_steps left out (read from the same rule, not from missing reports)
+    skipped = [d for d in plan.device_names if variant and not runs_precision(d, precision)]
     op_chart = next((out / "profiles" / n / "latency_by_op.png" for n in reports
                      if reports[n]["precision"] == precision and (out / "profiles" / n / "latency_by_op.png").exists()),
                     None)

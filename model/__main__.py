@@ -82,8 +82,8 @@ def _curve(args) -> int:
     if not points:
         raise UsageError(f"{args.curve}: no points")
     # a saved reference may name itself (the checkpoint file it scored has since been replaced)
-    reference_file = Path(str((reference or {}).get("checkpoint") or args.reference or "")).name
-    label = (reference or {}).get("label") or reference_file
+    saved = reference or {}
+    label = saved.get("label") or Path(str(saved.get("checkpoint") or args.reference or "")).name
     print(f"wrote {plot_curve(points, args.png, STAGES, reference, label)}")
     return 0
 
