@@ -726,6 +726,157 @@ def face_3dmm(n: Net):
     return n.linear(n.flatten(x), 265)
 
 
+# --- MediaPipe's BlazeBlock networks, as zmurez/MediaPipePyTorch defines them (the code Qualcomm
+# AI Hub exports for mediapipe_hand, mediapipe_face and mediapipe_pose). The export pads the
+# input and each stride-2 block's input explicitly; the compiler folds a constant Pad into
+# the convolution after it, as here. No BatchNorm: every convolution has its own bias.
+def blaze_block(n: Net, x, cout, k=3, s=1, act="relu", skip_proj=False) -> str:
+    """Depthwise k x k (stride s) then 1x1 to cout, plus a shortcut (the input max-pooled
+    where s = 2, widened by a 1x1 convolution (skip_proj) or by zero channels), then act."""
+    cin = n.shapes[x][0]
+    pads = (k // 2,) * 4 if s == 1 else ((0, 0, 2, 2) if k == 3 else (1, 1, 2, 2))
+    y = n.conv(n.conv(x, cin, k, s, p=pads, groups=cin, act=None), cout, 1, act=None)
+    short = n.pool(x, "max", 2, 2) if s == 2 else x
+    if skip_proj:
+        short = n.conv(short, cout, 1, act=None)
+    elif cout > cin:
+        c, h, w = n.shapes[short]
+        short = n.op("Pad", [short, n.const((8,), np.int64, value=[0, 0, 0, 0, 0, cout - cin, 0, 0])], (cout, h, w))
+    return _blaze_act(n, n.add(y, short), act)
+
+
+def _blaze_act(n: Net, x, act) -> str:
+    if act == "prelu":
+        return n.op("PRelu", [x, n.const((n.shapes[x][0], 1, 1), count=True)], n.shapes[x])
+    return n.act(x, act)
+
+
+def blaze_stage(n: Net, x, widths, k=3, act="relu", skip_proj=False) -> str:
+    """widths: (cout, stride) per block."""
+    for cout, s in widths:
+        x = blaze_block(n, x, cout, k, s, act, skip_proj=skip_proj and s == 2)
+    return x
+
+
+def blaze_stem(n: Net, cout, k=3, act="relu") -> str:
+    """The stride-2 stem convolution on the input padded by one row and column after it."""
+    return _blaze_act(n, n.conv(n.x0, cout, k, 2, p=(0, 0, 1, 1), act=None), act)
+
+
+def anchor_heads(n: Net, feats, coords: int):
+    """SSD-style heads: per (feature map, anchors per cell) a 1x1 classifier and regressor,
+    laid out cell-major (NHWC) and concatenated: (A, coords) boxes, (A, 1) scores."""
+    boxes, scores = [], []
+    for f, a in feats:
+        for width, out in ((a, scores), (a * coords, boxes)):
+            y = n.conv(f, width, 1, act=None)
+            c, h, w = n.shapes[y]
+            out.append(n.reshape(n.transpose(y, (0, 2, 3, 1)), (h * w * a, width // a)))
+    cat = [n.op("Concat", xs, (sum(n.shapes[x][0] for x in xs), n.shapes[xs[0]][1]), axis=1)
+           for xs in (boxes, scores)]
+    return tuple(cat)
+
+
+def upsample2(n: Net, x) -> str:
+    """Bilinear x2 (F.interpolate, as exported: Resize with constant scales)."""
+    c, h, w = n.shapes[x]
+    return n.op("Resize", [x, "", n.const((4,), value=[1, 1, 2, 2])], (c, 2 * h, 2 * w), mode="linear")
+
+
+def up_transpose(n: Net, x, cout) -> str:
+    """A 2x2 stride-2 transposed convolution to cout, then ReLU."""
+    c, h, w = n.shapes[x]
+    up = n.op("ConvTranspose", [x, n.const((c, cout, 2, 2), count=True), n.const((cout,), count=True)],
+              (cout, 2 * h, 2 * w), kernel_shape=[2, 2], strides=[2, 2])
+    return n.act(up, "relu")
+
+
+def _repeat(c, count, first_stride=1):
+    return [(c, first_stride)] + [(c, 1)] * (count - 1)
+
+
+def blaze_palm(n: Net):
+    """BlazePalm, 256x256: 2944 anchors of 18 coordinates (box, 7 keypoints)."""
+    n.bn = False
+    x = blaze_stem(n, 32)
+    x = blaze_stage(n, x, _repeat(32, 7) + _repeat(64, 8, 2) + _repeat(128, 8, 2))
+    y = blaze_stage(n, x, _repeat(256, 8, 2))
+    z = blaze_stage(n, y, _repeat(256, 8, 2))
+    y = blaze_block(n, n.add(y, up_transpose(n, z, 256)), 256)
+    x = blaze_block(n, n.add(x, up_transpose(n, y, 128)), 128)
+    return anchor_heads(n, ((x, 2), (y, 2), (z, 6)), 18)
+
+
+def blaze_hand_landmarks(n: Net):
+    """BlazeHandLandmark, 256x256 (mediapipe_hand's landmark model): an hourglass of 5x5
+    BlazeBlocks, then 21 x 3 landmarks, hand flag and handedness from a 2x2 convolution."""
+    n.bn = False
+    x = blaze_stem(n, 24)
+    x = blaze_stage(n, x, [(24, 1), (24, 1), (48, 2)], k=5)
+    y = blaze_stage(n, x, [(48, 1), (48, 1), (96, 2)], k=5)
+    z = blaze_stage(n, y, [(96, 1), (96, 1), (96, 2)], k=5)
+    w = blaze_stage(n, z, [(96, 1), (96, 1), (96, 2)], k=5)
+    z = blaze_block(n, n.add(z, upsample2(n, w)), 96, 5)
+    y = n.conv(blaze_block(n, n.add(y, upsample2(n, z)), 96, 5), 48, 1, act=None)
+    x = n.add(x, upsample2(n, y))
+    x = blaze_stage(n, x, _repeat(48, 4) + _repeat(96, 5, 2) + _repeat(288, 5, 2) * 4, k=5)
+    heads = [n.conv(x, c, 2, p=0, act=None) for c in (1, 1, 63)]
+    flag, handed = (n.act(h, "sigmoid") for h in heads[:2])
+    return flag, handed, n.op("Div", [heads[2], n.const((), value=256.0)], n.shapes[heads[2]])
+
+
+def blaze_face_landmarks(n: Net):
+    """BlazeFaceLandmark, 192x192 (mediapipe_face's landmark model, PReLU everywhere): 468 x 3
+    face mesh points and a face flag."""
+    n.bn = False
+    x = blaze_stem(n, 16, act="prelu")
+    x = blaze_stage(n, x, [(16, 1), (16, 1), (32, 2), (32, 1), (32, 1), (64, 2), (64, 1), (64, 1), (128, 2),
+                           (128, 1), (128, 1), (128, 2), (128, 1), (128, 1)], act="prelu")
+    outs = []
+    for blocks, cout in ((_repeat(128, 3, 2), 1404), (_repeat(128, 1, 2), 1)):
+        h = blaze_stage(n, x, blocks, act="prelu")
+        h = blaze_block(n, _blaze_act(n, n.conv(h, 32, 1, act=None), "prelu"), 32, act="prelu")
+        outs.append(n.conv(h, cout, 3, p=0, act=None))
+    return n.act(outs[1], "sigmoid"), n.op("Div", [outs[0], n.const((), value=192.0)], n.shapes[outs[0]])
+
+
+def blaze_pose_detector(n: Net):
+    """BlazePose's detector, 128x128: a stride-1 5x5 stem, 5x5 BlazeBlocks with projected
+    shortcuts, 896 anchors of 12 coordinates."""
+    n.bn = False
+    x = n.conv(n.x0, 48, 5, 1, act="relu")
+    x = blaze_stage(n, x, _repeat(48, 4, 1)[1:] + _repeat(64, 4, 2) + _repeat(96, 7, 2) + _repeat(128, 8, 2),
+                    k=5, skip_proj=True)
+    h = blaze_stage(n, x, _repeat(256, 7, 2), k=5, skip_proj=True)
+    return anchor_heads(n, ((x, 2), (h, 6)), 12)
+
+
+def blaze_pose_landmarks(n: Net):
+    """BlazePoseLandmark, 256x256: an encoder, a top-down path of depthwise-separable merges
+    (the segmentation mask at 128x128) and a second encoder to 31 x 4 landmarks and a flag."""
+    n.bn = False
+    def sep(t, cout):  # depthwise 3x3, 1x1 to cout, ReLU
+        return n.conv(n.conv(t, n.shapes[t][0], 3, groups=n.shapes[t][0], act=None), cout, 1, act="relu")
+
+    x = blaze_stage(n, blaze_stem(n, 24), [(24, 1), (24, 1)])
+    y = blaze_stage(n, x, _repeat(48, 4, 2))
+    z = blaze_stage(n, y, _repeat(96, 5, 2))
+    w = blaze_stage(n, z, _repeat(192, 6, 2))
+    v = blaze_stage(n, w, _repeat(288, 7, 2))
+    w1 = n.add(sep(w, 48), upsample2(n, sep(v, 48)))
+    z1 = n.add(sep(z, 48), upsample2(n, w1))
+    y1 = n.add(sep(y, 48), upsample2(n, z1))
+    seg = n.add(sep(x, 8), upsample2(n, sep(y1, 8)))
+    seg = n.conv(sep(seg, 8), 1, 3, act=None)
+    out = n.add(blaze_stage(n, y1, _repeat(96, 5, 2)), sep(z, 96))
+    out = n.add(blaze_stage(n, out, _repeat(192, 6, 2)), sep(w, 192))
+    out = n.add(blaze_stage(n, out, _repeat(288, 7, 2)), sep(v, 288))
+    out = blaze_stage(n, out, _repeat(288, 8, 2) + _repeat(288, 7, 2) + [(288, 1)])
+    flag = n.act(n.conv(out, 1, 2, p=0, act=None), "sigmoid")
+    marks = n.conv(out, 124, 2, p=0, act=None)
+    return flag, n.op("Div", [marks, n.const((), value=256.0)], n.shapes[marks]), seg
+
+
 def _spec(build, params, reference, **extra) -> dict:
     return {"build": build, "params": params, "reference": reference, **extra}
 
@@ -766,6 +917,20 @@ MODELS = {
     # mediapipe_hand_gesture/model.py; parameter counts: its info.yaml, 2.72M and 143K)
     "mediapipe_hand_landmarks": _spec(hand_landmarks, params=2.72e6, normalize=False,
                                       reference="MediaPipe HandLandmarkDetector (gesture recogniser), 224x224"),
+    # MediaPipe's BlazeBlock networks as Qualcomm AI Hub exports them (qai_hub_models/models/
+    # mediapipe_{hand,hand_gesture,face,pose}/model.py, layers from zmurez/MediaPipePyTorch
+    # blaze*.py; parameter counts: those modules' own, which their info.yaml rounds). The
+    # gesture recogniser's PalmDetector is the same BlazePalm (same layer counts published).
+    "mediapipe_palm_detector": _spec(blaze_palm, params=1763358, input=256, normalize=False,
+                                     reference="BlazePalm (mediapipe_hand HandDetector), 256x256"),
+    "mediapipe_hand_landmarks_256": _spec(blaze_hand_landmarks, params=2013857, input=256, normalize=False,
+                                          reference="BlazeHandLandmark (mediapipe_hand HandLandmarkDetector), 256x256"),
+    "mediapipe_face_landmarks": _spec(blaze_face_landmarks, params=604685, input=192, normalize=False,
+                                      reference="BlazeFaceLandmark (mediapipe_face FaceLandmarkDetector), 192x192"),
+    "mediapipe_pose_detector": _spec(blaze_pose_detector, params=818104, input=128, normalize=False,
+                                     reference="BlazePose detector (mediapipe_pose PoseDetector), 128x128"),
+    "mediapipe_pose_landmarks": _spec(blaze_pose_landmarks, params=3377310, input=256, normalize=False,
+                                      reference="BlazePoseLandmark (mediapipe_pose PoseLandmarkDetector), 256x256"),
     "mediapipe_gesture_mlp": _spec(gesture_mlp, params=143752, shape=(1, 64), normalize=False,
                                    reference="MediaPipe CannedGestureClassifier: 2 x (1, 64) landmark features"),
     # qai_hub_models/models/facemap_3dmm (model.py, resnet_score_rgb.py; 5.42M parameters: its info.yaml)
@@ -794,8 +959,9 @@ MODELS = {
 
 # Architecture families, for held-out evaluation that leaves a whole family out (`fit --cv`):
 # a family shares its block design, so a model of it says much about its siblings. The zoo's
-# models are ImageNet classifiers but for MediaPipe's hand models (landmarks, gestures), a
-# family by task as well.
+# models are ImageNet classifiers but for MediaPipe's: its gesture recogniser's hand models
+# (landmarks, gestures), a family by task as well, and the BlazeBlock detectors and landmark
+# models of hands, faces and poses.
 FAMILIES = {
     "resnet": ("resnet18", "resnet50", "resnet101", "resnext50", "resnext101", "wideresnet50",
                "ncnn_resnet18", "ncnn_resnet50", "facemap_3dmm"),
@@ -811,6 +977,8 @@ FAMILIES = {
     "densenet": ("densenet121",),
     "plain_cnn": ("ncnn_alexnet", "ncnn_vgg16"),
     "mediapipe_hands": ("mediapipe_hand_landmarks", "mediapipe_gesture_mlp"),
+    "blazeblock": ("mediapipe_palm_detector", "mediapipe_hand_landmarks_256", "mediapipe_face_landmarks",
+                   "mediapipe_pose_detector", "mediapipe_pose_landmarks"),
 }
 _FAMILY_OF = {m: f for f, models in FAMILIES.items() for m in models}
 

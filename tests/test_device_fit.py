@@ -425,6 +425,32 @@ def test_small_published_graphs_run_and_come_near_their_published_layer_counts()
     assert y.shape == (1, 265) and np.isfinite(y).all()
 
 
+def test_blazeblock_networks_run_and_come_near_their_published_layer_counts():
+    """MediaPipe's BlazeBlock networks: runnable, the outputs of their references, within 10 %
+    of the layer counts AI Hub publishes for their QNN exports, and their image read in place
+    by the first convolution (no converted input), unlike a normalising ImageNet classifier."""
+    import onnxruntime as ort
+
+    rng = np.random.default_rng(0)
+    expect = {"mediapipe_palm_detector": (197, [(1, 2944, 18), (1, 2944, 1)]),
+              "mediapipe_hand_landmarks_256": (211, [(1, 1, 1, 1), (1, 1, 1, 1), (1, 63, 1, 1)]),
+              "mediapipe_face_landmarks": (107, [(1, 1, 1, 1), (1, 1404, 1, 1)]),
+              "mediapipe_pose_detector": (140, [(1, 896, 12), (1, 896, 1)]),
+              "mediapipe_pose_landmarks": (293, [(1, 1, 1, 1), (1, 124, 1, 1), (1, 1, 128, 128)])}
+    for name, (layers, shapes) in expect.items():
+        assert zoo.family(name) == "blazeblock"
+        size = zoo.MODELS[name]["input"]
+        m = zoo.build(name, weights=True)
+        outs = ort.InferenceSession(m.SerializeToString(), providers=["CPUExecutionProvider"]).run(
+            None, {"image": rng.random((1, 3, size, size), np.float32)})
+        assert [o.shape for o in outs] == shapes and all(np.isfinite(o).all() for o in outs), name
+        cost = graph_cost_of(zoo.build(name))
+        assert abs(sum(n.runtime and not n.fused for n in cost.nodes) - layers) <= 0.1 * layers, name
+        assert cost.input_bytes == 3 * size * size * 4 and cost.converted_input_bytes == 0, name
+    resnet = graph_cost_of(zoo.build("resnet18"))
+    assert resnet.converted_input_bytes == resnet.input_bytes == 3 * 224 * 224 * 4
+
+
 # --- the committed fits --------------------------------------------------------------------------
 def test_fitted_profiles_reproduce_their_held_out_record():
     for name, unit, runtime in (("xr2_gen2", "npu", None), ("xr2_gen2", "npu", "tflite"), ("raspberry_pi_5", "cpu", None),
