@@ -1,4 +1,5 @@
 """Static cost of an ONNX graph, node by node.
+(Over 600 lines as one concern: one counting convention, from ONNX nodes to costed nodes.)
 
 Counting convention (what a node costs at run time):
 - FLOPs: 2 per multiply-accumulate for Conv, ConvTranspose, MatMul, Gemm and their
@@ -27,8 +28,9 @@ Counting convention (what a node costs at run time):
   DequantizeLinear next to an INT8 compute node (they become QLinear kernels). So in a
   QDQ graph an INT8 node reads the integer tensors behind its DequantizeLinear inputs
   (a weight's per-channel scales are free) and, where its output only feeds fused
-  QuantizeLinear nodes, writes the integer tensor: a QDQ graph costs what the same float
-  graph costs at int8.
+  QuantizeLinear nodes, writes the integer tensor; the QuantizeLinear of a graph input and
+  the DequantizeLinear of a graph output are the call's own conversions (as for a float
+  graph compiled at int8): a QDQ graph costs what the same float graph costs at int8.
 - Precision of a node: int8 for integer/QLinear ops and for any node fed by a
   DequantizeLinear of an int8/uint8 tensor (except GridSample, which has no integer
   kernel); fp16 when a float16 tensor goes in or out; fp32 otherwise.
@@ -138,6 +140,7 @@ class GraphCost:
     peak_activation_bytes: int
     bindings: dict = field(default_factory=dict)
     input_bytes: int = 0   # the graph's inputs as the caller hands them over (B)
+    converted_input_bytes: int = 0  # of those, the inputs a non-convolution node reads first (B; input_converted)
 
     def total(self, what: str = "flops", precision: str | None = None) -> int:
         return sum(getattr(n, what) for n in self.nodes if n.runtime and (precision is None or n.precision == precision))
@@ -432,6 +435,7 @@ def graph_cost(model: onnx.ModelProto | str | Path, name: str = "graph", *, bind
             "QuantizeLinear", "DequantizeLinear", "DynamicQuantizeLinear")
 
     fused = set()
+    graph_inputs, graph_outputs = {v.name for v in graph.input}, {v.name for v in graph.output}
     for n in [] if as_run else graph.node:
         if (n.name or id(n)) in folded_nodes:
             continue
@@ -439,6 +443,11 @@ def graph_cost(model: onnx.ModelProto | str | Path, name: str = "graph", *, bind
                 is_int8_compute(c) for c in consumers[n.output[0]]):
             fused.add(id(n))
         elif n.op_type == "QuantizeLinear" and is_int8_compute(producer.get(n.input[0])):
+            fused.add(id(n))
+        elif (n.op_type == "QuantizeLinear" and n.input[0] in graph_inputs and consumers.get(n.output[0])
+              and all(c.op_type == "DequantizeLinear" for c in consumers[n.output[0]])) or (
+                n.op_type == "DequantizeLinear" and n.output[0] in graph_outputs):
+            # converting the float input and output at the boundary is part of a call (as for a float graph compiled at int8)
             fused.add(id(n))
         elif n.op_type in ACTIVATIONS or (n.op_type == "Add" and any(i in constant for i in n.input)):
             data_in = [i for i in n.input if i and i not in constant]
@@ -500,9 +509,68 @@ def graph_cost(model: onnx.ModelProto | str | Path, name: str = "graph", *, bind
                               restarts=restarts, scale_runs=runs, pixels=pixels))
     weight_bytes = sum(nbytes.get(i.name, 0) for i in graph.initializer) + sum(
         nbytes.get(n.output[0], 0) for n in graph.node if n.op_type == "Constant")
-    input_bytes = sum(nbytes.get(v.name, 0) for v in graph.input if v.name not in constant)
+    inputs = [v.name for v in graph.input if v.name not in constant]
+    converted = sum(nbytes.get(v, 0) for v in inputs if input_converted(v, consumers))
     return GraphCost(name, nodes, int(weight_bytes), peak_activation_bytes(model, nbytes, constant), bindings,
-                     int(input_bytes))
+                     int(sum(nbytes.get(v, 0) for v in inputs)), int(converted))
+
+
+def input_converted(name: str, consumers: dict) -> bool:
+    """Whether a graph input reaches a node other than a convolution or matrix product
+    (through Quantize/DequantizeLinear, which an accelerator applies as it takes the input in).
+    Published accelerator figures put a cost on such inputs that they do not put on an image
+    a convolution reads directly: AI Hub's ImageNet classifiers, which normalise the image
+    first, pay about 1 ms more at fp16 on the XR2 Gen 2 proxy than MediaPipe's networks of
+    the same size, whose first node is a convolution (device_profiles/measurements)."""
+    for c in consumers.get(name, []):
+        if c.op_type in ("QuantizeLinear", "DequantizeLinear"):
+            if input_converted(c.output[0], consumers):
+                return True
+        elif c.op_type not in CONV_OPS | MATMUL_OPS:
+            return True
+    return False
+
+
+def fuse_residual(cost: GraphCost) -> GraphCost:
+    """The cost as a compiler that fuses residual additions runs the graph: an Add of two node
+    outputs, one the only use of a Conv / ConvTranspose / MatMul / Gemm output, becomes part
+    of that node (which then reads the other tensor too), and so does a ReLU-like activation
+    whose only input is such an Add (or, in a QDQ graph, a convolution behind a fused
+    Quantize/DequantizeLinear pair). Fused nodes keep their FLOPs but move no bytes and
+    dispatch nothing (as costs.py's own fusions)."""
+    nodes = list(cost.nodes)
+    readers: dict[int, list[int]] = {}
+    for i, n in enumerate(nodes):
+        for j in n.after:
+            readers.setdefault(j, []).append(i)
+    def producer(i: int, k: int) -> int | None:
+        """The node behind node i's k-th producer through fused Quantize/DequantizeLinear pairs
+        (a QDQ graph's integer kernels), if each link on the way feeds only the next."""
+        j, reader = nodes[i].after[k], i
+        while True:
+            if readers.get(j) != [reader]:
+                return None
+            if not (nodes[j].fused and nodes[j].op_type in ("QuantizeLinear", "DequantizeLinear") and len(nodes[j].after) == 1):
+                return j
+            j, reader = nodes[j].after[0], j
+
+    merged = set()
+    for i, n in enumerate(nodes):
+        if not n.runtime or n.fused:
+            continue
+        if n.op_type == "Add" and len(n.after) == 2:
+            j = next((j for j in (producer(i, 0), producer(i, 1)) if j is not None
+                      and nodes[j].op_type in CONV_OPS | MATMUL_OPS and not nodes[j].fused), None)
+            if j is not None:  # the producer writes the sum and reads the shortcut: one of the Add's 3 tensors
+                nodes[j] = replace(nodes[j], activation_bytes=nodes[j].activation_bytes + n.activation_bytes // 3)
+                nodes[i] = replace(n, fused=True)
+                merged.add(i)
+        elif n.op_type in ACTIVATIONS | {"PRelu"} and len(n.after) == 1:
+            j = producer(i, 0)
+            # after a fused Add, or after a convolution behind a QDQ pair (costs.py fuses it where it follows directly)
+            if j is not None and (j in merged or (nodes[j].op_type in CONV_OPS | MATMUL_OPS and j not in n.after)):
+                nodes[i] = replace(n, fused=True)
+    return replace(cost, nodes=nodes)
 
 
 def critical_path(after, times) -> np.ndarray:
@@ -566,5 +634,5 @@ def as_precision(cost: GraphCost, precision: str) -> GraphCost:
                      activation_bytes=int(n.activation_bytes * f)) if n.precision == "fp32" else n
              for n in cost.nodes]
     # the caller's tensors keep their type: the compiled graph converts them at its boundary
-    return GraphCost(cost.name, nodes, int(cost.weight_bytes * f), int(cost.peak_activation_bytes * f), cost.bindings,
-                     cost.input_bytes)
+    return replace(cost, nodes=nodes, weight_bytes=int(cost.weight_bytes * f),
+                   peak_activation_bytes=int(cost.peak_activation_bytes * f))

@@ -37,7 +37,7 @@ from pathlib import Path
 import numpy as np
 import yaml
 
-from .costs import OP_CLASSES, PRECISIONS, GraphCost, as_precision, critical_path, graph_cost
+from .costs import OP_CLASSES, PRECISIONS, GraphCost, as_precision, critical_path, fuse_residual, graph_cost
 from .measured import Measurement
 from .profiler import floor_s, measured_apart_s, pays_unit_dispatch, unit_precision
 from .schema import PROFILE_DIR, SCHEDULES, DeviceProfile, parse_profile
@@ -79,7 +79,7 @@ class Sample:
     after: list = field(default_factory=list)   # per node, the indices of the nodes it reads from
     fixed: np.ndarray | None = None             # per node, s the fit does not scale (measured apart)
     floor: np.ndarray | None = None             # per node, the least s of its work (profiler.floor_s)
-    inputs: float = 0.0                         # the call's input bytes x 1e-9 (s per ns/B)
+    inputs: float = 0.0                         # the call's converted input bytes x 1e-9 (s per ns/B)
 
     @property
     def input_key(self) -> tuple:
@@ -90,6 +90,8 @@ def sample(m: Measurement, cost: GraphCost, unit, bandwidth_b_s, memory_classes=
     """bandwidth_b_s: B/s of a node by its working set and traffic precision
     (DeviceProfile.bandwidth_b_s). memory_classes: the precisions whose activation traffic
     gets a memory efficiency per op class (with those the unit has already)."""
+    if unit.fusion == "residual":
+        cost = fuse_residual(cost)
     split = set(memory_classes) | set(unit.memory_class_efficiency or {})
     comp, mem, wts, ek, mk, dk, after, fixed, floor = [], [], [], [], [], [], [], [], []
     runtime_index = {}
@@ -113,7 +115,7 @@ def sample(m: Measurement, cost: GraphCost, unit, bandwidth_b_s, memory_classes=
     return Sample(m, m.latency_ms * 1e-3, np.array(comp), np.array(mem), np.array(wts), ek, mk, dk,
                   ("call", unit_precision(unit, cost.precision)), after, np.array(fixed), np.array(floor),
                   # a unit whose profile has an input term (an accelerator the inputs are handed to) fits it
-                  cost.input_bytes * 1e-9 if unit.input_ns_per_byte else 0.0)
+                  cost.converted_input_bytes * 1e-9 if unit.input_ns_per_byte else 0.0)
 
 
 def node_parts(values: dict, c, mm, ww, ek, mk, dk, fx=0.0, fl=0.0) -> list:

@@ -42,7 +42,7 @@ import numpy as np
 import bundle as fmt
 from bundle import BundleError
 
-from .costs import OP_CLASSES, GraphCost, critical_path, graph_cost
+from .costs import OP_CLASSES, GraphCost, critical_path, fuse_residual, graph_cost
 from .schema import DeviceProfile
 
 GRAPHS = ("backbone", "refiner", "classifier")
@@ -127,6 +127,8 @@ def estimate_graph(cost: GraphCost, profile: DeviceProfile, unit_name: str | Non
     """Roofline latency and energy of one call of a costed graph."""
     precision = precision or cost.precision
     unit = profile.unit_for(precision, unit_name)
+    if unit.fusion == "residual":
+        cost = fuse_residual(cost)
     by_class = {c: 0.0 for c in OP_CLASSES}
     by_op: dict[str, float] = {}
     bound = {"compute": 0, "memory": 0}
@@ -169,7 +171,7 @@ def estimate_graph(cost: GraphCost, profile: DeviceProfile, unit_name: str | Non
             terms[f"dispatch {p}"] = terms.get(f"dispatch {p}", 0.0) + d
     p = unit_precision(unit, cost.precision)
     terms[f"call {p}"] = unit.call_us(p) * 1e-6 * max(partitions, 1)
-    terms[f"input {p}"] = cost.input_bytes * unit.input_s(p)
+    terms[f"input {p}"] = cost.converted_input_bytes * unit.input_s(p)
     call = terms[f"call {p}"] + terms[f"input {p}"]
     latency = sum(by_class.values()) + call
     serial = float(times.sum()) + call if unit.schedule == "critical_path" else latency

@@ -36,10 +36,11 @@ source: "..."}`. Layout (units in the key names):
                                                  operand (costs.broadcast_restarts), added to its
                                                  time like the dispatch (ONNX Runtime's CPU kernels)
         input_ns_per_byte: {fp16: fact}          optional: ns per byte of the graph's inputs
-                                                 (costs.GraphCost.input_bytes) a call spends
-                                                 taking them over and converting them to the
-                                                 unit's precision and layout, added to the call;
-                                                 `fit` fits it only for a unit that has it
+                                                 that a non-convolution node reads first
+                                                 (costs.GraphCost.converted_input_bytes) a call
+                                                 spends converting them to the unit's precision
+                                                 and layout, added to the call; `fit` fits it
+                                                 only for a unit that has it
         scale_run_ns: {int8: fact}               optional: ns a per-axis Quantize/DequantizeLinear
                                                  spends on each run of elements sharing one scale
                                                  (costs.scale_runs), added the same way
@@ -48,6 +49,10 @@ source: "..."}`. Layout (units in the key names):
                                                  nodes' times, or, where independent branches
                                                  run side by side, that of its longest chain of
                                                  dependent nodes (costs.critical_path)
+        fusion: {value: none|residual, provenance, source}   optional (default none): residual:
+                                                 the unit's compiler fuses a residual Add, and
+                                                 the activation after it, into the convolution
+                                                 that feeds it (costs.fuse_residual)
         latency_error_band: {low: fact, high: fact}   optional: measured / predicted latency of
                                                  held-out models (written by `fit`)
         fit: {...}                               optional: the record `fit` writes (free form)
@@ -97,6 +102,7 @@ from .costs import OP_CLASSES, PRECISIONS
 PROFILE_DIR = Path(__file__).with_name("profiles")
 PROVENANCES = ("official", "press", "estimate", "measured")
 SCHEDULES = ("sequential", "critical_path")
+FUSIONS = ("none", "residual")
 FACT_KEYS = ("process_node_nm", "memory_bandwidth_gb_s", "ram_for_model_mb", "power_budget_w",
              "target_pose_rate_hz", "latency_budget_ms", "sustained_thermal_factor")
 
@@ -158,6 +164,7 @@ class ComputeUnit:
     runtime: str | None = None            # the runtime these numbers describe
     runtimes: dict = None                 # runtime name -> ComputeUnit of that runtime
     input_ns_per_byte: dict = None        # precision -> Fact (ns per byte of the graph's inputs)
+    fusion: str = "none"                  # one of FUSIONS: what the unit's compiler fuses beyond costs.py
 
     def memory_eff(self, op_class: str, precision: str):
         """The achieved share of the bandwidth of `op_class`'s activation traffic at
@@ -412,19 +419,26 @@ def _parse_unit_numbers(name, d, where) -> ComputeUnit:
     cdispatch = _precision_tables(d, "class_dispatch_us", where, OP_CLASSES, "op class", positive=False)
     scale_run = _precision_facts(d, "scale_run_ns", where, positive=False)
     pixel = _precision_tables(d, "pixel_floor_ns", where, OP_CLASSES, "op class", positive=False)
-    schedule = "sequential"
-    if d.get("schedule") is not None:
-        rec = d["schedule"]
-        if not isinstance(rec, dict) or not {"value", "provenance", "source"} <= set(rec):
-            raise ProfileError(f"{where}.schedule: expected {{value, provenance, source}}")
-        if rec["value"] not in SCHEDULES:
-            raise ProfileError(f"{where}.schedule.value: '{rec['value']}' is not one of {', '.join(SCHEDULES)}")
-        if rec["provenance"] not in PROVENANCES:
-            raise ProfileError(f"{where}.schedule.provenance: '{rec['provenance']}' is not one of {', '.join(PROVENANCES)}")
-        schedule = rec["value"]
+    schedule = _choice(d, "schedule", where, SCHEDULES) or "sequential"
+    fusion = _choice(d, "fusion", where, FUSIONS) or "none"
     return ComputeUnit(name, peak, eff, over, dispatch, inference, povers, memeff, wmemeff, band, fit, schedule,
                        mclass, restart, cdispatch, scale_run, pixel,
-                       input_ns_per_byte=_precision_facts(d, "input_ns_per_byte", where, positive=False))
+                       input_ns_per_byte=_precision_facts(d, "input_ns_per_byte", where, positive=False),
+                       fusion=fusion)
+
+
+def _choice(d, key, where, choices) -> str | None:
+    """An optional {value, provenance, source} record whose value is one of `choices`."""
+    rec = d.get(key)
+    if rec is None:
+        return None
+    if not isinstance(rec, dict) or not {"value", "provenance", "source"} <= set(rec):
+        raise ProfileError(f"{where}.{key}: expected {{value, provenance, source}}")
+    if rec["value"] not in choices:
+        raise ProfileError(f"{where}.{key}.value: '{rec['value']}' is not one of {', '.join(choices)}")
+    if rec["provenance"] not in PROVENANCES:
+        raise ProfileError(f"{where}.{key}.provenance: '{rec['provenance']}' is not one of {', '.join(PROVENANCES)}")
+    return rec["value"]
 
 
 def parse_band(d, where: str) -> Band | None:

@@ -14,7 +14,7 @@ from bundle import BundleError
 from device_profiles import (ProfileError, cost_bundle, cost_model, estimate_graph, graph_cost, load_all, load_profile,
                              parse_profile, profile_pipeline)
 from device_profiles.__main__ import main
-from device_profiles.costs import broadcast_restarts
+from device_profiles.costs import broadcast_restarts, fuse_residual
 from device_profiles.profiler import format_report, node_time_s
 from device_profiles.schema import OPERATOR_DIR, PROFILE_DIR
 
@@ -124,6 +124,39 @@ def test_folding_and_fusion():
     assert cost.total("flops") == 2 * 3 * 16 * 2 + 48
 
 
+def test_residual_fusion_folds_the_add_and_its_activation_into_the_convolution():
+    """fuse_residual: Conv -> Add(shortcut) -> Relu becomes one node that also reads the
+    shortcut; an Add whose inputs are both still read elsewhere stays; a unit with
+    `fusion: residual` charges the fused graph, and a bad value names its key."""
+    nodes = [helper.make_node("Relu", ["x"], ["x0"]),
+             helper.make_node("Conv", ["x0", "w"], ["c"], pads=[1, 1, 1, 1]),
+             helper.make_node("Add", ["c", "x0"], ["a"]),
+             helper.make_node("Relu", ["a"], ["r"]),
+             helper.make_node("Conv", ["r", "w"], ["d"], pads=[1, 1, 1, 1]),
+             helper.make_node("Add", ["d", "r"], ["e"]),
+             helper.make_node("Mul", ["d", "e"], ["y"])]
+    g = helper.make_graph(nodes, "t", [helper.make_tensor_value_info("x", TensorProto.FLOAT, (1, 8, 16, 16))],
+                          [helper.make_tensor_value_info("y", TensorProto.FLOAT, (1, 8, 16, 16))], [weight("w", (8, 8, 3, 3))])
+    cost = graph_cost(helper.make_model(g, opset_imports=[helper.make_opsetid("", 17)]))
+    fused = fuse_residual(cost)
+    tensor = 8 * 16 * 16 * 4
+    (_, c1, a1, r1, c2, a2, m), (_, f1, fa1, fr1, f2, fa2, fm) = cost.nodes, fused.nodes
+    assert fa1.fused and fr1.fused and fa1.bytes == fr1.bytes == 0 and fa1.flops == a1.flops
+    assert f1.activation_bytes == c1.activation_bytes + tensor  # the shortcut read
+    assert not fa2.fused and f2 == c2 and fm == m  # the second conv's output is read by the Mul too
+    assert fused.total("flops") == cost.total("flops")
+    assert fused.total("bytes") == cost.total("bytes") + tensor - a1.bytes - r1.bytes
+    data = yaml.safe_load((PROFILE_DIR / "xr2_gen2.yaml").read_text())
+    assert data["compute_units"]["npu"]["fusion"]["value"] == "residual"
+    on, off = copy.deepcopy(data), copy.deepcopy(data)
+    del off["compute_units"]["npu"]["fusion"]
+    t_on, t_off = (estimate_graph(cost, parse_profile(d), "npu", "fp16").latency_s for d in (on, off))
+    assert t_on == pytest.approx(estimate_graph(fused, parse_profile(off), "npu", "fp16").latency_s) and t_on < t_off
+    on["compute_units"]["npu"]["fusion"]["value"] = "all"
+    with pytest.raises(ProfileError, match=r"npu\.fusion\.value: 'all'"):
+        parse_profile(on)
+
+
 def test_qdq_precision_and_int8_weight_bytes():
     s = numpy_helper.from_array(np.array(0.1, np.float32), "s")
     zp = numpy_helper.from_array(np.array(128, np.uint8), "zp")
@@ -140,7 +173,8 @@ def test_qdq_precision_and_int8_weight_bytes():
     assert conv.precision == "int8" and cost.precision == "int8"
     assert conv.weight_bytes == 4 * 3 * 9  # the int8 tensor behind DequantizeLinear, 1 B each
     assert conv.activation_bytes == 3 * 36 + 4 * 36 * 4  # u8 input, fp32 output
-    assert cost.nodes[1].fused and not cost.nodes[0].fused  # the input Q is real work, its DQ joins the conv
+    # the input's Q is the call's own conversion (as for a float graph compiled at int8), its DQ joins the conv
+    assert cost.nodes[0].fused and cost.nodes[1].fused
     assert cost.nodes[2].folded  # weight DQ: constant in, folded into the int8 kernel
     # as a runtime that left the Q/DQ standing runs it: a float conv on float weights, the
     # Q and DQ kernels of their own, the weight's DQ too (the runtime did not fold it)
@@ -674,8 +708,11 @@ def test_a_qdq_graph_costs_what_its_float_graph_costs_at_int8(tmp_path):
     assert quantized.precision == "int8"
     t_float, t_qdq = (estimate_graph(c, prof, "npu", "int8").latency_s for c in (as_int8, quantized))
     assert t_qdq == pytest.approx(t_float, rel=0.05)
-    # the QDQ form moves the graph input's quantization on top (float read, int8 write)
-    assert quantized.total("bytes") == pytest.approx(as_int8.total("bytes"), rel=0.15)
+    # as the NPU runs them (residual Add and ReLU fused; the QDQ form has no ReLU node, its
+    # QuantizeLinear clamps instead), they move the same bytes
+    assert fuse_residual(quantized).total("bytes") == pytest.approx(fuse_residual(as_int8).total("bytes"), rel=0.02)
+    # a convolution reads the input in both forms (through the QDQ form's Quantize/DequantizeLinear)
+    assert quantized.converted_input_bytes == as_int8.converted_input_bytes == 0
 
 
 def test_nodes_a_unit_does_not_list_run_on_the_cpu_with_one_more_call_per_partition():
