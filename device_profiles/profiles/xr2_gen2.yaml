@@ -124,172 +124,177 @@ compute_units:
         source: int8 / 2 (Hexagon fp16 at half the int8 MAC rate)
     efficiency:
       conv:
-        value: 0.6824
+        value: 0.6748
         provenance: measured
-        source: fitted 2026-12-24 by `python -m device_profiles fit` to 30 published measurements of 18 models (xr2_gen2/npu,
+        source: fitted 2026-12-24 by `python -m device_profiles fit` to 37 published measurements of 21 models (xr2_gen2/npu,
           runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
-          8 held-out models never in the fit; share of a prediction up to 8%
+          10 held-out models never in the fit; share of a prediction up to 6%
       depthwise_conv:
-        value: 0.1373
+        value: 0.1385
         provenance: estimate
         source: int8/depthwise_conv x the median fp16/int8 ratio of conv, matmul (fp16 depthwise_conv not identified by the
           measurements); as used by the fit 2026-12-24 (xr2_gen2/npu, runtime qnn_dlc, precisions fp16, int8, devices QCS8450
           (Proxy))
       matmul:
-        value: 0.1761
+        value: 0.1779
         provenance: measured
-        source: fitted 2026-12-24 by `python -m device_profiles fit` to 30 published measurements of 18 models (xr2_gen2/npu,
+        source: fitted 2026-12-24 by `python -m device_profiles fit` to 37 published measurements of 21 models (xr2_gen2/npu,
           runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
-          8 held-out models never in the fit; share of a prediction up to 71%
+          10 held-out models never in the fit; share of a prediction up to 69%
       grid_sample:
         value: 0.02
         provenance: estimate
         source: the prior (no measurement exercised it); as used by the fit 2026-12-21 (xr2_gen2/npu, runtime qnn_dlc, precisions
           fp16, int8, devices QCS8450 (Proxy))
       elementwise:
-        value: 0.272
+        value: 0.2742
         provenance: estimate
         source: int8/elementwise x the median fp16/int8 ratio of conv, matmul (fp16 elementwise not identified by the measurements);
           as used by the fit 2026-12-24 (xr2_gen2/npu, runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy))
       reduction:
-        value: 0.1831
+        value: 0.1847
         provenance: estimate
         source: int8/reduction x the median fp16/int8 ratio of conv, matmul (fp16 reduction not identified by the measurements);
           as used by the fit 2026-12-24 (xr2_gen2/npu, runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy))
       data_movement:
-        value: 0.2747
+        value: 0.2771
         provenance: estimate
         source: int8/data_movement x the median fp16/int8 ratio of conv, matmul (fp16 data_movement not identified by the
           measurements); as used by the fit 2026-12-24 (xr2_gen2/npu, runtime qnn_dlc, precisions fp16, int8, devices QCS8450
           (Proxy))
     dispatch_overhead_us:
-      value: 1.969
+      value: 1.981
       provenance: measured
-      source: fitted 2026-12-24 by `python -m device_profiles fit` to 30 published measurements of 18 models (xr2_gen2/npu,
+      source: fitted 2026-12-24 by `python -m device_profiles fit` to 37 published measurements of 21 models (xr2_gen2/npu,
         runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
-        8 held-out models never in the fit; share of a prediction up to 90%
+        10 held-out models never in the fit; share of a prediction up to 73%
     inference_overhead_us:
-      value: 0.001
-      provenance: estimate
-      source: fitted, under 2% of every prediction (not identified); as used by the fit 2026-12-24 (xr2_gen2/npu, runtime
-        qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy))
+      value: 17.61
+      provenance: measured
+      source: fitted 2026-12-24 by `python -m device_profiles fit` to 37 published measurements of 21 models (xr2_gen2/npu,
+        runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
+        10 held-out models never in the fit; share of a prediction up to 17%
     precision_overheads:
       int8:
         inference_overhead_us:
-          value: 12.88
+          value: 32.79
           provenance: measured
-          source: fitted 2026-12-24 by `python -m device_profiles fit` to 30 published measurements of 18 models (xr2_gen2/npu,
+          source: fitted 2026-12-24 by `python -m device_profiles fit` to 37 published measurements of 21 models (xr2_gen2/npu,
             runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
-            8 held-out models never in the fit; share of a prediction up to 12%
+            10 held-out models never in the fit; share of a prediction up to 28%
         dispatch_overhead_us:
-          value: 2.091
+          value: 2.074
           provenance: measured
-          source: fitted 2026-12-24 by `python -m device_profiles fit` to 30 published measurements of 18 models (xr2_gen2/npu,
+          source: fitted 2026-12-24 by `python -m device_profiles fit` to 37 published measurements of 21 models (xr2_gen2/npu,
             runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
-            8 held-out models never in the fit; share of a prediction up to 86%
+            10 held-out models never in the fit; share of a prediction up to 70%
     precision_efficiency:
       int8:
         conv:
-          value: 0.7917
+          value: 0.7694
           provenance: measured
-          source: fitted 2026-12-24 by `python -m device_profiles fit` to 30 published measurements of 18 models (xr2_gen2/npu,
+          source: fitted 2026-12-24 by `python -m device_profiles fit` to 37 published measurements of 21 models (xr2_gen2/npu,
             runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
-            8 held-out models never in the fit; share of a prediction up to 13%
+            10 held-out models never in the fit; share of a prediction up to 9%
         data_movement:
-          value: 0.3192
+          value: 0.3186
           provenance: estimate
           source: 'not identified by the measurements (share of a prediction up to 0%): set by its tie to fp16/data_movement
-            x the fitted int8/fp16 ratio; fitted 2026-12-24 by `python -m device_profiles fit` to 30 published measurements
-            of 18 models (xr2_gen2/npu, runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
-            8 held-out models never in the fit'
+            x the fitted int8/fp16 ratio; fitted 2026-12-24 by `python -m device_profiles fit` to 37 published measurements
+            of 21 models (xr2_gen2/npu, runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
+            10 held-out models never in the fit'
         depthwise_conv:
-          value: 0.1596
+          value: 0.1593
           provenance: estimate
           source: 'not identified by the measurements (share of a prediction up to 0%): set by its tie to fp16/depthwise_conv
-            x the fitted int8/fp16 ratio; fitted 2026-12-24 by `python -m device_profiles fit` to 30 published measurements
-            of 18 models (xr2_gen2/npu, runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
-            8 held-out models never in the fit'
+            x the fitted int8/fp16 ratio; fitted 2026-12-24 by `python -m device_profiles fit` to 37 published measurements
+            of 21 models (xr2_gen2/npu, runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
+            10 held-out models never in the fit'
         elementwise:
-          value: 0.3161
+          value: 0.3153
           provenance: estimate
           source: 'not identified by the measurements (share of a prediction up to 0%): set by its tie to fp16/elementwise
-            x the fitted int8/fp16 ratio; fitted 2026-12-24 by `python -m device_profiles fit` to 30 published measurements
-            of 18 models (xr2_gen2/npu, runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
-            8 held-out models never in the fit'
+            x the fitted int8/fp16 ratio; fitted 2026-12-24 by `python -m device_profiles fit` to 37 published measurements
+            of 21 models (xr2_gen2/npu, runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
+            10 held-out models never in the fit'
         grid_sample:
           value: 0.02
           provenance: estimate
           source: the prior (no measurement exercised it); as used by the fit 2026-12-24 (xr2_gen2/npu, runtime qnn_dlc, precisions
             fp16, int8, devices QCS8450 (Proxy))
         matmul:
-          value: 0.2052
+          value: 0.2046
           provenance: estimate
           source: 'not identified by the measurements (share of a prediction up to 0%): set by its tie to fp16/matmul x the
-            fitted int8/fp16 ratio; fitted 2026-12-24 by `python -m device_profiles fit` to 30 published measurements of 18
+            fitted int8/fp16 ratio; fitted 2026-12-24 by `python -m device_profiles fit` to 37 published measurements of 21
             models (xr2_gen2/npu, runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
-            8 held-out models never in the fit'
+            10 held-out models never in the fit'
         reduction:
-          value: 0.2128
+          value: 0.2124
           provenance: estimate
           source: 'not identified by the measurements (share of a prediction up to 0%): set by its tie to fp16/reduction x
-            the fitted int8/fp16 ratio; fitted 2026-12-24 by `python -m device_profiles fit` to 30 published measurements
-            of 18 models (xr2_gen2/npu, runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
-            8 held-out models never in the fit'
+            the fitted int8/fp16 ratio; fitted 2026-12-24 by `python -m device_profiles fit` to 37 published measurements
+            of 21 models (xr2_gen2/npu, runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
+            10 held-out models never in the fit'
     memory_efficiency:
       fp16:
-        value: 1.434
+        value: 1.33
         provenance: measured
-        source: fitted 2026-12-24 by `python -m device_profiles fit` to 30 published measurements of 18 models (xr2_gen2/npu,
+        source: fitted 2026-12-24 by `python -m device_profiles fit` to 37 published measurements of 21 models (xr2_gen2/npu,
           runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
-          8 held-out models never in the fit; share of a prediction up to 55%
+          10 held-out models never in the fit; share of a prediction up to 78%
       int8:
-        value: 1.503
+        value: 1.289
         provenance: measured
-        source: fitted 2026-12-24 by `python -m device_profiles fit` to 30 published measurements of 18 models (xr2_gen2/npu,
+        source: fitted 2026-12-24 by `python -m device_profiles fit` to 37 published measurements of 21 models (xr2_gen2/npu,
           runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
-          8 held-out models never in the fit; share of a prediction up to 50%
+          10 held-out models never in the fit; share of a prediction up to 71%
     weight_memory_efficiency:
       fp16:
-        value: 0.6516
+        value: 0.5404
         provenance: measured
-        source: fitted 2026-12-24 by `python -m device_profiles fit` to 30 published measurements of 18 models (xr2_gen2/npu,
+        source: fitted 2026-12-24 by `python -m device_profiles fit` to 37 published measurements of 21 models (xr2_gen2/npu,
           runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
-          8 held-out models never in the fit; share of a prediction up to 41%
+          10 held-out models never in the fit; share of a prediction up to 55%
       int8:
-        value: 1.371
+        value: 1.172
         provenance: measured
-        source: fitted 2026-12-24 by `python -m device_profiles fit` to 30 published measurements of 18 models (xr2_gen2/npu,
+        source: fitted 2026-12-24 by `python -m device_profiles fit` to 37 published measurements of 21 models (xr2_gen2/npu,
           runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
-          8 held-out models never in the fit; share of a prediction up to 29%
+          10 held-out models never in the fit; share of a prediction up to 39%
     latency_error_band:
       low:
-        value: 0.597
+        value: 0.714
         provenance: measured
-        source: 'measured / predicted latency of the 13 held-out measurements (convnext_base, convnext_tiny, efficientnet_b0,
-          googlenet, mediapipe_hand_landmarks, resnet18, resnext101, wideresnet50): median |error| 14.1 %, worst x1.68; at
-          least +-10%'
+        source: 'measured / predicted latency of the 16 held-out measurements (convnext_base, convnext_tiny, efficientnet_b0,
+          efficientnet_b4, googlenet, mediapipe_hand_landmarks, resnet18, resnext101, resnext50, wideresnet50): median |error|
+          11.9 %, worst x1.44; at least +-10%'
       high:
-        value: 1.32
+        value: 1.44
         provenance: measured
-        source: 'measured / predicted latency of the 13 held-out measurements (convnext_base, convnext_tiny, efficientnet_b0,
-          googlenet, mediapipe_hand_landmarks, resnet18, resnext101, wideresnet50): median |error| 14.1 %, worst x1.68; at
-          least +-10%'
+        source: 'measured / predicted latency of the 16 held-out measurements (convnext_base, convnext_tiny, efficientnet_b0,
+          efficientnet_b4, googlenet, mediapipe_hand_landmarks, resnet18, resnext101, resnext50, wideresnet50): median |error|
+          11.9 %, worst x1.44; at least +-10%'
     fit:
       date: '2026-12-24'
       files:
       - device_profiles/measurements/aihub_v0.46.1.csv
       selection: xr2_gen2/npu, runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy)
       method: 'Huber IRLS Gauss-Newton on log latency, schedule critical_path, huber 0.1, prior weight 0.01 (chosen by leave-one-model-out
-        over the training models: {''sequential 1e-05'': 0.191, ''sequential 0.0001'': 0.1465, ''sequential 0.001'': 0.1492,
-        ''sequential 0.01'': 0.1448, ''critical_path 1e-05'': 0.1866, ''critical_path 0.0001'': 0.1497, ''critical_path 0.001'':
-        0.1253, ''critical_path 0.01'': 0.1075}), tie weight 1.0; parameters under 2% of every prediction kept at the prior'
+        over the training models: {''sequential 1e-05'': 0.2801, ''sequential 0.0001'': 0.2652, ''sequential 0.001'': 0.2469,
+        ''sequential 0.01'': 0.2302, ''critical_path 1e-05'': 0.2351, ''critical_path 0.0001'': 0.2187, ''critical_path 0.001'':
+        0.2216, ''critical_path 0.01'': 0.2088}), tie weight 1.0; parameters under 2% of every prediction kept at the prior'
       train_models:
       - densenet121
-      - efficientnet_b4
       - efficientnet_v2_s
       - facemap_3dmm
       - inception_v3
+      - mediapipe_face_landmarks
       - mediapipe_gesture_mlp
+      - mediapipe_hand_landmarks_256
+      - mediapipe_palm_detector
+      - mediapipe_pose_detector
+      - mediapipe_pose_landmarks
       - mnasnet05
       - mobilenet_v2
       - mobilenet_v3_large
@@ -298,7 +303,6 @@ compute_units:
       - regnet_y_800mf
       - resnet101
       - resnet50
-      - resnext50
       - shufflenet_v2
       - squeezenet1_1
       - vit
@@ -306,19 +310,21 @@ compute_units:
       - convnext_base
       - convnext_tiny
       - efficientnet_b0
+      - efficientnet_b4
       - googlenet
       - mediapipe_hand_landmarks
       - resnet18
       - resnext101
+      - resnext50
       - wideresnet50
       not_identified:
-      - call fp16
       - fp16/data_movement
       - fp16/depthwise_conv
       - fp16/elementwise
       - fp16/reduction
       uncertainty:
         terms:
+        - call fp16
         - call int8
         - dispatch fp16
         - dispatch int8
@@ -337,435 +343,496 @@ compute_units:
         - weights fp16
         - weights int8
         sd_log:
-        - 1.9
-        - 0.13
-        - 0.208
-        - 0.193
-        - 0.14
-        - 0.0973
-        - 0.23
-        - 0.192
-        - 0.148
-        - 0.148
-        - 0.148
-        - 0.174
-        - 0.148
-        - 0.157
-        - 0.168
-        - 0.177
-        - 0.216
+        - 1.59
+        - 0.781
+        - 0.276
+        - 0.246
+        - 0.226
+        - 0.17
+        - 0.122
+        - 0.274
+        - 0.225
+        - 0.178
+        - 0.178
+        - 0.178
+        - 0.207
+        - 0.178
+        - 0.127
+        - 0.166
+        - 0.181
+        - 0.221
         x95:
-        - 41.7
-        - 1.29
-        - 1.5
-        - 1.46
-        - 1.32
-        - 1.21
-        - 1.57
-        - 1.46
-        - 1.34
-        - 1.34
-        - 1.34
-        - 1.41
-        - 1.34
-        - 1.36
-        - 1.39
+        - 22.5
+        - 4.62
+        - 1.72
+        - 1.62
+        - 1.56
+        - 1.4
+        - 1.27
+        - 1.71
+        - 1.55
         - 1.42
-        - 1.53
+        - 1.42
+        - 1.42
+        - 1.5
+        - 1.42
+        - 1.28
+        - 1.38
+        - 1.43
+        - 1.54
         correlation:
         - - 1.0
           - 0.0
-          - -0.791
-          - 0.007
+          - -0.761
           - -0.0
-          - 0.0
-          - -0.09
+          - 0.008
+          - 0.006
+          - 0.026
+          - -0.0
+          - 0.005
+          - -0.002
+          - -0.002
+          - -0.002
+          - 0.002
+          - -0.002
+          - 0.109
+          - -0.0
+          - -0.059
+          - -0.0
+        - - 0.0
+          - 1.0
+          - -0.0
+          - -0.74
           - 0.01
-          - 0.001
-          - 0.001
+          - -0.001
+          - 0.0
+          - -0.05
+          - 0.016
+          - 0.002
+          - 0.002
           - 0.002
           - 0.001
+          - 0.002
+          - 0.0
+          - 0.035
+          - -0.001
+          - -0.103
+        - - -0.761
+          - -0.0
+          - 1.0
+          - 0.0
+          - -0.002
           - 0.001
-          - -0.0
-          - 0.18
-          - -0.0
-          - -0.092
-        - - 0.0
-          - 1.0
-          - -0.0
-          - 0.004
-          - -0.007
-          - -0.155
+          - -0.086
           - 0.0
-          - 0.003
-          - 0.0
-          - 0.0
-          - 0.0
-          - -0.004
-          - 0.0
-          - -0.049
-          - -0.0
-          - -0.098
-          - -0.0
-        - - -0.791
-          - -0.0
-          - 1.0
-          - -0.005
-          - 0.0
-          - -0.0
-          - -0.169
-          - -0.007
-          - -0.001
-          - -0.001
-          - -0.001
-          - -0.001
           - -0.001
           - 0.0
-          - -0.172
           - 0.0
-          - 0.025
-        - - 0.007
-          - 0.004
-          - -0.005
-          - 1.0
-          - 0.049
-          - 0.005
-          - 0.004
-          - 0.653
-          - -0.146
-          - -0.146
-          - -0.146
-          - -0.094
-          - -0.146
-          - -0.024
-          - -0.044
-          - -0.055
-          - -0.026
+          - 0.0
+          - 0.001
+          - 0.0
+          - -0.241
+          - 0.0
+          - -0.019
+          - 0.0
         - - -0.0
+          - -0.74
+          - 0.0
+          - 1.0
+          - -0.004
+          - 0.0
+          - -0.0
+          - -0.133
+          - -0.006
+          - -0.001
+          - -0.001
+          - -0.001
+          - -0.001
+          - -0.001
+          - -0.0
+          - -0.243
+          - 0.0
+          - 0.061
+        - - 0.008
+          - 0.01
+          - -0.002
+          - -0.004
+          - 1.0
+          - 0.046
+          - 0.0
+          - -0.012
+          - 0.623
+          - -0.132
+          - -0.132
+          - -0.132
+          - -0.086
+          - -0.132
+          - -0.006
+          - -0.011
+          - -0.057
+          - -0.036
+        - - 0.006
+          - -0.001
+          - 0.001
+          - 0.0
+          - 0.046
+          - 1.0
           - -0.007
-          - 0.0
-          - 0.049
-          - 1.0
-          - 0.032
-          - -0.0
-          - -0.043
-          - -0.106
-          - -0.106
-          - -0.106
-          - 0.529
-          - -0.106
-          - -0.154
+          - 0.001
+          - -0.045
+          - -0.1
+          - -0.1
+          - -0.1
+          - 0.515
+          - -0.1
+          - -0.095
+          - 0.001
+          - 0.035
           - 0.003
-          - 0.078
-          - 0.002
-        - - 0.0
-          - -0.155
-          - -0.0
-          - 0.005
-          - 0.032
-          - 1.0
+        - - 0.026
           - 0.0
+          - -0.086
+          - -0.0
+          - 0.0
+          - -0.007
+          - 1.0
+          - -0.0
+          - 0.001
+          - 0.001
+          - 0.001
           - 0.001
           - -0.004
-          - -0.004
-          - -0.004
-          - 0.017
-          - -0.004
-          - -0.327
+          - 0.001
+          - -0.114
           - -0.0
-          - -0.269
+          - -0.415
           - -0.0
-        - - -0.09
+        - - -0.0
+          - -0.05
           - 0.0
-          - -0.169
+          - -0.133
+          - -0.012
+          - 0.001
+          - -0.0
+          - 1.0
+          - -0.019
+          - -0.003
+          - -0.003
+          - -0.003
+          - -0.002
+          - -0.003
+          - -0.0
+          - -0.284
+          - 0.001
+          - -0.353
+        - - 0.005
+          - 0.016
+          - -0.001
+          - -0.006
+          - 0.623
+          - -0.045
+          - 0.001
+          - -0.019
+          - 1.0
+          - 0.13
+          - 0.13
+          - 0.13
+          - 0.085
+          - 0.13
           - 0.004
-          - -0.0
+          - -0.018
+          - -0.038
+          - -0.059
+        - - -0.002
+          - 0.002
           - 0.0
-          - 1.0
-          - 0.005
-          - 0.0
-          - 0.0
-          - -0.0
-          - 0.0
-          - 0.0
-          - -0.0
-          - -0.48
-          - -0.0
-          - -0.168
-        - - 0.01
-          - 0.003
-          - -0.007
-          - 0.653
-          - -0.043
+          - -0.001
+          - -0.132
+          - -0.1
           - 0.001
-          - 0.005
+          - -0.003
+          - 0.13
           - 1.0
-          - 0.143
-          - 0.143
-          - 0.143
-          - 0.095
-          - 0.143
-          - -0.004
-          - -0.067
-          - -0.042
-          - -0.04
-        - - 0.001
+          - 0.287
+          - 0.287
+          - 0.187
+          - 0.287
+          - 0.01
+          - -0.003
+          - 0.004
+          - -0.008
+        - - -0.002
+          - 0.002
           - 0.0
           - -0.001
-          - -0.146
-          - -0.106
-          - -0.004
-          - 0.0
-          - 0.143
+          - -0.132
+          - -0.1
+          - 0.001
+          - -0.003
+          - 0.13
+          - 0.287
           - 1.0
-          - 0.334
-          - 0.334
-          - 0.219
-          - 0.334
-          - 0.019
-          - -0.01
-          - 0.0
-          - -0.006
-        - - 0.001
+          - 0.287
+          - 0.187
+          - 0.287
+          - 0.01
+          - -0.003
+          - 0.004
+          - -0.008
+        - - -0.002
+          - 0.002
           - 0.0
           - -0.001
-          - -0.146
-          - -0.106
-          - -0.004
-          - 0.0
-          - 0.143
-          - 0.334
+          - -0.132
+          - -0.1
+          - 0.001
+          - -0.003
+          - 0.13
+          - 0.287
+          - 0.287
           - 1.0
-          - 0.334
-          - 0.219
-          - 0.334
-          - 0.019
-          - -0.01
-          - 0.0
-          - -0.006
+          - 0.187
+          - 0.287
+          - 0.01
+          - -0.004
+          - 0.004
+          - -0.008
         - - 0.002
-          - 0.0
+          - 0.001
+          - 0.001
           - -0.001
-          - -0.146
-          - -0.106
+          - -0.086
+          - 0.515
           - -0.004
-          - -0.0
-          - 0.143
-          - 0.334
-          - 0.334
+          - -0.002
+          - 0.085
+          - 0.187
+          - 0.187
+          - 0.187
           - 1.0
-          - 0.219
-          - 0.334
-          - 0.019
-          - -0.01
-          - 0.0
-          - -0.006
-        - - 0.001
-          - -0.004
-          - -0.001
-          - -0.094
-          - 0.529
-          - 0.017
-          - 0.0
-          - 0.095
-          - 0.219
-          - 0.219
-          - 0.219
-          - 1.0
-          - 0.219
-          - -0.08
-          - -0.007
-          - 0.048
-          - -0.004
-        - - 0.001
-          - 0.0
-          - -0.001
-          - -0.146
-          - -0.106
-          - -0.004
-          - 0.0
-          - 0.143
-          - 0.334
-          - 0.334
-          - 0.334
-          - 0.219
-          - 1.0
-          - 0.019
-          - -0.01
-          - 0.0
-          - -0.006
-        - - -0.0
+          - 0.187
           - -0.049
+          - -0.002
+          - 0.024
+          - -0.005
+        - - -0.002
+          - 0.002
           - 0.0
-          - -0.024
-          - -0.154
-          - -0.327
-          - -0.0
-          - -0.004
-          - 0.019
-          - 0.019
-          - 0.019
-          - -0.08
-          - 0.019
+          - -0.001
+          - -0.132
+          - -0.1
+          - 0.001
+          - -0.003
+          - 0.13
+          - 0.287
+          - 0.287
+          - 0.287
+          - 0.187
           - 1.0
+          - 0.01
+          - -0.003
+          - 0.004
+          - -0.008
+        - - 0.109
           - 0.0
-          - -0.46
-          - 0.0
-        - - 0.18
+          - -0.241
           - -0.0
-          - -0.172
-          - -0.044
-          - 0.003
+          - -0.006
+          - -0.095
+          - -0.114
           - -0.0
-          - -0.48
-          - -0.067
-          - -0.01
-          - -0.01
-          - -0.01
-          - -0.007
-          - -0.01
-          - 0.0
+          - 0.004
+          - 0.01
+          - 0.01
+          - 0.01
+          - -0.049
+          - 0.01
           - 1.0
-          - 0.003
-          - -0.26
+          - -0.0
+          - -0.297
+          - -0.0
         - - -0.0
-          - -0.098
+          - 0.035
           - 0.0
-          - -0.055
-          - 0.078
-          - -0.269
+          - -0.243
+          - -0.011
+          - 0.001
           - -0.0
-          - -0.042
+          - -0.284
+          - -0.018
+          - -0.003
+          - -0.003
+          - -0.004
+          - -0.002
+          - -0.003
+          - -0.0
+          - 1.0
+          - 0.001
+          - -0.149
+        - - -0.059
+          - -0.001
+          - -0.019
           - 0.0
-          - 0.0
-          - 0.0
-          - 0.048
-          - 0.0
-          - -0.46
-          - 0.003
+          - -0.057
+          - 0.035
+          - -0.415
+          - 0.001
+          - -0.038
+          - 0.004
+          - 0.004
+          - 0.004
+          - 0.024
+          - 0.004
+          - -0.297
+          - 0.001
           - 1.0
           - 0.002
-        - - -0.092
-          - -0.0
-          - 0.025
-          - -0.026
-          - 0.002
-          - -0.0
-          - -0.168
-          - -0.04
-          - -0.006
-          - -0.006
-          - -0.006
-          - -0.004
-          - -0.006
+        - - -0.0
+          - -0.103
           - 0.0
-          - -0.26
+          - 0.061
+          - -0.036
+          - 0.003
+          - -0.0
+          - -0.353
+          - -0.059
+          - -0.008
+          - -0.008
+          - -0.008
+          - -0.005
+          - -0.008
+          - -0.0
+          - -0.149
           - 0.002
           - 1.0
       train_error:
-        n: 30
-        median_abs_error_pct: 5.642
-        max_abs_error_pct: 38.57
-        worst_factor: 1.386
-        within_1_5x: 30
-        within_25pct: 27
-        band_low: 0.7217
-        band_high: 1.374
+        n: 37
+        median_abs_error_pct: 8.781
+        max_abs_error_pct: 93.48
+        worst_factor: 2.419
+        within_1_5x: 34
+        within_25pct: 31
+        band_low: 0.5168
+        band_high: 2.419
       held_out_error:
-        n: 13
-        median_abs_error_pct: 14.08
-        max_abs_error_pct: 67.58
-        worst_factor: 1.676
-        within_1_5x: 12
-        within_25pct: 10
-        band_low: 0.5967
-        band_high: 1.319
+        n: 16
+        median_abs_error_pct: 11.86
+        max_abs_error_pct: 40.01
+        worst_factor: 1.444
+        within_1_5x: 16
+        within_25pct: 14
+        band_low: 0.7142
+        band_high: 1.444
       held_out:
       - model: resnet18
         precision: fp16
         runtime: qnn_dlc
-        predicted_ms: 2.09
+        predicted_ms: 2.084
         measured_ms: 2.432
-        error_pct: -14.1
+        error_pct: -14.3
       - model: resnet18
         precision: int8
         runtime: qnn_dlc
-        predicted_ms: 0.6281
+        predicted_ms: 0.5998
         measured_ms: 0.743
-        error_pct: -15.5
+        error_pct: -19.3
+      - model: resnext50
+        precision: fp16
+        runtime: qnn_dlc
+        predicted_ms: 3.609
+        measured_ms: 3.963
+        error_pct: -8.9
+      - model: resnext50
+        precision: int8
+        runtime: qnn_dlc
+        predicted_ms: 1.201
+        measured_ms: 1.442
+        error_pct: -16.7
       - model: resnext101
         precision: fp16
         runtime: qnn_dlc
-        predicted_ms: 9.406
+        predicted_ms: 9.417
         measured_ms: 9.874
-        error_pct: -4.7
+        error_pct: -4.6
       - model: resnext101
         precision: int8
         runtime: qnn_dlc
-        predicted_ms: 3.217
+        predicted_ms: 2.945
         measured_ms: 3.877
-        error_pct: -17.0
+        error_pct: -24.0
       - model: wideresnet50
         precision: fp16
         runtime: qnn_dlc
-        predicted_ms: 6.969
+        predicted_ms: 7.089
         measured_ms: 9.191
-        error_pct: -24.2
+        error_pct: -22.9
       - model: wideresnet50
         precision: int8
         runtime: qnn_dlc
-        predicted_ms: 2.255
+        predicted_ms: 2.099
         measured_ms: 2.537
-        error_pct: -11.1
+        error_pct: -17.3
       - model: efficientnet_b0
         precision: fp16
         runtime: qnn_dlc
-        predicted_ms: 3.19
+        predicted_ms: 3.321
         measured_ms: 3.601
-        error_pct: -11.4
+        error_pct: -7.8
+      - model: efficientnet_b4
+        precision: fp16
+        runtime: qnn_dlc
+        predicted_ms: 7.113
+        measured_ms: 7.805
+        error_pct: -8.9
       - model: googlenet
         precision: fp16
         runtime: qnn_dlc
-        predicted_ms: 1.692
+        predicted_ms: 1.747
         measured_ms: 1.766
-        error_pct: -4.2
+        error_pct: -1.1
       - model: googlenet
         precision: int8
         runtime: qnn_dlc
-        predicted_ms: 0.5336
+        predicted_ms: 0.581
         measured_ms: 0.415
-        error_pct: 28.6
+        error_pct: 40.0
       - model: convnext_tiny
         precision: fp16
         runtime: qnn_dlc
-        predicted_ms: 8.727
+        predicted_ms: 9.17
         measured_ms: 9.628
-        error_pct: -9.4
+        error_pct: -4.8
       - model: convnext_base
         precision: fp16
         runtime: qnn_dlc
-        predicted_ms: 21.7
+        predicted_ms: 22.54
         measured_ms: 20.603
-        error_pct: 5.3
+        error_pct: 9.4
       - model: mediapipe_hand_landmarks
         precision: fp16
         runtime: qnn_dlc
-        predicted_ms: 1.619
+        predicted_ms: 0.6688
         measured_ms: 0.966
-        error_pct: 67.6
+        error_pct: -30.8
       - model: mediapipe_hand_landmarks
         precision: int8
         runtime: qnn_dlc
-        predicted_ms: 0.551
+        predicted_ms: 0.3656
         measured_ms: 0.398
-        error_pct: 38.4
+        error_pct: -8.1
     schedule:
       value: critical_path
       provenance: measured
-      source: 'chosen by leave-one-model-out over the training models (best mean |log error|: sequential 0.145, critical_path
-        0.107); fitted 2026-12-24 by `python -m device_profiles fit` to 30 published measurements of 18 models (xr2_gen2/npu,
+      source: 'chosen by leave-one-model-out over the training models (best mean |log error|: sequential 0.230, critical_path
+        0.209); fitted 2026-12-24 by `python -m device_profiles fit` to 37 published measurements of 21 models (xr2_gen2/npu,
         runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
-        8 held-out models never in the fit'
+        10 held-out models never in the fit'
+    fusion:
+      value: residual
+      provenance: measured
+      source: 'leave-one-family-out over the QCS8450 qnn_dlc rows of device_profiles/measurements/aihub_v0.46.1.csv (fit --cv):
+        MediaPipe''s BlazeBlock networks, an Add and a ReLU after every block, fit only when those are not charged as passes
+        over memory of their own (docs/device-profiles.md, Predicted against measured)'
     runtimes:
       tflite:
         operators: qnn_ep
@@ -781,172 +848,178 @@ compute_units:
             source: int8 / 2 (Hexagon fp16 at half the int8 MAC rate)
         efficiency:
           conv:
-            value: 0.7399
+            value: 0.7476
             provenance: measured
-            source: fitted 2026-12-24 by `python -m device_profiles fit` to 31 published measurements of 18 models (xr2_gen2/npu,
+            source: fitted 2026-12-24 by `python -m device_profiles fit` to 38 published measurements of 21 models (xr2_gen2/npu,
               runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
-              8 held-out models never in the fit; share of a prediction up to 7%
+              10 held-out models never in the fit; share of a prediction up to 4%
           depthwise_conv:
-            value: 0.1599
+            value: 0.168
             provenance: estimate
             source: int8/depthwise_conv x the median fp16/int8 ratio of conv, matmul (fp16 depthwise_conv not identified by
               the measurements); as used by the fit 2026-12-24 (xr2_gen2/npu, runtime tflite, precisions fp16, int8, devices
               QCS8450 (Proxy))
           matmul:
-            value: 0.2273
+            value: 0.238
             provenance: measured
-            source: fitted 2026-12-24 by `python -m device_profiles fit` to 31 published measurements of 18 models (xr2_gen2/npu,
+            source: fitted 2026-12-24 by `python -m device_profiles fit` to 38 published measurements of 21 models (xr2_gen2/npu,
               runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
-              8 held-out models never in the fit; share of a prediction up to 62%
+              10 held-out models never in the fit; share of a prediction up to 59%
           grid_sample:
             value: 0.02
             provenance: estimate
             source: the prior (no measurement exercised it); as used by the fit 2026-12-21 (xr2_gen2/npu, runtime qnn_dlc,
               precisions fp16, int8, devices QCS8450 (Proxy))
           elementwise:
-            value: 0.317
+            value: 0.3328
             provenance: estimate
             source: int8/elementwise x the median fp16/int8 ratio of conv, matmul (fp16 elementwise not identified by the
               measurements); as used by the fit 2026-12-24 (xr2_gen2/npu, runtime tflite, precisions fp16, int8, devices QCS8450
               (Proxy))
           reduction:
-            value: 0.2132
+            value: 0.224
             provenance: estimate
             source: int8/reduction x the median fp16/int8 ratio of conv, matmul (fp16 reduction not identified by the measurements);
               as used by the fit 2026-12-24 (xr2_gen2/npu, runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy))
           data_movement:
-            value: 0.3198
+            value: 0.336
             provenance: estimate
             source: int8/data_movement x the median fp16/int8 ratio of conv, matmul (fp16 data_movement not identified by
               the measurements); as used by the fit 2026-12-24 (xr2_gen2/npu, runtime tflite, precisions fp16, int8, devices
               QCS8450 (Proxy))
         dispatch_overhead_us:
-          value: 1.982
+          value: 2.022
           provenance: measured
-          source: fitted 2026-12-24 by `python -m device_profiles fit` to 31 published measurements of 18 models (xr2_gen2/npu,
+          source: fitted 2026-12-24 by `python -m device_profiles fit` to 38 published measurements of 21 models (xr2_gen2/npu,
             runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
-            8 held-out models never in the fit; share of a prediction up to 90%
+            10 held-out models never in the fit; share of a prediction up to 74%
         inference_overhead_us:
-          value: 0.001
-          provenance: estimate
-          source: fitted, under 2% of every prediction (not identified); as used by the fit 2026-12-24 (xr2_gen2/npu, runtime
-            tflite, precisions fp16, int8, devices QCS8450 (Proxy))
+          value: 16.49
+          provenance: measured
+          source: fitted 2026-12-24 by `python -m device_profiles fit` to 38 published measurements of 21 models (xr2_gen2/npu,
+            runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
+            10 held-out models never in the fit; share of a prediction up to 16%
         precision_overheads:
           int8:
             inference_overhead_us:
-              value: 0.001
-              provenance: estimate
-              source: fitted, under 2% of every prediction (not identified); as used by the fit 2026-12-24 (xr2_gen2/npu,
-                runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy))
-            dispatch_overhead_us:
-              value: 2.366
+              value: 24.13
               provenance: measured
-              source: fitted 2026-12-24 by `python -m device_profiles fit` to 31 published measurements of 18 models (xr2_gen2/npu,
+              source: fitted 2026-12-24 by `python -m device_profiles fit` to 38 published measurements of 21 models (xr2_gen2/npu,
                 runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
-                8 held-out models never in the fit; share of a prediction up to 98%
+                10 held-out models never in the fit; share of a prediction up to 21%
+            dispatch_overhead_us:
+              value: 2.321
+              provenance: measured
+              source: fitted 2026-12-24 by `python -m device_profiles fit` to 38 published measurements of 21 models (xr2_gen2/npu,
+                runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
+                10 held-out models never in the fit; share of a prediction up to 77%
         precision_efficiency:
           int8:
             conv:
-              value: 0.721
+              value: 0.6792
               provenance: measured
-              source: fitted 2026-12-24 by `python -m device_profiles fit` to 31 published measurements of 18 models (xr2_gen2/npu,
+              source: fitted 2026-12-24 by `python -m device_profiles fit` to 38 published measurements of 21 models (xr2_gen2/npu,
                 runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
-                8 held-out models never in the fit; share of a prediction up to 16%
+                10 held-out models never in the fit; share of a prediction up to 13%
             data_movement:
-              value: 0.309
+              value: 0.3058
               provenance: estimate
               source: 'not identified by the measurements (share of a prediction up to 0%): set by its tie to fp16/data_movement
-                x the fitted int8/fp16 ratio; fitted 2026-12-24 by `python -m device_profiles fit` to 31 published measurements
-                of 18 models (xr2_gen2/npu, runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
-                8 held-out models never in the fit'
+                x the fitted int8/fp16 ratio; fitted 2026-12-24 by `python -m device_profiles fit` to 38 published measurements
+                of 21 models (xr2_gen2/npu, runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
+                10 held-out models never in the fit'
             depthwise_conv:
-              value: 0.1545
+              value: 0.1529
               provenance: estimate
               source: 'not identified by the measurements (share of a prediction up to 0%): set by its tie to fp16/depthwise_conv
-                x the fitted int8/fp16 ratio; fitted 2026-12-24 by `python -m device_profiles fit` to 31 published measurements
-                of 18 models (xr2_gen2/npu, runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
-                8 held-out models never in the fit'
+                x the fitted int8/fp16 ratio; fitted 2026-12-24 by `python -m device_profiles fit` to 38 published measurements
+                of 21 models (xr2_gen2/npu, runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
+                10 held-out models never in the fit'
             elementwise:
-              value: 0.3063
+              value: 0.3029
               provenance: estimate
               source: 'not identified by the measurements (share of a prediction up to 0%): set by its tie to fp16/elementwise
-                x the fitted int8/fp16 ratio; fitted 2026-12-24 by `python -m device_profiles fit` to 31 published measurements
-                of 18 models (xr2_gen2/npu, runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
-                8 held-out models never in the fit'
+                x the fitted int8/fp16 ratio; fitted 2026-12-24 by `python -m device_profiles fit` to 38 published measurements
+                of 21 models (xr2_gen2/npu, runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
+                10 held-out models never in the fit'
             grid_sample:
               value: 0.02
               provenance: estimate
               source: the prior (no measurement exercised it); as used by the fit 2026-12-24 (xr2_gen2/npu, runtime tflite,
                 precisions fp16, int8, devices QCS8450 (Proxy))
             matmul:
-              value: 0.2071
+              value: 0.2069
               provenance: measured
-              source: fitted 2026-12-24 by `python -m device_profiles fit` to 31 published measurements of 18 models (xr2_gen2/npu,
+              source: fitted 2026-12-24 by `python -m device_profiles fit` to 38 published measurements of 21 models (xr2_gen2/npu,
                 runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
-                8 held-out models never in the fit; share of a prediction up to 71%
+                10 held-out models never in the fit; share of a prediction up to 68%
             reduction:
-              value: 0.206
+              value: 0.2039
               provenance: estimate
               source: 'not identified by the measurements (share of a prediction up to 0%): set by its tie to fp16/reduction
-                x the fitted int8/fp16 ratio; fitted 2026-12-24 by `python -m device_profiles fit` to 31 published measurements
-                of 18 models (xr2_gen2/npu, runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
-                8 held-out models never in the fit'
+                x the fitted int8/fp16 ratio; fitted 2026-12-24 by `python -m device_profiles fit` to 38 published measurements
+                of 21 models (xr2_gen2/npu, runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
+                10 held-out models never in the fit'
         memory_efficiency:
           fp16:
-            value: 1.419
+            value: 1.323
             provenance: measured
-            source: fitted 2026-12-24 by `python -m device_profiles fit` to 31 published measurements of 18 models (xr2_gen2/npu,
+            source: fitted 2026-12-24 by `python -m device_profiles fit` to 38 published measurements of 21 models (xr2_gen2/npu,
               runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
-              8 held-out models never in the fit; share of a prediction up to 55%
+              10 held-out models never in the fit; share of a prediction up to 78%
           int8:
-            value: 1.848
+            value: 1.588
             provenance: measured
-            source: fitted 2026-12-24 by `python -m device_profiles fit` to 31 published measurements of 18 models (xr2_gen2/npu,
+            source: fitted 2026-12-24 by `python -m device_profiles fit` to 38 published measurements of 21 models (xr2_gen2/npu,
               runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
-              8 held-out models never in the fit; share of a prediction up to 44%
+              10 held-out models never in the fit; share of a prediction up to 65%
         weight_memory_efficiency:
           fp16:
-            value: 0.6744
+            value: 0.5451
             provenance: measured
-            source: fitted 2026-12-24 by `python -m device_profiles fit` to 31 published measurements of 18 models (xr2_gen2/npu,
+            source: fitted 2026-12-24 by `python -m device_profiles fit` to 38 published measurements of 21 models (xr2_gen2/npu,
               runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
-              8 held-out models never in the fit; share of a prediction up to 41%
+              10 held-out models never in the fit; share of a prediction up to 55%
           int8:
-            value: 1.199
+            value: 1.022
             provenance: measured
-            source: fitted 2026-12-24 by `python -m device_profiles fit` to 31 published measurements of 18 models (xr2_gen2/npu,
+            source: fitted 2026-12-24 by `python -m device_profiles fit` to 38 published measurements of 21 models (xr2_gen2/npu,
               runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
-              8 held-out models never in the fit; share of a prediction up to 36%
+              10 held-out models never in the fit; share of a prediction up to 46%
         latency_error_band:
           low:
-            value: 0.612
+            value: 0.867
             provenance: measured
-            source: 'measured / predicted latency of the 13 held-out measurements (convnext_base, convnext_tiny, efficientnet_b0,
-              googlenet, mediapipe_hand_landmarks, resnet18, resnext101, wideresnet50): median |error| 8.3 %, worst x1.63;
-              at least +-10%'
+            source: 'measured / predicted latency of the 16 held-out measurements (convnext_base, convnext_tiny, efficientnet_b0,
+              efficientnet_b4, googlenet, mediapipe_hand_landmarks, resnet18, resnext101, resnext50, wideresnet50): median
+              |error| 11.3 %, worst x1.48; at least +-10%'
           high:
-            value: 1.24
+            value: 1.48
             provenance: measured
-            source: 'measured / predicted latency of the 13 held-out measurements (convnext_base, convnext_tiny, efficientnet_b0,
-              googlenet, mediapipe_hand_landmarks, resnet18, resnext101, wideresnet50): median |error| 8.3 %, worst x1.63;
-              at least +-10%'
+            source: 'measured / predicted latency of the 16 held-out measurements (convnext_base, convnext_tiny, efficientnet_b0,
+              efficientnet_b4, googlenet, mediapipe_hand_landmarks, resnet18, resnext101, resnext50, wideresnet50): median
+              |error| 11.3 %, worst x1.48; at least +-10%'
         fit:
           date: '2026-12-24'
           files:
           - device_profiles/measurements/aihub_v0.46.1.csv
           selection: xr2_gen2/npu, runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy)
           method: 'Huber IRLS Gauss-Newton on log latency, schedule critical_path, huber 0.1, prior weight 0.01 (chosen by
-            leave-one-model-out over the training models: {''sequential 1e-05'': 0.2674, ''sequential 0.0001'': 0.1853, ''sequential
-            0.001'': 0.1942, ''sequential 0.01'': 0.1876, ''critical_path 1e-05'': 0.2371, ''critical_path 0.0001'': 0.1768,
-            ''critical_path 0.001'': 0.1508, ''critical_path 0.01'': 0.1359}), tie weight 1.0; parameters under 2% of every
+            leave-one-model-out over the training models: {''sequential 1e-05'': 0.3293, ''sequential 0.0001'': 0.3087, ''sequential
+            0.001'': 0.2633, ''sequential 0.01'': 0.2402, ''critical_path 1e-05'': 0.2873, ''critical_path 0.0001'': 0.3051,
+            ''critical_path 0.001'': 0.2399, ''critical_path 0.01'': 0.2203}), tie weight 1.0; parameters under 2% of every
             prediction kept at the prior'
           train_models:
           - densenet121
-          - efficientnet_b4
           - efficientnet_v2_s
           - facemap_3dmm
           - inception_v3
+          - mediapipe_face_landmarks
           - mediapipe_gesture_mlp
+          - mediapipe_hand_landmarks_256
+          - mediapipe_palm_detector
+          - mediapipe_pose_detector
+          - mediapipe_pose_landmarks
           - mnasnet05
           - mobilenet_v2
           - mobilenet_v3_large
@@ -955,7 +1028,6 @@ compute_units:
           - regnet_y_800mf
           - resnet101
           - resnet50
-          - resnext50
           - shufflenet_v2
           - squeezenet1_1
           - vit
@@ -963,20 +1035,22 @@ compute_units:
           - convnext_base
           - convnext_tiny
           - efficientnet_b0
+          - efficientnet_b4
           - googlenet
           - mediapipe_hand_landmarks
           - resnet18
           - resnext101
+          - resnext50
           - wideresnet50
           not_identified:
-          - call fp16
-          - call int8
           - fp16/data_movement
           - fp16/depthwise_conv
           - fp16/elementwise
           - fp16/reduction
           uncertainty:
             terms:
+            - call fp16
+            - call int8
             - dispatch fp16
             - dispatch int8
             - fp16/conv
@@ -994,426 +1068,522 @@ compute_units:
             - weights fp16
             - weights int8
             sd_log:
-            - 0.137
-            - 0.121
-            - 0.202
-            - 0.155
-            - 0.103
-            - 0.402
-            - 0.2
-            - 0.155
-            - 0.155
-            - 0.155
-            - 0.142
-            - 0.155
-            - 0.164
-            - 0.189
-            - 0.19
-            - 0.211
+            - 1.71
+            - 1.11
+            - 0.275
+            - 0.231
+            - 0.225
+            - 0.18
+            - 0.123
+            - 0.477
+            - 0.224
+            - 0.178
+            - 0.178
+            - 0.178
+            - 0.167
+            - 0.178
+            - 0.126
+            - 0.191
+            - 0.182
+            - 0.209
             x95:
-            - 1.31
+            - 28.7
+            - 8.72
+            - 1.71
+            - 1.57
+            - 1.56
+            - 1.42
             - 1.27
-            - 1.48
-            - 1.36
-            - 1.22
-            - 2.2
-            - 1.48
-            - 1.36
-            - 1.36
-            - 1.36
-            - 1.32
-            - 1.36
-            - 1.38
+            - 2.54
+            - 1.55
+            - 1.42
+            - 1.42
+            - 1.42
+            - 1.39
+            - 1.42
+            - 1.28
             - 1.45
-            - 1.45
-            - 1.51
+            - 1.43
+            - 1.5
             correlation:
             - - 1.0
               - 0.0
+              - -0.765
+              - -0.0
+              - 0.007
+              - 0.005
+              - 0.034
+              - -0.0
+              - 0.004
+              - -0.002
+              - -0.002
+              - -0.002
+              - 0.002
+              - -0.002
+              - 0.099
+              - -0.0
+              - -0.056
+              - -0.0
+            - - 0.0
+              - 1.0
+              - 0.0
+              - -0.743
+              - 0.011
+              - 0.01
+              - -0.0
+              - 0.02
+              - 0.021
+              - 0.006
+              - 0.006
+              - 0.006
+              - 0.026
+              - 0.006
+              - -0.001
+              - 0.084
+              - -0.0
+              - -0.166
+            - - -0.765
+              - 0.0
+              - 1.0
+              - -0.0
+              - -0.001
               - 0.003
-              - -0.004
-              - -0.156
-              - -0.0
-              - 0.002
+              - -0.088
               - 0.0
-              - 0.0
-              - 0.0
-              - -0.002
-              - 0.0
-              - -0.051
-              - 0.0
-              - -0.094
-              - -0.0
-            - - 0.0
-              - 1.0
-              - 0.004
-              - -0.013
-              - -0.0
-              - -0.444
-              - 0.002
-              - -0.003
-              - -0.003
-              - -0.003
-              - -0.026
-              - -0.003
-              - 0.002
-              - -0.048
               - -0.001
-              - -0.101
-            - - 0.003
-              - 0.004
-              - 1.0
-              - 0.089
-              - 0.004
-              - 0.01
-              - 0.65
-              - -0.14
-              - -0.14
-              - -0.14
-              - -0.051
-              - -0.14
-              - -0.026
-              - -0.059
-              - -0.042
-              - -0.056
-            - - -0.004
-              - -0.013
-              - 0.089
-              - 1.0
-              - 0.03
-              - 0.029
-              - -0.069
-              - -0.183
-              - -0.183
-              - -0.183
-              - 0.466
-              - -0.183
-              - -0.129
-              - -0.061
-              - 0.061
-              - 0.028
-            - - -0.156
               - -0.0
-              - 0.004
-              - 0.03
-              - 1.0
+              - -0.0
+              - -0.0
               - 0.001
-              - -0.001
-              - -0.006
-              - -0.006
-              - -0.006
-              - 0.014
-              - -0.006
-              - -0.337
-              - -0.002
-              - -0.259
-              - 0.001
+              - -0.0
+              - -0.242
+              - -0.0
+              - -0.021
+              - 0.0
             - - -0.0
-              - -0.444
+              - -0.743
+              - -0.0
+              - 1.0
+              - -0.003
+              - -0.007
+              - 0.0
+              - -0.252
+              - -0.007
+              - -0.003
+              - -0.003
+              - -0.003
+              - -0.016
+              - -0.003
+              - 0.001
+              - -0.246
+              - -0.0
+              - 0.122
+            - - 0.007
+              - 0.011
+              - -0.001
+              - -0.003
+              - 1.0
+              - 0.075
+              - 0.001
+              - -0.01
+              - 0.621
+              - -0.127
+              - -0.127
+              - -0.127
+              - -0.057
+              - -0.127
+              - -0.008
+              - -0.009
+              - -0.047
+              - -0.047
+            - - 0.005
               - 0.01
-              - 0.029
-              - 0.001
+              - 0.003
+              - -0.007
+              - 0.075
               - 1.0
-              - 0.026
-              - 0.012
-              - 0.012
-              - 0.011
-              - 0.066
-              - 0.012
               - -0.004
-              - -0.429
-              - 0.001
-              - -0.206
-            - - 0.002
-              - 0.002
-              - 0.65
+              - 0.013
               - -0.069
+              - -0.158
+              - -0.158
+              - -0.158
+              - 0.462
+              - -0.158
+              - -0.083
+              - -0.054
+              - 0.028
+              - 0.017
+            - - 0.034
+              - -0.0
+              - -0.088
+              - 0.0
+              - 0.001
+              - -0.004
+              - 1.0
+              - -0.0
+              - 0.001
+              - 0.001
+              - 0.001
+              - 0.001
+              - -0.002
+              - 0.001
+              - -0.111
+              - 0.0
+              - -0.412
+              - -0.0
+            - - -0.0
+              - 0.02
+              - 0.0
+              - -0.252
+              - -0.01
+              - 0.013
+              - -0.0
+              - 1.0
+              - -0.012
+              - 0.001
+              - 0.001
+              - 0.001
+              - 0.025
+              - 0.001
               - -0.001
-              - 0.026
-              - 1.0
-              - 0.137
-              - 0.137
-              - 0.138
-              - 0.078
-              - 0.137
+              - -0.241
+              - 0.001
+              - -0.395
+            - - 0.004
+              - 0.021
               - -0.001
-              - -0.114
-              - -0.035
-              - -0.079
-            - - 0.0
-              - -0.003
-              - -0.14
-              - -0.183
-              - -0.006
-              - 0.012
-              - 0.137
+              - -0.007
+              - 0.621
+              - -0.069
+              - 0.001
+              - -0.012
               - 1.0
-              - 0.318
-              - 0.318
-              - 0.144
-              - 0.318
-              - 0.025
-              - -0.036
-              - -0.005
-              - -0.005
-            - - 0.0
-              - -0.003
-              - -0.14
-              - -0.183
-              - -0.006
-              - 0.012
-              - 0.137
-              - 0.318
-              - 1.0
-              - 0.318
-              - 0.144
-              - 0.318
-              - 0.025
-              - -0.036
-              - -0.005
-              - -0.005
-            - - 0.0
-              - -0.003
-              - -0.14
-              - -0.183
-              - -0.006
-              - 0.011
-              - 0.138
-              - 0.318
-              - 0.318
-              - 1.0
-              - 0.144
-              - 0.318
-              - 0.025
-              - -0.036
-              - -0.005
-              - -0.005
+              - 0.125
+              - 0.125
+              - 0.125
+              - 0.063
+              - 0.125
+              - 0.005
+              - -0.034
+              - -0.033
+              - -0.072
             - - -0.002
-              - -0.026
-              - -0.051
-              - 0.466
-              - 0.014
-              - 0.066
-              - 0.078
-              - 0.144
-              - 0.144
-              - 0.144
-              - 1.0
-              - 0.144
-              - -0.059
-              - -0.155
-              - 0.033
-              - 0.041
-            - - 0.0
+              - 0.006
+              - -0.0
               - -0.003
-              - -0.14
-              - -0.183
+              - -0.127
+              - -0.158
+              - 0.001
+              - 0.001
+              - 0.125
+              - 1.0
+              - 0.276
+              - 0.276
+              - 0.129
+              - 0.276
+              - 0.013
+              - -0.02
+              - 0.001
               - -0.006
-              - 0.012
-              - 0.137
-              - 0.318
-              - 0.318
-              - 0.318
-              - 0.144
-              - 1.0
-              - 0.025
-              - -0.036
-              - -0.005
-              - -0.005
-            - - -0.051
-              - 0.002
-              - -0.026
-              - -0.129
-              - -0.337
-              - -0.004
-              - -0.001
-              - 0.025
-              - 0.025
-              - 0.025
-              - -0.059
-              - 0.025
-              - 1.0
-              - 0.009
-              - -0.456
+            - - -0.002
+              - 0.006
+              - -0.0
               - -0.003
-            - - 0.0
-              - -0.048
-              - -0.059
-              - -0.061
+              - -0.127
+              - -0.158
+              - 0.001
+              - 0.001
+              - 0.125
+              - 0.276
+              - 1.0
+              - 0.276
+              - 0.129
+              - 0.276
+              - 0.013
+              - -0.02
+              - 0.001
+              - -0.006
+            - - -0.002
+              - 0.006
+              - -0.0
+              - -0.003
+              - -0.127
+              - -0.158
+              - 0.001
+              - 0.001
+              - 0.125
+              - 0.276
+              - 0.276
+              - 1.0
+              - 0.13
+              - 0.276
+              - 0.013
+              - -0.021
+              - 0.001
+              - -0.007
+            - - 0.002
+              - 0.026
+              - 0.001
+              - -0.016
+              - -0.057
+              - 0.462
               - -0.002
-              - -0.429
-              - -0.114
-              - -0.036
-              - -0.036
-              - -0.036
-              - -0.155
-              - -0.036
-              - 0.009
+              - 0.025
+              - 0.063
+              - 0.129
+              - 0.129
+              - 0.13
               - 1.0
-              - -0.001
-              - -0.236
-            - - -0.094
-              - -0.001
-              - -0.042
-              - 0.061
-              - -0.259
-              - 0.001
-              - -0.035
-              - -0.005
-              - -0.005
-              - -0.005
-              - 0.033
-              - -0.005
-              - -0.456
-              - -0.001
-              - 1.0
-              - 0.004
-            - - -0.0
-              - -0.101
-              - -0.056
-              - 0.028
-              - 0.001
-              - -0.206
-              - -0.079
-              - -0.005
-              - -0.005
-              - -0.005
-              - 0.041
-              - -0.005
+              - 0.129
+              - -0.038
+              - -0.124
+              - 0.018
+              - 0.02
+            - - -0.002
+              - 0.006
+              - -0.0
               - -0.003
-              - -0.236
-              - 0.004
+              - -0.127
+              - -0.158
+              - 0.001
+              - 0.001
+              - 0.125
+              - 0.276
+              - 0.276
+              - 0.276
+              - 0.129
+              - 1.0
+              - 0.013
+              - -0.02
+              - 0.001
+              - -0.006
+            - - 0.099
+              - -0.001
+              - -0.242
+              - 0.001
+              - -0.008
+              - -0.083
+              - -0.111
+              - -0.001
+              - 0.005
+              - 0.013
+              - 0.013
+              - 0.013
+              - -0.038
+              - 0.013
+              - 1.0
+              - 0.005
+              - -0.296
+              - -0.001
+            - - -0.0
+              - 0.084
+              - -0.0
+              - -0.246
+              - -0.009
+              - -0.054
+              - 0.0
+              - -0.241
+              - -0.034
+              - -0.02
+              - -0.02
+              - -0.021
+              - -0.124
+              - -0.02
+              - 0.005
+              - 1.0
+              - -0.001
+              - -0.161
+            - - -0.056
+              - -0.0
+              - -0.021
+              - -0.0
+              - -0.047
+              - 0.028
+              - -0.412
+              - 0.001
+              - -0.033
+              - 0.001
+              - 0.001
+              - 0.001
+              - 0.018
+              - 0.001
+              - -0.296
+              - -0.001
+              - 1.0
+              - 0.003
+            - - -0.0
+              - -0.166
+              - 0.0
+              - 0.122
+              - -0.047
+              - 0.017
+              - -0.0
+              - -0.395
+              - -0.072
+              - -0.006
+              - -0.006
+              - -0.007
+              - 0.02
+              - -0.006
+              - -0.001
+              - -0.161
+              - 0.003
               - 1.0
           train_error:
-            n: 31
-            median_abs_error_pct: 7.755
-            max_abs_error_pct: 55.99
-            worst_factor: 1.56
-            within_1_5x: 30
-            within_25pct: 27
-            band_low: 0.6411
-            band_high: 1.437
+            n: 38
+            median_abs_error_pct: 8.692
+            max_abs_error_pct: 69.84
+            worst_factor: 2.402
+            within_1_5x: 34
+            within_25pct: 31
+            band_low: 0.5888
+            band_high: 2.402
           held_out_error:
-            n: 13
-            median_abs_error_pct: 8.29
-            max_abs_error_pct: 63.49
-            worst_factor: 1.635
-            within_1_5x: 12
-            within_25pct: 12
-            band_low: 0.6117
-            band_high: 1.242
+            n: 16
+            median_abs_error_pct: 11.35
+            max_abs_error_pct: 32.65
+            worst_factor: 1.485
+            within_1_5x: 16
+            within_25pct: 15
+            band_low: 0.8671
+            band_high: 1.485
           held_out:
           - model: resnet18
             precision: fp16
             runtime: tflite
-            predicted_ms: 2.065
+            predicted_ms: 2.062
             measured_ms: 2.478
-            error_pct: -16.7
+            error_pct: -16.8
           - model: resnet18
             precision: int8
             runtime: tflite
-            predicted_ms: 0.5436
+            predicted_ms: 0.5393
             measured_ms: 0.609
-            error_pct: -10.7
+            error_pct: -11.4
+          - model: resnext50
+            precision: fp16
+            runtime: tflite
+            predicted_ms: 3.6
+            measured_ms: 4.056
+            error_pct: -11.2
+          - model: resnext50
+            precision: int8
+            runtime: tflite
+            predicted_ms: 1.093
+            measured_ms: 1.276
+            error_pct: -14.3
           - model: resnext101
             precision: fp16
             runtime: tflite
-            predicted_ms: 9.239
+            predicted_ms: 9.366
             measured_ms: 9.84
-            error_pct: -6.1
+            error_pct: -4.8
           - model: resnext101
             precision: int8
             runtime: tflite
-            predicted_ms: 3.119
+            predicted_ms: 2.929
             measured_ms: 3.873
-            error_pct: -19.5
+            error_pct: -24.4
           - model: wideresnet50
             precision: fp16
             runtime: tflite
-            predicted_ms: 6.811
+            predicted_ms: 6.991
             measured_ms: 8.173
-            error_pct: -16.7
+            error_pct: -14.5
           - model: wideresnet50
             precision: int8
             runtime: tflite
-            predicted_ms: 2.216
+            predicted_ms: 2.143
             measured_ms: 2.398
-            error_pct: -7.6
+            error_pct: -10.6
           - model: efficientnet_b0
             precision: fp16
             runtime: tflite
-            predicted_ms: 3.205
+            predicted_ms: 3.333
             measured_ms: 3.616
-            error_pct: -11.4
+            error_pct: -7.8
+          - model: efficientnet_b4
+            precision: fp16
+            runtime: tflite
+            predicted_ms: 7.138
+            measured_ms: 7.901
+            error_pct: -9.7
           - model: googlenet
             precision: fp16
             runtime: tflite
-            predicted_ms: 1.684
+            predicted_ms: 1.734
             measured_ms: 1.766
-            error_pct: -4.6
+            error_pct: -1.8
           - model: googlenet
             precision: int8
             runtime: tflite
-            predicted_ms: 0.4299
+            predicted_ms: 0.4913
             measured_ms: 0.426
-            error_pct: 0.9
+            error_pct: 15.3
           - model: convnext_tiny
             precision: fp16
             runtime: tflite
-            predicted_ms: 8.141
+            predicted_ms: 8.523
             measured_ms: 8.877
-            error_pct: -8.3
+            error_pct: -4.0
           - model: convnext_base
             precision: fp16
             runtime: tflite
-            predicted_ms: 19.39
+            predicted_ms: 19.98
             measured_ms: 19.73
-            error_pct: -1.7
+            error_pct: 1.3
           - model: mediapipe_hand_landmarks
             precision: fp16
             runtime: tflite
-            predicted_ms: 1.625
+            predicted_ms: 0.6694
             measured_ms: 0.994
-            error_pct: 63.5
+            error_pct: -32.7
           - model: mediapipe_hand_landmarks
             precision: int8
             runtime: tflite
-            predicted_ms: 0.4332
+            predicted_ms: 0.3405
             measured_ms: 0.403
-            error_pct: 7.5
+            error_pct: -15.5
         schedule:
           value: critical_path
           provenance: measured
-          source: 'chosen by leave-one-model-out over the training models (best mean |log error|: sequential 0.185, critical_path
-            0.136); fitted 2026-12-24 by `python -m device_profiles fit` to 31 published measurements of 18 models (xr2_gen2/npu,
+          source: 'chosen by leave-one-model-out over the training models (best mean |log error|: sequential 0.240, critical_path
+            0.220); fitted 2026-12-24 by `python -m device_profiles fit` to 38 published measurements of 21 models (xr2_gen2/npu,
             runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
-            8 held-out models never in the fit'
+            10 held-out models never in the fit'
+        fusion:
+          value: residual
+          provenance: measured
+          source: 'leave-one-family-out over the QCS8450 qnn_dlc rows of device_profiles/measurements/aihub_v0.46.1.csv (fit
+            --cv): MediaPipe''s BlazeBlock networks, an Add and a ReLU after every block, fit only when those are not charged
+            as passes over memory of their own (docs/device-profiles.md, Predicted against measured)'
         input_ns_per_byte:
           fp16:
-            value: 1.67
+            value: 1.598
             provenance: measured
-            source: fitted 2026-12-24 by `python -m device_profiles fit` to 31 published measurements of 18 models (xr2_gen2/npu,
+            source: fitted 2026-12-24 by `python -m device_profiles fit` to 38 published measurements of 21 models (xr2_gen2/npu,
               runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
-              8 held-out models never in the fit; share of a prediction up to 73%
+              10 held-out models never in the fit; share of a prediction up to 69%
           int8:
-            value: 0.1954
+            value: 0.2105
             provenance: measured
-            source: fitted 2026-12-24 by `python -m device_profiles fit` to 31 published measurements of 18 models (xr2_gen2/npu,
+            source: fitted 2026-12-24 by `python -m device_profiles fit` to 38 published measurements of 21 models (xr2_gen2/npu,
               runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
-              8 held-out models never in the fit; share of a prediction up to 38%
+              10 held-out models never in the fit; share of a prediction up to 35%
     input_ns_per_byte:
       fp16:
-        value: 1.657
+        value: 1.598
         provenance: measured
-        source: fitted 2026-12-24 by `python -m device_profiles fit` to 30 published measurements of 18 models (xr2_gen2/npu,
+        source: fitted 2026-12-24 by `python -m device_profiles fit` to 37 published measurements of 21 models (xr2_gen2/npu,
           runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
-          8 held-out models never in the fit; share of a prediction up to 73%
+          10 held-out models never in the fit; share of a prediction up to 69%
       int8:
-        value: 0.3539
+        value: 0.3499
         provenance: measured
-        source: fitted 2026-12-24 by `python -m device_profiles fit` to 30 published measurements of 18 models (xr2_gen2/npu,
+        source: fitted 2026-12-24 by `python -m device_profiles fit` to 37 published measurements of 21 models (xr2_gen2/npu,
           runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
-          8 held-out models never in the fit; share of a prediction up to 50%
+          10 held-out models never in the fit; share of a prediction up to 45%
 default_unit:
   fp32: gpu
   fp16: npu
