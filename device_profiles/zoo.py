@@ -772,9 +772,8 @@ def anchor_heads(n: Net, feats, coords: int):
             y = n.conv(f, width, 1, act=None)
             c, h, w = n.shapes[y]
             out.append(n.reshape(n.transpose(y, (0, 2, 3, 1)), (h * w * a, width // a)))
-    cat = [n.op("Concat", xs, (sum(n.shapes[x][0] for x in xs), n.shapes[xs[0]][1]), axis=1)
-           for xs in (boxes, scores)]
-    return tuple(cat)
+    return tuple(n.op("Concat", xs, (sum(n.shapes[x][0] for x in xs), n.shapes[xs[0]][1]), axis=1)
+                 for xs in (boxes, scores))
 
 
 def upsample2(n: Net, x) -> str:
@@ -792,6 +791,7 @@ def up_transpose(n: Net, x, cout) -> str:
 
 
 def _repeat(c, count, first_stride=1):
+    """blaze_stage widths: `count` blocks to c channels, the first with stride first_stride."""
     return [(c, first_stride)] + [(c, 1)] * (count - 1)
 
 

@@ -124,94 +124,95 @@ compute_units:
         source: int8 / 2 (Hexagon fp16 at half the int8 MAC rate)
     efficiency:
       conv:
-        value: 0.6748
+        value: 0.6189
         provenance: measured
         source: fitted 2026-12-24 by `python -m device_profiles fit` to 37 published measurements of 21 models (xr2_gen2/npu,
           runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
-          10 held-out models never in the fit; share of a prediction up to 6%
+          10 held-out models never in the fit; share of a prediction up to 8%
       depthwise_conv:
-        value: 0.1385
-        provenance: estimate
-        source: int8/depthwise_conv x the median fp16/int8 ratio of conv, matmul (fp16 depthwise_conv not identified by the
-          measurements); as used by the fit 2026-12-24 (xr2_gen2/npu, runtime qnn_dlc, precisions fp16, int8, devices QCS8450
-          (Proxy))
-      matmul:
-        value: 0.1779
+        value: 0.01617
         provenance: measured
         source: fitted 2026-12-24 by `python -m device_profiles fit` to 37 published measurements of 21 models (xr2_gen2/npu,
           runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
-          10 held-out models never in the fit; share of a prediction up to 69%
+          10 held-out models never in the fit; share of a prediction up to 62%
+      matmul:
+        value: 0.1679
+        provenance: measured
+        source: fitted 2026-12-24 by `python -m device_profiles fit` to 37 published measurements of 21 models (xr2_gen2/npu,
+          runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
+          10 held-out models never in the fit; share of a prediction up to 72%
       grid_sample:
         value: 0.02
         provenance: estimate
         source: the prior (no measurement exercised it); as used by the fit 2026-12-21 (xr2_gen2/npu, runtime qnn_dlc, precisions
           fp16, int8, devices QCS8450 (Proxy))
       elementwise:
-        value: 0.2742
+        value: 0.2541
         provenance: estimate
-        source: int8/elementwise x the median fp16/int8 ratio of conv, matmul (fp16 elementwise not identified by the measurements);
-          as used by the fit 2026-12-24 (xr2_gen2/npu, runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy))
+        source: int8/elementwise x the median fp16/int8 ratio of conv, depthwise_conv, matmul (fp16 elementwise not identified
+          by the measurements); as used by the fit 2026-12-24 (xr2_gen2/npu, runtime qnn_dlc, precisions fp16, int8, devices
+          QCS8450 (Proxy))
       reduction:
-        value: 0.1847
+        value: 0.1712
         provenance: estimate
-        source: int8/reduction x the median fp16/int8 ratio of conv, matmul (fp16 reduction not identified by the measurements);
-          as used by the fit 2026-12-24 (xr2_gen2/npu, runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy))
+        source: int8/reduction x the median fp16/int8 ratio of conv, depthwise_conv, matmul (fp16 reduction not identified
+          by the measurements); as used by the fit 2026-12-24 (xr2_gen2/npu, runtime qnn_dlc, precisions fp16, int8, devices
+          QCS8450 (Proxy))
       data_movement:
-        value: 0.2771
+        value: 0.2568
         provenance: estimate
-        source: int8/data_movement x the median fp16/int8 ratio of conv, matmul (fp16 data_movement not identified by the
-          measurements); as used by the fit 2026-12-24 (xr2_gen2/npu, runtime qnn_dlc, precisions fp16, int8, devices QCS8450
-          (Proxy))
+        source: int8/data_movement x the median fp16/int8 ratio of conv, depthwise_conv, matmul (fp16 data_movement not identified
+          by the measurements); as used by the fit 2026-12-24 (xr2_gen2/npu, runtime qnn_dlc, precisions fp16, int8, devices
+          QCS8450 (Proxy))
     dispatch_overhead_us:
-      value: 1.981
+      value: 1.943
       provenance: measured
       source: fitted 2026-12-24 by `python -m device_profiles fit` to 37 published measurements of 21 models (xr2_gen2/npu,
         runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
         10 held-out models never in the fit; share of a prediction up to 73%
     inference_overhead_us:
-      value: 17.61
+      value: 16.92
       provenance: measured
       source: fitted 2026-12-24 by `python -m device_profiles fit` to 37 published measurements of 21 models (xr2_gen2/npu,
         runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
-        10 held-out models never in the fit; share of a prediction up to 17%
+        10 held-out models never in the fit; share of a prediction up to 16%
     precision_overheads:
       int8:
         inference_overhead_us:
-          value: 32.79
+          value: 31.85
           provenance: measured
           source: fitted 2026-12-24 by `python -m device_profiles fit` to 37 published measurements of 21 models (xr2_gen2/npu,
             runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
             10 held-out models never in the fit; share of a prediction up to 28%
         dispatch_overhead_us:
-          value: 2.074
+          value: 2.001
           provenance: measured
           source: fitted 2026-12-24 by `python -m device_profiles fit` to 37 published measurements of 21 models (xr2_gen2/npu,
             runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
-            10 held-out models never in the fit; share of a prediction up to 70%
+            10 held-out models never in the fit; share of a prediction up to 69%
     precision_efficiency:
       int8:
         conv:
-          value: 0.7694
+          value: 0.8282
           provenance: measured
           source: fitted 2026-12-24 by `python -m device_profiles fit` to 37 published measurements of 21 models (xr2_gen2/npu,
             runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
             10 held-out models never in the fit; share of a prediction up to 9%
         data_movement:
-          value: 0.3186
+          value: 0.3469
           provenance: estimate
           source: 'not identified by the measurements (share of a prediction up to 0%): set by its tie to fp16/data_movement
             x the fitted int8/fp16 ratio; fitted 2026-12-24 by `python -m device_profiles fit` to 37 published measurements
             of 21 models (xr2_gen2/npu, runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
             10 held-out models never in the fit'
         depthwise_conv:
-          value: 0.1593
-          provenance: estimate
-          source: 'not identified by the measurements (share of a prediction up to 0%): set by its tie to fp16/depthwise_conv
-            x the fitted int8/fp16 ratio; fitted 2026-12-24 by `python -m device_profiles fit` to 37 published measurements
-            of 21 models (xr2_gen2/npu, runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
-            10 held-out models never in the fit'
+          value: 0.02874
+          provenance: measured
+          source: fitted 2026-12-24 by `python -m device_profiles fit` to 37 published measurements of 21 models (xr2_gen2/npu,
+            runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
+            10 held-out models never in the fit; share of a prediction up to 38%
         elementwise:
-          value: 0.3153
+          value: 0.3433
           provenance: estimate
           source: 'not identified by the measurements (share of a prediction up to 0%): set by its tie to fp16/elementwise
             x the fitted int8/fp16 ratio; fitted 2026-12-24 by `python -m device_profiles fit` to 37 published measurements
@@ -223,14 +224,14 @@ compute_units:
           source: the prior (no measurement exercised it); as used by the fit 2026-12-24 (xr2_gen2/npu, runtime qnn_dlc, precisions
             fp16, int8, devices QCS8450 (Proxy))
         matmul:
-          value: 0.2046
+          value: 0.2257
           provenance: estimate
           source: 'not identified by the measurements (share of a prediction up to 0%): set by its tie to fp16/matmul x the
             fitted int8/fp16 ratio; fitted 2026-12-24 by `python -m device_profiles fit` to 37 published measurements of 21
             models (xr2_gen2/npu, runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
             10 held-out models never in the fit'
         reduction:
-          value: 0.2124
+          value: 0.2312
           provenance: estimate
           source: 'not identified by the measurements (share of a prediction up to 0%): set by its tie to fp16/reduction x
             the fitted int8/fp16 ratio; fitted 2026-12-24 by `python -m device_profiles fit` to 37 published measurements
@@ -238,52 +239,52 @@ compute_units:
             10 held-out models never in the fit'
     memory_efficiency:
       fp16:
-        value: 1.33
+        value: 1.481
         provenance: measured
         source: fitted 2026-12-24 by `python -m device_profiles fit` to 37 published measurements of 21 models (xr2_gen2/npu,
           runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
-          10 held-out models never in the fit; share of a prediction up to 78%
+          10 held-out models never in the fit; share of a prediction up to 48%
       int8:
-        value: 1.289
+        value: 1.359
         provenance: measured
         source: fitted 2026-12-24 by `python -m device_profiles fit` to 37 published measurements of 21 models (xr2_gen2/npu,
           runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
-          10 held-out models never in the fit; share of a prediction up to 71%
+          10 held-out models never in the fit; share of a prediction up to 70%
     weight_memory_efficiency:
       fp16:
-        value: 0.5404
+        value: 0.496
         provenance: measured
         source: fitted 2026-12-24 by `python -m device_profiles fit` to 37 published measurements of 21 models (xr2_gen2/npu,
           runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
-          10 held-out models never in the fit; share of a prediction up to 55%
+          10 held-out models never in the fit; share of a prediction up to 59%
       int8:
-        value: 1.172
+        value: 1.05
         provenance: measured
         source: fitted 2026-12-24 by `python -m device_profiles fit` to 37 published measurements of 21 models (xr2_gen2/npu,
           runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
-          10 held-out models never in the fit; share of a prediction up to 39%
+          10 held-out models never in the fit; share of a prediction up to 43%
     latency_error_band:
       low:
-        value: 0.714
+        value: 0.72
         provenance: measured
         source: 'measured / predicted latency of the 16 held-out measurements (convnext_base, convnext_tiny, efficientnet_b0,
           efficientnet_b4, googlenet, mediapipe_hand_landmarks, resnet18, resnext101, resnext50, wideresnet50): median |error|
-          11.9 %, worst x1.44; at least +-10%'
+          13.3 %, worst x1.39; at least +-10%'
       high:
-        value: 1.44
+        value: 1.27
         provenance: measured
         source: 'measured / predicted latency of the 16 held-out measurements (convnext_base, convnext_tiny, efficientnet_b0,
           efficientnet_b4, googlenet, mediapipe_hand_landmarks, resnet18, resnext101, resnext50, wideresnet50): median |error|
-          11.9 %, worst x1.44; at least +-10%'
+          13.3 %, worst x1.39; at least +-10%'
     fit:
       date: '2026-12-24'
       files:
       - device_profiles/measurements/aihub_v0.46.1.csv
       selection: xr2_gen2/npu, runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy)
       method: 'Huber IRLS Gauss-Newton on log latency, schedule critical_path, huber 0.1, prior weight 0.01 (chosen by leave-one-model-out
-        over the training models: {''sequential 1e-05'': 0.2801, ''sequential 0.0001'': 0.2652, ''sequential 0.001'': 0.2469,
-        ''sequential 0.01'': 0.2302, ''critical_path 1e-05'': 0.2351, ''critical_path 0.0001'': 0.2187, ''critical_path 0.001'':
-        0.2216, ''critical_path 0.01'': 0.2088}), tie weight 1.0; parameters under 2% of every prediction kept at the prior'
+        over the training models: {''sequential 1e-05'': 0.2669, ''sequential 0.0001'': 0.2559, ''sequential 0.001'': 0.2332,
+        ''sequential 0.01'': 0.2036, ''critical_path 1e-05'': 0.2577, ''critical_path 0.0001'': 0.2154, ''critical_path 0.001'':
+        0.2096, ''critical_path 0.01'': 0.1819}), tie weight 1.0; parameters under 2% of every prediction kept at the prior'
       train_models:
       - densenet121
       - efficientnet_v2_s
@@ -319,7 +320,6 @@ compute_units:
       - wideresnet50
       not_identified:
       - fp16/data_movement
-      - fp16/depthwise_conv
       - fp16/elementwise
       - fp16/reduction
       uncertainty:
@@ -329,6 +329,7 @@ compute_units:
         - dispatch fp16
         - dispatch int8
         - fp16/conv
+        - fp16/depthwise_conv
         - fp16/matmul
         - input fp16
         - input int8
@@ -343,488 +344,527 @@ compute_units:
         - weights fp16
         - weights int8
         sd_log:
-        - 1.59
-        - 0.781
-        - 0.276
-        - 0.246
-        - 0.226
-        - 0.17
-        - 0.122
-        - 0.274
-        - 0.225
-        - 0.178
-        - 0.178
-        - 0.178
-        - 0.207
-        - 0.178
-        - 0.127
-        - 0.166
-        - 0.181
-        - 0.221
+        - 1.52
+        - 0.738
+        - 0.258
+        - 0.23
+        - 0.211
+        - 0.172
+        - 0.158
+        - 0.118
+        - 0.258
+        - 0.211
+        - 0.168
+        - 0.184
+        - 0.168
+        - 0.193
+        - 0.168
+        - 0.187
+        - 0.184
+        - 0.164
+        - 0.198
         x95:
-        - 22.5
-        - 4.62
-        - 1.72
-        - 1.62
-        - 1.56
+        - 19.8
+        - 4.25
+        - 1.66
+        - 1.57
+        - 1.51
         - 1.4
-        - 1.27
-        - 1.71
-        - 1.55
-        - 1.42
-        - 1.42
-        - 1.42
-        - 1.5
-        - 1.42
-        - 1.28
-        - 1.38
+        - 1.36
+        - 1.26
+        - 1.66
+        - 1.51
+        - 1.39
+        - 1.44
+        - 1.39
+        - 1.46
+        - 1.39
+        - 1.44
         - 1.43
-        - 1.54
+        - 1.38
+        - 1.47
         correlation:
         - - 1.0
           - 0.0
-          - -0.761
+          - -0.759
+          - 0.0
+          - 0.009
+          - -0.002
+          - 0.003
+          - 0.023
           - -0.0
-          - 0.008
           - 0.006
-          - 0.026
-          - -0.0
-          - 0.005
+          - -0.001
           - -0.002
-          - -0.002
-          - -0.002
-          - 0.002
-          - -0.002
-          - 0.109
-          - -0.0
-          - -0.059
+          - -0.001
+          - 0.001
+          - -0.001
+          - 0.1
+          - 0.0
+          - -0.065
           - -0.0
         - - 0.0
           - 1.0
+          - 0.0
+          - -0.735
+          - 0.008
+          - -0.008
           - -0.0
-          - -0.74
-          - 0.01
-          - -0.001
-          - 0.0
-          - -0.05
-          - 0.016
-          - 0.002
-          - 0.002
-          - 0.002
-          - 0.001
-          - 0.002
-          - 0.0
-          - 0.035
-          - -0.001
-          - -0.103
-        - - -0.761
           - -0.0
-          - 1.0
-          - 0.0
-          - -0.002
-          - 0.001
-          - -0.086
-          - 0.0
+          - -0.045
+          - 0.011
           - -0.001
-          - 0.0
-          - 0.0
-          - 0.0
-          - 0.001
-          - 0.0
-          - -0.241
-          - 0.0
-          - -0.019
-          - 0.0
-        - - -0.0
-          - -0.74
-          - 0.0
-          - 1.0
-          - -0.004
-          - 0.0
-          - -0.0
-          - -0.133
-          - -0.006
+          - -0.013
           - -0.001
           - -0.001
           - -0.001
-          - -0.001
-          - -0.001
-          - -0.0
-          - -0.243
-          - 0.0
-          - 0.061
-        - - 0.008
-          - 0.01
-          - -0.002
-          - -0.004
-          - 1.0
+          - 0.002
           - 0.046
+          - -0.001
+          - -0.112
+        - - -0.759
           - 0.0
-          - -0.012
-          - 0.623
-          - -0.132
-          - -0.132
-          - -0.132
-          - -0.086
-          - -0.132
+          - 1.0
+          - 0.0
+          - -0.004
+          - -0.048
+          - 0.0
+          - -0.083
+          - -0.002
+          - 0.002
+          - 0.006
+          - -0.025
+          - 0.006
+          - 0.005
+          - 0.006
+          - -0.175
+          - 0.003
+          - -0.024
+          - -0.001
+        - - 0.0
+          - -0.735
+          - 0.0
+          - 1.0
+          - -0.002
           - -0.006
+          - 0.001
+          - -0.0
+          - -0.146
+          - -0.005
+          - -0.002
           - -0.011
-          - -0.057
-          - -0.036
+          - -0.002
+          - -0.002
+          - -0.002
+          - 0.002
+          - -0.211
+          - -0.0
+          - 0.068
+        - - 0.009
+          - 0.008
+          - -0.004
+          - -0.002
+          - 1.0
+          - 0.076
+          - 0.052
+          - 0.007
+          - -0.014
+          - 0.619
+          - -0.136
+          - -0.066
+          - -0.136
+          - -0.087
+          - -0.136
+          - -0.039
+          - 0.001
+          - -0.068
+          - -0.034
+        - - -0.002
+          - -0.008
+          - -0.048
+          - -0.006
+          - 0.076
+          - 1.0
+          - 0.096
+          - 0.05
+          - 0.037
+          - -0.053
+          - -0.137
+          - 0.515
+          - -0.137
+          - -0.062
+          - -0.137
+          - -0.343
+          - -0.064
+          - 0.035
+          - 0.013
+        - - 0.003
+          - -0.0
+          - 0.0
+          - 0.001
+          - 0.052
+          - 0.096
+          - 1.0
+          - 0.01
+          - -0.001
+          - -0.048
+          - -0.108
+          - -0.031
+          - -0.108
+          - 0.503
+          - -0.108
+          - -0.154
+          - 0.005
+          - 0.05
+          - 0.002
+        - - 0.023
+          - -0.0
+          - -0.083
+          - -0.0
+          - 0.007
+          - 0.05
+          - 0.01
+          - 1.0
+          - 0.002
+          - -0.001
+          - -0.008
+          - 0.025
+          - -0.008
+          - -0.001
+          - -0.008
+          - -0.181
+          - -0.003
+          - -0.389
+          - 0.001
+        - - -0.0
+          - -0.045
+          - -0.002
+          - -0.146
+          - -0.014
+          - 0.037
+          - -0.001
+          - 0.002
+          - 1.0
+          - -0.009
+          - 0.009
+          - 0.07
+          - 0.009
+          - 0.007
+          - 0.009
+          - -0.012
+          - -0.341
+          - 0.002
+          - -0.336
         - - 0.006
+          - 0.011
+          - 0.002
+          - -0.005
+          - 0.619
+          - -0.053
+          - -0.048
           - -0.001
-          - 0.001
-          - 0.0
-          - 0.046
+          - -0.009
           - 1.0
-          - -0.007
-          - 0.001
-          - -0.045
-          - -0.1
-          - -0.1
-          - -0.1
-          - 0.515
-          - -0.1
-          - -0.095
-          - 0.001
-          - 0.035
-          - 0.003
-        - - 0.026
-          - 0.0
-          - -0.086
-          - -0.0
-          - 0.0
-          - -0.007
-          - 1.0
-          - -0.0
-          - 0.001
-          - 0.001
-          - 0.001
-          - 0.001
-          - -0.004
-          - 0.001
-          - -0.114
-          - -0.0
-          - -0.415
-          - -0.0
-        - - -0.0
+          - 0.134
+          - 0.08
+          - 0.134
+          - 0.088
+          - 0.134
+          - 0.019
+          - -0.022
           - -0.05
-          - 0.0
-          - -0.133
-          - -0.012
-          - 0.001
-          - -0.0
-          - 1.0
-          - -0.019
-          - -0.003
-          - -0.003
-          - -0.003
+          - -0.052
+        - - -0.001
+          - -0.001
+          - 0.006
           - -0.002
-          - -0.003
+          - -0.136
+          - -0.137
+          - -0.108
+          - -0.008
+          - 0.009
+          - 0.134
+          - 1.0
+          - 0.161
+          - 0.294
+          - 0.191
+          - 0.294
+          - 0.06
+          - -0.022
           - -0.0
-          - -0.284
-          - 0.001
-          - -0.353
-        - - 0.005
-          - 0.016
-          - -0.001
-          - -0.006
-          - 0.623
-          - -0.045
-          - 0.001
-          - -0.019
-          - 1.0
-          - 0.13
-          - 0.13
-          - 0.13
-          - 0.085
-          - 0.13
-          - 0.004
-          - -0.018
-          - -0.038
-          - -0.059
-        - - -0.002
-          - 0.002
-          - 0.0
-          - -0.001
-          - -0.132
-          - -0.1
-          - 0.001
-          - -0.003
-          - 0.13
-          - 1.0
-          - 0.287
-          - 0.287
-          - 0.187
-          - 0.287
-          - 0.01
-          - -0.003
-          - 0.004
-          - -0.008
-        - - -0.002
-          - 0.002
-          - 0.0
-          - -0.001
-          - -0.132
-          - -0.1
-          - 0.001
-          - -0.003
-          - 0.13
-          - 0.287
-          - 1.0
-          - 0.287
-          - 0.187
-          - 0.287
-          - 0.01
-          - -0.003
-          - 0.004
-          - -0.008
-        - - -0.002
-          - 0.002
-          - 0.0
-          - -0.001
-          - -0.132
-          - -0.1
-          - 0.001
-          - -0.003
-          - 0.13
-          - 0.287
-          - 0.287
-          - 1.0
-          - 0.187
-          - 0.287
-          - 0.01
           - -0.004
-          - 0.004
-          - -0.008
-        - - 0.002
-          - 0.001
-          - 0.001
-          - -0.001
-          - -0.086
-          - 0.515
-          - -0.004
-          - -0.002
-          - 0.085
-          - 0.187
-          - 0.187
-          - 0.187
-          - 1.0
-          - 0.187
-          - -0.049
-          - -0.002
-          - 0.024
-          - -0.005
         - - -0.002
-          - 0.002
-          - 0.0
-          - -0.001
-          - -0.132
-          - -0.1
-          - 0.001
-          - -0.003
-          - 0.13
-          - 0.287
-          - 0.287
-          - 0.287
-          - 0.187
-          - 1.0
-          - 0.01
-          - -0.003
-          - 0.004
-          - -0.008
-        - - 0.109
-          - 0.0
-          - -0.241
-          - -0.0
-          - -0.006
-          - -0.095
-          - -0.114
-          - -0.0
-          - 0.004
-          - 0.01
-          - 0.01
-          - 0.01
-          - -0.049
-          - 0.01
-          - 1.0
-          - -0.0
-          - -0.297
-          - -0.0
-        - - -0.0
-          - 0.035
-          - 0.0
-          - -0.243
+          - -0.013
+          - -0.025
           - -0.011
-          - 0.001
+          - -0.066
+          - 0.515
+          - -0.031
+          - 0.025
+          - 0.07
+          - 0.08
+          - 0.161
+          - 1.0
+          - 0.161
+          - 0.122
+          - 0.161
+          - -0.166
+          - -0.127
+          - 0.022
+          - 0.016
+        - - -0.001
+          - -0.001
+          - 0.006
+          - -0.002
+          - -0.136
+          - -0.137
+          - -0.108
+          - -0.008
+          - 0.009
+          - 0.134
+          - 0.294
+          - 0.161
+          - 1.0
+          - 0.191
+          - 0.294
+          - 0.06
+          - -0.023
           - -0.0
-          - -0.284
-          - -0.018
+          - -0.004
+        - - 0.001
+          - -0.001
+          - 0.005
+          - -0.002
+          - -0.087
+          - -0.062
+          - 0.503
+          - -0.001
+          - 0.007
+          - 0.088
+          - 0.191
+          - 0.122
+          - 0.191
+          - 1.0
+          - 0.191
+          - -0.04
+          - -0.017
+          - 0.03
+          - -0.002
+        - - -0.001
+          - -0.001
+          - 0.006
+          - -0.002
+          - -0.136
+          - -0.137
+          - -0.108
+          - -0.008
+          - 0.009
+          - 0.134
+          - 0.294
+          - 0.161
+          - 0.294
+          - 0.191
+          - 1.0
+          - 0.06
+          - -0.022
+          - -0.0
+          - -0.004
+        - - 0.1
+          - 0.002
+          - -0.175
+          - 0.002
+          - -0.039
+          - -0.343
+          - -0.154
+          - -0.181
+          - -0.012
+          - 0.019
+          - 0.06
+          - -0.166
+          - 0.06
+          - -0.04
+          - 0.06
+          - 1.0
+          - 0.021
+          - -0.31
+          - -0.004
+        - - 0.0
+          - 0.046
+          - 0.003
+          - -0.211
+          - 0.001
+          - -0.064
+          - 0.005
           - -0.003
-          - -0.003
+          - -0.341
+          - -0.022
+          - -0.022
+          - -0.127
+          - -0.023
+          - -0.017
+          - -0.022
+          - 0.021
+          - 1.0
+          - -0.002
+          - -0.182
+        - - -0.065
+          - -0.001
+          - -0.024
+          - -0.0
+          - -0.068
+          - 0.035
+          - 0.05
+          - -0.389
+          - 0.002
+          - -0.05
+          - -0.0
+          - 0.022
+          - -0.0
+          - 0.03
+          - -0.0
+          - -0.31
+          - -0.002
+          - 1.0
+          - 0.003
+        - - -0.0
+          - -0.112
+          - -0.001
+          - 0.068
+          - -0.034
+          - 0.013
+          - 0.002
+          - 0.001
+          - -0.336
+          - -0.052
+          - -0.004
+          - 0.016
           - -0.004
           - -0.002
-          - -0.003
-          - -0.0
-          - 1.0
-          - 0.001
-          - -0.149
-        - - -0.059
-          - -0.001
-          - -0.019
-          - 0.0
-          - -0.057
-          - 0.035
-          - -0.415
-          - 0.001
-          - -0.038
-          - 0.004
-          - 0.004
-          - 0.004
-          - 0.024
-          - 0.004
-          - -0.297
-          - 0.001
-          - 1.0
-          - 0.002
-        - - -0.0
-          - -0.103
-          - 0.0
-          - 0.061
-          - -0.036
+          - -0.004
+          - -0.004
+          - -0.182
           - 0.003
-          - -0.0
-          - -0.353
-          - -0.059
-          - -0.008
-          - -0.008
-          - -0.008
-          - -0.005
-          - -0.008
-          - -0.0
-          - -0.149
-          - 0.002
           - 1.0
       train_error:
         n: 37
-        median_abs_error_pct: 8.781
-        max_abs_error_pct: 93.48
-        worst_factor: 2.419
-        within_1_5x: 34
+        median_abs_error_pct: 8.51
+        max_abs_error_pct: 85.4
+        worst_factor: 1.854
+        within_1_5x: 36
         within_25pct: 31
-        band_low: 0.5168
-        band_high: 2.419
+        band_low: 0.5394
+        band_high: 1.452
       held_out_error:
         n: 16
-        median_abs_error_pct: 11.86
-        max_abs_error_pct: 40.01
-        worst_factor: 1.444
+        median_abs_error_pct: 13.26
+        max_abs_error_pct: 38.9
+        worst_factor: 1.389
         within_1_5x: 16
-        within_25pct: 14
-        band_low: 0.7142
-        band_high: 1.444
+        within_25pct: 15
+        band_low: 0.7199
+        band_high: 1.274
       held_out:
       - model: resnet18
         precision: fp16
         runtime: qnn_dlc
-        predicted_ms: 2.084
+        predicted_ms: 2.134
         measured_ms: 2.432
-        error_pct: -14.3
+        error_pct: -12.3
       - model: resnet18
         precision: int8
         runtime: qnn_dlc
-        predicted_ms: 0.5998
+        predicted_ms: 0.6116
         measured_ms: 0.743
-        error_pct: -19.3
+        error_pct: -17.7
       - model: resnext50
         precision: fp16
         runtime: qnn_dlc
-        predicted_ms: 3.609
+        predicted_ms: 3.637
         measured_ms: 3.963
-        error_pct: -8.9
+        error_pct: -8.2
       - model: resnext50
         precision: int8
         runtime: qnn_dlc
-        predicted_ms: 1.201
+        predicted_ms: 1.214
         measured_ms: 1.442
-        error_pct: -16.7
+        error_pct: -15.8
       - model: resnext101
         precision: fp16
         runtime: qnn_dlc
-        predicted_ms: 9.417
+        predicted_ms: 9.776
         measured_ms: 9.874
-        error_pct: -4.6
+        error_pct: -1.0
       - model: resnext101
         precision: int8
         runtime: qnn_dlc
-        predicted_ms: 2.945
+        predicted_ms: 3.042
         measured_ms: 3.877
-        error_pct: -24.0
+        error_pct: -21.5
       - model: wideresnet50
         precision: fp16
         runtime: qnn_dlc
-        predicted_ms: 7.089
+        predicted_ms: 7.455
         measured_ms: 9.191
-        error_pct: -22.9
+        error_pct: -18.9
       - model: wideresnet50
         precision: int8
         runtime: qnn_dlc
-        predicted_ms: 2.099
+        predicted_ms: 2.175
         measured_ms: 2.537
-        error_pct: -17.3
+        error_pct: -14.3
       - model: efficientnet_b0
         precision: fp16
         runtime: qnn_dlc
-        predicted_ms: 3.321
+        predicted_ms: 3.307
         measured_ms: 3.601
-        error_pct: -7.8
+        error_pct: -8.2
       - model: efficientnet_b4
         precision: fp16
         runtime: qnn_dlc
-        predicted_ms: 7.113
+        predicted_ms: 7.254
         measured_ms: 7.805
-        error_pct: -8.9
+        error_pct: -7.1
       - model: googlenet
         precision: fp16
         runtime: qnn_dlc
-        predicted_ms: 1.747
+        predicted_ms: 1.735
         measured_ms: 1.766
-        error_pct: -1.1
+        error_pct: -1.7
       - model: googlenet
         precision: int8
         runtime: qnn_dlc
-        predicted_ms: 0.581
+        predicted_ms: 0.5765
         measured_ms: 0.415
-        error_pct: 40.0
+        error_pct: 38.9
       - model: convnext_tiny
         precision: fp16
         runtime: qnn_dlc
-        predicted_ms: 9.17
+        predicted_ms: 9.759
         measured_ms: 9.628
-        error_pct: -4.8
+        error_pct: 1.4
       - model: convnext_base
         precision: fp16
         runtime: qnn_dlc
-        predicted_ms: 22.54
+        predicted_ms: 24.09
         measured_ms: 20.603
-        error_pct: 9.4
+        error_pct: 16.9
       - model: mediapipe_hand_landmarks
         precision: fp16
         runtime: qnn_dlc
-        predicted_ms: 0.6688
+        predicted_ms: 0.7851
         measured_ms: 0.966
-        error_pct: -30.8
+        error_pct: -18.7
       - model: mediapipe_hand_landmarks
         precision: int8
         runtime: qnn_dlc
-        predicted_ms: 0.3656
+        predicted_ms: 0.3761
         measured_ms: 0.398
-        error_pct: -8.1
+        error_pct: -5.5
     schedule:
       value: critical_path
       provenance: measured
-      source: 'chosen by leave-one-model-out over the training models (best mean |log error|: sequential 0.230, critical_path
-        0.209); fitted 2026-12-24 by `python -m device_profiles fit` to 37 published measurements of 21 models (xr2_gen2/npu,
+      source: 'chosen by leave-one-model-out over the training models (best mean |log error|: sequential 0.204, critical_path
+        0.182); fitted 2026-12-24 by `python -m device_profiles fit` to 37 published measurements of 21 models (xr2_gen2/npu,
         runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
         10 held-out models never in the fit'
     fusion:
@@ -848,95 +888,95 @@ compute_units:
             source: int8 / 2 (Hexagon fp16 at half the int8 MAC rate)
         efficiency:
           conv:
-            value: 0.7476
+            value: 0.6847
             provenance: measured
             source: fitted 2026-12-24 by `python -m device_profiles fit` to 38 published measurements of 21 models (xr2_gen2/npu,
               runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
-              10 held-out models never in the fit; share of a prediction up to 4%
+              10 held-out models never in the fit; share of a prediction up to 7%
           depthwise_conv:
-            value: 0.168
-            provenance: estimate
-            source: int8/depthwise_conv x the median fp16/int8 ratio of conv, matmul (fp16 depthwise_conv not identified by
-              the measurements); as used by the fit 2026-12-24 (xr2_gen2/npu, runtime tflite, precisions fp16, int8, devices
-              QCS8450 (Proxy))
-          matmul:
-            value: 0.238
+            value: 0.01797
             provenance: measured
             source: fitted 2026-12-24 by `python -m device_profiles fit` to 38 published measurements of 21 models (xr2_gen2/npu,
               runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
               10 held-out models never in the fit; share of a prediction up to 59%
+          matmul:
+            value: 0.221
+            provenance: measured
+            source: fitted 2026-12-24 by `python -m device_profiles fit` to 38 published measurements of 21 models (xr2_gen2/npu,
+              runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
+              10 held-out models never in the fit; share of a prediction up to 63%
           grid_sample:
             value: 0.02
             provenance: estimate
             source: the prior (no measurement exercised it); as used by the fit 2026-12-21 (xr2_gen2/npu, runtime qnn_dlc,
               precisions fp16, int8, devices QCS8450 (Proxy))
           elementwise:
-            value: 0.3328
+            value: 0.31
             provenance: estimate
-            source: int8/elementwise x the median fp16/int8 ratio of conv, matmul (fp16 elementwise not identified by the
-              measurements); as used by the fit 2026-12-24 (xr2_gen2/npu, runtime tflite, precisions fp16, int8, devices QCS8450
-              (Proxy))
-          reduction:
-            value: 0.224
-            provenance: estimate
-            source: int8/reduction x the median fp16/int8 ratio of conv, matmul (fp16 reduction not identified by the measurements);
-              as used by the fit 2026-12-24 (xr2_gen2/npu, runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy))
-          data_movement:
-            value: 0.336
-            provenance: estimate
-            source: int8/data_movement x the median fp16/int8 ratio of conv, matmul (fp16 data_movement not identified by
-              the measurements); as used by the fit 2026-12-24 (xr2_gen2/npu, runtime tflite, precisions fp16, int8, devices
+            source: int8/elementwise x the median fp16/int8 ratio of conv, depthwise_conv, matmul (fp16 elementwise not identified
+              by the measurements); as used by the fit 2026-12-24 (xr2_gen2/npu, runtime tflite, precisions fp16, int8, devices
               QCS8450 (Proxy))
+          reduction:
+            value: 0.2087
+            provenance: estimate
+            source: int8/reduction x the median fp16/int8 ratio of conv, depthwise_conv, matmul (fp16 reduction not identified
+              by the measurements); as used by the fit 2026-12-24 (xr2_gen2/npu, runtime tflite, precisions fp16, int8, devices
+              QCS8450 (Proxy))
+          data_movement:
+            value: 0.3129
+            provenance: estimate
+            source: int8/data_movement x the median fp16/int8 ratio of conv, depthwise_conv, matmul (fp16 data_movement not
+              identified by the measurements); as used by the fit 2026-12-24 (xr2_gen2/npu, runtime tflite, precisions fp16,
+              int8, devices QCS8450 (Proxy))
         dispatch_overhead_us:
-          value: 2.022
+          value: 2.024
           provenance: measured
           source: fitted 2026-12-24 by `python -m device_profiles fit` to 38 published measurements of 21 models (xr2_gen2/npu,
             runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
-            10 held-out models never in the fit; share of a prediction up to 74%
+            10 held-out models never in the fit; share of a prediction up to 75%
         inference_overhead_us:
-          value: 16.49
+          value: 14.34
           provenance: measured
           source: fitted 2026-12-24 by `python -m device_profiles fit` to 38 published measurements of 21 models (xr2_gen2/npu,
             runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
-            10 held-out models never in the fit; share of a prediction up to 16%
+            10 held-out models never in the fit; share of a prediction up to 14%
         precision_overheads:
           int8:
             inference_overhead_us:
-              value: 24.13
+              value: 21.48
               provenance: measured
               source: fitted 2026-12-24 by `python -m device_profiles fit` to 38 published measurements of 21 models (xr2_gen2/npu,
                 runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
-                10 held-out models never in the fit; share of a prediction up to 21%
+                10 held-out models never in the fit; share of a prediction up to 19%
             dispatch_overhead_us:
-              value: 2.321
+              value: 2.238
               provenance: measured
               source: fitted 2026-12-24 by `python -m device_profiles fit` to 38 published measurements of 21 models (xr2_gen2/npu,
                 runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
-                10 held-out models never in the fit; share of a prediction up to 77%
+                10 held-out models never in the fit; share of a prediction up to 78%
         precision_efficiency:
           int8:
             conv:
-              value: 0.6792
+              value: 0.7223
               provenance: measured
               source: fitted 2026-12-24 by `python -m device_profiles fit` to 38 published measurements of 21 models (xr2_gen2/npu,
                 runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
-                10 held-out models never in the fit; share of a prediction up to 13%
+                10 held-out models never in the fit; share of a prediction up to 12%
             data_movement:
-              value: 0.3058
+              value: 0.3327
               provenance: estimate
               source: 'not identified by the measurements (share of a prediction up to 0%): set by its tie to fp16/data_movement
                 x the fitted int8/fp16 ratio; fitted 2026-12-24 by `python -m device_profiles fit` to 38 published measurements
                 of 21 models (xr2_gen2/npu, runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
                 10 held-out models never in the fit'
             depthwise_conv:
-              value: 0.1529
-              provenance: estimate
-              source: 'not identified by the measurements (share of a prediction up to 0%): set by its tie to fp16/depthwise_conv
-                x the fitted int8/fp16 ratio; fitted 2026-12-24 by `python -m device_profiles fit` to 38 published measurements
-                of 21 models (xr2_gen2/npu, runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
-                10 held-out models never in the fit'
+              value: 0.02661
+              provenance: measured
+              source: fitted 2026-12-24 by `python -m device_profiles fit` to 38 published measurements of 21 models (xr2_gen2/npu,
+                runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
+                10 held-out models never in the fit; share of a prediction up to 45%
             elementwise:
-              value: 0.3029
+              value: 0.3296
               provenance: estimate
               source: 'not identified by the measurements (share of a prediction up to 0%): set by its tie to fp16/elementwise
                 x the fitted int8/fp16 ratio; fitted 2026-12-24 by `python -m device_profiles fit` to 38 published measurements
@@ -948,13 +988,13 @@ compute_units:
               source: the prior (no measurement exercised it); as used by the fit 2026-12-24 (xr2_gen2/npu, runtime tflite,
                 precisions fp16, int8, devices QCS8450 (Proxy))
             matmul:
-              value: 0.2069
+              value: 0.2215
               provenance: measured
               source: fitted 2026-12-24 by `python -m device_profiles fit` to 38 published measurements of 21 models (xr2_gen2/npu,
                 runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
-                10 held-out models never in the fit; share of a prediction up to 68%
+                10 held-out models never in the fit; share of a prediction up to 65%
             reduction:
-              value: 0.2039
+              value: 0.2218
               provenance: estimate
               source: 'not identified by the measurements (share of a prediction up to 0%): set by its tie to fp16/reduction
                 x the fitted int8/fp16 ratio; fitted 2026-12-24 by `python -m device_profiles fit` to 38 published measurements
@@ -962,52 +1002,52 @@ compute_units:
                 10 held-out models never in the fit'
         memory_efficiency:
           fp16:
-            value: 1.323
+            value: 1.474
             provenance: measured
             source: fitted 2026-12-24 by `python -m device_profiles fit` to 38 published measurements of 21 models (xr2_gen2/npu,
               runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
-              10 held-out models never in the fit; share of a prediction up to 78%
+              10 held-out models never in the fit; share of a prediction up to 49%
           int8:
-            value: 1.588
+            value: 1.623
             provenance: measured
             source: fitted 2026-12-24 by `python -m device_profiles fit` to 38 published measurements of 21 models (xr2_gen2/npu,
               runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
-              10 held-out models never in the fit; share of a prediction up to 65%
+              10 held-out models never in the fit; share of a prediction up to 47%
         weight_memory_efficiency:
           fp16:
-            value: 0.5451
+            value: 0.4929
             provenance: measured
             source: fitted 2026-12-24 by `python -m device_profiles fit` to 38 published measurements of 21 models (xr2_gen2/npu,
               runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
-              10 held-out models never in the fit; share of a prediction up to 55%
+              10 held-out models never in the fit; share of a prediction up to 59%
           int8:
-            value: 1.022
+            value: 0.9351
             provenance: measured
             source: fitted 2026-12-24 by `python -m device_profiles fit` to 38 published measurements of 21 models (xr2_gen2/npu,
               runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
-              10 held-out models never in the fit; share of a prediction up to 46%
+              10 held-out models never in the fit; share of a prediction up to 49%
         latency_error_band:
           low:
-            value: 0.867
+            value: 0.873
             provenance: measured
             source: 'measured / predicted latency of the 16 held-out measurements (convnext_base, convnext_tiny, efficientnet_b0,
               efficientnet_b4, googlenet, mediapipe_hand_landmarks, resnet18, resnext101, resnext50, wideresnet50): median
-              |error| 11.3 %, worst x1.48; at least +-10%'
+              |error| 9.5 %, worst x1.30; at least +-10%'
           high:
-            value: 1.48
+            value: 1.3
             provenance: measured
             source: 'measured / predicted latency of the 16 held-out measurements (convnext_base, convnext_tiny, efficientnet_b0,
               efficientnet_b4, googlenet, mediapipe_hand_landmarks, resnet18, resnext101, resnext50, wideresnet50): median
-              |error| 11.3 %, worst x1.48; at least +-10%'
+              |error| 9.5 %, worst x1.30; at least +-10%'
         fit:
           date: '2026-12-24'
           files:
           - device_profiles/measurements/aihub_v0.46.1.csv
           selection: xr2_gen2/npu, runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy)
           method: 'Huber IRLS Gauss-Newton on log latency, schedule critical_path, huber 0.1, prior weight 0.01 (chosen by
-            leave-one-model-out over the training models: {''sequential 1e-05'': 0.3293, ''sequential 0.0001'': 0.3087, ''sequential
-            0.001'': 0.2633, ''sequential 0.01'': 0.2402, ''critical_path 1e-05'': 0.2873, ''critical_path 0.0001'': 0.3051,
-            ''critical_path 0.001'': 0.2399, ''critical_path 0.01'': 0.2203}), tie weight 1.0; parameters under 2% of every
+            leave-one-model-out over the training models: {''sequential 1e-05'': 0.2903, ''sequential 0.0001'': 0.2851, ''sequential
+            0.001'': 0.2479, ''sequential 0.01'': 0.2085, ''critical_path 1e-05'': 0.2571, ''critical_path 0.0001'': 0.2523,
+            ''critical_path 0.001'': 0.2295, ''critical_path 0.01'': 0.1851}), tie weight 1.0; parameters under 2% of every
             prediction kept at the prior'
           train_models:
           - densenet121
@@ -1044,7 +1084,6 @@ compute_units:
           - wideresnet50
           not_identified:
           - fp16/data_movement
-          - fp16/depthwise_conv
           - fp16/elementwise
           - fp16/reduction
           uncertainty:
@@ -1054,6 +1093,7 @@ compute_units:
             - dispatch fp16
             - dispatch int8
             - fp16/conv
+            - fp16/depthwise_conv
             - fp16/matmul
             - input fp16
             - input int8
@@ -1068,488 +1108,527 @@ compute_units:
             - weights fp16
             - weights int8
             sd_log:
-            - 1.71
-            - 1.11
-            - 0.275
-            - 0.231
-            - 0.225
+            - 1.84
+            - 1.14
+            - 0.257
+            - 0.218
+            - 0.211
+            - 0.175
+            - 0.171
+            - 0.119
+            - 0.447
+            - 0.211
+            - 0.168
             - 0.18
-            - 0.123
-            - 0.477
-            - 0.224
-            - 0.178
-            - 0.178
-            - 0.178
-            - 0.167
-            - 0.178
-            - 0.126
-            - 0.191
-            - 0.182
-            - 0.209
+            - 0.168
+            - 0.165
+            - 0.168
+            - 0.179
+            - 0.203
+            - 0.164
+            - 0.188
             x95:
-            - 28.7
-            - 8.72
-            - 1.71
-            - 1.57
-            - 1.56
-            - 1.42
-            - 1.27
-            - 2.54
-            - 1.55
-            - 1.42
-            - 1.42
-            - 1.42
+            - 36.8
+            - 9.35
+            - 1.65
+            - 1.53
+            - 1.51
+            - 1.41
+            - 1.4
+            - 1.26
+            - 2.4
+            - 1.51
             - 1.39
             - 1.42
-            - 1.28
-            - 1.45
-            - 1.43
-            - 1.5
+            - 1.39
+            - 1.38
+            - 1.39
+            - 1.42
+            - 1.49
+            - 1.38
+            - 1.44
             correlation:
             - - 1.0
               - 0.0
-              - -0.765
-              - -0.0
-              - 0.007
-              - 0.005
-              - 0.034
-              - -0.0
-              - 0.004
-              - -0.002
-              - -0.002
+              - -0.769
+              - 0.0
+              - 0.008
               - -0.002
               - 0.002
-              - -0.002
-              - 0.099
+              - 0.032
               - -0.0
-              - -0.056
+              - 0.005
+              - -0.001
+              - -0.002
+              - -0.001
+              - 0.0
+              - -0.001
+              - 0.098
+              - 0.0
+              - -0.061
               - -0.0
             - - 0.0
               - 1.0
-              - 0.0
-              - -0.743
-              - 0.011
+              - 0.001
+              - -0.747
               - 0.01
-              - -0.0
-              - 0.02
-              - 0.021
-              - 0.006
-              - 0.006
-              - 0.006
-              - 0.026
-              - 0.006
+              - -0.015
+              - 0.008
               - -0.001
-              - 0.084
-              - -0.0
-              - -0.166
-            - - -0.765
+              - 0.012
+              - 0.014
               - 0.0
-              - 1.0
-              - -0.0
-              - -0.001
-              - 0.003
-              - -0.088
+              - -0.024
               - 0.0
+              - 0.014
+              - 0.0
+              - 0.004
+              - 0.106
               - -0.001
-              - -0.0
-              - -0.0
-              - -0.0
+              - -0.17
+            - - -0.769
               - 0.001
-              - -0.0
-              - -0.242
-              - -0.0
-              - -0.021
-              - 0.0
-            - - -0.0
-              - -0.743
-              - -0.0
               - 1.0
-              - -0.003
-              - -0.007
-              - 0.0
-              - -0.252
-              - -0.007
-              - -0.003
-              - -0.003
-              - -0.003
-              - -0.016
-              - -0.003
-              - 0.001
-              - -0.246
-              - -0.0
-              - 0.122
-            - - 0.007
-              - 0.011
-              - -0.001
-              - -0.003
-              - 1.0
-              - 0.075
-              - 0.001
-              - -0.01
-              - 0.621
-              - -0.127
-              - -0.127
-              - -0.127
-              - -0.057
-              - -0.127
-              - -0.008
-              - -0.009
-              - -0.047
-              - -0.047
-            - - 0.005
-              - 0.01
-              - 0.003
-              - -0.007
-              - 0.075
-              - 1.0
-              - -0.004
-              - 0.013
-              - -0.069
-              - -0.158
-              - -0.158
-              - -0.158
-              - 0.462
-              - -0.158
-              - -0.083
-              - -0.054
-              - 0.028
-              - 0.017
-            - - 0.034
-              - -0.0
-              - -0.088
-              - 0.0
               - 0.001
               - -0.004
-              - 1.0
-              - -0.0
-              - 0.001
-              - 0.001
-              - 0.001
-              - 0.001
+              - -0.045
+              - 0.0
+              - -0.085
               - -0.002
-              - 0.001
-              - -0.111
-              - 0.0
-              - -0.412
-              - -0.0
-            - - -0.0
-              - 0.02
-              - 0.0
-              - -0.252
-              - -0.01
-              - 0.013
-              - -0.0
-              - 1.0
-              - -0.012
-              - 0.001
-              - 0.001
-              - 0.001
-              - 0.025
-              - 0.001
+              - 0.002
+              - 0.006
+              - -0.024
+              - 0.006
+              - 0.004
+              - 0.006
+              - -0.187
+              - 0.003
+              - -0.027
               - -0.001
-              - -0.241
+            - - 0.0
+              - -0.747
               - 0.001
-              - -0.395
-            - - 0.004
-              - 0.021
-              - -0.001
-              - -0.007
-              - 0.621
-              - -0.069
-              - 0.001
-              - -0.012
               - 1.0
-              - 0.125
-              - 0.125
-              - 0.125
-              - 0.063
-              - 0.125
+              - -0.001
+              - -0.015
+              - -0.002
+              - -0.001
+              - -0.243
+              - -0.008
+              - -0.006
+              - -0.032
+              - -0.006
+              - -0.012
+              - -0.006
               - 0.005
+              - -0.217
+              - -0.001
+              - 0.122
+            - - 0.008
+              - 0.01
+              - -0.004
+              - -0.001
+              - 1.0
+              - 0.076
+              - 0.076
+              - 0.006
+              - -0.014
+              - 0.617
+              - -0.132
+              - -0.061
+              - -0.132
+              - -0.062
+              - -0.132
+              - -0.038
+              - 0.005
+              - -0.053
+              - -0.043
+            - - -0.002
+              - -0.015
+              - -0.045
+              - -0.015
+              - 0.076
+              - 1.0
+              - 0.122
+              - 0.057
+              - 0.047
+              - -0.056
+              - -0.142
+              - 0.508
+              - -0.142
               - -0.034
-              - -0.033
-              - -0.072
-            - - -0.002
-              - 0.006
-              - -0.0
-              - -0.003
-              - -0.127
-              - -0.158
-              - 0.001
-              - 0.001
-              - 0.125
-              - 1.0
-              - 0.276
-              - 0.276
-              - 0.129
-              - 0.276
-              - 0.013
-              - -0.02
-              - 0.001
-              - -0.006
-            - - -0.002
-              - 0.006
-              - -0.0
-              - -0.003
-              - -0.127
-              - -0.158
-              - 0.001
-              - 0.001
-              - 0.125
-              - 0.276
-              - 1.0
-              - 0.276
-              - 0.129
-              - 0.276
-              - 0.013
-              - -0.02
-              - 0.001
-              - -0.006
-            - - -0.002
-              - 0.006
-              - -0.0
-              - -0.003
-              - -0.127
-              - -0.158
-              - 0.001
-              - 0.001
-              - 0.125
-              - 0.276
-              - 0.276
-              - 1.0
-              - 0.13
-              - 0.276
-              - 0.013
-              - -0.021
-              - 0.001
-              - -0.007
+              - -0.142
+              - -0.36
+              - -0.074
+              - 0.04
+              - 0.014
             - - 0.002
-              - 0.026
-              - 0.001
-              - -0.016
-              - -0.057
-              - 0.462
+              - 0.008
+              - 0.0
               - -0.002
-              - 0.025
-              - 0.063
-              - 0.129
-              - 0.129
+              - 0.076
+              - 0.122
+              - 1.0
+              - 0.009
+              - 0.014
+              - -0.069
+              - -0.157
+              - -0.047
+              - -0.157
+              - 0.474
+              - -0.157
+              - -0.139
+              - -0.057
+              - 0.041
+              - 0.018
+            - - 0.032
+              - -0.001
+              - -0.085
+              - -0.001
+              - 0.006
+              - 0.057
+              - 0.009
+              - 1.0
+              - 0.003
+              - -0.002
+              - -0.009
+              - 0.029
+              - -0.009
+              - -0.001
+              - -0.009
+              - -0.16
+              - -0.004
+              - -0.393
+              - 0.001
+            - - -0.0
+              - 0.012
+              - -0.002
+              - -0.243
+              - -0.014
+              - 0.047
+              - 0.014
+              - 0.003
+              - 1.0
+              - 0.0
+              - 0.018
+              - 0.097
+              - 0.017
+              - 0.047
+              - 0.018
+              - -0.018
+              - -0.299
+              - 0.003
+              - -0.381
+            - - 0.005
+              - 0.014
+              - 0.002
+              - -0.008
+              - 0.617
+              - -0.056
+              - -0.069
+              - -0.002
+              - 0.0
+              - 1.0
+              - 0.13
+              - 0.077
+              - 0.13
+              - 0.069
+              - 0.13
+              - 0.024
+              - -0.044
+              - -0.042
+              - -0.061
+            - - -0.001
+              - 0.0
+              - 0.006
+              - -0.006
+              - -0.132
+              - -0.142
+              - -0.157
+              - -0.009
+              - 0.018
               - 0.13
               - 1.0
-              - 0.129
-              - -0.038
-              - -0.124
-              - 0.018
-              - 0.02
+              - 0.15
+              - 0.284
+              - 0.141
+              - 0.284
+              - 0.065
+              - -0.047
+              - -0.004
+              - -0.001
             - - -0.002
-              - 0.006
-              - -0.0
-              - -0.003
-              - -0.127
-              - -0.158
-              - 0.001
-              - 0.001
-              - 0.125
-              - 0.276
-              - 0.276
-              - 0.276
-              - 0.129
-              - 1.0
-              - 0.013
-              - -0.02
-              - 0.001
-              - -0.006
-            - - 0.099
-              - -0.001
-              - -0.242
-              - 0.001
-              - -0.008
-              - -0.083
-              - -0.111
-              - -0.001
-              - 0.005
-              - 0.013
-              - 0.013
-              - 0.013
-              - -0.038
-              - 0.013
-              - 1.0
-              - 0.005
-              - -0.296
-              - -0.001
-            - - -0.0
-              - 0.084
-              - -0.0
-              - -0.246
-              - -0.009
-              - -0.054
-              - 0.0
-              - -0.241
-              - -0.034
-              - -0.02
-              - -0.02
-              - -0.021
-              - -0.124
-              - -0.02
-              - 0.005
-              - 1.0
-              - -0.001
-              - -0.161
-            - - -0.056
-              - -0.0
-              - -0.021
-              - -0.0
+              - -0.024
+              - -0.024
+              - -0.032
+              - -0.061
+              - 0.508
               - -0.047
-              - 0.028
-              - -0.412
-              - 0.001
+              - 0.029
+              - 0.097
+              - 0.077
+              - 0.15
+              - 1.0
+              - 0.149
+              - 0.11
+              - 0.15
+              - -0.172
+              - -0.175
+              - 0.022
+              - 0.021
+            - - -0.001
+              - 0.0
+              - 0.006
+              - -0.006
+              - -0.132
+              - -0.142
+              - -0.157
+              - -0.009
+              - 0.017
+              - 0.13
+              - 0.284
+              - 0.149
+              - 1.0
+              - 0.141
+              - 0.284
+              - 0.065
+              - -0.048
+              - -0.004
+              - -0.001
+            - - 0.0
+              - 0.014
+              - 0.004
+              - -0.012
+              - -0.062
+              - -0.034
+              - 0.474
+              - -0.001
+              - 0.047
+              - 0.069
+              - 0.141
+              - 0.11
+              - 0.141
+              - 1.0
+              - 0.141
               - -0.033
-              - 0.001
-              - 0.001
-              - 0.001
+              - -0.158
+              - 0.021
+              - 0.029
+            - - -0.001
+              - 0.0
+              - 0.006
+              - -0.006
+              - -0.132
+              - -0.142
+              - -0.157
+              - -0.009
+              - 0.018
+              - 0.13
+              - 0.284
+              - 0.15
+              - 0.284
+              - 0.141
+              - 1.0
+              - 0.065
+              - -0.047
+              - -0.004
+              - -0.001
+            - - 0.098
+              - 0.004
+              - -0.187
+              - 0.005
+              - -0.038
+              - -0.36
+              - -0.139
+              - -0.16
+              - -0.018
+              - 0.024
+              - 0.065
+              - -0.172
+              - 0.065
+              - -0.033
+              - 0.065
+              - 1.0
+              - 0.031
+              - -0.314
+              - -0.006
+            - - 0.0
+              - 0.106
+              - 0.003
+              - -0.217
+              - 0.005
+              - -0.074
+              - -0.057
+              - -0.004
+              - -0.299
+              - -0.044
+              - -0.047
+              - -0.175
+              - -0.048
+              - -0.158
+              - -0.047
+              - 0.031
+              - 1.0
+              - -0.006
+              - -0.184
+            - - -0.061
+              - -0.001
+              - -0.027
+              - -0.001
+              - -0.053
+              - 0.04
+              - 0.041
+              - -0.393
+              - 0.003
+              - -0.042
+              - -0.004
+              - 0.022
+              - -0.004
+              - 0.021
+              - -0.004
+              - -0.314
+              - -0.006
+              - 1.0
+              - 0.004
+            - - -0.0
+              - -0.17
+              - -0.001
+              - 0.122
+              - -0.043
+              - 0.014
               - 0.018
               - 0.001
-              - -0.296
+              - -0.381
+              - -0.061
               - -0.001
-              - 1.0
-              - 0.003
-            - - -0.0
-              - -0.166
-              - 0.0
-              - 0.122
-              - -0.047
-              - 0.017
-              - -0.0
-              - -0.395
-              - -0.072
-              - -0.006
-              - -0.006
-              - -0.007
-              - 0.02
-              - -0.006
+              - 0.021
               - -0.001
-              - -0.161
-              - 0.003
+              - 0.029
+              - -0.001
+              - -0.006
+              - -0.184
+              - 0.004
               - 1.0
           train_error:
             n: 38
-            median_abs_error_pct: 8.692
-            max_abs_error_pct: 69.84
-            worst_factor: 2.402
-            within_1_5x: 34
+            median_abs_error_pct: 8.758
+            max_abs_error_pct: 67.95
+            worst_factor: 1.68
+            within_1_5x: 35
             within_25pct: 31
-            band_low: 0.5888
-            band_high: 2.402
+            band_low: 0.5954
+            band_high: 1.54
           held_out_error:
             n: 16
-            median_abs_error_pct: 11.35
-            max_abs_error_pct: 32.65
-            worst_factor: 1.485
+            median_abs_error_pct: 9.54
+            max_abs_error_pct: 23.35
+            worst_factor: 1.305
             within_1_5x: 16
-            within_25pct: 15
-            band_low: 0.8671
-            band_high: 1.485
+            within_25pct: 16
+            band_low: 0.8726
+            band_high: 1.305
           held_out:
           - model: resnet18
             precision: fp16
             runtime: tflite
-            predicted_ms: 2.062
+            predicted_ms: 2.123
             measured_ms: 2.478
-            error_pct: -16.8
+            error_pct: -14.3
           - model: resnet18
             precision: int8
             runtime: tflite
-            predicted_ms: 0.5393
+            predicted_ms: 0.5488
             measured_ms: 0.609
-            error_pct: -11.4
+            error_pct: -9.9
           - model: resnext50
             precision: fp16
             runtime: tflite
-            predicted_ms: 3.6
+            predicted_ms: 3.651
             measured_ms: 4.056
-            error_pct: -11.2
+            error_pct: -10.0
           - model: resnext50
             precision: int8
             runtime: tflite
-            predicted_ms: 1.093
+            predicted_ms: 1.115
             measured_ms: 1.276
-            error_pct: -14.3
+            error_pct: -12.6
           - model: resnext101
             precision: fp16
             runtime: tflite
-            predicted_ms: 9.366
+            predicted_ms: 9.802
             measured_ms: 9.84
-            error_pct: -4.8
+            error_pct: -0.4
           - model: resnext101
             precision: int8
             runtime: tflite
-            predicted_ms: 2.929
+            predicted_ms: 3.039
             measured_ms: 3.873
-            error_pct: -24.4
+            error_pct: -21.5
           - model: wideresnet50
             precision: fp16
             runtime: tflite
-            predicted_ms: 6.991
+            predicted_ms: 7.421
             measured_ms: 8.173
-            error_pct: -14.5
+            error_pct: -9.2
           - model: wideresnet50
             precision: int8
             runtime: tflite
-            predicted_ms: 2.143
+            predicted_ms: 2.22
             measured_ms: 2.398
-            error_pct: -10.6
+            error_pct: -7.4
           - model: efficientnet_b0
             precision: fp16
             runtime: tflite
-            predicted_ms: 3.333
+            predicted_ms: 3.305
             measured_ms: 3.616
-            error_pct: -7.8
+            error_pct: -8.6
           - model: efficientnet_b4
             precision: fp16
             runtime: tflite
-            predicted_ms: 7.138
+            predicted_ms: 7.227
             measured_ms: 7.901
-            error_pct: -9.7
+            error_pct: -8.5
           - model: googlenet
             precision: fp16
             runtime: tflite
-            predicted_ms: 1.734
+            predicted_ms: 1.728
             measured_ms: 1.766
-            error_pct: -1.8
+            error_pct: -2.2
           - model: googlenet
             precision: int8
             runtime: tflite
-            predicted_ms: 0.4913
+            predicted_ms: 0.4882
             measured_ms: 0.426
-            error_pct: 15.3
+            error_pct: 14.6
           - model: convnext_tiny
             precision: fp16
             runtime: tflite
-            predicted_ms: 8.523
+            predicted_ms: 9.044
             measured_ms: 8.877
-            error_pct: -4.0
+            error_pct: 1.9
           - model: convnext_base
             precision: fp16
             runtime: tflite
-            predicted_ms: 19.98
+            predicted_ms: 21.36
             measured_ms: 19.73
-            error_pct: 1.3
+            error_pct: 8.3
           - model: mediapipe_hand_landmarks
             precision: fp16
             runtime: tflite
-            predicted_ms: 0.6694
+            predicted_ms: 0.7619
             measured_ms: 0.994
-            error_pct: -32.7
+            error_pct: -23.4
           - model: mediapipe_hand_landmarks
             precision: int8
             runtime: tflite
-            predicted_ms: 0.3405
+            predicted_ms: 0.3617
             measured_ms: 0.403
-            error_pct: -15.5
+            error_pct: -10.3
         schedule:
           value: critical_path
           provenance: measured
-          source: 'chosen by leave-one-model-out over the training models (best mean |log error|: sequential 0.240, critical_path
-            0.220); fitted 2026-12-24 by `python -m device_profiles fit` to 38 published measurements of 21 models (xr2_gen2/npu,
+          source: 'chosen by leave-one-model-out over the training models (best mean |log error|: sequential 0.208, critical_path
+            0.185); fitted 2026-12-24 by `python -m device_profiles fit` to 38 published measurements of 21 models (xr2_gen2/npu,
             runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
             10 held-out models never in the fit'
         fusion:
@@ -1560,30 +1639,30 @@ compute_units:
             as passes over memory of their own (docs/device-profiles.md, Predicted against measured)'
         input_ns_per_byte:
           fp16:
-            value: 1.598
+            value: 1.561
             provenance: measured
             source: fitted 2026-12-24 by `python -m device_profiles fit` to 38 published measurements of 21 models (xr2_gen2/npu,
               runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
-              10 held-out models never in the fit; share of a prediction up to 69%
+              10 held-out models never in the fit; share of a prediction up to 70%
           int8:
-            value: 0.2105
+            value: 0.212
             provenance: measured
             source: fitted 2026-12-24 by `python -m device_profiles fit` to 38 published measurements of 21 models (xr2_gen2/npu,
               runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
-              10 held-out models never in the fit; share of a prediction up to 35%
+              10 held-out models never in the fit; share of a prediction up to 36%
     input_ns_per_byte:
       fp16:
-        value: 1.598
+        value: 1.558
         provenance: measured
         source: fitted 2026-12-24 by `python -m device_profiles fit` to 37 published measurements of 21 models (xr2_gen2/npu,
           runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
-          10 held-out models never in the fit; share of a prediction up to 69%
+          10 held-out models never in the fit; share of a prediction up to 70%
       int8:
-        value: 0.3499
+        value: 0.3522
         provenance: measured
         source: fitted 2026-12-24 by `python -m device_profiles fit` to 37 published measurements of 21 models (xr2_gen2/npu,
           runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
-          10 held-out models never in the fit; share of a prediction up to 45%
+          10 held-out models never in the fit; share of a prediction up to 46%
 default_unit:
   fp32: gpu
   fp16: npu
