@@ -543,6 +543,7 @@ def fuse_residual(cost: GraphCost) -> GraphCost:
     for i, n in enumerate(nodes):
         for j in n.after:
             readers.setdefault(j, []).append(i)
+
     def producer(i: int, k: int) -> int | None:
         """The node behind node i's k-th producer through fused Quantize/DequantizeLinear pairs
         (a QDQ graph's integer kernels), if each link on the way feeds only the next."""
