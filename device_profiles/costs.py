@@ -24,7 +24,8 @@ Counting convention (what a node costs at run time):
 - Output positions: a convolution counts its output's batch x spatial positions
   (output_pixels); a profile may give a least time per position (`pixel_floor_ns`).
 - Fused nodes cost their FLOPs but no bytes and no dispatch: an activation or
-  constant-bias Add right after its only producer Conv/MatMul/Gemm, and Quantize/
+  constant-bias Add right after its only producer Conv/MatMul/Gemm (in a QDQ graph, after
+  the Quantize/DequantizeLinear pair on that producer's output), and Quantize/
   DequantizeLinear next to an INT8 compute node (they become QLinear kernels). So in a
   QDQ graph an INT8 node reads the integer tensors behind its DequantizeLinear inputs
   (a weight's per-channel scales are free) and, where its output only feeds fused
@@ -434,6 +435,18 @@ def graph_cost(model: onnx.ModelProto | str | Path, name: str = "graph", *, bind
         return n is not None and precision[id(n)] == "int8" and n.op_type not in (
             "QuantizeLinear", "DequantizeLinear", "DynamicQuantizeLinear")
 
+    def only_output_of_compute(t) -> bool:
+        """Whether `t` is read once and is a Conv / MatMul-like node's output, directly or
+        through one Quantize/DequantizeLinear pair, each read once (a QDQ graph's int8 kernel)."""
+        if len(consumers.get(t, [])) != 1:
+            return False
+        p = producer.get(t)
+        if p is not None and p.op_type == "DequantizeLinear" and len(consumers.get(p.input[0], [])) == 1:
+            q = producer.get(p.input[0])
+            if q is not None and q.op_type == "QuantizeLinear" and len(consumers.get(q.input[0], [])) == 1:
+                p = producer.get(q.input[0])
+        return p is not None and p.op_type in CONV_OPS | MATMUL_OPS
+
     fused = set()
     graph_inputs, graph_outputs = {v.name for v in graph.input}, {v.name for v in graph.output}
     for n in [] if as_run else graph.node:
@@ -451,8 +464,7 @@ def graph_cost(model: onnx.ModelProto | str | Path, name: str = "graph", *, bind
             fused.add(id(n))
         elif n.op_type in ACTIVATIONS or (n.op_type == "Add" and any(i in constant for i in n.input)):
             data_in = [i for i in n.input if i and i not in constant]
-            p = producer.get(data_in[0]) if len(data_in) == 1 else None
-            if p is not None and (p.op_type in CONV_OPS | MATMUL_OPS) and len(consumers.get(data_in[0], [])) == 1:
+            if len(data_in) == 1 and only_output_of_compute(data_in[0]):
                 fused.add(id(n))
 
     def eff_bytes(t, reader):
@@ -535,8 +547,8 @@ def fuse_residual(cost: GraphCost) -> GraphCost:
     """The cost as a compiler that fuses residual additions runs the graph: an Add of two node
     outputs, one the only use of a Conv / ConvTranspose / MatMul / Gemm output, becomes part
     of that node (which then reads the other tensor too), and so does a ReLU-like activation
-    whose only input is such an Add (or, in a QDQ graph, a convolution behind a fused
-    Quantize/DequantizeLinear pair). Fused nodes keep their FLOPs but move no bytes and
+    whose only input is such an Add. In a QDQ graph both look through fused
+    Quantize/DequantizeLinear pairs. Fused nodes keep their FLOPs but move no bytes and
     dispatch nothing (as costs.py's own fusions)."""
     nodes = list(cost.nodes)
     readers: dict[int, list[int]] = {}
@@ -566,11 +578,8 @@ def fuse_residual(cost: GraphCost) -> GraphCost:
                 nodes[j] = replace(nodes[j], activation_bytes=nodes[j].activation_bytes + n.activation_bytes // 3)
                 nodes[i] = replace(n, fused=True)
                 merged.add(i)
-        elif n.op_type in ACTIVATIONS | {"PRelu"} and len(n.after) == 1:
-            j = producer(i, 0)
-            # after a fused Add, or after a convolution behind a QDQ pair (costs.py fuses it where it follows directly)
-            if j is not None and (j in merged or (nodes[j].op_type in CONV_OPS | MATMUL_OPS and j not in n.after)):
-                nodes[i] = replace(n, fused=True)
+        elif n.op_type in ACTIVATIONS | {"PRelu"} and len(n.after) == 1 and producer(i, 0) in merged:
+            nodes[i] = replace(n, fused=True)
     return replace(cost, nodes=nodes)
 
 

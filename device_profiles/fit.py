@@ -37,9 +37,9 @@ from pathlib import Path
 import numpy as np
 import yaml
 
-from .costs import OP_CLASSES, PRECISIONS, GraphCost, as_precision, critical_path, fuse_residual, graph_cost
+from .costs import OP_CLASSES, PRECISIONS, GraphCost, as_precision, critical_path, graph_cost
 from .measured import Measurement
-from .profiler import floor_s, measured_apart_s, pays_unit_dispatch, unit_precision
+from .profiler import as_unit_runs, floor_s, measured_apart_s, pays_unit_dispatch, unit_precision
 from .schema import PROFILE_DIR, SCHEDULES, DeviceProfile, parse_profile
 
 PATH_ROUNDS = 4          # refits at most, until the critical paths of a critical_path schedule stay put
@@ -90,8 +90,7 @@ def sample(m: Measurement, cost: GraphCost, unit, bandwidth_b_s, memory_classes=
     """bandwidth_b_s: B/s of a node by its working set and traffic precision
     (DeviceProfile.bandwidth_b_s). memory_classes: the precisions whose activation traffic
     gets a memory efficiency per op class (with those the unit has already)."""
-    if unit.fusion == "residual":
-        cost = fuse_residual(cost)
+    cost = as_unit_runs(cost, unit)
     split = set(memory_classes) | set(unit.memory_class_efficiency or {})
     comp, mem, wts, ek, mk, dk, after, fixed, floor = [], [], [], [], [], [], [], [], []
     runtime_index = {}

@@ -122,13 +122,17 @@ def node_time_s(node, unit, bandwidth_b_s: float) -> tuple[float, str]:
     return t, ("compute" if compute >= memory else "memory")
 
 
+def as_unit_runs(cost: GraphCost, unit) -> GraphCost:
+    """The cost as `unit`'s compiler runs the graph: with its own fusions (`fusion`)."""
+    return fuse_residual(cost) if unit.fusion == "residual" else cost
+
+
 def estimate_graph(cost: GraphCost, profile: DeviceProfile, unit_name: str | None = None,
                    precision: str | None = None, file: str = "") -> GraphEstimate:
     """Roofline latency and energy of one call of a costed graph."""
     precision = precision or cost.precision
     unit = profile.unit_for(precision, unit_name)
-    if unit.fusion == "residual":
-        cost = fuse_residual(cost)
+    cost = as_unit_runs(cost, unit)
     by_class = {c: 0.0 for c in OP_CLASSES}
     by_op: dict[str, float] = {}
     bound = {"compute": 0, "memory": 0}

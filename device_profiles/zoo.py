@@ -131,6 +131,8 @@ class Net:
             return self.op("HardSigmoid", [x], shp, alpha=1.0 / 6, beta=0.5)
         if act == "sigmoid":
             return self.op("Sigmoid", [x], shp)
+        if act == "prelu":  # a learned slope per channel
+            return self.op("PRelu", [x, self.const((shp[0], 1, 1), count=True)], shp)
         if act == "silu":  # x * sigmoid(x), as exported
             return self.op("Mul", [x, self.op("Sigmoid", [x], shp)], shp)
         if act == "gelu":  # erf form, as exported at opset 17
@@ -742,13 +744,7 @@ def blaze_block(n: Net, x, cout, k=3, s=1, act="relu", skip_proj=False) -> str:
     elif cout > cin:
         c, h, w = n.shapes[short]
         short = n.op("Pad", [short, n.const((8,), np.int64, value=[0, 0, 0, 0, 0, cout - cin, 0, 0])], (cout, h, w))
-    return _blaze_act(n, n.add(y, short), act)
-
-
-def _blaze_act(n: Net, x, act) -> str:
-    if act == "prelu":
-        return n.op("PRelu", [x, n.const((n.shapes[x][0], 1, 1), count=True)], n.shapes[x])
-    return n.act(x, act)
+    return n.act(n.add(y, short), act)
 
 
 def blaze_stage(n: Net, x, widths, k=3, act="relu", skip_proj=False) -> str:
@@ -760,7 +756,7 @@ def blaze_stage(n: Net, x, widths, k=3, act="relu", skip_proj=False) -> str:
 
 def blaze_stem(n: Net, cout, k=3, act="relu") -> str:
     """The stride-2 stem convolution on the input padded by one row and column after it."""
-    return _blaze_act(n, n.conv(n.x0, cout, k, 2, p=(0, 0, 1, 1), act=None), act)
+    return n.conv(n.x0, cout, k, 2, p=(0, 0, 1, 1), act=act)
 
 
 def anchor_heads(n: Net, feats, coords: int):
@@ -835,7 +831,7 @@ def blaze_face_landmarks(n: Net):
     outs = []
     for blocks, cout in ((_repeat(128, 3, 2), 1404), (_repeat(128, 1, 2), 1)):
         h = blaze_stage(n, x, blocks, act="prelu")
-        h = blaze_block(n, _blaze_act(n, n.conv(h, 32, 1, act=None), "prelu"), 32, act="prelu")
+        h = blaze_block(n, n.conv(h, 32, 1, act="prelu"), 32, act="prelu")
         outs.append(n.conv(h, cout, 3, p=0, act=None))
     return n.act(outs[1], "sigmoid"), n.op("Div", [outs[0], n.const((), value=192.0)], n.shapes[outs[0]])
 
