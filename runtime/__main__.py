@@ -8,6 +8,7 @@
     python -m runtime replay DIR          # the bundle's recording in ALWAYS-FULL mode against expected.npz
     python -m runtime bench --bundle DIR --data DIR [--sequences N] [--rates 30,60] [--variant NAME|auto]
     python -m runtime sweep --bundle DIR --data DIR --grid YAML [--split train] [--sequences N] [--rates 30,60]
+    python -m runtime headroom --bundle DIR --data DIR [--sequences N] [--rates 30,60] [--ratios 3,5]
     python -m runtime soak --bundle DIR --sequence SEQ [--minutes 60] [--speed 2] [--realtime FROM:TO]
     python -m runtime dbc [--out FILE]    # write the CAN description (runtime/egoev_hands.dbc)
 
@@ -175,6 +176,25 @@ def _sweep(args) -> int:
     return 0
 
 
+def _headroom(args) -> int:
+    from .headroom import format_headroom, run_headroom
+    from .util import atomic_write_text
+
+    try:
+        ratios = tuple(float(r) for r in args.ratios.split(",")) if args.ratios else None
+    except ValueError:
+        raise UsageError(f"--ratios {args.ratios}: expected comma-separated numbers") from None
+    if ratios and min(ratios) < 1:
+        raise UsageError(f"--ratios {args.ratios}: a frames/s ratio is at least 1")
+    report = run_headroom(args.bundle, args.data, args.sequences, tuple(float(r) for r in args.rates.split(",")),
+                          ratios, args.threads, args.split, args.sequence_offset,
+                          progress=lambda line: print(line, file=sys.stderr))
+    print(format_headroom(report))
+    if args.json:
+        atomic_write_text(args.json, json.dumps(report, indent=2, default=float) + "\n")
+    return 0
+
+
 def _soak(args) -> int:
     from bundle import open_bundle
 
@@ -218,6 +238,7 @@ EXAMPLES = {
     'replay': 'python -m runtime replay out/demo/bundle',
     'bench': 'python -m runtime bench --bundle out/bundles/small --data data/heter_test_seed3 --sequences 48 --rates 30,60',
     'sweep': 'python -m runtime sweep --bundle out/bundles/small --data data/synth --grid runtime/sweep.yaml --split train',
+    'headroom': 'python -m runtime headroom --bundle out/bundles/small --data data/heter_test_seed3 --sequences 0',
     'soak': 'python -m runtime soak --bundle out/bundles/small --sequence data/heter_test_seed3/sequences/p01_g00_r0_low --minutes 60',
     'dbc': 'python -m runtime dbc --out egoev.dbc',
 }
@@ -289,6 +310,19 @@ def main(argv=None) -> int:
     p.add_argument("--threads", type=int, default=1)
     p.add_argument("--split", choices=("test", "train"), default="train", help="HETER split (default train: tune there)")
     p.add_argument("--json", help="also write the results as JSON here")
+
+    p = add_verb(verbs, "headroom", _headroom, "the least MPJPE any REFINE-and-hold schedule can reach at a "
+                                               "frames/s ratio (is a goal reachable by tuning?)")
+    p.add_argument("--bundle", required=True)
+    p.add_argument("--data", required=True)
+    p.add_argument("--sequences", type=int, default=48, help="HETER sequences, spread over the split (0: all)")
+    p.add_argument("--sequence-offset", type=int, default=0)
+    p.add_argument("--rates", default="30,60", help="output rates, Hz, comma-separated")
+    p.add_argument("--ratios", help="frames/s ratios against ALWAYS-FULL, comma-separated (default: each rate's "
+                                    "goal in runtime bench, x3 at 30 Hz and x5 at 60 Hz)")
+    p.add_argument("--threads", type=int, default=1)
+    p.add_argument("--split", choices=("test", "train"), default="test")
+    p.add_argument("--json", help="also write the report as JSON here")
 
     p = add_verb(verbs, "soak", _soak, "the runtime on a long live stream (looped over loopback TCP): RSS and "
                                        "latency against stream time")

@@ -57,6 +57,16 @@ def _gt_speed(labels: dict) -> np.ndarray:
     return v
 
 
+def label_frames(times_us: np.ndarray, label_times_us: np.ndarray) -> list[tuple[int, int]]:
+    """(output frame, label) index pairs: the frames whose end time equals a label time."""
+    out = []
+    for i, tl in enumerate(label_times_us):
+        j = int(np.searchsorted(times_us, tl))
+        if j < len(times_us) and times_us[j] == tl:
+            out.append((j, i))
+    return out
+
+
 def run_sequence(bundle, seq_dir, mode: str, cfg, keep_history: bool = False) -> dict:
     """One sequence through a fresh pipeline: its frames, summary, labels and classifier logits;
     with `keep_history`, also what the gesture classifier sampled its windows from
@@ -96,12 +106,10 @@ def aggregate(mode: str, runs: list[dict]) -> dict:
         tiers_at += [r.tier for r in res]
         speed_at += list(gspeed[seg])
         est_at += [r.speed_mm_s for r in res]
-        for i, tl in enumerate(lab["t_us"]):
-            j = int(np.searchsorted(times, tl))
-            if j < len(times) and times[j] == tl:
-                pred.append(res[j].joints_3d)
-                gt.append(lab["joints_3d"][i])
-                valid.append(lab["status"][i] != 2)
+        for j, i in label_frames(times, lab["t_us"]):
+            pred.append(res[j].joints_3d)
+            gt.append(lab["joints_3d"][i])
+            valid.append(lab["status"][i] != 2)
         if run["logits"] is not None:
             logits.append(run["logits"])
             labels_g.append(int(lab["gesture"]))
