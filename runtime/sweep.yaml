@@ -49,3 +49,15 @@ refine_on_speed_1500:
   scheduler: {refine_speed_mm_s: 1500.0}
 refine_on_speed_2000:
   scheduler: {refine_speed_mm_s: 2000.0}
+# REFINE once the estimated hand travel since the last one passes a threshold (the speed
+# estimate integrated), with a longer clock behind it.
+travel_10_every_200ms:
+  scheduler: {refine_displacement_mm: 10.0, max_refine_interval_ms: 200.0}
+travel_20_every_200ms:
+  scheduler: {refine_displacement_mm: 20.0, max_refine_interval_ms: 200.0}
+travel_30_every_200ms:
+  scheduler: {refine_displacement_mm: 30.0, max_refine_interval_ms: 200.0}
+travel_20_every_133ms:
+  scheduler: {refine_displacement_mm: 20.0, max_refine_interval_ms: 133.0}
+travel_40_every_300ms:
+  scheduler: {refine_displacement_mm: 40.0, max_refine_interval_ms: 300.0}
