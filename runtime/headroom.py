@@ -1,24 +1,30 @@
-"""How close any REFINE-and-hold schedule can come to ALWAYS-FULL at a given frames/s ratio.
+"""How close REFINE-and-hold schedules can come to ALWAYS-FULL at a given frames/s ratio.
 
-A scheduler sees neither the truth nor the future: the most it can aim for is to stay as
-near ALWAYS-FULL's poses as its budget of model frames allows. The schedule that does so
-knowing every frame's ALWAYS-FULL pose in advance (model frames placed where holding
-would drift furthest) is found exactly by dynamic programming (:func:`hold_schedule`),
-per sequence. Its MPJPE against ALWAYS-FULL's is the floor under what tuning `runtime
-sweep` can reach (another schedule may score better on ground truth only by chance, within
-the interval): if the floor misses a goal, no threshold will meet it, and the goal needs
-a cheaper tier (more model frames for the same cost) rather than a better scheduler.
+With one model frame in `ratio` and the pose held in between, what MPJPE costs depends on
+where the model frames go. Per sequence and exactly (dynamic programming,
+:func:`hold_schedule`), three placements are scored against ALWAYS-FULL:
 
-The floor is optimistic on purpose: TRACK frames cost nothing, `model_interval_ms` is
-ignored, and a model frame gives ALWAYS-FULL's pose of that frame (at 60 Hz a REFINE after
-held frames sees a refreshed gate instead). It scores poses only: the classifier is not
-re-run on held keypoints.
+- motion: where the true hands move (a perfect motion sensor): the best any scheduler
+  triggered by hand motion (the event-based speed, travel) can do. If it misses a goal, no
+  threshold of such a trigger meets it, and the goal needs a cheaper tier (more model
+  frames for the same cost) rather than a better trigger.
+- model: where ALWAYS-FULL's own pose would change (knowing it in advance). It also sees
+  where the model's error happens to jump from frame to frame, which nothing foretells,
+  so it is a loose floor for any schedule of these two tiers.
+- periodic: a model frame every ceil(ratio) frames, the clock the defaults run.
+
+All three are optimistic alike: TRACK frames cost nothing, `model_interval_ms` is ignored,
+and a model frame gives ALWAYS-FULL's pose of that frame (at 60 Hz a REFINE after held
+frames sees a refreshed gate instead). Poses only: the classifier is not re-run on held
+keypoints.
 """
 from __future__ import annotations
 
+import heapq
 import math
 import os
 import time
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -30,35 +36,65 @@ from .bench import ALPHA, FPS_GOALS, MPJPE_RATIO_GOAL, label_frames, run_sequenc
 from .config import load_config
 
 
-def hold_deviation(poses: np.ndarray, scored: np.ndarray) -> np.ndarray:
-    """(N, N) mm: D[j, i] = sum over joints of |poses[j] - poses[i]| where frame i is scored
-    (0 elsewhere): what showing model frame j's pose at frame i departs from frame i's own.
+def hold_deviation(poses: np.ndarray, weights: np.ndarray) -> np.ndarray:
+    """(N, N) mm: D[j, i] = sum over joints k of weights[i, k] |poses[j, k] - poses[i, k]|:
+    what showing frame j's pose at frame i departs from frame i's own, on the joints frame
+    i is scored on.
 
-    poses (N, 42, 3) mm; scored (N,) bool. Joints not finite in both frames add nothing."""
+    poses (N, 42, 3) mm; weights (N, 42), e.g. 1 on the valid joints of label frames and 0
+    elsewhere. Joints not finite in both frames add nothing."""
     d = np.linalg.norm(poses[:, None] - poses[None, :], axis=-1)   # (N, N, 42)
-    return np.where(np.isfinite(d), d, 0.0).sum(-1) * scored[None, :]
+    return (np.where(np.isfinite(d), d, 0.0) * weights[None]).sum(-1)
 
 
-def hold_schedule(deviation: np.ndarray, model_frames: int) -> np.ndarray:
-    """(N,) index of the model frame whose pose each frame shows, for the schedule of at
-    most `model_frames` model frames (frame 0 always one) with the least total deviation.
+def truth_at(times_us: np.ndarray, labels: dict) -> np.ndarray:
+    """(N, 42, 3) mm: the labelled joints at each frame time, linear between label times
+    (NaN where either label's joint is invalid, or outside the labels)."""
+    t, joints = labels["t_us"].astype(np.float64), labels["joints_3d"].astype(np.float64)
+    joints = np.where((labels["status"] != 2)[..., None], joints, np.nan)
+    k = np.clip(np.searchsorted(t, times_us, side="right") - 1, 0, max(len(t) - 2, 0))
+    if len(t) < 2:
+        return np.where(times_us[:, None, None] == t[0], joints[0][None], np.nan) if len(t) else \
+            np.full((len(times_us), 42, 3), np.nan)
+    a = ((times_us - t[k]) / (t[k + 1] - t[k]))[:, None, None]
+    with np.errstate(invalid="ignore"):
+        out = (1 - a) * joints[k] + a * joints[k + 1]
+    out = np.where(a == 0, joints[k], np.where(a == 1, joints[k + 1], out))  # a label time: that label alone
+    return np.where((a >= 0) & (a <= 1), out, np.nan)
 
-    deviation (N, N): D[j, i] for holding frame j's pose at frame i (j <= i used). Exact:
-    the frames split into runs, each starting at a model frame, and best[k][e] (the least
-    cost of frames [0, e) in k runs) is built up run by run."""
+
+def hold_runs(deviation: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The least-deviation schedules of every size, exactly: (best, pick), both (N+1, N+1).
+
+    deviation (N, N): D[j, i] for holding frame j's pose at frame i (j <= i used). The
+    frames split into runs, each starting at a model frame (frame 0 always one); best[k, e]
+    is the least cost of frames [0, e) in k runs and pick[k, e] where the last run starts,
+    built up run by run."""
     n = len(deviation)
-    k_max = max(1, min(int(model_frames), n))
     before = np.concatenate([np.zeros((n, 1)), np.cumsum(np.asarray(deviation, np.float64), axis=1)], axis=1)
     j, e = np.arange(n)[:, None], np.arange(n + 1)[None, :]
     run_cost = np.where(e > j, before - before[np.arange(n), np.arange(n)][:, None], np.inf)  # (j, e): run j..e-1
-    best = np.full((k_max + 1, n + 1), np.inf)
+    best = np.full((n + 1, n + 1), np.inf)
     best[0, 0] = 0.0
-    pick = np.zeros((k_max + 1, n + 1), int)
-    for k in range(1, k_max + 1):
+    pick = np.zeros((n + 1, n + 1), int)
+    for k in range(1, n + 1):
         total = best[k - 1, :n, None] + run_cost
         pick[k] = np.argmin(total, axis=0)
         best[k] = total[pick[k], np.arange(n + 1)]
-    k = int(np.argmin(best[1:, n])) + 1     # more runs never cost more; the first least is kept
+    return best, pick
+
+
+def least_costs(best: np.ndarray) -> np.ndarray:
+    """(N,) the least total deviation with at most 1, 2, ... N model frames."""
+    return np.minimum.accumulate(best[1:, -1])
+
+
+def schedule_holds(best: np.ndarray, pick: np.ndarray, model_frames: int) -> np.ndarray:
+    """(N,) the model frame each frame shows under the least-deviation schedule of at most
+    `model_frames` model frames (the fewest where several cost the least)."""
+    n = best.shape[1] - 1
+    k_max = max(1, min(int(model_frames), n))
+    k = int(np.argmin(best[1:k_max + 1, n])) + 1
     holds, end = np.zeros(n, int), n
     for k in range(k, 0, -1):
         start = int(pick[k, end])
@@ -67,46 +103,101 @@ def hold_schedule(deviation: np.ndarray, model_frames: int) -> np.ndarray:
     return holds
 
 
+def hold_schedule(deviation: np.ndarray, model_frames: int) -> np.ndarray:
+    """:func:`schedule_holds` of :func:`hold_runs`: one sequence's best schedule."""
+    return schedule_holds(*hold_runs(deviation), model_frames)
+
+
+def allocate(curves: list[np.ndarray], total: int) -> list[int]:
+    """Model frames per sequence, `total` in all (at least one each), each next one to the
+    sequence whose least cost (curves[s][k - 1] with k frames) falls most by it. Greedy:
+    the best split where the curves are convex, a good one where they are not."""
+    ks = [1] * len(curves)
+    gain = lambda s: curves[s][ks[s] - 1] - curves[s][ks[s]] if ks[s] < len(curves[s]) else -np.inf  # noqa: E731
+    heap = [(-gain(s), s) for s in range(len(curves))]
+    heapq.heapify(heap)
+    for _ in range(max(0, total - len(curves))):
+        g, s = heapq.heappop(heap)
+        if g == np.inf:
+            break
+        ks[s] += 1
+        heapq.heappush(heap, (-gain(s), s))
+    return ks
+
+
+SCHEDULES = ("model", "motion", "periodic")
+
+
 def _error_sum(pose: np.ndarray, gt: np.ndarray, valid: np.ndarray) -> float:
     """mm: the sum of joint errors over valid joints, as runtime bench scores a frame."""
     err = np.linalg.norm(np.where(np.isfinite(pose), pose, 0.0) - gt, axis=-1)
     return float(err[valid].sum())
 
 
-def sequence_floor(res: list, labels: dict, ratios) -> dict:
-    """One ALWAYS-FULL run's frames (FrameResult list) and labels -> per ratio, the error
-    sums (mm) of the least-deviation hold schedule and of a model frame every ceil(ratio)
-    frames, beside ALWAYS-FULL's own, and the joints scored."""
-    poses = np.stack([r.joints_3d for r in res]).astype(np.float64)
-    pairs = label_frames(np.array([r.t_us for r in res]), labels["t_us"])
-    valid = labels["status"] != 2
-    # Warm-up frames have no pose in any mode: the schedule starts at the first pose.
-    first = next((i for i in range(len(poses)) if np.isfinite(poses[i]).any()), len(poses))
-    scored = np.zeros(len(poses), bool)
-    scored[[j for j, _ in pairs if j >= first]] = True
-    dev = hold_deviation(poses[first:], scored[first:])
-    score = lambda holds: sum(_error_sum(poses[holds[j]], labels["joints_3d"][i], valid[i])  # noqa: E731
-                              for j, i in pairs)
-    identity = np.arange(len(poses))
-    out = {"full": score(identity), "joints": int(sum(valid[i].sum() for _, i in pairs)),
-           "frames": len(poses) - first, "ratios": {}}
-    for ratio in ratios:
-        holds, periodic = identity.copy(), identity.copy()
-        n = len(poses) - first
-        if n:
-            holds[first:] = first + hold_schedule(dev, max(1, int(n / ratio)))
-            step = math.ceil(ratio)
-            periodic[first:] = first + (np.arange(n) // step) * step
-        out["ratios"][ratio] = {"floor": score(holds), "periodic": score(periodic),
-                                "model_frames": int(len(set(holds[first:].tolist())))}
+@dataclass
+class SequenceRecord:
+    """One ALWAYS-FULL run, ready to be re-scored under other schedules."""
+
+    poses: np.ndarray            # (N, 42, 3) mm, ALWAYS-FULL's
+    pairs: list                  # (frame, label) index pairs
+    labels: dict
+    first: int                   # the first frame with a pose (before it: warm-up in every mode)
+    runs: dict                   # "model" / "motion" -> hold_runs of frames first..N-1
+
+    @classmethod
+    def from_run(cls, res: list, labels: dict) -> "SequenceRecord":
+        times = np.array([r.t_us for r in res])
+        poses = np.stack([r.joints_3d for r in res]).astype(np.float64)
+        pairs = label_frames(times, labels["t_us"])
+        first = next((i for i in range(len(poses)) if np.isfinite(poses[i]).any()), len(poses))
+        weights = np.zeros(poses.shape[:2])
+        for j, i in pairs:
+            weights[j] = labels["status"][i] != 2
+        runs = {"model": hold_runs(hold_deviation(poses[first:], weights[first:])),
+                "motion": hold_runs(hold_deviation(truth_at(times[first:], labels), weights[first:]))}
+        return cls(poses, pairs, labels, first, runs)
+
+    @property
+    def frames(self) -> int:
+        return len(self.poses) - self.first
+
+    @property
+    def joints(self) -> int:
+        return int(sum((self.labels["status"][i] != 2).sum() for _, i in self.pairs))
+
+    def error_sum(self, holds: np.ndarray | None = None) -> float:
+        """mm over the label frames' valid joints, frame j showing poses[first + holds[j - first]]
+        (None: every frame its own pose)."""
+        shown = np.arange(len(self.poses))
+        if holds is not None:
+            shown[self.first:] = self.first + holds
+        valid = self.labels["status"] != 2
+        return sum(_error_sum(self.poses[shown[j]], self.labels["joints_3d"][i], valid[i]) for j, i in self.pairs)
+
+    def periodic(self, step: int) -> np.ndarray:
+        return (np.arange(self.frames) // step) * step
+
+
+def score_schedules(records: list[SequenceRecord], ratio: float) -> dict:
+    """Per schedule kind, (per-sequence error sums, model frames used) at one model frame in
+    `ratio`, the budget shared by all sequences (`allocate`) for the model and motion kinds."""
+    total = int(sum(r.frames for r in records) / ratio)
+    out = {}
+    for kind in ("model", "motion"):
+        ks = allocate([least_costs(r.runs[kind][0]) for r in records], total)
+        holds = [schedule_holds(*r.runs[kind], k) for r, k in zip(records, ks)]
+        out[kind] = ([r.error_sum(h) for r, h in zip(records, holds)], sum(len(set(h.tolist())) for h in holds))
+    step = math.ceil(ratio)
+    out["periodic"] = ([r.error_sum(r.periodic(step)) for r in records],
+                       sum(len(set(r.periodic(step).tolist())) for r in records))
     return out
 
 
 def run_headroom(bundle_dir, data_root, sequences: int | None = 48, rates=(30.0, 60.0), ratios=None,
                  threads: int = 1, split: str = "test", offset: int = 0, progress=None) -> dict:
-    """Per output rate, ALWAYS-FULL on each sequence and the floor of every hold schedule at
-    each frames/s ratio (default: the rate's goal in runtime bench), with bootstrap
-    intervals over sequences."""
+    """Per output rate, ALWAYS-FULL on each sequence and the three schedules of
+    :func:`score_schedules` at each frames/s ratio (default: the rate's goal in runtime
+    bench), with bootstrap intervals over sequences."""
     dataset = load_dataset(data_root)
     names = spread_names(dataset.list("heter", split), sequences, offset)
     b = fmt.open_bundle(bundle_dir, fmt.FP32, threads=threads)
@@ -116,26 +207,23 @@ def run_headroom(bundle_dir, data_root, sequences: int | None = 48, rates=(30.0,
     for rate in rates:
         rr = tuple(ratios) if ratios else (FPS_GOALS.get(float(rate), 3.0),)
         cfg = load_config(threads=threads, rate_hz=rate)
-        per = []
+        records = []
         for n, name in enumerate(names):
             run = run_sequence(b, dataset.path(name), "full", cfg)
-            per.append(sequence_floor(run["res"], run["labels"], rr))
+            records.append(SequenceRecord.from_run(run["res"], run["labels"]))
             if progress and (n + 1) % 50 == 0:
                 progress(f"{rate:g} Hz: {n + 1}/{len(names)} sequences")
-        full = np.array([p["full"] for p in per])
-        joints = max(sum(p["joints"] for p in per), 1)
+        full = np.array([r.error_sum() for r in records])
+        joints = max(sum(r.joints for r in records), 1)
+        frames = max(sum(r.frames for r in records), 1)
         rows = {}
         for ratio in rr:
-            row = {"full_mpjpe_mm": float(full.sum() / joints)}
-            for kind in ("floor", "periodic"):
-                sums = np.array([p["ratios"][ratio][kind] for p in per])
+            row = {"full_mpjpe_mm": float(full.sum() / joints), "goal": MPJPE_RATIO_GOAL}
+            for kind, (sums, used) in score_schedules(records, ratio).items():
+                sums = np.array(sums)
                 lo, hi = stats.bootstrap_ratio_bounds(sums, full, ALPHA)
                 row[kind] = {"mpjpe_mm": float(sums.sum() / joints), "mpjpe_ratio": float(sums.sum() / full.sum()),
-                             "interval": [lo, hi]}
-            frames = sum(p["frames"] for p in per)
-            row["model_frame_fraction"] = sum(p["ratios"][ratio]["model_frames"] for p in per) / max(frames, 1)
-            row["goal"] = MPJPE_RATIO_GOAL
-            row["floor_meets_goal"] = row["floor"]["mpjpe_ratio"] <= MPJPE_RATIO_GOAL
+                             "interval": [lo, hi], "model_frame_fraction": used / frames}
             rows[f"{ratio:g}"] = row
         out["rates"][f"{rate:g}"] = rows
     out["load_average_after"] = list(os.getloadavg())
@@ -144,16 +232,17 @@ def run_headroom(bundle_dir, data_root, sequences: int | None = 48, rates=(30.0,
 
 
 def format_headroom(report: dict) -> str:
-    lines = [f"{report['sequences']} HETER {report['split']} sequences, bundle {report['bundle']}: the least MPJPE "
-             "any schedule of model frames and held poses can reach at a frames/s ratio (free TRACK frames), "
-             "against ALWAYS-FULL of the same run"]
+    lines = [f"{report['sequences']} HETER {report['split']} sequences, bundle {report['bundle']}: MPJPE against "
+             "ALWAYS-FULL of schedules of model frames and held poses at a frames/s ratio (TRACK frames free); "
+             "model = placed knowing ALWAYS-FULL's poses, motion = knowing the true hand motion, periodic = a clock"]
     for rate, rows in report["rates"].items():
         for ratio, row in rows.items():
-            f, p = row["floor"], row["periodic"]
-            verdict = "reachable" if row["floor_meets_goal"] else "out of reach of any hold schedule"
-            lines.append(f"{rate} Hz, x{ratio}: ALWAYS-FULL {row['full_mpjpe_mm']:.2f} mm; best schedule "
-                         f"{f['mpjpe_mm']:.2f} mm x{f['mpjpe_ratio']:.3f} [{f['interval'][0]:.3f}, {f['interval'][1]:.3f}] "
-                         f"({100 * row['model_frame_fraction']:.1f} % model frames); a model frame every "
-                         f"{math.ceil(float(ratio))}: x{p['mpjpe_ratio']:.3f} [{p['interval'][0]:.3f}, "
-                         f"{p['interval'][1]:.3f}]; goal MPJPE <= x{row['goal']}: {verdict}")
+            cells = "; ".join(f"{kind} x{row[kind]['mpjpe_ratio']:.3f} [{row[kind]['interval'][0]:.3f}, "
+                              f"{row[kind]['interval'][1]:.3f}]" for kind in SCHEDULES)
+            motion = row["motion"]["interval"][0]
+            verdict = ("out of reach of any motion-triggered schedule" if motion > row["goal"] else
+                       "within reach of a perfect motion trigger" if row["motion"]["interval"][1] <= row["goal"] else
+                       "at the edge for a perfect motion trigger")
+            lines.append(f"{rate} Hz, x{ratio} ({100 * row['motion']['model_frame_fraction']:.1f} % model frames): ALWAYS-FULL "
+                         f"{row['full_mpjpe_mm']:.2f} mm; {cells}; goal MPJPE <= x{row['goal']}: {verdict}")
     return "\n".join(lines)

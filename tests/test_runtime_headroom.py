@@ -1,10 +1,11 @@
-"""`runtime headroom`: the best REFINE-and-hold schedule at a frames/s ratio, found exactly."""
+"""`runtime headroom`: the best REFINE-and-hold schedules at a frames/s ratio, found exactly."""
 import itertools
 from types import SimpleNamespace
 
 import numpy as np
 
-from runtime.headroom import format_headroom, hold_deviation, hold_schedule, run_headroom, sequence_floor
+from runtime.headroom import (SequenceRecord, allocate, format_headroom, hold_deviation, hold_schedule, run_headroom,
+                              score_schedules, truth_at)
 
 
 def _cost(dev, holds):
@@ -16,7 +17,7 @@ def test_hold_schedule_is_the_least_deviation_of_every_schedule():
     for _ in range(25):
         n, budget = int(rng.integers(1, 8)), int(rng.integers(1, 5))
         poses = rng.normal(size=(n, 42, 3)).cumsum(0)
-        dev = hold_deviation(poses, rng.random(n) < 0.7)
+        dev = hold_deviation(poses, (rng.random((n, 42)) < 0.7).astype(float))
         holds = hold_schedule(dev, budget)
         assert holds[0] == 0 and len(set(holds.tolist())) <= budget
         assert all(holds[i] <= i for i in range(n))
@@ -28,35 +29,57 @@ def test_hold_schedule_is_the_least_deviation_of_every_schedule():
 def test_a_single_model_frame_goes_where_the_pose_jumps():
     poses = np.zeros((6, 42, 3))
     poses[4:] += 50.0                      # the hands move once, at frame 4
-    assert hold_schedule(hold_deviation(poses, np.ones(6, bool)), 2).tolist() == [0, 0, 0, 0, 4, 4]
+    assert hold_schedule(hold_deviation(poses, np.ones((6, 42))), 2).tolist() == [0, 0, 0, 0, 4, 4]
 
 
-def _frames(poses, t_us):
-    return [SimpleNamespace(joints_3d=p, t_us=int(t)) for p, t in zip(poses, t_us)]
+def test_allocate_splits_a_budget_as_well_as_any_split_on_convex_curves():
+    curves = [np.array([90.0, 40.0, 20.0, 10.0, 5.0]), np.array([30.0, 25.0, 21.0]), np.array([60.0, 10.0, 9.0, 8.5])]
+    for total in range(3, 13):
+        ks = allocate(curves, total)
+        assert sum(ks) == min(total, sum(len(c) for c in curves)) and min(ks) >= 1
+        best = min(sum(c[k - 1] for c, k in zip(curves, split))
+                   for split in itertools.product(*(range(1, len(c) + 1) for c in curves)) if sum(split) <= total)
+        assert sum(c[k - 1] for c, k in zip(curves, ks)) == best
 
 
-def test_sequence_floor_scores_label_frames_and_is_never_worse_than_periodic():
+def test_truth_at_interpolates_between_labels_and_drops_invalid_joints():
+    t = np.array([0, 100, 200])
+    joints = np.stack([np.full((42, 3), 10.0), np.full((42, 3), 20.0), np.full((42, 3), 40.0)])
+    status = np.zeros((3, 42), int)
+    status[1, 0] = 2
+    out = truth_at(np.array([0, 50, 150, 200, 250]), {"t_us": t, "joints_3d": joints, "status": status})
+    assert out[:4, 1, 0].tolist() == [10.0, 15.0, 30.0, 40.0] and np.isnan(out[4]).all()
+    assert np.isnan(out[1:3, 0]).all() and out[0, 0, 0] == 10.0
+    assert np.allclose(out[:4, 5, 2], np.interp([0, 50, 150, 200], t, joints[:, 5, 2]))
+
+
+def _record(poses, truth, step=2):
+    t_us = np.arange(len(poses)) * 16667
+    labels = {"t_us": t_us[::step], "joints_3d": truth[::step], "status": np.zeros((len(t_us[::step]), 42), int)}
+    return SequenceRecord.from_run([SimpleNamespace(joints_3d=p, t_us=int(t)) for p, t in zip(poses, t_us)], labels)
+
+
+def test_schedules_of_a_model_without_error():
     rng = np.random.default_rng(0)
-    n = 24
-    truth = rng.normal(0, 20, (n, 42, 3)).cumsum(0)
-    poses = truth.copy()                    # a model without error: its deviation is its error
-    poses[0] = np.nan                       # a warm-up frame: no pose in any schedule
-    t_us = np.arange(n) * 16667
-    labels = {"t_us": t_us[::2], "joints_3d": truth[::2], "status": np.zeros((n // 2, 42), int)}
-    out = sequence_floor(_frames(poses, t_us), labels, (1.0, 3.0, 5.0))
-    assert out["frames"] == n - 1 and out["joints"] == 42 * n // 2
-    assert out["ratios"][1.0]["floor"] == out["full"]                 # every frame a model frame
-    assert out["ratios"][3.0]["model_frames"] <= (n - 1) // 3
-    for r in (3.0, 5.0):
-        assert out["full"] < out["ratios"][r]["floor"] <= out["ratios"][r]["periodic"]
-    assert out["ratios"][3.0]["floor"] <= out["ratios"][5.0]["floor"]
+    records = []
+    for _ in range(3):
+        truth = rng.normal(0, 20, (24, 42, 3)).cumsum(0)
+        poses = truth.copy()               # the model's deviation is its error
+        poses[0] = np.nan                  # a warm-up frame: no pose in any schedule
+        records.append(_record(poses, truth))
+    assert [r.frames for r in records] == [23] * 3 and records[0].joints == 42 * 12
+    every = score_schedules(records, 1.0)
+    assert every["model"][0] == every["motion"][0] == [r.error_sum() for r in records]
+    for ratio in (3.0, 5.0):
+        s = score_schedules(records, ratio)
+        assert s["model"][1] <= int(69 / ratio) and s["motion"][1] <= int(69 / ratio)
+        assert sum(r.error_sum() for r in records) < sum(s["motion"][0]) <= sum(s["periodic"][0])
+        assert np.allclose(s["model"][0], s["motion"][0])   # no error: both see the same deviations
 
 
 def test_headroom_runs_always_full_once_per_sequence(tiny_bundle, tiny_dataset):
     report = run_headroom(tiny_bundle[0], tiny_dataset, sequences=2, rates=(30.0,), ratios=(1.0, 3.0))
     rows = report["rates"]["30"]
-    assert rows["1"]["floor"]["mpjpe_ratio"] == 1.0
-    # (a held pose may by chance be nearer the truth than the model's own: nothing to
-    # assert between the floor, x1 and the periodic schedule on a real model's error)
-    assert rows["3"]["model_frame_fraction"] <= 1 / 3
+    assert rows["1"]["model"]["mpjpe_ratio"] == rows["1"]["motion"]["mpjpe_ratio"] == 1.0
+    assert all(rows["3"][k]["model_frame_fraction"] <= 1 / 3 + 1e-9 for k in ("model", "motion", "periodic"))
     assert "30 Hz, x3" in format_headroom(report)
