@@ -152,6 +152,9 @@ def judge(full: dict, key: dict, rate_hz: float) -> dict:
     drop = 100.0 * (lost - gained) / max(n, 1)
     p_worse = stats.mcnemar_exact(lost, gained)["p_worse"]
     drop_upper = 100.0 * stats.paired_drop_bounds(lost, gained, n, ALPHA)[1]
+    # Shown beside it: the exact bound is conservative (coverage above 95 %); Tango's score
+    # bound is near-nominal and tighter. The verdict keeps the exact one, as the quantize gate does by default.
+    drop_upper_score = 100.0 * stats.paired_drop_bounds_score(lost, gained, n, ALPHA)[1]
     fps_ratio, mpjpe_ratio = key["fps"] / full["fps"], key["mpjpe_mm"] / full["mpjpe_mm"]
     fps_goal = FPS_GOALS.get(float(rate_hz))
     verdict = lambda ok: "PASS" if ok else "FAIL"  # noqa: E731
@@ -161,7 +164,8 @@ def judge(full: dict, key: dict, rate_hz: float) -> dict:
         "mpjpe_ratio": mpjpe_ratio, "mpjpe_ratio_interval": [lo, hi], "mpjpe_goal": MPJPE_RATIO_GOAL,
         "mpjpe": verdict(mpjpe_ratio <= MPJPE_RATIO_GOAL),
         "top1_drop_points": drop, "top1_lost": lost, "top1_gained": gained, "sequences": n,
-        "top1_p_worse": p_worse, "top1_drop_upper_points": drop_upper, "top1_goal_points": TOP1_DROP_GOAL_POINTS,
+        "top1_p_worse": p_worse, "top1_drop_upper_points": drop_upper, "top1_drop_upper_score_points": drop_upper_score,
+        "top1_goal_points": TOP1_DROP_GOAL_POINTS,
         "top1": verdict(drop <= TOP1_DROP_GOAL_POINTS or p_worse >= ALPHA),
         "top1_bound_goal_points": TOP1_DROP_BOUND_POINTS,
         "top1_bound": verdict(drop <= TOP1_DROP_GOAL_POINTS and drop_upper <= TOP1_DROP_BOUND_POINTS),
@@ -326,7 +330,8 @@ def format_bench(report: dict) -> str:
                          f"MPJPE x{vr['mpjpe_ratio']:.3f} [{lo:.3f}, {hi:.3f}] (goal <= {vr['mpjpe_goal']}: "
                          f"{vr['mpjpe']}); Top-1 {-vr['top1_drop_points']:+.1f} points, {vr['top1_lost']} lost / "
                          f"{vr['top1_gained']} gained of {vr['sequences']} (drop at most {vr['top1_drop_upper_points']:.1f} points, "
-                         f"{100 * (1 - ALPHA):.0f} %), McNemar p(worse) {vr['top1_p_worse']:.3f} "
+                         f"{100 * (1 - ALPHA):.0f} % exact; {vr['top1_drop_upper_score_points']:.1f} by Tango's score "
+                         f"bound), McNemar p(worse) {vr['top1_p_worse']:.3f} "
                          f"(goal: within {vr['top1_goal_points']:g} point or not worse at p < {ALPHA}: {vr['top1']}; "
                          f"within {vr['top1_goal_points']:g} point with the bound within "
                          f"{vr['top1_bound_goal_points']:g}: {vr['top1_bound']})")

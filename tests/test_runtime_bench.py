@@ -38,7 +38,7 @@ def test_judge_counts_flips_and_gives_verdicts():
     assert worse["fps"] == "FAIL" and worse["mpjpe"] == "FAIL"
     assert worse["top1_lost"] == 8 and worse["top1_drop_points"] == pytest.approx(16.0)
     assert worse["top1"] == "FAIL" and worse["top1_p_worse"] == pytest.approx(1 / 256)
-    assert worse["top1_drop_upper_points"] > worse["top1_drop_points"]
+    assert worse["top1_drop_upper_points"] > worse["top1_drop_upper_score_points"] > worse["top1_drop_points"]
     # one flip of 50 is 2 points but no evidence of harm: not significantly worse
     one = judge(full, _mode(100.0, [600.0] * 50, [False] + [True] * 39 + [False] * 10), 30)
     assert one["top1_drop_points"] == pytest.approx(2.0) and one["top1"] == "PASS"
