@@ -223,14 +223,16 @@ class Pipeline:
         return self.engine.lnes(window.views, int(window.t_end_us), self.dt_us)
 
     def _gate_buffer(self, window, t: int) -> np.ndarray | None:
-        """(2 views, 2, H, W) LNES of the window one LNES length before t, when the last
-        backbone call is older than that; None keeps the last call's LNES.
+        """(2 views, 2, H, W) LNES of the window one LNES length before t, unless the last
+        backbone call was that window; None keeps the last call's LNES.
 
-        The gate was trained with the previous frame's LNES, one frame (33 ms) before;
-        after a run of TRACK frames the last call's LNES is older than anything it saw."""
+        The gate was trained with the previous frame's LNES, one LNES window (33 ms)
+        before. After a run of TRACK frames the last call's LNES is older than anything it
+        saw; with frames closer than a window (ALWAYS-FULL at 60 Hz) it is newer, and the
+        gate sees half the motion it was trained on."""
         if not self.sched["refresh_gate"] or window.before is None or self._model_t is None:
             return None
-        if t - self._model_t <= self.dt_us + 500:  # the last call was the previous frame
+        if abs(t - self._model_t - self.dt_us) <= 500:  # the last call was one window before
             return None
         return self.engine.lnes(window.before, t - self.dt_us, self.dt_us)
 

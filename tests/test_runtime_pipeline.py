@@ -224,6 +224,29 @@ def test_gate_gets_the_previous_window_after_track_frames(bundle, refresh):
         np.testing.assert_array_equal(buf, pipe.engine.lnes((w, w), r.t_us - dt, dt))
 
 
+@pytest.mark.parametrize("rate_hz", [30.0, 60.0])
+def test_always_full_gate_sees_one_window_before_at_any_rate(bundle, rate_hz):
+    """At 30 Hz the previous frame is one LNES window before (its LNES is reused); at 60 Hz
+    it is half a window before, so the gate gets the window one LNES length back, as trained."""
+    ev = blob_events(300_000)
+    src = ArraySource(ev, ev, bundle.width, bundle.height, bundle.lnes_dt_us, rate_hz=rate_hz)
+    pipe = Pipeline(bundle, load_config(rate_hz=rate_hz), "full")
+    fed, real = [], pipe.engine.backbone
+    pipe.engine.backbone = lambda lnes, gate_buffer=None: fed.append(gate_buffer) or real(lnes, gate_buffer)
+    with src, SinkSet([]) as sinks:
+        res = []
+        run_stream(pipe, src, sinks, on_frame=res.append)
+    model = [r for r in res if r.tier != "TRACK"]
+    assert len(model) == len(fed) > 3
+    dt = bundle.lnes_dt_us
+    for r, buf in zip(model[1:], fed[1:]):
+        if rate_hz == 30.0:
+            assert buf is None
+            continue
+        w = ev.window(r.t_us - 2 * dt, r.t_us - dt)
+        np.testing.assert_array_equal(buf, pipe.engine.lnes((w, w), r.t_us - dt, dt))
+
+
 def test_swept_speed_follows_the_events(bundle):
     """A band of events d px deep along a hand's outline reads as d px swept per window."""
     import cv2
