@@ -1,11 +1,11 @@
 # Runtime settings (python -m runtime run --config FILE overrides any of these keys).
 #
 # Output rate and model cadence. The backbone's gate (its memory of the previous frame)
-# was trained on frames 33 ms apart: fed every 16.7 ms it sees half the motion it expects,
-# and ALWAYS-FULL at 60 Hz is worse than at 30 Hz (456 HETER test sequences of seed 3, demo
-# checkpoint: 50.06 mm against 47.12 mm). So the default keeps a 60 Hz output but lets the
-# model tiers run at most every `model_interval_ms` (the trained 30 Hz cadence); the frames
-# in between are TRACK frames. `python -m runtime bench` prints both 30 and 60 Hz.
+# was trained on frames 33 ms apart; every backbone call is given the LNES of the window
+# one LNES length before (`scheduler.refresh_gate`), so ALWAYS-FULL is as accurate at 60 Hz
+# as at 30 Hz (456 HETER test sequences of seed 3, demo checkpoint: 47.11 and 47.12 mm).
+# The model tiers run at most every `model_interval_ms`; the frames in between are TRACK
+# frames. `python -m runtime bench` prints both 30 and 60 Hz.
 rate_hz: 60.0              # output frames per second
 dt_us: null                # LNES window; null = the bundle's manifest (input.lnes.dt_us): windows overlap at 60 Hz
 threads: 1                 # ONNX Runtime intra-op threads per session
@@ -16,10 +16,10 @@ scheduler:
   # model frames the hands' centroids move under a pixel: what a held pose misses is the
   # fingers, which only the network sees, so the cadence of REFINE sets both cost and
   # accuracy. Default: a REFINE every 100 ms and no speed estimate (it costs as much as a
-  # TRACK frame). On all 456 HETER test sequences of seed 3 at 60 Hz: frames/s x5.48, MPJPE
-  # x1.057, Top-1 -0.4 points; at 30 Hz x2.87, x1.123, -3.7 points. A REFINE more often
-  # keeps MPJPE within x1.05 at the price of frames/s (runtime/refine_on_speed.yaml: x3.78,
-  # x0.991 at 60 Hz on train sequences). KEYFRAME (backbone, triangulation plus the last
+  # TRACK frame). On all 456 HETER test sequences of seed 3 at 60 Hz: frames/s x5.54, MPJPE
+  # x1.123, Top-1 -3.9 points; at 30 Hz x2.86, x1.123, -4.4 points. A REFINE more often
+  # buys MPJPE with frames/s (runtime/refine_on_speed.yaml: x3.91, x1.111 at 60 Hz on train
+  # sequences); `runtime headroom` says how far any placement of REFINEs could go. KEYFRAME (backbone, triangulation plus the last
   # REFINE's correction) does not pay with this model: its triangulation is 3x worse.
   model_interval_ms: 33.0      # no KEYFRAME / REFINE sooner than this after the last (the gate's trained cadence)
   min_history_ms: 25.0         # no model tier until events span this long (the first 60 Hz frame has 17 ms: empty frame)
@@ -35,8 +35,9 @@ scheduler:
   refine_gesture_margin: null
   speed_smoothing_ms: 50.0     # time constant of the speed estimate's exponential smoothing
   # The backbone's gate was trained with the previous frame's LNES (one LNES window, 33 ms,
-  # earlier). true: after TRACK frames, feed it the LNES of the window before this one
-  # (one more LNES); false: the last backbone call's, however old.
+  # earlier). true: unless the last backbone call was that window, feed it the LNES of the
+  # window before this one (one more LNES: after TRACK frames, and every frame of
+  # ALWAYS-FULL at 60 Hz); false: the last backbone call's, however old or new.
   refresh_gate: true
 motion:
   # Hand speed from the events alone (no model, no LK): a moving edge sweeps pixels, a

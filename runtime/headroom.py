@@ -13,10 +13,10 @@ where the model frames go. Per sequence and exactly (dynamic programming,
   so it is a loose floor for any schedule of these two tiers.
 - periodic: a model frame every ceil(ratio) frames, the clock the defaults run.
 
-All three are optimistic alike: TRACK frames cost nothing, `model_interval_ms` is ignored,
-and a model frame gives ALWAYS-FULL's pose of that frame (at 60 Hz a REFINE after held
-frames sees a refreshed gate instead). Poses only: the classifier is not re-run on held
-keypoints.
+All three are optimistic alike: TRACK frames cost nothing and `model_interval_ms` is
+ignored; a model frame gives ALWAYS-FULL's pose of that frame (a REFINE after held frames
+sees the same gate input, the window one LNES length before). Poses only: the classifier
+is not re-run on held keypoints.
 """
 from __future__ import annotations
 

@@ -2,7 +2,7 @@
 # hands move faster than 600 mm/s, by the event-based speed estimate (see `motion` in
 # runtime/default.yaml), so a held pose never spans a fast movement. On 48 HETER train
 # sequences (runtime sweep, docs/runtime.md "Choosing the scheduler"): at 60 Hz MPJPE
-# x0.991 of ALWAYS-FULL's at x3.78 its frames/s; at 30 Hz x1.096 at x2.16.
+# x1.111 of ALWAYS-FULL's at x3.91 its frames/s; at 30 Hz x1.096 at x2.12.
 #   python -m runtime run --config runtime/refine_on_speed.yaml ...
 scheduler:
   refine_speed_mm_s: 600.0
