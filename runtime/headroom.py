@@ -1,19 +1,23 @@
 """How close REFINE-and-hold schedules can come to ALWAYS-FULL at a given frames/s ratio.
 
 With one model frame in `ratio` and the pose held in between, what MPJPE costs depends on
-where the model frames go. Per sequence and exactly (dynamic programming,
-:func:`hold_schedule`), three placements are scored against ALWAYS-FULL:
+where the model frames go. Four placements are scored against ALWAYS-FULL, the budget
+shared by all sequences:
 
-- motion: where the true hands move (a perfect motion sensor): the best any scheduler
-  triggered by hand motion (the event-based speed, travel) can do. If it misses a goal, no
-  threshold of such a trigger meets it, and the goal needs a cheaper tier (more model
-  frames for the same cost) rather than a better trigger.
-- model: where ALWAYS-FULL's own pose would change (knowing it in advance). It also sees
-  where the model's error happens to jump from frame to frame, which nothing foretells,
-  so it is a loose floor for any schedule of these two tiers.
+- motion: the model frames placed, with hindsight, where the true pose changes most
+  (dynamic programming per sequence, :func:`hold_schedule`). What is scored is the
+  model's error, not the pose change it minimises, so another placement may score better
+  by chance within the interval; but if hindsight misses a goal, a trigger on hand motion
+  will hardly meet it, and the goal needs a cheaper tier (more model frames for the same
+  cost) rather than a better trigger.
+- sensor: a model frame as soon as the true pose has moved a threshold since the last one
+  (:func:`sensor_holds`): a perfect pose-change sensor without foresight, what a trigger
+  on the events could at best become.
+- model: with hindsight, where ALWAYS-FULL's own pose changes most. It also sees where the
+  model's error happens to jump from frame to frame, which nothing foretells.
 - periodic: a model frame every ceil(ratio) frames, the clock the defaults run.
 
-All three are optimistic alike: TRACK frames cost nothing and `model_interval_ms` is
+All four are optimistic alike: TRACK frames cost nothing and `model_interval_ms` is
 ignored; a model frame gives ALWAYS-FULL's pose of that frame (a REFINE after held frames
 sees the same gate input, the window one LNES length before). Poses only: the classifier
 is not re-run on held keypoints.
@@ -125,7 +129,7 @@ def allocate(curves: list[np.ndarray], total: int) -> list[int]:
     return ks
 
 
-SCHEDULES = ("model", "motion", "periodic")
+SCHEDULES = ("motion", "sensor", "model", "periodic")
 
 
 def _error_sum(pose: np.ndarray, gt: np.ndarray, valid: np.ndarray) -> float:
@@ -143,6 +147,7 @@ class SequenceRecord:
     labels: dict
     first: int                   # the first frame with a pose (before it: warm-up in every mode)
     runs: dict                   # "model" / "motion" -> hold_runs of frames first..N-1
+    change: np.ndarray           # pose_change of the true poses of frames first..N-1
 
     @classmethod
     def from_run(cls, res: list, labels: dict) -> "SequenceRecord":
@@ -153,9 +158,10 @@ class SequenceRecord:
         weights = np.zeros(poses.shape[:2])
         for j, i in pairs:
             weights[j] = labels["status"][i] != 2
+        truth = truth_at(times[first:], labels)
         runs = {"model": hold_runs(hold_deviation(poses[first:], weights[first:])),
-                "motion": hold_runs(hold_deviation(truth_at(times[first:], labels), weights[first:]))}
-        return cls(poses, pairs, labels, first, runs)
+                "motion": hold_runs(hold_deviation(truth, weights[first:]))}
+        return cls(poses, pairs, labels, first, runs, pose_change(truth))
 
     @property
     def frames(self) -> int:
@@ -178,15 +184,52 @@ class SequenceRecord:
         return (np.arange(self.frames) // step) * step
 
 
+def pose_change(poses: np.ndarray) -> np.ndarray:
+    """(N, N) mm: C[j, i] = the mean over joints finite in both of |poses[j] - poses[i]|
+    (0 where none is); poses (N, 42, 3) mm."""
+    d = np.linalg.norm(poses[:, None] - poses[None, :], axis=-1)
+    ok = np.isfinite(d)
+    return np.where(ok, d, 0.0).sum(-1) / np.maximum(ok.sum(-1), 1)
+
+
+def sensor_holds(change: np.ndarray, threshold_mm: float) -> np.ndarray:
+    """(N,) the model frame each frame shows when a model frame runs as soon as the pose has
+    moved more than `threshold_mm` (mean over joints) since the last one: a trigger that
+    senses the change perfectly but not ahead. change: pose_change (N, N)."""
+    holds, last = np.zeros(len(change), int), 0
+    for i in range(1, len(change)):
+        if change[last, i] > threshold_mm:
+            last = i
+        holds[i] = last
+    return holds
+
+
+def sensor_threshold(records: list, total: int, iterations: int = 40) -> float:
+    """The least threshold (mm) at which `sensor_holds` of every record runs at most `total`
+    model frames in all (bisection: a higher threshold never runs more)."""
+    used = lambda th: sum(len(set(sensor_holds(r.change, th).tolist())) for r in records)  # noqa: E731
+    lo, hi = 0.0, 1.0
+    while used(hi) > total and hi < 1e6:
+        lo, hi = hi, hi * 2
+    for _ in range(iterations):
+        mid = 0.5 * (lo + hi)
+        lo, hi = (mid, hi) if used(mid) > total else (lo, mid)
+    return hi
+
+
 def score_schedules(records: list[SequenceRecord], ratio: float) -> dict:
     """Per schedule kind, (per-sequence error sums, model frames used) at one model frame in
-    `ratio`, the budget shared by all sequences (`allocate`) for the model and motion kinds."""
+    `ratio`, the budget shared by all sequences: by `allocate` for the model and motion
+    kinds, by one threshold for the sensor."""
     total = int(sum(r.frames for r in records) / ratio)
     out = {}
     for kind in ("model", "motion"):
         ks = allocate([least_costs(r.runs[kind][0]) for r in records], total)
         holds = [schedule_holds(*r.runs[kind], k) for r, k in zip(records, ks)]
         out[kind] = ([r.error_sum(h) for r, h in zip(records, holds)], sum(len(set(h.tolist())) for h in holds))
+    threshold = sensor_threshold(records, total)
+    holds = [sensor_holds(r.change, threshold) for r in records]
+    out["sensor"] = ([r.error_sum(h) for r, h in zip(records, holds)], sum(len(set(h.tolist())) for h in holds))
     step = math.ceil(ratio)
     out["periodic"] = ([r.error_sum(r.periodic(step)) for r in records],
                        sum(len(set(r.periodic(step).tolist())) for r in records))
@@ -195,7 +238,7 @@ def score_schedules(records: list[SequenceRecord], ratio: float) -> dict:
 
 def run_headroom(bundle_dir, data_root, sequences: int | None = 48, rates=(30.0, 60.0), ratios=None,
                  threads: int = 1, split: str = "test", offset: int = 0, progress=None) -> dict:
-    """Per output rate, ALWAYS-FULL on each sequence and the three schedules of
+    """Per output rate, ALWAYS-FULL on each sequence and the schedules of
     :func:`score_schedules` at each frames/s ratio (default: the rate's goal in runtime
     bench), with bootstrap intervals over sequences."""
     dataset = load_dataset(data_root)
@@ -234,15 +277,17 @@ def run_headroom(bundle_dir, data_root, sequences: int | None = 48, rates=(30.0,
 def format_headroom(report: dict) -> str:
     lines = [f"{report['sequences']} HETER {report['split']} sequences, bundle {report['bundle']}: MPJPE against "
              "ALWAYS-FULL of schedules of model frames and held poses at a frames/s ratio (TRACK frames free); "
-             "model = placed knowing ALWAYS-FULL's poses, motion = knowing the true hand motion, periodic = a clock"]
+             "motion = placed with hindsight where the true pose changes, sensor = as soon as it has changed "
+             "(no foresight), model = with hindsight where ALWAYS-FULL's pose changes, periodic = a clock"]
     for rate, rows in report["rates"].items():
         for ratio, row in rows.items():
             cells = "; ".join(f"{kind} x{row[kind]['mpjpe_ratio']:.3f} [{row[kind]['interval'][0]:.3f}, "
                               f"{row[kind]['interval'][1]:.3f}]" for kind in SCHEDULES)
-            motion = row["motion"]["interval"][0]
-            verdict = ("out of reach of any motion-triggered schedule" if motion > row["goal"] else
-                       "within reach of a perfect motion trigger" if row["motion"]["interval"][1] <= row["goal"] else
-                       "at the edge for a perfect motion trigger")
+            motion, sensor = row["motion"]["interval"], row["sensor"]["interval"]
+            verdict = ("out of reach even with hindsight on the true motion" if motion[0] > row["goal"] else
+                       "within reach of a perfect pose-change sensor" if sensor[1] <= row["goal"] else
+                       "out of reach of a perfect pose-change sensor, not of hindsight" if sensor[0] > row["goal"] else
+                       "at the edge for a perfect pose-change sensor")
             lines.append(f"{rate} Hz, x{ratio} ({100 * row['motion']['model_frame_fraction']:.1f} % model frames): ALWAYS-FULL "
                          f"{row['full_mpjpe_mm']:.2f} mm; {cells}; goal MPJPE <= x{row['goal']}: {verdict}")
     return "\n".join(lines)

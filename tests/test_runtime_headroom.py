@@ -4,8 +4,8 @@ from types import SimpleNamespace
 
 import numpy as np
 
-from runtime.headroom import (SequenceRecord, allocate, format_headroom, hold_deviation, hold_schedule, run_headroom,
-                              score_schedules, truth_at)
+from runtime.headroom import (SequenceRecord, allocate, format_headroom, hold_deviation, hold_schedule, pose_change,
+                              run_headroom, score_schedules, sensor_holds, sensor_threshold, truth_at)
 
 
 def _cost(dev, holds):
@@ -53,6 +53,15 @@ def test_truth_at_interpolates_between_labels_and_drops_invalid_joints():
     assert np.allclose(out[:4, 5, 2], np.interp([0, 50, 150, 200], t, joints[:, 5, 2]))
 
 
+def test_the_sensor_fires_once_the_pose_has_moved_past_the_threshold():
+    poses = np.zeros((7, 42, 3))
+    poses[:, :, 0] = np.array([0.0, 3.0, 6.0, 6.0, 20.0, 21.0, 22.0])[:, None]
+    change = pose_change(poses)
+    assert change[0, 2] == 6.0 and change[2, 4] == 14.0
+    assert sensor_holds(change, 5.0).tolist() == [0, 0, 2, 2, 4, 4, 4]
+    assert sensor_holds(change, 100.0).tolist() == [0] * 7
+
+
 def _record(poses, truth, step=2):
     t_us = np.arange(len(poses)) * 16667
     labels = {"t_us": t_us[::step], "joints_3d": truth[::step], "status": np.zeros((len(t_us[::step]), 42), int)}
@@ -75,11 +84,14 @@ def test_schedules_of_a_model_without_error():
         assert s["model"][1] <= int(69 / ratio) and s["motion"][1] <= int(69 / ratio)
         assert sum(r.error_sum() for r in records) < sum(s["motion"][0]) <= sum(s["periodic"][0])
         assert np.allclose(s["model"][0], s["motion"][0])   # no error: both see the same deviations
+        assert s["sensor"][1] <= int(69 / ratio)
+        assert sum(s["motion"][0]) <= sum(s["sensor"][0])   # hindsight beats no foresight on the same budget here
+    assert sensor_threshold(records, 3) > sensor_threshold(records, 30)
 
 
 def test_headroom_runs_always_full_once_per_sequence(tiny_bundle, tiny_dataset):
     report = run_headroom(tiny_bundle[0], tiny_dataset, sequences=2, rates=(30.0,), ratios=(1.0, 3.0))
     rows = report["rates"]["30"]
     assert rows["1"]["model"]["mpjpe_ratio"] == rows["1"]["motion"]["mpjpe_ratio"] == 1.0
-    assert all(rows["3"][k]["model_frame_fraction"] <= 1 / 3 + 1e-9 for k in ("model", "motion", "periodic"))
+    assert all(rows["3"][k]["model_frame_fraction"] <= 1 / 3 + 1e-9 for k in ("model", "motion", "sensor", "periodic"))
     assert "30 Hz, x3" in format_headroom(report)
