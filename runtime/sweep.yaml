@@ -61,3 +61,11 @@ travel_20_every_133ms:
   scheduler: {refine_displacement_mm: 20.0, max_refine_interval_ms: 133.0}
 travel_40_every_300ms:
   scheduler: {refine_displacement_mm: 40.0, max_refine_interval_ms: 300.0}
+# The same with a wider box for the speed estimate: between model frames the box sits on
+# the held keypoints, and a hand that moves leaves it.
+travel_40_margin_60:
+  scheduler: {refine_displacement_mm: 40.0, max_refine_interval_ms: 1000.0}
+  motion: {margin_px: 60}
+travel_50_margin_100:
+  scheduler: {refine_displacement_mm: 50.0, max_refine_interval_ms: 1000.0}
+  motion: {margin_px: 100}
