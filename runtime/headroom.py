@@ -56,10 +56,11 @@ def truth_at(times_us: np.ndarray, labels: dict) -> np.ndarray:
     (NaN where either label's joint is invalid, or outside the labels)."""
     t, joints = labels["t_us"].astype(np.float64), labels["joints_3d"].astype(np.float64)
     joints = np.where((labels["status"] != 2)[..., None], joints, np.nan)
-    k = np.clip(np.searchsorted(t, times_us, side="right") - 1, 0, max(len(t) - 2, 0))
-    if len(t) < 2:
-        return np.where(times_us[:, None, None] == t[0], joints[0][None], np.nan) if len(t) else \
-            np.full((len(times_us), 42, 3), np.nan)
+    if len(t) < 2:  # nothing to interpolate: a frame at the one label time gets it
+        out = np.full((len(times_us), 42, 3), np.nan)
+        out[times_us == (t[0] if len(t) else np.nan)] = joints[0] if len(t) else np.nan
+        return out
+    k = np.clip(np.searchsorted(t, times_us, side="right") - 1, 0, len(t) - 2)
     a = ((times_us - t[k]) / (t[k + 1] - t[k]))[:, None, None]
     with np.errstate(invalid="ignore"):
         out = (1 - a) * joints[k] + a * joints[k + 1]
@@ -73,7 +74,7 @@ def hold_runs(deviation: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     deviation (N, N): D[j, i] for holding frame j's pose at frame i (j <= i used). The
     frames split into runs, each starting at a model frame (frame 0 always one); best[k, e]
     is the least cost of frames [0, e) in k runs and pick[k, e] where the last run starts,
-    built up run by run."""
+    built up run by run: O(N^3), for sequences of a few hundred frames."""
     n = len(deviation)
     before = np.concatenate([np.zeros((n, 1)), np.cumsum(np.asarray(deviation, np.float64), axis=1)], axis=1)
     j, e = np.arange(n)[:, None], np.arange(n + 1)[None, :]
@@ -138,6 +139,14 @@ def _error_sum(pose: np.ndarray, gt: np.ndarray, valid: np.ndarray) -> float:
     return float(err[valid].sum())
 
 
+def pose_change(poses: np.ndarray) -> np.ndarray:
+    """(N, N) mm: C[j, i] = the mean over joints finite in both of |poses[j] - poses[i]|
+    (0 where none is); poses (N, 42, 3) mm."""
+    d = np.linalg.norm(poses[:, None] - poses[None, :], axis=-1)
+    ok = np.isfinite(d)
+    return np.where(ok, d, 0.0).sum(-1) / np.maximum(ok.sum(-1), 1)
+
+
 @dataclass
 class SequenceRecord:
     """One ALWAYS-FULL run, ready to be re-scored under other schedules."""
@@ -181,15 +190,8 @@ class SequenceRecord:
         return sum(_error_sum(self.poses[shown[j]], self.labels["joints_3d"][i], valid[i]) for j, i in self.pairs)
 
     def periodic(self, step: int) -> np.ndarray:
+        """(frames,) holds of a model frame every `step` frames."""
         return (np.arange(self.frames) // step) * step
-
-
-def pose_change(poses: np.ndarray) -> np.ndarray:
-    """(N, N) mm: C[j, i] = the mean over joints finite in both of |poses[j] - poses[i]|
-    (0 where none is); poses (N, 42, 3) mm."""
-    d = np.linalg.norm(poses[:, None] - poses[None, :], axis=-1)
-    ok = np.isfinite(d)
-    return np.where(ok, d, 0.0).sum(-1) / np.maximum(ok.sum(-1), 1)
 
 
 def sensor_holds(change: np.ndarray, threshold_mm: float) -> np.ndarray:
@@ -222,17 +224,15 @@ def score_schedules(records: list[SequenceRecord], ratio: float) -> dict:
     `ratio`, the budget shared by all sequences: by `allocate` for the model and motion
     kinds, by one threshold for the sensor."""
     total = int(sum(r.frames for r in records) / ratio)
+    scored = lambda holds: ([r.error_sum(h) for r, h in zip(records, holds)],  # noqa: E731
+                            sum(len(set(h.tolist())) for h in holds))
     out = {}
     for kind in ("model", "motion"):
         ks = allocate([least_costs(r.runs[kind][0]) for r in records], total)
-        holds = [schedule_holds(*r.runs[kind], k) for r, k in zip(records, ks)]
-        out[kind] = ([r.error_sum(h) for r, h in zip(records, holds)], sum(len(set(h.tolist())) for h in holds))
+        out[kind] = scored([schedule_holds(*r.runs[kind], k) for r, k in zip(records, ks)])
     threshold = sensor_threshold(records, total)
-    holds = [sensor_holds(r.change, threshold) for r in records]
-    out["sensor"] = ([r.error_sum(h) for r, h in zip(records, holds)], sum(len(set(h.tolist())) for h in holds))
-    step = math.ceil(ratio)
-    out["periodic"] = ([r.error_sum(r.periodic(step)) for r in records],
-                       sum(len(set(r.periodic(step).tolist())) for r in records))
+    out["sensor"] = scored([sensor_holds(r.change, threshold) for r in records])
+    out["periodic"] = scored([r.periodic(math.ceil(ratio)) for r in records])
     return out
 
 
