@@ -201,13 +201,10 @@ def test_extrapolating_tracker_translates_each_hand(bundle):
     assert moved  # the random-weight model's hands move between model frames, so TRACK moves them on
 
 
-@pytest.mark.parametrize("refresh", [True, False])
-def test_gate_gets_the_previous_window_after_track_frames(bundle, refresh):
-    ev = blob_events(400_000)
-    src = ArraySource(ev, ev, bundle.width, bundle.height, bundle.lnes_dt_us, rate_hz=60)
-    pipe = Pipeline(bundle, load_config(scheduler={"max_refine_interval_ms": 60.0, "max_keyframe_interval_ms": 60.0,
-                                                   "refine_speed_mm_s": 1e9, "refine_displacement_mm": 1e9,
-                                                   "refresh_gate": refresh}), "keyframe")
+def _gate_feeds(bundle, pipe, ev, rate_hz):
+    """Run `pipe` over `ev` in both views; (model frames, the gate buffer each backbone call
+    was given, a check that a buffer is the LNES of the window one LNES length back)."""
+    src = ArraySource(ev, ev, bundle.width, bundle.height, bundle.lnes_dt_us, rate_hz=rate_hz)
     fed, real = [], pipe.engine.backbone
     pipe.engine.backbone = lambda lnes, gate_buffer=None: fed.append(gate_buffer) or real(lnes, gate_buffer)
     with src, SinkSet([]) as sinks:
@@ -216,35 +213,37 @@ def test_gate_gets_the_previous_window_after_track_frames(bundle, refresh):
     model = [r for r in res if r.tier != "TRACK"]
     assert len(model) == len(fed) > 3
     dt = bundle.lnes_dt_us
-    for r, buf in zip(model[1:], fed[1:]):  # every later model frame follows TRACK frames here
-        if not refresh:
-            assert buf is None
-            continue
+
+    def is_window_before(r, buf):
         w = ev.window(r.t_us - 2 * dt, r.t_us - dt)
         np.testing.assert_array_equal(buf, pipe.engine.lnes((w, w), r.t_us - dt, dt))
+    return model, fed, is_window_before
+
+
+@pytest.mark.parametrize("refresh", [True, False])
+def test_gate_gets_the_previous_window_after_track_frames(bundle, refresh):
+    pipe = Pipeline(bundle, load_config(scheduler={"max_refine_interval_ms": 60.0, "max_keyframe_interval_ms": 60.0,
+                                                   "refine_speed_mm_s": 1e9, "refine_displacement_mm": 1e9,
+                                                   "refresh_gate": refresh}), "keyframe")
+    model, fed, is_window_before = _gate_feeds(bundle, pipe, blob_events(400_000), 60)
+    for r, buf in zip(model[1:], fed[1:]):  # every later model frame follows TRACK frames here
+        if refresh:
+            is_window_before(r, buf)
+        else:
+            assert buf is None
 
 
 @pytest.mark.parametrize("rate_hz", [30.0, 60.0])
 def test_always_full_gate_sees_one_window_before_at_any_rate(bundle, rate_hz):
     """At 30 Hz the previous frame is one LNES window before (its LNES is reused); at 60 Hz
     it is half a window before, so the gate gets the window one LNES length back, as trained."""
-    ev = blob_events(300_000)
-    src = ArraySource(ev, ev, bundle.width, bundle.height, bundle.lnes_dt_us, rate_hz=rate_hz)
     pipe = Pipeline(bundle, load_config(rate_hz=rate_hz), "full")
-    fed, real = [], pipe.engine.backbone
-    pipe.engine.backbone = lambda lnes, gate_buffer=None: fed.append(gate_buffer) or real(lnes, gate_buffer)
-    with src, SinkSet([]) as sinks:
-        res = []
-        run_stream(pipe, src, sinks, on_frame=res.append)
-    model = [r for r in res if r.tier != "TRACK"]
-    assert len(model) == len(fed) > 3
-    dt = bundle.lnes_dt_us
+    model, fed, is_window_before = _gate_feeds(bundle, pipe, blob_events(300_000), rate_hz)
     for r, buf in zip(model[1:], fed[1:]):
-        if rate_hz == 30.0:
+        if rate_hz == 60.0:
+            is_window_before(r, buf)
+        else:
             assert buf is None
-            continue
-        w = ev.window(r.t_us - 2 * dt, r.t_us - dt)
-        np.testing.assert_array_equal(buf, pipe.engine.lnes((w, w), r.t_us - dt, dt))
 
 
 def test_swept_speed_follows_the_events(bundle):
