@@ -311,8 +311,8 @@ def main(argv=None) -> int:
     p.add_argument("--split", choices=("test", "train"), default="train", help="HETER split (default train: tune there)")
     p.add_argument("--json", help="also write the results as JSON here")
 
-    p = add_verb(verbs, "headroom", _headroom, "the least MPJPE any REFINE-and-hold schedule can reach at a "
-                                               "frames/s ratio (is a goal reachable by tuning?)")
+    p = add_verb(verbs, "headroom", _headroom, "MPJPE of REFINE-and-hold schedules at a frames/s ratio: a perfect "
+                                               "pose-change sensor, hindsight, a clock (can tuning reach a goal?)")
     p.add_argument("--bundle", required=True)
     p.add_argument("--data", required=True)
     p.add_argument("--sequences", type=int, default=48, help="HETER sequences, spread over the split (0: all)")
