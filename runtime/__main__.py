@@ -184,8 +184,8 @@ def _headroom(args) -> int:
         ratios = tuple(float(r) for r in args.ratios.split(",")) if args.ratios else None
     except ValueError:
         raise UsageError(f"--ratios {args.ratios}: expected comma-separated numbers") from None
-    if ratios and min(ratios) < 1:
-        raise UsageError(f"--ratios {args.ratios}: a frames/s ratio is at least 1")
+    if ratios and not all(r >= 1 for r in ratios):  # NaN fails too
+        raise UsageError(f"--ratios {args.ratios}: a frames/s ratio is a number of at least 1")
     report = run_headroom(args.bundle, args.data, args.sequences, tuple(float(r) for r in args.rates.split(",")),
                           ratios, args.threads, args.split, args.sequence_offset,
                           progress=lambda line: print(line, file=sys.stderr))

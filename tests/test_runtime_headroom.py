@@ -3,6 +3,7 @@ import itertools
 from types import SimpleNamespace
 
 import numpy as np
+import pytest
 
 from runtime.headroom import (SequenceRecord, allocate, format_headroom, hold_deviation, hold_schedule, pose_change,
                               run_headroom, score_schedules, sensor_holds, sensor_threshold, truth_at)
@@ -95,3 +96,12 @@ def test_headroom_runs_always_full_once_per_sequence(tiny_bundle, tiny_dataset):
     assert rows["1"]["model"]["mpjpe_ratio"] == rows["1"]["motion"]["mpjpe_ratio"] == 1.0
     assert all(rows["3"][k]["model_frame_fraction"] <= 1 / 3 + 1e-9 for k in ("model", "motion", "sensor", "periodic"))
     assert "30 Hz, x3" in format_headroom(report)
+
+
+@pytest.mark.parametrize("ratios", ["nan", "0.5", "3,x"])
+def test_a_ratio_that_is_not_a_frames_per_second_ratio_is_refused(ratios, tmp_path, capsys):
+    from runtime.__main__ import main
+
+    assert main(["headroom", "--bundle", str(tmp_path), "--data", str(tmp_path), "--ratios", ratios]) == 2
+    err = capsys.readouterr().err
+    assert err.startswith("error: --ratios") and "Traceback" not in err
