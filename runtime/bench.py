@@ -67,6 +67,13 @@ def label_frames(times_us: np.ndarray, label_times_us: np.ndarray) -> list[tuple
     return out
 
 
+def error_sum_mm(pred: np.ndarray, gt: np.ndarray, valid: np.ndarray) -> float:
+    """mm: the joint errors of (F, 42, 3) poses against their labels, summed over the valid
+    (F, 42) joints; a joint with no pose (NaN) counts from the origin."""
+    err = np.linalg.norm(np.where(np.isfinite(pred), pred, 0.0) - gt, axis=-1)
+    return float(err[valid].sum())
+
+
 def run_sequence(bundle, seq_dir, mode: str, cfg, keep_history: bool = False) -> dict:
     """One sequence through a fresh pipeline: its frames, summary, labels and classifier logits;
     with `keep_history`, also what the gesture classifier sampled its windows from
@@ -114,8 +121,7 @@ def aggregate(mode: str, runs: list[dict]) -> dict:
             logits.append(run["logits"])
             labels_g.append(int(lab["gesture"]))
         p, g, v = (np.stack(a[first:]) for a in (pred, gt, valid))
-        err = np.linalg.norm(np.where(np.isfinite(p), p, 0.0) - g, axis=-1)
-        per_seq["error_sum_mm"].append(float(err[v].sum()))
+        per_seq["error_sum_mm"].append(error_sum_mm(p, g, v))
         per_seq["joints"].append(int(v.sum()))
         # A sequence the classifier never ran on names no gesture: it counts as wrong.
         per_seq["correct"].append(run["logits"] is not None and int(np.argmax(run["logits"])) == int(lab["gesture"]))

@@ -36,7 +36,7 @@ import bundle as fmt
 from dataset import load_dataset
 from hands import stats
 
-from .bench import ALPHA, FPS_GOALS, MPJPE_RATIO_GOAL, label_frames, run_sequence, spread_names
+from .bench import ALPHA, FPS_GOALS, MPJPE_RATIO_GOAL, error_sum_mm, label_frames, run_sequence, spread_names
 from .config import load_config
 
 
@@ -133,12 +133,6 @@ def allocate(curves: list[np.ndarray], total: int) -> list[int]:
 SCHEDULES = ("motion", "sensor", "model", "periodic")
 
 
-def _error_sum(pose: np.ndarray, gt: np.ndarray, valid: np.ndarray) -> float:
-    """mm: the sum of joint errors over valid joints, as runtime bench scores a frame."""
-    err = np.linalg.norm(np.where(np.isfinite(pose), pose, 0.0) - gt, axis=-1)
-    return float(err[valid].sum())
-
-
 def pose_change(poses: np.ndarray) -> np.ndarray:
     """(N, N) mm: C[j, i] = the mean over joints finite in both of |poses[j] - poses[i]|
     (0 where none is); poses (N, 42, 3) mm."""
@@ -186,8 +180,9 @@ class SequenceRecord:
         shown = np.arange(len(self.poses))
         if holds is not None:
             shown[self.first:] = self.first + holds
-        valid = self.labels["status"] != 2
-        return sum(_error_sum(self.poses[shown[j]], self.labels["joints_3d"][i], valid[i]) for j, i in self.pairs)
+        frames, labels = (np.array([p[k] for p in self.pairs], int) for k in (0, 1))
+        return error_sum_mm(self.poses[shown[frames]], self.labels["joints_3d"][labels],
+                            self.labels["status"][labels] != 2)
 
     def periodic(self, step: int) -> np.ndarray:
         """(frames,) holds of a model frame every `step` frames."""
