@@ -52,6 +52,7 @@ _SCHEMA = {
         "max_keyframe_interval_ms": ("f", 0, None, True),
         "refine_speed_mm_s": ("f?", 0, None, True),
         "refine_displacement_mm": ("f?", 0, None, True),
+        "refine_activity": ("f?", 0, None, True),
         "refine_confidence_min": ("f", 0, 1, False),
         "max_refine_interval_ms": ("f", 0, None, True),
         "refine_gesture_margin": ("f?", 0, 1, False),
@@ -61,6 +62,7 @@ _SCHEMA = {
     "motion": {
         "margin_px": ("i", 0, 100, False),
         "gain": ("f", 0, None, True),
+        "activity_margin_px": ("i", 0, 200, False),
     },
     "tracker": {
         "method": ("choice", ("hold", "extrapolate", "lk")),

@@ -27,6 +27,10 @@ scheduler:
   max_keyframe_interval_ms: 1000.0 # a KEYFRAME at least this often
   refine_speed_mm_s: null      # smoothed hand-speed estimate (see `motion`) above this -> REFINE (null: off)
   refine_displacement_mm: null # estimated hand travel since the last REFINE above this -> REFINE (null: off)
+  # Event activity near the hands since the last REFINE above this -> REFINE (null: off):
+  # sqrt(events/s) x s of the events in each hand's box (`motion.activity_margin_px`) less
+  # the background, the busier hand's, summed frame by frame.
+  refine_activity: null
   # With both null the speed is not estimated (reported as null); the interval bounds staleness.
   refine_confidence_min: 0.25  # mean 2D confidence of a KEYFRAME below this -> REFINE
   max_refine_interval_ms: 100.0    # a REFINE at least this often (while still, the pose is refreshed this often)
@@ -46,6 +50,7 @@ motion:
   # perimeter, give the px swept per LNES window; times depth / focal length -> mm/s.
   margin_px: 10            # box around the hand's keypoints, model px
   gain: 2.85               # swept px -> hand travel: median GT speed / estimate over moving frames of 48 HETER train sequences (label boxes)
+  activity_margin_px: 30   # box around the hand's keypoints for `scheduler.refine_activity`, model px
 tracker:
   # extrapolate: each hand moves on from the last model frame at its centroid's smoothed
   # velocity; hold: TRACK keeps the last model pose; lk: pyramidal LK + delta

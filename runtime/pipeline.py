@@ -138,6 +138,30 @@ def swept_speed(present_integral: np.ndarray, uv: np.ndarray, pose: np.ndarray, 
     return out
 
 
+def hand_activity(views, t0_us: int, t1_us: int, uv: np.ndarray, margin_px: int) -> np.ndarray:
+    """(2,) per hand: the events of [t0, t1) in the box around its keypoints (+ margin),
+    less the background (the view's events in [t0, t1) in proportion to the box's share of
+    the image), averaged over the views; NaN for a hand with no finite keypoint.
+
+    views: the two views' EventArrays at model resolution, each with `width` and `height`;
+    uv (2 views, 42, 2) px, model resolution."""
+    out = np.full((2, 2), np.nan)   # (hand, view)
+    for v, ev in enumerate(views):
+        win = ev.window(t0_us, t1_us)
+        x, y = win.x.astype(np.float64), win.y.astype(np.float64)
+        for hand in range(2):
+            p = np.asarray(uv[v, 21 * hand:21 * hand + 21], np.float64)
+            p = p[np.isfinite(p).all(-1)]
+            if not len(p):
+                continue
+            (x0, y0), (x1, y1) = p.min(0) - margin_px, p.max(0) + margin_px
+            inside = np.count_nonzero((x >= x0) & (x <= x1) & (y >= y0) & (y <= y1))
+            area = max(min(x1, ev.width) - max(x0, 0.0), 0.0) * max(min(y1, ev.height) - max(y0, 0.0), 0.0)
+            out[hand, v] = max(inside - len(x) * area / (ev.width * ev.height), 0.0)
+    seen = np.isfinite(out).sum(1)
+    return np.where(seen > 0, np.nansum(out, axis=1) / np.maximum(seen, 1), np.nan)
+
+
 def hand_confidences(conf: np.ndarray) -> np.ndarray:
     """(2,) each hand's mean 2D confidence over both views, from conf (2 views, 42)."""
     return conf.mean(0).reshape(2, 21).mean(1)
@@ -180,9 +204,11 @@ class Pipeline:
         self._prev_t = self._t_first = None
         self._speed = 0.0          # smoothed speed estimate, mm/s
         self._travel = 0.0         # estimated hand travel since the last REFINE, mm
+        self._activity = 0.0       # event activity near the hands since the last REFINE (see `_add_activity`)
         self._was_degraded = False
         self._presence = (np.zeros((2, self.h, self.w), np.uint8), np.zeros((2, self.h + 1, self.w + 1), np.int32))
         self._estimate_speed = self.sched["refine_speed_mm_s"] is not None or self.sched["refine_displacement_mm"] is not None
+        self._estimate_activity = self.sched["refine_activity"] is not None
         self._lk = cfg.tracker["method"] == "lk"
         self._velocity = (ConstantVelocity(cfg.tracker["velocity_smoothing_ms"], cfg.tracker["max_extrapolate_ms"])
                           if cfg.tracker["method"] == "extrapolate" else None)
@@ -217,6 +243,23 @@ class Pipeline:
         self._speed = a * now + (1 - a) * self._speed
         self._travel += self._speed * dt_s
         return self._speed
+
+    def _add_activity(self, window, t: int) -> None:
+        """Add this frame's event activity near the hands to the sum since the last REFINE:
+        sqrt(events per second) x seconds of the events since the last frame, the busier
+        hand's (:func:`hand_activity` around the keypoints shown last).
+
+        The square root, chosen on train sequences against the events themselves, keeps a
+        burst of events (a fast hand, a noisy sensor) from firing the trigger alone."""
+        if self._uv is None:
+            return
+        t0 = t - self.dt_us if self._prev_t is None else max(self._prev_t, t - self.dt_us)
+        if t <= t0:
+            return
+        per_hand = hand_activity(window.views, t0, t, self._uv, self.cfg.motion["activity_margin_px"])
+        if np.isfinite(per_hand).any():
+            span_s = (t - t0) / 1e6
+            self._activity += math.sqrt(float(np.nanmax(per_hand)) / span_s) * span_s
 
     def _lnes(self, window) -> np.ndarray:
         """(2 views, 2, H, W) float32 LNES of the window."""
@@ -258,6 +301,8 @@ class Pipeline:
             return True, True, f"speed {self._speed:.0f} mm/s > {s['refine_speed_mm_s']:g}"
         if s["refine_displacement_mm"] is not None and self._travel > s["refine_displacement_mm"]:
             return True, True, f"travel {self._travel:.1f} mm > {s['refine_displacement_mm']:g}"
+        if s["refine_activity"] is not None and self._activity > s["refine_activity"]:
+            return True, True, f"activity {self._activity:.1f} > {s['refine_activity']:g}"
         if ms(self._refine_t) + 0.5 >= s["max_refine_interval_ms"]:
             return True, True, f"no REFINE for {s['max_refine_interval_ms']:g} ms"
         margin = self.gestures.margin
@@ -302,6 +347,8 @@ class Pipeline:
                 reason = "first pose" if self._pose is None else "stereo back"
         # ALWAYS-FULL pays for the estimate too: every tier, every frame
         speed = self._motion(window, dt_s) if self._estimate_speed else float("nan")
+        if self._estimate_activity:
+            self._add_activity(window, t)
         images = np.stack([tracking_image(lnes[v]) for v in range(2)]) if self._lk else None
         tracked = None
         # A frame that waited past its deadline (a live source behind the stream) takes the
@@ -360,7 +407,7 @@ class Pipeline:
                 # The KEYFRAME correction is triangulated only if a KEYFRAME needs it.
                 self._bias, self._bias_from = None, (bb["keypoints_2d"], conf, pose)
                 tier = REFINE
-                self._refine_t, self._travel = t, 0.0
+                self._refine_t, self._travel, self._activity = t, 0.0, 0.0
             else:
                 tri_raw = self._triangulate(bb["keypoints_2d"], conf)
                 pose = np.where(np.isfinite(tri_raw), tri_raw + self._keyframe_bias(), self._pose)

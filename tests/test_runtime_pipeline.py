@@ -275,6 +275,59 @@ def test_swept_speed_follows_the_events(bundle):
     assert 0.5 * expect < fast[0] < 1.5 * expect
 
 
+def test_hand_activity_counts_a_hands_box_less_the_background():
+    from runtime.pipeline import hand_activity
+
+    width, height = 96, 64
+    rng = np.random.default_rng(1)
+    # A uniform background of 600 events, then 200 more inside hand 0's box of view 0, all in [0, 10 ms)
+    bx, by = rng.integers(0, width, 600), rng.integers(0, height, 600)
+    hx, hy = rng.integers(30, 41, 200), rng.integers(20, 31, 200)
+    x, y = np.concatenate([bx, hx]), np.concatenate([by, hy])
+    t = np.sort(rng.integers(0, 10_000, len(x)))
+    ev = events.EventArray.from_arrays(t, x.astype(np.uint16), y.astype(np.uint16), np.zeros(len(x), np.uint8),
+                                       width, height)
+    empty = events.EventArray.empty(width, height)
+    uv = np.full((2, 42, 2), np.nan)
+    uv[0, :21] = rng.uniform([32, 22], [38, 28], (21, 2))   # hand 0 in view 0 only; hand 1 nowhere
+    uv[0, 0], uv[0, 1] = (32, 22), (38, 28)                  # its keypoints span [32, 38] x [22, 28]
+
+    got = hand_activity((ev, empty), 0, 10_000, uv, 2)
+    in_box = np.count_nonzero((x >= 30) & (x <= 40) & (y >= 20) & (y <= 30))
+    assert got[0] == pytest.approx(in_box - len(x) * 100 / (width * height))  # box 10 x 10 px
+    assert np.isnan(got[1])
+    assert hand_activity((ev, empty), 10_000, 20_000, uv, 2)[0] == 0  # no events in that span
+    # Background alone (no events near the hand) reads as nothing, never below zero.
+    assert hand_activity((ev[:0], empty), 0, 10_000, uv, 2)[0] == 0
+    # A box on the image's edge is charged the background of its part inside the image only.
+    edge = uv.copy()
+    edge[0, :21] -= (32, 22)
+    assert hand_activity((ev, empty), 0, 10_000, edge, 2)[0] >= 0
+
+
+def test_scheduler_refines_on_activity_and_restarts_its_sum(bundle):
+    ev = blob_events(600_000)
+    fired = {}
+    for threshold in (2.0, 6.0):
+        src = ArraySource(ev, ev, bundle.width, bundle.height, bundle.lnes_dt_us, rate_hz=60)
+        _, res, _ = _run(bundle, src, scheduler={"refine_activity": threshold, "max_refine_interval_ms": 1000.0})
+        fired[threshold] = [r for r in res if r.reason.startswith("activity ")]
+        assert fired[threshold] and all(r.tier == "REFINE" for r in fired[threshold])
+        assert all(float(r.reason.split()[1]) >= threshold - 0.05 for r in fired[threshold])  # printed to 0.1
+    # The sum restarts at each REFINE: a higher threshold fires less often.
+    assert len(fired[6.0]) < len(fired[2.0])
+    # Off (the default), nothing is counted.
+    pipe, res, _ = _run(bundle, ArraySource(ev, ev, bundle.width, bundle.height, bundle.lnes_dt_us, rate_hz=60))
+    assert pipe._activity == 0.0 and not any(r.reason.startswith("activity ") for r in res)
+    cfg = load_config(scheduler={"refine_activity": 7.5})
+    pipe = Pipeline(bundle, cfg, "keyframe")
+    pipe._model_t = pipe._key_t = pipe._refine_t = 1_000_000
+    pipe._activity = 8.0
+    assert pipe._schedule(1_050_000, None) == (True, True, "activity 8.0 > 7.5")
+    pipe._activity = 7.0
+    assert pipe._schedule(1_050_000, None)[:2] == (False, False)
+
+
 def test_presence_integrals_fill_their_buffers_afresh():
     import cv2
 
