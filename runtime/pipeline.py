@@ -374,7 +374,7 @@ class Pipeline:
             else:
                 tri = None
             tracked = (uv, conf, tri, pose, quality)
-            if not degraded:
+            if not degraded and not full:  # ALWAYS-FULL never asks the scheduler: a late frame was due a model tier
                 # Hold has no measurement of its own: its staleness is bounded by the intervals.
                 run_backbone, run_refine, reason = self._schedule(t, float(quality.mean()) if self._lk else None)
         late = late and tracked is not None and run_backbone
