@@ -10,16 +10,17 @@ Tiers, cheapest first (each frame reports the highest that ran):
     REFINE    the backbone and the refiner graph (KeypointBEV): 3D from the model.
 The ALWAYS-FULL mode runs backbone + refiner every frame (the reference behaviour).
 
-Scheduler (keyframe mode). Every frame the hand speed is estimated from the events
-alone (:func:`swept_speed`, smoothed over frames) and integrated into the travel since
-the last REFINE; when neither `refine_speed_mm_s` nor `refine_displacement_mm` is set,
-nothing uses it and it is not estimated (NaN). No model tier runs before
-`min_history_ms` of events (a half-filled LNES window gives a poor first pose, and a
-held pose lives on). Once `model_interval_ms` has passed since the last model tier (the
-backbone's trained cadence), REFINE runs when the smoothed speed exceeds
-`refine_speed_mm_s`, the travel exceeds `refine_displacement_mm`, or
-`max_refine_interval_ms` passed, or the classifier's last top-2 margin is under
-`refine_gesture_margin`; KEYFRAME runs when tracking confidence is low (LK) or
+Scheduler (keyframe mode). Every frame the events near each hand since the last frame
+are counted (:func:`hand_activity`) and their activity added up since the last REFINE
+(`_add_activity`); the hand speed may also be estimated from the events
+(:func:`swept_speed`, smoothed over frames) and integrated into the travel since the last
+REFINE. Either is computed only when a threshold uses it (the speed is NaN otherwise).
+No model tier runs before `min_history_ms` of events (a half-filled LNES window gives a
+poor first pose, and a held pose lives on). Once `model_interval_ms` has passed since the
+last model tier (the backbone's trained cadence), REFINE runs when the activity exceeds
+`refine_activity`, the smoothed speed `refine_speed_mm_s`, the travel
+`refine_displacement_mm`, or `max_refine_interval_ms` passed, or the classifier's last
+top-2 margin is under `refine_gesture_margin`; KEYFRAME runs when tracking confidence is low (LK) or
 `max_keyframe_interval_ms` passed, and is promoted to REFINE when its 2D confidence is
 below `refine_confidence_min`.
 
@@ -138,26 +139,38 @@ def swept_speed(present_integral: np.ndarray, uv: np.ndarray, pose: np.ndarray, 
     return out
 
 
-def hand_activity(views, t0_us: int, t1_us: int, uv: np.ndarray, margin_px: int) -> np.ndarray:
-    """(2,) per hand: the events of [t0, t1) in the box around its keypoints (+ margin),
-    less the background (the view's events in [t0, t1) in proportion to the box's share of
-    the image), averaged over the views; NaN for a hand with no finite keypoint.
+def hand_boxes(uv: np.ndarray, margin_px: float) -> tuple[list, list]:
+    """Each hand's keypoint box in each view, widened by margin_px: (lo, hi), nested lists
+    [view][hand] = [x, y] px (inf / -inf for a hand with no finite keypoint in that view).
+    uv (2 views, 42, 2) px."""
+    pts = np.asarray(uv, np.float64).reshape(2, 2, 21, 2)   # (view, hand, joint, xy)
+    ok = np.isfinite(pts).all(-1, keepdims=True)
+    return ((np.where(ok, pts, np.inf).min(2) - margin_px).tolist(),
+            (np.where(ok, pts, -np.inf).max(2) + margin_px).tolist())
 
-    views: the two views' EventArrays at model resolution, each with `width` and `height`;
-    uv (2 views, 42, 2) px, model resolution."""
+
+def hand_activity(views, t0_us: int, t1_us: int, boxes: tuple[list, list]) -> np.ndarray:
+    """(2,) per hand: the events of [t0, t1) in its box (:func:`hand_boxes`), less the
+    background (the view's events in [t0, t1) in proportion to the box's share of the
+    image), averaged over the views; NaN for a hand with no box in either view.
+
+    views: the two views' EventArrays at model resolution, each with `width` and `height`."""
+    # Python scalars and few numpy calls, as in `swept_speed`: this runs every frame.
+    lo, hi = boxes
     out = np.full((2, 2), np.nan)   # (hand, view)
     for v, ev in enumerate(views):
         win = ev.window(t0_us, t1_us)
-        x, y = win.x.astype(np.float64), win.y.astype(np.float64)
         for hand in range(2):
-            p = np.asarray(uv[v, 21 * hand:21 * hand + 21], np.float64)
-            p = p[np.isfinite(p).all(-1)]
-            if not len(p):
+            (x0, y0), (x1, y1) = lo[v][hand], hi[v][hand]
+            if not math.isfinite(x0):
                 continue
-            (x0, y0), (x1, y1) = p.min(0) - margin_px, p.max(0) + margin_px
-            inside = np.count_nonzero((x >= x0) & (x <= x1) & (y >= y0) & (y <= y1))
+            # Integer pixel bounds, clipped to the image: compared with the uint16 coordinates as they are.
+            xa, xb = max(math.ceil(x0), 0), min(math.floor(x1), ev.width - 1)
+            ya, yb = max(math.ceil(y0), 0), min(math.floor(y1), ev.height - 1)
+            inside = (np.count_nonzero((win.x >= xa) & (win.x <= xb) & (win.y >= ya) & (win.y <= yb))
+                      if xa <= xb and ya <= yb else 0)
             area = max(min(x1, ev.width) - max(x0, 0.0), 0.0) * max(min(y1, ev.height) - max(y0, 0.0), 0.0)
-            out[hand, v] = max(inside - len(x) * area / (ev.width * ev.height), 0.0)
+            out[hand, v] = max(inside - len(win) * area / (ev.width * ev.height), 0.0)
     seen = np.isfinite(out).sum(1)
     return np.where(seen > 0, np.nansum(out, axis=1) / np.maximum(seen, 1), np.nan)
 
@@ -205,6 +218,7 @@ class Pipeline:
         self._speed = 0.0          # smoothed speed estimate, mm/s
         self._travel = 0.0         # estimated hand travel since the last REFINE, mm
         self._activity = 0.0       # event activity near the hands since the last REFINE (see `_add_activity`)
+        self._boxes = None         # (keypoints, hand_boxes of them) for `_add_activity`
         self._was_degraded = False
         self._presence = (np.zeros((2, self.h, self.w), np.uint8), np.zeros((2, self.h + 1, self.w + 1), np.int32))
         self._estimate_speed = self.sched["refine_speed_mm_s"] is not None or self.sched["refine_displacement_mm"] is not None
@@ -256,7 +270,9 @@ class Pipeline:
         t0 = t - self.dt_us if self._prev_t is None else max(self._prev_t, t - self.dt_us)
         if t <= t0:
             return
-        per_hand = hand_activity(window.views, t0, t, self._uv, self.cfg.motion["activity_margin_px"])
+        if self._boxes is None or self._boxes[0] is not self._uv:  # the keypoints change on model frames only
+            self._boxes = (self._uv, hand_boxes(self._uv, self.cfg.motion["activity_margin_px"]))
+        per_hand = hand_activity(window.views, t0, t, self._boxes[1])
         if np.isfinite(per_hand).any():
             span_s = (t - t0) / 1e6
             self._activity += math.sqrt(float(np.nanmax(per_hand)) / span_s) * span_s

@@ -276,7 +276,7 @@ def test_swept_speed_follows_the_events(bundle):
 
 
 def test_hand_activity_counts_a_hands_box_less_the_background():
-    from runtime.pipeline import hand_activity
+    from runtime.pipeline import hand_activity, hand_boxes
 
     width, height = 96, 64
     rng = np.random.default_rng(1)
@@ -292,17 +292,19 @@ def test_hand_activity_counts_a_hands_box_less_the_background():
     uv[0, :21] = rng.uniform([32, 22], [38, 28], (21, 2))   # hand 0 in view 0 only; hand 1 nowhere
     uv[0, 0], uv[0, 1] = (32, 22), (38, 28)                  # its keypoints span [32, 38] x [22, 28]
 
-    got = hand_activity((ev, empty), 0, 10_000, uv, 2)
+    got = hand_activity((ev, empty), 0, 10_000, hand_boxes(uv, 2))
     in_box = np.count_nonzero((x >= 30) & (x <= 40) & (y >= 20) & (y <= 30))
     assert got[0] == pytest.approx(in_box - len(x) * 100 / (width * height))  # box 10 x 10 px
     assert np.isnan(got[1])
-    assert hand_activity((ev, empty), 10_000, 20_000, uv, 2)[0] == 0  # no events in that span
+    assert hand_activity((ev, empty), 10_000, 20_000, hand_boxes(uv, 2))[0] == 0  # no events in that span
     # Background alone (no events near the hand) reads as nothing, never below zero.
-    assert hand_activity((ev[:0], empty), 0, 10_000, uv, 2)[0] == 0
+    assert hand_activity((ev[:0], empty), 0, 10_000, hand_boxes(uv, 2))[0] == 0
     # A box on the image's edge is charged the background of its part inside the image only.
     edge = uv.copy()
     edge[0, :21] -= (32, 22)
-    assert hand_activity((ev, empty), 0, 10_000, edge, 2)[0] >= 0
+    corner = np.count_nonzero((x <= 8) & (y <= 8))   # the box [-2, 8] x [-2, 8], 8 x 8 px of it in the image
+    assert hand_activity((ev, empty), 0, 10_000, hand_boxes(edge, 2))[0] == pytest.approx(
+        max(corner - len(x) * 64 / (width * height), 0.0))
 
 
 def test_scheduler_refines_on_activity_and_restarts_its_sum(bundle):
@@ -316,8 +318,9 @@ def test_scheduler_refines_on_activity_and_restarts_its_sum(bundle):
         assert all(float(r.reason.split()[1]) >= threshold - 0.05 for r in fired[threshold])  # printed to 0.1
     # The sum restarts at each REFINE: a higher threshold fires less often.
     assert len(fired[6.0]) < len(fired[2.0])
-    # Off (the default), nothing is counted.
-    pipe, res, _ = _run(bundle, ArraySource(ev, ev, bundle.width, bundle.height, bundle.lnes_dt_us, rate_hz=60))
+    # Off, nothing is counted.
+    pipe, res, _ = _run(bundle, ArraySource(ev, ev, bundle.width, bundle.height, bundle.lnes_dt_us, rate_hz=60),
+                        scheduler={"refine_activity": None})
     assert pipe._activity == 0.0 and not any(r.reason.startswith("activity ") for r in res)
     cfg = load_config(scheduler={"refine_activity": 7.5})
     pipe = Pipeline(bundle, cfg, "keyframe")
