@@ -3,9 +3,6 @@
 # runtime/default.yaml), so a held pose never spans a fast movement. On 48 HETER train
 # sequences (runtime sweep, docs/runtime.md "Choosing the scheduler"): at 60 Hz MPJPE
 # x1.111 of ALWAYS-FULL's at x3.91 its frames/s; at 30 Hz x1.096 at x2.12.
-# It keeps the REFINE every 100 ms it was measured with, and no activity trigger.
 #   python -m runtime run --config runtime/refine_on_speed.yaml ...
 scheduler:
   refine_speed_mm_s: 600.0
-  refine_activity: null
-  max_refine_interval_ms: 100.0
