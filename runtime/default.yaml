@@ -27,11 +27,13 @@ scheduler:
   max_keyframe_interval_ms: 1000.0 # a KEYFRAME at least this often
   refine_speed_mm_s: null      # smoothed hand-speed estimate (see `motion`) above this -> REFINE (null: off)
   refine_displacement_mm: null # estimated hand travel since the last REFINE above this -> REFINE (null: off)
+  # With both null the speed is not estimated (reported as null); the interval bounds staleness.
   # Event activity near the hands since the last REFINE above this -> REFINE (null: off):
   # sqrt(events/s) x s of the events in each hand's box (`motion.activity_margin_px`) less
   # the background, the busier hand's, summed frame by frame.
+  # runtime/refine_on_activity.yaml sets it: better poses and frames/s than the clock, fewer
+  # gestures (docs/runtime.md).
   refine_activity: null
-  # With both null the speed is not estimated (reported as null); the interval bounds staleness.
   refine_confidence_min: 0.25  # mean 2D confidence of a KEYFRAME below this -> REFINE
   max_refine_interval_ms: 100.0    # a REFINE at least this often (while still, the pose is refreshed this often)
   # The classifier's last top-1 minus top-2 probability below this -> REFINE: an unsure

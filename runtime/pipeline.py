@@ -263,7 +263,7 @@ class Pipeline:
         sqrt(events per second) x seconds of the events since the last frame, the busier
         hand's (:func:`hand_activity` around the keypoints shown last).
 
-        The square root, chosen on train sequences against the events themselves, keeps a
+        The square root, chosen on train sequences over the counts themselves, keeps a
         burst of events (a fast hand, a noisy sensor) from firing the trigger alone."""
         if self._uv is None:
             return
