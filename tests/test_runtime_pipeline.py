@@ -331,6 +331,23 @@ def test_scheduler_refines_on_activity_and_restarts_its_sum(bundle):
     assert pipe._schedule(1_050_000, None)[:2] == (False, False)
 
 
+def test_a_late_always_full_frame_is_tracked_and_counted_whatever_the_scheduler_says(bundle):
+    """ALWAYS-FULL runs the model every frame, so a late one was always due a model tier: it
+    is tracked and counted late even where KEYFRAME's scheduler would not have run one."""
+    import dataclasses
+
+    ev = blob_events(300_000)
+    src = ArraySource(ev, ev, bundle.width, bundle.height, bundle.lnes_dt_us, rate_hz=60)
+    pipe = Pipeline(bundle, load_config(scheduler={"max_refine_interval_ms": 1000.0}), "full")
+    with src:
+        windows = list(src.windows())
+    for w in windows[:6]:
+        pipe.process(w)
+    late = pipe.process(dataclasses.replace(windows[6], late=True))
+    assert late.tier == "TRACK" and late.late and pipe.late_frames == 1
+    assert pipe.process(windows[7]).tier == "REFINE"
+
+
 def test_presence_integrals_fill_their_buffers_afresh():
     import cv2
 
