@@ -63,6 +63,8 @@ _SCHEMA = {
         "margin_px": ("i", 0, 100, False),
         "gain": ("f", 0, None, True),
         "activity_margin_px": ("i", 0, 200, False),
+        "activity_finger_gain": ("f?", 0, None, True),
+        "activity_finger_margin_px": ("i", 0, 50, False),
     },
     "tracker": {
         "method": ("choice", ("hold", "extrapolate", "lk")),

@@ -53,6 +53,10 @@ motion:
   margin_px: 10            # box around the hand's keypoints, model px
   gain: 2.85               # swept px -> hand travel: median GT speed / estimate over moving frames of 48 HETER train sequences (label boxes)
   activity_margin_px: 30   # box around the hand's keypoints for `scheduler.refine_activity`, model px
+  # A finger's events per px (less the background) x its hand's box area x this, where it
+  # is more than the hand's own count: fingers that move while the hand is still (null: off).
+  activity_finger_gain: null
+  activity_finger_margin_px: 6  # box around each finger's four keypoints, model px
 tracker:
   # extrapolate: each hand moves on from the last model frame at its centroid's smoothed
   # velocity; hold: TRACK keeps the last model pose; lk: pyramidal LK + delta

@@ -85,3 +85,17 @@ activity_8_margin_20:
 activity_8_margin_50:
   scheduler: {refine_activity: 8.0, max_refine_interval_ms: 1000.0}
   motion: {activity_margin_px: 50}
+# The same, with a finger's events weighing as its hand's (`motion.activity_finger_gain`): a
+# finger that moves while the hand is still can fire it too.
+finger_0.5_activity_11:
+  scheduler: {refine_activity: 11.0, max_refine_interval_ms: 1000.0}
+  motion: {activity_finger_gain: 0.5}
+finger_0.5_activity_14:
+  scheduler: {refine_activity: 14.0, max_refine_interval_ms: 1000.0}
+  motion: {activity_finger_gain: 0.5}
+finger_1_activity_14:
+  scheduler: {refine_activity: 14.0, max_refine_interval_ms: 1000.0}
+  motion: {activity_finger_gain: 1.0}
+finger_1_activity_18:
+  scheduler: {refine_activity: 18.0, max_refine_interval_ms: 1000.0}
+  motion: {activity_finger_gain: 1.0}

@@ -307,6 +307,34 @@ def test_hand_activity_counts_a_hands_box_less_the_background():
         max(corner - len(x) * 64 / (width * height), 0.0))
 
 
+def test_a_moving_finger_counts_as_its_hand_with_a_finger_gain():
+    from runtime.pipeline import FINGERS, hand_activity, hand_boxes
+
+    width, height = 96, 64
+    uv = np.full((2, 42, 2), np.nan)
+    hand = np.stack([np.linspace(20, 60, 21), np.linspace(10, 50, 21)], -1)   # a 40 x 40 px hand in view 0
+    uv[0, :21] = hand
+    index = hand[list(FINGERS[1])]                                            # the index finger's keypoints
+    (fx0, fy0), (fx1, fy1) = index.min(0) - 2, index.max(0) + 2
+    rng = np.random.default_rng(2)
+    n = 60
+    x = rng.integers(int(np.ceil(fx0)), int(np.floor(fx1)) + 1, n)
+    y = rng.integers(int(np.ceil(fy0)), int(np.floor(fy1)) + 1, n)
+    ev = events.EventArray.from_arrays(np.sort(rng.integers(0, 1000, n)), x.astype(np.uint16), y.astype(np.uint16),
+                                       np.zeros(n, np.uint8), width, height)
+    empty = events.EventArray.empty(width, height)
+    density = n / (width * height)
+    hand_area, finger_area = 44.0 * 44.0, (fx1 - fx0) * (fy1 - fy0)
+    plain = hand_activity((ev, empty), 0, 1000, hand_boxes(uv, 2))[0]
+    assert plain == pytest.approx(n - density * hand_area)
+    boxes = hand_boxes(uv, 2, finger_margin_px=2, image_wh=(width, height))
+    got = hand_activity((ev, empty), 0, 1000, boxes, finger_gain=0.5)[0]
+    assert got == pytest.approx(0.5 * (n - density * finger_area) / finger_area * hand_area)
+    assert got > 3 * plain   # the finger's 60 events over 11 x 11 px weigh as a hand's
+    # A gain too small to matter leaves the hand's own count.
+    assert hand_activity((ev, empty), 0, 1000, boxes, finger_gain=1e-6)[0] == pytest.approx(plain)
+
+
 def test_scheduler_refines_on_activity_and_restarts_its_sum(bundle):
     ev = blob_events(600_000)
     fired = {}
