@@ -90,7 +90,7 @@ activity_8_margin_50:
 finger_0.5_activity_11:
   scheduler: {refine_activity: 11.0, max_refine_interval_ms: 1000.0}
   motion: {activity_finger_gain: 0.5}
-finger_0.5_activity_14:
+finger_0.5_activity_14:   # runtime/refine_on_fingers.yaml
   scheduler: {refine_activity: 14.0, max_refine_interval_ms: 1000.0}
   motion: {activity_finger_gain: 0.5}
 finger_1_activity_14:
