@@ -39,7 +39,7 @@ import numpy as np
 
 from bundle import Bundle, Engine
 
-from .config import RuntimeConfig
+from .config import ConfigError, RuntimeConfig
 from .gestures import GestureRunner
 from .tracker import ConstantVelocity, KeypointTracker, tracking_image
 
@@ -206,7 +206,8 @@ def hand_activity(views, t0_us: int, t1_us: int, boxes: tuple, finger_gain: floa
             out[hand, v] = max(inside - density * area, 0.0)
             if finger_gain is None or not inside:
                 continue
-            # All five fingers at once, over the hand's events (finger boxes lie within the hand's).
+            # All five fingers at once, over the hand's events: a finger's box lies within its
+            # hand's, as the Pipeline holds the finger margin to at most the hand's.
             first, last, farea = boxes[2][v, hand], boxes[3][v, hand], boxes[4][v, hand]   # (finger, xy), (finger,)
             x, y = win.x[mask][None], win.y[mask][None]
             counts = ((x >= first[:, :1]) & (x <= last[:, :1]) & (y >= first[:, 1:]) & (y <= last[:, 1:])).sum(1)
@@ -264,6 +265,10 @@ class Pipeline:
         self._presence = (np.zeros((2, self.h, self.w), np.uint8), np.zeros((2, self.h + 1, self.w + 1), np.int32))
         self._estimate_speed = self.sched["refine_speed_mm_s"] is not None or self.sched["refine_displacement_mm"] is not None
         self._estimate_activity = self.sched["refine_activity"] is not None
+        m = cfg.motion
+        if m["activity_finger_gain"] is not None and m["activity_finger_margin_px"] > m["activity_margin_px"]:
+            raise ConfigError("motion.activity_finger_margin_px", f"expected at most activity_margin_px "
+                              f"({m['activity_margin_px']}), got {m['activity_finger_margin_px']}")
         self._lk = cfg.tracker["method"] == "lk"
         self._velocity = (ConstantVelocity(cfg.tracker["velocity_smoothing_ms"], cfg.tracker["max_extrapolate_ms"])
                           if cfg.tracker["method"] == "extrapolate" else None)

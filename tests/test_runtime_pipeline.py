@@ -335,6 +335,12 @@ def test_a_moving_finger_counts_as_its_hand_with_a_finger_gain():
     assert hand_activity((ev, empty), 0, 1000, boxes, finger_gain=1e-6)[0] == pytest.approx(plain)
 
 
+def test_a_finger_box_wider_than_its_hands_is_refused(bundle):
+    cfg = load_config(motion={"activity_finger_gain": 0.5, "activity_margin_px": 4, "activity_finger_margin_px": 6})
+    with pytest.raises(ConfigError, match=r"motion\.activity_finger_margin_px: expected at most activity_margin_px"):
+        Pipeline(bundle, cfg, "keyframe")
+
+
 def test_scheduler_refines_on_activity_and_restarts_its_sum(bundle):
     ev = blob_events(600_000)
     fired = {}
