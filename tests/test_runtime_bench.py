@@ -87,3 +87,23 @@ def test_spread_picks_with_an_offset_under_the_spacing_are_other_sequences():
     a, b = spread_names(names, 24), spread_names(names, 24, offset=10)
     assert len(a) == len(b) == 24 and not set(a) & set(b)
     assert spread_names(names, 0) == names and spread_names(names[:5], 24, offset=3) == names[3:5] + names[:3]
+
+
+def test_every_shipped_runtime_config_and_grid_loads():
+    """The configs and grids in runtime/ validate: a misspelt key in one fails here, not in a
+    user's run."""
+    from pathlib import Path
+
+    from runtime import load_config
+    from runtime.bench import load_grid
+
+    folder = Path(__file__).resolve().parents[1] / "runtime"
+    configs = ["default.yaml", "refine_on_speed.yaml", "refine_on_activity.yaml", "refine_on_fingers.yaml"]
+    for name in configs:
+        load_config(folder / name)
+    assert load_config(folder / "refine_on_fingers.yaml").motion["activity_finger_gain"] == 0.5
+    for name in ("sweep.yaml", "plan.yaml"):
+        grid = load_grid(folder / name)
+        assert len(grid) >= 5
+    assert load_grid(folder / "sweep.yaml")["finger_0.5_activity_14"] == {
+        "scheduler": {"refine_activity": 14.0, "max_refine_interval_ms": 1000.0}, "motion": {"activity_finger_gain": 0.5}}
