@@ -199,4 +199,9 @@ def load_config(path: str | Path | None = None, **overrides) -> RuntimeConfig:
     if cfg.classifier["exit"] > cfg.classifier["enter"]:
         raise ConfigError("classifier.exit", f"must be <= classifier.enter ({cfg.classifier['enter']})",
                           str(path) if path else None)
+    m = cfg.motion
+    # The finger boxes are counted within their hand's events (runtime.pipeline.hand_activity).
+    if m["activity_finger_gain"] is not None and m["activity_finger_margin_px"] > m["activity_margin_px"]:
+        raise ConfigError("motion.activity_finger_margin_px", f"expected at most activity_margin_px "
+                          f"({m['activity_margin_px']}), got {m['activity_finger_margin_px']}", str(path) if path else None)
     return cfg

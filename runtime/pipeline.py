@@ -39,7 +39,7 @@ import numpy as np
 
 from bundle import Bundle, Engine
 
-from .config import ConfigError, RuntimeConfig
+from .config import RuntimeConfig
 from .gestures import GestureRunner
 from .tracker import ConstantVelocity, KeypointTracker, tracking_image
 
@@ -143,76 +143,68 @@ def swept_speed(present_integral: np.ndarray, uv: np.ndarray, pose: np.ndarray, 
 FINGERS = tuple(tuple(range(1 + 4 * f, 5 + 4 * f)) for f in range(5))
 
 
-def _boxes(pts: np.ndarray, margin_px: float) -> tuple[list, list]:
-    """(lo, hi) nested lists [...][x, y] of the box of pts (..., K, 2) over K, widened by
-    margin_px; inf / -inf where no point is finite."""
+def _boxes(pts: np.ndarray, margin_px: float, image_wh: tuple[int, int]) -> tuple:
+    """The box of pts (..., K, 2) px over K, widened by margin_px, as `hand_activity` counts
+    it: (first, last, area, present). first / last (..., 2): inclusive integer pixel bounds
+    clipped to the image; area (...): the box's area inside the image, px^2; present (...):
+    whether any point is finite (a box of no point has area 0 and matches no pixel)."""
     ok = np.isfinite(pts).all(-1, keepdims=True)
-    return ((np.where(ok, pts, np.inf).min(-2) - margin_px).tolist(),
-            (np.where(ok, pts, -np.inf).max(-2) + margin_px).tolist())
-
-
-def hand_boxes(uv: np.ndarray, margin_px: float, finger_margin_px: float | None = None,
-               image_wh: tuple[int, int] | None = None) -> tuple:
-    """Each hand's keypoint box in each view, widened by margin_px: (lo, hi), nested lists
-    [view][hand] = [x, y] px (inf / -inf for a hand with no finite keypoint in that view).
-    With finger_margin_px and image_wh (width, height), also each finger's box in the
-    image, as `hand_activity` counts it: (lo, hi, first, last, area), first / last the
-    inclusive integer pixel bounds (view, hand, finger, xy), area (view, hand, finger) px^2
-    (0 for a finger with no finite keypoint). uv (2 views, 42, 2) px."""
-    pts = np.asarray(uv, np.float64).reshape(2, 2, 21, 2)   # (view, hand, joint, xy)
-    lo, hi = _boxes(pts, margin_px)
-    if finger_margin_px is None:
-        return lo, hi
-    flo, fhi = (np.array(b) for b in _boxes(pts[:, :, np.array(FINGERS)], finger_margin_px))
+    lo = np.where(ok, pts, np.inf).min(-2) - margin_px
+    hi = np.where(ok, pts, -np.inf).max(-2) + margin_px
     size = np.array(image_wh, np.float64)
-    with np.errstate(invalid="ignore"):   # inf - inf for a finger with no box
-        area = np.nan_to_num(np.prod(np.clip(np.minimum(fhi, size) - np.maximum(flo, 0), 0, None), axis=-1))
-    return lo, hi, np.maximum(np.ceil(flo), 0), np.minimum(np.floor(fhi), size - 1), area
+    with np.errstate(invalid="ignore"):   # inf - inf where no point is finite
+        area = np.nan_to_num(np.prod(np.clip(np.minimum(hi, size) - np.maximum(lo, 0), 0, None), axis=-1))
+    present = ok.any(-2)[..., 0]
+    # Integers, so that the uint16 coordinates are compared as they are (a float bound would
+    # cast every event); a box of no point gets bounds that match nothing.
+    first = np.where(present[..., None], np.maximum(np.ceil(lo), 0), 0).astype(np.int64)
+    last = np.where(present[..., None], np.minimum(np.floor(hi), size - 1), -1).astype(np.int64)
+    return first, last, area, present
 
 
-def _in_box(x: np.ndarray, y: np.ndarray, lo: list, hi: list, width: int, height: int) -> tuple:
-    """(mask of the points in the box, or None if it misses the image; the box's area in
-    the image, px^2). Integer pixel bounds, clipped to the image, compared with the uint16
-    coordinates as they are."""
-    (x0, y0), (x1, y1) = lo, hi
-    xa, xb = max(math.ceil(x0), 0), min(math.floor(x1), width - 1)
-    ya, yb = max(math.ceil(y0), 0), min(math.floor(y1), height - 1)
-    area = max(min(x1, width) - max(x0, 0.0), 0.0) * max(min(y1, height) - max(y0, 0.0), 0.0)
-    if xa > xb or ya > yb:
-        return None, area
-    return (x >= xa) & (x <= xb) & (y >= ya) & (y <= yb), area
+def hand_boxes(uv: np.ndarray, margin_px: float, image_wh: tuple[int, int],
+               finger_margin_px: float | None = None) -> tuple:
+    """(hands, fingers): each hand's keypoint box in each view, widened by margin_px, and
+    with finger_margin_px each finger's box (None without), as :func:`_boxes` gives them:
+    hands' as nested lists [view][hand]..., fingers' as arrays (view, hand, finger, ...).
+    uv (2 views, 42, 2) px; image_wh (width, height) px."""
+    pts = np.asarray(uv, np.float64).reshape(2, 2, 21, 2)   # (view, hand, joint, xy)
+    hands = tuple(a.tolist() for a in _boxes(pts, margin_px, image_wh))   # lists: read per frame as Python scalars
+    fingers = None if finger_margin_px is None else _boxes(pts[:, :, np.array(FINGERS)], finger_margin_px, image_wh)
+    return hands, fingers
 
 
 def hand_activity(views, t0_us: int, t1_us: int, boxes: tuple, finger_gain: float | None = None) -> np.ndarray:
     """(2,) per hand: the events of [t0, t1) in its box (:func:`hand_boxes`), less the
     background (the view's events in [t0, t1) in proportion to the box's share of the
-    image), averaged over the views; NaN for a hand with no box in either view.
+    image), averaged over the views; NaN for a hand with no finite keypoint in either view.
 
     With finger_gain (and finger boxes in `boxes`), a hand's value in a view is at least
     finger_gain x its busiest finger's events per px (less the background) x its box's area:
     a finger that moves while the hand is still counts as if the hand had moved.
     views: the two views' EventArrays at model resolution, each with `width` and `height`."""
-    # Python scalars and few numpy calls, as in `swept_speed`: this runs every frame.
-    lo, hi = boxes[:2]
+    # Few numpy calls on the events, as in `swept_speed`: this runs every frame.
+    (first, last, area, present), fingers = boxes
     out = np.full((2, 2), np.nan)   # (hand, view)
     for v, ev in enumerate(views):
         win = ev.window(t0_us, t1_us)
         density = len(win) / (ev.width * ev.height)   # the background, events per px
         for hand in range(2):
-            if not math.isfinite(lo[v][hand][0]):
+            if not present[v][hand]:
                 continue
-            mask, area = _in_box(win.x, win.y, lo[v][hand], hi[v][hand], ev.width, ev.height)
-            inside = int(np.count_nonzero(mask)) if mask is not None else 0
-            out[hand, v] = max(inside - density * area, 0.0)
+            (xa, ya), (xb, yb) = first[v][hand], last[v][hand]
+            mask = (win.x >= xa) & (win.x <= xb) & (win.y >= ya) & (win.y <= yb)   # empty if xa > xb
+            inside = int(np.count_nonzero(mask))
+            out[hand, v] = max(inside - density * area[v][hand], 0.0)
             if finger_gain is None or not inside:
                 continue
             # All five fingers at once, over the hand's events: a finger's box lies within its
-            # hand's, as the Pipeline holds the finger margin to at most the hand's.
-            first, last, farea = boxes[2][v, hand], boxes[3][v, hand], boxes[4][v, hand]   # (finger, xy), (finger,)
-            x, y = win.x[mask][None], win.y[mask][None]
-            counts = ((x >= first[:, :1]) & (x <= last[:, :1]) & (y >= first[:, 1:]) & (y <= last[:, 1:])).sum(1)
+            # hand's, as the config holds the finger margin to at most the hand's.
+            ffirst, flast, farea = fingers[0][v, hand], fingers[1][v, hand], fingers[2][v, hand]   # (finger, xy), (finger,)
+            x, y = win.x[mask][None].astype(np.int64), win.y[mask][None].astype(np.int64)   # one cast, not five
+            counts = ((x >= ffirst[:, :1]) & (x <= flast[:, :1]) & (y >= ffirst[:, 1:]) & (y <= flast[:, 1:])).sum(1)
             per_px = (counts - density * farea) / np.maximum(farea, 1e-9) * (farea > 0)
-            out[hand, v] = max(out[hand, v], finger_gain * max(float(per_px.max()), 0.0) * area)
+            out[hand, v] = max(out[hand, v], finger_gain * max(float(per_px.max()), 0.0) * area[v][hand])
     seen = np.isfinite(out).sum(1)
     return np.where(seen > 0, np.nansum(out, axis=1) / np.maximum(seen, 1), np.nan)
 
@@ -265,10 +257,6 @@ class Pipeline:
         self._presence = (np.zeros((2, self.h, self.w), np.uint8), np.zeros((2, self.h + 1, self.w + 1), np.int32))
         self._estimate_speed = self.sched["refine_speed_mm_s"] is not None or self.sched["refine_displacement_mm"] is not None
         self._estimate_activity = self.sched["refine_activity"] is not None
-        m = cfg.motion
-        if m["activity_finger_gain"] is not None and m["activity_finger_margin_px"] > m["activity_margin_px"]:
-            raise ConfigError("motion.activity_finger_margin_px", f"expected at most activity_margin_px "
-                              f"({m['activity_margin_px']}), got {m['activity_finger_margin_px']}")
         self._lk = cfg.tracker["method"] == "lk"
         self._velocity = (ConstantVelocity(cfg.tracker["velocity_smoothing_ms"], cfg.tracker["max_extrapolate_ms"])
                           if cfg.tracker["method"] == "extrapolate" else None)
@@ -319,7 +307,7 @@ class Pipeline:
         m = self.cfg.motion
         if self._boxes is None or self._boxes[0] is not self._uv:  # the keypoints change on model frames only
             fingers = m["activity_finger_margin_px"] if m["activity_finger_gain"] is not None else None
-            self._boxes = (self._uv, hand_boxes(self._uv, m["activity_margin_px"], fingers, (self.w, self.h)))
+            self._boxes = (self._uv, hand_boxes(self._uv, m["activity_margin_px"], (self.w, self.h), fingers))
         per_hand = hand_activity(window.views, t0, t, self._boxes[1], m["activity_finger_gain"])
         if np.isfinite(per_hand).any():
             span_s = (t - t0) / 1e6

@@ -292,18 +292,18 @@ def test_hand_activity_counts_a_hands_box_less_the_background():
     uv[0, :21] = rng.uniform([32, 22], [38, 28], (21, 2))   # hand 0 in view 0 only; hand 1 nowhere
     uv[0, 0], uv[0, 1] = (32, 22), (38, 28)                  # its keypoints span [32, 38] x [22, 28]
 
-    got = hand_activity((ev, empty), 0, 10_000, hand_boxes(uv, 2))
+    got = hand_activity((ev, empty), 0, 10_000, hand_boxes(uv, 2, (width, height)))
     in_box = np.count_nonzero((x >= 30) & (x <= 40) & (y >= 20) & (y <= 30))
     assert got[0] == pytest.approx(in_box - len(x) * 100 / (width * height))  # box 10 x 10 px
     assert np.isnan(got[1])
-    assert hand_activity((ev, empty), 10_000, 20_000, hand_boxes(uv, 2))[0] == 0  # no events in that span
+    assert hand_activity((ev, empty), 10_000, 20_000, hand_boxes(uv, 2, (width, height)))[0] == 0  # no events in that span
     # Background alone (no events near the hand) reads as nothing, never below zero.
-    assert hand_activity((ev[:0], empty), 0, 10_000, hand_boxes(uv, 2))[0] == 0
+    assert hand_activity((ev[:0], empty), 0, 10_000, hand_boxes(uv, 2, (width, height)))[0] == 0
     # A box on the image's edge is charged the background of its part inside the image only.
     edge = uv.copy()
     edge[0, :21] -= (32, 22)
     corner = np.count_nonzero((x <= 8) & (y <= 8))   # the box [-2, 8] x [-2, 8], 8 x 8 px of it in the image
-    assert hand_activity((ev, empty), 0, 10_000, hand_boxes(edge, 2))[0] == pytest.approx(
+    assert hand_activity((ev, empty), 0, 10_000, hand_boxes(edge, 2, (width, height)))[0] == pytest.approx(
         max(corner - len(x) * 64 / (width * height), 0.0))
 
 
@@ -325,9 +325,9 @@ def test_a_moving_finger_counts_as_its_hand_with_a_finger_gain():
     empty = events.EventArray.empty(width, height)
     density = n / (width * height)
     hand_area, finger_area = 44.0 * 44.0, (fx1 - fx0) * (fy1 - fy0)
-    plain = hand_activity((ev, empty), 0, 1000, hand_boxes(uv, 2))[0]
+    plain = hand_activity((ev, empty), 0, 1000, hand_boxes(uv, 2, (width, height)))[0]
     assert plain == pytest.approx(n - density * hand_area)
-    boxes = hand_boxes(uv, 2, finger_margin_px=2, image_wh=(width, height))
+    boxes = hand_boxes(uv, 2, (width, height), finger_margin_px=2)
     got = hand_activity((ev, empty), 0, 1000, boxes, finger_gain=0.5)[0]
     assert got == pytest.approx(0.5 * (n - density * finger_area) / finger_area * hand_area)
     assert got > 3 * plain   # the finger's 60 events over 11 x 11 px weigh as a hand's
@@ -335,10 +335,9 @@ def test_a_moving_finger_counts_as_its_hand_with_a_finger_gain():
     assert hand_activity((ev, empty), 0, 1000, boxes, finger_gain=1e-6)[0] == pytest.approx(plain)
 
 
-def test_a_finger_box_wider_than_its_hands_is_refused(bundle):
-    cfg = load_config(motion={"activity_finger_gain": 0.5, "activity_margin_px": 4, "activity_finger_margin_px": 6})
+def test_a_finger_box_wider_than_its_hands_is_refused():
     with pytest.raises(ConfigError, match=r"motion\.activity_finger_margin_px: expected at most activity_margin_px"):
-        Pipeline(bundle, cfg, "keyframe")
+        load_config(motion={"activity_finger_gain": 0.5, "activity_margin_px": 4, "activity_finger_margin_px": 6})
 
 
 def test_scheduler_refines_on_activity_and_restarts_its_sum(bundle):
