@@ -45,7 +45,7 @@ bench: setup $(BUNDLES)/small/manifest.json $(BUNDLES)/tiny/manifest.json $(BUND
 	$(PY) -m runtime bench --bundle $(BUNDLES)/small --data $(TEST_DATA) --sequences 48
 	$(PY) -m runtime bench --bundle $(BUNDLES)/small --data $(TEST_DATA) --sequences 48 --rates 30 --config runtime/refine_on_speed.yaml
 	$(PY) -m runtime bench --bundle $(BUNDLES)/small --data $(TEST_DATA) --sequences 48 --config runtime/refine_on_activity.yaml
-	$(PY) -m runtime bench --bundle $(BUNDLES)/small --data $(TEST_DATA) --sequences 48 --config runtime/refine_on_fingers.yaml
+	$(PY) -m runtime bench --bundle $(BUNDLES)/small --data $(TEST_DATA) --sequences 48 --config runtime/refine_every_100ms.yaml
 	$(PY) -m runtime headroom --bundle $(BUNDLES)/small --data $(TEST_DATA) --sequences 48
 	$(PY) -m device_profiles make-int8 $(BUNDLES)/tiny --out $(BUNDLES)/tiny_int8
 	$(PY) -m device_profiles make-int8 $(BUNDLES)/paper --out $(BUNDLES)/paper_int8

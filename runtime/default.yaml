@@ -11,16 +11,15 @@ dt_us: null                # LNES window; null = the bundle's manifest (input.ln
 threads: 1                 # ONNX Runtime intra-op threads per session
 mode: keyframe             # keyframe | full (every tier every frame, for comparison)
 scheduler:
-  # Chosen with `python -m runtime sweep --grid runtime/sweep.yaml --split train --sequences
-  # 48` (KEYFRAME against ALWAYS-FULL; docs/runtime.md "Choosing the scheduler"). Between
-  # model frames the hands' centroids move under a pixel: what a held pose misses is the
-  # fingers, which only the network sees, so the cadence of REFINE sets both cost and
-  # accuracy. Default: a REFINE every 100 ms and no speed estimate (it costs as much as a
-  # TRACK frame). On all 456 HETER test sequences of seed 3 at 60 Hz: frames/s x5.54, MPJPE
-  # x1.123, Top-1 -3.9 points; at 30 Hz x2.86, x1.123, -4.4 points. A REFINE more often
-  # buys MPJPE with frames/s (runtime/refine_on_speed.yaml: x3.91, x1.111 at 60 Hz on train
-  # sequences); `runtime headroom` says how far any placement of REFINEs could go. KEYFRAME (backbone, triangulation plus the last
-  # REFINE's correction) does not pay with this model: its triangulation is 3x worse.
+  # Between model frames the hands' centroids move under a pixel: what a held pose misses is
+  # the fingers, which only the network sees, so where REFINEs go sets both cost and
+  # accuracy. Default: a REFINE once the events near the hands since the last one add up
+  # (`refine_activity`, a finger's events weighing as its hand's), at least every second;
+  # chosen on a validation seed (docs/runtime.md "Choosing the scheduler"). A REFINE every
+  # 100 ms instead (runtime/refine_every_100ms.yaml) is as fast at 60 Hz, slower at 30 Hz,
+  # with worse poses. `runtime headroom` says how far any placement of REFINEs could go.
+  # KEYFRAME (backbone, triangulation plus the last REFINE's correction) does not pay with
+  # this model: its triangulation is 3x worse.
   model_interval_ms: 33.0      # no KEYFRAME / REFINE sooner than this after the last (the gate's trained cadence)
   min_history_ms: 25.0         # no model tier until events span this long (the first 60 Hz frame has 17 ms: empty frame)
   track_confidence_min: 0.35   # mean tracking confidence below this -> KEYFRAME
@@ -31,11 +30,9 @@ scheduler:
   # Event activity near the hands since the last REFINE above this -> REFINE (null: off):
   # sqrt(events/s) x s of the events in each hand's box (`motion.activity_margin_px`) less
   # the background, the busier hand's, summed frame by frame.
-  # runtime/refine_on_activity.yaml sets it: better poses and frames/s than the clock, fewer
-  # gestures (docs/runtime.md).
-  refine_activity: null
+  refine_activity: 14.0
   refine_confidence_min: 0.25  # mean 2D confidence of a KEYFRAME below this -> REFINE
-  max_refine_interval_ms: 100.0    # a REFINE at least this often (while still, the pose is refreshed this often)
+  max_refine_interval_ms: 1000.0   # a REFINE at least this often (while still, the pose is refreshed this often)
   # The classifier's last top-1 minus top-2 probability below this -> REFINE: an unsure
   # gesture gets fresh keypoints rather than held ones (null: off).
   refine_gesture_margin: null
@@ -55,7 +52,7 @@ motion:
   activity_margin_px: 30   # box around the hand's keypoints for `scheduler.refine_activity`, model px
   # A finger's events per px (less the background) x its hand's box area x this, where it
   # is more than the hand's own count: fingers that move while the hand is still (null: off).
-  activity_finger_gain: null
+  activity_finger_gain: 0.5
   activity_finger_margin_px: 6  # box around each finger's four keypoints, model px
 tracker:
   # extrapolate: each hand moves on from the last model frame at its centroid's smoothed

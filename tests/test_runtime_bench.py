@@ -98,12 +98,19 @@ def test_every_shipped_runtime_config_and_grid_loads():
     from runtime.bench import load_grid
 
     folder = Path(__file__).resolve().parents[1] / "runtime"
-    configs = ["default.yaml", "refine_on_speed.yaml", "refine_on_activity.yaml", "refine_on_fingers.yaml"]
-    for name in configs:
-        load_config(folder / name)
-    assert load_config(folder / "refine_on_fingers.yaml").motion["activity_finger_gain"] == 0.5
+    configs = {name: load_config(folder / name) for name in
+               ("default.yaml", "refine_every_100ms.yaml", "refine_on_speed.yaml", "refine_on_activity.yaml")}
+    # Each option file overrides the defaults' trigger as its name says.
+    assert (configs["default.yaml"].scheduler["refine_activity"], configs["default.yaml"].motion["activity_finger_gain"]) == (14.0, 0.5)
+    for name in ("refine_every_100ms.yaml", "refine_on_speed.yaml"):
+        assert configs[name].scheduler["refine_activity"] is None
+        assert configs[name].scheduler["max_refine_interval_ms"] == 100.0
+    assert configs["refine_on_activity.yaml"].motion["activity_finger_gain"] is None
     for name in ("sweep.yaml", "plan.yaml"):
         grid = load_grid(folder / name)
         assert len(grid) >= 5
-    assert load_grid(folder / "sweep.yaml")["finger_0.5_activity_14"] == {
-        "scheduler": {"refine_activity": 14.0, "max_refine_interval_ms": 1000.0}, "motion": {"activity_finger_gain": 0.5}}
+        for row, over in grid.items():
+            load_config(folder / "default.yaml").replace(**over)
+            # A clock row must not inherit the defaults' activity trigger.
+            if "every_" in row and "activity" not in row:
+                assert over["scheduler"].get("refine_activity", 14.0) is None, row

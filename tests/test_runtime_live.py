@@ -163,7 +163,8 @@ def test_behind_the_stream_frames_are_dropped_and_every_one_counted(bundle, reco
     assert s["frames_due"] == s["frames_published"] + s["frames_dropped"]
     assert sum(r["frames_dropped"] for r in records) == s["frames_dropped"]
     seq = [r["seq"] for r in records]
-    assert seq == sorted(seq) and seq[-1] - seq[0] + 1 == s["frames_due"]
+    # Frames dropped before the first published one are counted on it, as on any other.
+    assert seq == sorted(seq) and seq[-1] - seq[0] + 1 + records[0]["frames_dropped"] == s["frames_due"]
     assert any(r["late"] and r["tier"] == "TRACK" for r in records)
 
 

@@ -449,7 +449,8 @@ def test_every_frame_says_why_its_tier_was_chosen(bundle):
     ev = blob_events(500_000)
     src = ArraySource(ev, ev, bundle.width, bundle.height, bundle.lnes_dt_us, rate_hz=60)
     _, res, _ = _run(bundle, src, scheduler={"max_refine_interval_ms": 60.0, "max_keyframe_interval_ms": 60.0,
-                                             "refine_speed_mm_s": 1e9, "refine_displacement_mm": 1e9})
+                                             "refine_speed_mm_s": 1e9, "refine_displacement_mm": 1e9,
+                                             "refine_activity": None})
     reasons = [(r.tier, r.reason) for r in res]
     assert reasons[0] == ("TRACK", "warm-up: events span less than 25 ms")
     assert reasons[1] == ("REFINE", "first pose")

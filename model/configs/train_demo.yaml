@@ -31,5 +31,8 @@ stages:
   refit: {steps: 6000, lr: 2.5e-4, batch_size: 32, weight_decay: 0.05, decay_every: 4000}
   # The classifier again, on the refit clips and the runtime's KEYFRAME keypoints at 30 and
   # 60 Hz (model/deployed.py): held and tracked frames, as the deployed classifier sees them.
+  # Its clips come from a REFINE every 100 ms: trained on the defaults' activity trigger
+  # instead, KEYFRAME's Top-1 under the trigger stayed the same and ALWAYS-FULL's was lower,
+  # within chance (docs/runtime.md "On the unseen seed").
   deployed: {steps: 3000, lr: 1.0e-4, batch_size: 32, weight_decay: 0.05, decay_every: 2000,
-             feeds: [keyframe@30, keyframe@60]}
+             feeds: [keyframe@30, keyframe@60], runtime_config: runtime/refine_every_100ms.yaml}
