@@ -104,3 +104,12 @@ finger_1_activity_14:
 finger_1_activity_18:
   scheduler: {refine_activity: 18.0, max_refine_interval_ms: 1000.0}
   motion: {activity_finger_gain: 1.0}
+# Gesture-aware settings on top of the defaults (the activity trigger with its finger term).
+defaults_gesture_margin_02:
+  scheduler: {refine_gesture_margin: 0.2}
+defaults_gesture_margin_04:
+  scheduler: {refine_gesture_margin: 0.4}
+defaults_gesture_margin_06:
+  scheduler: {refine_gesture_margin: 0.6}
+defaults_model_frames:
+  classifier: {frames: model}
