@@ -1,7 +1,8 @@
 # A REFINE every 100 ms on a clock, whatever the hands do (the default before the activity
 # trigger). On the unseen seed (docs/runtime.md "On the unseen seed") it is as fast as the
 # defaults at 60 Hz and slower at 30 Hz, with worse poses; its gestures are within chance
-# of theirs. It needs no event count near the hands.
+# of theirs. Its REFINEs are evenly spaced, so a live stream on a host that falls behind it
+# drops fewer frames (docs/runtime.md "Live inputs"); it needs no event count near the hands.
 #   python -m runtime run --config runtime/refine_every_100ms.yaml ...
 scheduler:
   refine_activity: null
