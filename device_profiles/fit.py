@@ -272,6 +272,7 @@ class UnitFit:
     tuning: dict = field(default_factory=dict)       # "schedule prior-weight" -> inner leave-one-model-out score
     schedule_scores: dict = field(default_factory=dict)  # schedule tried -> its best inner score
     covariance: tuple = ((), None)                  # (keys, matrix) of the fitted log values (robust_log_fit)
+    prior: dict = field(default_factory=dict)        # key -> the value the fit pulled it towards (prior_values)
 
     def x95(self, key) -> float | None:
         """The 95 % interval of a fitted value as a factor (value / f to value x f)."""
@@ -320,10 +321,29 @@ def derive(fit: UnitFit, key, prior: float) -> tuple[float, str]:
     return prior, "the prior (no measurement exercised it)"
 
 
+# A fit records the priors it started from (`fit.priors` of the unit, in the profile's own
+# units: efficiencies, us, ns per byte) and the next fit starts from those, not from the
+# values the last fit wrote: refitting the same rows gives the same profile, and data seen
+# once are not counted again as a prior.
+def _to_record(k, v: float) -> float:
+    """A prior in the fit's units (1 / efficiency, s) -> the profile's."""
+    return 1.0 / v if kind(k) in ("eff", "memory", "weights") else v * 1e6 if kind(k) in ("dispatch", "call") else v
+
+
+def _from_record(k, v: float) -> float:
+    return 1.0 / v if kind(k) in ("eff", "memory", "weights") else v * 1e-6 if kind(k) in ("dispatch", "call") else v
+
+
 def prior_values(unit, keys) -> dict:
+    """key -> the value a fit pulls it towards: the prior the unit's last fit recorded
+    (`fit.priors`), else the unit's current number."""
+    recorded = (unit.fit or {}).get("priors") or {}
     v = {}
     for k in keys:
-        if kind(k) == "dispatch":
+        r = recorded.get(key_name(k))
+        if kind(k) != "ratio" and isinstance(r, (int, float)) and not isinstance(r, bool) and r > 0:
+            v[k] = _from_record(k, float(r))
+        elif kind(k) == "dispatch":
             v[k] = max(unit.dispatch_us(k[1]), 0.01) * 1e-6
         elif kind(k) == "call":
             v[k] = max(unit.call_us(k[1]) or DEFAULT_CALL_US, 1.0) * 1e-6
@@ -536,6 +556,7 @@ def _fit_samples(samples: list[Sample], full: list[Sample], unit, train_m, held_
     prior = prior_values(unit, keys)
     for rk in ratinput_keys:  # the median prior ratio
         prior[rk] = statistics.median(prior[a] / prior[b] for a, b, r in ties if r == rk)
+    started_from = dict(prior)
     free = set(keys)
     derived = {}
     for _ in range(len(keys)):  # drop parameters the data cannot see, refit
@@ -575,6 +596,7 @@ def _fit_samples(samples: list[Sample], full: list[Sample], unit, train_m, held_
                                                            for c in OP_CLASSES}
     for k in sorted(needed - set(keys)):
         fit.values[k], fit.derived[k] = derive(fit, k, prior_values(unit, [k])[k])
+    fit.prior = {**prior_values(unit, sorted(needed - set(keys))), **started_from}
     return fit
 
 
@@ -678,6 +700,9 @@ def apply_fit(data: dict, fit: UnitFit, files: list[str], where: str, *,
         # 95 % intervals of the fitted values (Gauss-Newton covariance at the solution), as
         # factors: `profile` says which terms of a prediction the measurements do not pin down
         "uncertainty": fit.uncertainty_record(),
+        # where the next fit of this unit starts from (prior_values): the same rows refit the same
+        "priors": {key_name(k): float(f"{_to_record(k, v):.12g}") for k, v in sorted(fit.prior.items(), key=str)
+                   if kind(k) != "ratio"},
         "train_error": {k: (v if isinstance(v, int) else _sig(v, 4)) for k, v in trained.items()},
         "held_out_error": {k: (v if isinstance(v, int) else _sig(v, 4)) for k, v in held.items()},
         "held_out": [{"model": r["model"], "precision": r["precision"], "runtime": r["runtime"],

@@ -55,7 +55,7 @@ source: "..."}`. Layout (units in the key names):
                                                  that feeds it (costs.fuse_residual)
         latency_error_band: {low: fact, high: fact}   optional: measured / predicted latency of
                                                  held-out models (written by `fit`)
-        fit: {...}                               optional: the record `fit` writes (free form)
+        fit: {...}                               optional: the record `fit` writes (free form; its `priors` are where the next fit starts)
         operators: {source: "where the list is published", ops: [OpType, ...]} or the name of
                                                  such a list in device_profiles/operators/   optional: the
                                                  ONNX operators the unit runs; `profile` puts

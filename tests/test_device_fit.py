@@ -217,6 +217,23 @@ def test_leave_one_family_out_holds_each_family_out_whole(synthetic):
         cross_validate(rows, prof, "npu", group=lambda model: "all")
 
 
+def test_a_refit_of_the_same_rows_gives_the_same_profile(synthetic, tmp_path):
+    """A fit records the priors it started from and the next one starts there, not from the
+    numbers the last fit wrote (which would count the same rows again as a prior)."""
+    _, table, guess = synthetic
+    quiet = {"log": lambda *_: None}
+    first, f1 = fit_profile("xr2_gen2", _noisy_rows(table), [str(table)], fraction=0, profile_path=guess, **quiet)
+    assert first["compute_units"]["npu"]["fit"]["priors"]["fp16/conv"] == 0.25  # the guess's own number
+    path = tmp_path / "fitted.yaml"
+    path.write_text(yaml.safe_dump(first, sort_keys=False))
+    _, f2 = fit_profile("xr2_gen2", _noisy_rows(table), [str(table)], fraction=0, profile_path=path, **quiet)
+    assert f2["npu"].values == pytest.approx(f1["npu"].values, rel=1e-9)
+    del first["compute_units"]["npu"]["fit"]["priors"]  # without the record: a prior of the last fit's numbers
+    path.write_text(yaml.safe_dump(first, sort_keys=False))
+    _, f3 = fit_profile("xr2_gen2", _noisy_rows(table), [str(table)], fraction=0, profile_path=path, **quiet)
+    assert f3["npu"].values != pytest.approx(f1["npu"].values, rel=1e-6)
+
+
 def test_a_second_runtime_is_fitted_apart_and_chosen_by_name(synthetic, tmp_path):
     """`fit --runtime` on rows of another runtime writes units.<u>.runtimes.<name>, leaving
     the unit's own numbers as they were; `for_runtime` (profile --runtime) predicts with them."""
