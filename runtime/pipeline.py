@@ -156,9 +156,10 @@ def _boxes(pts: np.ndarray, margin_px: float, image_wh: tuple[int, int]) -> tupl
         area = np.nan_to_num(np.prod(np.clip(np.minimum(hi, size) - np.maximum(lo, 0), 0, None), axis=-1))
     present = ok.any(-2)[..., 0]
     # Integers, so that the uint16 coordinates are compared as they are (a float bound would
-    # cast every event); a box of no point gets bounds that match nothing.
-    first = np.where(present[..., None], np.maximum(np.ceil(lo), 0), 0).astype(np.int64)
-    last = np.where(present[..., None], np.minimum(np.floor(hi), size - 1), -1).astype(np.int64)
+    # cast every event); a box of no point, or one wholly off the image (keypoints far out,
+    # however large), gets bounds that match nothing.
+    first = np.where(present[..., None], np.clip(np.ceil(lo), 0, size), 0).astype(np.int64)
+    last = np.where(present[..., None], np.clip(np.floor(hi), -1, size - 1), -1).astype(np.int64)
     return first, last, area, present
 
 

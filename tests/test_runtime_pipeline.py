@@ -305,6 +305,14 @@ def test_hand_activity_counts_a_hands_box_less_the_background():
     corner = np.count_nonzero((x <= 8) & (y <= 8))   # the box [-2, 8] x [-2, 8], 8 x 8 px of it in the image
     assert hand_activity((ev, empty), 0, 10_000, hand_boxes(edge, 2, (width, height)))[0] == pytest.approx(
         max(corner - len(x) * 64 / (width * height), 0.0))
+    # Keypoints far off the image (a degenerate triangulation projected back), however large,
+    # give a box that matches nothing, on either side and without an invalid integer cast.
+    for far in (1e30, -1e300):
+        off = uv.copy()
+        off[0, :21] = far
+        with np.errstate(all="raise"):
+            boxes = hand_boxes(off, 2, (width, height), finger_margin_px=2)
+        assert hand_activity((ev, empty), 0, 10_000, boxes, finger_gain=0.5)[0] == 0
 
 
 def test_a_moving_finger_counts_as_its_hand_with_a_finger_gain():
