@@ -326,7 +326,8 @@ def derive(fit: UnitFit, key, prior: float) -> tuple[float, str]:
 # values the last fit wrote: refitting the same rows gives the same profile, and data seen
 # once are not counted again as a prior.
 def _to_record(k, v: float) -> float:
-    """A prior in the fit's units (1 / efficiency, s) -> the profile's."""
+    """A value in the fit's units (1 / efficiency, s) -> the profile's (efficiency, us, ns/B):
+    what `apply_fit` writes and `fit.priors` records."""
     return 1.0 / v if kind(k) in ("eff", "memory", "weights") else v * 1e6 if kind(k) in ("dispatch", "call") else v
 
 
@@ -594,9 +595,10 @@ def _fit_samples(samples: list[Sample], full: list[Sample], unit, train_m, held_
     fit.derived = {k: v for k, v in fit.derived.items() if k not in free}
     needed = set().union(*(used_keys(s) for s in full)) | {(p, c) for p in {k[0] for k in keys if kind(k) == "eff"}
                                                            for c in OP_CLASSES}
-    for k in sorted(needed - set(keys)):
-        fit.values[k], fit.derived[k] = derive(fit, k, prior_values(unit, [k])[k])
-    fit.prior = {**prior_values(unit, sorted(needed - set(keys))), **started_from}
+    unseen = prior_values(unit, sorted(needed - set(keys)))
+    for k, v in unseen.items():
+        fit.values[k], fit.derived[k] = derive(fit, k, v)
+    fit.prior = {**unseen, **started_from}
     return fit
 
 
@@ -662,22 +664,22 @@ def apply_fit(data: dict, fit: UnitFit, files: list[str], where: str, *,
             prior_only = fit.derived.get(k, "the prior").startswith("the prior")
             if p == base and not fit.fitted.get(k) and prior_only and c in unit["efficiency"]:
                 continue  # the base table's own fact (a micro-benchmark's, say), unchanged
-            f = fact_for(k, _sig(fit.efficiency(k)))
+            f = fact_for(k, _sig(_to_record(k, fit.values[k])))
             if p == base:
                 unit["efficiency"][c] = f
             else:
                 unit.setdefault("precision_efficiency", {}).setdefault(p, {})[c] = f
         elif kind(k) == "memory" and len(k) == 3:  # ("memory", precision, class)
             table = unit.setdefault("memory_class_efficiency", {}).setdefault(k[1], {})
-            table[k[2]] = fact_for(k, _sig(1.0 / fit.values[k]))
+            table[k[2]] = fact_for(k, _sig(_to_record(k, fit.values[k])))
         elif kind(k) in ("memory", "weights"):
             name = "memory_efficiency" if kind(k) == "memory" else "weight_memory_efficiency"
-            unit.setdefault(name, {})[k[1]] = fact_for(k, _sig(1.0 / fit.values[k]))
+            unit.setdefault(name, {})[k[1]] = fact_for(k, _sig(_to_record(k, fit.values[k])))
         elif kind(k) == "input":
-            unit.setdefault("input_ns_per_byte", {})[k[1]] = fact_for(k, _sig(fit.values[k]))
+            unit.setdefault("input_ns_per_byte", {})[k[1]] = fact_for(k, _sig(_to_record(k, fit.values[k])))
         else:
             field_name = {"dispatch": "dispatch_overhead_us", "call": "inference_overhead_us"}[kind(k)]
-            f = fact_for(k, _sig(fit.values[k] * 1e6))
+            f = fact_for(k, _sig(_to_record(k, fit.values[k])))
             if k[1] == base:
                 unit[field_name] = f
             else:

@@ -110,7 +110,7 @@ def test_every_shipped_runtime_config_and_grid_loads():
         grid = load_grid(folder / name)
         assert len(grid) >= 5
         for row, over in grid.items():
-            load_config(folder / "default.yaml").replace(**over)
+            configs["default.yaml"].replace(**over)
             # A clock row must not inherit the defaults' activity trigger.
             if "every_" in row and "activity" not in row:
                 assert over["scheduler"].get("refine_activity", 14.0) is None, row
