@@ -19,8 +19,13 @@ shared by all sequences:
 
 All four are optimistic alike: TRACK frames cost nothing and `model_interval_ms` is
 ignored; a model frame gives ALWAYS-FULL's pose of that frame (a REFINE after held frames
-sees the same gate input, the window one LNES length before). Poses only: the classifier
-is not re-run on held keypoints.
+sees the same gate input, the window one LNES length before).
+
+Gestures: the classifier is re-run on each schedule's held keypoints (the runtime's
+gesture runner, as KEYFRAME feeds it) and its sequence gesture scored against
+ALWAYS-FULL's, paired. Beside them, the floor any schedule is judged against: ALWAYS-FULL's
+own keypoints with the classifier run at the other phases of its cadence (`classifier.every`),
+which changes nothing but which windows it sees.
 """
 from __future__ import annotations
 
@@ -36,8 +41,9 @@ import bundle as fmt
 from dataset import load_dataset
 from hands import stats
 
-from .bench import ALPHA, FPS_GOALS, MPJPE_RATIO_GOAL, error_sum_mm, label_frames, run_sequence, spread_names
+from .bench import ALPHA, FPS_GOALS, MPJPE_RATIO_GOAL, TOP1_DROP_GOAL_POINTS, error_sum_mm, label_frames, run_sequence, spread_names
 from .config import load_config
+from .gestures import GestureRunner
 
 
 def hold_deviation(poses: np.ndarray, weights: np.ndarray) -> np.ndarray:
@@ -151,6 +157,9 @@ class SequenceRecord:
     first: int                   # the first frame with a pose (before it: warm-up in every mode)
     runs: dict                   # "model" / "motion" -> hold_runs of frames first..N-1
     change: np.ndarray           # pose_change of the true poses of frames first..N-1
+    times_us: np.ndarray | None = None     # (N,) frame times
+    keypoints: np.ndarray | None = None    # (N, 2, 42, 2) px, model resolution, ALWAYS-FULL's
+    confidence: np.ndarray | None = None   # (N, 2, 42)
 
     @classmethod
     def from_run(cls, res: list, labels: dict) -> "SequenceRecord":
@@ -164,7 +173,11 @@ class SequenceRecord:
         truth = truth_at(times[first:], labels)
         runs = {"model": hold_runs(hold_deviation(poses[first:], weights[first:])),
                 "motion": hold_runs(hold_deviation(truth, weights[first:]))}
-        return cls(poses, pairs, labels, first, runs, pose_change(truth))
+        keypoints = confidence = None
+        if all(hasattr(r, "keypoints_2d") for r in res):
+            keypoints = np.stack([r.keypoints_2d for r in res]).astype(np.float64)
+            confidence = np.stack([r.confidence for r in res]).astype(np.float64)
+        return cls(poses, pairs, labels, first, runs, pose_change(truth), times, keypoints, confidence)
 
     @property
     def frames(self) -> int:
@@ -183,6 +196,21 @@ class SequenceRecord:
         frames, labels = (np.array([p[k] for p in self.pairs], int) for k in (0, 1))
         return error_sum_mm(self.poses[shown[frames]], self.labels["joints_3d"][labels],
                             self.labels["status"][labels] != 2)
+
+    def gesture(self, runner: GestureRunner, holds: np.ndarray | None = None, phase: int = 0) -> int | None:
+        """The gesture `runner` (fresh) names for the sequence, frame j showing the keypoints
+        of first + holds[j - first] (None: its own), the classifier's cadence started
+        `phase` frames in; None when it never ran (too short). As the runtime feeds it: only
+        frames with keypoints, held frames as non-model frames."""
+        shown = np.arange(len(self.poses))
+        if holds is not None:
+            shown[self.first:] = self.first + holds
+        runner.frames = phase
+        for j, k in enumerate(shown):
+            if np.isfinite(self.keypoints[k]).all():
+                runner.update(int(self.times_us[j]), self.keypoints[k], self.confidence[k], model_frame=bool(k == j))
+        logits = runner.mean_logits
+        return None if logits is None else int(np.argmax(logits))
 
     def periodic(self, step: int) -> np.ndarray:
         """(frames,) holds of a model frame every `step` frames."""
@@ -214,21 +242,36 @@ def sensor_threshold(records: list, total: int, iterations: int = 40) -> float:
     return hi
 
 
-def score_schedules(records: list[SequenceRecord], ratio: float) -> dict:
-    """Per schedule kind, (per-sequence error sums, model frames used) at one model frame in
-    `ratio`, the budget shared by all sequences: by `allocate` for the model and motion
-    kinds, by one threshold for the sensor."""
+def schedule_holds_all(records: list[SequenceRecord], ratio: float) -> dict:
+    """Per schedule kind, each record's holds at one model frame in `ratio`, the budget
+    shared by all sequences: by `allocate` for the model and motion kinds, by one threshold
+    for the sensor."""
     total = int(sum(r.frames for r in records) / ratio)
-    scored = lambda holds: ([r.error_sum(h) for r, h in zip(records, holds)],  # noqa: E731
-                            sum(len(set(h.tolist())) for h in holds))
     out = {}
     for kind in ("model", "motion"):
         ks = allocate([least_costs(r.runs[kind][0]) for r in records], total)
-        out[kind] = scored([schedule_holds(*r.runs[kind], k) for r, k in zip(records, ks)])
+        out[kind] = [schedule_holds(*r.runs[kind], k) for r, k in zip(records, ks)]
     threshold = sensor_threshold(records, total)
-    out["sensor"] = scored([sensor_holds(r.change, threshold) for r in records])
-    out["periodic"] = scored([r.periodic(math.ceil(ratio)) for r in records])
+    out["sensor"] = [sensor_holds(r.change, threshold) for r in records]
+    out["periodic"] = [r.periodic(math.ceil(ratio)) for r in records]
     return out
+
+
+def score_schedules(records: list[SequenceRecord], ratio: float) -> dict:
+    """Per schedule kind of :func:`schedule_holds_all`, (per-sequence error sums, model
+    frames used)."""
+    return {kind: ([r.error_sum(h) for r, h in zip(records, holds)], sum(len(set(h.tolist())) for h in holds))
+            for kind, holds in schedule_holds_all(records, ratio).items()}
+
+
+def gesture_flips(reference: np.ndarray, candidate: np.ndarray) -> dict:
+    """Top-1 of `candidate` (N,) bool correct per sequence against `reference`, paired: the
+    drop in points with its one-sided bound (runtime bench's), lost / gained sequences."""
+    lost, gained = stats.flips(reference, candidate)
+    n = len(reference)
+    return {"top1": float(np.mean(candidate)), "top1_drop_points": 100.0 * (lost - gained) / max(n, 1),
+            "top1_drop_upper_points": 100.0 * stats.paired_drop_bounds(lost, gained, n, ALPHA)[1],
+            "top1_lost": lost, "top1_gained": gained}
 
 
 def run_headroom(bundle_dir, data_root, sequences: int | None = 48, rates=(30.0, 60.0), ratios=None,
@@ -240,7 +283,7 @@ def run_headroom(bundle_dir, data_root, sequences: int | None = 48, rates=(30.0,
     names = spread_names(dataset.list("heter", split), sequences, offset)
     b = fmt.open_bundle(bundle_dir, fmt.FP32, threads=threads)
     t0 = time.perf_counter()
-    out = {"bundle": str(bundle_dir), "split": split, "sequences": len(names), "rates": {},
+    out = {"bundle": str(bundle_dir), "split": split, "sequences": len(names), "rates": {}, "classifier": {},
            "load_average_before": list(os.getloadavg())}
     for rate in rates:
         rr = tuple(ratios) if ratios else (FPS_GOALS.get(float(rate), 3.0),)
@@ -254,14 +297,30 @@ def run_headroom(bundle_dir, data_root, sequences: int | None = 48, rates=(30.0,
         full = np.array([r.error_sum() for r in records])
         joints = max(sum(r.joints for r in records), 1)
         frames = max(sum(r.frames for r in records), 1)
+        runner = lambda: GestureRunner(b.sessions["classifier"], cfg.classifier, b.classifier_window,  # noqa: E731
+                                       (b.width, b.height))
+        truth = np.array([int(r.labels["gesture"]) for r in records])
+        named = lambda holds, phase=0: [r.gesture(runner(), h, phase) for r, h in zip(records, holds)]  # noqa: E731
+        correct = lambda holds: np.array(named(holds)) == truth  # noqa: E731 - None (never ran) is wrong
+        full_named = named([None] * len(records))
+        full_ok = np.array(full_named) == truth
+        phases = {}
+        for p in range(1, cfg.classifier["every"]):
+            got = named([None] * len(records), p)
+            phases[str(p)] = {**gesture_flips(full_ok, np.array(got) == truth),
+                              "unclassified": sum(g is None for g in got)}
+        out["classifier"][f"{rate:g}"] = {"full_top1": float(full_ok.mean()), "every": int(cfg.classifier["every"]),
+                                          "unclassified": sum(g is None for g in full_named), "phases": phases}
         rows = {}
         for ratio in rr:
             row = {"full_mpjpe_mm": float(full.sum() / joints), "goal": MPJPE_RATIO_GOAL}
-            for kind, (sums, used) in score_schedules(records, ratio).items():
-                sums = np.array(sums)
+            for kind, holds in schedule_holds_all(records, ratio).items():
+                sums = np.array([r.error_sum(h) for r, h in zip(records, holds)])
+                used = sum(len(set(h.tolist())) for h in holds)
                 lo, hi = stats.bootstrap_ratio_bounds(sums, full, ALPHA)
                 row[kind] = {"mpjpe_mm": float(sums.sum() / joints), "mpjpe_ratio": float(sums.sum() / full.sum()),
-                             "interval": [lo, hi], "model_frame_fraction": used / frames}
+                             "interval": [lo, hi], "model_frame_fraction": used / frames,
+                             **gesture_flips(full_ok, correct(holds))}
             rows[f"{ratio:g}"] = row
         out["rates"][f"{rate:g}"] = rows
     out["load_average_after"] = list(os.getloadavg())
@@ -269,15 +328,33 @@ def run_headroom(bundle_dir, data_root, sequences: int | None = 48, rates=(30.0,
     return out
 
 
+def _gesture_cell(g: dict) -> str:
+    return f"Top-1 {-g['top1_drop_points']:+.1f} ({g['top1_lost']} lost / {g['top1_gained']} gained)"
+
+
 def format_headroom(report: dict) -> str:
-    lines = [f"{report['sequences']} HETER {report['split']} sequences, bundle {report['bundle']}: MPJPE against "
+    lines = [f"{report['sequences']} HETER {report['split']} sequences, bundle {report['bundle']}: MPJPE and Top-1 against "
              "ALWAYS-FULL of schedules of model frames and held poses at a frames/s ratio (TRACK frames free); "
              "motion = placed with hindsight where the true pose changes, sensor = as soon as it has changed "
              "(no foresight), model = with hindsight where ALWAYS-FULL's pose changes, periodic = a clock"]
     for rate, rows in report["rates"].items():
+        c = report["classifier"][rate]
+        # A phase at which the classifier's window does not fit into some sequences is not
+        # noise: those sequences lose their gesture outright.
+        same = [g for g in c["phases"].values() if g["unclassified"] <= c["unclassified"]]
+        drops = [g["top1_drop_points"] for g in same]
+        changed = [g["top1_lost"] + g["top1_gained"] for g in same]
+        line = (f"{rate} Hz: ALWAYS-FULL Top-1 {100 * c['full_top1']:.1f} % ({c['unclassified']} sequences too short "
+                f"for the classifier's window)")
+        if drops:
+            line += (f"; its own keypoints with the classifier at {len(drops)} other phases of its cadence (every "
+                     f"{c['every']} frames; {len(c['phases']) - len(same)} more leave sequences unclassified): Top-1 "
+                     f"{-max(drops):+.1f} to {-min(drops):+.1f} points, {min(changed)} to {max(changed)} sequences lost "
+                     f"or gained: the noise a schedule's gesture drop (goal {TOP1_DROP_GOAL_POINTS:g} point) is judged against")
+        lines.append(line)
         for ratio, row in rows.items():
             cells = "; ".join(f"{kind} x{row[kind]['mpjpe_ratio']:.3f} [{row[kind]['interval'][0]:.3f}, "
-                              f"{row[kind]['interval'][1]:.3f}]" for kind in SCHEDULES)
+                              f"{row[kind]['interval'][1]:.3f}], {_gesture_cell(row[kind])}" for kind in SCHEDULES)
             motion, sensor = row["motion"]["interval"], row["sensor"]["interval"]
             verdict = ("out of reach even with hindsight on the true motion" if motion[0] > row["goal"] else
                        "within reach of a perfect pose-change sensor" if sensor[1] <= row["goal"] else

@@ -95,7 +95,9 @@ def test_headroom_runs_always_full_once_per_sequence(tiny_bundle, tiny_dataset):
     rows = report["rates"]["30"]
     assert rows["1"]["model"]["mpjpe_ratio"] == rows["1"]["motion"]["mpjpe_ratio"] == 1.0
     assert all(rows["3"][k]["model_frame_fraction"] <= 1 / 3 + 1e-9 for k in ("model", "motion", "sensor", "periodic"))
-    assert "30 Hz, x3" in format_headroom(report)
+    assert rows["1"]["periodic"]["top1_lost"] == rows["1"]["periodic"]["top1_gained"] == 0
+    assert set(report["classifier"]["30"]["phases"]) == {str(p) for p in range(1, 8)}   # every 8 frames
+    assert "30 Hz, x3" in format_headroom(report) and "other phases of its cadence" in format_headroom(report)
 
 
 @pytest.mark.parametrize("ratios", ["nan", "0.5", "3,x"])
@@ -105,3 +107,31 @@ def test_a_ratio_that_is_not_a_frames_per_second_ratio_is_refused(ratios, tmp_pa
     assert main(["headroom", "--bundle", str(tmp_path), "--data", str(tmp_path), "--ratios", ratios]) == 2
     err = capsys.readouterr().err
     assert err.startswith("error: --ratios") and "Traceback" not in err
+
+
+def test_a_record_replays_the_classifier_as_the_runtime_ran_it(tiny_bundle, tiny_dataset):
+    import bundle as fmt
+    from dataset import load_dataset
+    from runtime.bench import run_sequence
+    from runtime.config import load_config
+    from runtime.gestures import GestureRunner
+
+    b = fmt.open_bundle(tiny_bundle[0], fmt.FP32)
+    cfg = load_config(threads=1, rate_hz=30.0, classifier={"every": 2, "sample_hz": 120.0})
+    dataset = load_dataset(tiny_dataset)
+    runner = lambda: GestureRunner(b.sessions["classifier"], cfg.classifier, b.classifier_window, (b.width, b.height))  # noqa: E731
+    for name in dataset.list("heter", "test")[:2]:
+        run = run_sequence(b, dataset.path(name), "full", cfg)
+        record = SequenceRecord.from_run(run["res"], run["labels"])
+        assert run["logits"] is not None
+        own = runner()
+        assert record.gesture(own) == int(np.argmax(run["logits"]))
+        assert np.allclose(own.mean_logits, run["logits"], atol=1e-5)
+        # Held keypoints reach the classifier: holding the first pose throughout is what
+        # a runner fed that pose alone sees.
+        still, held = runner(), runner()
+        for t in record.times_us[record.first:]:
+            still.update(int(t), record.keypoints[record.first], record.confidence[record.first])
+        assert record.gesture(held, np.zeros(record.frames, int)) == int(np.argmax(still.mean_logits))
+        assert np.allclose(held.mean_logits, still.mean_logits, atol=1e-5)
+        assert not np.allclose(held.mean_logits, own.mean_logits, atol=1e-3)
