@@ -47,6 +47,22 @@ TRACK, KEYFRAME, REFINE = "TRACK", "KEYFRAME", "REFINE"
 TIERS = (TRACK, KEYFRAME, REFINE)
 
 
+# The model places the joints of a hand partly out of view up to a few image heights outside
+# it; a joint triangulated or refined close to a camera's plane projects through the lens
+# model far past its field of view, where the distortion polynomial gives pixels of 1e20
+# and more (their squares overflow float32 in the classifier's features). Between the two:
+VIEW_MARGIN_IMAGES = 10
+
+
+def beyond_view(uv: np.ndarray, width: int, height: int, margin: float = VIEW_MARGIN_IMAGES) -> np.ndarray:
+    """(2, J, 2) px in a width x height image -> (J,) bool: the joints that are not finite in
+    a view or lie more than `margin` image widths or heights outside it."""
+    u, v = np.asarray(uv, np.float64)[..., 0], np.asarray(uv, np.float64)[..., 1]
+    with np.errstate(invalid="ignore"):
+        inside = (u > -margin * width) & (u < (1 + margin) * width) & (v > -margin * height) & (v < (1 + margin) * height)
+    return ~inside.all(0)
+
+
 @dataclass
 class FrameResult:
     """One output frame. Pixel arrays are at model resolution (see `to_sensor_px`)."""
@@ -244,6 +260,7 @@ class Pipeline:
         self.degraded_frames = 0
         self.late_frames = 0       # frames a live source marked late whose model tier was skipped
         self.eased_frames = 0      # REFINE frames run as KEYFRAME while a live source was behind
+        self.implausible_joints = 0  # model-tier joints beyond the views (beyond_view), kept from the frame before
         self._pose = self._tri_prev = self._conf2d = self._uv = None
         self._quality = None
         self._bias = np.zeros((42, 3))
@@ -466,6 +483,12 @@ class Pipeline:
                 pose = np.where(np.isfinite(tri_raw), tri_raw + self._keyframe_bias(), self._pose)
                 uv = self.rig.project(pose).reshape(2, 42, 2)
                 tier = KEYFRAME
+            bad = beyond_view(uv, self.w, self.h)
+            if bad.any():
+                self.implausible_joints += int(bad.sum())
+                keep_pose = self._pose if self._pose is not None else np.full((42, 3), np.nan)
+                keep_uv = self._uv if self._uv is not None else np.full((2, 42, 2), np.nan)
+                pose, uv = np.where(bad[:, None], keep_pose, pose), np.where(bad[None, :, None], keep_uv, uv)
             self._model_t = self._key_t = t
             if self._velocity is not None:
                 self._velocity.measure(t, pose, uv)

@@ -108,6 +108,7 @@ def run_stream(pipeline: Pipeline, source, sinks: SinkSet, *, status=None, statu
         **pipeline.bundle.describe(), "mode": pipeline.mode,
         "frames": frames, "elapsed_s": round(elapsed, 3), "fps": round(frames / max(elapsed, 1e-9), 2),
         "tiers": dict(pipeline.counts), "degraded_frames": pipeline.degraded_frames,
+        "implausible_joints": pipeline.implausible_joints,
         "latency_ms": latencies.summary(),
         "dropped_events": list(source.stats["dropped"]), "events": list(source.stats["events"]),
         "input_error": source.stats["error"], "ended_by": "interrupted" if interrupted else source.stats["ended_by"],

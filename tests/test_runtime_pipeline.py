@@ -616,3 +616,38 @@ def test_truncated_file_ends_cleanly(tiny_bundle, bundle, tmp_path):
         else:
             full_frames = len(res)
     assert 0 < cut_frames < full_frames
+
+
+def test_a_joint_projected_far_past_the_views_keeps_its_last_place(bundle):
+    """A refined joint near a camera's plane projects to astronomically large pixels: the
+    runtime keeps that joint where the frame before had it, counts it, and the classifier's
+    features stay finite."""
+    from runtime.pipeline import beyond_view
+
+    uv = np.zeros((2, 3, 2))
+    uv[0, 1] = [1e30, 5.0]            # far past the view
+    uv[1, 2] = [np.nan, 0.0]          # not finite
+    uv[0, 0] = [-5 * 96, 3 * 64]      # a hand partly out of view: kept
+    assert beyond_view(uv, 96, 64).tolist() == [False, True, True]
+
+    pipe = Pipeline(bundle, load_config(threads=1, mode="full"), "full")
+    real, calls = pipe.engine.refine, []
+
+    def refine(bb):
+        out = dict(real(bb))
+        calls.append(1)
+        if len(calls) == 3:
+            out["keypoints_2d_refined"] = out["keypoints_2d_refined"].copy()
+            out["keypoints_2d_refined"][0, 7] = [3e38, -3e38]
+        return out
+    pipe.engine.refine = refine
+    ev = blob_events(400_000)
+    src = ArraySource(ev, ev, bundle.width, bundle.height, bundle.lnes_dt_us, rate_hz=30.0)
+    res = []
+    with src, SinkSet([]) as sinks, np.errstate(over="raise"):
+        summary = run_stream(pipe, src, sinks, on_frame=res.append)
+    model = [r for r in res if r.tier == "REFINE"]
+    assert len(model) >= 4 and summary["implausible_joints"] == 1
+    np.testing.assert_array_equal(model[2].keypoints_2d[:, 7], model[1].keypoints_2d[:, 7])
+    np.testing.assert_array_equal(model[2].joints_3d[7], model[1].joints_3d[7])
+    assert np.isfinite(model[2].keypoints_2d).all() and np.abs(model[2].keypoints_2d).max() < 1e4
