@@ -311,8 +311,9 @@ def main(argv=None) -> int:
     p.add_argument("--split", choices=("test", "train"), default="train", help="HETER split (default train: tune there)")
     p.add_argument("--json", help="also write the results as JSON here")
 
-    p = add_verb(verbs, "headroom", _headroom, "MPJPE of REFINE-and-hold schedules at a frames/s ratio: a perfect "
-                                               "pose-change sensor, hindsight, a clock (can tuning reach a goal?)")
+    p = add_verb(verbs, "headroom", _headroom, "MPJPE and Top-1 of REFINE-and-hold schedules at a frames/s ratio: a "
+                                               "perfect pose-change sensor, hindsight, a clock (can tuning reach a "
+                                               "goal?), and ALWAYS-FULL's Top-1 at the classifier's other phases")
     p.add_argument("--bundle", required=True)
     p.add_argument("--data", required=True)
     p.add_argument("--sequences", type=int, default=48, help="HETER sequences, spread over the split (0: all)")
