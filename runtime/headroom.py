@@ -297,20 +297,24 @@ def run_headroom(bundle_dir, data_root, sequences: int | None = 48, rates=(30.0,
         full = np.array([r.error_sum() for r in records])
         joints = max(sum(r.joints for r in records), 1)
         frames = max(sum(r.frames for r in records), 1)
-        runner = lambda: GestureRunner(b.sessions["classifier"], cfg.classifier, b.classifier_window,  # noqa: E731
-                                       (b.width, b.height))
         truth = np.array([int(r.labels["gesture"]) for r in records])
-        named = lambda holds, phase=0: [r.gesture(runner(), h, phase) for r, h in zip(records, holds)]  # noqa: E731
-        correct = lambda holds: np.array(named(holds)) == truth  # noqa: E731 - None (never ran) is wrong
-        full_named = named([None] * len(records))
-        full_ok = np.array(full_named) == truth
+
+        def named(holds, phase=0) -> np.ndarray:
+            """The gesture each sequence is named under `holds` (None: its own keypoints), the
+            classifier's cadence started `phase` frames in; None where it never ran."""
+            runner = lambda: GestureRunner(b.sessions["classifier"], cfg.classifier, b.classifier_window,  # noqa: E731
+                                           (b.width, b.height))
+            return np.array([r.gesture(runner(), h, phase) for r, h in zip(records, holds)], dtype=object)
+
+        own = [None] * len(records)
+        full_named = named(own)
+        full_ok = full_named == truth
         phases = {}
         for p in range(1, cfg.classifier["every"]):
-            got = named([None] * len(records), p)
-            phases[str(p)] = {**gesture_flips(full_ok, np.array(got) == truth),
-                              "unclassified": sum(g is None for g in got)}
+            got = named(own, p)
+            phases[str(p)] = {**gesture_flips(full_ok, got == truth), "unclassified": int(sum(g is None for g in got))}
         out["classifier"][f"{rate:g}"] = {"full_top1": float(full_ok.mean()), "every": int(cfg.classifier["every"]),
-                                          "unclassified": sum(g is None for g in full_named), "phases": phases}
+                                          "unclassified": int(sum(g is None for g in full_named)), "phases": phases}
         rows = {}
         for ratio in rr:
             row = {"full_mpjpe_mm": float(full.sum() / joints), "goal": MPJPE_RATIO_GOAL}
@@ -320,7 +324,7 @@ def run_headroom(bundle_dir, data_root, sequences: int | None = 48, rates=(30.0,
                 lo, hi = stats.bootstrap_ratio_bounds(sums, full, ALPHA)
                 row[kind] = {"mpjpe_mm": float(sums.sum() / joints), "mpjpe_ratio": float(sums.sum() / full.sum()),
                              "interval": [lo, hi], "model_frame_fraction": used / frames,
-                             **gesture_flips(full_ok, correct(holds))}
+                             **gesture_flips(full_ok, named(holds) == truth)}
             rows[f"{ratio:g}"] = row
         out["rates"][f"{rate:g}"] = rows
     out["load_average_after"] = list(os.getloadavg())
