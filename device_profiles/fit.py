@@ -325,14 +325,13 @@ def derive(fit: UnitFit, key, prior: float) -> tuple[float, str]:
 # units: efficiencies, us, ns per byte) and the next fit starts from those, not from the
 # values the last fit wrote: refitting the same rows gives the same profile, and data seen
 # once are not counted again as a prior.
-def _to_record(k, v: float) -> float:
+def _to_record(k, v: float, back: bool = False) -> float:
     """A value in the fit's units (1 / efficiency, s) -> the profile's (efficiency, us, ns/B):
-    what `apply_fit` writes and `fit.priors` records."""
-    return 1.0 / v if kind(k) in ("eff", "memory", "weights") else v * 1e6 if kind(k) in ("dispatch", "call") else v
-
-
-def _from_record(k, v: float) -> float:
-    return 1.0 / v if kind(k) in ("eff", "memory", "weights") else v * 1e-6 if kind(k) in ("dispatch", "call") else v
+    what `apply_fit` writes and `fit.priors` records; `back`: the other way."""
+    if kind(k) in ("eff", "memory", "weights"):
+        return 1.0 / v
+    scale = 1e6 if kind(k) in ("dispatch", "call") else 1.0
+    return v / scale if back else v * scale
 
 
 def prior_values(unit, keys) -> dict:
@@ -343,7 +342,7 @@ def prior_values(unit, keys) -> dict:
     for k in keys:
         r = recorded.get(key_name(k))
         if kind(k) != "ratio" and isinstance(r, (int, float)) and not isinstance(r, bool) and r > 0:
-            v[k] = _from_record(k, float(r))
+            v[k] = _to_record(k, float(r), back=True)
         elif kind(k) == "dispatch":
             v[k] = max(unit.dispatch_us(k[1]), 0.01) * 1e-6
         elif kind(k) == "call":

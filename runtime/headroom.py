@@ -242,26 +242,21 @@ def sensor_threshold(records: list, total: int, iterations: int = 40) -> float:
     return hi
 
 
-def schedule_holds_all(records: list[SequenceRecord], ratio: float) -> dict:
-    """Per schedule kind, each record's holds at one model frame in `ratio`, the budget
-    shared by all sequences: by `allocate` for the model and motion kinds, by one threshold
-    for the sensor."""
+def score_schedules(records: list[SequenceRecord], ratio: float) -> dict:
+    """Per schedule kind, (per-sequence error sums, model frames used, each record's holds)
+    at one model frame in `ratio`, the budget shared by all sequences: by `allocate` for the
+    model and motion kinds, by one threshold for the sensor."""
     total = int(sum(r.frames for r in records) / ratio)
+    scored = lambda holds: ([r.error_sum(h) for r, h in zip(records, holds)],  # noqa: E731
+                            sum(len(set(h.tolist())) for h in holds), holds)
     out = {}
     for kind in ("model", "motion"):
         ks = allocate([least_costs(r.runs[kind][0]) for r in records], total)
-        out[kind] = [schedule_holds(*r.runs[kind], k) for r, k in zip(records, ks)]
+        out[kind] = scored([schedule_holds(*r.runs[kind], k) for r, k in zip(records, ks)])
     threshold = sensor_threshold(records, total)
-    out["sensor"] = [sensor_holds(r.change, threshold) for r in records]
-    out["periodic"] = [r.periodic(math.ceil(ratio)) for r in records]
+    out["sensor"] = scored([sensor_holds(r.change, threshold) for r in records])
+    out["periodic"] = scored([r.periodic(math.ceil(ratio)) for r in records])
     return out
-
-
-def score_schedules(records: list[SequenceRecord], ratio: float) -> dict:
-    """Per schedule kind of :func:`schedule_holds_all`, (per-sequence error sums, model
-    frames used)."""
-    return {kind: ([r.error_sum(h) for r, h in zip(records, holds)], sum(len(set(h.tolist())) for h in holds))
-            for kind, holds in schedule_holds_all(records, ratio).items()}
 
 
 def gesture_flips(reference: np.ndarray, candidate: np.ndarray) -> dict:
@@ -288,10 +283,11 @@ def run_headroom(bundle_dir, data_root, sequences: int | None = 48, rates=(30.0,
     for rate in rates:
         rr = tuple(ratios) if ratios else (FPS_GOALS.get(float(rate), 3.0),)
         cfg = load_config(threads=threads, rate_hz=rate)
-        records = []
+        records, full_named = [], []
         for n, name in enumerate(names):
             run = run_sequence(b, dataset.path(name), "full", cfg)
             records.append(SequenceRecord.from_run(run["res"], run["labels"]))
+            full_named.append(None if run["logits"] is None else int(np.argmax(run["logits"])))
             if progress and (n + 1) % 50 == 0:
                 progress(f"{rate:g} Hz: {n + 1}/{len(names)} sequences")
         full = np.array([r.error_sum() for r in records])
@@ -307,7 +303,7 @@ def run_headroom(bundle_dir, data_root, sequences: int | None = 48, rates=(30.0,
             return np.array([r.gesture(runner(), h, phase) for r, h in zip(records, holds)], dtype=object)
 
         own = [None] * len(records)
-        full_named = named(own)
+        full_named = np.array(full_named, dtype=object)   # as the runtime's own classifier named them
         full_ok = full_named == truth
         phases = {}
         for p in range(1, cfg.classifier["every"]):
@@ -318,9 +314,8 @@ def run_headroom(bundle_dir, data_root, sequences: int | None = 48, rates=(30.0,
         rows = {}
         for ratio in rr:
             row = {"full_mpjpe_mm": float(full.sum() / joints), "goal": MPJPE_RATIO_GOAL}
-            for kind, holds in schedule_holds_all(records, ratio).items():
-                sums = np.array([r.error_sum(h) for r, h in zip(records, holds)])
-                used = sum(len(set(h.tolist())) for h in holds)
+            for kind, (sums, used, holds) in score_schedules(records, ratio).items():
+                sums = np.array(sums)
                 lo, hi = stats.bootstrap_ratio_bounds(sums, full, ALPHA)
                 row[kind] = {"mpjpe_mm": float(sums.sum() / joints), "mpjpe_ratio": float(sums.sum() / full.sum()),
                              "interval": [lo, hi], "model_frame_fraction": used / frames,
