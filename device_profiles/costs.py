@@ -117,6 +117,8 @@ class NodeCost:
     restarts: int = 0   # broadcast_restarts of its operands (BROADCAST_OPS), else 0
     scale_runs: int = 0  # scale_runs of a per-axis Quantize/DequantizeLinear, else 0
     pixels: int = 0      # output_pixels of a convolution, else 0
+    output_bytes: int = 0  # of activation_bytes, what it writes
+    taps: int = 0        # a convolution's kernel taps (kh x kw), else 0
 
     @property
     def bytes(self) -> int:
@@ -334,6 +336,14 @@ def output_pixels(node, shapes: dict[str, list[int]]) -> int:
     return math.prod(out) // (out[-1] if _attr(node, "channels_last", 0) else out[1])
 
 
+def conv_taps(node, shapes: dict[str, list[int]]) -> int:
+    """A Conv's kernel taps (kh x kw; 1 for a pointwise convolution), else 0."""
+    if node.op_type not in ("Conv", "ConvInteger", "QLinearConv", "FusedConv"):
+        return 0
+    w = shapes.get(node.input[3] if node.op_type == "QLinearConv" else node.input[1])
+    return int(math.prod(w[2:])) if w else 0
+
+
 def node_flops(node, shapes: dict[str, list[int]], macs: int) -> int:
     """FLOPs (ops) of one node at run time, per the module's convention."""
     op = node.op_type
@@ -491,7 +501,7 @@ def graph_cost(model: onnx.ModelProto | str | Path, name: str = "graph", *, bind
             flops = 0 if folded else node_flops(n, shapes, macs)
         except (KeyError, TypeError) as err:
             raise GraphCostError(f"{name}: node '{n.name}' ({n.op_type}): no shape for {err}") from None
-        w_bytes = a_bytes = 0
+        w_bytes = a_bytes = out_bytes = 0
         if not folded and n.op_type not in VIEW_OPS:
             out_bytes = sum(out_width_bytes(o, n) for o in n.output if o)
             cap = picked_bytes(n, out_bytes)
@@ -511,14 +521,15 @@ def graph_cost(model: onnx.ModelProto | str | Path, name: str = "graph", *, bind
         if not folded:
             for o in n.output:
                 index[o] = len(nodes)
-        restarts = runs = pixels = 0
+        restarts = runs = pixels = taps = 0
         if not folded:
             operands = BROADCAST_OPS.get(n.op_type, ())
             restarts = broadcast_restarts([shapes.get(n.input[k]) for k in operands if k < len(n.input)])
-            runs, pixels = scale_runs(n, shapes), output_pixels(n, shapes)
+            runs, pixels, taps = scale_runs(n, shapes), output_pixels(n, shapes), conv_taps(n, shapes)
         nodes.append(NodeCost(n.name or f"{n.op_type}_{len(nodes)}", n.op_type, cls, precision[id(n)], int(flops),
                               int(macs), int(w_bytes), int(a_bytes), folded=folded, fused=id(n) in fused, after=after,
-                              restarts=restarts, scale_runs=runs, pixels=pixels))
+                              restarts=restarts, scale_runs=runs, pixels=pixels,
+                              output_bytes=int(out_bytes), taps=taps))
     weight_bytes = sum(nbytes.get(i.name, 0) for i in graph.initializer) + sum(
         nbytes.get(n.output[0], 0) for n in graph.node if n.op_type == "Constant")
     inputs = [v.name for v in graph.input if v.name not in constant]
@@ -543,6 +554,33 @@ def input_converted(name: str, consumers: dict) -> bool:
     return False
 
 
+# --- what a device compiler fuses beyond the fusions every graph gets (a unit's `fusion`) ---
+def _readers(nodes: list[NodeCost]) -> dict[int, list[int]]:
+    """node index -> the indices of the nodes that read its output."""
+    readers: dict[int, list[int]] = {}
+    for i, n in enumerate(nodes):
+        for j in n.after:
+            readers.setdefault(j, []).append(i)
+    return readers
+
+
+def _is_qdq(n: NodeCost) -> bool:
+    """A Quantize/DequantizeLinear that runs inside its neighbours (a QDQ graph's integer kernels)."""
+    return n.fused and n.op_type in ("QuantizeLinear", "DequantizeLinear") and len(n.after) == 1
+
+
+def _only_reader(nodes, readers, j: int, through) -> int | None:
+    """The one node that reads node j's output, past nodes for which through(node) holds
+    (each read by that one node only), else None."""
+    while True:
+        r = readers.get(j, [])
+        if len(r) != 1:
+            return None
+        if not through(nodes[r[0]]):
+            return r[0]
+        j = r[0]
+
+
 def fuse_residual(cost: GraphCost) -> GraphCost:
     """The cost as a compiler that fuses residual additions runs the graph: an Add of two node
     outputs, one the only use of a Conv / ConvTranspose / MatMul / Gemm output, becomes part
@@ -551,19 +589,16 @@ def fuse_residual(cost: GraphCost) -> GraphCost:
     Quantize/DequantizeLinear pairs. Fused nodes keep their FLOPs but move no bytes and
     dispatch nothing (as costs.py's own fusions)."""
     nodes = list(cost.nodes)
-    readers: dict[int, list[int]] = {}
-    for i, n in enumerate(nodes):
-        for j in n.after:
-            readers.setdefault(j, []).append(i)
+    readers = _readers(nodes)
 
     def producer(i: int, k: int) -> int | None:
-        """The node behind node i's k-th producer through fused Quantize/DequantizeLinear pairs
-        (a QDQ graph's integer kernels), if each link on the way feeds only the next."""
+        """The node behind node i's k-th producer through fused Quantize/DequantizeLinear pairs,
+        if each link on the way feeds only the next."""
         j, reader = nodes[i].after[k], i
         while True:
             if readers.get(j) != [reader]:
                 return None
-            if not (nodes[j].fused and nodes[j].op_type in ("QuantizeLinear", "DequantizeLinear") and len(nodes[j].after) == 1):
+            if not _is_qdq(nodes[j]):
                 return j
             j, reader = nodes[j].after[0], j
 
@@ -581,6 +616,103 @@ def fuse_residual(cost: GraphCost) -> GraphCost:
         elif n.op_type in ACTIVATIONS | {"PRelu"} and len(n.after) == 1 and producer(i, 0) in merged:
             nodes[i] = replace(n, fused=True)
     return replace(cost, nodes=nodes)
+
+
+def fuse_depthwise_pointwise(cost: GraphCost) -> GraphCost:
+    """The cost as a compiler that runs a depthwise convolution and the pointwise (1x1) one
+    that reads its output tile by tile on chip: where a depthwise Conv's output (past its
+    fused activation or Quantize/DequantizeLinear pair) is read by one 1x1 Conv only, neither
+    writes or reads that tensor. Each keeps its FLOPs and its dispatch."""
+    nodes = list(cost.nodes)
+    readers = _readers(nodes)
+    for i, n in enumerate(nodes):
+        if not n.runtime or n.fused or n.op_class != "depthwise_conv":
+            continue
+        j = _only_reader(nodes, readers, i, lambda m: m.fused and len(m.after) == 1)
+        if j is None or nodes[j].op_class != "conv" or nodes[j].taps != 1 or nodes[j].fused:
+            continue
+        kept = n.output_bytes
+        nodes[i] = replace(n, activation_bytes=n.activation_bytes - kept, output_bytes=0)
+        nodes[j] = replace(nodes[j], activation_bytes=nodes[j].activation_bytes - kept)
+    return replace(cost, nodes=nodes)
+
+
+def fuse_elementwise(cost: GraphCost) -> GraphCost:
+    """The cost as a compiler that runs a chain of elementwise nodes as one kernel: a node
+    whose elementwise producers (past fused Quantize/DequantizeLinear pairs) all belong to
+    one chain joins it. A chain of two or more reads each outside tensor once and writes only
+    what a node outside it reads; the last node carries those bytes and the one dispatch, the
+    others keep their FLOPs (as costs.py's own fusions)."""
+    nodes = list(cost.nodes)
+    readers = _readers(nodes)
+
+    def fusible(n):
+        return n.runtime and not n.fused and n.op_class == "elementwise"
+
+    def source(j):  # the node behind fused Quantize/DequantizeLinear nodes
+        while _is_qdq(nodes[j]):
+            j = nodes[j].after[0]
+        return j
+
+    chain: dict[int, int] = {}
+    for i, n in enumerate(nodes):
+        if fusible(n):
+            heads = {chain[source(j)] for j in n.after if source(j) in chain}
+            chain[i] = heads.pop() if len(heads) == 1 else i
+    members: dict[int, list[int]] = {}
+    for i, head in chain.items():
+        members.setdefault(head, []).append(i)
+    for ms in members.values():
+        if len(ms) < 2:
+            continue
+        inside = set(ms)
+        reads = {}  # outside tensor -> bytes: each read once
+        for i in ms:
+            own = nodes[i].activation_bytes - nodes[i].output_bytes
+            for j in nodes[i].after:
+                src = source(j)
+                own -= nodes[src].output_bytes
+                if src not in inside:
+                    reads[src] = nodes[src].output_bytes
+            if own > 0:  # what is left is a graph input's
+                reads[("input", i)] = own
+        writes = sum(nodes[i].output_bytes for i in ms if not readers.get(i)
+                     or any(_past_qdq(nodes, readers, r) not in inside for r in readers[i]))
+        last = ms[-1]
+        for i in ms:
+            if i != last:
+                nodes[i] = replace(nodes[i], fused=True)
+        nodes[last] = replace(nodes[last], activation_bytes=int(sum(reads.values()) + writes),
+                              weight_bytes=sum(nodes[i].weight_bytes for i in ms))
+    return replace(cost, nodes=nodes)
+
+
+def _past_qdq(nodes, readers, r: int) -> int:
+    """The node that reads through fused Quantize/DequantizeLinear node r (r itself otherwise)."""
+    while _is_qdq(nodes[r]) and len(readers.get(r, [])) == 1:
+        r = readers[r][0]
+    return r
+
+
+def concat_in_place(cost: GraphCost) -> GraphCost:
+    """The cost as a compiler that has each producer of a float Concat write into its slice
+    of the output: the Concat moves nothing and dispatches nothing. An int8 Concat still
+    runs (it requantises its inputs to the output's one scale)."""
+    return replace(cost, nodes=[replace(n, fused=True) if n.op_type == "Concat" and n.runtime
+                                and n.precision != "int8" and not n.weight_bytes else n for n in cost.nodes])
+
+
+# a unit's `fusion` names, in the order they apply
+FUSIONS = {"residual": fuse_residual, "depthwise_pointwise": fuse_depthwise_pointwise,
+           "elementwise": fuse_elementwise, "concat": concat_in_place}
+
+
+def compiled(cost: GraphCost, fusions) -> GraphCost:
+    """The cost as a compiler with `fusions` (names of FUSIONS) runs the graph."""
+    for name, fuse in FUSIONS.items():
+        if name in fusions:
+            cost = fuse(cost)
+    return cost
 
 
 def critical_path(after, times) -> np.ndarray:
@@ -641,7 +773,8 @@ def as_precision(cost: GraphCost, precision: str) -> GraphCost:
         return cost
     f = BYTES[precision] / 4
     nodes = [replace(n, precision=precision, weight_bytes=int(n.weight_bytes * f),
-                     activation_bytes=int(n.activation_bytes * f)) if n.precision == "fp32" else n
+                     activation_bytes=int(n.activation_bytes * f), output_bytes=int(n.output_bytes * f))
+             if n.precision == "fp32" else n
              for n in cost.nodes]
     # the caller's tensors keep their type: the compiled graph converts them at its boundary
     return replace(cost, nodes=nodes, weight_bytes=int(cost.weight_bytes * f),

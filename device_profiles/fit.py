@@ -75,7 +75,8 @@ class Sample:
     eff_keys: list
     mem_keys: list
     dispatch_keys: list
-    call_key: tuple
+    precision: str              # the call's (the unit's precision of the graph's main one)
+    call_key: tuple             # ("call",) where the unit's call is one for every precision, else ("call", precision)
     after: list = field(default_factory=list)   # per node, the indices of the nodes it reads from
     fixed: np.ndarray | None = None             # per node, s the fit does not scale (measured apart)
     floor: np.ndarray | None = None             # per node, the least s of its work (profiler.floor_s)
@@ -83,7 +84,7 @@ class Sample:
 
     @property
     def input_key(self) -> tuple:
-        return ("input", self.call_key[1])
+        return ("input", self.precision)
 
 
 def sample(m: Measurement, cost: GraphCost, unit, bandwidth_b_s, memory_classes=()) -> Sample:
@@ -111,8 +112,9 @@ def sample(m: Measurement, cost: GraphCost, unit, bandwidth_b_s, memory_classes=
         dk.append(("dispatch", p) if pays_unit_dispatch(n, unit, p) else None)
         fixed.append(measured_apart_s(n, unit, p))
         floor.append(floor_s(n, unit, p))
+    prec = unit_precision(unit, cost.precision)
     return Sample(m, m.latency_ms * 1e-3, np.array(comp), np.array(mem), np.array(wts), ek, mk, dk,
-                  ("call", unit_precision(unit, cost.precision)), after, np.array(fixed), np.array(floor),
+                  prec, ("call",) if unit.call == "shared" else ("call", prec), after, np.array(fixed), np.array(floor),
                   # a unit whose profile has an input term (an accelerator the inputs are handed to) fits it
                   cost.converted_input_bytes * 1e-9 if unit.input_ns_per_byte else 0.0)
 
@@ -156,7 +158,7 @@ def keep_nodes(s: Sample, keep: np.ndarray) -> Sample:
         return s
     pick = np.flatnonzero(keep)
     return Sample(s.m, s.y_s, s.compute[keep], s.memory[keep], s.weights[keep], [s.eff_keys[i] for i in pick],
-                  [s.mem_keys[i] for i in pick], [s.dispatch_keys[i] for i in pick], s.call_key, fixed=s.fixed[keep],
+                  [s.mem_keys[i] for i in pick], [s.dispatch_keys[i] for i in pick], s.precision, s.call_key, fixed=s.fixed[keep],
                   floor=s.floor[keep], inputs=s.inputs)
 
 
@@ -186,7 +188,7 @@ def kind(key) -> str:
 
 
 def key_name(key) -> str:
-    return f"{key[0]}/{key[1]}" if kind(key) == "eff" else f"{key[0]} {'/'.join(key[1:])}"
+    return f"{key[0]}/{key[1]}" if kind(key) == "eff" else " ".join([key[0], "/".join(key[1:])]).rstrip()
 
 
 # --- graphs for measurements -----------------------------------------------------------------
@@ -345,8 +347,8 @@ def prior_values(unit, keys) -> dict:
             v[k] = _to_record(k, float(r), back=True)
         elif kind(k) == "dispatch":
             v[k] = max(unit.dispatch_us(k[1]), 0.01) * 1e-6
-        elif kind(k) == "call":
-            v[k] = max(unit.call_us(k[1]) or DEFAULT_CALL_US, 1.0) * 1e-6
+        elif kind(k) == "call":  # ("call",): one for every precision, the unit's own
+            v[k] = max(unit.call_us(k[1] if len(k) > 1 else None) or DEFAULT_CALL_US, 1.0) * 1e-6
         elif kind(k) == "input":
             v[k] = max(unit.input_s(k[1]) * 1e9, DEFAULT_INPUT_NS)
         elif kind(k) == "ratio":
@@ -547,7 +549,7 @@ def _fit_samples(samples: list[Sample], full: list[Sample], unit, train_m, held_
     train = [s for s in samples if s.m.key in set(train_m)]
     keys = sorted(set().union(*(used_keys(s) for s in train)))
     precs = sorted({k[0] for k in keys if kind(k) == "eff"})
-    counts = {p: sum(1 for s in train if s.call_key[1] == p) for p in precs}
+    counts = {p: sum(1 for s in train if s.precision == p) for p in precs}
     base = max(precs, key=lambda p: (counts[p], p)) if precs else None
     ties = [((p, c), (base, c), ("ratio", p)) for p in precs if p != base for c in OP_CLASSES
             if (p, c) in keys and (base, c) in keys]
@@ -676,6 +678,14 @@ def apply_fit(data: dict, fit: UnitFit, files: list[str], where: str, *,
             unit.setdefault(name, {})[k[1]] = fact_for(k, _sig(_to_record(k, fit.values[k])))
         elif kind(k) == "input":
             unit.setdefault("input_ns_per_byte", {})[k[1]] = fact_for(k, _sig(_to_record(k, fit.values[k])))
+        elif k == ("call",):  # one for every precision
+            unit["inference_overhead_us"] = fact_for(k, _sig(_to_record(k, fit.values[k])))
+            for p, table in list((unit.get("precision_overheads") or {}).items()):
+                table.pop("inference_overhead_us", None)
+                if not table:
+                    del unit["precision_overheads"][p]
+            if unit.get("precision_overheads") == {}:
+                del unit["precision_overheads"]
         else:
             field_name = {"dispatch": "dispatch_overhead_us", "call": "inference_overhead_us"}[kind(k)]
             f = fact_for(k, _sig(_to_record(k, fit.values[k])))

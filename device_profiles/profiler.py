@@ -42,7 +42,7 @@ import numpy as np
 import bundle as fmt
 from bundle import BundleError
 
-from .costs import OP_CLASSES, GraphCost, critical_path, fuse_residual, graph_cost
+from .costs import OP_CLASSES, GraphCost, compiled, critical_path, graph_cost
 from .schema import DeviceProfile
 
 GRAPHS = ("backbone", "refiner", "classifier")
@@ -124,7 +124,7 @@ def node_time_s(node, unit, bandwidth_b_s: float) -> tuple[float, str]:
 
 def as_unit_runs(cost: GraphCost, unit) -> GraphCost:
     """The cost as `unit`'s compiler runs the graph: with its own fusions (`fusion`)."""
-    return fuse_residual(cost) if unit.fusion == "residual" else cost
+    return compiled(cost, unit.fusion)
 
 
 def estimate_graph(cost: GraphCost, profile: DeviceProfile, unit_name: str | None = None,
@@ -174,9 +174,9 @@ def estimate_graph(cost: GraphCost, profile: DeviceProfile, unit_name: str | Non
             terms[key] = terms.get(key, 0.0) + t - d
             terms[f"dispatch {p}"] = terms.get(f"dispatch {p}", 0.0) + d
     p = unit_precision(unit, cost.precision)
-    terms[f"call {p}"] = unit.call_us(p) * 1e-6 * max(partitions, 1)
+    terms["call"] = unit.call_us(p) * 1e-6 * max(partitions, 1)
     terms[f"input {p}"] = cost.converted_input_bytes * unit.input_s(p)
-    call = terms[f"call {p}"] + terms[f"input {p}"]
+    call = terms["call"] + terms[f"input {p}"]
     latency = sum(by_class.values()) + call
     serial = float(times.sum()) + call if unit.schedule == "critical_path" else latency
     return GraphEstimate(cost.name, file, precision, unit.name, latency, energy, cost.total("flops"), cost.macs,

@@ -49,10 +49,19 @@ source: "..."}`. Layout (units in the key names):
                                                  nodes' times, or, where independent branches
                                                  run side by side, that of its longest chain of
                                                  dependent nodes (costs.critical_path)
-        fusion: {value: none|residual, provenance, source}   optional (default none): residual:
-                                                 the unit's compiler fuses a residual Add, and
-                                                 the activation after it, into the convolution
-                                                 that feeds it (costs.fuse_residual)
+        fusion: {value: [name, ...], provenance, source}   optional (default none): what the
+                                                 unit's compiler fuses, names of costs.FUSIONS:
+                                                 residual (an Add and its activation into the
+                                                 convolution that feeds it), depthwise_pointwise
+                                                 (a depthwise output kept on chip for the 1x1
+                                                 that reads it), elementwise (a chain of them as
+                                                 one kernel), concat (a float Concat written in
+                                                 place by its producers)
+        call: {value: per_precision|shared, provenance, source}   optional (default
+                                                 per_precision): whether `fit` gives each precision
+                                                 its own per-call time or one for all (a runtime
+                                                 that hands the accelerator its graph the same
+                                                 way at every precision)
         latency_error_band: {low: fact, high: fact}   optional: measured / predicted latency of
                                                  held-out models (written by `fit`)
         fit: {...}                               optional: the record `fit` writes (free form; its `priors` are where the next fit starts)
@@ -97,12 +106,12 @@ import yaml
 
 from bundle import BundleError, unit_kind
 
-from .costs import OP_CLASSES, PRECISIONS
+from .costs import FUSIONS, OP_CLASSES, PRECISIONS
 
 PROFILE_DIR = Path(__file__).with_name("profiles")
 PROVENANCES = ("official", "press", "estimate", "measured")
 SCHEDULES = ("sequential", "critical_path")
-FUSIONS = ("none", "residual")
+CALLS = ("per_precision", "shared")
 FACT_KEYS = ("process_node_nm", "memory_bandwidth_gb_s", "ram_for_model_mb", "power_budget_w",
              "target_pose_rate_hz", "latency_budget_ms", "sustained_thermal_factor")
 
@@ -164,7 +173,8 @@ class ComputeUnit:
     runtime: str | None = None            # the runtime these numbers describe
     runtimes: dict = None                 # runtime name -> ComputeUnit of that runtime
     input_ns_per_byte: dict = None        # precision -> Fact (ns per byte of the graph's inputs)
-    fusion: str = "none"                  # one of FUSIONS: what the unit's compiler fuses beyond costs.py
+    fusion: tuple = ()                    # names of costs.FUSIONS: what the unit's compiler fuses beyond costs.py
+    call: str = "per_precision"           # one of CALLS: whether a fit gives each precision its own per-call time
 
     def memory_eff(self, op_class: str, precision: str):
         """The achieved share of the bandwidth of `op_class`'s activation traffic at
@@ -201,7 +211,7 @@ class ComputeUnit:
         """Seconds per byte of a call's inputs at `precision` (0 where not measured)."""
         return _ns_to_s((self.input_ns_per_byte or {}).get(precision))
 
-    def call_us(self, precision: str) -> float:
+    def call_us(self, precision: str | None) -> float:
         f = (self.precision_overheads or {}).get(precision, {}).get("inference_overhead_us") or self.inference_overhead_us
         return f.value if f else 0.0
 
@@ -420,25 +430,45 @@ def _parse_unit_numbers(name, d, where) -> ComputeUnit:
     scale_run = _precision_facts(d, "scale_run_ns", where, positive=False)
     pixel = _precision_tables(d, "pixel_floor_ns", where, OP_CLASSES, "op class", positive=False)
     schedule = _choice(d, "schedule", where, SCHEDULES) or "sequential"
-    fusion = _choice(d, "fusion", where, FUSIONS) or "none"
+    fusion = _fusions(d, where)
+    call = _choice(d, "call", where, CALLS) or "per_precision"
     return ComputeUnit(name, peak, eff, over, dispatch, inference, povers, memeff, wmemeff, band, fit, schedule,
                        mclass, restart, cdispatch, scale_run, pixel,
                        input_ns_per_byte=_precision_facts(d, "input_ns_per_byte", where, positive=False),
-                       fusion=fusion)
+                       fusion=fusion, call=call)
 
 
-def _choice(d, key, where, choices) -> str | None:
-    """An optional {value, provenance, source} record whose value is one of `choices`."""
+def _record(d, key, where) -> dict | None:
+    """An optional {value, provenance, source} record."""
     rec = d.get(key)
     if rec is None:
         return None
     if not isinstance(rec, dict) or not {"value", "provenance", "source"} <= set(rec):
         raise ProfileError(f"{where}.{key}: expected {{value, provenance, source}}")
-    if rec["value"] not in choices:
-        raise ProfileError(f"{where}.{key}.value: '{rec['value']}' is not one of {', '.join(choices)}")
     if rec["provenance"] not in PROVENANCES:
         raise ProfileError(f"{where}.{key}.provenance: '{rec['provenance']}' is not one of {', '.join(PROVENANCES)}")
-    return rec["value"]
+    return rec
+
+
+def _choice(d, key, where, choices) -> str | None:
+    """An optional record whose value is one of `choices`."""
+    rec = _record(d, key, where)
+    if rec is not None and rec["value"] not in choices:
+        raise ProfileError(f"{where}.{key}.value: '{rec['value']}' is not one of {', '.join(choices)}")
+    return rec and rec["value"]
+
+
+def _fusions(d, where) -> tuple:
+    """A unit's optional `fusion` record: its value a list of costs.FUSIONS names."""
+    rec = _record(d, "fusion", where)
+    if rec is None:
+        return ()
+    if not isinstance(rec["value"], list):
+        raise ProfileError(f"{where}.fusion.value: expected a list of {', '.join(FUSIONS)}, got {rec['value']!r}")
+    for k, name in enumerate(rec["value"]):
+        if name not in FUSIONS:
+            raise ProfileError(f"{where}.fusion.value[{k}]: '{name}' is not one of {', '.join(FUSIONS)}")
+    return tuple(rec["value"])
 
 
 def parse_band(d, where: str) -> Band | None:

@@ -57,7 +57,7 @@ def npu_profile(truth: bool) -> dict:
     u = d["compute_units"]["npu"]
     for k in ("memory_efficiency", "weight_memory_efficiency", "precision_overheads", "precision_efficiency",
               "latency_error_band", "fit", "inference_overhead_us", "schedule", "runtime", "runtimes",
-              "input_ns_per_byte"):
+              "input_ns_per_byte", "fusion"):
         u.pop(k, None)
     for c in u["efficiency"]:
         u["efficiency"][c] = _fact(0.25)
@@ -108,11 +108,11 @@ def test_fit_recovers_known_efficiencies(synthetic):
     f = fits["npu"]
     want = {("fp16", "conv"): 1 / TRUTH["conv"], ("fp16", "matmul"): 1 / TRUTH["matmul"],
             ("memory", "fp16"): 1 / TRUTH["memory"], ("weights", "fp16"): 1 / TRUTH["weights"],
-            ("dispatch", "fp16"): TRUTH["dispatch_us"] * 1e-6, ("call", "fp16"): TRUTH["call_us"] * 1e-6}
+            ("dispatch", "fp16"): TRUTH["dispatch_us"] * 1e-6, ("call",): TRUTH["call_us"] * 1e-6}
     for k, v in want.items():
         if f.fitted.get(k):
             assert f.values[k] == pytest.approx(v, rel=0.03), k
-    assert f.fitted[("fp16", "conv")] and f.fitted[("call", "fp16")]
+    assert f.fitted[("fp16", "conv")] and f.fitted[("call",)]
     assert max(abs(r["error_pct"]) for r in f.rows_train) < 1.0
     # the written profile predicts what the fit predicted, with the measured provenance and a source
     prof = parse_profile(data, "fitted.yaml")
@@ -168,7 +168,7 @@ def test_fit_reports_each_terms_interval_and_profile_names_what_the_data_leave_l
         return report["graphs"]["model"]["fit_uncertainty"], format_report(report)
 
     every = fit_unit(_noisy_rows(table), prof, "npu", fraction=0)
-    call = ("call", "fp16")
+    call = ("call",)
     assert every.fitted[call] and 1.0 < every.x95(call) < 2.0  # the small models pin the per-call time
     record = every.uncertainty_record()
     n = len(record["terms"])

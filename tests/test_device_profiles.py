@@ -14,7 +14,8 @@ from bundle import BundleError
 from device_profiles import (ProfileError, cost_bundle, cost_model, estimate_graph, graph_cost, load_all, load_profile,
                              parse_profile, profile_pipeline)
 from device_profiles.__main__ import main
-from device_profiles.costs import broadcast_restarts, fuse_residual
+from device_profiles.costs import (broadcast_restarts, compiled, concat_in_place, fuse_depthwise_pointwise, fuse_elementwise,
+                                   fuse_residual)
 from device_profiles.profiler import format_report, node_time_s
 from device_profiles.schema import OPERATOR_DIR, PROFILE_DIR
 
@@ -147,14 +148,78 @@ def test_residual_fusion_folds_the_add_and_its_activation_into_the_convolution()
     assert fused.total("flops") == cost.total("flops")
     assert fused.total("bytes") == cost.total("bytes") + tensor - a1.bytes - r1.bytes
     data = yaml.safe_load((PROFILE_DIR / "xr2_gen2.yaml").read_text())
-    assert data["compute_units"]["npu"]["fusion"]["value"] == "residual"
+    assert "residual" in data["compute_units"]["npu"]["fusion"]["value"]
     on, off = copy.deepcopy(data), copy.deepcopy(data)
+    on["compute_units"]["npu"]["fusion"]["value"] = ["residual"]
     del off["compute_units"]["npu"]["fusion"]
     t_on, t_off = (estimate_graph(cost, parse_profile(d), "npu", "fp16").latency_s for d in (on, off))
     assert t_on == pytest.approx(estimate_graph(fused, parse_profile(off), "npu", "fp16").latency_s) and t_on < t_off
-    on["compute_units"]["npu"]["fusion"]["value"] = "all"
-    with pytest.raises(ProfileError, match=r"npu\.fusion\.value: 'all'"):
+    on["compute_units"]["npu"]["fusion"]["value"] = "residual"
+    with pytest.raises(ProfileError, match=r"npu\.fusion\.value: expected a list"):
         parse_profile(on)
+    on["compute_units"]["npu"]["fusion"]["value"] = ["residual", "all"]
+    with pytest.raises(ProfileError, match=r"npu\.fusion\.value\[1\]: 'all'"):
+        parse_profile(on)
+
+
+def _graph(nodes, x_shape, y_shape, inits):
+    g = helper.make_graph(nodes, "t", [helper.make_tensor_value_info("x", TensorProto.FLOAT, x_shape)],
+                          [helper.make_tensor_value_info("y", TensorProto.FLOAT, y_shape)], inits)
+    return graph_cost(helper.make_model(g, opset_imports=[helper.make_opsetid("", 17)]))
+
+
+def test_a_depthwise_output_read_by_one_pointwise_convolution_stays_on_chip():
+    """fuse_depthwise_pointwise: depthwise -> ReLU -> 1x1 neither writes nor reads the
+    tensor between them (each keeps its FLOPs and dispatch); a depthwise output that a 3x3
+    convolution reads, or that two nodes read, still goes through memory."""
+    tensor = 8 * 16 * 16 * 4
+    dw = helper.make_node("Conv", ["x", "wd"], ["d"], group=8, pads=[1, 1, 1, 1])
+    inits = [weight("wd", (8, 1, 3, 3)), weight("wp", (8, 8, 1, 1)), weight("w3", (8, 8, 3, 3))]
+    cost = _graph([dw, helper.make_node("Relu", ["d"], ["r"]), helper.make_node("Conv", ["r", "wp"], ["y"])],
+                  (1, 8, 16, 16), (1, 8, 16, 16), inits)
+    d, r, p = cost.nodes
+    assert d.output_bytes == tensor and p.taps == 1 and d.taps == 9 and r.fused
+    fd, fr, fp = fuse_depthwise_pointwise(cost).nodes
+    assert (fd.activation_bytes, fp.activation_bytes) == (d.activation_bytes - tensor, p.activation_bytes - tensor)
+    assert not (fd.fused or fp.fused) and fd.flops == d.flops and fp.flops == p.flops
+    three = _graph([dw, helper.make_node("Conv", ["d", "w3"], ["y"], pads=[1, 1, 1, 1])], (1, 8, 16, 16),
+                   (1, 8, 16, 16), inits)
+    both = _graph([dw, helper.make_node("Conv", ["d", "wp"], ["p"]), helper.make_node("Add", ["p", "d"], ["y"])],
+                  (1, 8, 16, 16), (1, 8, 16, 16), inits)
+    for c in (three, both):
+        assert fuse_depthwise_pointwise(c).nodes == c.nodes
+
+
+def test_a_chain_of_elementwise_nodes_runs_as_one_kernel():
+    """fuse_elementwise: SiLU after a convolution (Sigmoid, then Mul of the convolution's
+    output and the Sigmoid's) reads the convolution's output once and writes once, with one
+    dispatch; a chain member whose output a node outside reads still writes it."""
+    tensor = 8 * 16 * 16 * 4
+    inits = [weight("w", (8, 8, 1, 1))]
+    silu = [helper.make_node("Conv", ["x", "w"], ["c"]), helper.make_node("Sigmoid", ["c"], ["s"]),
+            helper.make_node("Mul", ["c", "s"], ["m"])]
+    cost = _graph(silu + [helper.make_node("Conv", ["m", "w"], ["y"])], (1, 8, 16, 16), (1, 8, 16, 16), inits)
+    c, s, m, c2 = fuse_elementwise(cost).nodes
+    assert s.fused and not m.fused and m.activation_bytes == 2 * tensor and m.bytes == 2 * tensor
+    assert (c, c2) == (cost.nodes[0], cost.nodes[3]) and s.flops == cost.nodes[1].flops
+    assert fuse_elementwise(cost).total("bytes") == cost.total("bytes") - 3 * tensor
+    leak = _graph(silu + [helper.make_node("Conv", ["s", "w"], ["t"]), helper.make_node("Add", ["m", "t"], ["y"])],
+                  (1, 8, 16, 16), (1, 8, 16, 16), inits)
+    fs, fm = fuse_elementwise(leak).nodes[1:3]
+    assert fs.fused and fm.activation_bytes == 3 * tensor  # reads c once, writes the Sigmoid's and its own
+
+
+def test_a_float_concat_is_written_in_place_and_an_int8_one_runs():
+    """concat_in_place: a float Concat moves and dispatches nothing; at int8 it requantises
+    and stays; `compiled` applies a unit's fusions by name."""
+    nodes = [helper.make_node("Relu", ["x"], ["a"]), helper.make_node("Sigmoid", ["x"], ["b"]),
+             helper.make_node("Concat", ["a", "b"], ["y"], axis=1)]
+    cost = _graph(nodes, (1, 8, 4, 4), (1, 16, 4, 4), [])
+    cat = concat_in_place(cost).nodes[2]
+    assert cat.fused and cat.bytes == 0 and compiled(cost, ("concat",)).nodes[2] == cat
+    from device_profiles.costs import as_precision
+    int8 = as_precision(cost, "int8")
+    assert not concat_in_place(int8).nodes[2].fused and compiled(cost, ()).nodes == cost.nodes
 
 
 def test_qdq_precision_and_int8_weight_bytes():
@@ -664,7 +729,8 @@ def test_precision_finds_the_variant_the_quantize_stage_chose():
 
 
 def test_a_qdq_graph_costs_what_its_float_graph_costs_at_int8(tmp_path):
-    """quantize_static's QDQ form of a small CNN (residual Add, Sigmoid) against the float
+    """quantize_static's QDQ form of a small CNN (residual Add, depthwise then pointwise
+    convolution, SiLU, Sigmoid) against the float
     graph profiled at int8: the Quantize/DequantizeLinear pairs fold into their neighbours,
     so latency and bytes agree within a few percent (they differed ~2x in bytes when an
     integer kernel's output was charged as float)."""
@@ -676,16 +742,17 @@ def test_a_qdq_graph_costs_what_its_float_graph_costs_at_int8(tmp_path):
     class Residual(nn.Module):
         def __init__(self, c):
             super().__init__()
-            self.a, self.b = nn.Conv2d(c, c, 3, 1, 1), nn.Conv2d(c, c, 3, 1, 1, groups=c)
+            self.a, self.b, self.p = nn.Conv2d(c, c, 3, 1, 1), nn.Conv2d(c, c, 3, 1, 1, groups=c), nn.Conv2d(c, c, 1)
 
         def forward(self, x):
-            return torch.relu(x + self.b(torch.relu(self.a(x))))
+            return torch.relu(x + self.p(self.b(torch.relu(self.a(x)))))
 
     def block(i, o):
         return nn.Sequential(nn.Conv2d(i, o, 3, 2, 1), nn.BatchNorm2d(o), nn.ReLU())
 
     torch.manual_seed(0)
-    net = nn.Sequential(block(3, 32), Residual(32), block(32, 64), Residual(64), nn.Conv2d(64, 8, 1), nn.Sigmoid()).eval()
+    net = nn.Sequential(block(3, 32), Residual(32), block(32, 64), nn.SiLU(), Residual(64), nn.Conv2d(64, 8, 1),
+                        nn.Sigmoid()).eval()
     size = 128
     fp32, pre, qdq = tmp_path / "m.onnx", tmp_path / "m_pre.onnx", tmp_path / "m_qdq.onnx"
     torch.onnx.export(net, (torch.randn(1, 3, size, size),), str(fp32), opset_version=17, dynamo=False,
@@ -708,9 +775,12 @@ def test_a_qdq_graph_costs_what_its_float_graph_costs_at_int8(tmp_path):
     assert quantized.precision == "int8"
     t_float, t_qdq = (estimate_graph(c, prof, "npu", "int8").latency_s for c in (as_int8, quantized))
     assert t_qdq == pytest.approx(t_float, rel=0.05)
-    # as the NPU runs them (residual Add and ReLU fused; the QDQ form has no ReLU node, its
-    # QuantizeLinear clamps instead), they move the same bytes
-    assert fuse_residual(quantized).total("bytes") == pytest.approx(fuse_residual(as_int8).total("bytes"), rel=0.02)
+    # as the NPU runs them (its fusions; the QDQ form has no ReLU node, its QuantizeLinear
+    # clamps instead), they move the same bytes
+    npu = prof.units["npu"].fusion
+    assert {"depthwise_pointwise", "elementwise"} <= set(npu)
+    assert compiled(quantized, npu).total("bytes") == pytest.approx(compiled(as_int8, npu).total("bytes"), rel=0.02)
+    assert compiled(as_int8, npu).total("bytes") < fuse_residual(as_int8).total("bytes")
     # a convolution reads the input in both forms (through the QDQ form's Quantize/DequantizeLinear)
     assert quantized.converted_input_bytes == as_int8.converted_input_bytes == 0
 

@@ -124,167 +124,161 @@ compute_units:
         source: int8 / 2 (Hexagon fp16 at half the int8 MAC rate)
     efficiency:
       conv:
-        value: 0.6189
+        value: 0.5928
         provenance: measured
-        source: fitted 2026-12-24 by `python -m device_profiles fit` to 37 published measurements of 21 models (xr2_gen2/npu,
+        source: fitted 2026-12-25 by `python -m device_profiles fit` to 37 published measurements of 21 models (xr2_gen2/npu,
           runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
-          10 held-out models never in the fit; share of a prediction up to 8%
+          10 held-out models never in the fit; share of a prediction up to 9%
       depthwise_conv:
-        value: 0.01617
+        value: 0.01609
         provenance: measured
-        source: fitted 2026-12-24 by `python -m device_profiles fit` to 37 published measurements of 21 models (xr2_gen2/npu,
+        source: fitted 2026-12-25 by `python -m device_profiles fit` to 37 published measurements of 21 models (xr2_gen2/npu,
           runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
-          10 held-out models never in the fit; share of a prediction up to 62%
+          10 held-out models never in the fit; share of a prediction up to 65%
       matmul:
-        value: 0.1679
+        value: 0.1575
         provenance: measured
-        source: fitted 2026-12-24 by `python -m device_profiles fit` to 37 published measurements of 21 models (xr2_gen2/npu,
+        source: fitted 2026-12-25 by `python -m device_profiles fit` to 37 published measurements of 21 models (xr2_gen2/npu,
           runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
-          10 held-out models never in the fit; share of a prediction up to 72%
+          10 held-out models never in the fit; share of a prediction up to 80%
       grid_sample:
         value: 0.02
         provenance: estimate
         source: the prior (no measurement exercised it); as used by the fit 2026-12-21 (xr2_gen2/npu, runtime qnn_dlc, precisions
           fp16, int8, devices QCS8450 (Proxy))
       elementwise:
-        value: 0.2541
+        value: 0.2435
         provenance: estimate
         source: int8/elementwise x the median fp16/int8 ratio of conv, depthwise_conv, matmul (fp16 elementwise not identified
-          by the measurements); as used by the fit 2026-12-24 (xr2_gen2/npu, runtime qnn_dlc, precisions fp16, int8, devices
+          by the measurements); as used by the fit 2026-12-25 (xr2_gen2/npu, runtime qnn_dlc, precisions fp16, int8, devices
           QCS8450 (Proxy))
       reduction:
-        value: 0.1712
+        value: 0.1641
         provenance: estimate
         source: int8/reduction x the median fp16/int8 ratio of conv, depthwise_conv, matmul (fp16 reduction not identified
-          by the measurements); as used by the fit 2026-12-24 (xr2_gen2/npu, runtime qnn_dlc, precisions fp16, int8, devices
+          by the measurements); as used by the fit 2026-12-25 (xr2_gen2/npu, runtime qnn_dlc, precisions fp16, int8, devices
           QCS8450 (Proxy))
       data_movement:
-        value: 0.2568
+        value: 0.2462
         provenance: estimate
         source: int8/data_movement x the median fp16/int8 ratio of conv, depthwise_conv, matmul (fp16 data_movement not identified
-          by the measurements); as used by the fit 2026-12-24 (xr2_gen2/npu, runtime qnn_dlc, precisions fp16, int8, devices
+          by the measurements); as used by the fit 2026-12-25 (xr2_gen2/npu, runtime qnn_dlc, precisions fp16, int8, devices
           QCS8450 (Proxy))
     dispatch_overhead_us:
-      value: 1.943
+      value: 1.928
       provenance: measured
-      source: fitted 2026-12-24 by `python -m device_profiles fit` to 37 published measurements of 21 models (xr2_gen2/npu,
+      source: fitted 2026-12-25 by `python -m device_profiles fit` to 37 published measurements of 21 models (xr2_gen2/npu,
         runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
-        10 held-out models never in the fit; share of a prediction up to 73%
+        10 held-out models never in the fit; share of a prediction up to 50%
     inference_overhead_us:
-      value: 16.92
+      value: 43.6
       provenance: measured
-      source: fitted 2026-12-24 by `python -m device_profiles fit` to 37 published measurements of 21 models (xr2_gen2/npu,
+      source: fitted 2026-12-25 by `python -m device_profiles fit` to 37 published measurements of 21 models (xr2_gen2/npu,
         runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
-        10 held-out models never in the fit; share of a prediction up to 16%
+        10 held-out models never in the fit; share of a prediction up to 41%
     precision_overheads:
       int8:
-        inference_overhead_us:
-          value: 31.85
-          provenance: measured
-          source: fitted 2026-12-24 by `python -m device_profiles fit` to 37 published measurements of 21 models (xr2_gen2/npu,
-            runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
-            10 held-out models never in the fit; share of a prediction up to 28%
         dispatch_overhead_us:
-          value: 2.001
+          value: 2.05
           provenance: measured
-          source: fitted 2026-12-24 by `python -m device_profiles fit` to 37 published measurements of 21 models (xr2_gen2/npu,
+          source: fitted 2026-12-25 by `python -m device_profiles fit` to 37 published measurements of 21 models (xr2_gen2/npu,
             runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
-            10 held-out models never in the fit; share of a prediction up to 69%
+            10 held-out models never in the fit; share of a prediction up to 56%
     precision_efficiency:
       int8:
         conv:
-          value: 0.8282
+          value: 0.8569
           provenance: measured
-          source: fitted 2026-12-24 by `python -m device_profiles fit` to 37 published measurements of 21 models (xr2_gen2/npu,
+          source: fitted 2026-12-25 by `python -m device_profiles fit` to 37 published measurements of 21 models (xr2_gen2/npu,
             runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
-            10 held-out models never in the fit; share of a prediction up to 9%
+            10 held-out models never in the fit; share of a prediction up to 6%
         data_movement:
-          value: 0.3469
+          value: 0.3588
           provenance: estimate
           source: 'not identified by the measurements (share of a prediction up to 0%): set by its tie to fp16/data_movement
-            x the fitted int8/fp16 ratio; fitted 2026-12-24 by `python -m device_profiles fit` to 37 published measurements
+            x the fitted int8/fp16 ratio; fitted 2026-12-25 by `python -m device_profiles fit` to 37 published measurements
             of 21 models (xr2_gen2/npu, runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
             10 held-out models never in the fit'
         depthwise_conv:
-          value: 0.02874
+          value: 0.02621
           provenance: measured
-          source: fitted 2026-12-24 by `python -m device_profiles fit` to 37 published measurements of 21 models (xr2_gen2/npu,
+          source: fitted 2026-12-25 by `python -m device_profiles fit` to 37 published measurements of 21 models (xr2_gen2/npu,
             runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
-            10 held-out models never in the fit; share of a prediction up to 38%
+            10 held-out models never in the fit; share of a prediction up to 43%
         elementwise:
-          value: 0.3433
+          value: 0.355
           provenance: estimate
           source: 'not identified by the measurements (share of a prediction up to 0%): set by its tie to fp16/elementwise
-            x the fitted int8/fp16 ratio; fitted 2026-12-24 by `python -m device_profiles fit` to 37 published measurements
+            x the fitted int8/fp16 ratio; fitted 2026-12-25 by `python -m device_profiles fit` to 37 published measurements
             of 21 models (xr2_gen2/npu, runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
             10 held-out models never in the fit'
         grid_sample:
           value: 0.02
           provenance: estimate
-          source: the prior (no measurement exercised it); as used by the fit 2026-12-24 (xr2_gen2/npu, runtime qnn_dlc, precisions
+          source: the prior (no measurement exercised it); as used by the fit 2026-12-25 (xr2_gen2/npu, runtime qnn_dlc, precisions
             fp16, int8, devices QCS8450 (Proxy))
         matmul:
-          value: 0.2257
+          value: 0.2306
           provenance: estimate
           source: 'not identified by the measurements (share of a prediction up to 0%): set by its tie to fp16/matmul x the
-            fitted int8/fp16 ratio; fitted 2026-12-24 by `python -m device_profiles fit` to 37 published measurements of 21
+            fitted int8/fp16 ratio; fitted 2026-12-25 by `python -m device_profiles fit` to 37 published measurements of 21
             models (xr2_gen2/npu, runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
             10 held-out models never in the fit'
         reduction:
-          value: 0.2312
+          value: 0.2392
           provenance: estimate
           source: 'not identified by the measurements (share of a prediction up to 0%): set by its tie to fp16/reduction x
-            the fitted int8/fp16 ratio; fitted 2026-12-24 by `python -m device_profiles fit` to 37 published measurements
+            the fitted int8/fp16 ratio; fitted 2026-12-25 by `python -m device_profiles fit` to 37 published measurements
             of 21 models (xr2_gen2/npu, runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
             10 held-out models never in the fit'
     memory_efficiency:
       fp16:
-        value: 1.481
+        value: 1.345
         provenance: measured
-        source: fitted 2026-12-24 by `python -m device_profiles fit` to 37 published measurements of 21 models (xr2_gen2/npu,
+        source: fitted 2026-12-25 by `python -m device_profiles fit` to 37 published measurements of 21 models (xr2_gen2/npu,
           runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
-          10 held-out models never in the fit; share of a prediction up to 48%
+          10 held-out models never in the fit; share of a prediction up to 45%
       int8:
-        value: 1.359
+        value: 1.272
         provenance: measured
-        source: fitted 2026-12-24 by `python -m device_profiles fit` to 37 published measurements of 21 models (xr2_gen2/npu,
+        source: fitted 2026-12-25 by `python -m device_profiles fit` to 37 published measurements of 21 models (xr2_gen2/npu,
           runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
-          10 held-out models never in the fit; share of a prediction up to 70%
+          10 held-out models never in the fit; share of a prediction up to 54%
     weight_memory_efficiency:
       fp16:
-        value: 0.496
+        value: 0.473
         provenance: measured
-        source: fitted 2026-12-24 by `python -m device_profiles fit` to 37 published measurements of 21 models (xr2_gen2/npu,
+        source: fitted 2026-12-25 by `python -m device_profiles fit` to 37 published measurements of 21 models (xr2_gen2/npu,
           runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
           10 held-out models never in the fit; share of a prediction up to 59%
       int8:
-        value: 1.05
+        value: 1.015
         provenance: measured
-        source: fitted 2026-12-24 by `python -m device_profiles fit` to 37 published measurements of 21 models (xr2_gen2/npu,
+        source: fitted 2026-12-25 by `python -m device_profiles fit` to 37 published measurements of 21 models (xr2_gen2/npu,
           runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
           10 held-out models never in the fit; share of a prediction up to 43%
     latency_error_band:
       low:
-        value: 0.72
+        value: 0.716
         provenance: measured
         source: 'measured / predicted latency of the 16 held-out measurements (convnext_base, convnext_tiny, efficientnet_b0,
           efficientnet_b4, googlenet, mediapipe_hand_landmarks, resnet18, resnext101, resnext50, wideresnet50): median |error|
-          13.3 %, worst x1.39; at least +-10%'
+          14.0 %, worst x1.40; at least +-10%'
       high:
-        value: 1.27
+        value: 1.32
         provenance: measured
         source: 'measured / predicted latency of the 16 held-out measurements (convnext_base, convnext_tiny, efficientnet_b0,
           efficientnet_b4, googlenet, mediapipe_hand_landmarks, resnet18, resnext101, resnext50, wideresnet50): median |error|
-          13.3 %, worst x1.39; at least +-10%'
+          14.0 %, worst x1.40; at least +-10%'
     fit:
-      date: '2026-12-24'
+      date: '2026-12-25'
       files:
       - device_profiles/measurements/aihub_v0.46.1.csv
       selection: xr2_gen2/npu, runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy)
       method: 'Huber IRLS Gauss-Newton on log latency, schedule critical_path, huber 0.1, prior weight 0.01 (chosen by leave-one-model-out
-        over the training models: {''sequential 1e-05'': 0.2669, ''sequential 0.0001'': 0.2559, ''sequential 0.001'': 0.2332,
-        ''sequential 0.01'': 0.2036, ''critical_path 1e-05'': 0.2577, ''critical_path 0.0001'': 0.2154, ''critical_path 0.001'':
-        0.2096, ''critical_path 0.01'': 0.1819}), tie weight 1.0; parameters under 2% of every prediction kept at the prior'
+        over the training models: {''sequential 1e-05'': 0.2377, ''sequential 0.0001'': 0.2262, ''sequential 0.001'': 0.207,
+        ''sequential 0.01'': 0.1724, ''critical_path 1e-05'': 0.2177, ''critical_path 0.0001'': 0.2026, ''critical_path 0.001'':
+        0.1813, ''critical_path 0.01'': 0.1451}), tie weight 1.0; parameters under 2% of every prediction kept at the prior'
       train_models:
       - densenet121
       - efficientnet_v2_s
@@ -324,8 +318,7 @@ compute_units:
       - fp16/reduction
       uncertainty:
         terms:
-        - call fp16
-        - call int8
+        - call
         - dispatch fp16
         - dispatch int8
         - fp16/conv
@@ -344,535 +337,533 @@ compute_units:
         - weights fp16
         - weights int8
         sd_log:
-        - 1.52
-        - 0.738
-        - 0.258
-        - 0.23
-        - 0.211
+        - 0.323
+        - 0.204
+        - 0.181
+        - 0.191
+        - 0.148
+        - 0.135
+        - 0.105
+        - 0.251
+        - 0.192
+        - 0.152
+        - 0.16
+        - 0.152
         - 0.172
-        - 0.158
-        - 0.118
-        - 0.258
-        - 0.211
-        - 0.168
-        - 0.184
-        - 0.168
-        - 0.193
-        - 0.168
-        - 0.187
-        - 0.184
-        - 0.164
-        - 0.198
+        - 0.152
+        - 0.181
+        - 0.183
+        - 0.146
+        - 0.181
         x95:
-        - 19.8
-        - 4.25
-        - 1.66
-        - 1.57
-        - 1.51
-        - 1.4
-        - 1.36
-        - 1.26
-        - 1.66
-        - 1.51
-        - 1.39
-        - 1.44
-        - 1.39
-        - 1.46
-        - 1.39
-        - 1.44
+        - 1.88
+        - 1.49
         - 1.43
-        - 1.38
-        - 1.47
+        - 1.45
+        - 1.34
+        - 1.3
+        - 1.23
+        - 1.64
+        - 1.46
+        - 1.35
+        - 1.37
+        - 1.35
+        - 1.4
+        - 1.35
+        - 1.43
+        - 1.43
+        - 1.33
+        - 1.42
         correlation:
         - - 1.0
-          - 0.0
-          - -0.759
-          - 0.0
-          - 0.009
-          - -0.002
+          - -0.488
+          - -0.585
+          - 0.01
+          - -0.009
           - 0.003
-          - 0.023
-          - -0.0
-          - 0.006
-          - -0.001
-          - -0.002
-          - -0.001
-          - 0.001
-          - -0.001
-          - 0.1
-          - 0.0
-          - -0.065
-          - -0.0
-        - - 0.0
-          - 1.0
-          - 0.0
-          - -0.735
-          - 0.008
-          - -0.008
-          - -0.0
-          - -0.0
-          - -0.045
-          - 0.011
-          - -0.001
-          - -0.013
-          - -0.001
-          - -0.001
-          - -0.001
-          - 0.002
-          - 0.046
-          - -0.001
-          - -0.112
-        - - -0.759
-          - 0.0
-          - 1.0
-          - 0.0
-          - -0.004
-          - -0.048
-          - 0.0
-          - -0.083
-          - -0.002
-          - 0.002
-          - 0.006
-          - -0.025
-          - 0.006
-          - 0.005
-          - 0.006
-          - -0.175
           - 0.003
-          - -0.024
-          - -0.001
-        - - 0.0
-          - -0.735
-          - 0.0
-          - 1.0
-          - -0.002
-          - -0.006
-          - 0.001
-          - -0.0
-          - -0.146
-          - -0.005
-          - -0.002
-          - -0.011
-          - -0.002
-          - -0.002
-          - -0.002
-          - 0.002
-          - -0.211
-          - -0.0
-          - 0.068
-        - - 0.009
-          - 0.008
-          - -0.004
-          - -0.002
-          - 1.0
-          - 0.076
-          - 0.052
+          - -0.015
           - 0.007
-          - -0.014
-          - 0.619
-          - -0.136
-          - -0.066
-          - -0.136
-          - -0.087
-          - -0.136
-          - -0.039
-          - 0.001
-          - -0.068
-          - -0.034
-        - - -0.002
-          - -0.008
+          - -0.003
+          - -0.016
+          - -0.003
+          - -0.001
+          - -0.003
+          - 0.049
+          - 0.055
           - -0.048
-          - -0.006
-          - 0.076
+          - -0.068
+        - - -0.488
           - 1.0
-          - 0.096
-          - 0.05
-          - 0.037
-          - -0.053
-          - -0.137
-          - 0.515
-          - -0.137
-          - -0.062
-          - -0.137
-          - -0.343
-          - -0.064
-          - 0.035
-          - 0.013
+          - 0.29
+          - -0.003
+          - -0.1
+          - -0.004
+          - -0.099
+          - 0.003
+          - 0.007
+          - 0.014
+          - -0.045
+          - 0.014
+          - 0.01
+          - 0.014
+          - -0.168
+          - -0.019
+          - -0.074
+          - 0.031
+        - - -0.585
+          - 0.29
+          - 1.0
+          - 0.004
+          - -0.038
+          - 0.001
+          - -0.004
+          - -0.224
+          - -0.005
+          - -0.012
+          - -0.077
+          - -0.012
+          - -0.01
+          - -0.012
+          - -0.014
+          - -0.214
+          - 0.025
+          - 0.017
+        - - 0.01
+          - -0.003
+          - 0.004
+          - 1.0
+          - 0.075
+          - 0.047
+          - 0.005
+          - -0.01
+          - 0.622
+          - -0.133
+          - -0.066
+          - -0.133
+          - -0.091
+          - -0.133
+          - -0.033
+          - -0.0
+          - -0.069
+          - -0.03
+        - - -0.009
+          - -0.1
+          - -0.038
+          - 0.075
+          - 1.0
+          - 0.079
+          - 0.064
+          - 0.044
+          - -0.052
+          - -0.136
+          - 0.489
+          - -0.136
+          - -0.075
+          - -0.136
+          - -0.352
+          - -0.076
+          - 0.039
+          - 0.02
         - - 0.003
-          - -0.0
-          - 0.0
+          - -0.004
           - 0.001
-          - 0.052
-          - 0.096
+          - 0.047
+          - 0.079
           - 1.0
-          - 0.01
-          - -0.001
-          - -0.048
-          - -0.108
-          - -0.031
-          - -0.108
-          - 0.503
-          - -0.108
-          - -0.154
-          - 0.005
-          - 0.05
-          - 0.002
-        - - 0.023
-          - -0.0
-          - -0.083
-          - -0.0
-          - 0.007
-          - 0.05
-          - 0.01
-          - 1.0
-          - 0.002
-          - -0.001
-          - -0.008
-          - 0.025
-          - -0.008
-          - -0.001
-          - -0.008
-          - -0.181
+          - -0.004
           - -0.003
-          - -0.389
+          - -0.045
+          - -0.1
+          - -0.037
+          - -0.1
+          - 0.484
+          - -0.1
+          - -0.107
+          - 0.007
+          - 0.04
           - 0.001
-        - - -0.0
+        - - 0.003
+          - -0.099
+          - -0.004
+          - 0.005
+          - 0.064
+          - -0.004
+          - 1.0
+          - 0.003
+          - -0.002
+          - -0.008
+          - 0.032
+          - -0.008
+          - -0.009
+          - -0.008
+          - -0.142
+          - -0.005
+          - -0.392
+          - 0.001
+        - - -0.015
+          - 0.003
+          - -0.224
+          - -0.01
+          - 0.044
+          - -0.003
+          - 0.003
+          - 1.0
+          - 0.001
+          - 0.014
+          - 0.089
+          - 0.013
+          - 0.01
+          - 0.014
+          - -0.016
+          - -0.348
+          - 0.003
+          - -0.296
+        - - 0.007
+          - 0.007
+          - -0.005
+          - 0.622
+          - -0.052
           - -0.045
           - -0.002
-          - -0.146
-          - -0.014
-          - 0.037
-          - -0.001
-          - 0.002
+          - 0.001
           - 1.0
-          - -0.009
-          - 0.009
-          - 0.07
-          - 0.009
-          - 0.007
-          - 0.009
-          - -0.012
-          - -0.341
-          - 0.002
-          - -0.336
-        - - 0.006
-          - 0.011
-          - 0.002
-          - -0.005
-          - 0.619
-          - -0.053
-          - -0.048
-          - -0.001
-          - -0.009
-          - 1.0
-          - 0.134
-          - 0.08
-          - 0.134
-          - 0.088
-          - 0.134
+          - 0.133
+          - 0.084
+          - 0.133
+          - 0.091
+          - 0.133
           - 0.019
-          - -0.022
-          - -0.05
-          - -0.052
-        - - -0.001
-          - -0.001
-          - 0.006
-          - -0.002
-          - -0.136
-          - -0.137
-          - -0.108
-          - -0.008
-          - 0.009
-          - 0.134
-          - 1.0
-          - 0.161
-          - 0.294
-          - 0.191
-          - 0.294
-          - 0.06
-          - -0.022
-          - -0.0
-          - -0.004
-        - - -0.002
-          - -0.013
-          - -0.025
-          - -0.011
-          - -0.066
-          - 0.515
           - -0.031
-          - 0.025
-          - 0.07
-          - 0.08
-          - 0.161
-          - 1.0
-          - 0.161
-          - 0.122
-          - 0.161
-          - -0.166
-          - -0.127
-          - 0.022
-          - 0.016
-        - - -0.001
-          - -0.001
-          - 0.006
-          - -0.002
-          - -0.136
-          - -0.137
-          - -0.108
-          - -0.008
-          - 0.009
-          - 0.134
-          - 0.294
-          - 0.161
-          - 1.0
-          - 0.191
-          - 0.294
-          - 0.06
-          - -0.023
-          - -0.0
-          - -0.004
-        - - 0.001
-          - -0.001
-          - 0.005
-          - -0.002
-          - -0.087
-          - -0.062
-          - 0.503
-          - -0.001
-          - 0.007
-          - 0.088
-          - 0.191
-          - 0.122
-          - 0.191
-          - 1.0
-          - 0.191
-          - -0.04
-          - -0.017
-          - 0.03
-          - -0.002
-        - - -0.001
-          - -0.001
-          - 0.006
-          - -0.002
-          - -0.136
-          - -0.137
-          - -0.108
-          - -0.008
-          - 0.009
-          - 0.134
-          - 0.294
-          - 0.161
-          - 0.294
-          - 0.191
-          - 1.0
-          - 0.06
-          - -0.022
-          - -0.0
-          - -0.004
-        - - 0.1
-          - 0.002
-          - -0.175
-          - 0.002
-          - -0.039
-          - -0.343
-          - -0.154
-          - -0.181
-          - -0.012
-          - 0.019
-          - 0.06
-          - -0.166
-          - 0.06
-          - -0.04
-          - 0.06
-          - 1.0
-          - 0.021
-          - -0.31
-          - -0.004
-        - - 0.0
-          - 0.046
-          - 0.003
-          - -0.211
-          - 0.001
-          - -0.064
-          - 0.005
-          - -0.003
-          - -0.341
-          - -0.022
-          - -0.022
-          - -0.127
-          - -0.023
-          - -0.017
-          - -0.022
-          - 0.021
-          - 1.0
-          - -0.002
-          - -0.182
-        - - -0.065
-          - -0.001
-          - -0.024
-          - -0.0
-          - -0.068
-          - 0.035
-          - 0.05
-          - -0.389
-          - 0.002
           - -0.05
-          - -0.0
-          - 0.022
-          - -0.0
-          - 0.03
-          - -0.0
-          - -0.31
-          - -0.002
+          - -0.042
+        - - -0.003
+          - 0.014
+          - -0.012
+          - -0.133
+          - -0.136
+          - -0.1
+          - -0.008
+          - 0.014
+          - 0.133
           - 1.0
-          - 0.003
-        - - -0.0
-          - -0.112
-          - -0.001
-          - 0.068
-          - -0.034
+          - 0.164
+          - 0.291
+          - 0.199
+          - 0.291
+          - 0.055
+          - -0.029
+          - 0.0
+          - -0.0
+        - - -0.016
+          - -0.045
+          - -0.077
+          - -0.066
+          - 0.489
+          - -0.037
+          - 0.032
+          - 0.089
+          - 0.084
+          - 0.164
+          - 1.0
+          - 0.163
+          - 0.123
+          - 0.164
+          - -0.166
+          - -0.16
+          - 0.024
+          - 0.033
+        - - -0.003
+          - 0.014
+          - -0.012
+          - -0.133
+          - -0.136
+          - -0.1
+          - -0.008
           - 0.013
-          - 0.002
-          - 0.001
-          - -0.336
-          - -0.052
-          - -0.004
-          - 0.016
-          - -0.004
-          - -0.002
-          - -0.004
-          - -0.004
-          - -0.182
-          - 0.003
+          - 0.133
+          - 0.291
+          - 0.163
           - 1.0
+          - 0.199
+          - 0.291
+          - 0.055
+          - -0.029
+          - 0.0
+          - -0.0
+        - - -0.001
+          - 0.01
+          - -0.01
+          - -0.091
+          - -0.075
+          - 0.484
+          - -0.009
+          - 0.01
+          - 0.091
+          - 0.199
+          - 0.123
+          - 0.199
+          - 1.0
+          - 0.199
+          - -0.013
+          - -0.021
+          - 0.023
+          - 0.0
+        - - -0.003
+          - 0.014
+          - -0.012
+          - -0.133
+          - -0.136
+          - -0.1
+          - -0.008
+          - 0.014
+          - 0.133
+          - 0.291
+          - 0.164
+          - 0.291
+          - 0.199
+          - 1.0
+          - 0.055
+          - -0.029
+          - 0.0
+          - -0.0
+        - - 0.049
+          - -0.168
+          - -0.014
+          - -0.033
+          - -0.352
+          - -0.107
+          - -0.142
+          - -0.016
+          - 0.019
+          - 0.055
+          - -0.166
+          - 0.055
+          - -0.013
+          - 0.055
+          - 1.0
+          - 0.028
+          - -0.344
+          - -0.01
+        - - 0.055
+          - -0.019
+          - -0.214
+          - -0.0
+          - -0.076
+          - 0.007
+          - -0.005
+          - -0.348
+          - -0.031
+          - -0.029
+          - -0.16
+          - -0.029
+          - -0.021
+          - -0.029
+          - 0.028
+          - 1.0
+          - -0.005
+          - -0.235
+        - - -0.048
+          - -0.074
+          - 0.025
+          - -0.069
+          - 0.039
+          - 0.04
+          - -0.392
+          - 0.003
+          - -0.05
+          - 0.0
+          - 0.024
+          - 0.0
+          - 0.023
+          - 0.0
+          - -0.344
+          - -0.005
+          - 1.0
+          - 0.006
+        - - -0.068
+          - 0.031
+          - 0.017
+          - -0.03
+          - 0.02
+          - 0.001
+          - 0.001
+          - -0.296
+          - -0.042
+          - -0.0
+          - 0.033
+          - -0.0
+          - 0.0
+          - -0.0
+          - -0.01
+          - -0.235
+          - 0.006
+          - 1.0
+      priors:
+        call: 16.92
+        dispatch fp16: 1.943
+        dispatch int8: 2.001
+        fp16/conv: 0.6189
+        fp16/data_movement: 0.2568
+        fp16/depthwise_conv: 0.01617
+        fp16/elementwise: 0.2541
+        fp16/grid_sample: 0.02
+        fp16/matmul: 0.1679
+        fp16/reduction: 0.1712
+        input fp16: 1.558
+        input int8: 0.3522
+        int8/conv: 0.8282
+        int8/data_movement: 0.3469
+        int8/depthwise_conv: 0.02874
+        int8/elementwise: 0.3433
+        int8/grid_sample: 0.02
+        int8/matmul: 0.2257
+        int8/reduction: 0.2312
+        memory fp16: 1.481
+        memory int8: 1.359
+        weights fp16: 0.496
+        weights int8: 1.05
       train_error:
         n: 37
-        median_abs_error_pct: 8.51
-        max_abs_error_pct: 85.4
-        worst_factor: 1.854
-        within_1_5x: 36
+        median_abs_error_pct: 8.116
+        max_abs_error_pct: 61.49
+        worst_factor: 1.615
+        within_1_5x: 34
         within_25pct: 31
-        band_low: 0.5394
-        band_high: 1.452
+        band_low: 0.6192
+        band_high: 1.51
       held_out_error:
         n: 16
-        median_abs_error_pct: 13.26
-        max_abs_error_pct: 38.9
-        worst_factor: 1.389
+        median_abs_error_pct: 14.01
+        max_abs_error_pct: 39.7
+        worst_factor: 1.397
         within_1_5x: 16
         within_25pct: 15
-        band_low: 0.7199
-        band_high: 1.274
+        band_low: 0.7158
+        band_high: 1.322
       held_out:
       - model: resnet18
         precision: fp16
         runtime: qnn_dlc
-        predicted_ms: 2.134
+        predicted_ms: 2.214
         measured_ms: 2.432
-        error_pct: -12.3
+        error_pct: -9.0
       - model: resnet18
         precision: int8
         runtime: qnn_dlc
-        predicted_ms: 0.6116
+        predicted_ms: 0.6146
         measured_ms: 0.743
-        error_pct: -17.7
+        error_pct: -17.3
       - model: resnext50
         precision: fp16
         runtime: qnn_dlc
-        predicted_ms: 3.637
+        predicted_ms: 3.824
         measured_ms: 3.963
-        error_pct: -8.2
+        error_pct: -3.5
       - model: resnext50
         precision: int8
         runtime: qnn_dlc
-        predicted_ms: 1.214
+        predicted_ms: 1.253
         measured_ms: 1.442
-        error_pct: -15.8
+        error_pct: -13.1
       - model: resnext101
         precision: fp16
         runtime: qnn_dlc
-        predicted_ms: 9.776
+        predicted_ms: 10.3
         measured_ms: 9.874
-        error_pct: -1.0
+        error_pct: 4.3
       - model: resnext101
         precision: int8
         runtime: qnn_dlc
-        predicted_ms: 3.042
+        predicted_ms: 3.158
         measured_ms: 3.877
-        error_pct: -21.5
+        error_pct: -18.5
       - model: wideresnet50
         precision: fp16
         runtime: qnn_dlc
-        predicted_ms: 7.455
+        predicted_ms: 7.818
         measured_ms: 9.191
-        error_pct: -18.9
+        error_pct: -14.9
       - model: wideresnet50
         precision: int8
         runtime: qnn_dlc
-        predicted_ms: 2.175
+        predicted_ms: 2.228
         measured_ms: 2.537
-        error_pct: -14.3
+        error_pct: -12.2
       - model: efficientnet_b0
         precision: fp16
         runtime: qnn_dlc
-        predicted_ms: 3.307
+        predicted_ms: 2.752
         measured_ms: 3.601
-        error_pct: -8.2
+        error_pct: -23.6
       - model: efficientnet_b4
         precision: fp16
         runtime: qnn_dlc
-        predicted_ms: 7.254
+        predicted_ms: 5.903
         measured_ms: 7.805
-        error_pct: -7.1
+        error_pct: -24.4
       - model: googlenet
         precision: fp16
         runtime: qnn_dlc
-        predicted_ms: 1.735
+        predicted_ms: 1.712
         measured_ms: 1.766
-        error_pct: -1.7
+        error_pct: -3.1
       - model: googlenet
         precision: int8
         runtime: qnn_dlc
-        predicted_ms: 0.5765
+        predicted_ms: 0.5797
         measured_ms: 0.415
-        error_pct: 38.9
+        error_pct: 39.7
       - model: convnext_tiny
         precision: fp16
         runtime: qnn_dlc
-        predicted_ms: 9.759
+        predicted_ms: 7.94
         measured_ms: 9.628
-        error_pct: 1.4
+        error_pct: -17.5
       - model: convnext_base
         precision: fp16
         runtime: qnn_dlc
-        predicted_ms: 24.09
+        predicted_ms: 20.4
         measured_ms: 20.603
-        error_pct: 16.9
+        error_pct: -1.0
       - model: mediapipe_hand_landmarks
         precision: fp16
         runtime: qnn_dlc
-        predicted_ms: 0.7851
+        predicted_ms: 0.7768
         measured_ms: 0.966
-        error_pct: -18.7
+        error_pct: -19.6
       - model: mediapipe_hand_landmarks
         precision: int8
         runtime: qnn_dlc
-        predicted_ms: 0.3761
+        predicted_ms: 0.3635
         measured_ms: 0.398
-        error_pct: -5.5
+        error_pct: -8.7
     schedule:
       value: critical_path
       provenance: measured
-      source: 'chosen by leave-one-model-out over the training models (best mean |log error|: sequential 0.204, critical_path
-        0.182); fitted 2026-12-24 by `python -m device_profiles fit` to 37 published measurements of 21 models (xr2_gen2/npu,
+      source: 'chosen by leave-one-model-out over the training models (best mean |log error|: sequential 0.172, critical_path
+        0.145); fitted 2026-12-25 by `python -m device_profiles fit` to 37 published measurements of 21 models (xr2_gen2/npu,
         runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
         10 held-out models never in the fit'
     fusion:
-      value: residual
+      value:
+      - residual
+      - depthwise_pointwise
+      - elementwise
+      - concat
       provenance: measured
-      source: 'leave-one-family-out over the QCS8450 qnn_dlc rows of device_profiles/measurements/aihub_v0.46.1.csv (fit --cv):
-        MediaPipe''s BlazeBlock networks, an Add and a ReLU after every block, fit only when those are not charged as passes
-        over memory of their own (docs/device-profiles.md, Predicted against measured)'
+      source: 'leave-one-family-out over the QCS8450 rows of device_profiles/measurements/aihub_v0.46.1.csv (fit --cv): MediaPipe''s
+        BlazeBlock networks fit only when a block''s residual Add and ReLU, and the tensor between its depthwise and pointwise
+        convolutions, are not charged as passes over memory of their own; the gesture classifier only when its SiLU (Sigmoid,
+        Mul) runs as one kernel; DenseNet only when a float Concat moves nothing (docs/device-profiles.md, Predicted against
+        measured)'
+    call:
+      value: shared
+      provenance: measured
+      source: 'leave-one-family-out over the QCS8450 rows of device_profiles/measurements/aihub_v0.46.1.csv (fit --cv): one
+        per-call time for fp16 and int8 graphs (the runtime hands the NPU a graph the same way at either precision); with
+        one per precision only the few small graphs set each, and the gesture classifier''s with its family out came out at
+        x1.6 (docs/device-profiles.md)'
     runtimes:
       tflite:
         operators: qnn_ep
@@ -888,142 +879,136 @@ compute_units:
             source: int8 / 2 (Hexagon fp16 at half the int8 MAC rate)
         efficiency:
           conv:
-            value: 0.6847
+            value: 0.6625
             provenance: measured
-            source: fitted 2026-12-24 by `python -m device_profiles fit` to 38 published measurements of 21 models (xr2_gen2/npu,
+            source: fitted 2026-12-25 by `python -m device_profiles fit` to 38 published measurements of 21 models (xr2_gen2/npu,
               runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
-              10 held-out models never in the fit; share of a prediction up to 7%
+              10 held-out models never in the fit; share of a prediction up to 6%
           depthwise_conv:
-            value: 0.01797
+            value: 0.01825
             provenance: measured
-            source: fitted 2026-12-24 by `python -m device_profiles fit` to 38 published measurements of 21 models (xr2_gen2/npu,
+            source: fitted 2026-12-25 by `python -m device_profiles fit` to 38 published measurements of 21 models (xr2_gen2/npu,
               runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
-              10 held-out models never in the fit; share of a prediction up to 59%
+              10 held-out models never in the fit; share of a prediction up to 61%
           matmul:
-            value: 0.221
+            value: 0.2125
             provenance: measured
-            source: fitted 2026-12-24 by `python -m device_profiles fit` to 38 published measurements of 21 models (xr2_gen2/npu,
+            source: fitted 2026-12-25 by `python -m device_profiles fit` to 38 published measurements of 21 models (xr2_gen2/npu,
               runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
-              10 held-out models never in the fit; share of a prediction up to 63%
+              10 held-out models never in the fit; share of a prediction up to 71%
           grid_sample:
             value: 0.02
             provenance: estimate
             source: the prior (no measurement exercised it); as used by the fit 2026-12-21 (xr2_gen2/npu, runtime qnn_dlc,
               precisions fp16, int8, devices QCS8450 (Proxy))
           elementwise:
-            value: 0.31
+            value: 0.3065
             provenance: estimate
             source: int8/elementwise x the median fp16/int8 ratio of conv, depthwise_conv, matmul (fp16 elementwise not identified
-              by the measurements); as used by the fit 2026-12-24 (xr2_gen2/npu, runtime tflite, precisions fp16, int8, devices
+              by the measurements); as used by the fit 2026-12-25 (xr2_gen2/npu, runtime tflite, precisions fp16, int8, devices
               QCS8450 (Proxy))
           reduction:
-            value: 0.2087
+            value: 0.2064
             provenance: estimate
             source: int8/reduction x the median fp16/int8 ratio of conv, depthwise_conv, matmul (fp16 reduction not identified
-              by the measurements); as used by the fit 2026-12-24 (xr2_gen2/npu, runtime tflite, precisions fp16, int8, devices
+              by the measurements); as used by the fit 2026-12-25 (xr2_gen2/npu, runtime tflite, precisions fp16, int8, devices
               QCS8450 (Proxy))
           data_movement:
-            value: 0.3129
+            value: 0.3095
             provenance: estimate
             source: int8/data_movement x the median fp16/int8 ratio of conv, depthwise_conv, matmul (fp16 data_movement not
-              identified by the measurements); as used by the fit 2026-12-24 (xr2_gen2/npu, runtime tflite, precisions fp16,
+              identified by the measurements); as used by the fit 2026-12-25 (xr2_gen2/npu, runtime tflite, precisions fp16,
               int8, devices QCS8450 (Proxy))
         dispatch_overhead_us:
-          value: 2.024
+          value: 2.121
           provenance: measured
-          source: fitted 2026-12-24 by `python -m device_profiles fit` to 38 published measurements of 21 models (xr2_gen2/npu,
+          source: fitted 2026-12-25 by `python -m device_profiles fit` to 38 published measurements of 21 models (xr2_gen2/npu,
             runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
-            10 held-out models never in the fit; share of a prediction up to 75%
+            10 held-out models never in the fit; share of a prediction up to 56%
         inference_overhead_us:
-          value: 14.34
+          value: 35.73
           provenance: measured
-          source: fitted 2026-12-24 by `python -m device_profiles fit` to 38 published measurements of 21 models (xr2_gen2/npu,
+          source: fitted 2026-12-25 by `python -m device_profiles fit` to 38 published measurements of 21 models (xr2_gen2/npu,
             runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
-            10 held-out models never in the fit; share of a prediction up to 14%
+            10 held-out models never in the fit; share of a prediction up to 34%
         precision_overheads:
           int8:
-            inference_overhead_us:
-              value: 21.48
-              provenance: measured
-              source: fitted 2026-12-24 by `python -m device_profiles fit` to 38 published measurements of 21 models (xr2_gen2/npu,
-                runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
-                10 held-out models never in the fit; share of a prediction up to 19%
             dispatch_overhead_us:
-              value: 2.238
+              value: 2.303
               provenance: measured
-              source: fitted 2026-12-24 by `python -m device_profiles fit` to 38 published measurements of 21 models (xr2_gen2/npu,
+              source: fitted 2026-12-25 by `python -m device_profiles fit` to 38 published measurements of 21 models (xr2_gen2/npu,
                 runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
-                10 held-out models never in the fit; share of a prediction up to 78%
+                10 held-out models never in the fit; share of a prediction up to 63%
         precision_efficiency:
           int8:
             conv:
-              value: 0.7223
+              value: 0.7238
               provenance: measured
-              source: fitted 2026-12-24 by `python -m device_profiles fit` to 38 published measurements of 21 models (xr2_gen2/npu,
+              source: fitted 2026-12-25 by `python -m device_profiles fit` to 38 published measurements of 21 models (xr2_gen2/npu,
                 runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
                 10 held-out models never in the fit; share of a prediction up to 12%
             data_movement:
-              value: 0.3327
+              value: 0.3405
               provenance: estimate
               source: 'not identified by the measurements (share of a prediction up to 0%): set by its tie to fp16/data_movement
-                x the fitted int8/fp16 ratio; fitted 2026-12-24 by `python -m device_profiles fit` to 38 published measurements
+                x the fitted int8/fp16 ratio; fitted 2026-12-25 by `python -m device_profiles fit` to 38 published measurements
                 of 21 models (xr2_gen2/npu, runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
                 10 held-out models never in the fit'
             depthwise_conv:
-              value: 0.02661
+              value: 0.02305
               provenance: measured
-              source: fitted 2026-12-24 by `python -m device_profiles fit` to 38 published measurements of 21 models (xr2_gen2/npu,
+              source: fitted 2026-12-25 by `python -m device_profiles fit` to 38 published measurements of 21 models (xr2_gen2/npu,
                 runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
-                10 held-out models never in the fit; share of a prediction up to 45%
+                10 held-out models never in the fit; share of a prediction up to 51%
             elementwise:
-              value: 0.3296
+              value: 0.3372
               provenance: estimate
               source: 'not identified by the measurements (share of a prediction up to 0%): set by its tie to fp16/elementwise
-                x the fitted int8/fp16 ratio; fitted 2026-12-24 by `python -m device_profiles fit` to 38 published measurements
+                x the fitted int8/fp16 ratio; fitted 2026-12-25 by `python -m device_profiles fit` to 38 published measurements
                 of 21 models (xr2_gen2/npu, runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
                 10 held-out models never in the fit'
             grid_sample:
               value: 0.02
               provenance: estimate
-              source: the prior (no measurement exercised it); as used by the fit 2026-12-24 (xr2_gen2/npu, runtime tflite,
+              source: the prior (no measurement exercised it); as used by the fit 2026-12-25 (xr2_gen2/npu, runtime tflite,
                 precisions fp16, int8, devices QCS8450 (Proxy))
             matmul:
-              value: 0.2215
+              value: 0.2197
               provenance: measured
-              source: fitted 2026-12-24 by `python -m device_profiles fit` to 38 published measurements of 21 models (xr2_gen2/npu,
+              source: fitted 2026-12-25 by `python -m device_profiles fit` to 38 published measurements of 21 models (xr2_gen2/npu,
                 runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
-                10 held-out models never in the fit; share of a prediction up to 65%
+                10 held-out models never in the fit; share of a prediction up to 74%
             reduction:
-              value: 0.2218
+              value: 0.227
               provenance: estimate
               source: 'not identified by the measurements (share of a prediction up to 0%): set by its tie to fp16/reduction
-                x the fitted int8/fp16 ratio; fitted 2026-12-24 by `python -m device_profiles fit` to 38 published measurements
+                x the fitted int8/fp16 ratio; fitted 2026-12-25 by `python -m device_profiles fit` to 38 published measurements
                 of 21 models (xr2_gen2/npu, runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
                 10 held-out models never in the fit'
         memory_efficiency:
           fp16:
-            value: 1.474
+            value: 1.291
             provenance: measured
-            source: fitted 2026-12-24 by `python -m device_profiles fit` to 38 published measurements of 21 models (xr2_gen2/npu,
+            source: fitted 2026-12-25 by `python -m device_profiles fit` to 38 published measurements of 21 models (xr2_gen2/npu,
               runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
-              10 held-out models never in the fit; share of a prediction up to 49%
+              10 held-out models never in the fit; share of a prediction up to 45%
           int8:
-            value: 1.623
+            value: 1.602
             provenance: measured
-            source: fitted 2026-12-24 by `python -m device_profiles fit` to 38 published measurements of 21 models (xr2_gen2/npu,
+            source: fitted 2026-12-25 by `python -m device_profiles fit` to 38 published measurements of 21 models (xr2_gen2/npu,
               runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
               10 held-out models never in the fit; share of a prediction up to 47%
         weight_memory_efficiency:
           fp16:
-            value: 0.4929
+            value: 0.4695
             provenance: measured
-            source: fitted 2026-12-24 by `python -m device_profiles fit` to 38 published measurements of 21 models (xr2_gen2/npu,
+            source: fitted 2026-12-25 by `python -m device_profiles fit` to 38 published measurements of 21 models (xr2_gen2/npu,
               runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
               10 held-out models never in the fit; share of a prediction up to 59%
           int8:
-            value: 0.9351
+            value: 0.9191
             provenance: measured
-            source: fitted 2026-12-24 by `python -m device_profiles fit` to 38 published measurements of 21 models (xr2_gen2/npu,
+            source: fitted 2026-12-25 by `python -m device_profiles fit` to 38 published measurements of 21 models (xr2_gen2/npu,
               runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
               10 held-out models never in the fit; share of a prediction up to 49%
         latency_error_band:
@@ -1032,22 +1017,22 @@ compute_units:
             provenance: measured
             source: 'measured / predicted latency of the 16 held-out measurements (convnext_base, convnext_tiny, efficientnet_b0,
               efficientnet_b4, googlenet, mediapipe_hand_landmarks, resnet18, resnext101, resnext50, wideresnet50): median
-              |error| 9.5 %, worst x1.30; at least +-10%'
+              |error| 11.6 %, worst x1.33; at least +-10%'
           high:
-            value: 1.3
+            value: 1.33
             provenance: measured
             source: 'measured / predicted latency of the 16 held-out measurements (convnext_base, convnext_tiny, efficientnet_b0,
               efficientnet_b4, googlenet, mediapipe_hand_landmarks, resnet18, resnext101, resnext50, wideresnet50): median
-              |error| 9.5 %, worst x1.30; at least +-10%'
+              |error| 11.6 %, worst x1.33; at least +-10%'
         fit:
-          date: '2026-12-24'
+          date: '2026-12-25'
           files:
           - device_profiles/measurements/aihub_v0.46.1.csv
           selection: xr2_gen2/npu, runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy)
           method: 'Huber IRLS Gauss-Newton on log latency, schedule critical_path, huber 0.1, prior weight 0.01 (chosen by
-            leave-one-model-out over the training models: {''sequential 1e-05'': 0.2903, ''sequential 0.0001'': 0.2851, ''sequential
-            0.001'': 0.2479, ''sequential 0.01'': 0.2085, ''critical_path 1e-05'': 0.2571, ''critical_path 0.0001'': 0.2523,
-            ''critical_path 0.001'': 0.2295, ''critical_path 0.01'': 0.1851}), tie weight 1.0; parameters under 2% of every
+            leave-one-model-out over the training models: {''sequential 1e-05'': 0.2974, ''sequential 0.0001'': 0.2563, ''sequential
+            0.001'': 0.2324, ''sequential 0.01'': 0.1876, ''critical_path 1e-05'': 0.2644, ''critical_path 0.0001'': 0.2616,
+            ''critical_path 0.001'': 0.2123, ''critical_path 0.01'': 0.1621}), tie weight 1.0; parameters under 2% of every
             prediction kept at the prior'
           train_models:
           - densenet121
@@ -1088,8 +1073,7 @@ compute_units:
           - fp16/reduction
           uncertainty:
             terms:
-            - call fp16
-            - call int8
+            - call
             - dispatch fp16
             - dispatch int8
             - fp16/conv
@@ -1108,492 +1092,477 @@ compute_units:
             - weights fp16
             - weights int8
             sd_log:
-            - 1.84
-            - 1.14
-            - 0.257
-            - 0.218
-            - 0.211
-            - 0.175
-            - 0.171
-            - 0.119
-            - 0.447
-            - 0.211
-            - 0.168
-            - 0.18
-            - 0.168
-            - 0.165
-            - 0.168
-            - 0.179
-            - 0.203
-            - 0.164
-            - 0.188
+            - 0.421
+            - 0.206
+            - 0.178
+            - 0.199
+            - 0.16
+            - 0.146
+            - 0.111
+            - 0.466
+            - 0.198
+            - 0.158
+            - 0.163
+            - 0.158
+            - 0.16
+            - 0.158
+            - 0.182
+            - 0.206
+            - 0.153
+            - 0.176
             x95:
-            - 36.8
-            - 9.35
-            - 1.65
-            - 1.53
-            - 1.51
+            - 2.28
+            - 1.5
+            - 1.42
+            - 1.48
+            - 1.37
+            - 1.33
+            - 1.24
+            - 2.49
+            - 1.48
+            - 1.36
+            - 1.38
+            - 1.36
+            - 1.37
+            - 1.36
+            - 1.43
+            - 1.5
+            - 1.35
             - 1.41
-            - 1.4
-            - 1.26
-            - 2.4
-            - 1.51
-            - 1.39
-            - 1.42
-            - 1.39
-            - 1.38
-            - 1.39
-            - 1.42
-            - 1.49
-            - 1.38
-            - 1.44
             correlation:
             - - 1.0
-              - 0.0
-              - -0.769
-              - 0.0
-              - 0.008
-              - -0.002
-              - 0.002
-              - 0.032
-              - -0.0
-              - 0.005
-              - -0.001
-              - -0.002
-              - -0.001
-              - 0.0
-              - -0.001
-              - 0.098
-              - 0.0
-              - -0.061
-              - -0.0
-            - - 0.0
-              - 1.0
-              - 0.001
-              - -0.747
-              - 0.01
-              - -0.015
-              - 0.008
-              - -0.001
-              - 0.012
-              - 0.014
-              - 0.0
-              - -0.024
-              - 0.0
-              - 0.014
-              - 0.0
+              - -0.536
+              - -0.595
+              - 0.011
+              - -0.003
               - 0.004
-              - 0.106
+              - 0.016
+              - 0.035
+              - 0.011
               - -0.001
-              - -0.17
-            - - -0.769
-              - 0.001
-              - 1.0
-              - 0.001
-              - -0.004
+              - -0.01
+              - -0.001
+              - 0.004
+              - -0.001
+              - 0.058
+              - 0.082
               - -0.045
-              - 0.0
-              - -0.085
-              - -0.002
-              - 0.002
-              - 0.006
-              - -0.024
-              - 0.006
+              - -0.113
+            - - -0.536
+              - 1.0
+              - 0.324
+              - -0.004
+              - -0.094
+              - -0.0
+              - -0.093
+              - -0.022
               - 0.004
-              - 0.006
-              - -0.187
-              - 0.003
-              - -0.027
-              - -0.001
-            - - 0.0
-              - -0.747
+              - 0.012
+              - -0.044
+              - 0.012
+              - 0.008
+              - 0.012
+              - -0.195
+              - -0.039
+              - -0.076
+              - 0.059
+            - - -0.595
+              - 0.324
+              - 1.0
+              - 0.005
+              - -0.048
               - 0.001
+              - -0.013
+              - -0.334
+              - -0.005
+              - -0.013
+              - -0.094
+              - -0.013
+              - -0.013
+              - -0.013
+              - -0.019
+              - -0.198
+              - 0.024
+              - 0.055
+            - - 0.011
+              - -0.004
+              - 0.005
+              - 1.0
+              - 0.079
+              - 0.064
+              - 0.007
+              - -0.01
+              - 0.619
+              - -0.13
+              - -0.058
+              - -0.13
+              - -0.074
+              - -0.13
+              - -0.037
+              - -0.007
+              - -0.053
+              - -0.042
+            - - -0.003
+              - -0.094
+              - -0.048
+              - 0.079
+              - 1.0
+              - 0.111
+              - 0.063
+              - 0.031
+              - -0.056
+              - -0.144
+              - 0.49
+              - -0.145
+              - -0.056
+              - -0.144
+              - -0.332
+              - -0.054
+              - 0.046
+              - 0.016
+            - - 0.004
+              - -0.0
+              - 0.001
+              - 0.064
+              - 0.111
               - 1.0
               - -0.001
-              - -0.015
-              - -0.002
+              - 0.003
+              - -0.059
+              - -0.133
+              - -0.04
+              - -0.133
+              - 0.456
+              - -0.133
+              - -0.15
+              - -0.019
+              - 0.057
+              - 0.01
+            - - 0.016
+              - -0.093
+              - -0.013
+              - 0.007
+              - 0.063
               - -0.001
-              - -0.243
+              - 1.0
+              - 0.002
+              - -0.002
               - -0.008
+              - 0.031
+              - -0.008
+              - -0.007
+              - -0.008
+              - -0.137
+              - -0.002
+              - -0.388
+              - -0.001
+            - - 0.035
+              - -0.022
+              - -0.334
+              - -0.01
+              - 0.031
+              - 0.003
+              - 0.002
+              - 1.0
+              - -0.003
+              - 0.009
+              - 0.063
+              - 0.009
+              - 0.016
+              - 0.009
+              - -0.008
+              - -0.254
+              - 0.001
+              - -0.368
+            - - 0.011
+              - 0.004
+              - -0.005
+              - 0.619
+              - -0.056
+              - -0.059
+              - -0.002
+              - -0.003
+              - 1.0
+              - 0.129
+              - 0.077
+              - 0.129
+              - 0.077
+              - 0.129
+              - 0.022
+              - -0.044
+              - -0.043
+              - -0.059
+            - - -0.001
+              - 0.012
+              - -0.013
+              - -0.13
+              - -0.144
+              - -0.133
+              - -0.008
+              - 0.009
+              - 0.129
+              - 1.0
+              - 0.147
+              - 0.281
+              - 0.164
+              - 0.281
+              - 0.062
+              - -0.031
               - -0.006
+              - -0.001
+            - - -0.01
+              - -0.044
+              - -0.094
+              - -0.058
+              - 0.49
+              - -0.04
+              - 0.031
+              - 0.063
+              - 0.077
+              - 0.147
+              - 1.0
+              - 0.146
+              - 0.107
+              - 0.147
+              - -0.152
+              - -0.13
+              - 0.023
+              - 0.026
+            - - -0.001
+              - 0.012
+              - -0.013
+              - -0.13
+              - -0.145
+              - -0.133
+              - -0.008
+              - 0.009
+              - 0.129
+              - 0.281
+              - 0.146
+              - 1.0
+              - 0.163
+              - 0.281
+              - 0.062
               - -0.032
               - -0.006
-              - -0.012
-              - -0.006
-              - 0.005
-              - -0.217
               - -0.001
-              - 0.122
-            - - 0.008
-              - 0.01
-              - -0.004
-              - -0.001
-              - 1.0
-              - 0.076
-              - 0.076
-              - 0.006
-              - -0.014
-              - 0.617
-              - -0.132
-              - -0.061
-              - -0.132
-              - -0.062
-              - -0.132
-              - -0.038
-              - 0.005
-              - -0.053
-              - -0.043
-            - - -0.002
-              - -0.015
-              - -0.045
-              - -0.015
-              - 0.076
-              - 1.0
-              - 0.122
-              - 0.057
-              - 0.047
-              - -0.056
-              - -0.142
-              - 0.508
-              - -0.142
-              - -0.034
-              - -0.142
-              - -0.36
-              - -0.074
-              - 0.04
-              - 0.014
-            - - 0.002
+            - - 0.004
               - 0.008
-              - 0.0
-              - -0.002
-              - 0.076
-              - 0.122
-              - 1.0
-              - 0.009
-              - 0.014
-              - -0.069
-              - -0.157
-              - -0.047
-              - -0.157
-              - 0.474
-              - -0.157
-              - -0.139
-              - -0.057
-              - 0.041
-              - 0.018
-            - - 0.032
-              - -0.001
-              - -0.085
-              - -0.001
-              - 0.006
-              - 0.057
-              - 0.009
-              - 1.0
-              - 0.003
-              - -0.002
-              - -0.009
-              - 0.029
-              - -0.009
-              - -0.001
-              - -0.009
-              - -0.16
-              - -0.004
-              - -0.393
-              - 0.001
-            - - -0.0
-              - 0.012
-              - -0.002
-              - -0.243
-              - -0.014
-              - 0.047
-              - 0.014
-              - 0.003
-              - 1.0
-              - 0.0
-              - 0.018
-              - 0.097
-              - 0.017
-              - 0.047
-              - 0.018
-              - -0.018
-              - -0.299
-              - 0.003
-              - -0.381
-            - - 0.005
-              - 0.014
-              - 0.002
-              - -0.008
-              - 0.617
-              - -0.056
-              - -0.069
-              - -0.002
-              - 0.0
-              - 1.0
-              - 0.13
-              - 0.077
-              - 0.13
-              - 0.069
-              - 0.13
-              - 0.024
-              - -0.044
-              - -0.042
-              - -0.061
-            - - -0.001
-              - 0.0
-              - 0.006
-              - -0.006
-              - -0.132
-              - -0.142
-              - -0.157
-              - -0.009
-              - 0.018
-              - 0.13
-              - 1.0
-              - 0.15
-              - 0.284
-              - 0.141
-              - 0.284
-              - 0.065
-              - -0.047
-              - -0.004
-              - -0.001
-            - - -0.002
-              - -0.024
-              - -0.024
-              - -0.032
-              - -0.061
-              - 0.508
-              - -0.047
-              - 0.029
-              - 0.097
-              - 0.077
-              - 0.15
-              - 1.0
-              - 0.149
-              - 0.11
-              - 0.15
-              - -0.172
-              - -0.175
-              - 0.022
-              - 0.021
-            - - -0.001
-              - 0.0
-              - 0.006
-              - -0.006
-              - -0.132
-              - -0.142
-              - -0.157
-              - -0.009
-              - 0.017
-              - 0.13
-              - 0.284
-              - 0.149
-              - 1.0
-              - 0.141
-              - 0.284
-              - 0.065
-              - -0.048
-              - -0.004
-              - -0.001
-            - - 0.0
-              - 0.014
-              - 0.004
-              - -0.012
-              - -0.062
-              - -0.034
-              - 0.474
-              - -0.001
-              - 0.047
-              - 0.069
-              - 0.141
-              - 0.11
-              - 0.141
-              - 1.0
-              - 0.141
-              - -0.033
-              - -0.158
-              - 0.021
-              - 0.029
-            - - -0.001
-              - 0.0
-              - 0.006
-              - -0.006
-              - -0.132
-              - -0.142
-              - -0.157
-              - -0.009
-              - 0.018
-              - 0.13
-              - 0.284
-              - 0.15
-              - 0.284
-              - 0.141
-              - 1.0
-              - 0.065
-              - -0.047
-              - -0.004
-              - -0.001
-            - - 0.098
-              - 0.004
-              - -0.187
-              - 0.005
-              - -0.038
-              - -0.36
-              - -0.139
-              - -0.16
-              - -0.018
-              - 0.024
-              - 0.065
-              - -0.172
-              - 0.065
-              - -0.033
-              - 0.065
-              - 1.0
-              - 0.031
-              - -0.314
-              - -0.006
-            - - 0.0
-              - 0.106
-              - 0.003
-              - -0.217
-              - 0.005
+              - -0.013
               - -0.074
-              - -0.057
-              - -0.004
-              - -0.299
-              - -0.044
-              - -0.047
-              - -0.175
-              - -0.048
-              - -0.158
-              - -0.047
-              - 0.031
+              - -0.056
+              - 0.456
+              - -0.007
+              - 0.016
+              - 0.077
+              - 0.164
+              - 0.107
+              - 0.163
               - 1.0
+              - 0.164
+              - -0.033
+              - -0.073
+              - 0.027
+              - 0.016
+            - - -0.001
+              - 0.012
+              - -0.013
+              - -0.13
+              - -0.144
+              - -0.133
+              - -0.008
+              - 0.009
+              - 0.129
+              - 0.281
+              - 0.147
+              - 0.281
+              - 0.164
+              - 1.0
+              - 0.062
+              - -0.031
               - -0.006
-              - -0.184
-            - - -0.061
               - -0.001
-              - -0.027
-              - -0.001
-              - -0.053
-              - 0.04
-              - 0.041
-              - -0.393
-              - 0.003
-              - -0.042
-              - -0.004
+            - - 0.058
+              - -0.195
+              - -0.019
+              - -0.037
+              - -0.332
+              - -0.15
+              - -0.137
+              - -0.008
               - 0.022
-              - -0.004
-              - 0.021
-              - -0.004
-              - -0.314
-              - -0.006
+              - 0.062
+              - -0.152
+              - 0.062
+              - -0.033
+              - 0.062
               - 1.0
-              - 0.004
-            - - -0.0
-              - -0.17
-              - -0.001
-              - 0.122
-              - -0.043
-              - 0.014
-              - 0.018
+              - 0.024
+              - -0.355
+              - -0.013
+            - - 0.082
+              - -0.039
+              - -0.198
+              - -0.007
+              - -0.054
+              - -0.019
+              - -0.002
+              - -0.254
+              - -0.044
+              - -0.031
+              - -0.13
+              - -0.032
+              - -0.073
+              - -0.031
+              - 0.024
+              - 1.0
+              - -0.007
+              - -0.218
+            - - -0.045
+              - -0.076
+              - 0.024
+              - -0.053
+              - 0.046
+              - 0.057
+              - -0.388
               - 0.001
-              - -0.381
-              - -0.061
-              - -0.001
-              - 0.021
-              - -0.001
-              - 0.029
-              - -0.001
+              - -0.043
               - -0.006
-              - -0.184
-              - 0.004
+              - 0.023
+              - -0.006
+              - 0.027
+              - -0.006
+              - -0.355
+              - -0.007
               - 1.0
+              - 0.009
+            - - -0.113
+              - 0.059
+              - 0.055
+              - -0.042
+              - 0.016
+              - 0.01
+              - -0.001
+              - -0.368
+              - -0.059
+              - -0.001
+              - 0.026
+              - -0.001
+              - 0.016
+              - -0.001
+              - -0.013
+              - -0.218
+              - 0.009
+              - 1.0
+          priors:
+            call: 14.34
+            dispatch fp16: 2.024
+            dispatch int8: 2.238
+            fp16/conv: 0.6847
+            fp16/data_movement: 0.3129
+            fp16/depthwise_conv: 0.01797
+            fp16/elementwise: 0.31
+            fp16/grid_sample: 0.02
+            fp16/matmul: 0.221
+            fp16/reduction: 0.2087
+            input fp16: 1.561
+            input int8: 0.212
+            int8/conv: 0.7223
+            int8/data_movement: 0.3327
+            int8/depthwise_conv: 0.02661
+            int8/elementwise: 0.3296
+            int8/grid_sample: 0.02
+            int8/matmul: 0.2215
+            int8/reduction: 0.2218
+            memory fp16: 1.474
+            memory int8: 1.623
+            weights fp16: 0.4929
+            weights int8: 0.9351
           train_error:
             n: 38
-            median_abs_error_pct: 8.758
-            max_abs_error_pct: 67.95
-            worst_factor: 1.68
+            median_abs_error_pct: 8.193
+            max_abs_error_pct: 77.77
+            worst_factor: 1.778
             within_1_5x: 35
             within_25pct: 31
-            band_low: 0.5954
-            band_high: 1.54
+            band_low: 0.5625
+            band_high: 1.612
           held_out_error:
             n: 16
-            median_abs_error_pct: 9.54
-            max_abs_error_pct: 23.35
-            worst_factor: 1.305
+            median_abs_error_pct: 11.6
+            max_abs_error_pct: 24.87
+            worst_factor: 1.331
             within_1_5x: 16
             within_25pct: 16
             band_low: 0.8726
-            band_high: 1.305
+            band_high: 1.331
           held_out:
           - model: resnet18
             precision: fp16
             runtime: tflite
-            predicted_ms: 2.123
+            predicted_ms: 2.195
             measured_ms: 2.478
-            error_pct: -14.3
+            error_pct: -11.4
           - model: resnet18
             precision: int8
             runtime: tflite
-            predicted_ms: 0.5488
+            predicted_ms: 0.5493
             measured_ms: 0.609
-            error_pct: -9.9
+            error_pct: -9.8
           - model: resnext50
             precision: fp16
             runtime: tflite
-            predicted_ms: 3.651
+            predicted_ms: 3.868
             measured_ms: 4.056
-            error_pct: -10.0
+            error_pct: -4.6
           - model: resnext50
             precision: int8
             runtime: tflite
-            predicted_ms: 1.115
+            predicted_ms: 1.126
             measured_ms: 1.276
-            error_pct: -12.6
+            error_pct: -11.8
           - model: resnext101
             precision: fp16
             runtime: tflite
-            predicted_ms: 9.802
+            predicted_ms: 10.4
             measured_ms: 9.84
-            error_pct: -0.4
+            error_pct: 5.7
           - model: resnext101
             precision: int8
             runtime: tflite
-            predicted_ms: 3.039
+            predicted_ms: 3.081
             measured_ms: 3.873
-            error_pct: -21.5
+            error_pct: -20.5
           - model: wideresnet50
             precision: fp16
             runtime: tflite
-            predicted_ms: 7.421
+            predicted_ms: 7.804
             measured_ms: 8.173
-            error_pct: -9.2
+            error_pct: -4.5
           - model: wideresnet50
             precision: int8
             runtime: tflite
-            predicted_ms: 2.22
+            predicted_ms: 2.244
             measured_ms: 2.398
-            error_pct: -7.4
+            error_pct: -6.4
           - model: efficientnet_b0
             precision: fp16
             runtime: tflite
-            predicted_ms: 3.305
+            predicted_ms: 2.769
             measured_ms: 3.616
-            error_pct: -8.6
+            error_pct: -23.4
           - model: efficientnet_b4
             precision: fp16
             runtime: tflite
-            predicted_ms: 7.227
+            predicted_ms: 5.936
             measured_ms: 7.901
-            error_pct: -8.5
+            error_pct: -24.9
           - model: googlenet
             precision: fp16
             runtime: tflite
-            predicted_ms: 1.728
+            predicted_ms: 1.698
             measured_ms: 1.766
-            error_pct: -2.2
+            error_pct: -3.8
           - model: googlenet
             precision: int8
             runtime: tflite
@@ -1603,66 +1572,79 @@ compute_units:
           - model: convnext_tiny
             precision: fp16
             runtime: tflite
-            predicted_ms: 9.044
+            predicted_ms: 7.143
             measured_ms: 8.877
-            error_pct: 1.9
+            error_pct: -19.5
           - model: convnext_base
             precision: fp16
             runtime: tflite
-            predicted_ms: 21.36
+            predicted_ms: 17.32
             measured_ms: 19.73
-            error_pct: 8.3
+            error_pct: -12.2
           - model: mediapipe_hand_landmarks
             precision: fp16
             runtime: tflite
-            predicted_ms: 0.7619
+            predicted_ms: 0.7556
             measured_ms: 0.994
-            error_pct: -23.4
+            error_pct: -24.0
           - model: mediapipe_hand_landmarks
             precision: int8
             runtime: tflite
-            predicted_ms: 0.3617
+            predicted_ms: 0.3651
             measured_ms: 0.403
-            error_pct: -10.3
+            error_pct: -9.4
         schedule:
           value: critical_path
           provenance: measured
-          source: 'chosen by leave-one-model-out over the training models (best mean |log error|: sequential 0.208, critical_path
-            0.185); fitted 2026-12-24 by `python -m device_profiles fit` to 38 published measurements of 21 models (xr2_gen2/npu,
+          source: 'chosen by leave-one-model-out over the training models (best mean |log error|: sequential 0.188, critical_path
+            0.162); fitted 2026-12-25 by `python -m device_profiles fit` to 38 published measurements of 21 models (xr2_gen2/npu,
             runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
             10 held-out models never in the fit'
         fusion:
-          value: residual
+          value:
+          - residual
+          - depthwise_pointwise
+          - elementwise
+          - concat
           provenance: measured
-          source: 'leave-one-family-out over the QCS8450 qnn_dlc rows of device_profiles/measurements/aihub_v0.46.1.csv (fit
-            --cv): MediaPipe''s BlazeBlock networks, an Add and a ReLU after every block, fit only when those are not charged
-            as passes over memory of their own (docs/device-profiles.md, Predicted against measured)'
+          source: 'leave-one-family-out over the QCS8450 rows of device_profiles/measurements/aihub_v0.46.1.csv (fit --cv):
+            MediaPipe''s BlazeBlock networks fit only when a block''s residual Add and ReLU, and the tensor between its depthwise
+            and pointwise convolutions, are not charged as passes over memory of their own; the gesture classifier only when
+            its SiLU (Sigmoid, Mul) runs as one kernel; DenseNet only when a float Concat moves nothing (docs/device-profiles.md,
+            Predicted against measured)'
+        call:
+          value: shared
+          provenance: measured
+          source: 'leave-one-family-out over the QCS8450 rows of device_profiles/measurements/aihub_v0.46.1.csv (fit --cv):
+            one per-call time for fp16 and int8 graphs (the runtime hands the NPU a graph the same way at either precision);
+            with one per precision only the few small graphs set each, and the gesture classifier''s with its family out came
+            out at x1.6 (docs/device-profiles.md)'
         input_ns_per_byte:
           fp16:
-            value: 1.561
+            value: 1.556
             provenance: measured
-            source: fitted 2026-12-24 by `python -m device_profiles fit` to 38 published measurements of 21 models (xr2_gen2/npu,
+            source: fitted 2026-12-25 by `python -m device_profiles fit` to 38 published measurements of 21 models (xr2_gen2/npu,
               runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
-              10 held-out models never in the fit; share of a prediction up to 70%
+              10 held-out models never in the fit; share of a prediction up to 73%
           int8:
-            value: 0.212
+            value: 0.1893
             provenance: measured
-            source: fitted 2026-12-24 by `python -m device_profiles fit` to 38 published measurements of 21 models (xr2_gen2/npu,
+            source: fitted 2026-12-25 by `python -m device_profiles fit` to 38 published measurements of 21 models (xr2_gen2/npu,
               runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
-              10 held-out models never in the fit; share of a prediction up to 36%
+              10 held-out models never in the fit; share of a prediction up to 32%
     input_ns_per_byte:
       fp16:
-        value: 1.558
+        value: 1.566
         provenance: measured
-        source: fitted 2026-12-24 by `python -m device_profiles fit` to 37 published measurements of 21 models (xr2_gen2/npu,
+        source: fitted 2026-12-25 by `python -m device_profiles fit` to 37 published measurements of 21 models (xr2_gen2/npu,
           runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
-          10 held-out models never in the fit; share of a prediction up to 70%
+          10 held-out models never in the fit; share of a prediction up to 73%
       int8:
-        value: 0.3522
+        value: 0.3299
         provenance: measured
-        source: fitted 2026-12-24 by `python -m device_profiles fit` to 37 published measurements of 21 models (xr2_gen2/npu,
+        source: fitted 2026-12-25 by `python -m device_profiles fit` to 37 published measurements of 21 models (xr2_gen2/npu,
           runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
-          10 held-out models never in the fit; share of a prediction up to 46%
+          10 held-out models never in the fit; share of a prediction up to 43%
 default_unit:
   fp32: gpu
   fp16: npu
