@@ -144,6 +144,7 @@ class GraphCost:
     bindings: dict = field(default_factory=dict)
     input_bytes: int = 0   # the graph's inputs as the caller hands them over (B)
     converted_input_bytes: int = 0  # of those, the inputs a non-convolution node reads first (B; input_converted)
+    scaled_input_bytes: int = 0  # of those, the inputs only scaled on the way to a convolution (B; input_scaled)
 
     def total(self, what: str = "flops", precision: str | None = None) -> int:
         return sum(getattr(n, what) for n in self.nodes if n.runtime and (precision is None or n.precision == precision))
@@ -534,8 +535,9 @@ def graph_cost(model: onnx.ModelProto | str | Path, name: str = "graph", *, bind
         nbytes.get(n.output[0], 0) for n in graph.node if n.op_type == "Constant")
     inputs = [v.name for v in graph.input if v.name not in constant]
     converted = sum(nbytes.get(v, 0) for v in inputs if input_converted(v, consumers))
+    scaled = sum(nbytes.get(v, 0) for v in inputs if input_scaled(v, consumers, constant))
     return GraphCost(name, nodes, int(weight_bytes), peak_activation_bytes(model, nbytes, constant), bindings,
-                     int(sum(nbytes.get(v, 0) for v in inputs)), int(converted))
+                     int(sum(nbytes.get(v, 0) for v in inputs)), int(converted), int(scaled))
 
 
 def input_converted(name: str, consumers: dict) -> bool:
@@ -552,6 +554,23 @@ def input_converted(name: str, consumers: dict) -> bool:
         elif c.op_type not in CONV_OPS | MATMUL_OPS:
             return True
     return False
+
+
+def _past_qdq_nodes(name: str, consumers: dict) -> list:
+    """The nodes that read tensor `name`, looking through Quantize/DequantizeLinear."""
+    out = []
+    for c in consumers.get(name, []):
+        out += _past_qdq_nodes(c.output[0], consumers) if c.op_type in ("QuantizeLinear", "DequantizeLinear") else [c]
+    return out
+
+
+def input_scaled(name: str, consumers: dict, constant: set) -> bool:
+    """Whether a graph input only goes through a Mul or Div by a constant, each read by one
+    convolution only (a scale a compiler can fold into that convolution's weights)."""
+    first = _past_qdq_nodes(name, consumers)
+    return bool(first) and all(
+        c.op_type in ("Mul", "Div") and any(i in constant for i in c.input)
+        and [r.op_type in CONV_OPS for r in _past_qdq_nodes(c.output[0], consumers)] == [True] for c in first)
 
 
 # --- what a device compiler fuses beyond the fusions every graph gets (a unit's `fusion`) ---
@@ -702,9 +721,33 @@ def concat_in_place(cost: GraphCost) -> GraphCost:
                                 and n.precision != "int8" and not n.weight_bytes else n for n in cost.nodes])
 
 
+def fold_input_scale(cost: GraphCost) -> GraphCost:
+    """The cost as a compiler that folds a constant scale of a graph input into the
+    convolution that reads it (a scale commutes with a convolution's zero padding, an offset
+    does not): the inputs of GraphCost.scaled_input_bytes are no longer converted but read by
+    that convolution, and the Mul or Div that scaled them (reading no node's output but past
+    fused Quantize/DequantizeLinear nodes) costs nothing."""
+    if not cost.scaled_input_bytes:
+        return cost
+    nodes = list(cost.nodes)
+    readers = _readers(nodes)
+
+    def from_input(j: int) -> bool:
+        return all(_is_qdq(nodes[k]) and from_input(k) for k in nodes[j].after)
+
+    def scales(i: int, n: NodeCost) -> bool:
+        r = readers.get(i, [])
+        return (n.op_type in ("Mul", "Div") and n.runtime and n.weight_bytes > 0 and from_input(i) and len(r) == 1
+                and nodes[_past_qdq(nodes, readers, r[0])].op_type in CONV_OPS)
+
+    nodes = [replace(n, fused=True) if scales(i, n) else n for i, n in enumerate(nodes)]
+    return replace(cost, nodes=nodes, converted_input_bytes=cost.converted_input_bytes - cost.scaled_input_bytes,
+                   scaled_input_bytes=0)
+
+
 # a unit's `fusion` names, in the order they apply
 FUSIONS = {"residual": fuse_residual, "depthwise_pointwise": fuse_depthwise_pointwise,
-           "elementwise": fuse_elementwise, "concat": concat_in_place}
+           "elementwise": fuse_elementwise, "concat": concat_in_place, "input_scale": fold_input_scale}
 
 
 def compiled(cost: GraphCost, fusions) -> GraphCost:

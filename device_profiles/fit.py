@@ -854,6 +854,9 @@ def format_groups(rows: list[dict]) -> str:
         models = ", ".join(sorted({r["model"] for r in part}))
         lines.append(f"| {name} | {models} | {e['n']} | {e['median_abs_error_pct']:.1f} % | x{e['worst_factor']:.2f} | "
                      f"{e['within_1_5x']}/{e['n']} |")
+    off = sorted((r for r in rows if max(r["ratio"], 1 / r["ratio"]) > 1.5), key=lambda r: r["ratio"])
+    lines += [f"outside 1.5x with its family out: {r['model']} {r['precision']} predicted {r['predicted_ms']:.3f} ms, "
+              f"measured {r['measured_ms']:.3f} ms ({r['error_pct']:+.0f} %)" for r in off]
     return "\n".join(lines)
 
 

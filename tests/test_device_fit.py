@@ -212,7 +212,10 @@ def test_leave_one_family_out_holds_each_family_out_whole(synthetic):
     assert any(b["predicted_ms"] != pytest.approx(a["predicted_ms"], rel=1e-6)
                for a, b in zip(cv, spoiled) if a["group"] != "big")  # the others did see them
     table_md = format_groups(cv)
-    assert table_md.count("\n") == 1 + 3 and "| big | m5, m6, m8 | 3 |" in table_md
+    off = sum(max(r["ratio"], 1 / r["ratio"]) > 1.5 for r in cv)
+    assert table_md.count("\n") == 1 + 3 + off and "| big | m5, m6, m8 | 3 |" in table_md
+    listed = [line for line in format_groups(spoiled).splitlines() if line.startswith("outside 1.5x")]
+    assert {f"m{k}" for k in (5, 6, 8)} <= {line.split(": ")[1].split()[0] for line in listed}  # 50x their prediction
     with pytest.raises(FitError, match="holds every model"):
         cross_validate(rows, prof, "npu", group=lambda model: "all")
 

@@ -14,8 +14,8 @@ from bundle import BundleError
 from device_profiles import (ProfileError, cost_bundle, cost_model, estimate_graph, graph_cost, load_all, load_profile,
                              parse_profile, profile_pipeline)
 from device_profiles.__main__ import main
-from device_profiles.costs import (broadcast_restarts, compiled, concat_in_place, fuse_depthwise_pointwise, fuse_elementwise,
-                                   fuse_residual)
+from device_profiles.costs import (broadcast_restarts, compiled, concat_in_place, fold_input_scale, fuse_depthwise_pointwise,
+                                   fuse_elementwise, fuse_residual)
 from device_profiles.profiler import format_report, node_time_s
 from device_profiles.schema import OPERATOR_DIR, PROFILE_DIR
 
@@ -207,6 +207,27 @@ def test_a_chain_of_elementwise_nodes_runs_as_one_kernel():
                   (1, 8, 16, 16), (1, 8, 16, 16), inits)
     fs, fm = fuse_elementwise(leak).nodes[1:3]
     assert fs.fused and fm.activation_bytes == 3 * tensor  # reads c once, writes the Sigmoid's and its own
+
+
+def test_a_constant_scale_of_the_input_folds_into_the_convolution_and_an_offset_does_not():
+    """fold_input_scale: an image scaled by a constant on its way to a convolution is read by
+    the convolution (no longer a converted input, the Mul costs nothing); an image offset
+    first (ImageNet's mean) stays converted, as does one the Mul hands to a non-convolution."""
+    inits = [weight("w", (8, 3, 3, 3)), numpy_helper.from_array(np.array(255.0, np.float32), "k")]
+    x = (1, 3, 16, 16)
+    image = 3 * 16 * 16 * 4
+
+    def first(op, then="Conv"):
+        return _graph([helper.make_node(op, ["x", "k"], ["s"]),
+                       helper.make_node(then, ["s", "w"] if then == "Conv" else ["s"], ["y"], **(
+                           {"pads": [1, 1, 1, 1]} if then == "Conv" else {}))], x, None, inits)
+
+    scaled = first("Mul")
+    assert scaled.converted_input_bytes == scaled.scaled_input_bytes == image
+    folded = fold_input_scale(scaled)
+    assert folded.converted_input_bytes == 0 and folded.nodes[0].fused and folded.nodes[1] == scaled.nodes[1]
+    for c in (first("Sub"), first("Mul", "Relu")):
+        assert c.converted_input_bytes == image and c.scaled_input_bytes == 0 and fold_input_scale(c) == c
 
 
 def test_a_float_concat_is_written_in_place_and_an_int8_one_runs():

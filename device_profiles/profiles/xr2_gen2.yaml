@@ -124,19 +124,19 @@ compute_units:
         source: int8 / 2 (Hexagon fp16 at half the int8 MAC rate)
     efficiency:
       conv:
-        value: 0.5928
+        value: 0.5963
         provenance: measured
         source: fitted 2026-12-25 by `python -m device_profiles fit` to 37 published measurements of 21 models (xr2_gen2/npu,
           runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
-          10 held-out models never in the fit; share of a prediction up to 9%
+          10 held-out models never in the fit; share of a prediction up to 8%
       depthwise_conv:
-        value: 0.01609
+        value: 0.01617
         provenance: measured
         source: fitted 2026-12-25 by `python -m device_profiles fit` to 37 published measurements of 21 models (xr2_gen2/npu,
           runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
           10 held-out models never in the fit; share of a prediction up to 65%
       matmul:
-        value: 0.1575
+        value: 0.1573
         provenance: measured
         source: fitted 2026-12-25 by `python -m device_profiles fit` to 37 published measurements of 21 models (xr2_gen2/npu,
           runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
@@ -159,52 +159,52 @@ compute_units:
           by the measurements); as used by the fit 2026-12-25 (xr2_gen2/npu, runtime qnn_dlc, precisions fp16, int8, devices
           QCS8450 (Proxy))
       data_movement:
-        value: 0.2462
+        value: 0.2461
         provenance: estimate
         source: int8/data_movement x the median fp16/int8 ratio of conv, depthwise_conv, matmul (fp16 data_movement not identified
           by the measurements); as used by the fit 2026-12-25 (xr2_gen2/npu, runtime qnn_dlc, precisions fp16, int8, devices
           QCS8450 (Proxy))
     dispatch_overhead_us:
-      value: 1.928
+      value: 1.927
       provenance: measured
       source: fitted 2026-12-25 by `python -m device_profiles fit` to 37 published measurements of 21 models (xr2_gen2/npu,
         runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
-        10 held-out models never in the fit; share of a prediction up to 50%
+        10 held-out models never in the fit; share of a prediction up to 46%
     inference_overhead_us:
-      value: 43.6
+      value: 53.4
       provenance: measured
       source: fitted 2026-12-25 by `python -m device_profiles fit` to 37 published measurements of 21 models (xr2_gen2/npu,
         runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
-        10 held-out models never in the fit; share of a prediction up to 41%
+        10 held-out models never in the fit; share of a prediction up to 47%
     precision_overheads:
       int8:
         dispatch_overhead_us:
-          value: 2.05
+          value: 1.928
           provenance: measured
           source: fitted 2026-12-25 by `python -m device_profiles fit` to 37 published measurements of 21 models (xr2_gen2/npu,
             runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
-            10 held-out models never in the fit; share of a prediction up to 56%
+            10 held-out models never in the fit; share of a prediction up to 50%
     precision_efficiency:
       int8:
         conv:
-          value: 0.8569
+          value: 0.8625
           provenance: measured
           source: fitted 2026-12-25 by `python -m device_profiles fit` to 37 published measurements of 21 models (xr2_gen2/npu,
             runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
-            10 held-out models never in the fit; share of a prediction up to 6%
+            10 held-out models never in the fit; share of a prediction up to 8%
         data_movement:
-          value: 0.3588
+          value: 0.3587
           provenance: estimate
           source: 'not identified by the measurements (share of a prediction up to 0%): set by its tie to fp16/data_movement
             x the fitted int8/fp16 ratio; fitted 2026-12-25 by `python -m device_profiles fit` to 37 published measurements
             of 21 models (xr2_gen2/npu, runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
             10 held-out models never in the fit'
         depthwise_conv:
-          value: 0.02621
+          value: 0.02629
           provenance: measured
           source: fitted 2026-12-25 by `python -m device_profiles fit` to 37 published measurements of 21 models (xr2_gen2/npu,
             runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
-            10 held-out models never in the fit; share of a prediction up to 43%
+            10 held-out models never in the fit; share of a prediction up to 44%
         elementwise:
           value: 0.355
           provenance: estimate
@@ -218,14 +218,14 @@ compute_units:
           source: the prior (no measurement exercised it); as used by the fit 2026-12-25 (xr2_gen2/npu, runtime qnn_dlc, precisions
             fp16, int8, devices QCS8450 (Proxy))
         matmul:
-          value: 0.2306
+          value: 0.2303
           provenance: estimate
           source: 'not identified by the measurements (share of a prediction up to 0%): set by its tie to fp16/matmul x the
             fitted int8/fp16 ratio; fitted 2026-12-25 by `python -m device_profiles fit` to 37 published measurements of 21
             models (xr2_gen2/npu, runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
             10 held-out models never in the fit'
         reduction:
-          value: 0.2392
+          value: 0.2391
           provenance: estimate
           source: 'not identified by the measurements (share of a prediction up to 0%): set by its tie to fp16/reduction x
             the fitted int8/fp16 ratio; fitted 2026-12-25 by `python -m device_profiles fit` to 37 published measurements
@@ -233,52 +233,52 @@ compute_units:
             10 held-out models never in the fit'
     memory_efficiency:
       fp16:
-        value: 1.345
+        value: 1.377
         provenance: measured
         source: fitted 2026-12-25 by `python -m device_profiles fit` to 37 published measurements of 21 models (xr2_gen2/npu,
           runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
-          10 held-out models never in the fit; share of a prediction up to 45%
+          10 held-out models never in the fit; share of a prediction up to 44%
       int8:
-        value: 1.272
+        value: 1.341
         provenance: measured
         source: fitted 2026-12-25 by `python -m device_profiles fit` to 37 published measurements of 21 models (xr2_gen2/npu,
           runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
-          10 held-out models never in the fit; share of a prediction up to 54%
+          10 held-out models never in the fit; share of a prediction up to 53%
     weight_memory_efficiency:
       fp16:
-        value: 0.473
+        value: 0.464
         provenance: measured
         source: fitted 2026-12-25 by `python -m device_profiles fit` to 37 published measurements of 21 models (xr2_gen2/npu,
           runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
-          10 held-out models never in the fit; share of a prediction up to 59%
+          10 held-out models never in the fit; share of a prediction up to 78%
       int8:
-        value: 1.015
+        value: 0.913
         provenance: measured
         source: fitted 2026-12-25 by `python -m device_profiles fit` to 37 published measurements of 21 models (xr2_gen2/npu,
           runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
-          10 held-out models never in the fit; share of a prediction up to 43%
+          10 held-out models never in the fit; share of a prediction up to 50%
     latency_error_band:
       low:
-        value: 0.716
+        value: 0.703
         provenance: measured
         source: 'measured / predicted latency of the 16 held-out measurements (convnext_base, convnext_tiny, efficientnet_b0,
           efficientnet_b4, googlenet, mediapipe_hand_landmarks, resnet18, resnext101, resnext50, wideresnet50): median |error|
-          14.0 %, worst x1.40; at least +-10%'
+          12.1 %, worst x1.42; at least +-10%'
       high:
         value: 1.32
         provenance: measured
         source: 'measured / predicted latency of the 16 held-out measurements (convnext_base, convnext_tiny, efficientnet_b0,
           efficientnet_b4, googlenet, mediapipe_hand_landmarks, resnet18, resnext101, resnext50, wideresnet50): median |error|
-          14.0 %, worst x1.40; at least +-10%'
+          12.1 %, worst x1.42; at least +-10%'
     fit:
       date: '2026-12-25'
       files:
       - device_profiles/measurements/aihub_v0.46.1.csv
       selection: xr2_gen2/npu, runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy)
       method: 'Huber IRLS Gauss-Newton on log latency, schedule critical_path, huber 0.1, prior weight 0.01 (chosen by leave-one-model-out
-        over the training models: {''sequential 1e-05'': 0.2377, ''sequential 0.0001'': 0.2262, ''sequential 0.001'': 0.207,
-        ''sequential 0.01'': 0.1724, ''critical_path 1e-05'': 0.2177, ''critical_path 0.0001'': 0.2026, ''critical_path 0.001'':
-        0.1813, ''critical_path 0.01'': 0.1451}), tie weight 1.0; parameters under 2% of every prediction kept at the prior'
+        over the training models: {''sequential 1e-05'': 0.2192, ''sequential 0.0001'': 0.2173, ''sequential 0.001'': 0.2034,
+        ''sequential 0.01'': 0.1817, ''critical_path 1e-05'': 0.1741, ''critical_path 0.0001'': 0.1683, ''critical_path 0.001'':
+        0.1599, ''critical_path 0.01'': 0.1324}), tie weight 1.0; parameters under 2% of every prediction kept at the prior'
       train_models:
       - densenet121
       - efficientnet_v2_s
@@ -337,367 +337,367 @@ compute_units:
         - weights fp16
         - weights int8
         sd_log:
-        - 0.323
-        - 0.204
-        - 0.181
-        - 0.191
-        - 0.148
-        - 0.135
-        - 0.105
-        - 0.251
-        - 0.192
-        - 0.152
-        - 0.16
-        - 0.152
-        - 0.172
-        - 0.152
-        - 0.181
-        - 0.183
-        - 0.146
-        - 0.181
+        - 0.262
+        - 0.193
+        - 0.176
+        - 0.176
+        - 0.137
+        - 0.124
+        - 0.0945
+        - 0.228
+        - 0.176
+        - 0.14
+        - 0.147
+        - 0.14
+        - 0.159
+        - 0.14
+        - 0.167
+        - 0.175
+        - 0.11
+        - 0.147
         x95:
-        - 1.88
-        - 1.49
-        - 1.43
-        - 1.45
-        - 1.34
-        - 1.3
-        - 1.23
-        - 1.64
+        - 1.67
         - 1.46
-        - 1.35
-        - 1.37
-        - 1.35
-        - 1.4
-        - 1.35
-        - 1.43
-        - 1.43
+        - 1.41
+        - 1.41
+        - 1.31
+        - 1.28
+        - 1.2
+        - 1.56
+        - 1.41
+        - 1.31
         - 1.33
-        - 1.42
+        - 1.31
+        - 1.36
+        - 1.31
+        - 1.39
+        - 1.41
+        - 1.24
+        - 1.33
         correlation:
         - - 1.0
-          - -0.488
-          - -0.585
-          - 0.01
-          - -0.009
-          - 0.003
-          - 0.003
-          - -0.015
+          - -0.344
+          - -0.598
+          - 0.015
+          - -0.034
+          - 0.002
+          - -0.006
+          - 0.054
+          - 0.015
+          - 0.0
+          - -0.029
+          - 0.0
+          - 0.002
+          - 0.0
+          - 0.017
+          - 0.033
+          - -0.11
+          - -0.166
+        - - -0.344
+          - 1.0
+          - 0.211
+          - -0.005
+          - -0.115
+          - -0.004
+          - -0.124
+          - -0.025
           - 0.007
+          - 0.015
+          - -0.053
+          - 0.015
+          - 0.012
+          - 0.015
+          - -0.19
+          - -0.002
+          - -0.077
+          - 0.053
+        - - -0.598
+          - 0.211
+          - 1.0
+          - 0.003
+          - -0.024
+          - 0.002
+          - 0.001
+          - -0.244
+          - -0.007
+          - -0.014
+          - -0.071
+          - -0.014
+          - -0.011
+          - -0.014
+          - 0.004
+          - -0.183
+          - 0.063
+          - 0.012
+        - - 0.015
+          - -0.005
+          - 0.003
+          - 1.0
+          - 0.074
+          - 0.048
+          - -0.007
+          - -0.018
+          - 0.621
+          - -0.134
+          - -0.067
+          - -0.134
+          - -0.091
+          - -0.134
+          - -0.039
+          - 0.004
+          - -0.056
+          - -0.035
+        - - -0.034
+          - -0.115
+          - -0.024
+          - 0.074
+          - 1.0
+          - 0.078
+          - 0.068
+          - 0.043
+          - -0.054
+          - -0.137
+          - 0.488
+          - -0.137
+          - -0.076
+          - -0.137
+          - -0.345
+          - -0.078
+          - 0.05
+          - 0.032
+        - - 0.002
+          - -0.004
+          - 0.002
+          - 0.048
+          - 0.078
+          - 1.0
+          - -0.0
+          - -0.002
+          - -0.044
+          - -0.1
+          - -0.037
+          - -0.1
+          - 0.483
+          - -0.1
+          - -0.104
+          - 0.007
+          - 0.035
+          - -0.0
+        - - -0.006
+          - -0.124
+          - 0.001
+          - -0.007
+          - 0.068
+          - -0.0
+          - 1.0
+          - 0.003
+          - -0.011
+          - -0.007
+          - 0.035
+          - -0.007
+          - -0.007
+          - -0.007
+          - -0.183
+          - -0.006
+          - -0.301
+          - 0.003
+        - - 0.054
+          - -0.025
+          - -0.244
+          - -0.018
+          - 0.043
+          - -0.002
+          - 0.003
+          - 1.0
+          - -0.013
+          - 0.012
+          - 0.085
+          - 0.011
+          - 0.009
+          - 0.012
+          - -0.014
+          - -0.376
           - -0.003
-          - -0.016
-          - -0.003
-          - -0.001
-          - -0.003
+          - -0.184
+        - - 0.015
+          - 0.007
+          - -0.007
+          - 0.621
+          - -0.054
+          - -0.044
+          - -0.011
+          - -0.013
+          - 1.0
+          - 0.133
+          - 0.081
+          - 0.133
+          - 0.091
+          - 0.133
+          - 0.015
+          - -0.024
+          - -0.043
+          - -0.046
+        - - 0.0
+          - 0.015
+          - -0.014
+          - -0.134
+          - -0.137
+          - -0.1
+          - -0.007
+          - 0.012
+          - 0.133
+          - 1.0
+          - 0.163
+          - 0.291
+          - 0.199
+          - 0.291
+          - 0.055
+          - -0.028
+          - -0.002
+          - 0.001
+        - - -0.029
+          - -0.053
+          - -0.071
+          - -0.067
+          - 0.488
+          - -0.037
+          - 0.035
+          - 0.085
+          - 0.081
+          - 0.163
+          - 1.0
+          - 0.162
+          - 0.122
+          - 0.163
+          - -0.161
+          - -0.161
+          - 0.029
           - 0.049
-          - 0.055
-          - -0.048
-          - -0.068
-        - - -0.488
-          - 1.0
-          - 0.29
-          - -0.003
-          - -0.1
-          - -0.004
-          - -0.099
-          - 0.003
-          - 0.007
-          - 0.014
-          - -0.045
-          - 0.014
-          - 0.01
-          - 0.014
-          - -0.168
-          - -0.019
-          - -0.074
-          - 0.031
-        - - -0.585
-          - 0.29
-          - 1.0
-          - 0.004
-          - -0.038
-          - 0.001
-          - -0.004
-          - -0.224
-          - -0.005
-          - -0.012
-          - -0.077
-          - -0.012
-          - -0.01
-          - -0.012
+        - - 0.0
+          - 0.015
           - -0.014
-          - -0.214
-          - 0.025
-          - 0.017
-        - - 0.01
-          - -0.003
-          - 0.004
-          - 1.0
-          - 0.075
-          - 0.047
-          - 0.005
-          - -0.01
-          - 0.622
-          - -0.133
-          - -0.066
-          - -0.133
-          - -0.091
-          - -0.133
-          - -0.033
-          - -0.0
-          - -0.069
-          - -0.03
-        - - -0.009
+          - -0.134
+          - -0.137
           - -0.1
-          - -0.038
-          - 0.075
-          - 1.0
-          - 0.079
-          - 0.064
-          - 0.044
-          - -0.052
-          - -0.136
-          - 0.489
-          - -0.136
-          - -0.075
-          - -0.136
-          - -0.352
-          - -0.076
-          - 0.039
-          - 0.02
-        - - 0.003
-          - -0.004
-          - 0.001
-          - 0.047
-          - 0.079
-          - 1.0
-          - -0.004
-          - -0.003
-          - -0.045
-          - -0.1
-          - -0.037
-          - -0.1
-          - 0.484
-          - -0.1
-          - -0.107
-          - 0.007
-          - 0.04
-          - 0.001
-        - - 0.003
-          - -0.099
-          - -0.004
-          - 0.005
-          - 0.064
-          - -0.004
-          - 1.0
-          - 0.003
-          - -0.002
-          - -0.008
-          - 0.032
-          - -0.008
-          - -0.009
-          - -0.008
-          - -0.142
-          - -0.005
-          - -0.392
-          - 0.001
-        - - -0.015
-          - 0.003
-          - -0.224
-          - -0.01
-          - 0.044
-          - -0.003
-          - 0.003
-          - 1.0
-          - 0.001
-          - 0.014
-          - 0.089
-          - 0.013
-          - 0.01
-          - 0.014
-          - -0.016
-          - -0.348
-          - 0.003
-          - -0.296
-        - - 0.007
-          - 0.007
-          - -0.005
-          - 0.622
-          - -0.052
-          - -0.045
-          - -0.002
-          - 0.001
-          - 1.0
+          - -0.007
+          - 0.011
           - 0.133
-          - 0.084
-          - 0.133
-          - 0.091
-          - 0.133
-          - 0.019
-          - -0.031
-          - -0.05
-          - -0.042
-        - - -0.003
-          - 0.014
-          - -0.012
-          - -0.133
-          - -0.136
-          - -0.1
-          - -0.008
-          - 0.014
-          - 0.133
-          - 1.0
-          - 0.164
           - 0.291
+          - 0.162
+          - 1.0
           - 0.199
           - 0.291
           - 0.055
-          - -0.029
-          - 0.0
-          - -0.0
-        - - -0.016
-          - -0.045
-          - -0.077
-          - -0.066
-          - 0.489
-          - -0.037
-          - 0.032
-          - 0.089
-          - 0.084
-          - 0.164
+          - -0.028
+          - -0.002
+          - 0.001
+        - - 0.002
+          - 0.012
+          - -0.011
+          - -0.091
+          - -0.076
+          - 0.483
+          - -0.007
+          - 0.009
+          - 0.091
+          - 0.199
+          - 0.122
+          - 0.199
           - 1.0
-          - 0.163
-          - 0.123
-          - 0.164
-          - -0.166
-          - -0.16
-          - 0.024
-          - 0.033
-        - - -0.003
-          - 0.014
-          - -0.012
-          - -0.133
-          - -0.136
+          - 0.199
+          - -0.011
+          - -0.021
+          - 0.018
+          - 0.001
+        - - 0.0
+          - 0.015
+          - -0.014
+          - -0.134
+          - -0.137
           - -0.1
-          - -0.008
-          - 0.013
+          - -0.007
+          - 0.012
           - 0.133
           - 0.291
           - 0.163
-          - 1.0
-          - 0.199
-          - 0.291
-          - 0.055
-          - -0.029
-          - 0.0
-          - -0.0
-        - - -0.001
-          - 0.01
-          - -0.01
-          - -0.091
-          - -0.075
-          - 0.484
-          - -0.009
-          - 0.01
-          - 0.091
-          - 0.199
-          - 0.123
-          - 0.199
-          - 1.0
-          - 0.199
-          - -0.013
-          - -0.021
-          - 0.023
-          - 0.0
-        - - -0.003
-          - 0.014
-          - -0.012
-          - -0.133
-          - -0.136
-          - -0.1
-          - -0.008
-          - 0.014
-          - 0.133
-          - 0.291
-          - 0.164
           - 0.291
           - 0.199
           - 1.0
           - 0.055
-          - -0.029
-          - 0.0
-          - -0.0
-        - - 0.049
-          - -0.168
+          - -0.028
+          - -0.002
+          - 0.001
+        - - 0.017
+          - -0.19
+          - 0.004
+          - -0.039
+          - -0.345
+          - -0.104
+          - -0.183
           - -0.014
-          - -0.033
-          - -0.352
-          - -0.107
-          - -0.142
-          - -0.016
-          - 0.019
+          - 0.015
           - 0.055
-          - -0.166
+          - -0.161
           - 0.055
-          - -0.013
+          - -0.011
           - 0.055
           - 1.0
-          - 0.028
-          - -0.344
-          - -0.01
-        - - 0.055
-          - -0.019
-          - -0.214
-          - -0.0
-          - -0.076
+          - 0.026
+          - -0.306
+          - -0.011
+        - - 0.033
+          - -0.002
+          - -0.183
+          - 0.004
+          - -0.078
           - 0.007
-          - -0.005
-          - -0.348
-          - -0.031
-          - -0.029
-          - -0.16
-          - -0.029
+          - -0.006
+          - -0.376
+          - -0.024
+          - -0.028
+          - -0.161
+          - -0.028
           - -0.021
-          - -0.029
-          - 0.028
+          - -0.028
+          - 0.026
           - 1.0
-          - -0.005
-          - -0.235
-        - - -0.048
-          - -0.074
-          - 0.025
-          - -0.069
-          - 0.039
-          - 0.04
-          - -0.392
+          - -0.007
+          - -0.256
+        - - -0.11
+          - -0.077
+          - 0.063
+          - -0.056
+          - 0.05
+          - 0.035
+          - -0.301
+          - -0.003
+          - -0.043
+          - -0.002
+          - 0.029
+          - -0.002
+          - 0.018
+          - -0.002
+          - -0.306
+          - -0.007
+          - 1.0
+          - 0.021
+        - - -0.166
+          - 0.053
+          - 0.012
+          - -0.035
+          - 0.032
+          - -0.0
           - 0.003
-          - -0.05
-          - 0.0
-          - 0.024
-          - 0.0
-          - 0.023
-          - 0.0
-          - -0.344
-          - -0.005
-          - 1.0
-          - 0.006
-        - - -0.068
-          - 0.031
-          - 0.017
-          - -0.03
-          - 0.02
+          - -0.184
+          - -0.046
+          - 0.001
+          - 0.049
           - 0.001
           - 0.001
-          - -0.296
-          - -0.042
-          - -0.0
-          - 0.033
-          - -0.0
-          - 0.0
-          - -0.0
-          - -0.01
-          - -0.235
-          - 0.006
+          - 0.001
+          - -0.011
+          - -0.256
+          - 0.021
           - 1.0
       priors:
         call: 16.92
@@ -725,124 +725,124 @@ compute_units:
         weights int8: 1.05
       train_error:
         n: 37
-        median_abs_error_pct: 8.116
-        max_abs_error_pct: 61.49
-        worst_factor: 1.615
-        within_1_5x: 34
-        within_25pct: 31
-        band_low: 0.6192
-        band_high: 1.51
+        median_abs_error_pct: 6.707
+        max_abs_error_pct: 58.64
+        worst_factor: 1.586
+        within_1_5x: 35
+        within_25pct: 33
+        band_low: 0.6304
+        band_high: 1.511
       held_out_error:
         n: 16
-        median_abs_error_pct: 14.01
-        max_abs_error_pct: 39.7
-        worst_factor: 1.397
+        median_abs_error_pct: 12.13
+        max_abs_error_pct: 42.32
+        worst_factor: 1.423
         within_1_5x: 16
         within_25pct: 15
-        band_low: 0.7158
-        band_high: 1.322
+        band_low: 0.7026
+        band_high: 1.324
       held_out:
       - model: resnet18
         precision: fp16
         runtime: qnn_dlc
-        predicted_ms: 2.214
+        predicted_ms: 2.238
         measured_ms: 2.432
-        error_pct: -9.0
+        error_pct: -8.0
       - model: resnet18
         precision: int8
         runtime: qnn_dlc
-        predicted_ms: 0.6146
+        predicted_ms: 0.6446
         measured_ms: 0.743
-        error_pct: -17.3
+        error_pct: -13.2
       - model: resnext50
         precision: fp16
         runtime: qnn_dlc
-        predicted_ms: 3.824
+        predicted_ms: 3.849
         measured_ms: 3.963
-        error_pct: -3.5
+        error_pct: -2.9
       - model: resnext50
         precision: int8
         runtime: qnn_dlc
-        predicted_ms: 1.253
+        predicted_ms: 1.283
         measured_ms: 1.442
-        error_pct: -13.1
+        error_pct: -11.0
       - model: resnext101
         precision: fp16
         runtime: qnn_dlc
-        predicted_ms: 10.3
+        predicted_ms: 10.4
         measured_ms: 9.874
-        error_pct: 4.3
+        error_pct: 5.3
       - model: resnext101
         precision: int8
         runtime: qnn_dlc
-        predicted_ms: 3.158
+        predicted_ms: 3.289
         measured_ms: 3.877
-        error_pct: -18.5
+        error_pct: -15.2
       - model: wideresnet50
         precision: fp16
         runtime: qnn_dlc
-        predicted_ms: 7.818
+        predicted_ms: 7.907
         measured_ms: 9.191
-        error_pct: -14.9
+        error_pct: -14.0
       - model: wideresnet50
         precision: int8
         runtime: qnn_dlc
-        predicted_ms: 2.228
+        predicted_ms: 2.348
         measured_ms: 2.537
-        error_pct: -12.2
+        error_pct: -7.5
       - model: efficientnet_b0
         precision: fp16
         runtime: qnn_dlc
-        predicted_ms: 2.752
+        predicted_ms: 2.751
         measured_ms: 3.601
         error_pct: -23.6
       - model: efficientnet_b4
         precision: fp16
         runtime: qnn_dlc
-        predicted_ms: 5.903
+        predicted_ms: 5.894
         measured_ms: 7.805
-        error_pct: -24.4
+        error_pct: -24.5
       - model: googlenet
         precision: fp16
         runtime: qnn_dlc
-        predicted_ms: 1.712
+        predicted_ms: 1.725
         measured_ms: 1.766
-        error_pct: -3.1
+        error_pct: -2.3
       - model: googlenet
         precision: int8
         runtime: qnn_dlc
-        predicted_ms: 0.5797
+        predicted_ms: 0.5906
         measured_ms: 0.415
-        error_pct: 39.7
+        error_pct: 42.3
       - model: convnext_tiny
         precision: fp16
         runtime: qnn_dlc
-        predicted_ms: 7.94
+        predicted_ms: 7.945
         measured_ms: 9.628
         error_pct: -17.5
       - model: convnext_base
         precision: fp16
         runtime: qnn_dlc
-        predicted_ms: 20.4
+        predicted_ms: 20.39
         measured_ms: 20.603
         error_pct: -1.0
       - model: mediapipe_hand_landmarks
         precision: fp16
         runtime: qnn_dlc
-        predicted_ms: 0.7768
+        predicted_ms: 0.7853
         measured_ms: 0.966
-        error_pct: -19.6
+        error_pct: -18.7
       - model: mediapipe_hand_landmarks
         precision: int8
         runtime: qnn_dlc
-        predicted_ms: 0.3635
+        predicted_ms: 0.3677
         measured_ms: 0.398
-        error_pct: -8.7
+        error_pct: -7.6
     schedule:
       value: critical_path
       provenance: measured
-      source: 'chosen by leave-one-model-out over the training models (best mean |log error|: sequential 0.172, critical_path
-        0.145); fitted 2026-12-25 by `python -m device_profiles fit` to 37 published measurements of 21 models (xr2_gen2/npu,
+      source: 'chosen by leave-one-model-out over the training models (best mean |log error|: sequential 0.182, critical_path
+        0.132); fitted 2026-12-25 by `python -m device_profiles fit` to 37 published measurements of 21 models (xr2_gen2/npu,
         runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
         10 held-out models never in the fit'
     fusion:
@@ -851,12 +851,13 @@ compute_units:
       - depthwise_pointwise
       - elementwise
       - concat
+      - input_scale
       provenance: measured
       source: 'leave-one-family-out over the QCS8450 rows of device_profiles/measurements/aihub_v0.46.1.csv (fit --cv): MediaPipe''s
         BlazeBlock networks fit only when a block''s residual Add and ReLU, and the tensor between its depthwise and pointwise
         convolutions, are not charged as passes over memory of their own; the gesture classifier only when its SiLU (Sigmoid,
-        Mul) runs as one kernel; DenseNet only when a float Concat moves nothing (docs/device-profiles.md, Predicted against
-        measured)'
+        Mul) runs as one kernel; DenseNet only when a float Concat moves nothing; FaceMap 3DMM only when the scale of its
+        image folds into its first convolution (docs/device-profiles.md, Predicted against measured)'
     call:
       value: shared
       provenance: measured
@@ -879,19 +880,19 @@ compute_units:
             source: int8 / 2 (Hexagon fp16 at half the int8 MAC rate)
         efficiency:
           conv:
-            value: 0.6625
+            value: 0.6631
             provenance: measured
             source: fitted 2026-12-25 by `python -m device_profiles fit` to 38 published measurements of 21 models (xr2_gen2/npu,
               runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
               10 held-out models never in the fit; share of a prediction up to 6%
           depthwise_conv:
-            value: 0.01825
+            value: 0.01821
             provenance: measured
             source: fitted 2026-12-25 by `python -m device_profiles fit` to 38 published measurements of 21 models (xr2_gen2/npu,
               runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
               10 held-out models never in the fit; share of a prediction up to 61%
           matmul:
-            value: 0.2125
+            value: 0.2123
             provenance: measured
             source: fitted 2026-12-25 by `python -m device_profiles fit` to 38 published measurements of 21 models (xr2_gen2/npu,
               runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
@@ -902,66 +903,66 @@ compute_units:
             source: the prior (no measurement exercised it); as used by the fit 2026-12-21 (xr2_gen2/npu, runtime qnn_dlc,
               precisions fp16, int8, devices QCS8450 (Proxy))
           elementwise:
-            value: 0.3065
+            value: 0.3058
             provenance: estimate
             source: int8/elementwise x the median fp16/int8 ratio of conv, depthwise_conv, matmul (fp16 elementwise not identified
               by the measurements); as used by the fit 2026-12-25 (xr2_gen2/npu, runtime tflite, precisions fp16, int8, devices
               QCS8450 (Proxy))
           reduction:
-            value: 0.2064
+            value: 0.2059
             provenance: estimate
             source: int8/reduction x the median fp16/int8 ratio of conv, depthwise_conv, matmul (fp16 reduction not identified
               by the measurements); as used by the fit 2026-12-25 (xr2_gen2/npu, runtime tflite, precisions fp16, int8, devices
               QCS8450 (Proxy))
           data_movement:
-            value: 0.3095
+            value: 0.3088
             provenance: estimate
             source: int8/data_movement x the median fp16/int8 ratio of conv, depthwise_conv, matmul (fp16 data_movement not
               identified by the measurements); as used by the fit 2026-12-25 (xr2_gen2/npu, runtime tflite, precisions fp16,
               int8, devices QCS8450 (Proxy))
         dispatch_overhead_us:
-          value: 2.121
+          value: 2.07
           provenance: measured
           source: fitted 2026-12-25 by `python -m device_profiles fit` to 38 published measurements of 21 models (xr2_gen2/npu,
             runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
-            10 held-out models never in the fit; share of a prediction up to 56%
+            10 held-out models never in the fit; share of a prediction up to 54%
         inference_overhead_us:
-          value: 35.73
+          value: 38.78
           provenance: measured
           source: fitted 2026-12-25 by `python -m device_profiles fit` to 38 published measurements of 21 models (xr2_gen2/npu,
             runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
-            10 held-out models never in the fit; share of a prediction up to 34%
+            10 held-out models never in the fit; share of a prediction up to 36%
         precision_overheads:
           int8:
             dispatch_overhead_us:
-              value: 2.303
+              value: 2.299
               provenance: measured
               source: fitted 2026-12-25 by `python -m device_profiles fit` to 38 published measurements of 21 models (xr2_gen2/npu,
                 runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
-                10 held-out models never in the fit; share of a prediction up to 63%
+                10 held-out models never in the fit; share of a prediction up to 61%
         precision_efficiency:
           int8:
             conv:
-              value: 0.7238
+              value: 0.7267
               provenance: measured
               source: fitted 2026-12-25 by `python -m device_profiles fit` to 38 published measurements of 21 models (xr2_gen2/npu,
                 runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
                 10 held-out models never in the fit; share of a prediction up to 12%
             data_movement:
-              value: 0.3405
+              value: 0.3403
               provenance: estimate
               source: 'not identified by the measurements (share of a prediction up to 0%): set by its tie to fp16/data_movement
                 x the fitted int8/fp16 ratio; fitted 2026-12-25 by `python -m device_profiles fit` to 38 published measurements
                 of 21 models (xr2_gen2/npu, runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
                 10 held-out models never in the fit'
             depthwise_conv:
-              value: 0.02305
+              value: 0.02304
               provenance: measured
               source: fitted 2026-12-25 by `python -m device_profiles fit` to 38 published measurements of 21 models (xr2_gen2/npu,
                 runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
                 10 held-out models never in the fit; share of a prediction up to 51%
             elementwise:
-              value: 0.3372
+              value: 0.337
               provenance: estimate
               source: 'not identified by the measurements (share of a prediction up to 0%): set by its tie to fp16/elementwise
                 x the fitted int8/fp16 ratio; fitted 2026-12-25 by `python -m device_profiles fit` to 38 published measurements
@@ -973,13 +974,13 @@ compute_units:
               source: the prior (no measurement exercised it); as used by the fit 2026-12-25 (xr2_gen2/npu, runtime tflite,
                 precisions fp16, int8, devices QCS8450 (Proxy))
             matmul:
-              value: 0.2197
+              value: 0.2192
               provenance: measured
               source: fitted 2026-12-25 by `python -m device_profiles fit` to 38 published measurements of 21 models (xr2_gen2/npu,
                 runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
-                10 held-out models never in the fit; share of a prediction up to 74%
+                10 held-out models never in the fit; share of a prediction up to 77%
             reduction:
-              value: 0.227
+              value: 0.2269
               provenance: estimate
               source: 'not identified by the measurements (share of a prediction up to 0%): set by its tie to fp16/reduction
                 x the fitted int8/fp16 ratio; fitted 2026-12-25 by `python -m device_profiles fit` to 38 published measurements
@@ -987,52 +988,52 @@ compute_units:
                 10 held-out models never in the fit'
         memory_efficiency:
           fp16:
-            value: 1.291
+            value: 1.28
             provenance: measured
             source: fitted 2026-12-25 by `python -m device_profiles fit` to 38 published measurements of 21 models (xr2_gen2/npu,
               runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
-              10 held-out models never in the fit; share of a prediction up to 45%
+              10 held-out models never in the fit; share of a prediction up to 46%
           int8:
-            value: 1.602
+            value: 1.653
             provenance: measured
             source: fitted 2026-12-25 by `python -m device_profiles fit` to 38 published measurements of 21 models (xr2_gen2/npu,
               runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
-              10 held-out models never in the fit; share of a prediction up to 47%
+              10 held-out models never in the fit; share of a prediction up to 46%
         weight_memory_efficiency:
           fp16:
-            value: 0.4695
+            value: 0.4888
             provenance: measured
             source: fitted 2026-12-25 by `python -m device_profiles fit` to 38 published measurements of 21 models (xr2_gen2/npu,
               runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
-              10 held-out models never in the fit; share of a prediction up to 59%
+              10 held-out models never in the fit; share of a prediction up to 78%
           int8:
-            value: 0.9191
+            value: 0.8453
             provenance: measured
             source: fitted 2026-12-25 by `python -m device_profiles fit` to 38 published measurements of 21 models (xr2_gen2/npu,
               runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
-              10 held-out models never in the fit; share of a prediction up to 49%
+              10 held-out models never in the fit; share of a prediction up to 54%
         latency_error_band:
           low:
-            value: 0.873
+            value: 0.868
             provenance: measured
             source: 'measured / predicted latency of the 16 held-out measurements (convnext_base, convnext_tiny, efficientnet_b0,
               efficientnet_b4, googlenet, mediapipe_hand_landmarks, resnet18, resnext101, resnext50, wideresnet50): median
-              |error| 11.6 %, worst x1.33; at least +-10%'
+              |error| 10.7 %, worst x1.34; at least +-10%'
           high:
-            value: 1.33
+            value: 1.34
             provenance: measured
             source: 'measured / predicted latency of the 16 held-out measurements (convnext_base, convnext_tiny, efficientnet_b0,
               efficientnet_b4, googlenet, mediapipe_hand_landmarks, resnet18, resnext101, resnext50, wideresnet50): median
-              |error| 11.6 %, worst x1.33; at least +-10%'
+              |error| 10.7 %, worst x1.34; at least +-10%'
         fit:
           date: '2026-12-25'
           files:
           - device_profiles/measurements/aihub_v0.46.1.csv
           selection: xr2_gen2/npu, runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy)
           method: 'Huber IRLS Gauss-Newton on log latency, schedule critical_path, huber 0.1, prior weight 0.01 (chosen by
-            leave-one-model-out over the training models: {''sequential 1e-05'': 0.2974, ''sequential 0.0001'': 0.2563, ''sequential
-            0.001'': 0.2324, ''sequential 0.01'': 0.1876, ''critical_path 1e-05'': 0.2644, ''critical_path 0.0001'': 0.2616,
-            ''critical_path 0.001'': 0.2123, ''critical_path 0.01'': 0.1621}), tie weight 1.0; parameters under 2% of every
+            leave-one-model-out over the training models: {''sequential 1e-05'': 0.2763, ''sequential 0.0001'': 0.2701, ''sequential
+            0.001'': 0.2419, ''sequential 0.01'': 0.1907, ''critical_path 1e-05'': 0.2483, ''critical_path 0.0001'': 0.2385,
+            ''critical_path 0.001'': 0.2049, ''critical_path 0.01'': 0.159}), tie weight 1.0; parameters under 2% of every
             prediction kept at the prior'
           train_models:
           - densenet121
@@ -1092,367 +1093,367 @@ compute_units:
             - weights fp16
             - weights int8
             sd_log:
-            - 0.421
-            - 0.206
-            - 0.178
-            - 0.199
-            - 0.16
-            - 0.146
-            - 0.111
-            - 0.466
-            - 0.198
-            - 0.158
-            - 0.163
-            - 0.158
-            - 0.16
-            - 0.158
-            - 0.182
-            - 0.206
-            - 0.153
-            - 0.176
+            - 0.373
+            - 0.2
+            - 0.172
+            - 0.191
+            - 0.154
+            - 0.14
+            - 0.101
+            - 0.464
+            - 0.19
+            - 0.151
+            - 0.156
+            - 0.151
+            - 0.152
+            - 0.151
+            - 0.171
+            - 0.204
+            - 0.122
+            - 0.15
             x95:
-            - 2.28
-            - 1.5
-            - 1.42
+            - 2.08
             - 1.48
-            - 1.37
-            - 1.33
-            - 1.24
-            - 2.49
-            - 1.48
-            - 1.36
-            - 1.38
-            - 1.36
-            - 1.37
-            - 1.36
-            - 1.43
-            - 1.5
+            - 1.4
+            - 1.45
             - 1.35
-            - 1.41
+            - 1.32
+            - 1.22
+            - 2.48
+            - 1.45
+            - 1.35
+            - 1.36
+            - 1.35
+            - 1.35
+            - 1.35
+            - 1.4
+            - 1.49
+            - 1.27
+            - 1.34
             correlation:
             - - 1.0
-              - -0.536
-              - -0.595
+              - -0.528
+              - -0.613
+              - 0.013
+              - -0.004
+              - 0.003
+              - 0.034
+              - 0.13
+              - 0.013
+              - -0.0
+              - -0.007
+              - -0.0
+              - 0.006
+              - -0.0
+              - 0.066
+              - 0.052
+              - -0.105
+              - -0.163
+            - - -0.528
+              - 1.0
+              - 0.329
+              - -0.005
+              - -0.094
+              - 0.001
+              - -0.106
+              - -0.072
+              - 0.003
               - 0.011
-              - -0.003
-              - 0.004
-              - 0.016
-              - 0.035
-              - 0.011
-              - -0.001
-              - -0.01
-              - -0.001
-              - 0.004
-              - -0.001
-              - 0.058
-              - 0.082
               - -0.045
-              - -0.113
-            - - -0.536
-              - 1.0
-              - 0.324
-              - -0.004
-              - -0.094
-              - -0.0
-              - -0.093
-              - -0.022
-              - 0.004
-              - 0.012
-              - -0.044
-              - 0.012
+              - 0.011
               - 0.008
-              - 0.012
-              - -0.195
-              - -0.039
-              - -0.076
-              - 0.059
-            - - -0.595
-              - 0.324
+              - 0.011
+              - -0.204
+              - -0.022
+              - -0.061
+              - 0.083
+            - - -0.613
+              - 0.329
               - 1.0
-              - 0.005
-              - -0.048
-              - 0.001
-              - -0.013
-              - -0.334
-              - -0.005
-              - -0.013
-              - -0.094
-              - -0.013
-              - -0.013
-              - -0.013
-              - -0.019
-              - -0.198
-              - 0.024
-              - 0.055
-            - - 0.011
-              - -0.004
-              - 0.005
-              - 1.0
-              - 0.079
-              - 0.064
               - 0.007
-              - -0.01
+              - -0.048
+              - -0.0
+              - -0.024
+              - -0.361
+              - -0.002
+              - -0.013
+              - -0.095
+              - -0.014
+              - -0.016
+              - -0.013
+              - -0.024
+              - -0.166
+              - 0.061
+              - 0.01
+            - - 0.013
+              - -0.005
+              - 0.007
+              - 1.0
+              - 0.078
+              - 0.066
+              - -0.003
+              - -0.018
               - 0.619
               - -0.13
-              - -0.058
+              - -0.059
               - -0.13
-              - -0.074
+              - -0.073
               - -0.13
-              - -0.037
-              - -0.007
-              - -0.053
-              - -0.042
-            - - -0.003
+              - -0.044
+              - -0.004
+              - -0.041
+              - -0.044
+            - - -0.004
               - -0.094
               - -0.048
-              - 0.079
+              - 0.078
               - 1.0
-              - 0.111
-              - 0.063
+              - 0.112
+              - 0.067
               - 0.031
               - -0.056
               - -0.144
-              - 0.49
+              - 0.491
               - -0.145
               - -0.056
               - -0.144
-              - -0.332
-              - -0.054
-              - 0.046
-              - 0.016
-            - - 0.004
-              - -0.0
+              - -0.34
+              - -0.055
+              - 0.056
+              - 0.023
+            - - 0.003
               - 0.001
-              - 0.064
-              - 0.111
+              - -0.0
+              - 0.066
+              - 0.112
               - 1.0
-              - -0.001
+              - 0.007
               - 0.003
               - -0.059
-              - -0.133
-              - -0.04
-              - -0.133
-              - 0.456
-              - -0.133
-              - -0.15
-              - -0.019
-              - 0.057
-              - 0.01
-            - - 0.016
-              - -0.093
-              - -0.013
+              - -0.135
+              - -0.042
+              - -0.135
+              - 0.452
+              - -0.135
+              - -0.147
+              - -0.014
+              - 0.05
+              - 0.009
+            - - 0.034
+              - -0.106
+              - -0.024
+              - -0.003
+              - 0.067
               - 0.007
-              - 0.063
-              - -0.001
               - 1.0
-              - 0.002
+              - 0.007
+              - -0.009
+              - -0.009
+              - 0.033
+              - -0.009
+              - -0.003
+              - -0.009
+              - -0.197
               - -0.002
-              - -0.008
-              - 0.031
-              - -0.008
-              - -0.007
-              - -0.008
-              - -0.137
-              - -0.002
-              - -0.388
-              - -0.001
-            - - 0.035
-              - -0.022
-              - -0.334
-              - -0.01
+              - -0.293
+              - -0.004
+            - - 0.13
+              - -0.072
+              - -0.361
+              - -0.018
               - 0.031
               - 0.003
-              - 0.002
+              - 0.007
               - 1.0
-              - -0.003
-              - 0.009
-              - 0.063
-              - 0.009
-              - 0.016
-              - 0.009
-              - -0.008
-              - -0.254
-              - 0.001
-              - -0.368
-            - - 0.011
-              - 0.004
-              - -0.005
+              - -0.018
+              - 0.007
+              - 0.059
+              - 0.006
+              - 0.014
+              - 0.007
+              - -0.002
+              - -0.299
+              - -0.011
+              - -0.223
+            - - 0.013
+              - 0.003
+              - -0.002
               - 0.619
               - -0.056
               - -0.059
-              - -0.002
-              - -0.003
+              - -0.009
+              - -0.018
               - 1.0
-              - 0.129
-              - 0.077
-              - 0.129
-              - 0.077
-              - 0.129
-              - 0.022
-              - -0.044
-              - -0.043
-              - -0.059
-            - - -0.001
-              - 0.012
+              - 0.128
+              - 0.076
+              - 0.128
+              - 0.076
+              - 0.128
+              - 0.018
+              - -0.036
+              - -0.036
+              - -0.06
+            - - -0.0
+              - 0.011
               - -0.013
               - -0.13
               - -0.144
-              - -0.133
-              - -0.008
-              - 0.009
-              - 0.129
-              - 1.0
-              - 0.147
-              - 0.281
-              - 0.164
-              - 0.281
-              - 0.062
-              - -0.031
-              - -0.006
-              - -0.001
-            - - -0.01
-              - -0.044
-              - -0.094
-              - -0.058
-              - 0.49
-              - -0.04
-              - 0.031
-              - 0.063
-              - 0.077
-              - 0.147
+              - -0.135
+              - -0.009
+              - 0.007
+              - 0.128
               - 1.0
               - 0.146
-              - 0.107
-              - 0.147
-              - -0.152
-              - -0.13
-              - 0.023
-              - 0.026
-            - - -0.001
-              - 0.012
-              - -0.013
+              - 0.281
+              - 0.162
+              - 0.281
+              - 0.064
+              - -0.028
+              - -0.008
+              - 0.001
+            - - -0.007
+              - -0.045
+              - -0.095
+              - -0.059
+              - 0.491
+              - -0.042
+              - 0.033
+              - 0.059
+              - 0.076
+              - 0.146
+              - 1.0
+              - 0.145
+              - 0.105
+              - 0.146
+              - -0.155
+              - -0.128
+              - 0.028
+              - 0.039
+            - - -0.0
+              - 0.011
+              - -0.014
               - -0.13
               - -0.145
-              - -0.133
+              - -0.135
+              - -0.009
+              - 0.006
+              - 0.128
+              - 0.281
+              - 0.145
+              - 1.0
+              - 0.161
+              - 0.281
+              - 0.064
+              - -0.029
               - -0.008
-              - 0.009
-              - 0.129
-              - 0.281
-              - 0.146
-              - 1.0
-              - 0.163
-              - 0.281
-              - 0.062
-              - -0.032
-              - -0.006
-              - -0.001
-            - - 0.004
+              - -0.0
+            - - 0.006
               - 0.008
-              - -0.013
-              - -0.074
-              - -0.056
-              - 0.456
-              - -0.007
-              - 0.016
-              - 0.077
-              - 0.164
-              - 0.107
-              - 0.163
-              - 1.0
-              - 0.164
-              - -0.033
+              - -0.016
               - -0.073
-              - 0.027
-              - 0.016
-            - - -0.001
-              - 0.012
+              - -0.056
+              - 0.452
+              - -0.003
+              - 0.014
+              - 0.076
+              - 0.162
+              - 0.105
+              - 0.161
+              - 1.0
+              - 0.162
+              - -0.03
+              - -0.06
+              - 0.021
+              - 0.015
+            - - -0.0
+              - 0.011
               - -0.013
               - -0.13
               - -0.144
-              - -0.133
-              - -0.008
-              - 0.009
-              - 0.129
+              - -0.135
+              - -0.009
+              - 0.007
+              - 0.128
               - 0.281
-              - 0.147
+              - 0.146
               - 0.281
-              - 0.164
+              - 0.162
               - 1.0
-              - 0.062
-              - -0.031
-              - -0.006
-              - -0.001
-            - - 0.058
-              - -0.195
-              - -0.019
-              - -0.037
-              - -0.332
-              - -0.15
-              - -0.137
+              - 0.064
+              - -0.028
               - -0.008
-              - 0.022
-              - 0.062
-              - -0.152
-              - 0.062
-              - -0.033
-              - 0.062
-              - 1.0
-              - 0.024
-              - -0.355
-              - -0.013
-            - - 0.082
-              - -0.039
-              - -0.198
-              - -0.007
-              - -0.054
-              - -0.019
-              - -0.002
-              - -0.254
-              - -0.044
-              - -0.031
-              - -0.13
-              - -0.032
-              - -0.073
-              - -0.031
-              - 0.024
-              - 1.0
-              - -0.007
-              - -0.218
-            - - -0.045
-              - -0.076
-              - 0.024
-              - -0.053
-              - 0.046
-              - 0.057
-              - -0.388
               - 0.001
-              - -0.043
-              - -0.006
-              - 0.023
-              - -0.006
-              - 0.027
-              - -0.006
-              - -0.355
-              - -0.007
+            - - 0.066
+              - -0.204
+              - -0.024
+              - -0.044
+              - -0.34
+              - -0.147
+              - -0.197
+              - -0.002
+              - 0.018
+              - 0.064
+              - -0.155
+              - 0.064
+              - -0.03
+              - 0.064
               - 1.0
-              - 0.009
-            - - -0.113
-              - 0.059
-              - 0.055
-              - -0.042
-              - 0.016
+              - 0.023
+              - -0.317
+              - -0.019
+            - - 0.052
+              - -0.022
+              - -0.166
+              - -0.004
+              - -0.055
+              - -0.014
+              - -0.002
+              - -0.299
+              - -0.036
+              - -0.028
+              - -0.128
+              - -0.029
+              - -0.06
+              - -0.028
+              - 0.023
+              - 1.0
+              - -0.009
+              - -0.247
+            - - -0.105
+              - -0.061
+              - 0.061
+              - -0.041
+              - 0.056
+              - 0.05
+              - -0.293
+              - -0.011
+              - -0.036
+              - -0.008
+              - 0.028
+              - -0.008
+              - 0.021
+              - -0.008
+              - -0.317
+              - -0.009
+              - 1.0
+              - 0.021
+            - - -0.163
+              - 0.083
               - 0.01
-              - -0.001
-              - -0.368
-              - -0.059
-              - -0.001
-              - 0.026
-              - -0.001
-              - 0.016
-              - -0.001
-              - -0.013
-              - -0.218
+              - -0.044
+              - 0.023
               - 0.009
+              - -0.004
+              - -0.223
+              - -0.06
+              - 0.001
+              - 0.039
+              - -0.0
+              - 0.015
+              - 0.001
+              - -0.019
+              - -0.247
+              - 0.021
               - 1.0
           priors:
             call: 14.34
@@ -1480,124 +1481,124 @@ compute_units:
             weights int8: 0.9351
           train_error:
             n: 38
-            median_abs_error_pct: 8.193
-            max_abs_error_pct: 77.77
-            worst_factor: 1.778
-            within_1_5x: 35
-            within_25pct: 31
-            band_low: 0.5625
-            band_high: 1.612
+            median_abs_error_pct: 8.695
+            max_abs_error_pct: 56.15
+            worst_factor: 1.61
+            within_1_5x: 36
+            within_25pct: 32
+            band_low: 0.6404
+            band_high: 1.61
           held_out_error:
             n: 16
-            median_abs_error_pct: 11.6
-            max_abs_error_pct: 24.87
-            worst_factor: 1.331
+            median_abs_error_pct: 10.72
+            max_abs_error_pct: 25.25
+            worst_factor: 1.338
             within_1_5x: 16
-            within_25pct: 16
-            band_low: 0.8726
-            band_high: 1.331
+            within_25pct: 15
+            band_low: 0.8683
+            band_high: 1.338
           held_out:
           - model: resnet18
             precision: fp16
             runtime: tflite
-            predicted_ms: 2.195
+            predicted_ms: 2.186
             measured_ms: 2.478
-            error_pct: -11.4
+            error_pct: -11.8
           - model: resnet18
             precision: int8
             runtime: tflite
-            predicted_ms: 0.5493
+            predicted_ms: 0.5656
             measured_ms: 0.609
-            error_pct: -9.8
+            error_pct: -7.1
           - model: resnext50
             precision: fp16
             runtime: tflite
-            predicted_ms: 3.868
+            predicted_ms: 3.828
             measured_ms: 4.056
-            error_pct: -4.6
+            error_pct: -5.6
           - model: resnext50
             precision: int8
             runtime: tflite
-            predicted_ms: 1.126
+            predicted_ms: 1.153
             measured_ms: 1.276
-            error_pct: -11.8
+            error_pct: -9.7
           - model: resnext101
             precision: fp16
             runtime: tflite
-            predicted_ms: 10.4
+            predicted_ms: 10.16
             measured_ms: 9.84
-            error_pct: 5.7
+            error_pct: 3.3
           - model: resnext101
             precision: int8
             runtime: tflite
-            predicted_ms: 3.081
+            predicted_ms: 3.211
             measured_ms: 3.873
-            error_pct: -20.5
+            error_pct: -17.1
           - model: wideresnet50
             precision: fp16
             runtime: tflite
-            predicted_ms: 7.804
+            predicted_ms: 7.627
             measured_ms: 8.173
-            error_pct: -4.5
+            error_pct: -6.7
           - model: wideresnet50
             precision: int8
             runtime: tflite
-            predicted_ms: 2.244
+            predicted_ms: 2.348
             measured_ms: 2.398
-            error_pct: -6.4
+            error_pct: -2.1
           - model: efficientnet_b0
             precision: fp16
             runtime: tflite
-            predicted_ms: 2.769
+            predicted_ms: 2.78
             measured_ms: 3.616
-            error_pct: -23.4
+            error_pct: -23.1
           - model: efficientnet_b4
             precision: fp16
             runtime: tflite
-            predicted_ms: 5.936
+            predicted_ms: 5.906
             measured_ms: 7.901
-            error_pct: -24.9
+            error_pct: -25.3
           - model: googlenet
             precision: fp16
             runtime: tflite
-            predicted_ms: 1.698
+            predicted_ms: 1.711
             measured_ms: 1.766
-            error_pct: -3.8
+            error_pct: -3.1
           - model: googlenet
             precision: int8
             runtime: tflite
-            predicted_ms: 0.4882
+            predicted_ms: 0.4906
             measured_ms: 0.426
-            error_pct: 14.6
+            error_pct: 15.2
           - model: convnext_tiny
             precision: fp16
             runtime: tflite
-            predicted_ms: 7.143
+            predicted_ms: 7.124
             measured_ms: 8.877
-            error_pct: -19.5
+            error_pct: -19.7
           - model: convnext_base
             precision: fp16
             runtime: tflite
-            predicted_ms: 17.32
+            predicted_ms: 17.27
             measured_ms: 19.73
-            error_pct: -12.2
+            error_pct: -12.5
           - model: mediapipe_hand_landmarks
             precision: fp16
             runtime: tflite
-            predicted_ms: 0.7556
+            predicted_ms: 0.75
             measured_ms: 0.994
-            error_pct: -24.0
+            error_pct: -24.5
           - model: mediapipe_hand_landmarks
             precision: int8
             runtime: tflite
-            predicted_ms: 0.3651
+            predicted_ms: 0.3702
             measured_ms: 0.403
-            error_pct: -9.4
+            error_pct: -8.1
         schedule:
           value: critical_path
           provenance: measured
-          source: 'chosen by leave-one-model-out over the training models (best mean |log error|: sequential 0.188, critical_path
-            0.162); fitted 2026-12-25 by `python -m device_profiles fit` to 38 published measurements of 21 models (xr2_gen2/npu,
+          source: 'chosen by leave-one-model-out over the training models (best mean |log error|: sequential 0.191, critical_path
+            0.159); fitted 2026-12-25 by `python -m device_profiles fit` to 38 published measurements of 21 models (xr2_gen2/npu,
             runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
             10 held-out models never in the fit'
         fusion:
@@ -1606,12 +1607,13 @@ compute_units:
           - depthwise_pointwise
           - elementwise
           - concat
+          - input_scale
           provenance: measured
           source: 'leave-one-family-out over the QCS8450 rows of device_profiles/measurements/aihub_v0.46.1.csv (fit --cv):
             MediaPipe''s BlazeBlock networks fit only when a block''s residual Add and ReLU, and the tensor between its depthwise
             and pointwise convolutions, are not charged as passes over memory of their own; the gesture classifier only when
-            its SiLU (Sigmoid, Mul) runs as one kernel; DenseNet only when a float Concat moves nothing (docs/device-profiles.md,
-            Predicted against measured)'
+            its SiLU (Sigmoid, Mul) runs as one kernel; DenseNet only when a float Concat moves nothing; FaceMap 3DMM only
+            when the scale of its image folds into its first convolution (docs/device-profiles.md, Predicted against measured)'
         call:
           value: shared
           provenance: measured
@@ -1621,26 +1623,26 @@ compute_units:
             out at x1.6 (docs/device-profiles.md)'
         input_ns_per_byte:
           fp16:
-            value: 1.556
+            value: 1.597
             provenance: measured
             source: fitted 2026-12-25 by `python -m device_profiles fit` to 38 published measurements of 21 models (xr2_gen2/npu,
               runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
               10 held-out models never in the fit; share of a prediction up to 73%
           int8:
-            value: 0.1893
+            value: 0.1806
             provenance: measured
             source: fitted 2026-12-25 by `python -m device_profiles fit` to 38 published measurements of 21 models (xr2_gen2/npu,
               runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
-              10 held-out models never in the fit; share of a prediction up to 32%
+              10 held-out models never in the fit; share of a prediction up to 31%
     input_ns_per_byte:
       fp16:
-        value: 1.566
+        value: 1.568
         provenance: measured
         source: fitted 2026-12-25 by `python -m device_profiles fit` to 37 published measurements of 21 models (xr2_gen2/npu,
           runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
           10 held-out models never in the fit; share of a prediction up to 73%
       int8:
-        value: 0.3299
+        value: 0.3352
         provenance: measured
         source: fitted 2026-12-25 by `python -m device_profiles fit` to 37 published measurements of 21 models (xr2_gen2/npu,
           runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
