@@ -812,10 +812,11 @@ def format_fit(device: str, fits: dict[str, UnitFit]) -> str:
             x95 = f.x95(k)
             lines.append(f"    {name:<22}{val:<22}{'fitted' if f.fitted[k] else 'prior (not identified)':<24}"
                          f"share up to {f.share[k]:>4.0%}" + (f"   95 % x/{x95:.2f}" if x95 else ""))
-        lines.append(f"    {'model':<20}{'prec':<6}{'predicted ms':>13}{'measured ms':>13}{'error':>9}  split")
+        w = max([20] + [len(r["model"]) + 1 for r in f.rows_train + f.rows_held])
+        lines.append(f"    {'model':<{w}}{'prec':<6}{'predicted ms':>13}{'measured ms':>13}{'error':>9}  split")
         for rows, tag in ((f.rows_train, "train"), (f.rows_held, "HELD-OUT")):
             for r in sorted(rows, key=lambda r: (r["model"], r["precision"])):
-                lines.append(f"    {r['model']:<20}{r['precision']:<6}{r['predicted_ms']:>13.3f}{r['measured_ms']:>13.3f}"
+                lines.append(f"    {r['model']:<{w}}{r['precision']:<6}{r['predicted_ms']:>13.3f}{r['measured_ms']:>13.3f}"
                              f"{r['error_pct']:>+8.1f}%  {tag}")
         for rows, tag in ((f.rows_train, "train"), (f.rows_held, "held-out")):
             e = error_summary(rows)
