@@ -668,15 +668,10 @@ def fuse_elementwise(cost: GraphCost) -> GraphCost:
     def fusible(n):
         return n.runtime and not n.fused and n.op_class == "elementwise"
 
-    def source(j):  # the node behind fused Quantize/DequantizeLinear nodes
-        while _is_qdq(nodes[j]):
-            j = nodes[j].after[0]
-        return j
-
     chain: dict[int, int] = {}
     for i, n in enumerate(nodes):
         if fusible(n):
-            heads = {chain[source(j)] for j in n.after if source(j) in chain}
+            heads = {chain[_behind_qdq(nodes, j)] for j in n.after if _behind_qdq(nodes, j) in chain}
             chain[i] = heads.pop() if len(heads) == 1 else i
     members: dict[int, list[int]] = {}
     for i, head in chain.items():
@@ -689,7 +684,7 @@ def fuse_elementwise(cost: GraphCost) -> GraphCost:
         for i in ms:
             own = nodes[i].activation_bytes - nodes[i].output_bytes
             for j in nodes[i].after:
-                src = source(j)
+                src = _behind_qdq(nodes, j)
                 own -= nodes[src].output_bytes
                 if src not in inside:
                     reads[src] = nodes[src].output_bytes
@@ -704,6 +699,14 @@ def fuse_elementwise(cost: GraphCost) -> GraphCost:
         nodes[last] = replace(nodes[last], activation_bytes=int(sum(reads.values()) + writes),
                               weight_bytes=sum(nodes[i].weight_bytes for i in ms))
     return replace(cost, nodes=nodes)
+
+
+def _behind_qdq(nodes, j: int) -> int:
+    """The node whose output reaches node j's reader through fused Quantize/DequantizeLinear
+    node j (j itself otherwise)."""
+    while _is_qdq(nodes[j]):
+        j = nodes[j].after[0]
+    return j
 
 
 def _past_qdq(nodes, readers, r: int) -> int:

@@ -174,9 +174,10 @@ def estimate_graph(cost: GraphCost, profile: DeviceProfile, unit_name: str | Non
             terms[key] = terms.get(key, 0.0) + t - d
             terms[f"dispatch {p}"] = terms.get(f"dispatch {p}", 0.0) + d
     p = unit_precision(unit, cost.precision)
-    terms["call"] = unit.call_us(p) * 1e-6 * max(partitions, 1)
+    call_term = "call" if unit.call == "shared" else f"call {p}"  # as the fit names it
+    terms[call_term] = unit.call_us(p) * 1e-6 * max(partitions, 1)
     terms[f"input {p}"] = cost.converted_input_bytes * unit.input_s(p)
-    call = terms["call"] + terms[f"input {p}"]
+    call = terms[call_term] + terms[f"input {p}"]
     latency = sum(by_class.values()) + call
     serial = float(times.sum()) + call if unit.schedule == "critical_path" else latency
     return GraphEstimate(cost.name, file, precision, unit.name, latency, energy, cost.total("flops"), cost.macs,

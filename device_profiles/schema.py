@@ -56,7 +56,9 @@ source: "..."}`. Layout (units in the key names):
                                                  (a depthwise output kept on chip for the 1x1
                                                  that reads it), elementwise (a chain of them as
                                                  one kernel), concat (a float Concat written in
-                                                 place by its producers)
+                                                 place by its producers), input_scale (a
+                                                 constant scale of the input folded into the
+                                                 convolution that reads it)
         call: {value: per_precision|shared, provenance, source}   optional (default
                                                  per_precision): whether `fit` gives each precision
                                                  its own per-call time or one for all (a runtime

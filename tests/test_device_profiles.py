@@ -230,6 +230,18 @@ def test_a_constant_scale_of_the_input_folds_into_the_convolution_and_an_offset_
         assert c.converted_input_bytes == image and c.scaled_input_bytes == 0 and fold_input_scale(c) == c
 
 
+def test_the_call_term_is_named_as_the_fit_names_it():
+    """A unit with `call: shared` has one call term for every precision, others one per
+    precision (the names `profile` looks up in the fit record's intervals)."""
+    from device_profiles.fit import key_name
+
+    cost = _graph([helper.make_node("Relu", ["x"], ["y"])], (1, 8, 4, 4), (1, 8, 4, 4), [])
+    xr2, pi = load_profile("xr2_gen2"), load_profile("raspberry_pi_5")
+    assert xr2.units["npu"].call == "shared" and pi.units["cpu"].call == "per_precision"
+    assert key_name(("call",)) in estimate_graph(cost, xr2, "npu", "fp16").terms_s
+    assert key_name(("call", "fp32")) in estimate_graph(cost, pi, "cpu", "fp32").terms_s
+
+
 def test_a_float_concat_is_written_in_place_and_an_int8_one_runs():
     """concat_in_place: a float Concat moves and dispatches nothing; at int8 it requantises
     and stays; `compiled` applies a unit's fusions by name."""
