@@ -144,7 +144,9 @@ class GraphCost:
     bindings: dict = field(default_factory=dict)
     input_bytes: int = 0   # the graph's inputs as the caller hands them over (B)
     converted_input_bytes: int = 0  # of those, the inputs a non-convolution node reads first (B; input_converted)
-    scaled_input_bytes: int = 0  # of those, the inputs only scaled on the way to a convolution (B; input_scaled)
+    scaled_input_bytes: int = 0  # of those, the inputs only scaled on the way to a convolution (B; input_scales)
+    input_scales: tuple = ()  # indices (in nodes) of the Mul / Div nodes that scale those inputs
+    output_nodes: tuple = ()  # indices of the nodes that write a graph output
 
     def total(self, what: str = "flops", precision: str | None = None) -> int:
         return sum(getattr(n, what) for n in self.nodes if n.runtime and (precision is None or n.precision == precision))
@@ -535,9 +537,13 @@ def graph_cost(model: onnx.ModelProto | str | Path, name: str = "graph", *, bind
         nbytes.get(n.output[0], 0) for n in graph.node if n.op_type == "Constant")
     inputs = [v.name for v in graph.input if v.name not in constant]
     converted = sum(nbytes.get(v, 0) for v in inputs if input_converted(v, consumers))
-    scaled = sum(nbytes.get(v, 0) for v in inputs if input_scaled(v, consumers, constant))
+    position = {id(n): k for k, n in enumerate(graph.node)}  # nodes[k] is graph.node[k]
+    scales = {v: input_scales(v, consumers, constant, shapes) for v in inputs}
+    scaled = sum(nbytes.get(v, 0) for v, by in scales.items() if by)
+    outputs = tuple(k for k, n in enumerate(graph.node) if not nodes[k].folded and any(o in graph_outputs for o in n.output))
     return GraphCost(name, nodes, int(weight_bytes), peak_activation_bytes(model, nbytes, constant), bindings,
-                     int(sum(nbytes.get(v, 0) for v in inputs)), int(converted), int(scaled))
+                     int(sum(nbytes.get(v, 0) for v in inputs)), int(converted), int(scaled),
+                     tuple(sorted(position[id(c)] for by in scales.values() for c in by)), outputs)
 
 
 def input_converted(name: str, consumers: dict) -> bool:
@@ -564,20 +570,35 @@ def _past_qdq_nodes(name: str, consumers: dict) -> list:
     return out
 
 
-def input_scaled(name: str, consumers: dict, constant: set) -> bool:
-    """Whether a graph input only goes through a Mul or Div by a constant, each read by one
-    convolution only (a scale a compiler can fold into that convolution's weights)."""
+def _per_channel(shape) -> bool:
+    """Whether a constant of this shape scales an NCHW tensor by channel at most (a scalar, or
+    (C, 1, 1) / (1, C, 1, 1)): a scale a convolution's weights can take."""
+    return shape is not None and (_numel(shape) == 1 or (len(shape) >= 3 and _numel(shape) == shape[-3]))
+
+
+def input_scales(name: str, consumers: dict, constant: set, shapes: dict) -> list:
+    """The Mul / Div nodes (by a per-channel constant; a Div by it, not into it) through which
+    alone a graph input reaches a convolution, each read by that one convolution only: a
+    scale a compiler can fold into the convolution's weights. [] where the input goes
+    anywhere else."""
     first = _past_qdq_nodes(name, consumers)
-    return bool(first) and all(
-        c.op_type in ("Mul", "Div") and any(i in constant for i in c.input)
-        and [r.op_type in CONV_OPS for r in _past_qdq_nodes(c.output[0], consumers)] == [True] for c in first)
+
+    def scale(c) -> bool:
+        ks = [i for k, i in enumerate(c.input) if i in constant and (c.op_type == "Mul" or k == 1)]
+        return (c.op_type in ("Mul", "Div") and len(ks) == 1 and _per_channel(shapes.get(ks[0]))
+                and [r.op_type in CONV_OPS for r in _past_qdq_nodes(c.output[0], consumers)] == [True])
+
+    return first if first and all(scale(c) for c in first) else []
 
 
 # --- what a device compiler fuses beyond the fusions every graph gets (a unit's `fusion`) ---
-def _readers(nodes: list[NodeCost]) -> dict[int, list[int]]:
-    """node index -> the indices of the nodes that read its output."""
-    readers: dict[int, list[int]] = {}
-    for i, n in enumerate(nodes):
+OUT = -1  # the reader of a graph output: outside every fusion
+
+
+def _readers(cost: GraphCost) -> dict[int, list[int]]:
+    """node index -> the indices of the nodes that read its output (OUT for a graph output)."""
+    readers: dict[int, list[int]] = {j: [OUT] for j in cost.output_nodes}
+    for i, n in enumerate(cost.nodes):
         for j in n.after:
             readers.setdefault(j, []).append(i)
     return readers
@@ -588,12 +609,27 @@ def _is_qdq(n: NodeCost) -> bool:
     return n.fused and n.op_type in ("QuantizeLinear", "DequantizeLinear") and len(n.after) == 1
 
 
+def _source(nodes, j: int) -> int:
+    """The node whose tensor node j hands on unchanged: past fused Quantize/DequantizeLinear
+    nodes and views (j itself otherwise)."""
+    while _is_qdq(nodes[j]) or (nodes[j].op_type in VIEW_OPS and len(nodes[j].after) == 1):
+        j = nodes[j].after[0]
+    return j
+
+
+def _past_qdq(nodes, readers, r: int) -> int:
+    """The node that reads through fused Quantize/DequantizeLinear node r (r itself otherwise)."""
+    while r != OUT and _is_qdq(nodes[r]) and len(readers.get(r, [])) == 1:
+        r = readers[r][0]
+    return r
+
+
 def _only_reader(nodes, readers, j: int, through) -> int | None:
     """The one node that reads node j's output, past nodes for which through(node) holds
     (each read by that one node only), else None."""
     while True:
         r = readers.get(j, [])
-        if len(r) != 1:
+        if len(r) != 1 or r[0] == OUT:
             return None
         if not through(nodes[r[0]]):
             return r[0]
@@ -608,7 +644,7 @@ def fuse_residual(cost: GraphCost) -> GraphCost:
     Quantize/DequantizeLinear pairs. Fused nodes keep their FLOPs but move no bytes and
     dispatch nothing (as costs.py's own fusions)."""
     nodes = list(cost.nodes)
-    readers = _readers(nodes)
+    readers = _readers(cost)
 
     def producer(i: int, k: int) -> int | None:
         """The node behind node i's k-th producer through fused Quantize/DequantizeLinear pairs,
@@ -643,7 +679,7 @@ def fuse_depthwise_pointwise(cost: GraphCost) -> GraphCost:
     fused activation or Quantize/DequantizeLinear pair) is read by one 1x1 Conv only, neither
     writes or reads that tensor. Each keeps its FLOPs and its dispatch."""
     nodes = list(cost.nodes)
-    readers = _readers(nodes)
+    readers = _readers(cost)
     for i, n in enumerate(nodes):
         if not n.runtime or n.fused or n.op_class != "depthwise_conv":
             continue
@@ -658,21 +694,28 @@ def fuse_depthwise_pointwise(cost: GraphCost) -> GraphCost:
 
 def fuse_elementwise(cost: GraphCost) -> GraphCost:
     """The cost as a compiler that runs a chain of elementwise nodes as one kernel: a node
-    whose elementwise producers (past fused Quantize/DequantizeLinear pairs) all belong to
-    one chain joins it. A chain of two or more reads each outside tensor once and writes only
-    what a node outside it reads; the last node carries those bytes and the one dispatch, the
-    others keep their FLOPs (as costs.py's own fusions)."""
+    whose elementwise producers (past fused Quantize/DequantizeLinear pairs and views) all
+    belong to one chain joins it, unless another of its inputs depends on that chain (the
+    kernel would wait on its own output). A chain of two or more reads each outside tensor
+    once and writes only what a node outside it (or the graph's caller) reads; the last node
+    carries those bytes and the one dispatch, the others keep their FLOPs (as costs.py's own
+    fusions)."""
     nodes = list(cost.nodes)
-    readers = _readers(nodes)
-
-    def fusible(n):
-        return n.runtime and not n.fused and n.op_class == "elementwise"
-
+    readers = _readers(cost)
     chain: dict[int, int] = {}
+    upstream: list[set] = []  # per node: the chains its output depends on
     for i, n in enumerate(nodes):
-        if fusible(n):
-            heads = {chain[_behind_qdq(nodes, j)] for j in n.after if _behind_qdq(nodes, j) in chain}
-            chain[i] = heads.pop() if len(heads) == 1 else i
+        srcs = {_source(nodes, j) for j in n.after}
+        up = set().union(*(upstream[j] for j in n.after)) if n.after else set()
+        if n.runtime and not n.fused and n.op_class == "elementwise":
+            heads = {chain[j] for j in srcs if j in chain}
+            head = heads.pop() if len(heads) == 1 else None
+            if head is not None and not any(head in upstream[j] for j in srcs if chain.get(j) != head):
+                chain[i] = head
+            else:
+                chain[i] = i
+            up = up | {chain[i]}
+        upstream.append(up)
     members: dict[int, list[int]] = {}
     for i, head in chain.items():
         members.setdefault(head, []).append(i)
@@ -682,16 +725,13 @@ def fuse_elementwise(cost: GraphCost) -> GraphCost:
         inside = set(ms)
         reads = {}  # outside tensor -> bytes: each read once
         for i in ms:
-            own = nodes[i].activation_bytes - nodes[i].output_bytes
-            for j in nodes[i].after:
-                src = _behind_qdq(nodes, j)
-                own -= nodes[src].output_bytes
-                if src not in inside:
-                    reads[src] = nodes[src].output_bytes
-            if own > 0:  # what is left is a graph input's
-                reads[("input", i)] = own
-        writes = sum(nodes[i].output_bytes for i in ms if not readers.get(i)
-                     or any(_past_qdq(nodes, readers, r) not in inside for r in readers[i]))
+            n = nodes[i]
+            if not n.after:  # it reads graph inputs only
+                reads[("input", i)] = n.activation_bytes - n.output_bytes
+            for src in {_source(nodes, j) for j in n.after} - inside:
+                reads[src] = nodes[src].output_bytes
+        writes = sum(nodes[i].output_bytes for i in ms
+                     if any(_past_qdq(nodes, readers, r) not in inside for r in readers.get(i, [OUT])))
         last = ms[-1]
         for i in ms:
             if i != last:
@@ -701,51 +741,32 @@ def fuse_elementwise(cost: GraphCost) -> GraphCost:
     return replace(cost, nodes=nodes)
 
 
-def _behind_qdq(nodes, j: int) -> int:
-    """The node whose output reaches node j's reader through fused Quantize/DequantizeLinear
-    node j (j itself otherwise)."""
-    while _is_qdq(nodes[j]):
-        j = nodes[j].after[0]
-    return j
-
-
-def _past_qdq(nodes, readers, r: int) -> int:
-    """The node that reads through fused Quantize/DequantizeLinear node r (r itself otherwise)."""
-    while _is_qdq(nodes[r]) and len(readers.get(r, [])) == 1:
-        r = readers[r][0]
-    return r
-
-
 def concat_in_place(cost: GraphCost) -> GraphCost:
     """The cost as a compiler that has each producer of a float Concat write into its slice
-    of the output: the Concat moves nothing and dispatches nothing. An int8 Concat still
-    runs (it requantises its inputs to the output's one scale)."""
-    return replace(cost, nodes=[replace(n, fused=True) if n.op_type == "Concat" and n.runtime
-                                and n.precision != "int8" and not n.weight_bytes else n for n in cost.nodes])
+    of the output: the Concat moves nothing and dispatches nothing, where every input is a
+    node's own output once (a graph input, a constant or one tensor twice is still copied).
+    An int8 Concat still runs (it requantises its inputs to the output's one scale)."""
+    nodes = cost.nodes
+
+    def in_place(n: NodeCost) -> bool:
+        written = sum(nodes[_source(nodes, j)].output_bytes for j in n.after)
+        return (n.op_type == "Concat" and n.runtime and n.precision != "int8" and not n.weight_bytes
+                and written == n.output_bytes)
+
+    return replace(cost, nodes=[replace(n, fused=True) if in_place(n) else n for n in nodes])
 
 
 def fold_input_scale(cost: GraphCost) -> GraphCost:
     """The cost as a compiler that folds a constant scale of a graph input into the
     convolution that reads it (a scale commutes with a convolution's zero padding, an offset
     does not): the inputs of GraphCost.scaled_input_bytes are no longer converted but read by
-    that convolution, and the Mul or Div that scaled them (reading no node's output but past
-    fused Quantize/DequantizeLinear nodes) costs nothing."""
-    if not cost.scaled_input_bytes:
+    that convolution, and the Mul or Div nodes that scaled them (GraphCost.input_scales) cost
+    nothing."""
+    if not cost.input_scales:
         return cost
-    nodes = list(cost.nodes)
-    readers = _readers(nodes)
-
-    def from_input(j: int) -> bool:
-        return all(_is_qdq(nodes[k]) and from_input(k) for k in nodes[j].after)
-
-    def scales(i: int, n: NodeCost) -> bool:
-        r = readers.get(i, [])
-        return (n.op_type in ("Mul", "Div") and n.runtime and n.weight_bytes > 0 and from_input(i) and len(r) == 1
-                and nodes[_past_qdq(nodes, readers, r[0])].op_type in CONV_OPS)
-
-    nodes = [replace(n, fused=True) if scales(i, n) else n for i, n in enumerate(nodes)]
+    nodes = [replace(n, fused=True) if i in cost.input_scales else n for i, n in enumerate(cost.nodes)]
     return replace(cost, nodes=nodes, converted_input_bytes=cost.converted_input_bytes - cost.scaled_input_bytes,
-                   scaled_input_bytes=0)
+                   scaled_input_bytes=0, input_scales=())
 
 
 # a unit's `fusion` names, in the order they apply

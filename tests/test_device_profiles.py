@@ -162,9 +162,9 @@ def test_residual_fusion_folds_the_add_and_its_activation_into_the_convolution()
         parse_profile(on)
 
 
-def _graph(nodes, x_shape, y_shape, inits):
+def _graph(nodes, x_shape, y_shape, inits, outputs=("y",)):
     g = helper.make_graph(nodes, "t", [helper.make_tensor_value_info("x", TensorProto.FLOAT, x_shape)],
-                          [helper.make_tensor_value_info("y", TensorProto.FLOAT, y_shape)], inits)
+                          [helper.make_tensor_value_info(o, TensorProto.FLOAT, y_shape) for o in outputs], inits)
     return graph_cost(helper.make_model(g, opset_imports=[helper.make_opsetid("", 17)]))
 
 
@@ -186,7 +186,9 @@ def test_a_depthwise_output_read_by_one_pointwise_convolution_stays_on_chip():
                    (1, 8, 16, 16), inits)
     both = _graph([dw, helper.make_node("Conv", ["d", "wp"], ["p"]), helper.make_node("Add", ["p", "d"], ["y"])],
                   (1, 8, 16, 16), (1, 8, 16, 16), inits)
-    for c in (three, both):
+    shown = _graph([dw, helper.make_node("Conv", ["d", "wp"], ["y"])], (1, 8, 16, 16), (1, 8, 16, 16), inits,
+                   outputs=("y", "d"))  # the depthwise output is also the graph's
+    for c in (three, both, shown):
         assert fuse_depthwise_pointwise(c).nodes == c.nodes
 
 
@@ -205,8 +207,24 @@ def test_a_chain_of_elementwise_nodes_runs_as_one_kernel():
     assert fuse_elementwise(cost).total("bytes") == cost.total("bytes") - 3 * tensor
     leak = _graph(silu + [helper.make_node("Conv", ["s", "w"], ["t"]), helper.make_node("Add", ["m", "t"], ["y"])],
                   (1, 8, 16, 16), (1, 8, 16, 16), inits)
-    fs, fm = fuse_elementwise(leak).nodes[1:3]
-    assert fs.fused and fm.activation_bytes == 3 * tensor  # reads c once, writes the Sigmoid's and its own
+    fs, fm, _, add = fuse_elementwise(leak).nodes[1:5]
+    # the Add reads t, which depends on the chain: it stays out; the chain reads c once and
+    # writes the Sigmoid's output (t's input) and its own (the Add's)
+    assert fs.fused and not add.fused and fm.activation_bytes == 3 * tensor and add == leak.nodes[4]
+    # squeeze-and-excite after a SiLU: the gate's Mul reads the SiLU through a pooling branch
+    se = _graph(silu + [helper.make_node("GlobalAveragePool", ["m"], ["g"]), helper.make_node("Conv", ["g", "w"], ["q"]),
+                        helper.make_node("Sigmoid", ["q"], ["s2"]), helper.make_node("Mul", ["m", "s2"], ["y"])],
+                (1, 8, 16, 16), (1, 8, 16, 16), inits)
+    fused = fuse_elementwise(se).nodes
+    assert fused[1].fused and fused[2].activation_bytes == 2 * tensor and fused[6:] == se.nodes[6:]
+    # a view between is no second tensor, nor is one tensor read twice; a graph output is written
+    view = _graph([helper.make_node("Conv", ["x", "w"], ["c"]), helper.make_node("Reshape", ["c", "shape"], ["r"]),
+                   helper.make_node("Sigmoid", ["r"], ["s"]), helper.make_node("Mul", ["r", "s"], ["y"])],
+                  (1, 8, 16, 16), (1, 8, 256), inits + [numpy_helper.from_array(np.array([1, 8, 256]), "shape")])
+    assert fuse_elementwise(view).nodes[3].activation_bytes == 2 * tensor
+    twice = _graph([helper.make_node("Conv", ["x", "w"], ["c"]), helper.make_node("Mul", ["c", "c"], ["m"]),
+                    helper.make_node("Relu", ["m"], ["y"])], (1, 8, 16, 16), (1, 8, 16, 16), inits, outputs=("y", "m"))
+    assert fuse_elementwise(twice).nodes[2].activation_bytes == 3 * tensor  # reads c once, writes m and y
 
 
 def test_a_constant_scale_of_the_input_folds_into_the_convolution_and_an_offset_does_not():
@@ -228,6 +246,22 @@ def test_a_constant_scale_of_the_input_folds_into_the_convolution_and_an_offset_
     assert folded.converted_input_bytes == 0 and folded.nodes[0].fused and folded.nodes[1] == scaled.nodes[1]
     for c in (first("Sub"), first("Mul", "Relu")):
         assert c.converted_input_bytes == image and c.scaled_input_bytes == 0 and fold_input_scale(c) == c
+    # a Div into the constant (a reciprocal) and a per-pixel constant are no scale a convolution takes
+    into = _graph([helper.make_node("Div", ["k", "x"], ["s"]), helper.make_node("Conv", ["s", "w"], ["y"])], x, None, inits)
+    mask = _graph([helper.make_node("Mul", ["x", "m"], ["s"]), helper.make_node("Conv", ["s", "w"], ["y"])], x, None,
+                  inits + [weight("m", (1, 3, 16, 16))])
+    per_channel = _graph([helper.make_node("Mul", ["x", "c"], ["s"]), helper.make_node("Conv", ["s", "w"], ["y"])], x,
+                         None, inits + [weight("c", (1, 3, 1, 1))])
+    assert into.scaled_input_bytes == mask.scaled_input_bytes == 0 and per_channel.input_scales == (0,)
+    # the QDQ form: the input's QuantizeLinear reads no node, the scale folds as in the float form
+    q = [numpy_helper.from_array(np.array(0.02, np.float32), "qs"), numpy_helper.from_array(np.array(0, np.uint8), "qz")]
+    qdq = _graph([helper.make_node("QuantizeLinear", ["x", "qs", "qz"], ["xq"]),
+                  helper.make_node("DequantizeLinear", ["xq", "qs", "qz"], ["xd"]), helper.make_node("Mul", ["xd", "k"], ["s"]),
+                  helper.make_node("QuantizeLinear", ["s", "qs", "qz"], ["sq"]),
+                  helper.make_node("DequantizeLinear", ["sq", "qs", "qz"], ["sd"]),
+                  helper.make_node("Conv", ["sd", "w"], ["y"], pads=[1, 1, 1, 1])], x, None, inits + q)
+    folded = fold_input_scale(qdq)
+    assert qdq.input_scales == (2,) and folded.nodes[2].fused and folded.converted_input_bytes == 0
 
 
 def test_the_call_term_is_named_as_the_fit_names_it():
@@ -253,6 +287,10 @@ def test_a_float_concat_is_written_in_place_and_an_int8_one_runs():
     from device_profiles.costs import as_precision
     int8 = as_precision(cost, "int8")
     assert not concat_in_place(int8).nodes[2].fused and compiled(cost, ()).nodes == cost.nodes
+    # a graph input, or one tensor twice, is copied in
+    for ins in (["a", "x"], ["a", "a"]):
+        copied = _graph(nodes[:2] + [helper.make_node("Concat", ins, ["y"], axis=1)], (1, 8, 4, 4), (1, 16, 4, 4), [])
+        assert not concat_in_place(copied).nodes[2].fused
 
 
 def test_qdq_precision_and_int8_weight_bytes():

@@ -124,19 +124,19 @@ compute_units:
         source: int8 / 2 (Hexagon fp16 at half the int8 MAC rate)
     efficiency:
       conv:
-        value: 0.5963
+        value: 0.5974
         provenance: measured
         source: fitted 2026-12-25 by `python -m device_profiles fit` to 37 published measurements of 21 models (xr2_gen2/npu,
           runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
           10 held-out models never in the fit; share of a prediction up to 8%
       depthwise_conv:
-        value: 0.01617
+        value: 0.01613
         provenance: measured
         source: fitted 2026-12-25 by `python -m device_profiles fit` to 37 published measurements of 21 models (xr2_gen2/npu,
           runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
           10 held-out models never in the fit; share of a prediction up to 65%
       matmul:
-        value: 0.1573
+        value: 0.158
         provenance: measured
         source: fitted 2026-12-25 by `python -m device_profiles fit` to 37 published measurements of 21 models (xr2_gen2/npu,
           runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
@@ -147,31 +147,31 @@ compute_units:
         source: the prior (no measurement exercised it); as used by the fit 2026-12-21 (xr2_gen2/npu, runtime qnn_dlc, precisions
           fp16, int8, devices QCS8450 (Proxy))
       elementwise:
-        value: 0.2435
+        value: 0.2438
         provenance: estimate
         source: int8/elementwise x the median fp16/int8 ratio of conv, depthwise_conv, matmul (fp16 elementwise not identified
           by the measurements); as used by the fit 2026-12-25 (xr2_gen2/npu, runtime qnn_dlc, precisions fp16, int8, devices
           QCS8450 (Proxy))
       reduction:
-        value: 0.1641
+        value: 0.1643
         provenance: estimate
         source: int8/reduction x the median fp16/int8 ratio of conv, depthwise_conv, matmul (fp16 reduction not identified
           by the measurements); as used by the fit 2026-12-25 (xr2_gen2/npu, runtime qnn_dlc, precisions fp16, int8, devices
           QCS8450 (Proxy))
       data_movement:
-        value: 0.2461
+        value: 0.2464
         provenance: estimate
         source: int8/data_movement x the median fp16/int8 ratio of conv, depthwise_conv, matmul (fp16 data_movement not identified
           by the measurements); as used by the fit 2026-12-25 (xr2_gen2/npu, runtime qnn_dlc, precisions fp16, int8, devices
           QCS8450 (Proxy))
     dispatch_overhead_us:
-      value: 1.927
+      value: 1.91
       provenance: measured
       source: fitted 2026-12-25 by `python -m device_profiles fit` to 37 published measurements of 21 models (xr2_gen2/npu,
         runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
         10 held-out models never in the fit; share of a prediction up to 46%
     inference_overhead_us:
-      value: 53.4
+      value: 53.48
       provenance: measured
       source: fitted 2026-12-25 by `python -m device_profiles fit` to 37 published measurements of 21 models (xr2_gen2/npu,
         runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
@@ -179,7 +179,7 @@ compute_units:
     precision_overheads:
       int8:
         dispatch_overhead_us:
-          value: 1.928
+          value: 1.927
           provenance: measured
           source: fitted 2026-12-25 by `python -m device_profiles fit` to 37 published measurements of 21 models (xr2_gen2/npu,
             runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
@@ -187,26 +187,26 @@ compute_units:
     precision_efficiency:
       int8:
         conv:
-          value: 0.8625
+          value: 0.863
           provenance: measured
           source: fitted 2026-12-25 by `python -m device_profiles fit` to 37 published measurements of 21 models (xr2_gen2/npu,
             runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
             10 held-out models never in the fit; share of a prediction up to 8%
         data_movement:
-          value: 0.3587
+          value: 0.3588
           provenance: estimate
           source: 'not identified by the measurements (share of a prediction up to 0%): set by its tie to fp16/data_movement
             x the fitted int8/fp16 ratio; fitted 2026-12-25 by `python -m device_profiles fit` to 37 published measurements
             of 21 models (xr2_gen2/npu, runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
             10 held-out models never in the fit'
         depthwise_conv:
-          value: 0.02629
+          value: 0.02624
           provenance: measured
           source: fitted 2026-12-25 by `python -m device_profiles fit` to 37 published measurements of 21 models (xr2_gen2/npu,
             runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
             10 held-out models never in the fit; share of a prediction up to 44%
         elementwise:
-          value: 0.355
+          value: 0.3551
           provenance: estimate
           source: 'not identified by the measurements (share of a prediction up to 0%): set by its tie to fp16/elementwise
             x the fitted int8/fp16 ratio; fitted 2026-12-25 by `python -m device_profiles fit` to 37 published measurements
@@ -218,14 +218,14 @@ compute_units:
           source: the prior (no measurement exercised it); as used by the fit 2026-12-25 (xr2_gen2/npu, runtime qnn_dlc, precisions
             fp16, int8, devices QCS8450 (Proxy))
         matmul:
-          value: 0.2303
+          value: 0.2309
           provenance: estimate
           source: 'not identified by the measurements (share of a prediction up to 0%): set by its tie to fp16/matmul x the
             fitted int8/fp16 ratio; fitted 2026-12-25 by `python -m device_profiles fit` to 37 published measurements of 21
             models (xr2_gen2/npu, runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
             10 held-out models never in the fit'
         reduction:
-          value: 0.2391
+          value: 0.2392
           provenance: estimate
           source: 'not identified by the measurements (share of a prediction up to 0%): set by its tie to fp16/reduction x
             the fitted int8/fp16 ratio; fitted 2026-12-25 by `python -m device_profiles fit` to 37 published measurements
@@ -233,26 +233,26 @@ compute_units:
             10 held-out models never in the fit'
     memory_efficiency:
       fp16:
-        value: 1.377
+        value: 1.384
         provenance: measured
         source: fitted 2026-12-25 by `python -m device_profiles fit` to 37 published measurements of 21 models (xr2_gen2/npu,
           runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
           10 held-out models never in the fit; share of a prediction up to 44%
       int8:
-        value: 1.341
+        value: 1.342
         provenance: measured
         source: fitted 2026-12-25 by `python -m device_profiles fit` to 37 published measurements of 21 models (xr2_gen2/npu,
           runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
           10 held-out models never in the fit; share of a prediction up to 53%
     weight_memory_efficiency:
       fp16:
-        value: 0.464
+        value: 0.4642
         provenance: measured
         source: fitted 2026-12-25 by `python -m device_profiles fit` to 37 published measurements of 21 models (xr2_gen2/npu,
           runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
           10 held-out models never in the fit; share of a prediction up to 78%
       int8:
-        value: 0.913
+        value: 0.9131
         provenance: measured
         source: fitted 2026-12-25 by `python -m device_profiles fit` to 37 published measurements of 21 models (xr2_gen2/npu,
           runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
@@ -265,7 +265,7 @@ compute_units:
           efficientnet_b4, googlenet, mediapipe_hand_landmarks, resnet18, resnext101, resnext50, wideresnet50): median |error|
           12.1 %, worst x1.42; at least +-10%'
       high:
-        value: 1.32
+        value: 1.27
         provenance: measured
         source: 'measured / predicted latency of the 16 held-out measurements (convnext_base, convnext_tiny, efficientnet_b0,
           efficientnet_b4, googlenet, mediapipe_hand_landmarks, resnet18, resnext101, resnext50, wideresnet50): median |error|
@@ -276,9 +276,9 @@ compute_units:
       - device_profiles/measurements/aihub_v0.46.1.csv
       selection: xr2_gen2/npu, runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy)
       method: 'Huber IRLS Gauss-Newton on log latency, schedule critical_path, huber 0.1, prior weight 0.01 (chosen by leave-one-model-out
-        over the training models: {''sequential 1e-05'': 0.2192, ''sequential 0.0001'': 0.2173, ''sequential 0.001'': 0.2034,
-        ''sequential 0.01'': 0.1817, ''critical_path 1e-05'': 0.1741, ''critical_path 0.0001'': 0.1683, ''critical_path 0.001'':
-        0.1599, ''critical_path 0.01'': 0.1324}), tie weight 1.0; parameters under 2% of every prediction kept at the prior'
+        over the training models: {''sequential 1e-05'': 0.2183, ''sequential 0.0001'': 0.2172, ''sequential 0.001'': 0.2033,
+        ''sequential 0.01'': 0.1814, ''critical_path 1e-05'': 0.1748, ''critical_path 0.0001'': 0.1676, ''critical_path 0.001'':
+        0.1591, ''critical_path 0.01'': 0.1324}), tie weight 1.0; parameters under 2% of every prediction kept at the prior'
       train_models:
       - densenet121
       - efficientnet_v2_s
@@ -337,24 +337,24 @@ compute_units:
         - weights fp16
         - weights int8
         sd_log:
-        - 0.262
-        - 0.193
+        - 0.26
+        - 0.192
         - 0.176
         - 0.176
-        - 0.137
+        - 0.136
         - 0.124
-        - 0.0945
-        - 0.228
+        - 0.0951
+        - 0.227
         - 0.176
-        - 0.14
-        - 0.147
-        - 0.14
+        - 0.139
+        - 0.146
+        - 0.139
         - 0.159
-        - 0.14
-        - 0.167
+        - 0.139
+        - 0.166
         - 0.175
         - 0.11
-        - 0.147
+        - 0.146
         x95:
         - 1.67
         - 1.46
@@ -370,54 +370,54 @@ compute_units:
         - 1.31
         - 1.36
         - 1.31
-        - 1.39
+        - 1.38
         - 1.41
         - 1.24
         - 1.33
         correlation:
         - - 1.0
           - -0.344
-          - -0.598
+          - -0.597
           - 0.015
           - -0.034
-          - 0.002
-          - -0.006
+          - 0.003
+          - -0.005
           - 0.054
           - 0.015
           - 0.0
-          - -0.029
+          - -0.03
           - 0.0
           - 0.002
           - 0.0
-          - 0.017
+          - 0.02
           - 0.033
-          - -0.11
-          - -0.166
+          - -0.111
+          - -0.165
         - - -0.344
           - 1.0
           - 0.211
           - -0.005
-          - -0.115
-          - -0.004
-          - -0.124
-          - -0.025
+          - -0.113
+          - -0.005
+          - -0.128
+          - -0.024
           - 0.007
           - 0.015
-          - -0.053
+          - -0.052
           - 0.015
-          - 0.012
+          - 0.011
           - 0.015
-          - -0.19
+          - -0.192
           - -0.002
-          - -0.077
+          - -0.075
           - 0.053
-        - - -0.598
+        - - -0.597
           - 0.211
           - 1.0
           - 0.003
-          - -0.024
-          - 0.002
+          - -0.023
           - 0.001
+          - -0.0
           - -0.244
           - -0.007
           - -0.014
@@ -425,87 +425,87 @@ compute_units:
           - -0.014
           - -0.011
           - -0.014
-          - 0.004
+          - 0.003
           - -0.183
-          - 0.063
-          - 0.012
+          - 0.064
+          - 0.011
         - - 0.015
           - -0.005
           - 0.003
           - 1.0
           - 0.074
           - 0.048
-          - -0.007
+          - -0.006
           - -0.018
           - 0.621
           - -0.134
           - -0.067
           - -0.134
-          - -0.091
+          - -0.09
           - -0.134
-          - -0.039
+          - -0.04
           - 0.004
-          - -0.056
+          - -0.055
           - -0.035
         - - -0.034
-          - -0.115
-          - -0.024
+          - -0.113
+          - -0.023
           - 0.074
           - 1.0
-          - 0.078
-          - 0.068
-          - 0.043
-          - -0.054
+          - 0.079
+          - 0.069
+          - 0.042
+          - -0.053
           - -0.137
-          - 0.488
+          - 0.487
           - -0.137
-          - -0.076
+          - -0.075
           - -0.137
-          - -0.345
+          - -0.344
           - -0.078
-          - 0.05
-          - 0.032
-        - - 0.002
-          - -0.004
-          - 0.002
           - 0.048
-          - 0.078
+          - 0.032
+        - - 0.003
+          - -0.005
+          - 0.001
+          - 0.048
+          - 0.079
           - 1.0
-          - -0.0
+          - 0.001
           - -0.002
           - -0.044
           - -0.1
           - -0.037
           - -0.1
-          - 0.483
+          - 0.485
           - -0.1
-          - -0.104
+          - -0.107
           - 0.007
-          - 0.035
+          - 0.036
           - -0.0
-        - - -0.006
-          - -0.124
+        - - -0.005
+          - -0.128
+          - -0.0
+          - -0.006
+          - 0.069
           - 0.001
-          - -0.007
-          - 0.068
-          - -0.0
           - 1.0
           - 0.003
           - -0.011
-          - -0.007
+          - -0.008
           - 0.035
-          - -0.007
-          - -0.007
-          - -0.007
-          - -0.183
+          - -0.008
           - -0.006
-          - -0.301
+          - -0.008
+          - -0.186
+          - -0.006
+          - -0.3
           - 0.003
         - - 0.054
-          - -0.025
+          - -0.024
           - -0.244
           - -0.018
-          - 0.043
+          - 0.042
           - -0.002
           - 0.003
           - 1.0
@@ -515,7 +515,7 @@ compute_units:
           - 0.011
           - 0.009
           - 0.012
-          - -0.014
+          - -0.013
           - -0.376
           - -0.003
           - -0.184
@@ -523,7 +523,7 @@ compute_units:
           - 0.007
           - -0.007
           - 0.621
-          - -0.054
+          - -0.053
           - -0.044
           - -0.011
           - -0.013
@@ -535,7 +535,7 @@ compute_units:
           - 0.133
           - 0.015
           - -0.024
-          - -0.043
+          - -0.042
           - -0.046
         - - 0.0
           - 0.015
@@ -543,23 +543,23 @@ compute_units:
           - -0.134
           - -0.137
           - -0.1
-          - -0.007
+          - -0.008
           - 0.012
           - 0.133
           - 1.0
           - 0.163
           - 0.291
-          - 0.199
+          - 0.198
           - 0.291
           - 0.055
           - -0.028
           - -0.002
           - 0.001
-        - - -0.029
-          - -0.053
+        - - -0.03
+          - -0.052
           - -0.071
           - -0.067
-          - 0.488
+          - 0.487
           - -0.037
           - 0.035
           - 0.085
@@ -569,9 +569,9 @@ compute_units:
           - 0.162
           - 0.122
           - 0.163
+          - -0.16
           - -0.161
-          - -0.161
-          - 0.029
+          - 0.028
           - 0.049
         - - 0.0
           - 0.015
@@ -579,35 +579,35 @@ compute_units:
           - -0.134
           - -0.137
           - -0.1
-          - -0.007
+          - -0.008
           - 0.011
           - 0.133
           - 0.291
           - 0.162
           - 1.0
-          - 0.199
+          - 0.198
           - 0.291
-          - 0.055
+          - 0.056
           - -0.028
           - -0.002
           - 0.001
         - - 0.002
-          - 0.012
+          - 0.011
           - -0.011
-          - -0.091
-          - -0.076
-          - 0.483
-          - -0.007
+          - -0.09
+          - -0.075
+          - 0.485
+          - -0.006
           - 0.009
           - 0.091
-          - 0.199
+          - 0.198
           - 0.122
-          - 0.199
+          - 0.198
           - 1.0
-          - 0.199
-          - -0.011
+          - 0.198
+          - -0.012
           - -0.021
-          - 0.018
+          - 0.019
           - 0.001
         - - 0.0
           - 0.015
@@ -615,36 +615,36 @@ compute_units:
           - -0.134
           - -0.137
           - -0.1
-          - -0.007
+          - -0.008
           - 0.012
           - 0.133
           - 0.291
           - 0.163
           - 0.291
-          - 0.199
+          - 0.198
           - 1.0
           - 0.055
           - -0.028
           - -0.002
           - 0.001
-        - - 0.017
-          - -0.19
-          - 0.004
-          - -0.039
-          - -0.345
-          - -0.104
-          - -0.183
-          - -0.014
+        - - 0.02
+          - -0.192
+          - 0.003
+          - -0.04
+          - -0.344
+          - -0.107
+          - -0.186
+          - -0.013
           - 0.015
           - 0.055
-          - -0.161
-          - 0.055
-          - -0.011
+          - -0.16
+          - 0.056
+          - -0.012
           - 0.055
           - 1.0
           - 0.026
-          - -0.306
-          - -0.011
+          - -0.304
+          - -0.012
         - - 0.033
           - -0.002
           - -0.183
@@ -663,27 +663,27 @@ compute_units:
           - 1.0
           - -0.007
           - -0.256
-        - - -0.11
-          - -0.077
-          - 0.063
-          - -0.056
-          - 0.05
-          - 0.035
-          - -0.301
+        - - -0.111
+          - -0.075
+          - 0.064
+          - -0.055
+          - 0.048
+          - 0.036
+          - -0.3
           - -0.003
-          - -0.043
+          - -0.042
           - -0.002
-          - 0.029
+          - 0.028
           - -0.002
-          - 0.018
+          - 0.019
           - -0.002
-          - -0.306
+          - -0.304
           - -0.007
           - 1.0
-          - 0.021
-        - - -0.166
+          - 0.022
+        - - -0.165
           - 0.053
-          - 0.012
+          - 0.011
           - -0.035
           - 0.032
           - -0.0
@@ -695,9 +695,9 @@ compute_units:
           - 0.001
           - 0.001
           - 0.001
-          - -0.011
+          - -0.012
           - -0.256
-          - 0.021
+          - 0.022
           - 1.0
       priors:
         call: 16.92
@@ -725,12 +725,12 @@ compute_units:
         weights int8: 1.05
       train_error:
         n: 37
-        median_abs_error_pct: 6.707
-        max_abs_error_pct: 58.64
-        worst_factor: 1.586
+        median_abs_error_pct: 6.718
+        max_abs_error_pct: 58.69
+        worst_factor: 1.587
         within_1_5x: 35
         within_25pct: 33
-        band_low: 0.6304
+        band_low: 0.6302
         band_high: 1.511
       held_out_error:
         n: 16
@@ -740,26 +740,26 @@ compute_units:
         within_1_5x: 16
         within_25pct: 15
         band_low: 0.7026
-        band_high: 1.324
+        band_high: 1.275
       held_out:
       - model: resnet18
         precision: fp16
         runtime: qnn_dlc
-        predicted_ms: 2.238
+        predicted_ms: 2.231
         measured_ms: 2.432
-        error_pct: -8.0
+        error_pct: -8.3
       - model: resnet18
         precision: int8
         runtime: qnn_dlc
-        predicted_ms: 0.6446
+        predicted_ms: 0.6447
         measured_ms: 0.743
         error_pct: -13.2
       - model: resnext50
         precision: fp16
         runtime: qnn_dlc
-        predicted_ms: 3.849
+        predicted_ms: 3.837
         measured_ms: 3.963
-        error_pct: -2.9
+        error_pct: -3.2
       - model: resnext50
         precision: int8
         runtime: qnn_dlc
@@ -769,45 +769,45 @@ compute_units:
       - model: resnext101
         precision: fp16
         runtime: qnn_dlc
-        predicted_ms: 10.4
+        predicted_ms: 10.38
         measured_ms: 9.874
-        error_pct: 5.3
+        error_pct: 5.1
       - model: resnext101
         precision: int8
         runtime: qnn_dlc
-        predicted_ms: 3.289
+        predicted_ms: 3.288
         measured_ms: 3.877
         error_pct: -15.2
       - model: wideresnet50
         precision: fp16
         runtime: qnn_dlc
-        predicted_ms: 7.907
+        predicted_ms: 7.894
         measured_ms: 9.191
-        error_pct: -14.0
+        error_pct: -14.1
       - model: wideresnet50
         precision: int8
         runtime: qnn_dlc
-        predicted_ms: 2.348
+        predicted_ms: 2.347
         measured_ms: 2.537
         error_pct: -7.5
       - model: efficientnet_b0
         precision: fp16
         runtime: qnn_dlc
-        predicted_ms: 2.751
+        predicted_ms: 2.835
         measured_ms: 3.601
-        error_pct: -23.6
+        error_pct: -21.3
       - model: efficientnet_b4
         precision: fp16
         runtime: qnn_dlc
-        predicted_ms: 5.894
+        predicted_ms: 6.124
         measured_ms: 7.805
-        error_pct: -24.5
+        error_pct: -21.5
       - model: googlenet
         precision: fp16
         runtime: qnn_dlc
-        predicted_ms: 1.725
+        predicted_ms: 1.717
         measured_ms: 1.766
-        error_pct: -2.3
+        error_pct: -2.7
       - model: googlenet
         precision: int8
         runtime: qnn_dlc
@@ -817,31 +817,31 @@ compute_units:
       - model: convnext_tiny
         precision: fp16
         runtime: qnn_dlc
-        predicted_ms: 7.945
+        predicted_ms: 7.989
         measured_ms: 9.628
-        error_pct: -17.5
+        error_pct: -17.0
       - model: convnext_base
         precision: fp16
         runtime: qnn_dlc
-        predicted_ms: 20.39
+        predicted_ms: 20.49
         measured_ms: 20.603
-        error_pct: -1.0
+        error_pct: -0.5
       - model: mediapipe_hand_landmarks
         precision: fp16
         runtime: qnn_dlc
-        predicted_ms: 0.7853
+        predicted_ms: 0.7843
         measured_ms: 0.966
-        error_pct: -18.7
+        error_pct: -18.8
       - model: mediapipe_hand_landmarks
         precision: int8
         runtime: qnn_dlc
-        predicted_ms: 0.3677
+        predicted_ms: 0.3678
         measured_ms: 0.398
         error_pct: -7.6
     schedule:
       value: critical_path
       provenance: measured
-      source: 'chosen by leave-one-model-out over the training models (best mean |log error|: sequential 0.182, critical_path
+      source: 'chosen by leave-one-model-out over the training models (best mean |log error|: sequential 0.181, critical_path
         0.132); fitted 2026-12-25 by `python -m device_profiles fit` to 37 published measurements of 21 models (xr2_gen2/npu,
         runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
         10 held-out models never in the fit'
@@ -880,30 +880,30 @@ compute_units:
             source: int8 / 2 (Hexagon fp16 at half the int8 MAC rate)
         efficiency:
           conv:
-            value: 0.6631
+            value: 0.6639
             provenance: measured
             source: fitted 2026-12-25 by `python -m device_profiles fit` to 38 published measurements of 21 models (xr2_gen2/npu,
               runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
               10 held-out models never in the fit; share of a prediction up to 6%
           depthwise_conv:
-            value: 0.01821
+            value: 0.01813
             provenance: measured
             source: fitted 2026-12-25 by `python -m device_profiles fit` to 38 published measurements of 21 models (xr2_gen2/npu,
               runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
               10 held-out models never in the fit; share of a prediction up to 61%
           matmul:
-            value: 0.2123
+            value: 0.2134
             provenance: measured
             source: fitted 2026-12-25 by `python -m device_profiles fit` to 38 published measurements of 21 models (xr2_gen2/npu,
               runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
-              10 held-out models never in the fit; share of a prediction up to 71%
+              10 held-out models never in the fit; share of a prediction up to 70%
           grid_sample:
             value: 0.02
             provenance: estimate
             source: the prior (no measurement exercised it); as used by the fit 2026-12-21 (xr2_gen2/npu, runtime qnn_dlc,
               precisions fp16, int8, devices QCS8450 (Proxy))
           elementwise:
-            value: 0.3058
+            value: 0.3057
             provenance: estimate
             source: int8/elementwise x the median fp16/int8 ratio of conv, depthwise_conv, matmul (fp16 elementwise not identified
               by the measurements); as used by the fit 2026-12-25 (xr2_gen2/npu, runtime tflite, precisions fp16, int8, devices
@@ -915,19 +915,19 @@ compute_units:
               by the measurements); as used by the fit 2026-12-25 (xr2_gen2/npu, runtime tflite, precisions fp16, int8, devices
               QCS8450 (Proxy))
           data_movement:
-            value: 0.3088
+            value: 0.3087
             provenance: estimate
             source: int8/data_movement x the median fp16/int8 ratio of conv, depthwise_conv, matmul (fp16 data_movement not
               identified by the measurements); as used by the fit 2026-12-25 (xr2_gen2/npu, runtime tflite, precisions fp16,
               int8, devices QCS8450 (Proxy))
         dispatch_overhead_us:
-          value: 2.07
+          value: 2.055
           provenance: measured
           source: fitted 2026-12-25 by `python -m device_profiles fit` to 38 published measurements of 21 models (xr2_gen2/npu,
             runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
             10 held-out models never in the fit; share of a prediction up to 54%
         inference_overhead_us:
-          value: 38.78
+          value: 39.11
           provenance: measured
           source: fitted 2026-12-25 by `python -m device_profiles fit` to 38 published measurements of 21 models (xr2_gen2/npu,
             runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
@@ -935,7 +935,7 @@ compute_units:
         precision_overheads:
           int8:
             dispatch_overhead_us:
-              value: 2.299
+              value: 2.295
               provenance: measured
               source: fitted 2026-12-25 by `python -m device_profiles fit` to 38 published measurements of 21 models (xr2_gen2/npu,
                 runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
@@ -943,7 +943,7 @@ compute_units:
         precision_efficiency:
           int8:
             conv:
-              value: 0.7267
+              value: 0.7275
               provenance: measured
               source: fitted 2026-12-25 by `python -m device_profiles fit` to 38 published measurements of 21 models (xr2_gen2/npu,
                 runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
@@ -956,7 +956,7 @@ compute_units:
                 of 21 models (xr2_gen2/npu, runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
                 10 held-out models never in the fit'
             depthwise_conv:
-              value: 0.02304
+              value: 0.02298
               provenance: measured
               source: fitted 2026-12-25 by `python -m device_profiles fit` to 38 published measurements of 21 models (xr2_gen2/npu,
                 runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
@@ -974,11 +974,11 @@ compute_units:
               source: the prior (no measurement exercised it); as used by the fit 2026-12-25 (xr2_gen2/npu, runtime tflite,
                 precisions fp16, int8, devices QCS8450 (Proxy))
             matmul:
-              value: 0.2192
+              value: 0.2203
               provenance: measured
               source: fitted 2026-12-25 by `python -m device_profiles fit` to 38 published measurements of 21 models (xr2_gen2/npu,
                 runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
-                10 held-out models never in the fit; share of a prediction up to 77%
+                10 held-out models never in the fit; share of a prediction up to 76%
             reduction:
               value: 0.2269
               provenance: estimate
@@ -988,26 +988,26 @@ compute_units:
                 10 held-out models never in the fit'
         memory_efficiency:
           fp16:
-            value: 1.28
+            value: 1.29
             provenance: measured
             source: fitted 2026-12-25 by `python -m device_profiles fit` to 38 published measurements of 21 models (xr2_gen2/npu,
               runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
               10 held-out models never in the fit; share of a prediction up to 46%
           int8:
-            value: 1.653
+            value: 1.651
             provenance: measured
             source: fitted 2026-12-25 by `python -m device_profiles fit` to 38 published measurements of 21 models (xr2_gen2/npu,
               runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
               10 held-out models never in the fit; share of a prediction up to 46%
         weight_memory_efficiency:
           fp16:
-            value: 0.4888
+            value: 0.4886
             provenance: measured
             source: fitted 2026-12-25 by `python -m device_profiles fit` to 38 published measurements of 21 models (xr2_gen2/npu,
               runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
               10 held-out models never in the fit; share of a prediction up to 78%
           int8:
-            value: 0.8453
+            value: 0.8461
             provenance: measured
             source: fitted 2026-12-25 by `python -m device_profiles fit` to 38 published measurements of 21 models (xr2_gen2/npu,
               runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
@@ -1018,22 +1018,22 @@ compute_units:
             provenance: measured
             source: 'measured / predicted latency of the 16 held-out measurements (convnext_base, convnext_tiny, efficientnet_b0,
               efficientnet_b4, googlenet, mediapipe_hand_landmarks, resnet18, resnext101, resnext50, wideresnet50): median
-              |error| 10.7 %, worst x1.34; at least +-10%'
+              |error| 10.8 %, worst x1.33; at least +-10%'
           high:
-            value: 1.34
+            value: 1.33
             provenance: measured
             source: 'measured / predicted latency of the 16 held-out measurements (convnext_base, convnext_tiny, efficientnet_b0,
               efficientnet_b4, googlenet, mediapipe_hand_landmarks, resnet18, resnext101, resnext50, wideresnet50): median
-              |error| 10.7 %, worst x1.34; at least +-10%'
+              |error| 10.8 %, worst x1.33; at least +-10%'
         fit:
           date: '2026-12-25'
           files:
           - device_profiles/measurements/aihub_v0.46.1.csv
           selection: xr2_gen2/npu, runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy)
           method: 'Huber IRLS Gauss-Newton on log latency, schedule critical_path, huber 0.1, prior weight 0.01 (chosen by
-            leave-one-model-out over the training models: {''sequential 1e-05'': 0.2763, ''sequential 0.0001'': 0.2701, ''sequential
-            0.001'': 0.2419, ''sequential 0.01'': 0.1907, ''critical_path 1e-05'': 0.2483, ''critical_path 0.0001'': 0.2385,
-            ''critical_path 0.001'': 0.2049, ''critical_path 0.01'': 0.159}), tie weight 1.0; parameters under 2% of every
+            leave-one-model-out over the training models: {''sequential 1e-05'': 0.2754, ''sequential 0.0001'': 0.2692, ''sequential
+            0.001'': 0.2412, ''sequential 0.01'': 0.1906, ''critical_path 1e-05'': 0.2504, ''critical_path 0.0001'': 0.2434,
+            ''critical_path 0.001'': 0.2051, ''critical_path 0.01'': 0.1587}), tie weight 1.0; parameters under 2% of every
             prediction kept at the prior'
           train_models:
           - densenet121
@@ -1093,13 +1093,13 @@ compute_units:
             - weights fp16
             - weights int8
             sd_log:
-            - 0.373
-            - 0.2
+            - 0.369
+            - 0.199
             - 0.172
             - 0.191
-            - 0.154
+            - 0.153
             - 0.14
-            - 0.101
+            - 0.102
             - 0.464
             - 0.19
             - 0.151
@@ -1108,11 +1108,11 @@ compute_units:
             - 0.152
             - 0.151
             - 0.171
-            - 0.204
+            - 0.203
             - 0.122
             - 0.15
             x95:
-            - 2.08
+            - 2.06
             - 1.48
             - 1.4
             - 1.45
@@ -1132,64 +1132,64 @@ compute_units:
             - 1.34
             correlation:
             - - 1.0
-              - -0.528
-              - -0.613
+              - -0.525
+              - -0.611
               - 0.013
-              - -0.004
-              - 0.003
-              - 0.034
-              - 0.13
-              - 0.013
-              - -0.0
-              - -0.007
-              - -0.0
-              - 0.006
-              - -0.0
-              - 0.066
-              - 0.052
-              - -0.105
-              - -0.163
-            - - -0.528
-              - 1.0
-              - 0.329
               - -0.005
-              - -0.094
-              - 0.001
-              - -0.106
-              - -0.072
+              - 0.005
+              - 0.036
+              - 0.129
+              - 0.013
+              - 0.0
+              - -0.008
+              - 0.0
+              - 0.008
+              - 0.0
+              - 0.067
+              - 0.052
+              - -0.107
+              - -0.162
+            - - -0.525
+              - 1.0
+              - 0.326
+              - -0.005
+              - -0.092
+              - -0.001
+              - -0.111
+              - -0.071
               - 0.003
               - 0.011
-              - -0.045
+              - -0.044
               - 0.011
-              - 0.008
+              - 0.006
               - 0.011
-              - -0.204
+              - -0.207
               - -0.022
-              - -0.061
+              - -0.059
               - 0.083
-            - - -0.613
-              - 0.329
+            - - -0.611
+              - 0.326
               - 1.0
               - 0.007
-              - -0.048
-              - -0.0
-              - -0.024
+              - -0.046
+              - -0.002
+              - -0.025
               - -0.361
               - -0.002
-              - -0.013
-              - -0.095
               - -0.014
-              - -0.016
-              - -0.013
-              - -0.024
+              - -0.094
+              - -0.014
+              - -0.019
+              - -0.014
+              - -0.025
               - -0.166
-              - 0.061
+              - 0.062
               - 0.01
             - - 0.013
               - -0.005
               - 0.007
               - 1.0
-              - 0.078
+              - 0.079
               - 0.066
               - -0.003
               - -0.018
@@ -1197,79 +1197,79 @@ compute_units:
               - -0.13
               - -0.059
               - -0.13
-              - -0.073
+              - -0.072
               - -0.13
-              - -0.044
-              - -0.004
+              - -0.045
+              - -0.003
               - -0.041
               - -0.044
-            - - -0.004
-              - -0.094
-              - -0.048
-              - 0.078
+            - - -0.005
+              - -0.092
+              - -0.046
+              - 0.079
               - 1.0
-              - 0.112
-              - 0.067
-              - 0.031
+              - 0.113
+              - 0.068
+              - 0.03
               - -0.056
               - -0.144
-              - 0.491
-              - -0.145
-              - -0.056
+              - 0.49
               - -0.144
-              - -0.34
               - -0.055
-              - 0.056
+              - -0.144
+              - -0.339
+              - -0.055
+              - 0.055
               - 0.023
-            - - 0.003
-              - 0.001
-              - -0.0
-              - 0.066
-              - 0.112
-              - 1.0
-              - 0.007
-              - 0.003
-              - -0.059
-              - -0.135
-              - -0.042
-              - -0.135
-              - 0.452
-              - -0.135
-              - -0.147
-              - -0.014
-              - 0.05
-              - 0.009
-            - - 0.034
-              - -0.106
-              - -0.024
-              - -0.003
-              - 0.067
-              - 0.007
-              - 1.0
-              - 0.007
-              - -0.009
-              - -0.009
-              - 0.033
-              - -0.009
-              - -0.003
-              - -0.009
-              - -0.197
+            - - 0.005
+              - -0.001
               - -0.002
-              - -0.293
+              - 0.066
+              - 0.113
+              - 1.0
+              - 0.009
+              - 0.005
+              - -0.06
+              - -0.136
+              - -0.042
+              - -0.136
+              - 0.453
+              - -0.136
+              - -0.15
+              - -0.015
+              - 0.05
+              - 0.01
+            - - 0.036
+              - -0.111
+              - -0.025
+              - -0.003
+              - 0.068
+              - 0.009
+              - 1.0
+              - 0.007
+              - -0.009
+              - -0.009
+              - 0.034
+              - -0.009
+              - -0.002
+              - -0.009
+              - -0.199
+              - -0.002
+              - -0.292
               - -0.004
-            - - 0.13
-              - -0.072
+            - - 0.129
+              - -0.071
               - -0.361
               - -0.018
-              - 0.031
-              - 0.003
+              - 0.03
+              - 0.005
               - 0.007
               - 1.0
               - -0.018
               - 0.007
-              - 0.059
+              - 0.058
               - 0.006
-              - 0.014
+              - 0.016
               - 0.007
               - -0.002
               - -0.299
@@ -1280,7 +1280,7 @@ compute_units:
               - -0.002
               - 0.619
               - -0.056
-              - -0.059
+              - -0.06
               - -0.009
               - -0.018
               - 1.0
@@ -1293,163 +1293,163 @@ compute_units:
               - -0.036
               - -0.036
               - -0.06
-            - - -0.0
+            - - 0.0
               - 0.011
-              - -0.013
+              - -0.014
               - -0.13
               - -0.144
-              - -0.135
+              - -0.136
               - -0.009
               - 0.007
               - 0.128
               - 1.0
-              - 0.146
+              - 0.147
               - 0.281
-              - 0.162
-              - 0.281
-              - 0.064
-              - -0.028
-              - -0.008
-              - 0.001
-            - - -0.007
-              - -0.045
-              - -0.095
-              - -0.059
-              - 0.491
-              - -0.042
-              - 0.033
-              - 0.059
-              - 0.076
-              - 0.146
-              - 1.0
-              - 0.145
-              - 0.105
-              - 0.146
-              - -0.155
-              - -0.128
-              - 0.028
-              - 0.039
-            - - -0.0
-              - 0.011
-              - -0.014
-              - -0.13
-              - -0.145
-              - -0.135
-              - -0.009
-              - 0.006
-              - 0.128
-              - 0.281
-              - 0.145
-              - 1.0
               - 0.161
               - 0.281
               - 0.064
               - -0.029
               - -0.008
-              - -0.0
-            - - 0.006
-              - 0.008
-              - -0.016
-              - -0.073
-              - -0.056
-              - 0.452
-              - -0.003
-              - 0.014
+              - 0.001
+            - - -0.008
+              - -0.044
+              - -0.094
+              - -0.059
+              - 0.49
+              - -0.042
+              - 0.034
+              - 0.058
               - 0.076
-              - 0.162
-              - 0.105
-              - 0.161
+              - 0.147
               - 1.0
-              - 0.162
-              - -0.03
-              - -0.06
-              - 0.021
-              - 0.015
-            - - -0.0
+              - 0.146
+              - 0.106
+              - 0.147
+              - -0.154
+              - -0.127
+              - 0.027
+              - 0.039
+            - - 0.0
               - 0.011
-              - -0.013
+              - -0.014
               - -0.13
               - -0.144
-              - -0.135
+              - -0.136
+              - -0.009
+              - 0.006
+              - 0.128
+              - 0.281
+              - 0.146
+              - 1.0
+              - 0.16
+              - 0.281
+              - 0.064
+              - -0.029
+              - -0.008
+              - 0.0
+            - - 0.008
+              - 0.006
+              - -0.019
+              - -0.072
+              - -0.055
+              - 0.453
+              - -0.002
+              - 0.016
+              - 0.076
+              - 0.161
+              - 0.106
+              - 0.16
+              - 1.0
+              - 0.161
+              - -0.032
+              - -0.063
+              - 0.021
+              - 0.016
+            - - 0.0
+              - 0.011
+              - -0.014
+              - -0.13
+              - -0.144
+              - -0.136
               - -0.009
               - 0.007
               - 0.128
               - 0.281
-              - 0.146
+              - 0.147
               - 0.281
-              - 0.162
+              - 0.161
               - 1.0
               - 0.064
-              - -0.028
+              - -0.029
               - -0.008
               - 0.001
-            - - 0.066
-              - -0.204
-              - -0.024
-              - -0.044
-              - -0.34
-              - -0.147
-              - -0.197
+            - - 0.067
+              - -0.207
+              - -0.025
+              - -0.045
+              - -0.339
+              - -0.15
+              - -0.199
               - -0.002
               - 0.018
               - 0.064
-              - -0.155
+              - -0.154
               - 0.064
-              - -0.03
+              - -0.032
               - 0.064
               - 1.0
               - 0.023
-              - -0.317
+              - -0.315
               - -0.019
             - - 0.052
               - -0.022
               - -0.166
-              - -0.004
+              - -0.003
               - -0.055
-              - -0.014
+              - -0.015
               - -0.002
               - -0.299
               - -0.036
-              - -0.028
-              - -0.128
               - -0.029
-              - -0.06
-              - -0.028
+              - -0.127
+              - -0.029
+              - -0.063
+              - -0.029
               - 0.023
               - 1.0
               - -0.009
               - -0.247
-            - - -0.105
-              - -0.061
-              - 0.061
+            - - -0.107
+              - -0.059
+              - 0.062
               - -0.041
-              - 0.056
+              - 0.055
               - 0.05
-              - -0.293
+              - -0.292
               - -0.011
               - -0.036
               - -0.008
-              - 0.028
+              - 0.027
               - -0.008
               - 0.021
               - -0.008
-              - -0.317
+              - -0.315
               - -0.009
               - 1.0
               - 0.021
-            - - -0.163
+            - - -0.162
               - 0.083
               - 0.01
               - -0.044
               - 0.023
-              - 0.009
+              - 0.01
               - -0.004
               - -0.223
               - -0.06
               - 0.001
               - 0.039
-              - -0.0
-              - 0.015
+              - 0.0
+              - 0.016
               - 0.001
               - -0.019
               - -0.247
@@ -1481,29 +1481,29 @@ compute_units:
             weights int8: 0.9351
           train_error:
             n: 38
-            median_abs_error_pct: 8.695
-            max_abs_error_pct: 56.15
-            worst_factor: 1.61
+            median_abs_error_pct: 8.854
+            max_abs_error_pct: 56.31
+            worst_factor: 1.609
             within_1_5x: 36
             within_25pct: 32
-            band_low: 0.6404
-            band_high: 1.61
+            band_low: 0.6398
+            band_high: 1.609
           held_out_error:
             n: 16
-            median_abs_error_pct: 10.72
-            max_abs_error_pct: 25.25
-            worst_factor: 1.338
+            median_abs_error_pct: 10.77
+            max_abs_error_pct: 24.61
+            worst_factor: 1.326
             within_1_5x: 16
-            within_25pct: 15
-            band_low: 0.8683
-            band_high: 1.338
+            within_25pct: 16
+            band_low: 0.8681
+            band_high: 1.326
           held_out:
           - model: resnet18
             precision: fp16
             runtime: tflite
-            predicted_ms: 2.186
+            predicted_ms: 2.179
             measured_ms: 2.478
-            error_pct: -11.8
+            error_pct: -12.1
           - model: resnet18
             precision: int8
             runtime: tflite
@@ -1513,87 +1513,87 @@ compute_units:
           - model: resnext50
             precision: fp16
             runtime: tflite
-            predicted_ms: 3.828
+            predicted_ms: 3.815
             measured_ms: 4.056
-            error_pct: -5.6
+            error_pct: -6.0
           - model: resnext50
             precision: int8
             runtime: tflite
             predicted_ms: 1.153
             measured_ms: 1.276
-            error_pct: -9.7
+            error_pct: -9.6
           - model: resnext101
             precision: fp16
             runtime: tflite
-            predicted_ms: 10.16
+            predicted_ms: 10.14
             measured_ms: 9.84
-            error_pct: 3.3
+            error_pct: 3.1
           - model: resnext101
             precision: int8
             runtime: tflite
-            predicted_ms: 3.211
+            predicted_ms: 3.21
             measured_ms: 3.873
             error_pct: -17.1
           - model: wideresnet50
             precision: fp16
             runtime: tflite
-            predicted_ms: 7.627
+            predicted_ms: 7.616
             measured_ms: 8.173
-            error_pct: -6.7
+            error_pct: -6.8
           - model: wideresnet50
             precision: int8
             runtime: tflite
-            predicted_ms: 2.348
+            predicted_ms: 2.347
             measured_ms: 2.398
             error_pct: -2.1
           - model: efficientnet_b0
             precision: fp16
             runtime: tflite
-            predicted_ms: 2.78
+            predicted_ms: 2.869
             measured_ms: 3.616
-            error_pct: -23.1
+            error_pct: -20.7
           - model: efficientnet_b4
             precision: fp16
             runtime: tflite
-            predicted_ms: 5.906
+            predicted_ms: 6.152
             measured_ms: 7.901
-            error_pct: -25.3
+            error_pct: -22.1
           - model: googlenet
             precision: fp16
             runtime: tflite
-            predicted_ms: 1.711
+            predicted_ms: 1.704
             measured_ms: 1.766
-            error_pct: -3.1
+            error_pct: -3.5
           - model: googlenet
             precision: int8
             runtime: tflite
-            predicted_ms: 0.4906
+            predicted_ms: 0.4907
             measured_ms: 0.426
             error_pct: 15.2
           - model: convnext_tiny
             precision: fp16
             runtime: tflite
-            predicted_ms: 7.124
+            predicted_ms: 7.174
             measured_ms: 8.877
-            error_pct: -19.7
+            error_pct: -19.2
           - model: convnext_base
             precision: fp16
             runtime: tflite
-            predicted_ms: 17.27
+            predicted_ms: 17.38
             measured_ms: 19.73
-            error_pct: -12.5
+            error_pct: -11.9
           - model: mediapipe_hand_landmarks
             precision: fp16
             runtime: tflite
-            predicted_ms: 0.75
+            predicted_ms: 0.7494
             measured_ms: 0.994
-            error_pct: -24.5
+            error_pct: -24.6
           - model: mediapipe_hand_landmarks
             precision: int8
             runtime: tflite
-            predicted_ms: 0.3702
+            predicted_ms: 0.3706
             measured_ms: 0.403
-            error_pct: -8.1
+            error_pct: -8.0
         schedule:
           value: critical_path
           provenance: measured
@@ -1623,7 +1623,7 @@ compute_units:
             out at x1.6 (docs/device-profiles.md)'
         input_ns_per_byte:
           fp16:
-            value: 1.597
+            value: 1.586
             provenance: measured
             source: fitted 2026-12-25 by `python -m device_profiles fit` to 38 published measurements of 21 models (xr2_gen2/npu,
               runtime tflite, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
@@ -1636,13 +1636,13 @@ compute_units:
               10 held-out models never in the fit; share of a prediction up to 31%
     input_ns_per_byte:
       fp16:
-        value: 1.568
+        value: 1.558
         provenance: measured
         source: fitted 2026-12-25 by `python -m device_profiles fit` to 37 published measurements of 21 models (xr2_gen2/npu,
           runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
           10 held-out models never in the fit; share of a prediction up to 73%
       int8:
-        value: 0.3352
+        value: 0.3353
         provenance: measured
         source: fitted 2026-12-25 by `python -m device_profiles fit` to 37 published measurements of 21 models (xr2_gen2/npu,
           runtime qnn_dlc, precisions fp16, int8, devices QCS8450 (Proxy); device_profiles/measurements/aihub_v0.46.1.csv);
