@@ -546,6 +546,14 @@ def graph_cost(model: onnx.ModelProto | str | Path, name: str = "graph", *, bind
                      tuple(sorted(position[id(c)] for by in scales.values() for c in by)), outputs)
 
 
+def _past_qdq_nodes(name: str, consumers: dict) -> list:
+    """The nodes that read tensor `name`, looking through Quantize/DequantizeLinear."""
+    out = []
+    for c in consumers.get(name, []):
+        out += _past_qdq_nodes(c.output[0], consumers) if c.op_type in ("QuantizeLinear", "DequantizeLinear") else [c]
+    return out
+
+
 def input_converted(name: str, consumers: dict) -> bool:
     """Whether a graph input reaches a node other than a convolution or matrix product
     (through Quantize/DequantizeLinear, which an accelerator applies as it takes the input in).
@@ -553,21 +561,7 @@ def input_converted(name: str, consumers: dict) -> bool:
     a convolution reads directly: AI Hub's ImageNet classifiers, which normalise the image
     first, pay about 1 ms more at fp16 on the XR2 Gen 2 proxy than MediaPipe's networks of
     the same size, whose first node is a convolution (device_profiles/measurements)."""
-    for c in consumers.get(name, []):
-        if c.op_type in ("QuantizeLinear", "DequantizeLinear"):
-            if input_converted(c.output[0], consumers):
-                return True
-        elif c.op_type not in CONV_OPS | MATMUL_OPS:
-            return True
-    return False
-
-
-def _past_qdq_nodes(name: str, consumers: dict) -> list:
-    """The nodes that read tensor `name`, looking through Quantize/DequantizeLinear."""
-    out = []
-    for c in consumers.get(name, []):
-        out += _past_qdq_nodes(c.output[0], consumers) if c.op_type in ("QuantizeLinear", "DequantizeLinear") else [c]
-    return out
+    return any(c.op_type not in CONV_OPS | MATMUL_OPS for c in _past_qdq_nodes(name, consumers))
 
 
 def _per_channel(shape) -> bool:

@@ -39,7 +39,7 @@ import yaml
 
 from .costs import OP_CLASSES, PRECISIONS, GraphCost, as_precision, critical_path, graph_cost
 from .measured import Measurement
-from .profiler import as_unit_runs, floor_s, measured_apart_s, pays_unit_dispatch, unit_precision
+from .profiler import as_unit_runs, call_key, floor_s, measured_apart_s, pays_unit_dispatch, unit_precision
 from .schema import PROFILE_DIR, SCHEDULES, DeviceProfile, parse_profile
 
 PATH_ROUNDS = 4          # refits at most, until the critical paths of a critical_path schedule stay put
@@ -76,7 +76,7 @@ class Sample:
     mem_keys: list
     dispatch_keys: list
     precision: str              # the call's (the unit's precision of the graph's main one)
-    call_key: tuple             # ("call",) where the unit's call is one for every precision, else ("call", precision)
+    call_key: tuple             # profiler.call_key of the unit and precision
     after: list = field(default_factory=list)   # per node, the indices of the nodes it reads from
     fixed: np.ndarray | None = None             # per node, s the fit does not scale (measured apart)
     floor: np.ndarray | None = None             # per node, the least s of its work (profiler.floor_s)
@@ -114,7 +114,7 @@ def sample(m: Measurement, cost: GraphCost, unit, bandwidth_b_s, memory_classes=
         floor.append(floor_s(n, unit, p))
     prec = unit_precision(unit, cost.precision)
     return Sample(m, m.latency_ms * 1e-3, np.array(comp), np.array(mem), np.array(wts), ek, mk, dk,
-                  prec, ("call",) if unit.call == "shared" else ("call", prec), after, np.array(fixed), np.array(floor),
+                  prec, call_key(unit, prec), after, np.array(fixed), np.array(floor),
                   # a unit whose profile has an input term (an accelerator the inputs are handed to) fits it
                   cost.converted_input_bytes * 1e-9 if unit.input_ns_per_byte else 0.0)
 
@@ -603,13 +603,18 @@ def _fit_samples(samples: list[Sample], full: list[Sample], unit, train_m, held_
     return fit
 
 
+def error_factor(row: dict) -> float:
+    """How far a prediction row is off, as a factor >= 1 either way."""
+    return max(row["ratio"], 1 / row["ratio"])
+
+
 def error_summary(rows: list[dict]) -> dict:
     """Median and largest |error| (%, predicted against measured), worst factor, band of
     measured / predicted ratios (at least +-BAND_FLOOR)."""
     if not rows:
         return {"n": 0}
     errs = [abs(r["error_pct"]) for r in rows]
-    factors = [max(r["ratio"], 1 / r["ratio"]) for r in rows]
+    factors = [error_factor(r) for r in rows]
     ratios = [r["ratio"] for r in rows]
     return {"n": len(rows), "median_abs_error_pct": float(statistics.median(errs)), "max_abs_error_pct": float(max(errs)),
             "worst_factor": float(max(factors)), "within_1_5x": int(sum(f <= 1.5 for f in factors)),
@@ -680,11 +685,12 @@ def apply_fit(data: dict, fit: UnitFit, files: list[str], where: str, *,
             unit.setdefault("input_ns_per_byte", {})[k[1]] = fact_for(k, _sig(_to_record(k, fit.values[k])))
         elif k == ("call",):  # one for every precision
             unit["inference_overhead_us"] = fact_for(k, _sig(_to_record(k, fit.values[k])))
-            for p, table in list((unit.get("precision_overheads") or {}).items()):
-                table.pop("inference_overhead_us", None)
-                if not table:
-                    del unit["precision_overheads"][p]
-            if unit.get("precision_overheads") == {}:
+            overheads = unit.get("precision_overheads") or {}
+            for p in list(overheads):
+                overheads[p].pop("inference_overhead_us", None)
+                if not overheads[p]:
+                    del overheads[p]
+            if "precision_overheads" in unit and not overheads:
                 del unit["precision_overheads"]
         else:
             field_name = {"dispatch": "dispatch_overhead_us", "call": "inference_overhead_us"}[kind(k)]
@@ -855,7 +861,7 @@ def format_groups(rows: list[dict]) -> str:
         models = ", ".join(sorted({r["model"] for r in part}))
         lines.append(f"| {name} | {models} | {e['n']} | {e['median_abs_error_pct']:.1f} % | x{e['worst_factor']:.2f} | "
                      f"{e['within_1_5x']}/{e['n']} |")
-    off = sorted((r for r in rows if max(r["ratio"], 1 / r["ratio"]) > 1.5), key=lambda r: r["ratio"])
+    off = sorted((r for r in rows if error_factor(r) > 1.5), key=lambda r: r["ratio"])
     lines += [f"outside 1.5x with its family out: {r['model']} {r['precision']} predicted {r['predicted_ms']:.3f} ms, "
               f"measured {r['measured_ms']:.3f} ms ({r['error_pct']:+.0f} %)" for r in off]
     return "\n".join(lines)

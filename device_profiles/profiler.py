@@ -79,6 +79,12 @@ def unit_precision(unit, precision: str) -> str:
     raise BundleError(f"unit {unit.name} has no peak for any precision")
 
 
+def call_key(unit, precision: str) -> tuple:
+    """The fitted term of a call's fixed time: ("call",) where the unit has one for every
+    precision (`call: shared`), else ("call", precision)."""
+    return ("call",) if unit.call == "shared" else ("call", precision)
+
+
 def measured_apart_s(node, unit, precision: str) -> float:
     """The part of a node's time its unit measured apart rather than fitted, added to the
     rest: its broadcast restarts, its per-axis scale runs, and its op class's dispatch where
@@ -174,7 +180,7 @@ def estimate_graph(cost: GraphCost, profile: DeviceProfile, unit_name: str | Non
             terms[key] = terms.get(key, 0.0) + t - d
             terms[f"dispatch {p}"] = terms.get(f"dispatch {p}", 0.0) + d
     p = unit_precision(unit, cost.precision)
-    call_term = "call" if unit.call == "shared" else f"call {p}"  # as the fit names it
+    call_term = " ".join(call_key(unit, p))  # as the fit names it (fit.key_name)
     terms[call_term] = unit.call_us(p) * 1e-6 * max(partitions, 1)
     terms[f"input {p}"] = cost.converted_input_bytes * unit.input_s(p)
     call = terms[call_term] + terms[f"input {p}"]
